@@ -1,0 +1,853 @@
+//! Gridworlds: a rows × cols grid of cells compiled into a finite MDP.
+//!
+//! Coordinates are `(row, col)`, row 0 at the top. Actions are
+//! `Up, Right, Down, Left` in that order everywhere. A move into a wall or off
+//! the grid leaves the agent where it is.
+//!
+//! **Noise models** (n = noise):
+//! - `perpendicular` (the treasure-hunt notes' 80/10/10, AIMA, CS188): the
+//!   intended direction with 1 − n, each perpendicular direction with n/2.
+//! - `stay` (the 3 × 2 robot world, "in 20 % of the cases the robot fails to
+//!   move"): the intended direction with 1 − n, stay with n.
+//! - `adjacent` (the second robot-world exercise): with d the intended
+//!   destination (the cell itself when the move is blocked), every cell of
+//!   {s} ∪ {open in-grid neighbours of s} other than d gets n, and d gets the
+//!   rest, 1 − n · (number of open neighbours). Invalid where that is negative.
+//!
+//! **Reward conventions**:
+//! - `state` (AIMA, CS188, the treasure-hunt notes):
+//!   U(s) = R(s) + γ max_a Σ_{s'} P(s'|s,a) U(s'), with R(s) the living reward
+//!   (or the cell's own reward), and U(t) = R(t), the reward of terminal t.
+//! - `transition` (Sutton & Barto, the robot-world notes):
+//!   U(s) = max_a Σ_{s'} P(s'|s,a) [r(s') + γ U(s')], r(s') the terminal's
+//!   reward when s' is terminal, else the cell's own reward if it has one,
+//!   else the living reward; U(t) = 0.
+//!
+//! Both compile to the general form of [`crate::mdp`]:
+//! r(s, a, s') = R(s) in the state convention and r(s') in the transition one.
+
+pub mod layout;
+pub mod presets;
+
+use crate::mdp::{Mdp, MdpError, Model, Outcome};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use thiserror::Error;
+
+/// Largest grid side the app and the parser accept.
+pub const MAX_SIDE: usize = 1000;
+/// Largest |reward| accepted anywhere (keeps utilities well inside f64 range).
+pub const MAX_ABS_REWARD: f64 = 1e6;
+
+/// A move on the grid. The order `Up, Right, Down, Left` is used for arrays,
+/// JSON and tie-breaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, PartialOrd, Ord)]
+#[serde(rename_all = "lowercase")]
+pub enum Action {
+    Up,
+    Right,
+    Down,
+    Left,
+}
+
+impl Action {
+    pub const ALL: [Action; 4] = [Action::Up, Action::Right, Action::Down, Action::Left];
+
+    pub fn index(self) -> usize {
+        self as usize
+    }
+    pub fn from_index(i: usize) -> Action {
+        Action::ALL[i % 4]
+    }
+    /// (Δrow, Δcol) with row 0 at the top.
+    pub fn delta(self) -> (isize, isize) {
+        match self {
+            Action::Up => (-1, 0),
+            Action::Right => (0, 1),
+            Action::Down => (1, 0),
+            Action::Left => (0, -1),
+        }
+    }
+    /// The direction a quarter turn to the left of this one (counter-clockwise).
+    pub fn turn_left(self) -> Action {
+        Action::from_index(self.index() + 3)
+    }
+    /// The direction a quarter turn to the right of this one (clockwise).
+    pub fn turn_right(self) -> Action {
+        Action::from_index(self.index() + 1)
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Action::Up => "up",
+            Action::Right => "right",
+            Action::Down => "down",
+            Action::Left => "left",
+        }
+    }
+    pub fn arrow(self) -> char {
+        match self {
+            Action::Up => '↑',
+            Action::Right => '→',
+            Action::Down => '↓',
+            Action::Left => '←',
+        }
+    }
+    pub fn parse(s: &str) -> Option<Action> {
+        Action::ALL.into_iter().find(|a| a.name() == s)
+    }
+}
+
+impl fmt::Display for Action {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One cell of the grid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Cell {
+    /// An open cell; its reward is the living reward.
+    Open,
+    Wall,
+    /// An open cell where episodes start.
+    Start,
+    /// An absorbing cell with its reward.
+    Terminal(f64),
+    /// An open, non-terminal cell with its own reward (REINFORCEjs's −1 cells).
+    Reward(f64),
+}
+
+impl Cell {
+    pub fn is_wall(self) -> bool {
+        matches!(self, Cell::Wall)
+    }
+    pub fn is_terminal(self) -> bool {
+        matches!(self, Cell::Terminal(_))
+    }
+    /// Open, start or reward cell: a state in which the agent acts.
+    pub fn is_open(self) -> bool {
+        matches!(self, Cell::Open | Cell::Start | Cell::Reward(_))
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum NoiseModel {
+    #[default]
+    Perpendicular,
+    Stay,
+    Adjacent,
+}
+
+impl NoiseModel {
+    pub const ALL: [NoiseModel; 3] = [NoiseModel::Perpendicular, NoiseModel::Stay, NoiseModel::Adjacent];
+    pub fn name(self) -> &'static str {
+        match self {
+            NoiseModel::Perpendicular => "perpendicular",
+            NoiseModel::Stay => "stay",
+            NoiseModel::Adjacent => "adjacent",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum RewardConvention {
+    #[default]
+    State,
+    Transition,
+}
+
+impl RewardConvention {
+    pub const ALL: [RewardConvention; 2] = [RewardConvention::State, RewardConvention::Transition];
+    pub fn name(self) -> &'static str {
+        match self {
+            RewardConvention::State => "state",
+            RewardConvention::Transition => "transition",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+/// The parameters a layout carries.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// γ ∈ [0, 1].
+    pub discount: f64,
+    /// n ∈ [0, 1] (for `adjacent`, at most [`Gridworld::max_noise`]).
+    pub noise: f64,
+    pub noise_model: NoiseModel,
+    /// R(s) of an open cell without its own reward.
+    pub living_reward: f64,
+    pub convention: RewardConvention,
+}
+
+impl Default for Params {
+    /// CS188's defaults: γ = 0.9, noise 0.2 (80/10/10), living reward 0.
+    fn default() -> Self {
+        Params {
+            discount: 0.9,
+            noise: 0.2,
+            noise_model: NoiseModel::Perpendicular,
+            living_reward: 0.0,
+            convention: RewardConvention::State,
+        }
+    }
+}
+
+/// Why a gridworld is invalid. Positions are 0-based `(row, col)`.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum GridError {
+    #[error("the grid is empty: it needs at least one row and one column")]
+    Empty,
+    #[error("the grid is {rows} × {cols}; at most {max} × {max} is supported", max = MAX_SIDE)]
+    TooLarge { rows: usize, cols: usize },
+    #[error("expected {expected} cells for the grid's size, got {got}")]
+    WrongCellCount { expected: usize, got: usize },
+    #[error("no open cell: the grid needs at least one cell the agent can stand on (open `.`, start `S` or reward cell)")]
+    NoOpenCell,
+    #[error("more than one start cell: (row {}, column {}) and (row {}, column {})", .first.0 + 1, .first.1 + 1, .second.0 + 1, .second.1 + 1)]
+    MultipleStarts {
+        first: (usize, usize),
+        second: (usize, usize),
+    },
+    #[error("reward {value} at row {}, column {} is not a finite number within ±{}", .at.0 + 1, .at.1 + 1, MAX_ABS_REWARD)]
+    BadReward { at: (usize, usize), value: f64 },
+    #[error("discount γ = {0} is out of range: it must lie in [0, 1]")]
+    Discount(f64),
+    #[error("noise = {0} is out of range: it must lie in [0, 1]")]
+    Noise(f64),
+    #[error("living reward = {0} is out of range: it must be a finite number within ±{max}", max = MAX_ABS_REWARD)]
+    LivingReward(f64),
+    #[error("noise {noise} is too large for the adjacent model: at row {}, column {} the {} unintended cells would take {} and leave the intended move a negative probability (at most {max} is allowed on this grid)", .at.0 + 1, .at.1 + 1, .count, *.noise * *.count as f64)]
+    AdjacentNoise {
+        noise: f64,
+        at: (usize, usize),
+        count: usize,
+        max: f64,
+    },
+}
+
+/// A gridworld layout with its parameters: what a layout file describes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gridworld {
+    name: String,
+    rows: usize,
+    cols: usize,
+    cells: Vec<Cell>,
+    params: Params,
+}
+
+impl Gridworld {
+    /// Builds and validates a gridworld. `cells` is row-major, top row first.
+    pub fn new(name: impl Into<String>, rows: usize, cols: usize, cells: Vec<Cell>, params: Params) -> Result<Self, GridError> {
+        let grid = Gridworld {
+            name: sanitise_name(&name.into()),
+            rows,
+            cols,
+            cells,
+            params,
+        };
+        grid.validate()?;
+        Ok(grid)
+    }
+
+    fn validate(&self) -> Result<(), GridError> {
+        if self.rows == 0 || self.cols == 0 {
+            return Err(GridError::Empty);
+        }
+        if self.rows > MAX_SIDE || self.cols > MAX_SIDE {
+            return Err(GridError::TooLarge {
+                rows: self.rows,
+                cols: self.cols,
+            });
+        }
+        if self.cells.len() != self.rows * self.cols {
+            return Err(GridError::WrongCellCount {
+                expected: self.rows * self.cols,
+                got: self.cells.len(),
+            });
+        }
+        let mut start = None;
+        for (i, cell) in self.cells.iter().enumerate() {
+            let at = (i / self.cols, i % self.cols);
+            match *cell {
+                Cell::Start => {
+                    if let Some(first) = start {
+                        return Err(GridError::MultipleStarts { first, second: at });
+                    }
+                    start = Some(at);
+                }
+                Cell::Terminal(value) | Cell::Reward(value) if !valid_reward(value) => {
+                    return Err(GridError::BadReward { at, value });
+                }
+                _ => {}
+            }
+        }
+        if !self.cells.iter().any(|c| c.is_open()) {
+            return Err(GridError::NoOpenCell);
+        }
+        validate_params(&self.params)?;
+        if self.params.noise_model == NoiseModel::Adjacent {
+            let max = self.max_noise_adjacent();
+            if self.params.noise > max + 1e-12 {
+                // Name the first cell where the intended move's probability goes negative.
+                let (at, count) = (0..self.cells.len())
+                    .filter(|&i| self.cells[i].is_open())
+                    .map(|i| ((i / self.cols, i % self.cols), self.open_neighbours(i / self.cols, i % self.cols)))
+                    .find(|&(_, count)| self.params.noise * count as f64 > 1.0 + 1e-12)
+                    .unwrap_or(((0, 0), 0));
+                return Err(GridError::AdjacentNoise {
+                    noise: self.params.noise,
+                    at,
+                    count,
+                    max,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+    pub fn cells(&self) -> &[Cell] {
+        &self.cells
+    }
+    pub fn cell(&self, row: usize, col: usize) -> Cell {
+        self.cells[row * self.cols + col]
+    }
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    pub fn index(&self, row: usize, col: usize) -> usize {
+        row * self.cols + col
+    }
+    pub fn position(&self, index: usize) -> (usize, usize) {
+        (index / self.cols, index % self.cols)
+    }
+    /// The start cell, if the layout marks one.
+    pub fn start(&self) -> Option<(usize, usize)> {
+        self.cells.iter().position(|c| matches!(c, Cell::Start)).map(|i| self.position(i))
+    }
+
+    /// The same grid under other parameters.
+    pub fn with_params(&self, params: Params) -> Result<Self, GridError> {
+        Gridworld::new(self.name.clone(), self.rows, self.cols, self.cells.clone(), params)
+    }
+    /// The same grid with another name.
+    pub fn with_name(mut self, name: &str) -> Self {
+        self.name = sanitise_name(name);
+        self
+    }
+    /// The same parameters on other cells (for the editor).
+    pub fn with_cells(&self, rows: usize, cols: usize, cells: Vec<Cell>) -> Result<Self, GridError> {
+        Gridworld::new(self.name.clone(), rows, cols, cells, self.params)
+    }
+
+    /// The cell reached from (row, col) by moving in `action`'s direction:
+    /// the cell itself when the move hits a wall or the edge.
+    pub fn destination(&self, row: usize, col: usize, action: Action) -> (usize, usize) {
+        let (dr, dc) = action.delta();
+        let r = row as isize + dr;
+        let c = col as isize + dc;
+        if r < 0 || c < 0 || r >= self.rows as isize || c >= self.cols as isize {
+            return (row, col);
+        }
+        let (r, c) = (r as usize, c as usize);
+        if self.cell(r, c).is_wall() {
+            (row, col)
+        } else {
+            (r, c)
+        }
+    }
+
+    /// Number of in-grid, non-wall neighbours of (row, col).
+    pub fn open_neighbours(&self, row: usize, col: usize) -> usize {
+        Action::ALL
+            .into_iter()
+            .filter(|&a| self.destination(row, col, a) != (row, col))
+            .count()
+    }
+
+    /// The largest noise the current noise model allows on this grid.
+    pub fn max_noise(&self) -> f64 {
+        match self.params.noise_model {
+            NoiseModel::Adjacent => self.max_noise_adjacent(),
+            _ => 1.0,
+        }
+    }
+
+    fn max_noise_adjacent(&self) -> f64 {
+        let most = (0..self.cells.len())
+            .filter(|&i| self.cells[i].is_open())
+            .map(|i| self.open_neighbours(i / self.cols, i % self.cols))
+            .max()
+            .unwrap_or(0);
+        if most == 0 {
+            1.0
+        } else {
+            1.0 / most as f64
+        }
+    }
+
+    /// P(s'|s, a) for an open cell as a list of (destination cell, probability),
+    /// duplicates merged, in a fixed order: the intended destination first,
+    /// then the others in the noise model's order.
+    pub fn transition(&self, row: usize, col: usize, action: Action) -> Vec<((usize, usize), f64)> {
+        let n = self.params.noise;
+        let here = (row, col);
+        let intended = self.destination(row, col, action);
+        let mut list: Vec<((usize, usize), f64)> = Vec::with_capacity(5);
+        let mut add = |cell: (usize, usize), p: f64| {
+            if p <= 0.0 {
+                return;
+            }
+            if let Some(entry) = list.iter_mut().find(|(c, _)| *c == cell) {
+                entry.1 += p;
+            } else {
+                list.push((cell, p));
+            }
+        };
+        match self.params.noise_model {
+            NoiseModel::Perpendicular => {
+                add(intended, 1.0 - n);
+                add(self.destination(row, col, action.turn_left()), n / 2.0);
+                add(self.destination(row, col, action.turn_right()), n / 2.0);
+            }
+            NoiseModel::Stay => {
+                add(intended, 1.0 - n);
+                add(here, n);
+            }
+            NoiseModel::Adjacent => {
+                let others: Vec<(usize, usize)> = std::iter::once(here)
+                    .chain(
+                        Action::ALL
+                            .into_iter()
+                            .map(|a| self.destination(row, col, a))
+                            .filter(|&d| d != here),
+                    )
+                    .filter(|&c| c != intended)
+                    .collect();
+                add(intended, 1.0 - n * others.len() as f64);
+                for c in others {
+                    add(c, n);
+                }
+            }
+        }
+        list
+    }
+
+    /// R(s) of a non-terminal cell: its own reward, else the living reward.
+    pub fn cell_reward(&self, row: usize, col: usize) -> f64 {
+        match self.cell(row, col) {
+            Cell::Reward(r) | Cell::Terminal(r) => r,
+            _ => self.params.living_reward,
+        }
+    }
+
+    /// Compiles the grid into the structure-aware model the solvers use.
+    pub fn model(&self) -> GridModel {
+        GridModel::new(self)
+    }
+
+    /// Compiles the grid into a generic sparse [`Mdp`]; state = cell index
+    /// (row-major); walls are unreachable absorbing states of utility 0.
+    pub fn to_mdp(&self) -> Result<Mdp, MdpError> {
+        let model = self.model();
+        let mut transitions = Vec::with_capacity(self.cells.len() * 4);
+        let mut terminal = Vec::with_capacity(self.cells.len());
+        for s in 0..self.cells.len() {
+            terminal.push(if model.is_terminal(s) { Some(model.terminal_utility(s)) } else { None });
+            for a in 0..4 {
+                let mut list = Vec::new();
+                if !model.is_terminal(s) {
+                    model.for_each_outcome(s, a, &mut |o| list.push(o));
+                }
+                transitions.push(list);
+            }
+        }
+        Mdp::new(self.cells.len(), 4, self.params.discount, transitions, terminal)
+    }
+}
+
+fn valid_reward(value: f64) -> bool {
+    value.is_finite() && value.abs() <= MAX_ABS_REWARD
+}
+
+/// Validates the parameter ranges that do not depend on the cells.
+pub fn validate_params(p: &Params) -> Result<(), GridError> {
+    if !(0.0..=1.0).contains(&p.discount) {
+        return Err(GridError::Discount(p.discount));
+    }
+    if !(0.0..=1.0).contains(&p.noise) {
+        return Err(GridError::Noise(p.noise));
+    }
+    if !valid_reward(p.living_reward) {
+        return Err(GridError::LivingReward(p.living_reward));
+    }
+    Ok(())
+}
+
+fn sanitise_name(name: &str) -> String {
+    let cleaned: String = name.chars().map(|c| if c.is_control() { ' ' } else { c }).collect();
+    cleaned.trim().chars().take(200).collect()
+}
+
+const KIND_OPEN: u8 = 0;
+const KIND_TERMINAL: u8 = 1;
+const KIND_WALL: u8 = 2;
+
+/// A gridworld compiled for fast solving: state = cell index, the four
+/// destinations of every cell precomputed, rewards split into the part paid
+/// in s (state convention) and the part paid on landing in s' (transition
+/// convention):
+///
+/// Q(s, a) = base(s) + Σ_{s'} P(s'|s, a) [landing(s') + γ U(s')].
+#[derive(Debug, Clone)]
+pub struct GridModel {
+    rows: usize,
+    cols: usize,
+    discount: f64,
+    noise: f64,
+    noise_model: NoiseModel,
+    kind: Vec<u8>,
+    /// Destination cell of each action (the cell itself when blocked).
+    destination: Vec<[u32; 4]>,
+    /// Number of open neighbours (for the adjacent model).
+    open_count: Vec<u8>,
+    base: Vec<f64>,
+    landing: Vec<f64>,
+    terminal: Vec<f64>,
+}
+
+impl GridModel {
+    pub fn new(grid: &Gridworld) -> Self {
+        let n = grid.cells.len();
+        let state = grid.params.convention == RewardConvention::State;
+        let mut model = GridModel {
+            rows: grid.rows,
+            cols: grid.cols,
+            discount: grid.params.discount,
+            noise: grid.params.noise,
+            noise_model: grid.params.noise_model,
+            kind: Vec::with_capacity(n),
+            destination: Vec::with_capacity(n),
+            open_count: Vec::with_capacity(n),
+            base: Vec::with_capacity(n),
+            landing: Vec::with_capacity(n),
+            terminal: Vec::with_capacity(n),
+        };
+        for i in 0..n {
+            let (row, col) = grid.position(i);
+            let cell = grid.cells[i];
+            model.kind.push(match cell {
+                Cell::Wall => KIND_WALL,
+                Cell::Terminal(_) => KIND_TERMINAL,
+                _ => KIND_OPEN,
+            });
+            let mut dest = [i as u32; 4];
+            for a in Action::ALL {
+                let (r, c) = grid.destination(row, col, a);
+                dest[a.index()] = grid.index(r, c) as u32;
+            }
+            model.open_count.push(dest.iter().filter(|&&d| d as usize != i).count() as u8);
+            model.destination.push(dest);
+            let reward = if cell.is_wall() { 0.0 } else { grid.cell_reward(row, col) };
+            let is_terminal = cell.is_terminal();
+            model.base.push(if state && !is_terminal && !cell.is_wall() { reward } else { 0.0 });
+            model.landing.push(if state || cell.is_wall() { 0.0 } else { reward });
+            model.terminal.push(if is_terminal && state { reward } else { 0.0 });
+        }
+        model
+    }
+
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+    pub fn is_wall(&self, s: usize) -> bool {
+        self.kind[s] == KIND_WALL
+    }
+    /// Open cell: a state where the agent chooses actions.
+    pub fn is_open(&self, s: usize) -> bool {
+        self.kind[s] == KIND_OPEN
+    }
+    pub fn destination(&self, s: usize, action: Action) -> usize {
+        self.destination[s][action.index()] as usize
+    }
+    /// R(s) paid on leaving s in the state convention (0 in the transition one).
+    pub fn state_reward(&self, s: usize) -> f64 {
+        self.base[s]
+    }
+    /// r(s') paid on entering s' in the transition convention (0 in the state one).
+    pub fn landing_reward(&self, s: usize) -> f64 {
+        self.landing[s]
+    }
+
+    /// All four Q(s, a) of an open cell in one pass.
+    #[inline(always)]
+    pub fn q_all(&self, s: usize, u: &[f64]) -> [f64; 4] {
+        let g = self.discount;
+        let n = self.noise;
+        let d = &self.destination[s];
+        let v = |c: u32| {
+            let c = c as usize;
+            self.landing[c] + g * u[c]
+        };
+        let v4 = [v(d[0]), v(d[1]), v(d[2]), v(d[3])];
+        let b = self.base[s];
+        match self.noise_model {
+            NoiseModel::Perpendicular => {
+                let (p, h) = (1.0 - n, n * 0.5);
+                [
+                    b + p * v4[0] + h * (v4[3] + v4[1]),
+                    b + p * v4[1] + h * (v4[0] + v4[2]),
+                    b + p * v4[2] + h * (v4[1] + v4[3]),
+                    b + p * v4[3] + h * (v4[2] + v4[0]),
+                ]
+            }
+            NoiseModel::Stay => {
+                let here = v(s as u32);
+                let p = 1.0 - n;
+                [
+                    b + p * v4[0] + n * here,
+                    b + p * v4[1] + n * here,
+                    b + p * v4[2] + n * here,
+                    b + p * v4[3] + n * here,
+                ]
+            }
+            NoiseModel::Adjacent => {
+                let here = v(s as u32);
+                let mut sum = here;
+                for k in 0..4 {
+                    if d[k] as usize != s {
+                        sum += v4[k];
+                    }
+                }
+                let rest = 1.0 - n * self.open_count[s] as f64;
+                let mut q = [0.0; 4];
+                for k in 0..4 {
+                    q[k] = b + n * (sum - v4[k]) + rest * v4[k];
+                }
+                q
+            }
+        }
+    }
+}
+
+impl Model for GridModel {
+    fn num_states(&self) -> usize {
+        self.kind.len()
+    }
+    fn num_actions(&self) -> usize {
+        4
+    }
+    fn discount(&self) -> f64 {
+        self.discount
+    }
+    /// Terminals, and walls (unreachable, utility 0), are absorbing.
+    fn is_terminal(&self, s: usize) -> bool {
+        self.kind[s] != KIND_OPEN
+    }
+    fn terminal_utility(&self, s: usize) -> f64 {
+        self.terminal[s]
+    }
+    fn for_each_outcome(&self, s: usize, a: usize, f: &mut dyn FnMut(Outcome)) {
+        let n = self.noise;
+        let action = Action::from_index(a);
+        let d = self.destination[s];
+        let intended = d[a] as usize;
+        let mut list: [(usize, f64); 5] = [(usize::MAX, 0.0); 5];
+        let mut len = 0;
+        let mut add = |cell: usize, p: f64| {
+            if p <= 0.0 {
+                return;
+            }
+            if let Some(entry) = list[..len].iter_mut().find(|(c, _)| *c == cell) {
+                entry.1 += p;
+            } else {
+                list[len] = (cell, p);
+                len += 1;
+            }
+        };
+        match self.noise_model {
+            NoiseModel::Perpendicular => {
+                add(intended, 1.0 - n);
+                add(d[action.turn_left().index()] as usize, n / 2.0);
+                add(d[action.turn_right().index()] as usize, n / 2.0);
+            }
+            NoiseModel::Stay => {
+                add(intended, 1.0 - n);
+                add(s, n);
+            }
+            NoiseModel::Adjacent => {
+                add(intended, 1.0 - n * self.open_count[s] as f64);
+                if s != intended {
+                    add(s, n);
+                }
+                for k in 0..4 {
+                    let c = d[k] as usize;
+                    if c != s && c != intended {
+                        add(c, n);
+                    }
+                }
+            }
+        }
+        for &(next, probability) in &list[..len] {
+            f(Outcome {
+                next,
+                probability,
+                reward: self.base[s] + self.landing[next],
+            });
+        }
+    }
+    fn q_value(&self, s: usize, a: usize, u: &[f64]) -> f64 {
+        self.q_all(s, u)[a]
+    }
+    fn backup(&self, s: usize, u: &[f64]) -> f64 {
+        if self.kind[s] != KIND_OPEN {
+            return self.terminal[s];
+        }
+        let q = self.q_all(s, u);
+        q[0].max(q[1]).max(q[2].max(q[3]))
+    }
+    fn sweep_into(&self, current: &[f64], next: &mut [f64]) -> f64 {
+        let mut residual: f64 = 0.0;
+        for s in 0..self.kind.len() {
+            let v = self.backup(s, current);
+            residual = residual.max((v - current[s]).abs());
+            next[s] = v;
+        }
+        residual
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(text: &str) -> Gridworld {
+        layout::parse(text).unwrap()
+    }
+
+    #[test]
+    fn transitions_sum_to_one_for_every_model() {
+        for model in NoiseModel::ALL {
+            let g = grid(&format!(
+                "noise: 0.2\nnoise_model: {}\n. . . +1\n. # . -1\nS . . .\n",
+                model.name()
+            ));
+            let m = g.model();
+            for s in 0..m.num_states() {
+                if m.is_terminal(s) {
+                    continue;
+                }
+                for a in 0..4 {
+                    let mut sum = 0.0;
+                    m.for_each_outcome(s, a, &mut |o| sum += o.probability);
+                    assert!((sum - 1.0).abs() < 1e-12, "{model:?} s={s} a={a} sum={sum}");
+                    let (r, c) = g.position(s);
+                    let t: f64 = g.transition(r, c, Action::from_index(a)).iter().map(|x| x.1).sum();
+                    assert!((t - 1.0).abs() < 1e-12);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn perpendicular_outcomes_match_the_notes() {
+        // AIMA (1,1) = bottom-left = row 2, col 0. Up: 0.8 to (1,2) i.e. row 1 col 0,
+        // 0.1 stays (left is the edge), 0.1 to (2,1) i.e. row 2 col 1.
+        let g = grid("noise: 0.2\n. . . +1\n. # . -1\nS . . .\n");
+        let t = g.transition(2, 0, Action::Up);
+        assert_eq!(t, vec![((1, 0), 0.8), ((2, 0), 0.1), ((2, 1), 0.1)]);
+        // Left from the corner: 0.9 stay + 0.1 up (the Dresden notes' "left [0.9 U(0,0) + 0.1 U(0,1)]").
+        let t = g.transition(2, 0, Action::Left);
+        assert_eq!(t.len(), 2);
+        assert_eq!(t[0].0, (2, 0));
+        assert!((t[0].1 - 0.9).abs() < 1e-12);
+        assert_eq!(t[1], ((1, 0), 0.1));
+    }
+
+    #[test]
+    fn adjacent_outcomes_match_the_robot_world() {
+        // Robot world: s21 (bottom middle) up -> s22 with 0.7, s21, s11, s31 0.1 each.
+        let g = grid("noise: 0.1\nnoise_model: adjacent\n. . 100\nS . .\n");
+        let mut t = g.transition(1, 1, Action::Up);
+        t.sort_by(|a, b| a.0.cmp(&b.0));
+        let expect = [((0, 1), 0.7), ((1, 0), 0.1), ((1, 1), 0.1), ((1, 2), 0.1)];
+        for (got, want) in t.iter().zip(expect) {
+            assert_eq!(got.0, want.0);
+            assert!((got.1 - want.1).abs() < 1e-12);
+        }
+        // s31 up: s32 0.8, s31 0.1, s21 0.1.
+        let t = g.transition(1, 2, Action::Up);
+        assert_eq!(t.len(), 3);
+        assert!((t[0].1 - 0.8).abs() < 1e-12 && t[0].0 == (0, 2));
+    }
+
+    #[test]
+    fn adjacent_noise_too_large_is_an_error() {
+        let err = layout::parse("noise: 0.3\nnoise_model: adjacent\n. . .\n. . .\n. . .\n").unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.contains("too large for the adjacent model"), "{msg}");
+        assert!(msg.contains("row 2, column 2"), "{msg}");
+        assert!(msg.contains("at most 0.25"), "{msg}");
+    }
+
+    #[test]
+    fn fast_q_matches_generic_outcomes() {
+        for model in NoiseModel::ALL {
+            for conv in RewardConvention::ALL {
+                let g = grid(&format!(
+                    "noise: 0.2\nnoise_model: {}\nreward_convention: {}\nliving_reward: -0.5\ngamma: 0.9\n. r-2 . +1\n. # . -1\nS . . .\n",
+                    model.name(),
+                    conv.name()
+                ));
+                let m = g.model();
+                let u: Vec<f64> = (0..m.num_states()).map(|i| (i as f64 * 0.37).sin() * 3.0).collect();
+                for s in 0..m.num_states() {
+                    if m.is_terminal(s) {
+                        continue;
+                    }
+                    let fast = m.q_all(s, &u);
+                    for (a, &fq) in fast.iter().enumerate() {
+                        let mut slow = 0.0;
+                        m.for_each_outcome(s, a, &mut |o| slow += o.probability * (o.reward + 0.9 * u[o.next]));
+                        assert!((fq - slow).abs() < 1e-12, "{model:?} {conv:?} s={s} a={a}: {fq} vs {slow}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn validation_errors() {
+        let p = Params::default();
+        assert_eq!(Gridworld::new("x", 0, 3, vec![], p).unwrap_err(), GridError::Empty);
+        assert_eq!(
+            Gridworld::new("x", 1, 2, vec![Cell::Wall, Cell::Terminal(1.0)], p).unwrap_err(),
+            GridError::NoOpenCell
+        );
+        let err = Gridworld::new("x", 1, 2, vec![Cell::Start, Cell::Start], p).unwrap_err();
+        assert!(matches!(err, GridError::MultipleStarts { .. }));
+        let err = Gridworld::new("x", 1, 1, vec![Cell::Open], Params { discount: 1.5, ..p }).unwrap_err();
+        assert_eq!(err.to_string(), "discount γ = 1.5 is out of range: it must lie in [0, 1]");
+        let err = Gridworld::new("x", 1, 2, vec![Cell::Open, Cell::Terminal(f64::NAN)], p).unwrap_err();
+        assert!(matches!(err, GridError::BadReward { .. }));
+    }
+}

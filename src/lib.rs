@@ -1,0 +1,11 @@
+//! RL Lab: reinforcement learning you can watch.
+//!
+//! The core (MDPs, gridworlds, solvers) is plain Rust with no web
+//! dependency; the web UI lives in [`ui`], compiled only for wasm32.
+
+pub mod gridworld;
+pub mod mdp;
+pub mod solve;
+
+#[cfg(target_arch = "wasm32")]
+pub mod ui;
