@@ -5,6 +5,7 @@
 
 pub mod gridworld;
 pub mod mdp;
+pub mod report;
 pub mod solve;
 
 #[cfg(target_arch = "wasm32")]

@@ -5,7 +5,9 @@ use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use rl_lab::gridworld::{layout, presets, Action, Cell, Gridworld, NoiseModel, Params, RewardConvention};
 use rl_lab::mdp::Model;
-use rl_lab::solve::{self, policy_iteration, value_iteration, Policy, PolicyIteration, Stopping, SweepMode, ValueIteration};
+use rl_lab::solve::{
+    self, policy_iteration, value_iteration, Policy, PolicyIteration, Stopping, SweepMode, ValueIteration,
+};
 
 fn preset(id: &str) -> Gridworld {
     presets::find(id).unwrap_or_else(|| panic!("no preset {id}")).layout()
@@ -82,12 +84,26 @@ fn aima_4x3_matches_figure_17_3_and_17_2() {
         ((2, 3), 0.388),
     ];
     for ((r, c), want) in table {
-        assert!((u[g.index(r, c)] - want).abs() < 5e-4, "({r},{c}) {} vs {want}", u[g.index(r, c)]);
+        assert!(
+            (u[g.index(r, c)] - want).abs() < 5e-4,
+            "({r},{c}) {} vs {want}",
+            u[g.index(r, c)]
+        );
     }
     // Figure 17.2(a): the optimal policy for R(s) = -0.04.
     let p = solve::greedy(&g.model(), &u);
     use Action::*;
-    let want = [((0, 0), Right), ((0, 1), Right), ((0, 2), Right), ((1, 0), Up), ((1, 2), Up), ((2, 0), Up), ((2, 1), Left), ((2, 2), Left), ((2, 3), Left)];
+    let want = [
+        ((0, 0), Right),
+        ((0, 1), Right),
+        ((0, 2), Right),
+        ((1, 0), Up),
+        ((1, 2), Up),
+        ((2, 0), Up),
+        ((2, 1), Left),
+        ((2, 2), Left),
+        ((2, 3), Left),
+    ];
     for ((r, c), a) in want {
         assert_eq!(p.action[g.index(r, c)], Some(a.index()), "({r},{c})");
     }
@@ -104,7 +120,11 @@ fn treasure_hunt_policy_keeps_away_from_the_monster() {
     for s in 0..m.num_states() {
         let Some(a) = p.action[s] else { continue };
         let (r, c) = g.position(s);
-        assert_ne!(g.destination(r, c, Action::from_index(a)), monster, "({r},{c}) heads into the monster");
+        assert_ne!(
+            g.destination(r, c, Action::from_index(a)),
+            monster,
+            "({r},{c}) heads into the monster"
+        );
     }
     // The cell below it goes left, not up (Figure 17.2's conservative choice, scaled by 100).
     assert_eq!(p.action[g.index(2, 3)], Some(Action::Left.index()));
@@ -118,7 +138,12 @@ fn treasure_hunt_policy_keeps_away_from_the_monster() {
         let (r, c) = g.position(s);
         let best = Action::ALL
             .into_iter()
-            .map(|a| g.transition(r, c, a).iter().map(|&((rr, cc), p)| p * u[g.index(rr, cc)]).sum::<f64>())
+            .map(|a| {
+                g.transition(r, c, a)
+                    .iter()
+                    .map(|&((rr, cc), p)| p * u[g.index(rr, cc)])
+                    .sum::<f64>()
+            })
             .fold(f64::NEG_INFINITY, f64::max);
         let rhs = g.cell_reward(r, c) + g.params().discount * best;
         assert!((u[s] - rhs).abs() < 1e-9, "({r},{c}): {} vs {rhs}", u[s]);
@@ -131,10 +156,16 @@ fn sutton_barto_random_policy_matches_figure_4_1() {
     let m = g.model();
     let exact = solve::evaluate_exact(&m, &Policy::UniformRandom).unwrap();
     let iterative = solve::evaluate_iterative(&m, &Policy::UniformRandom, vec![0.0; 16], &TIGHT).unwrap();
-    let want = [0.0, -14.0, -20.0, -22.0, -14.0, -18.0, -20.0, -20.0, -20.0, -20.0, -18.0, -14.0, -22.0, -20.0, -14.0, 0.0];
+    let want = [
+        0.0, -14.0, -20.0, -22.0, -14.0, -18.0, -20.0, -20.0, -20.0, -20.0, -18.0, -14.0, -22.0, -20.0, -14.0, 0.0,
+    ];
     for s in 0..16 {
         assert!((exact[s] - want[s]).abs() < 1e-9, "exact {s}: {}", exact[s]);
-        assert!((iterative.utility[s] - want[s]).abs() < 1e-6, "iterative {s}: {}", iterative.utility[s]);
+        assert!(
+            (iterative.utility[s] - want[s]).abs() < 1e-6,
+            "iterative {s}: {}",
+            iterative.utility[s]
+        );
     }
 }
 
@@ -147,7 +178,12 @@ fn cliff_walking_optimal_path_takes_13_steps() {
 
 #[test]
 fn gamma_zero_stops_after_one_exact_sweep() {
-    let g = preset("aima-4x3").with_params(Params { discount: 0.0, ..*preset("aima-4x3").params() }).unwrap();
+    let g = preset("aima-4x3")
+        .with_params(Params {
+            discount: 0.0,
+            ..*preset("aima-4x3").params()
+        })
+        .unwrap();
     let s = value_iteration::solve(&g.model(), SweepMode::Synchronous, &Stopping::default());
     assert!(s.converged());
     assert_eq!(s.sweeps, 1);
@@ -158,10 +194,21 @@ fn gamma_zero_stops_after_one_exact_sweep() {
 fn gamma_one_with_no_terminal_is_reported_not_looped() {
     // A positive living reward, γ = 1 and no terminal: utilities grow forever.
     let g = layout::parse("gamma: 1\nliving_reward: 1\n. .\n. .\n").unwrap();
-    let s = value_iteration::solve(&g.model(), SweepMode::Synchronous, &Stopping { tolerance: 1e-6, max_sweeps: 1000 });
+    let s = value_iteration::solve(
+        &g.model(),
+        SweepMode::Synchronous,
+        &Stopping {
+            tolerance: 1e-6,
+            max_sweeps: 1000,
+        },
+    );
     assert!(!s.converged());
     let err = s.into_result().unwrap_err();
-    assert!(err.to_string().starts_with("did not converge: stopped at the cap of 1000 sweeps"), "{err}");
+    assert!(
+        err.to_string()
+            .starts_with("did not converge: stopped at the cap of 1000 sweeps"),
+        "{err}"
+    );
     // A reward of 0 everywhere converges at once even at γ = 1.
     let g = layout::parse("gamma: 1\n. .\n. .\n").unwrap();
     assert!(value_iteration::solve(&g.model(), SweepMode::Synchronous, &Stopping::default()).converged());
@@ -311,7 +358,13 @@ fn value_and_policy_iteration_agree_on_random_layouts() {
         assert!(vi.converged(), "case {case}");
         let pi = policy_iteration::solve(&m, &TIGHT).unwrap();
         for s in 0..m.num_states() {
-            assert!((vi.utility[s] - pi.utility[s]).abs() < 1e-6, "case {case} state {s}: {} vs {}\n{}", vi.utility[s], pi.utility[s], layout::print(&g));
+            assert!(
+                (vi.utility[s] - pi.utility[s]).abs() < 1e-6,
+                "case {case} state {s}: {} vs {}\n{}",
+                vi.utility[s],
+                pi.utility[s],
+                layout::print(&g)
+            );
         }
         // Policies agree up to ties: PI's action is among VI's tied maximisers
         // (ties judged with a tolerance that covers the 1e-12 solve error).
@@ -335,9 +388,20 @@ fn residual_bound_holds_on_random_layouts() {
         let m = g.model();
         let exact = value_iteration::solve(&m, SweepMode::Synchronous, &TIGHT).utility;
         let eps = 1e-3;
-        let loose = value_iteration::solve(&m, SweepMode::Synchronous, &Stopping { tolerance: eps, max_sweeps: 100_000 });
+        let loose = value_iteration::solve(
+            &m,
+            SweepMode::Synchronous,
+            &Stopping {
+                tolerance: eps,
+                max_sweeps: 100_000,
+            },
+        );
         assert!(loose.converged());
-        let gap = exact.iter().zip(&loose.utility).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let gap = exact
+            .iter()
+            .zip(&loose.utility)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         assert!(gap < eps, "case {case}: ‖U - U*‖ = {gap} ≥ ε");
     }
 }
@@ -390,7 +454,9 @@ fn random_bytes_never_panic_the_parser() {
     let alphabet: Vec<char> = ".#S+-0123456789er:; \n\tabgmnoisewlvdrt_é💥".chars().collect();
     for _ in 0..20_000 {
         let len = rng.random_range(0..60);
-        let text: String = (0..len).map(|_| alphabet[rng.random_range(0..alphabet.len())]).collect();
+        let text: String = (0..len)
+            .map(|_| alphabet[rng.random_range(0..alphabet.len())])
+            .collect();
         match layout::parse(&text) {
             Ok(g) => assert_eq!(layout::parse(&layout::print(&g)).unwrap(), g),
             Err(e) => {

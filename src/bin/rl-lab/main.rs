@@ -1,0 +1,15 @@
+//! `rl-lab`: the command line face of RL Lab (native only).
+//!
+//! Every failure is one line on stderr and a non-zero exit status; nothing
+//! here panics on bad input.
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli;
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() {
+    std::process::exit(cli::main());
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}

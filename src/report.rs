@@ -1,0 +1,228 @@
+//! Results on a grid as a person reads them: the JSON object the command
+//! line prints, a text table, CSV and a LaTeX `tabular`. The web app's exports
+//! use the same functions, so a handout made from the page and one made
+//! from `rl-lab solve` agree.
+
+use crate::gridworld::{Action, Cell, Gridworld, GridModel};
+use crate::solve::{self, Solution};
+use serde::Serialize;
+use std::fmt::Write;
+
+/// Q(s, a) of one cell, by action name.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CellQ {
+    pub up: f64,
+    pub right: f64,
+    pub down: f64,
+    pub left: f64,
+}
+
+impl CellQ {
+    pub fn get(&self, a: Action) -> f64 {
+        match a {
+            Action::Up => self.up,
+            Action::Right => self.right,
+            Action::Down => self.down,
+            Action::Left => self.left,
+        }
+    }
+}
+
+/// What `rl-lab solve --format json` prints. Rows are top first.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GridReport {
+    pub rows: usize,
+    pub cols: usize,
+    /// U per cell; `None` (JSON null) for walls.
+    pub utilities: Vec<Vec<Option<f64>>>,
+    /// π per cell; `None` for walls and terminals.
+    pub policy: Vec<Vec<Option<Action>>>,
+    /// Q per cell; `None` for walls and terminals.
+    pub q_values: Vec<Vec<Option<CellQ>>>,
+    pub sweeps: usize,
+    pub residual: f64,
+    pub converged: bool,
+    /// Tied greedy actions per cell (not in the JSON; used by the table).
+    #[serde(skip)]
+    pub ties: Vec<Vec<Vec<Action>>>,
+}
+
+impl GridReport {
+    /// The report of utilities `utility` on `grid`, with the greedy policy
+    /// and the Q values they imply.
+    pub fn new(grid: &Gridworld, model: &GridModel, solution: &Solution) -> Self {
+        let u = &solution.utility;
+        let greedy = solve::greedy(model, u);
+        let (rows, cols) = (grid.rows(), grid.cols());
+        let at = |r: usize, c: usize| grid.index(r, c);
+        let utilities = grid_of(rows, cols, |r, c| at(r, c), |s| (!model.is_wall(s)).then(|| u[s]));
+        let policy = grid_of(rows, cols, |r, c| at(r, c), |s| greedy.action[s].map(Action::from_index));
+        let q_values = grid_of(rows, cols, |r, c| at(r, c), |s| {
+            model.is_open(s).then(|| {
+                let q = model.q_all(s, u);
+                CellQ {
+                    up: q[0],
+                    right: q[1],
+                    down: q[2],
+                    left: q[3],
+                }
+            })
+        });
+        let ties = (0..rows)
+            .map(|r| (0..cols).map(|c| greedy.ties[at(r, c)].iter().map(|&a| Action::from_index(a)).collect()).collect())
+            .collect();
+        GridReport {
+            rows,
+            cols,
+            utilities,
+            policy,
+            q_values,
+            sweeps: solution.sweeps,
+            residual: solution.residual,
+            converged: solution.converged(),
+            ties,
+        }
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("a report of numbers and strings always serialises")
+    }
+
+    /// The grid as a person reads it: values with arrows, `#####` walls,
+    /// terminals in brackets, `S` after the start cell's value.
+    pub fn to_table(&self, grid: &Gridworld, decimals: usize) -> String {
+        let cells: Vec<Vec<String>> = (0..self.rows)
+            .map(|r| {
+                (0..self.cols)
+                    .map(|c| match grid.cell(r, c) {
+                        Cell::Wall => "#####".to_string(),
+                        Cell::Terminal(_) => format!("[{}]", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)),
+                        cell => {
+                            let arrows: String = self.ties[r][c].iter().map(|a| a.arrow()).collect();
+                            let start = if cell == Cell::Start { " S" } else { "" };
+                            format!("{} {arrows}{start}", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals))
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let width = cells.iter().flatten().map(|s| s.chars().count()).max().unwrap_or(5).max(6);
+        let label_width = format!("row {}", self.rows).len();
+        let mut out = String::new();
+        let _ = write!(out, "{:label_width$}", "");
+        for c in 0..self.cols {
+            let _ = write!(out, "  {:<width$}", format!("col {}", c + 1));
+        }
+        out.push('\n');
+        for (r, row) in cells.iter().enumerate() {
+            let _ = write!(out, "{:<label_width$}", format!("row {}", r + 1));
+            for cell in row {
+                let pad = width - cell.chars().count();
+                let _ = write!(out, "  {cell}{}", " ".repeat(pad));
+            }
+            out.truncate(out.trim_end().len());
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Utilities as CSV, one line per grid row, top first; walls empty.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::new();
+        for row in &self.utilities {
+            let line: Vec<String> = row.iter().map(|u| u.map(|v| format!("{v}")).unwrap_or_default()).collect();
+            out.push_str(&line.join(","));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Utilities and arrows as a LaTeX `tabular`; walls shaded with `\rule`.
+    pub fn to_latex(&self, grid: &Gridworld, decimals: usize) -> String {
+        let mut out = String::new();
+        let _ = writeln!(out, "% {} (rl-lab)", latex_escape(grid.name()));
+        let _ = writeln!(out, "\\begin{{tabular}}{{|{}}}", "c|".repeat(self.cols));
+        out.push_str("\\hline\n");
+        for r in 0..self.rows {
+            let row: Vec<String> = (0..self.cols)
+                .map(|c| match grid.cell(r, c) {
+                    Cell::Wall => "\\rule{2.5em}{1em}".to_string(),
+                    Cell::Terminal(_) => format!("\\textbf{{{}}}", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)),
+                    _ => {
+                        let arrows: Vec<&str> = self.ties[r][c].iter().map(|a| latex_arrow(*a)).collect();
+                        format!("{} ${}$", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals), arrows.join(""))
+                    }
+                })
+                .collect();
+            let _ = writeln!(out, "{} \\\\ \\hline", row.join(" & "));
+        }
+        out.push_str("\\end{tabular}\n");
+        out
+    }
+}
+
+fn grid_of<T>(rows: usize, cols: usize, at: impl Fn(usize, usize) -> usize, f: impl Fn(usize) -> T) -> Vec<Vec<T>> {
+    (0..rows).map(|r| (0..cols).map(|c| f(at(r, c))).collect()).collect()
+}
+
+fn latex_arrow(a: Action) -> &'static str {
+    match a {
+        Action::Up => "\\uparrow",
+        Action::Right => "\\rightarrow",
+        Action::Down => "\\downarrow",
+        Action::Left => "\\leftarrow",
+    }
+}
+
+fn latex_escape(s: &str) -> String {
+    let mut out = String::new();
+    for ch in s.chars() {
+        match ch {
+            '&' | '%' | '$' | '#' | '_' | '{' | '}' => {
+                out.push('\\');
+                out.push(ch)
+            }
+            '\\' => out.push_str("\\textbackslash{}"),
+            '~' => out.push_str("\\textasciitilde{}"),
+            '^' => out.push_str("\\textasciicircum{}"),
+            _ => out.push(ch),
+        }
+    }
+    out
+}
+
+/// A value with `decimals` places; never prints `-0.00`.
+pub fn fmt_value(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::presets;
+    use crate::solve::{value_iteration, Stopping, SweepMode};
+
+    #[test]
+    fn table_csv_and_latex_of_aima() {
+        let g = presets::find("aima-4x3").unwrap().layout();
+        let m = g.model();
+        let s = value_iteration::solve(&m, SweepMode::Synchronous, &Stopping::default());
+        let r = GridReport::new(&g, &m, &s);
+        let table = r.to_table(&g, 3);
+        assert!(table.contains("0.705 ↑ S"), "{table}");
+        assert!(table.contains("#####"), "{table}");
+        assert!(table.contains("[1.000]") && table.contains("[-1.000]"), "{table}");
+        let csv = r.to_csv();
+        assert_eq!(csv.lines().count(), 3);
+        assert_eq!(csv.lines().nth(1).unwrap().split(',').nth(1), Some(""));
+        let tex = r.to_latex(&g, 2);
+        assert!(tex.contains("\\begin{tabular}{|c|c|c|c|}"), "{tex}");
+        assert!(tex.contains("0.71 $\\uparrow$"), "{tex}");
+        assert_eq!(fmt_value(-0.0001, 2), "0.00");
+    }
+}
