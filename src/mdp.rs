@@ -102,11 +102,7 @@ pub enum MdpError {
         probability: f64,
     },
     #[error("state {state}, action {action}: reward {reward} is not finite")]
-    BadReward {
-        state: usize,
-        action: usize,
-        reward: f64,
-    },
+    BadReward { state: usize, action: usize, reward: f64 },
     #[error("state {state}, action {action}: probabilities sum to {sum}, not 1")]
     NotNormalised { state: usize, action: usize, sum: f64 },
     #[error("expected {expected} rows of transitions (states × actions), got {got}")]
@@ -270,18 +266,48 @@ mod tests {
 
     #[test]
     fn rejects_unnormalised_rows() {
-        let err = Mdp::new(2, 1, 0.9, vec![vec![o(0, 0.5, 0.0), o(1, 0.4, 0.0)], vec![]], vec![None, Some(0.0)])
-            .unwrap_err();
-        assert!(matches!(err, MdpError::NotNormalised { state: 0, action: 0, .. }), "{err}");
+        let err = Mdp::new(
+            2,
+            1,
+            0.9,
+            vec![vec![o(0, 0.5, 0.0), o(1, 0.4, 0.0)], vec![]],
+            vec![None, Some(0.0)],
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                MdpError::NotNormalised {
+                    state: 0,
+                    action: 0,
+                    ..
+                }
+            ),
+            "{err}"
+        );
         assert!(err.to_string().contains("sum to 0.9"), "{err}");
     }
 
     #[test]
     fn rejects_out_of_range_and_negative() {
         let err = Mdp::new(1, 1, 0.9, vec![vec![o(3, 1.0, 0.0)]], vec![None]).unwrap_err();
-        assert_eq!(err, MdpError::StateOutOfRange { state: 0, action: 0, next: 3, states: 1 });
-        let err = Mdp::new(2, 1, 0.9, vec![vec![o(0, 1.5, 0.0), o(1, -0.5, 0.0)], vec![]], vec![None, Some(1.0)])
-            .unwrap_err();
+        assert_eq!(
+            err,
+            MdpError::StateOutOfRange {
+                state: 0,
+                action: 0,
+                next: 3,
+                states: 1
+            }
+        );
+        let err = Mdp::new(
+            2,
+            1,
+            0.9,
+            vec![vec![o(0, 1.5, 0.0), o(1, -0.5, 0.0)], vec![]],
+            vec![None, Some(1.0)],
+        )
+        .unwrap_err();
         assert!(matches!(err, MdpError::BadProbability { next: 1, .. }), "{err}");
         let err = Mdp::new(1, 1, 1.5, vec![vec![o(0, 1.0, 0.0)]], vec![None]).unwrap_err();
         assert_eq!(err, MdpError::Discount(1.5));

@@ -3,7 +3,7 @@
 //! use the same functions, so a handout made from the page and one made
 //! from `rl-lab solve` agree.
 
-use crate::gridworld::{Action, Cell, Gridworld, GridModel};
+use crate::gridworld::{Action, Cell, GridModel, Gridworld};
 use crate::solve::{self, Solution};
 use serde::Serialize;
 use std::fmt::Write;
@@ -56,20 +56,34 @@ impl GridReport {
         let (rows, cols) = (grid.rows(), grid.cols());
         let at = |r: usize, c: usize| grid.index(r, c);
         let utilities = grid_of(rows, cols, |r, c| at(r, c), |s| (!model.is_wall(s)).then(|| u[s]));
-        let policy = grid_of(rows, cols, |r, c| at(r, c), |s| greedy.action[s].map(Action::from_index));
-        let q_values = grid_of(rows, cols, |r, c| at(r, c), |s| {
-            model.is_open(s).then(|| {
-                let q = model.q_all(s, u);
-                CellQ {
-                    up: q[0],
-                    right: q[1],
-                    down: q[2],
-                    left: q[3],
-                }
-            })
-        });
+        let policy = grid_of(
+            rows,
+            cols,
+            |r, c| at(r, c),
+            |s| greedy.action[s].map(Action::from_index),
+        );
+        let q_values = grid_of(
+            rows,
+            cols,
+            |r, c| at(r, c),
+            |s| {
+                model.is_open(s).then(|| {
+                    let q = model.q_all(s, u);
+                    CellQ {
+                        up: q[0],
+                        right: q[1],
+                        down: q[2],
+                        left: q[3],
+                    }
+                })
+            },
+        );
         let ties = (0..rows)
-            .map(|r| (0..cols).map(|c| greedy.ties[at(r, c)].iter().map(|&a| Action::from_index(a)).collect()).collect())
+            .map(|r| {
+                (0..cols)
+                    .map(|c| greedy.ties[at(r, c)].iter().map(|&a| Action::from_index(a)).collect())
+                    .collect()
+            })
             .collect();
         GridReport {
             rows,
@@ -100,13 +114,22 @@ impl GridReport {
                         cell => {
                             let arrows: String = self.ties[r][c].iter().map(|a| a.arrow()).collect();
                             let start = if cell == Cell::Start { " S" } else { "" };
-                            format!("{} {arrows}{start}", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals))
+                            format!(
+                                "{} {arrows}{start}",
+                                fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)
+                            )
                         }
                     })
                     .collect()
             })
             .collect();
-        let width = cells.iter().flatten().map(|s| s.chars().count()).max().unwrap_or(5).max(6);
+        let width = cells
+            .iter()
+            .flatten()
+            .map(|s| s.chars().count())
+            .max()
+            .unwrap_or(5)
+            .max(6);
         let label_width = format!("row {}", self.rows).len();
         let mut out = String::new();
         let _ = write!(out, "{:label_width$}", "");
@@ -130,7 +153,10 @@ impl GridReport {
     pub fn to_csv(&self) -> String {
         let mut out = String::new();
         for row in &self.utilities {
-            let line: Vec<String> = row.iter().map(|u| u.map(|v| format!("{v}")).unwrap_or_default()).collect();
+            let line: Vec<String> = row
+                .iter()
+                .map(|u| u.map(|v| format!("{v}")).unwrap_or_default())
+                .collect();
             out.push_str(&line.join(","));
             out.push('\n');
         }
@@ -147,10 +173,17 @@ impl GridReport {
             let row: Vec<String> = (0..self.cols)
                 .map(|c| match grid.cell(r, c) {
                     Cell::Wall => "\\rule{2.5em}{1em}".to_string(),
-                    Cell::Terminal(_) => format!("\\textbf{{{}}}", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)),
+                    Cell::Terminal(_) => format!(
+                        "\\textbf{{{}}}",
+                        fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)
+                    ),
                     _ => {
                         let arrows: Vec<&str> = self.ties[r][c].iter().map(|a| latex_arrow(*a)).collect();
-                        format!("{} ${}$", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals), arrows.join(""))
+                        format!(
+                            "{} ${}$",
+                            fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals),
+                            arrows.join("")
+                        )
                     }
                 })
                 .collect();

@@ -32,7 +32,14 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// The header keys, in the order the printer writes them.
-pub const KEYS: [&str; 6] = ["name", "gamma", "noise", "noise_model", "living_reward", "reward_convention"];
+pub const KEYS: [&str; 6] = [
+    "name",
+    "gamma",
+    "noise",
+    "noise_model",
+    "living_reward",
+    "reward_convention",
+];
 
 /// A parse error with its 1-based line and column.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -73,7 +80,11 @@ pub enum ParseErrorKind {
 
 impl ParseErrorKind {
     fn at(self, line: usize, column: usize) -> ParseError {
-        ParseError { line, column, kind: self }
+        ParseError {
+            line,
+            column,
+            kind: self,
+        }
     }
 }
 
@@ -120,7 +131,10 @@ pub fn cell_token(cell: Cell) -> String {
 fn is_header(line: &str) -> Option<(&str, &str)> {
     let (key, value) = line.split_once(':')?;
     let key = key.trim();
-    if !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') && key.chars().next()?.is_ascii_alphabetic() {
+    if !key.is_empty()
+        && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && key.chars().next()?.is_ascii_alphabetic()
+    {
         Some((key, value))
     } else {
         None
@@ -230,7 +244,11 @@ pub fn parse(text: &str) -> Result<Gridworld, ParseError> {
             cols = count;
             first_grid_line = line_no;
         } else if count != cols {
-            return Err(ParseErrorKind::Ragged { found: count, expected: cols }.at(line_no, column_of(line, indent)));
+            return Err(ParseErrorKind::Ragged {
+                found: count,
+                expected: cols,
+            }
+            .at(line_no, column_of(line, indent)));
         }
         rows += 1;
         if rows > MAX_SIDE {
@@ -299,7 +317,12 @@ pub fn print(grid: &Gridworld) -> String {
     let tokens: Vec<String> = grid.cells().iter().map(|&c| cell_token(c)).collect();
     let cols = grid.cols();
     let widths: Vec<usize> = (0..cols)
-        .map(|c| (0..grid.rows()).map(|r| tokens[r * cols + c].chars().count()).max().unwrap_or(1))
+        .map(|c| {
+            (0..grid.rows())
+                .map(|r| tokens[r * cols + c].chars().count())
+                .max()
+                .unwrap_or(1)
+        })
         .collect();
     for r in 0..grid.rows() {
         let mut line = String::new();
@@ -337,7 +360,11 @@ pub enum JsonError {
     #[error("not a layout in JSON form: {0}")]
     Syntax(#[from] serde_json::Error),
     #[error("row {row}, column {col}: {kind}")]
-    Cell { row: usize, col: usize, kind: ParseErrorKind },
+    Cell {
+        row: usize,
+        col: usize,
+        kind: ParseErrorKind,
+    },
     #[error("ragged rows: row {row} has {found} cells but row 1 has {expected}")]
     Ragged { row: usize, found: usize, expected: usize },
     #[error("{0}")]
@@ -376,7 +403,11 @@ impl TryFrom<LayoutJson> for Gridworld {
                 });
             }
             for (c, token) in row.iter().enumerate() {
-                cells.push(parse_cell(token.trim()).map_err(|kind| JsonError::Cell { row: r + 1, col: c + 1, kind })?);
+                cells.push(parse_cell(token.trim()).map_err(|kind| JsonError::Cell {
+                    row: r + 1,
+                    col: c + 1,
+                    kind,
+                })?);
             }
         }
         let params = Params {
@@ -405,7 +436,8 @@ pub fn from_json(text: &str) -> Result<Gridworld, JsonError> {
 mod tests {
     use super::*;
 
-    const AIMA: &str = "; AIMA\nname: AIMA 4x3\ngamma: 1\nnoise: 0.2\nliving_reward: -0.04\n. . . +1\n. # . -1\nS . . .\n";
+    const AIMA: &str =
+        "; AIMA\nname: AIMA 4x3\ngamma: 1\nnoise: 0.2\nliving_reward: -0.04\n. . . +1\n. # . -1\nS . . .\n";
 
     #[test]
     fn parses_header_and_grid() {
@@ -434,21 +466,30 @@ mod tests {
     fn error_messages_name_line_and_column() {
         let e = err("gamma: 0.9\n. . .\n. .\n");
         assert_eq!((e.line, e.column), (3, 1));
-        assert_eq!(e.to_string(), "line 3, column 1: ragged rows: this row has 2 cells but the first row has 3");
+        assert_eq!(
+            e.to_string(),
+            "line 3, column 1: ragged rows: this row has 2 cells but the first row has 3"
+        );
 
         let e = err(". x .\n");
         assert_eq!((e.line, e.column), (1, 3));
         assert!(e.to_string().starts_with("line 1, column 3: unknown cell `x`"), "{e}");
 
         let e = err(". +1e .\n");
-        assert_eq!(e.to_string(), "line 1, column 3: bad number `+1e`: expected a finite number such as 1, -0.04 or +100");
+        assert_eq!(
+            e.to_string(),
+            "line 1, column 3: bad number `+1e`: expected a finite number such as 1, -0.04 or +100"
+        );
 
         let e = err("colour: red\n. .\n");
         assert_eq!((e.line, e.column), (1, 1));
         assert!(e.to_string().contains("unknown key `colour`"), "{e}");
 
         let e = err("gamma: 1.5\n. .\n");
-        assert_eq!(e.to_string(), "line 1, column 8: discount γ = 1.5 is out of range: it must lie in [0, 1]");
+        assert_eq!(
+            e.to_string(),
+            "line 1, column 8: discount γ = 1.5 is out of range: it must lie in [0, 1]"
+        );
 
         let e = err("; only walls\n# #\n+1 #\n");
         assert_eq!(e.line, 2);
@@ -458,7 +499,10 @@ mod tests {
         assert!(e.to_string().contains("no grid"), "{e}");
 
         let e = err("noise_model: sideways\n. .\n");
-        assert_eq!(e.to_string(), "line 1, column 14: unknown noise_model `sideways`: expected perpendicular, stay or adjacent");
+        assert_eq!(
+            e.to_string(),
+            "line 1, column 14: unknown noise_model `sideways`: expected perpendicular, stay or adjacent"
+        );
 
         let e = err("S . S\n");
         assert_eq!((e.line, e.column), (1, 5));

@@ -209,7 +209,9 @@ pub enum GridError {
     TooLarge { rows: usize, cols: usize },
     #[error("expected {expected} cells for the grid's size, got {got}")]
     WrongCellCount { expected: usize, got: usize },
-    #[error("no open cell: the grid needs at least one cell the agent can stand on (open `.`, start `S` or reward cell)")]
+    #[error(
+        "no open cell: the grid needs at least one cell the agent can stand on (open `.`, start `S` or reward cell)"
+    )]
     NoOpenCell,
     #[error("more than one start cell: (row {}, column {}) and (row {}, column {})", .first.0 + 1, .first.1 + 1, .second.0 + 1, .second.1 + 1)]
     MultipleStarts {
@@ -245,7 +247,13 @@ pub struct Gridworld {
 
 impl Gridworld {
     /// Builds and validates a gridworld. `cells` is row-major, top row first.
-    pub fn new(name: impl Into<String>, rows: usize, cols: usize, cells: Vec<Cell>, params: Params) -> Result<Self, GridError> {
+    pub fn new(
+        name: impl Into<String>,
+        rows: usize,
+        cols: usize,
+        cells: Vec<Cell>,
+        params: Params,
+    ) -> Result<Self, GridError> {
         let grid = Gridworld {
             name: sanitise_name(&name.into()),
             rows,
@@ -299,7 +307,12 @@ impl Gridworld {
                 // Name the first cell where the intended move's probability goes negative.
                 let (at, count) = (0..self.cells.len())
                     .filter(|&i| self.cells[i].is_open())
-                    .map(|i| ((i / self.cols, i % self.cols), self.open_neighbours(i / self.cols, i % self.cols)))
+                    .map(|i| {
+                        (
+                            (i / self.cols, i % self.cols),
+                            self.open_neighbours(i / self.cols, i % self.cols),
+                        )
+                    })
                     .find(|&(_, count)| self.params.noise * count as f64 > 1.0 + 1e-12)
                     .unwrap_or(((0, 0), 0));
                 return Err(GridError::AdjacentNoise {
@@ -339,7 +352,10 @@ impl Gridworld {
     }
     /// The start cell, if the layout marks one.
     pub fn start(&self) -> Option<(usize, usize)> {
-        self.cells.iter().position(|c| matches!(c, Cell::Start)).map(|i| self.position(i))
+        self.cells
+            .iter()
+            .position(|c| matches!(c, Cell::Start))
+            .map(|i| self.position(i))
     }
 
     /// The same grid under other parameters.
@@ -469,7 +485,11 @@ impl Gridworld {
         let mut transitions = Vec::with_capacity(self.cells.len() * 4);
         let mut terminal = Vec::with_capacity(self.cells.len());
         for s in 0..self.cells.len() {
-            terminal.push(if model.is_terminal(s) { Some(model.terminal_utility(s)) } else { None });
+            terminal.push(if model.is_terminal(s) {
+                Some(model.terminal_utility(s))
+            } else {
+                None
+            });
             for a in 0..4 {
                 let mut list = Vec::new();
                 if !model.is_terminal(s) {
@@ -562,11 +582,21 @@ impl GridModel {
                 let (r, c) = grid.destination(row, col, a);
                 dest[a.index()] = grid.index(r, c) as u32;
             }
-            model.open_count.push(dest.iter().filter(|&&d| d as usize != i).count() as u8);
+            model
+                .open_count
+                .push(dest.iter().filter(|&&d| d as usize != i).count() as u8);
             model.destination.push(dest);
-            let reward = if cell.is_wall() { 0.0 } else { grid.cell_reward(row, col) };
+            let reward = if cell.is_wall() {
+                0.0
+            } else {
+                grid.cell_reward(row, col)
+            };
             let is_terminal = cell.is_terminal();
-            model.base.push(if state && !is_terminal && !cell.is_wall() { reward } else { 0.0 });
+            model.base.push(if state && !is_terminal && !cell.is_wall() {
+                reward
+            } else {
+                0.0
+            });
             model.landing.push(if state || cell.is_wall() { 0.0 } else { reward });
             model.terminal.push(if is_terminal && state { reward } else { 0.0 });
         }
@@ -828,7 +858,10 @@ mod tests {
                     for (a, &fq) in fast.iter().enumerate() {
                         let mut slow = 0.0;
                         m.for_each_outcome(s, a, &mut |o| slow += o.probability * (o.reward + 0.9 * u[o.next]));
-                        assert!((fq - slow).abs() < 1e-12, "{model:?} {conv:?} s={s} a={a}: {fq} vs {slow}");
+                        assert!(
+                            (fq - slow).abs() < 1e-12,
+                            "{model:?} {conv:?} s={s} a={a}: {fq} vs {slow}"
+                        );
                     }
                 }
             }
@@ -846,7 +879,10 @@ mod tests {
         let err = Gridworld::new("x", 1, 2, vec![Cell::Start, Cell::Start], p).unwrap_err();
         assert!(matches!(err, GridError::MultipleStarts { .. }));
         let err = Gridworld::new("x", 1, 1, vec![Cell::Open], Params { discount: 1.5, ..p }).unwrap_err();
-        assert_eq!(err.to_string(), "discount γ = 1.5 is out of range: it must lie in [0, 1]");
+        assert_eq!(
+            err.to_string(),
+            "discount γ = 1.5 is out of range: it must lie in [0, 1]"
+        );
         let err = Gridworld::new("x", 1, 2, vec![Cell::Open, Cell::Terminal(f64::NAN)], p).unwrap_err();
         assert!(matches!(err, GridError::BadReward { .. }));
     }

@@ -74,7 +74,12 @@ impl Policy {
 }
 
 /// Iterative policy evaluation from `start` (synchronous sweeps).
-pub fn evaluate_iterative(model: &impl Model, policy: &Policy, start: Vec<f64>, stopping: &Stopping) -> Result<Solution, SolveError> {
+pub fn evaluate_iterative(
+    model: &impl Model,
+    policy: &Policy,
+    start: Vec<f64>,
+    stopping: &Stopping,
+) -> Result<Solution, SolveError> {
     policy.check(model)?;
     let threshold = stopping.threshold(model.discount());
     let mut current = start;
@@ -83,7 +88,9 @@ pub fn evaluate_iterative(model: &impl Model, policy: &Policy, start: Vec<f64>, 
     let mut residual = f64::INFINITY;
     let convergence = loop {
         if sweeps >= stopping.max_sweeps {
-            break Convergence::SweepCap { cap: stopping.max_sweeps };
+            break Convergence::SweepCap {
+                cap: stopping.max_sweeps,
+            };
         }
         residual = 0.0;
         for s in 0..model.num_states() {

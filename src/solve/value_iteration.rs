@@ -186,7 +186,9 @@ impl ValueIteration {
         let start = self.sweeps;
         loop {
             if self.sweeps - start >= stopping.max_sweeps {
-                return Convergence::SweepCap { cap: stopping.max_sweeps };
+                return Convergence::SweepCap {
+                    cap: stopping.max_sweeps,
+                };
             }
             let r = self.sweep(model);
             if r < threshold {

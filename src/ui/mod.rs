@@ -1,0 +1,1 @@
+//! The web UI (wasm32 only).
