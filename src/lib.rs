@@ -3,9 +3,11 @@
 //! The core (MDPs, gridworlds, solvers) is plain Rust with no web
 //! dependency; the web UI lives in [`ui`], compiled only for wasm32.
 
+pub mod cartpole;
 pub mod gridworld;
 pub mod mdp;
 pub mod report;
+pub mod share;
 pub mod solve;
 
 #[cfg(target_arch = "wasm32")]

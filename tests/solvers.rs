@@ -470,5 +470,7 @@ fn random_bytes_never_panic_the_parser() {
         let text = String::from_utf8_lossy(&bytes);
         let _ = layout::parse(&text).map_err(|e| assert!(!e.to_string().is_empty()));
         let _ = layout::from_json(&text).map_err(|e| assert!(!e.to_string().is_empty()));
+        let _ = rl_lab::share::decode(&text).map_err(|e| assert!(!e.to_string().is_empty()));
+        let _ = rl_lab::share::decode(&format!("v1:{text}")).map_err(|e| assert!(!e.to_string().is_empty()));
     }
 }

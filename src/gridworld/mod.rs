@@ -535,7 +535,7 @@ const KIND_WALL: u8 = 2;
 /// convention):
 ///
 /// Q(s, a) = base(s) + Σ_{s'} P(s'|s, a) [landing(s') + γ U(s')].
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct GridModel {
     rows: usize,
     cols: usize,

@@ -1,0 +1,5 @@
+//! One component per file.
+
+pub mod controls;
+pub mod grid_view;
+pub mod legend;

@@ -1,0 +1,138 @@
+// End-to-end: the release build in Debian's Chromium, driven as a person would.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdir, readdir, readFile } from 'node:fs/promises';
+import { gzipSync } from 'node:zlib';
+import { join } from 'node:path';
+import { serve, launch, openApp, utilityAt, allUtilities, dragSlider, DIST, OUT } from './lib.mjs';
+
+let server;
+let browser;
+test.before(async () => {
+  await mkdir(OUT, { recursive: true });
+  server = await serve();
+  browser = await launch();
+});
+test.after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** A 30 × 30 layout as a share-link fragment. */
+function bigLayoutFragment(n = 30) {
+  const rows = [];
+  for (let r = 0; r < n; r++) {
+    const row = [];
+    for (let c = 0; c < n; c++) {
+      if (r === 0 && c === n - 1) row.push('+1');
+      else if (r === 1 && c === n - 1) row.push('-1');
+      else if (r === n - 1 && c === 0) row.push('S');
+      else if ((r * n + c) % 7 === 3 && r > 1) row.push('#');
+      else row.push('.');
+    }
+    rows.push(row.join(' '));
+  }
+  const text = `name: Big ${n}x${n}\ngamma: 0.9\nnoise: 0.2\nliving_reward: -0.04\n${rows.join('\n')}\n`;
+  return '#v1:' + encodeURIComponent(text).replace(/[!'()*]/g, (ch) => '%' + ch.charCodeAt(0).toString(16).toUpperCase());
+}
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+test('AIMA 4x3: U = 0.705 at the start, the textbook policy, γ slider re-solves, no console errors', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await page.getByLabel('Layout').selectOption('aima-4x3');
+  const grid = page.getByRole('grid');
+  assert.match(await grid.getAttribute('aria-label'), /AIMA 4x3/);
+  const start = await utilityAt(page, 2, 0);
+  assert.ok(Math.abs(start - 0.705) < 5e-4, `start utility ${start}`);
+  // Figure 17.2(a): → → → / ↑ · ↑ / ↑ ← ← ←.
+  const want = { '0,0': 'right', '0,1': 'right', '0,2': 'right', '1,0': 'up', '1,2': 'up', '2,0': 'up', '2,1': 'left', '2,2': 'left', '2,3': 'left' };
+  for (const [rc, action] of Object.entries(want)) {
+    const [r, c] = rc.split(',');
+    const got = await page.locator(`[role=gridcell][data-row="${r}"][data-col="${c}"]`).getAttribute('data-policy');
+    assert.equal(got, action, `policy at ${rc}`);
+  }
+  const cell = page.getByRole('gridcell', { name: /^row 3, column 1, start: utility 0\.705, best action up/ });
+  await cell.waitFor();
+  const before = await allUtilities(page);
+  await dragSlider(page, 'Discount γ', 0.8);
+  const after = await allUtilities(page);
+  assert.notDeepEqual(after, before);
+  assert.ok(after['2,0'] < before['2,0'], 'a lower γ lowers the start utility');
+  assert.match(await page.getByLabel('Discount γ, exact value').inputValue(), /^0\.8$/);
+  await page.screenshot({ path: join(OUT, 'aima-gamma-0.8.png') });
+  await dragSlider(page, 'Discount γ', 1);
+  assert.ok(Math.abs((await utilityAt(page, 2, 0)) - 0.705) < 5e-4);
+  await page.screenshot({ path: join(OUT, 'aima.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('every preset loads from the Layout picker without errors', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  const ids = await page.getByLabel('Layout').locator('option').evaluateAll((os) => os.map((o) => o.value));
+  assert.ok(ids.length >= 12, `${ids.length} presets`);
+  for (const id of ids) {
+    await page.getByLabel('Layout').selectOption(id);
+    const n = await page.locator('[role=gridcell]').count();
+    assert.ok(n > 0, id);
+    const values = Object.values(await allUtilities(page));
+    assert.ok(values.every(Number.isFinite), id);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a damaged share link shows a message and the default layout', async () => {
+  const { context, page, errors } = await openApp(browser, server.url, { hash: '#v1:%zz' });
+  await assert.doesNotReject(page.getByRole('alert').filter({ hasText: 'Could not open the link' }).waitFor());
+  assert.ok(Math.abs((await utilityAt(page, 2, 0)) - 0.705) < 5e-4);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
+  // Bundle: the wasm and JS of dist/, gzipped.
+  const files = (await readdir(DIST)).filter((f) => f.endsWith('.wasm') || f.endsWith('.js'));
+  let raw = 0;
+  let gz = 0;
+  for (const f of files) {
+    const body = await readFile(join(DIST, f));
+    raw += body.length;
+    gz += gzipSync(body, { level: 9 }).length;
+  }
+  // Time from navigation to the grid being visible (median of 5 fresh contexts).
+  const loads = [];
+  for (let i = 0; i < 5; i++) {
+    const { context, loadMs } = await openApp(browser, server.url);
+    loads.push(loadMs);
+    await context.close();
+  }
+  // Slider input → redrawn grid, on AIMA and on a 30 × 30 grid.
+  const sliderMs = {};
+  for (const [name, hash] of [['AIMA 4x3', ''], ['30x30', bigLayoutFragment(30)]]) {
+    const { context, page, errors } = await openApp(browser, server.url, { hash });
+    if (name === '30x30') assert.equal(await page.locator('[role=gridcell]').count(), 900);
+    const times = [];
+    for (let k = 0; k < 21; k++) {
+      const g = (0.5 + 0.02 * k).toFixed(2);
+      const before = await page.locator('[role=gridcell][data-row="2"][data-col="0"]').getAttribute('data-utility');
+      times.push(await dragSlider(page, 'Discount γ', g));
+      const after = await page.locator('[role=gridcell][data-row="2"][data-col="0"]').getAttribute('data-utility');
+      assert.notEqual(after, before, `${name}: γ = ${g} changed nothing`);
+    }
+    sliderMs[name] = median(times);
+    if (name === '30x30') await page.screenshot({ path: join(OUT, 'grid-30x30.png') });
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+  console.log(`budget: bundle (wasm + js) ${(raw / 1024).toFixed(0)} KiB raw, ${(gz / 1024).toFixed(0)} KiB gzipped (aim ≤ 400 KB)`);
+  console.log(`budget: navigation to visible grid, median of 5: ${median(loads)} ms (aim ≤ 1000 ms)`);
+  for (const [name, ms] of Object.entries(sliderMs)) {
+    console.log(`budget: slider input to redrawn grid on ${name}, median of 21: ${ms.toFixed(1)} ms (aim ≤ 16 ms)`);
+  }
+  // Hard limits well above the aims, to catch regressions without flaking.
+  assert.ok(gz < 800 * 1024, 'bundle far over budget');
+  assert.ok(median(loads) < 5000, 'load far over budget');
+  assert.ok(sliderMs['30x30'] < 200, 'slider far over budget');
+});

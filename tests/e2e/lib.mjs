@@ -1,0 +1,85 @@
+// Shared helpers for the end-to-end tests: a static server for dist/ on
+// loopback and Debian's Chromium driven by playwright-core.
+import { createServer } from 'node:http';
+import { readFile, stat } from 'node:fs/promises';
+import { extname, join, normalize, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+export const ROOT = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+export const DIST = process.env.RL_LAB_DIST || join(ROOT, 'dist');
+export const OUT = join(ROOT, 'target', 'e2e');
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.wasm': 'application/wasm',
+  '.css': 'text/css', '.txt': 'text/plain; charset=utf-8', '.json': 'application/json', '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+};
+
+/** Serves `dir` on 127.0.0.1 at a free port; resolves to { url, close }. */
+export async function serve(dir = DIST) {
+  const server = createServer(async (req, res) => {
+    try {
+      const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+      let file = normalize(join(dir, path));
+      if (!file.startsWith(dir)) { res.writeHead(403).end(); return; }
+      if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
+      const body = await readFile(file);
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] || 'application/octet-stream' }).end(body);
+    } catch {
+      res.writeHead(404).end('not found');
+    }
+  });
+  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+  const { port } = server.address();
+  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(ok)) };
+}
+
+export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+/** Launches headless Chromium with the flags this machine needs. */
+export function launch() {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run', '--disable-quic'],
+  });
+}
+
+/** Opens the app in a fresh context; collects console errors and page errors. */
+export async function openApp(browser, url, { viewport = { width: 1280, height: 800 }, hash = '' } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const t0 = Date.now();
+  await page.goto(url + hash);
+  await page.getByRole('grid').waitFor({ state: 'visible' });
+  const loadMs = Date.now() - t0;
+  return { context, page, errors, loadMs };
+}
+
+/** The data-utility of the cell at (row, col), 0-based. */
+export async function utilityAt(page, row, col) {
+  const v = await page.locator(`[role=gridcell][data-row="${row}"][data-col="${col}"]`).getAttribute('data-utility');
+  return v === null ? null : Number(v);
+}
+
+/** Every cell's data-utility as a map "r,c" -> number. */
+export async function allUtilities(page) {
+  return page.$$eval('[role=gridcell][data-utility]', (cells) =>
+    Object.fromEntries(cells.map((c) => [`${c.dataset.row},${c.dataset.col}`, Number(c.dataset.utility)])));
+}
+
+/** Sets a range input's value and fires `input` as dragging does; resolves after the app re-rendered. */
+export async function dragSlider(page, label, value) {
+  return page.getByLabel(label, { exact: true }).evaluate(async (el, v) => {
+    const t0 = performance.now();
+    el.value = String(v);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    await new Promise((ok) => setTimeout(ok, 0));
+    return performance.now() - t0;
+  }, value);
+}
