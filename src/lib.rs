@@ -5,6 +5,7 @@
 
 pub mod cartpole;
 pub mod gridworld;
+pub mod learn;
 pub mod mdp;
 pub mod report;
 pub mod share;

@@ -178,8 +178,8 @@ pub enum LearnError {
     InitialValue(f64),
     #[error("Dyna-Q planning steps = {0}: at most {max} per real step are allowed", max = MAX_PLANNING_STEPS)]
     PlanningSteps(usize),
-    #[error("eligibility traces are not available with Dyna-Q; use q-learning or sarsa for traces")]
-    TracesWithDyna,
+    #[error("eligibility traces are not available with {0}; use td, q-learning or sarsa for traces")]
+    Traces(&'static str),
     #[error("the policy has {got} entries but the grid has {expected} cells")]
     PolicyShape { got: usize, expected: usize },
     #[error("the policy gives no action for the open cell at row {}, column {}", .0.0 + 1, .0.1 + 1)]
@@ -207,8 +207,8 @@ pub fn validate(config: &Config) -> Result<(), LearnError> {
     config.exploration.validate()?;
     if let Some(t) = &config.traces {
         t.validate()?;
-        if matches!(config.method, Method::DynaQ { .. }) {
-            return Err(LearnError::TracesWithDyna);
+        if matches!(config.method, Method::DynaQ { .. } | Method::Adp { .. }) {
+            return Err(LearnError::Traces(config.method.name()));
         }
     }
     if config.step_cap == 0 {
