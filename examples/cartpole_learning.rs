@@ -9,7 +9,7 @@
 //! LEARNER is `boxes`, `reinforce`, `finite-difference` or `imitation` (all
 //! four when none is named). Training runs in chunks of `chunk` episodes from
 //! `SmallRng::seed_from_u64(seed)`; after each chunk the greedy policy is
-//! evaluated on 100 episodes with `SmallRng::seed_from_u64(seed ^ EVAL_SALT)`
+//! evaluated on 100 episodes with `SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT)`
 //! (a fresh generator each time, so every check sees the same 100 starts).
 //! The first chunk after which all 100 reach the limit is reported: training
 //! episodes, training seconds, and seconds including the evaluations. The
@@ -21,13 +21,11 @@
 use rand::rngs::SmallRng;
 use rand::SeedableRng;
 use rl_lab::cartpole::{
-    imitation, AnyLearner, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig, FiniteDifference,
+    imitation, AnyLearner, EVALUATION_SEED_SALT, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig, FiniteDifference,
     FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,
     reinforce::ReturnScaling,
 };
 use std::time::Instant;
-
-const EVAL_SALT: u64 = 0x5eed_e7a1;
 
 fn main() {
     let mut kinds = Vec::new();
@@ -81,7 +79,7 @@ fn main() {
                 let t = Instant::now();
                 learner.train_episodes(chunk, &mut rng);
                 train_time += t.elapsed().as_secs_f64();
-                let mut eval_rng = SmallRng::seed_from_u64(seed ^ EVAL_SALT);
+                let mut eval_rng = SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT);
                 if learner.evaluate(100, &mut eval_rng).all_succeeded() {
                     reached = Some(learner.episodes_trained());
                     break;

@@ -94,13 +94,16 @@ pub struct BoxesConfig {
 }
 
 impl Default for BoxesConfig {
-    /// Tuned on the default [`Params`] (see the cart-pole example and tests).
+    /// Tuned on the default [`Params`] with `examples/cartpole_learning.rs`:
+    /// α = 0.2, γ = 0.99, ε from 1 decaying by 0.99 per episode to 0.05. A
+    /// floor of 0 (pure greedy, ties at random) stalls: with ε ≥ 0.05 every
+    /// seed tried learned to balance, with ε → 0 none did within 20 000 episodes.
     fn default() -> Self {
         BoxesConfig {
-            learning_rate: 0.1,
+            learning_rate: 0.2,
             discount: 0.99,
             epsilon_start: 1.0,
-            epsilon_end: 0.0,
+            epsilon_end: 0.05,
             epsilon_decay: 0.99,
             initial_q: 0.0,
         }

@@ -45,13 +45,16 @@ pub struct FiniteDifferenceConfig {
 }
 
 impl Default for FiniteDifferenceConfig {
-    /// Tuned on the default [`Params`] (see the cart-pole example and tests).
+    /// Tuned on the default [`Params`] with `examples/cartpole_learning.rs`:
+    /// α = 0.0002 (J is in steps, so ∇J is large), σ = 0.2, p = 10 and one
+    /// rollout per estimate (the common start makes one enough; more rollouts
+    /// only cost episodes).
     fn default() -> Self {
         FiniteDifferenceConfig {
-            step_size: 0.001,
-            perturbation: 0.1,
+            step_size: 0.0002,
+            perturbation: 0.2,
             perturbations: 10,
-            rollouts: 3,
+            rollouts: 1,
         }
     }
 }

@@ -39,6 +39,11 @@ use rand::{Rng, RngCore};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+/// The evaluation generator of a run with seed S is seeded with
+/// S ^ EVALUATION_SEED_SALT (the training one with S), so evaluating never
+/// changes the training run; the CLI and the examples use this.
+pub const EVALUATION_SEED_SALT: u64 = 0x5eed_e7a1;
+
 /// Why a learner could not be built.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum LearnerError {

@@ -23,8 +23,10 @@
 //! this episode's G_t, a baseline that lowers the variance) or `Standardised`
 //! (b = that mean, σ = their standard deviation, the usual "normalised
 //! returns", which makes α independent of the reward scale). The default is
-//! `Standardised`: it learns fastest of the three on the default cart-pole and
-//! works unchanged under both reward modes. An episode whose returns are all
+//! `Standardised` with α = 0.01: on the default cart-pole the three, each with
+//! its best α, learn about equally fast (a few hundred episodes), and only
+//! this one keeps its α when the reward mode or the step limit changes the
+//! scale of G. An episode whose returns are all
 //! equal (σ ≈ 0) carries no information about which actions were better and
 //! is skipped.
 //!
@@ -57,7 +59,7 @@ pub struct ReinforceConfig {
 }
 
 impl Default for ReinforceConfig {
-    /// Tuned on the default [`Params`] (see the cart-pole example and tests).
+    /// Tuned on the default [`Params`] with `examples/cartpole_learning.rs`.
     fn default() -> Self {
         ReinforceConfig {
             learning_rate: 0.01,

@@ -23,6 +23,8 @@ enum Command {
     Layouts,
     /// Solve a layout with value or policy iteration, or evaluate the random policy.
     Solve(SolveArgs),
+    /// Simulate the cart-pole, or train a cart-pole learner.
+    Cartpole(crate::cartpole_cmd::CartpoleArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -133,6 +135,7 @@ pub fn main() -> i32 {
             Ok(())
         }
         Command::Solve(args) => run_solve(args),
+        Command::Cartpole(args) => crate::cartpole_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

@@ -1,0 +1,343 @@
+//! `rl-lab cartpole`: simulate the cart-pole and train its learners.
+//!
+//! - `simulate --state x,ẋ,θ,θ̇ --actions RRLL…` prints
+//!   `{"states": [[x, ẋ, θ, θ̇], …], "terminated_at": step or null}` with
+//!   `--format json`. `states[0]` is the initial state and `states[k]` the
+//!   state after action k, so there is one state more than actions taken;
+//!   step 1 is the first action. The run stops at the first step whose state
+//!   fails (|x| > 2.4 or |θ| > 12°), and that step is `terminated_at`. The
+//!   500-step limit of training episodes does not apply here: every action
+//!   given is taken until the pole falls.
+//! - `train --learner boxes|reinforce|finite-difference|imitation` trains from
+//!   `--seed` and evaluates the greedy policy on `--eval-episodes` random
+//!   starts, printing `{"episode_lengths": […], "evaluation": {"episodes": …,
+//!   "mean_length": …, "min_length": …, …}}` with `--format json`. The
+//!   training generator is `SmallRng::seed_from_u64(seed)`, the evaluation one
+//!   `SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT)`: the same seed
+//!   prints the same output.
+
+use crate::cli::Failure;
+use clap::{Subcommand, ValueEnum};
+use rand::rngs::SmallRng;
+use rand::SeedableRng;
+use rl_lab::cartpole::{
+    physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State,
+    EVALUATION_SEED_SALT,
+};
+use serde::Serialize;
+
+/// Most actions `simulate` takes, and most training episodes `train` runs.
+const MAX_ACTIONS: usize = physics::MAX_STEP_LIMIT;
+const MAX_EPISODES: usize = 1_000_000;
+
+#[derive(clap::Args)]
+pub struct CartpoleArgs {
+    #[command(subcommand)]
+    command: CartpoleCommand,
+}
+
+#[derive(Subcommand)]
+enum CartpoleCommand {
+    /// Apply a sequence of pushes from a given state and print the states.
+    Simulate(SimulateArgs),
+    /// Train a learner from a seed and evaluate its greedy policy.
+    Train(TrainArgs),
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum IntegratorArg {
+    Euler,
+    SemiImplicit,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum RewardArg {
+    /// +1 per step (Gymnasium CartPole-v1).
+    Gymnasium,
+    /// 0 per step, −1 on failure (Barto et al.'s BOXES).
+    Boxes,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum LearnerArg {
+    Boxes,
+    Reinforce,
+    FiniteDifference,
+    Imitation,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum Format {
+    Table,
+    Json,
+}
+
+#[derive(clap::Args)]
+struct SimulateArgs {
+    /// The initial state x,ẋ,θ,θ̇ (m, m/s, rad, rad/s).
+    #[arg(long, allow_hyphen_values = true, default_value = "0,0,0,0")]
+    state: String,
+    /// The pushes, one letter a step: L (left) or R (right).
+    #[arg(long)]
+    actions: String,
+    #[arg(long, value_enum, default_value = "euler")]
+    integrator: IntegratorArg,
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+}
+
+#[derive(clap::Args)]
+struct TrainArgs {
+    #[arg(long, value_enum)]
+    learner: LearnerArg,
+    /// Training episodes (default: boxes 10000, reinforce 1000, finite-difference 2000, imitation 10).
+    #[arg(long)]
+    episodes: Option<usize>,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Evaluation episodes of the greedy policy after training.
+    #[arg(long, default_value_t = 100)]
+    eval_episodes: usize,
+    #[arg(long, value_enum, default_value = "euler")]
+    integrator: IntegratorArg,
+    #[arg(long, value_enum, default_value = "gymnasium")]
+    reward: RewardArg,
+    /// The step limit of an episode.
+    #[arg(long, default_value_t = physics::MAX_STEPS)]
+    max_steps: usize,
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+}
+
+pub fn run(args: CartpoleArgs) -> Result<(), Failure> {
+    match args.command {
+        CartpoleCommand::Simulate(a) => simulate(a),
+        CartpoleCommand::Train(a) => train(a),
+    }
+}
+
+fn integrator(a: IntegratorArg) -> Integrator {
+    match a {
+        IntegratorArg::Euler => Integrator::Euler,
+        IntegratorArg::SemiImplicit => Integrator::SemiImplicitEuler,
+    }
+}
+
+/// Parses `x,ẋ,θ,θ̇`.
+fn parse_state(text: &str) -> Result<State, Failure> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 4 {
+        return Err(Failure(format!(
+            "--state needs 4 comma-separated numbers x,xdot,theta,thetadot; got {} in `{text}`",
+            parts.len()
+        )));
+    }
+    let mut v = [0.0; 4];
+    for (slot, part) in v.iter_mut().zip(&parts) {
+        *slot = match part.parse::<f64>() {
+            Ok(n) if n.is_finite() => n,
+            _ => return Err(Failure(format!("--state: `{part}` is not a finite number"))),
+        };
+    }
+    Ok(State::from_array(v))
+}
+
+/// Parses `RRLL…` (case-insensitive; spaces and commas are ignored).
+fn parse_actions(text: &str) -> Result<Vec<physics::Action>, Failure> {
+    let mut actions = Vec::new();
+    for (i, c) in text.chars().filter(|c| !c.is_whitespace() && *c != ',').enumerate() {
+        match physics::Action::from_letter(c) {
+            Some(a) => actions.push(a),
+            None => {
+                return Err(Failure(format!(
+                    "--actions: `{c}` (action {}) is not L or R",
+                    i + 1
+                )))
+            }
+        }
+        if actions.len() > MAX_ACTIONS {
+            return Err(Failure(format!("--actions: at most {MAX_ACTIONS} actions")));
+        }
+    }
+    Ok(actions)
+}
+
+#[derive(Serialize)]
+struct SimulateReport {
+    states: Vec<[f64; 4]>,
+    terminated_at: Option<usize>,
+}
+
+fn simulate(args: SimulateArgs) -> Result<(), Failure> {
+    let start = parse_state(&args.state)?;
+    let actions = parse_actions(&args.actions)?;
+    let params = Params {
+        integrator: integrator(args.integrator),
+        ..Params::default()
+    };
+    params.validate()?;
+    if params.failed(&start) {
+        return Err(Failure(format!(
+            "the initial state is already outside |x| ≤ {} and |θ| ≤ {:.4} rad",
+            params.x_threshold, params.theta_threshold
+        )));
+    }
+    let mut states = vec![start];
+    let mut terminated_at = None;
+    let mut s = start;
+    for (k, a) in actions.iter().enumerate() {
+        s = physics::step(&params, s, *a);
+        states.push(s);
+        if params.failed(&s) {
+            terminated_at = Some(k + 1);
+            break;
+        }
+    }
+    match args.format {
+        Format::Json => {
+            let report = SimulateReport {
+                states: states.iter().map(|s| s.to_array()).collect(),
+                terminated_at,
+            };
+            println!("{}", serde_json::to_string(&report)?);
+        }
+        Format::Table => {
+            println!("cart-pole, {} integration, τ = {} s", params.integrator.name(), params.tau);
+            println!(
+                "{:>6} {:>6} {:>12} {:>12} {:>12} {:>12}",
+                "step", "action", "x", "x_dot", "theta", "theta_dot"
+            );
+            for (k, s) in states.iter().enumerate() {
+                let action = if k == 0 {
+                    "start".to_string()
+                } else {
+                    actions[k - 1].letter().to_string()
+                };
+                println!(
+                    "{k:>6} {action:>6} {:>12.6} {:>12.6} {:>12.6} {:>12.6}",
+                    s.x, s.x_dot, s.theta, s.theta_dot
+                );
+            }
+            match terminated_at {
+                Some(k) => println!("terminated at step {k} (|x| > {} or |θ| > 12°)", params.x_threshold),
+                None => println!("still up after {} steps", states.len() - 1),
+            }
+        }
+    }
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct TrainReport<'a> {
+    learner: &'static str,
+    seed: u64,
+    episodes: usize,
+    episode_lengths: &'a [usize],
+    evaluation: EvaluationReport,
+}
+
+#[derive(Serialize)]
+struct EvaluationReport {
+    episodes: usize,
+    mean_length: f64,
+    min_length: usize,
+    max_length: usize,
+    successes: usize,
+}
+
+impl From<&Evaluation> for EvaluationReport {
+    fn from(e: &Evaluation) -> Self {
+        EvaluationReport {
+            episodes: e.episodes,
+            mean_length: e.mean_length,
+            min_length: e.min_length,
+            max_length: e.max_length,
+            successes: e.successes,
+        }
+    }
+}
+
+fn train(args: TrainArgs) -> Result<(), Failure> {
+    let kind = match args.learner {
+        LearnerArg::Boxes => LearnerKind::Boxes,
+        LearnerArg::Reinforce => LearnerKind::Reinforce,
+        LearnerArg::FiniteDifference => LearnerKind::FiniteDifference,
+        LearnerArg::Imitation => LearnerKind::Imitation,
+    };
+    let episodes = args.episodes.unwrap_or(match kind {
+        LearnerKind::Boxes => 10_000,
+        LearnerKind::Reinforce => 1000,
+        LearnerKind::FiniteDifference => 2000,
+        LearnerKind::Imitation => 10,
+    });
+    if episodes > MAX_EPISODES {
+        return Err(Failure(format!("--episodes: at most {MAX_EPISODES}, got {episodes}")));
+    }
+    if args.eval_episodes > MAX_EPISODES {
+        return Err(Failure(format!(
+            "--eval-episodes: at most {MAX_EPISODES}, got {}",
+            args.eval_episodes
+        )));
+    }
+    let params = Params {
+        integrator: integrator(args.integrator),
+        reward: match args.reward {
+            RewardArg::Gymnasium => RewardMode::PlusOnePerStep,
+            RewardArg::Boxes => RewardMode::MinusOneOnFailure,
+        },
+        max_steps: args.max_steps,
+        ..Params::default()
+    };
+    let mut learner = AnyLearner::new(kind, params)?;
+    let mut rng = SmallRng::seed_from_u64(args.seed);
+    let lengths = learner.train_episodes(episodes, &mut rng);
+    let mut eval_rng = SmallRng::seed_from_u64(args.seed ^ EVALUATION_SEED_SALT);
+    let evaluation = learner.evaluate(args.eval_episodes, &mut eval_rng);
+    match args.format {
+        Format::Json => {
+            let report = TrainReport {
+                learner: kind.name(),
+                seed: args.seed,
+                episodes,
+                episode_lengths: &lengths,
+                evaluation: (&evaluation).into(),
+            };
+            println!("{}", serde_json::to_string(&report)?);
+        }
+        Format::Table => {
+            println!(
+                "cart-pole, {} learner, seed {}, {} training episodes ({} integration, {} reward, limit {} steps)",
+                kind.name(),
+                args.seed,
+                episodes,
+                params.integrator.name(),
+                params.reward.name(),
+                params.max_steps
+            );
+            // Ten rows of training progress.
+            let block = episodes.div_ceil(10).max(1);
+            println!("\n{:>17} {:>12} {:>8} {:>8}", "episodes", "mean length", "min", "max");
+            for (i, chunk) in lengths.chunks(block).enumerate() {
+                let mean = chunk.iter().sum::<usize>() as f64 / chunk.len() as f64;
+                let first = i * block + 1;
+                let last = first + chunk.len() - 1;
+                println!(
+                    "{:>17} {mean:>12.1} {:>8} {:>8}",
+                    format!("{first}–{last}"),
+                    chunk.iter().min().copied().unwrap_or(0),
+                    chunk.iter().max().copied().unwrap_or(0)
+                );
+            }
+            println!(
+                "\ngreedy policy on {} evaluation episodes: mean length {:.1}, min {}, max {}, {} reached the limit of {}",
+                evaluation.episodes,
+                evaluation.mean_length,
+                evaluation.min_length,
+                evaluation.max_length,
+                evaluation.successes,
+                params.max_steps
+            );
+        }
+    }
+    Ok(())
+}
