@@ -39,6 +39,8 @@ pub struct AppState {
     /// Decimal places of the values printed in the cells.
     pub decimals: usize,
     pub notice: Option<Notice>,
+    /// Time the last solve took (ms), for the speed budgets.
+    pub solve_ms: f64,
 }
 
 /// Everything a user can do.
@@ -92,8 +94,10 @@ impl AppState {
     }
 
     fn from_grid(preset: String, grid: Gridworld, warm: Option<&[f64]>) -> Self {
+        let t0 = crate::ui::now_ms();
         let model = grid.model();
         let solved = solve_view(&model, warm);
+        let solve_ms = crate::ui::now_ms() - t0;
         let notice = convergence_notice(&solved);
         AppState {
             preset,
@@ -102,6 +106,7 @@ impl AppState {
             solved,
             decimals: 2,
             notice,
+            solve_ms,
         }
     }
 

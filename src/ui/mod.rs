@@ -5,6 +5,7 @@
 
 pub mod app;
 pub mod components;
+pub mod draw;
 pub mod palette;
 
 use app::{Action, AppState};
@@ -42,13 +43,18 @@ pub fn App() -> Html {
                     <GridView grid={state.grid.clone()} utility={state.solved.utility.clone()}
                         greedy={state.solved.greedy.clone()} decimals={state.decimals} />
                     <Legend scale={scale} decimals={state.decimals} />
-                    <p class="status" role="status">{status}</p>
+                    <p class="status" role="status" data-solve-ms={format!("{:.2}", state.solve_ms)}>{status}</p>
                 </section>
                 <Controls preset={state.preset.clone()} params={*g.params()} max_noise={g.max_noise()}
                     decimals={state.decimals} on_action={on_action} />
             </main>
         </div>
     }
+}
+
+/// Milliseconds since the page loaded (`performance.now()`), 0 if unavailable.
+pub fn now_ms() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map(|p| p.now()).unwrap_or(0.0)
 }
 
 /// Shows a banner with the error at the top of the page; the page never goes

@@ -1,18 +1,21 @@
-//! The gridworld: each open cell coloured by its utility, the value printed,
-//! the greedy action(s) as arrows, walls dark, terminals marked with their
-//! reward, the start marked.
+//! The gridworld view: a canvas drawing (see [`crate::ui::draw::grid`]) under
+//! a transparent overlay of one element per cell that carries the semantics.
 //!
 //! Markup contract (used by the tests and by screen readers): the grid is
 //! `role="grid"` with rows of `role="gridcell"` cells carrying `data-row`,
 //! `data-col` (0-based, top row 0), and for open and terminal cells
 //! `data-utility` (full precision) and `data-policy` (`up|right|down|left`,
-//! empty for terminals).
+//! empty for terminals; `data-ties` lists every tied action), and an
+//! `aria-label` a screen reader can speak.
 
 use crate::gridworld::{Action, Cell, Gridworld};
 use crate::report::fmt_value;
 use crate::solve::Greedy;
-use crate::ui::palette;
+use crate::ui::draw::grid::{draw_grid, GridPicture};
 use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::JsCast;
+use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
 #[derive(Properties, PartialEq)]
@@ -21,92 +24,164 @@ pub struct GridViewProps {
     pub utility: Rc<Vec<f64>>,
     pub greedy: Rc<Greedy>,
     pub decimals: usize,
+    /// The state being backed up and its successors (highlighted).
+    #[prop_or_default]
+    pub current: Option<usize>,
+    #[prop_or_default]
+    pub successors: Rc<Vec<usize>>,
+    /// The selected cell.
+    #[prop_or_default]
+    pub selected: Option<usize>,
+    /// A cell was clicked or chosen with the keyboard.
+    #[prop_or_default]
+    pub on_select: Callback<usize>,
 }
 
-/// The arrow polygon for an action in a 100 × 100 cell, near its edge.
-fn arrow_points(a: Action) -> &'static str {
-    match a {
-        Action::Up => "50,5 39,19 61,19",
-        Action::Right => "95,50 81,39 81,61",
-        Action::Down => "50,95 39,81 61,81",
-        Action::Left => "5,50 19,39 19,61",
+/// The spoken label of a cell.
+pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize]) -> String {
+    let place = format!("row {}, column {}", r + 1, c + 1);
+    match g.cell(r, c) {
+        Cell::Wall => format!("{place}: wall"),
+        Cell::Terminal(reward) => format!("{place}: terminal, reward {reward:+}, utility {}", fmt_value(value, 3)),
+        cell => {
+            let own = match cell {
+                Cell::Reward(rw) => format!(", reward {rw:+}"),
+                Cell::Start => ", start".to_string(),
+                _ => String::new(),
+            };
+            let best = if ties.is_empty() {
+                String::new()
+            } else {
+                let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
+                format!(", best action {}", names.join(" or "))
+            };
+            format!("{place}{own}: utility {}{best}", fmt_value(value, 3))
+        }
     }
 }
 
 #[component]
 pub fn GridView(props: &GridViewProps) -> Html {
-    let g = &props.grid;
-    let u = &props.utility;
-    let scale = palette::scale((0..g.cells().len()).filter(|&i| !g.cells()[i].is_wall()).map(|i| u[i]));
-    let style = format!("--rows: {}; --cols: {};", g.rows(), g.cols());
-    let rows = (0..g.rows()).map(|r| {
-        let cells = (0..g.cols()).map(|c| {
-            let i = g.index(r, c);
-            let cell = g.cell(r, c);
-            let place = format!("row {}, column {}", r + 1, c + 1);
-            if cell.is_wall() {
-                return html! {
-                    <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
-                        aria-label={format!("{place}: wall")}></div>
-                };
+    let canvas = use_node_ref();
+    // Redraw when the window is resized.
+    let size_tick = use_state(|| 0u32);
+    {
+        let size_tick = size_tick.clone();
+        use_effect_with((), move |_| {
+            let listener = Closure::<dyn Fn()>::new(move || size_tick.set(size_tick.wrapping_add(1)));
+            let window = web_sys::window();
+            if let Some(w) = &window {
+                let _ = w.add_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
             }
-            let value = u[i];
-            let text = fmt_value(value, props.decimals);
-            let colour = format!("background-color: {};", palette::fill(value, scale));
-            let light = palette::light_text(value, scale);
-            let mut class = classes!("cell", light.then_some("light"));
-            match cell {
-                Cell::Terminal(reward) => {
-                    class.push("terminal");
-                    let reward_text = format!("{reward:+}");
-                    let label = format!("{place}: terminal, reward {reward_text}, utility {}", fmt_value(value, 3));
-                    html! {
-                        <div role="gridcell" class={class} style={colour} data-row={r.to_string()} data-col={c.to_string()}
-                            data-utility={value.to_string()} data-policy="" aria-label={label}>
-                            <span class="reward-badge">{reward_text}</span>
-                            <span class="value">{text}</span>
-                        </div>
-                    }
-                }
-                _ => {
-                    let ties: Vec<Action> = props.greedy.ties[i].iter().map(|&a| Action::from_index(a)).collect();
-                    let policy = props.greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
-                    let best = if ties.is_empty() {
-                        String::new()
-                    } else {
-                        let names: Vec<&str> = ties.iter().map(|a| a.name()).collect();
-                        format!(", best action {}", names.join(" or "))
-                    };
-                    let own = match cell {
-                        Cell::Reward(r) => format!(", reward {r:+}"),
-                        Cell::Start => ", start".to_string(),
-                        _ => String::new(),
-                    };
-                    if let Cell::Reward(_) = cell {
-                        class.push("reward-cell");
-                    }
-                    let label = format!("{place}{own}: utility {}{best}", fmt_value(value, 3));
-                    let ties_attr: Vec<&str> = ties.iter().map(|a| a.name()).collect();
-                    html! {
-                        <div role="gridcell" class={class} style={colour} data-row={r.to_string()} data-col={c.to_string()}
-                            data-utility={value.to_string()} data-policy={policy} data-ties={ties_attr.join(" ")}
-                            aria-label={label}>
-                            <svg class="arrows" viewBox="0 0 100 100" aria-hidden="true">
-                                { for ties.iter().map(|&a| html! { <polygon points={arrow_points(a)} /> }) }
-                            </svg>
-                            if cell == Cell::Start { <span class="start-badge">{"S"}</span> }
-                            if let Cell::Reward(r) = cell { <span class="reward-badge">{format!("r {r:+}")}</span> }
-                            <span class="value">{text}</span>
-                        </div>
-                    }
+            move || {
+                if let Some(w) = window {
+                    let _ = w.remove_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
                 }
             }
         });
-        html! { <div role="row" class="grid-row">{ for cells }</div> }
-    });
+    }
+    let overlay = use_node_ref();
+    {
+        let canvas = canvas.clone();
+        let overlay = overlay.clone();
+        let deps = (
+            props.grid.clone(),
+            props.utility.clone(),
+            props.greedy.clone(),
+            props.decimals,
+            props.current,
+            props.successors.clone(),
+            props.selected,
+            *size_tick,
+        );
+        use_effect_with(deps, move |(grid, utility, greedy, decimals, current, successors, selected, _)| {
+            let t0 = crate::ui::now_ms();
+            if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
+                let pic = GridPicture {
+                    grid,
+                    utility,
+                    ties: &greedy.ties,
+                    decimals: *decimals,
+                    current: *current,
+                    successors,
+                    selected: *selected,
+                };
+                if let Err(e) = draw_grid(&el, &pic) {
+                    web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
+                }
+                let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
+            }
+            if let Some(root) = overlay.cast::<web_sys::Element>() {
+                write_cell_data(&root, grid, utility, greedy, *current);
+            }
+        });
+    }
+    let g = &props.grid;
+    let style = format!("--rows: {}; --cols: {};", g.rows(), g.cols());
+    // The overlay's structure depends only on the grid and the selection; the
+    // per-cell values are written straight into it after each render
+    // ([`write_cell_data`]), which keeps a slider move on a 30 × 30 grid
+    // inside one frame.
+    let cells = {
+        let on_select = props.on_select.clone();
+        use_memo((props.grid.clone(), props.selected), move |(g, selected)| {
+            let rows = (0..g.rows()).map(|r| {
+                let cells = (0..g.cols()).map(|c| {
+                    let i = g.index(r, c);
+                    if g.cell(r, c).is_wall() {
+                        return html! {
+                            <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
+                                aria-label={cell_label(g, r, c, 0.0, &[])}></div>
+                        };
+                    }
+                    let onclick = {
+                        let on_select = on_select.clone();
+                        Callback::from(move |_: MouseEvent| on_select.emit(i))
+                    };
+                    let is_selected = *selected == Some(i);
+                    html! {
+                        <div role="gridcell" class={classes!("cell", is_selected.then_some("selected"))}
+                            data-row={r.to_string()} data-col={c.to_string()} aria-selected={is_selected.to_string()}
+                            {onclick}></div>
+                    }
+                });
+                html! { <div role="row" class="grid-row">{ for cells }</div> }
+            });
+            html! { <>{ for rows }</> }
+        })
+    };
     html! {
-        <div class="grid" role="grid" aria-label={format!("{}: utilities and best actions", g.name())} style={style}>
-            { for rows }
+        <div class="grid-box" style={style}>
+            <canvas ref={canvas} class="grid-canvas" aria-hidden="true"></canvas>
+            <div class="grid" role="grid" ref={overlay} aria-label={format!("{}: utilities and best actions", g.name())}>
+                { (*cells).clone() }
+            </div>
         </div>
+    }
+}
+
+/// Writes `data-utility`, `data-policy`, `data-ties`, `data-current` and the
+/// `aria-label` of every non-wall cell of the overlay.
+fn write_cell_data(root: &web_sys::Element, g: &Gridworld, u: &[f64], greedy: &Greedy, current: Option<usize>) {
+    let Ok(list) = root.query_selector_all("[role=gridcell]") else { return };
+    for k in 0..list.length() {
+        let Some(el) = list.item(k).and_then(|n| n.dyn_into::<web_sys::Element>().ok()) else { continue };
+        let i = k as usize;
+        if i >= g.cells().len() || g.cells()[i].is_wall() {
+            continue;
+        }
+        let (r, c) = g.position(i);
+        let ties = &greedy.ties[i];
+        let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
+        let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
+        let _ = el.set_attribute("data-utility", &u[i].to_string());
+        let _ = el.set_attribute("data-policy", policy);
+        let _ = el.set_attribute("data-ties", &names.join(" "));
+        let _ = el.set_attribute("aria-label", &cell_label(g, r, c, u[i], ties));
+        if current == Some(i) {
+            let _ = el.set_attribute("data-current", "true");
+        } else {
+            let _ = el.remove_attribute("data-current");
+        }
     }
 }

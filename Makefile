@@ -1,0 +1,42 @@
+# RL Lab — the two commands: `make serve` (build and serve the app) and
+# `make test` (every test). Both install what they need first.
+SHELL := /bin/bash
+export PATH := $(HOME)/.cargo/bin:$(PATH)
+CHROMEDRIVER ?= /usr/bin/chromedriver
+
+.PHONY: serve test dist setup setup-test test-native test-wasm test-e2e bench cli
+
+## Build and serve the app at http://127.0.0.1:8080 (rebuilds on change).
+serve: setup
+	trunk serve --offline
+
+## Build the static site into dist/ (relative paths: works from any sub-folder).
+dist: setup
+	trunk build --release --offline
+
+## Run every test: native cargo tests, wasm-bindgen tests in headless Chromium,
+## and the end-to-end tests against the release build.
+test: setup-test test-native test-wasm dist test-e2e
+
+test-native:
+	cargo test
+
+test-wasm:
+	wasm-pack test --headless --chrome --mode no-install --chromedriver $(CHROMEDRIVER) -- --test web
+
+test-e2e:
+	cd tests/e2e && node --test
+
+## The benchmarks quoted in the README.
+bench:
+	cargo bench
+
+## The command line, built natively.
+cli:
+	cargo build --release --bin rl-lab
+
+setup:
+	scripts/setup.sh build
+
+setup-test:
+	scripts/setup.sh test

@@ -1,0 +1,166 @@
+//! Draws the gridworld: cells coloured by utility on the diverging scale,
+//! values, greedy arrows (all ties), walls, terminals with their reward, the
+//! start, and highlights (the state being backed up, its successors, the
+//! selected cell).
+
+use super::{prepare, DrawError};
+use crate::gridworld::{Action, Cell, Gridworld};
+use crate::report::fmt_value;
+use crate::ui::palette;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// Gap between cells, in CSS pixels.
+pub const GAP: f64 = 3.0;
+const WALL: &str = "#2e3035";
+
+/// Everything one frame of the grid shows.
+pub struct GridPicture<'a> {
+    pub grid: &'a Gridworld,
+    pub utility: &'a [f64],
+    /// Tied greedy actions per cell (empty: no arrows).
+    pub ties: &'a [Vec<usize>],
+    pub decimals: usize,
+    /// The cell being backed up.
+    pub current: Option<usize>,
+    /// Its possible successors.
+    pub successors: &'a [usize],
+    /// The cell whose backup is explained.
+    pub selected: Option<usize>,
+}
+
+/// The rectangle of cell (row, col) in CSS pixels: (x, y, size).
+pub fn cell_rect(rows: usize, cols: usize, width: f64, height: f64, row: usize, col: usize) -> (f64, f64, f64) {
+    let size = ((width - GAP) / cols as f64).min((height - GAP) / rows as f64);
+    let x0 = (width - size * cols as f64 - GAP) / 2.0;
+    let y0 = (height - size * rows as f64 - GAP) / 2.0;
+    (x0 + GAP + col as f64 * size, y0 + GAP + row as f64 * size, size - GAP)
+}
+
+/// Adds the arrow of `a` in the cell at (x, y) of size s to the current path.
+fn arrow(ctx: &CanvasRenderingContext2d, a: Action, x: f64, y: f64, s: f64) {
+    // Points in a 100 × 100 cell, as CS188 draws them: a triangle at the edge.
+    let pts: [(f64, f64); 3] = match a {
+        Action::Up => [(50.0, 5.0), (39.0, 19.0), (61.0, 19.0)],
+        Action::Right => [(95.0, 50.0), (81.0, 39.0), (81.0, 61.0)],
+        Action::Down => [(50.0, 95.0), (39.0, 81.0), (61.0, 81.0)],
+        Action::Left => [(5.0, 50.0), (19.0, 39.0), (19.0, 61.0)],
+    };
+    ctx.move_to(x + pts[0].0 * s / 100.0, y + pts[0].1 * s / 100.0);
+    for p in &pts[1..] {
+        ctx.line_to(x + p.0 * s / 100.0, y + p.1 * s / 100.0);
+    }
+    ctx.close_path();
+}
+
+/// Draws the grid filling the canvas.
+pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), DrawError> {
+    let (ctx, w, h) = prepare(canvas)?;
+    let g = pic.grid;
+    let (rows, cols) = (g.rows(), g.cols());
+    ctx.clear_rect(0.0, 0.0, w, h);
+    let (x0, y0, s0) = cell_rect(rows, cols, w, h, 0, 0);
+    let full = s0 + GAP;
+    ctx.set_fill_style_str(WALL);
+    ctx.fill_rect(x0 - GAP, y0 - GAP, full * cols as f64 + GAP, full * rows as f64 + GAP);
+    let scale = palette::scale((0..g.cells().len()).filter(|&i| !g.cells()[i].is_wall()).map(|i| pic.utility[i]));
+    let value_font = format!("650 {}px system-ui, sans-serif", (s0 * 0.2).clamp(6.0, 44.0).round());
+    let badge_font = format!("700 {}px system-ui, sans-serif", (s0 * 0.13).clamp(6.0, 24.0).round());
+    ctx.set_text_align("center");
+    ctx.set_text_baseline("middle");
+    let show_text = s0 >= 14.0;
+    let place = |i: usize| {
+        let (r, c) = g.position(i);
+        (x0 + c as f64 * full, y0 + r as f64 * full)
+    };
+    let cells: Vec<usize> = (0..g.cells().len()).filter(|&i| !g.cells()[i].is_wall()).collect();
+    let light: Vec<bool> = (0..g.cells().len()).map(|i| palette::light_text(pic.utility[i], scale)).collect();
+    // Pass 1: fills and terminal frames.
+    for &i in &cells {
+        let (x, y) = place(i);
+        ctx.set_fill_style_str(&palette::fill(pic.utility[i], scale));
+        ctx.fill_rect(x, y, s0, s0);
+        if g.cells()[i].is_terminal() {
+            ctx.set_stroke_style_str(if light[i] { "rgba(255,255,255,0.9)" } else { "rgba(0,0,0,0.35)" });
+            ctx.set_line_width((s0 * 0.03).max(1.5));
+            ctx.stroke_rect(x + s0 * 0.08, y + s0 * 0.08, s0 * 0.84, s0 * 0.84);
+        }
+    }
+    // Pass 2: arrows, one path per ink colour.
+    ctx.set_global_alpha(0.85);
+    for (ink, want_light) in [("#1d1d1f", false), ("#ffffff", true)] {
+        ctx.set_fill_style_str(ink);
+        ctx.begin_path();
+        for &i in &cells {
+            if light[i] == want_light {
+                let (x, y) = place(i);
+                for &a in &pic.ties[i] {
+                    arrow(&ctx, Action::from_index(a), x, y, s0);
+                }
+            }
+        }
+        ctx.fill();
+    }
+    ctx.set_global_alpha(1.0);
+    if show_text {
+        // Pass 3: values, one font.
+        ctx.set_font(&value_font);
+        for (ink, want_light) in [("#1d1d1f", false), ("#ffffff", true)] {
+            ctx.set_fill_style_str(ink);
+            for &i in &cells {
+                if light[i] == want_light {
+                    let (x, y) = place(i);
+                    ctx.fill_text(&fmt_value(pic.utility[i], pic.decimals), x + s0 / 2.0, y + s0 / 2.0)?;
+                }
+            }
+        }
+        // Pass 4: badges (start, own rewards, terminal rewards).
+        ctx.set_font(&badge_font);
+        for &i in &cells {
+            let (x, y) = place(i);
+            ctx.set_fill_style_str(if light[i] { "#ffffff" } else { "#1d1d1f" });
+            match g.cells()[i] {
+                Cell::Start => {
+                    ctx.set_text_align("left");
+                    ctx.fill_text("S", x + s0 * 0.07, y + s0 * 0.13)?;
+                }
+                Cell::Reward(rw) => {
+                    ctx.set_text_align("right");
+                    ctx.fill_text(&format!("r {rw:+}"), x + s0 * 0.93, y + s0 * 0.13)?;
+                }
+                Cell::Terminal(rw) => {
+                    ctx.set_text_align("center");
+                    ctx.fill_text(&format!("{rw:+}"), x + s0 / 2.0, y + s0 * 0.78)?;
+                }
+                _ => {}
+            }
+        }
+        ctx.set_text_align("center");
+    }
+    // Highlights on top: successors dashed, the current backup and the selection solid.
+    let ring = |i: usize, colour: &str, width: f64, dash: bool| -> Result<(), DrawError> {
+        let (r, c) = g.position(i);
+        let (x, y) = (x0 + c as f64 * full, y0 + r as f64 * full);
+        ctx.set_stroke_style_str(colour);
+        ctx.set_line_width(width);
+        let pattern = js_sys::Array::new();
+        if dash {
+            pattern.push(&(width * 2.0).into());
+            pattern.push(&(width * 1.5).into());
+        }
+        ctx.set_line_dash(&pattern)?;
+        ctx.stroke_rect(x + width / 2.0, y + width / 2.0, s0 - width, s0 - width);
+        Ok(())
+    };
+    let bold = (s0 * 0.06).clamp(2.0, 6.0);
+    for &i in pic.successors {
+        ring(i, "#f2b600", bold * 0.8, true)?;
+    }
+    if let Some(i) = pic.current {
+        ring(i, "#f2b600", bold, false)?;
+    }
+    if let Some(i) = pic.selected {
+        ring(i, "#2456a6", bold, false)?;
+    }
+    ctx.set_line_dash(&js_sys::Array::new())?;
+    Ok(())
+}
