@@ -289,7 +289,10 @@ fn run_solve(args: SolveArgs) -> Result<(), Failure> {
             } else {
                 "sweeps"
             };
-            let status = if args.sweeps.is_some() {
+            let exact = solution.sweeps == 0 && solution.converged() && args.sweeps.is_none();
+            let status = if exact {
+                "solved exactly by a linear solve; after"
+            } else if args.sweeps.is_some() {
                 "stopped after"
             } else if solution.converged() {
                 "converged after"

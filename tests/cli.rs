@@ -1,0 +1,154 @@
+//! The `rl-lab` command line: its JSON for every preset, its formats, and
+//! its error messages.
+
+use std::process::Command;
+
+fn rl_lab(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab")).args(args).output().expect("runs rl-lab");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = rl_lab(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}\n{out}"))
+}
+
+#[test]
+fn layouts_lists_every_preset() {
+    let (code, out, _) = rl_lab(&["layouts"]);
+    assert_eq!(code, 0);
+    for p in rl_lab::gridworld::presets::PRESETS {
+        assert!(out.lines().any(|l| l.starts_with(p.id)), "{} missing from\n{out}", p.id);
+    }
+}
+
+#[test]
+fn solve_prints_the_json_object_for_every_preset() {
+    for p in rl_lab::gridworld::presets::PRESETS {
+        let v = json(&["solve", "--preset", p.id, "--format", "json"]);
+        let g = p.layout();
+        assert_eq!(v["rows"], g.rows() as u64);
+        assert_eq!(v["cols"], g.cols() as u64);
+        assert_eq!(v["converged"], true, "{}", p.id);
+        assert!(v["sweeps"].as_u64().unwrap() >= 1);
+        assert!(v["residual"].is_number());
+        let (u, pol, q) = (&v["utilities"], &v["policy"], &v["q_values"]);
+        for r in 0..g.rows() {
+            for c in 0..g.cols() {
+                let cell = g.cell(r, c);
+                assert_eq!(u[r][c].is_null(), cell.is_wall(), "{} ({r},{c})", p.id);
+                assert_eq!(pol[r][c].is_null(), !cell.is_open(), "{} ({r},{c})", p.id);
+                assert_eq!(q[r][c].is_null(), !cell.is_open());
+                if cell.is_open() {
+                    assert!(["up", "right", "down", "left"].contains(&pol[r][c].as_str().unwrap()));
+                    // U(s) = max_a Q(s, a).
+                    let qs: Vec<f64> = ["up", "right", "down", "left"].iter().map(|a| q[r][c][a].as_f64().unwrap()).collect();
+                    let max = qs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+                    assert!((max - u[r][c].as_f64().unwrap()).abs() < 1e-5, "{} ({r},{c})", p.id);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn robot_world_answers_come_out_of_the_cli() {
+    let v = json(&["solve", "--preset", "robot-world-adjacent", "--format", "json", "--tolerance", "1e-12"]);
+    // U31 is the bottom-right cell: row 1 (0-based, top first), column 2.
+    assert!((v["utilities"][1][2].as_f64().unwrap() - 96.12605235204434).abs() < 1e-6);
+    let v = json(&["solve", "--preset", "robot-world-stay", "--algorithm", "policy-iteration", "--format", "json"]);
+    assert!((v["utilities"][1][0].as_f64().unwrap() - 75.21655228449967).abs() < 1e-6);
+}
+
+#[test]
+fn sweeps_k_runs_exactly_k_sweeps() {
+    let v = json(&["solve", "--preset", "aima-4x3", "--sweeps", "2", "--format", "json"]);
+    assert_eq!(v["sweeps"], 2);
+    assert_eq!(v["converged"], false);
+    // U_2 next to +1: -0.04 + 0.8 · 1 + 0.1 · (-0.04) + 0.1 · (-0.04).
+    assert!((v["utilities"][0][2].as_f64().unwrap() - 0.752).abs() < 1e-12);
+}
+
+#[test]
+fn random_policy_and_flag_overrides() {
+    let v = json(&["solve", "--preset", "sutton-barto-4x4", "--policy", "random", "--format", "json"]);
+    assert!((v["utilities"][0][1].as_f64().unwrap() + 14.0).abs() < 1e-9);
+    assert!((v["utilities"][0][3].as_f64().unwrap() + 22.0).abs() < 1e-9);
+    let a = json(&["solve", "--preset", "aima-4x3", "--format", "json"]);
+    let b = json(&["solve", "--preset", "aima-4x3", "--gamma", "0.5", "--living-reward", "-0.1", "--format", "json"]);
+    assert!(b["utilities"][2][0].as_f64().unwrap() < a["utilities"][2][0].as_f64().unwrap());
+    let c = json(&["solve", "--preset", "robot-world-stay", "--noise-model", "adjacent", "--noise", "0.1", "--format", "json"]);
+    assert!((c["utilities"][1][2].as_f64().unwrap() - 96.12605235204434).abs() < 1e-5);
+}
+
+#[test]
+fn table_csv_and_latex() {
+    let (code, out, _) = rl_lab(&["solve", "--preset", "aima-4x3"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("0.705 ↑ S") && out.contains("#####") && out.contains("converged after"), "{out}");
+    let (_, csv, _) = rl_lab(&["solve", "--preset", "robot-world-deterministic", "--format", "csv", "--tolerance", "1e-12"]);
+    let rows: Vec<Vec<f64>> = csv.lines().map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap().round()).collect()).collect();
+    assert_eq!(rows, vec![vec![90.0, 100.0, 0.0], vec![81.0, 90.0, 100.0]]);
+    let (_, tex, _) = rl_lab(&["solve", "--preset", "robot-world-deterministic", "--format", "latex", "--decimals", "0"]);
+    assert!(tex.contains("\\begin{tabular}{|c|c|c|}") && tex.contains("81 $\\uparrow\\rightarrow$"), "{tex}");
+}
+
+#[test]
+fn errors_are_one_clear_line_and_a_non_zero_exit() {
+    let dir = std::env::temp_dir().join(format!("rl-lab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.txt");
+    std::fs::write(&bad, "gamma: 0.9\n. . +1\n. x .\n").unwrap();
+    let (code, out, err) = rl_lab(&["solve", bad.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(out.is_empty());
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with(&format!("rl-lab: error: {}: line 3, column 3: unknown cell `x`", bad.display())), "{err}");
+
+    let ragged = dir.join("ragged.txt");
+    std::fs::write(&ragged, ". . .\n. .\n").unwrap();
+    let (code, _, err) = rl_lab(&["solve", ragged.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("line 2, column 1: ragged rows"), "{err}");
+
+    let (code, _, err) = rl_lab(&["solve", "--preset", "aima-4x3", "--gamma", "1.2"]);
+    assert_eq!(code, 1);
+    assert_eq!(err.trim(), "rl-lab: error: bad parameter: discount γ = 1.2 is out of range: it must lie in [0, 1]");
+
+    let (code, _, err) = rl_lab(&["solve", "--preset", "nope"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("no preset `nope`; the presets are: aima-4x3"), "{err}");
+
+    let (code, _, err) = rl_lab(&["solve", dir.join("missing.txt").to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("cannot read") && err.contains("missing.txt"), "{err}");
+
+    let (code, _, err) = rl_lab(&["solve", "--preset", "robot-world-adjacent", "--noise", "0.5"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("too large for the adjacent model"), "{err}");
+
+    let (code, _, err) = rl_lab(&["solve", "--preset", "aima-4x3", "--format", "yaml"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("invalid value 'yaml'"), "{err}");
+    assert!(!err.contains("panicked"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn gamma_one_trap_warns_and_reports_not_converged() {
+    let dir = std::env::temp_dir().join(format!("rl-lab-trap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let trap = dir.join("trap.txt");
+    std::fs::write(&trap, "gamma: 1\nliving_reward: 1\n. .\n").unwrap();
+    let (code, out, err) = rl_lab(&["solve", trap.to_str().unwrap(), "--format", "json", "--max-sweeps", "500"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["converged"], false);
+    assert!(err.contains("did not converge"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
