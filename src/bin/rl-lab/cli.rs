@@ -25,6 +25,8 @@ enum Command {
     Solve(SolveArgs),
     /// Simulate the cart-pole, or train a cart-pole learner.
     Cartpole(crate::cartpole_cmd::CartpoleArgs),
+    /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q) and print what was learned.
+    Learn(crate::learn_cmd::LearnArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -136,6 +138,7 @@ pub fn main() -> i32 {
         }
         Command::Solve(args) => run_solve(args),
         Command::Cartpole(args) => crate::cartpole_cmd::run(args),
+        Command::Learn(args) => crate::learn_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

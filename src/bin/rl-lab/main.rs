@@ -7,6 +7,8 @@
 mod cartpole_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod learn_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
