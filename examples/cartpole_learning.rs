@@ -21,9 +21,9 @@
 use rand::rngs::SmallRng;
 use rand::SeedableRng;
 use rl_lab::cartpole::{
-    imitation, AnyLearner, EVALUATION_SEED_SALT, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig, FiniteDifference,
-    FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,
-    reinforce::ReturnScaling,
+    imitation, reinforce::ReturnScaling, AnyLearner, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig,
+    FiniteDifference, FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,
+    EVALUATION_SEED_SALT,
 };
 use std::time::Instant;
 
@@ -50,7 +50,9 @@ fn main() {
         };
         match key {
             "seeds" => {
-                let range = value.split_once("..").and_then(|(a, b)| Some(a.parse().ok()?..b.parse().ok()?));
+                let range = value
+                    .split_once("..")
+                    .and_then(|(a, b)| Some(a.parse().ok()?..b.parse().ok()?));
                 seeds = range.unwrap_or_else(|| {
                     eprintln!("cartpole_learning: seeds=A..B");
                     std::process::exit(2)
@@ -91,7 +93,10 @@ fn main() {
                     println!("{:<18} {seed:>4}  {n:>8}  {train_time:>7.3}  {total:>7.3}", kind.name());
                     found.push((n, train_time, total));
                 }
-                None => println!("{:<18} {seed:>4}  not within {max} episodes ({total:.3} s)", kind.name()),
+                None => println!(
+                    "{:<18} {seed:>4}  not within {max} episodes ({total:.3} s)",
+                    kind.name()
+                ),
             }
         }
         if !found.is_empty() {

@@ -31,7 +31,7 @@ pub mod reinforce;
 
 pub use boxes::{BoxesConfig, BoxesLearner};
 pub use finite_difference::{FiniteDifference, FiniteDifferenceConfig};
-pub use imitation::{BehaviourCloning, CloningConfig, ClonedPolicy, ImitationError};
+pub use imitation::{BehaviourCloning, ClonedPolicy, CloningConfig, ImitationError};
 pub use physics::{run_episode, Action, CartPole, Integrator, Params, ParamsError, RewardMode, State, Transition};
 pub use reinforce::{Reinforce, ReinforceConfig};
 

@@ -295,7 +295,14 @@ pub enum ParamsError {
     },
 }
 
-fn check(name: &'static str, value: f64, low_open: bool, low: f64, high: f64, range: &'static str) -> Result<(), ParamsError> {
+fn check(
+    name: &'static str,
+    value: f64,
+    low_open: bool,
+    low: f64,
+    high: f64,
+    range: &'static str,
+) -> Result<(), ParamsError> {
     let above = if low_open { value > low } else { value >= low };
     // `above && value <= high` is false for NaN too.
     if value.is_finite() && above && value <= high {
@@ -311,8 +318,22 @@ impl Params {
         check("gravity", self.gravity, false, 0.0, MAX_GRAVITY, "[0, 1000] m/s²")?;
         check("cart_mass", self.cart_mass, true, 0.0, MAX_MASS, "(0, 1000] kg")?;
         check("pole_mass", self.pole_mass, true, 0.0, MAX_MASS, "(0, 1000] kg")?;
-        check("half_length", self.half_length, true, 0.0, MAX_HALF_LENGTH, "(0, 100] m")?;
-        check("force_magnitude", self.force_magnitude, true, 0.0, MAX_FORCE, "(0, 10000] N")?;
+        check(
+            "half_length",
+            self.half_length,
+            true,
+            0.0,
+            MAX_HALF_LENGTH,
+            "(0, 100] m",
+        )?;
+        check(
+            "force_magnitude",
+            self.force_magnitude,
+            true,
+            0.0,
+            MAX_FORCE,
+            "(0, 10000] N",
+        )?;
         check("tau", self.tau, true, 0.0, MAX_TAU, "(0, 1] s")?;
         check(
             "theta_threshold",
@@ -322,7 +343,14 @@ impl Params {
             std::f64::consts::FRAC_PI_2,
             "(0, π/2] rad",
         )?;
-        check("x_threshold", self.x_threshold, true, 0.0, MAX_X_THRESHOLD, "(0, 1000] m")?;
+        check(
+            "x_threshold",
+            self.x_threshold,
+            true,
+            0.0,
+            MAX_X_THRESHOLD,
+            "(0, 1000] m",
+        )?;
         if !(1..=MAX_STEP_LIMIT).contains(&self.max_steps) {
             return Err(ParamsError::MaxSteps {
                 value: self.max_steps,

@@ -21,8 +21,7 @@ use clap::{Subcommand, ValueEnum};
 use rand::rngs::SmallRng;
 use rand::SeedableRng;
 use rl_lab::cartpole::{
-    physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State,
-    EVALUATION_SEED_SALT,
+    physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
 use serde::Serialize;
 
@@ -148,12 +147,7 @@ fn parse_actions(text: &str) -> Result<Vec<physics::Action>, Failure> {
     for (i, c) in text.chars().filter(|c| !c.is_whitespace() && *c != ',').enumerate() {
         match physics::Action::from_letter(c) {
             Some(a) => actions.push(a),
-            None => {
-                return Err(Failure(format!(
-                    "--actions: `{c}` (action {}) is not L or R",
-                    i + 1
-                )))
-            }
+            None => return Err(Failure(format!("--actions: `{c}` (action {}) is not L or R", i + 1))),
         }
         if actions.len() > MAX_ACTIONS {
             return Err(Failure(format!("--actions: at most {MAX_ACTIONS} actions")));
@@ -202,7 +196,11 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
             println!("{}", serde_json::to_string(&report)?);
         }
         Format::Table => {
-            println!("cart-pole, {} integration, τ = {} s", params.integrator.name(), params.tau);
+            println!(
+                "cart-pole, {} integration, τ = {} s",
+                params.integrator.name(),
+                params.tau
+            );
             println!(
                 "{:>6} {:>6} {:>12} {:>12} {:>12} {:>12}",
                 "step", "action", "x", "x_dot", "theta", "theta_dot"
