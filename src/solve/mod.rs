@@ -12,6 +12,7 @@
 //! are reported as [`Convergence::Diverging`].
 
 pub mod backup;
+pub mod lecture;
 pub mod policy_iteration;
 pub mod value_iteration;
 

@@ -15,7 +15,7 @@
 //! mid-sweep, [`ValueIteration::utility`] shows the new values of the states
 //! already backed up and the old values of the rest.
 
-use super::{Convergence, Solution, Stopping, DIVERGENCE_LIMIT};
+use super::{Convergence, Policy, Solution, Stopping, DIVERGENCE_LIMIT};
 use crate::mdp::Model;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -31,6 +31,9 @@ pub struct ValueIteration {
     mode: SweepMode,
     /// U_k: the utilities at the start of the current sweep.
     previous: Vec<f64>,
+    /// The utilities at the start of the last completed sweep (what its
+    /// backups read, in synchronous mode).
+    last_start: Vec<f64>,
     /// The utilities as shown: U_k with the states before `cursor` updated.
     current: Vec<f64>,
     /// Index of the next state to back up within the current sweep.
@@ -63,12 +66,46 @@ impl ValueIteration {
         ValueIteration {
             mode,
             previous: utility.clone(),
+            last_start: utility.clone(),
             current: utility,
             cursor: 0,
             sweep_residual: 0.0,
             sweeps: 0,
             residual: f64::INFINITY,
         }
+    }
+
+    /// A stepper at a sweep boundary with the given state (for callers that
+    /// compute a phase themselves, e.g. an exact policy evaluation).
+    pub fn restore(utility: Vec<f64>, mode: SweepMode, sweeps: usize, residual: f64, last_start: Vec<f64>) -> Self {
+        ValueIteration {
+            mode,
+            previous: utility.clone(),
+            last_start,
+            current: utility,
+            cursor: 0,
+            sweep_residual: 0.0,
+            sweeps,
+            residual,
+        }
+    }
+
+    /// Sets one state's current value (a backup done by the caller, as in
+    /// prioritized sweeping); the sweep start stays.
+    pub fn set_value(&mut self, state: usize, value: f64) {
+        self.current[state] = value;
+    }
+
+    /// Closes a sweep done through [`Self::set_value`]: its residual is
+    /// max |U − U_start|.
+    pub fn close_sweep(&mut self) {
+        self.sweep_residual = self
+            .current
+            .iter()
+            .zip(&self.previous)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        self.finish_sweep();
     }
 
     pub fn mode(&self) -> SweepMode {
@@ -85,6 +122,14 @@ impl ValueIteration {
     /// U_k at the start of the current sweep.
     pub fn previous(&self) -> &[f64] {
         &self.previous
+    }
+    /// The utilities at the start of the last completed sweep.
+    pub fn last_start(&self) -> &[f64] {
+        &self.last_start
+    }
+    /// The index of the next state this sweep backs up (0 between sweeps).
+    pub fn cursor(&self) -> usize {
+        self.cursor
     }
     /// Completed sweeps.
     pub fn sweeps(&self) -> usize {
@@ -113,6 +158,12 @@ impl ValueIteration {
 
     /// One state's backup, in sweep order.
     pub fn step_state(&mut self, model: &impl Model) -> Option<StateStep> {
+        self.step_state_with(model, None)
+    }
+
+    /// One state's backup; with a policy, the policy-evaluation backup
+    /// U(s) ← Σ_a π(a|s) Σ_{s'} P(s'|s, a) [r + γ U(s')] instead of the max.
+    pub fn step_state_with(&mut self, model: &impl Model, policy: Option<&Policy>) -> Option<StateStep> {
         let state = match next_backed_up(model, self.cursor) {
             Some(s) => s,
             None => {
@@ -123,7 +174,7 @@ impl ValueIteration {
                 next_backed_up(model, 0)?
             }
         };
-        let new = model.backup(state, self.source());
+        let new = backup_with(model, policy, state, self.source());
         let old = self.current[state];
         self.sweep_residual = self.sweep_residual.max((new - self.previous[state]).abs());
         self.current[state] = new;
@@ -141,6 +192,7 @@ impl ValueIteration {
     }
 
     fn finish_sweep(&mut self) {
+        std::mem::swap(&mut self.last_start, &mut self.previous);
         self.previous.copy_from_slice(&self.current);
         self.residual = self.sweep_residual;
         self.sweep_residual = 0.0;
@@ -151,8 +203,13 @@ impl ValueIteration {
     /// Completes the current sweep (or does a whole one) and returns its
     /// max |ΔU|.
     pub fn sweep(&mut self, model: &impl Model) -> f64 {
-        if self.cursor > 0 {
-            while let Some(step) = self.step_state(model) {
+        self.sweep_with(model, None)
+    }
+
+    /// A whole sweep of optimal backups, or of `policy`'s evaluation backups.
+    pub fn sweep_with(&mut self, model: &impl Model, policy: Option<&Policy>) -> f64 {
+        if self.cursor > 0 || policy.is_some() {
+            while let Some(step) = self.step_state_with(model, policy) {
                 if step.sweep_done {
                     break;
                 }
@@ -162,6 +219,7 @@ impl ValueIteration {
         match self.mode {
             SweepMode::Synchronous => {
                 let r = model.sweep_into(&self.previous, &mut self.current);
+                self.last_start.copy_from_slice(&self.previous);
                 self.previous.copy_from_slice(&self.current);
                 self.residual = r;
             }
@@ -172,6 +230,7 @@ impl ValueIteration {
                     r = r.max((v - self.current[s]).abs());
                     self.current[s] = v;
                 }
+                self.last_start.copy_from_slice(&self.previous);
                 self.previous.copy_from_slice(&self.current);
                 self.residual = r;
             }
@@ -202,6 +261,14 @@ impl ValueIteration {
 
     pub fn into_utility(self) -> Vec<f64> {
         self.current
+    }
+}
+
+/// The backup of `state` against `source`: optimal, or under `policy`.
+pub fn backup_with(model: &impl Model, policy: Option<&Policy>, state: usize, source: &[f64]) -> f64 {
+    match policy {
+        Some(p) if !model.is_terminal(state) => p.value(model, state, source),
+        _ => model.backup(state, source),
     }
 }
 
