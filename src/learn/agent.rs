@@ -647,7 +647,11 @@ impl Agent {
             rows,
             cols,
             utilities: (0..rows)
-                .map(|r| (0..cols).map(|c| (!self.env.is_wall(at(r, c))).then(|| u[at(r, c)])).collect())
+                .map(|r| {
+                    (0..cols)
+                        .map(|c| (!self.env.is_wall(at(r, c))).then(|| u[at(r, c)]))
+                        .collect()
+                })
                 .collect(),
             policy: (0..rows)
                 .map(|r| (0..cols).map(|c| ties[at(r, c)].first().copied()).collect())
@@ -673,7 +677,9 @@ impl Agent {
                 0.0
             },
             converged,
-            ties: (0..rows).map(|r| (0..cols).map(|c| ties[at(r, c)].clone()).collect()).collect(),
+            ties: (0..rows)
+                .map(|r| (0..cols).map(|c| ties[at(r, c)].clone()).collect())
+                .collect(),
         }
     }
 }

@@ -103,7 +103,11 @@ impl GridEnv {
                 KIND_TERMINAL
             };
             kind.push(k);
-            terminal_value.push(if k == KIND_TERMINAL { model.terminal_utility(s) } else { 0.0 });
+            terminal_value.push(if k == KIND_TERMINAL {
+                model.terminal_utility(s)
+            } else {
+                0.0
+            });
         }
         let mut branches = vec![NO_BRANCHES; n * 4];
         for &s in &open {
@@ -206,7 +210,9 @@ impl GridEnv {
     pub fn true_p(&self, s: usize, action: Action) -> Result<Vec<(usize, f64)>, LearnError> {
         self.check_open(s)?;
         let b = &self.branches[s * 4 + action.index()];
-        Ok((0..b.len as usize).map(|k| (b.next[k] as usize, b.probability[k])).collect())
+        Ok((0..b.len as usize)
+            .map(|k| (b.next[k] as usize, b.probability[k]))
+            .collect())
     }
 
     /// Samples s' ~ P(·|s, a) from an open cell.
@@ -310,7 +316,10 @@ mod tests {
             env.transition_to(g.index(2, 1), Action::Up, g.index(3, 1)),
             Err(LearnError::Impossible { .. })
         ));
-        assert!(matches!(env.true_p(g.index(3, 1), Action::Up), Err(LearnError::NotOpen((3, 1)))));
+        assert!(matches!(
+            env.true_p(g.index(3, 1), Action::Up),
+            Err(LearnError::NotOpen((3, 1)))
+        ));
         assert!(matches!(
             env.sample(10_000, Action::Up, &mut LabRng::new(0)),
             Err(LearnError::StateOutOfRange { .. })

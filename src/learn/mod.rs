@@ -196,7 +196,9 @@ pub enum LearnError {
     },
     #[error("reward {0} is not a finite number")]
     Reward(f64),
-    #[error("{0} chooses its next action itself; drive TD, ADP, Q-learning (without traces) or Dyna-Q by hand instead")]
+    #[error(
+        "{0} chooses its next action itself; drive TD, ADP, Q-learning (without traces) or Dyna-Q by hand instead"
+    )]
     NotByHand(&'static str),
 }
 

@@ -68,7 +68,11 @@ impl LearningRate {
     /// Reads `0.1`, `1/N` or `C/(C+N)` (e.g. `60/(60+N)`; N or n, spaces
     /// allowed) and validates it.
     pub fn parse(text: &str) -> Result<Self, LearnError> {
-        let s: String = text.chars().filter(|c| !c.is_whitespace()).collect::<String>().to_lowercase();
+        let s: String = text
+            .chars()
+            .filter(|c| !c.is_whitespace())
+            .collect::<String>()
+            .to_lowercase();
         let syntax = || LearnError::RateSyntax(text.trim().to_string());
         let rate = if s == "1/n" {
             LearningRate::InverseCount
@@ -223,7 +227,10 @@ mod tests {
         assert_eq!(LearningRate::parse("0.5"), Ok(LearningRate::Constant { alpha: 0.5 }));
         assert_eq!(LearningRate::parse(" 1/N "), Ok(LearningRate::InverseCount));
         assert_eq!(LearningRate::parse("60/(60 + n)"), Ok(LearningRate::Decay { c: 60.0 }));
-        assert!(matches!(LearningRate::parse("60/(59+N)"), Err(LearnError::RateSyntax(_))));
+        assert!(matches!(
+            LearningRate::parse("60/(59+N)"),
+            Err(LearnError::RateSyntax(_))
+        ));
         assert_eq!(LearningRate::parse("1.5"), Err(LearnError::Alpha(1.5)));
         assert_eq!(LearningRate::parse("0"), Err(LearnError::Alpha(0.0)));
         assert!(matches!(LearningRate::parse("fast"), Err(LearnError::RateSyntax(_))));
@@ -239,7 +246,10 @@ mod tests {
             EpsilonSchedule::parse("1..2", 100),
             Err(LearnError::Epsilon { which: "end", .. })
         ));
-        assert!(matches!(EpsilonSchedule::parse("x", 1), Err(LearnError::EpsilonSyntax(_))));
+        assert!(matches!(
+            EpsilonSchedule::parse("x", 1),
+            Err(LearnError::EpsilonSyntax(_))
+        ));
     }
 
     #[test]
@@ -248,6 +258,11 @@ mod tests {
         assert_eq!(f.f(-3.0, 0), 2.0);
         assert_eq!(f.f(-3.0, 4), 2.0);
         assert_eq!(f.f(-3.0, 5), -3.0);
-        assert!(ExplorationFunction { r_plus: f64::NAN, n_e: 1 }.validate().is_err());
+        assert!(ExplorationFunction {
+            r_plus: f64::NAN,
+            n_e: 1
+        }
+        .validate()
+        .is_err());
     }
 }

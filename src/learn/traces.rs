@@ -143,7 +143,14 @@ mod tests {
         acc.decay();
         acc.visit(2);
         assert_eq!(acc.values(), &[0.0, 1.0, 1.0]);
-        let mut rep = TraceTable::new(3, Traces { kind: TraceKind::Replacing, ..t }, 1.0);
+        let mut rep = TraceTable::new(
+            3,
+            Traces {
+                kind: TraceKind::Replacing,
+                ..t
+            },
+            1.0,
+        );
         rep.visit(1);
         rep.visit(1);
         assert_eq!(rep.values(), &[0.0, 1.0, 0.0]);
