@@ -28,7 +28,7 @@
 
 use super::agent::Update;
 use super::env::Transition;
-use super::rng::below;
+use super::rng::below_u64;
 use super::schedule::ExplorationFunction;
 use super::FixedPolicy;
 use crate::gridworld::Action;
@@ -134,7 +134,7 @@ impl CountModel {
     /// have been tried.
     pub(crate) fn sample<R: RngCore + ?Sized>(&self, s: usize, a: usize, rng: &mut R) -> Transition {
         let list = &self.seen[s * 4 + a];
-        let mut k = below(rng, self.counts[s][a] as usize) as u64;
+        let mut k = below_u64(rng, self.counts[s][a]);
         let mut pick = list[list.len() - 1];
         for o in list {
             if k < o.count {

@@ -96,7 +96,13 @@ pub fn unit<R: RngCore + ?Sized>(rng: &mut R) -> f64 {
 /// (bias below n / 2^64, far under anything a run could show).
 #[inline(always)]
 pub fn below<R: RngCore + ?Sized>(rng: &mut R, n: usize) -> usize {
-    ((rng.next_u64() as u128 * n as u128) >> 64) as usize
+    below_u64(rng, n as u64) as usize
+}
+
+/// [`below`] for a 64-bit n (counts), the same on 32-bit targets.
+#[inline(always)]
+pub fn below_u64<R: RngCore + ?Sized>(rng: &mut R, n: u64) -> u64 {
+    ((rng.next_u64() as u128 * n as u128) >> 64) as u64
 }
 
 #[cfg(test)]
