@@ -12,7 +12,9 @@
 //! evaluated on 100 episodes with `SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT)`
 //! (a fresh generator each time, so every check sees the same 100 starts).
 //! The first chunk after which all 100 reach the limit is reported: training
-//! episodes, training seconds, and seconds including the evaluations. The
+//! episodes, training seconds, seconds including the evaluations, and how
+//! many of 1000 other random starts that policy also balances for 500 steps
+//! (`fresh_1000`: passing the 100 does not make a policy perfect). The
 //! hyper-parameters can be overridden for tuning, e.g. `alpha=0.2`
 //! (boxes/reinforce learning rate), `gamma=0.99`, `scaling=0|1|2` (REINFORCE
 //! returns raw, centred, standardised), `decay=0.99` (boxes ε
@@ -68,7 +70,7 @@ fn main() {
     }
     let get = |k: &str| overrides.iter().rev().find(|(key, _)| key == k).map(|(_, v)| *v);
     let params = Params::default();
-    println!("learner            seed  episodes  train_s  total_s  (chunk {chunk}, max {max})");
+    println!("learner            seed  episodes  train_s  total_s  fresh_1000  (chunk {chunk}, max {max})");
     for kind in kinds {
         let mut found = Vec::new();
         for seed in seeds.clone() {
@@ -90,8 +92,14 @@ fn main() {
             let total = start.elapsed().as_secs_f64();
             match reached {
                 Some(n) => {
-                    println!("{:<18} {seed:>4}  {n:>8}  {train_time:>7.3}  {total:>7.3}", kind.name());
-                    found.push((n, train_time, total));
+                    // How the policy that passed does on 1000 starts it was not checked on.
+                    let mut fresh_rng = SmallRng::seed_from_u64(!(seed ^ EVALUATION_SEED_SALT));
+                    let fresh = learner.evaluate(1000, &mut fresh_rng).successes;
+                    println!(
+                        "{:<18} {seed:>4}  {n:>8}  {train_time:>7.3}  {total:>7.3}  {fresh:>10}",
+                        kind.name()
+                    );
+                    found.push((n, train_time, total, fresh));
                 }
                 None => println!(
                     "{:<18} {seed:>4}  not within {max} episodes ({total:.3} s)",
@@ -104,8 +112,10 @@ fn main() {
             eps.sort_unstable();
             let mean_s = found.iter().map(|f| f.1).sum::<f64>() / found.len() as f64;
             let mean_total = found.iter().map(|f| f.2).sum::<f64>() / found.len() as f64;
+            let fresh = found.iter().map(|f| f.3).sum::<usize>() as f64 / found.len() as f64 / 10.0;
             println!(
-                "{:<18} solved {}/{} seeds; episodes median {} (min {}, max {}); mean train {:.3} s, with evaluations {:.3} s",
+                "{:<18} solved {}/{} seeds; episodes median {} (min {}, max {}); mean train {:.3} s, with evaluations {:.3} s; \
+                 {fresh:.1} % of 1000 fresh starts balanced",
                 kind.name(),
                 found.len(),
                 seeds.clone().count(),

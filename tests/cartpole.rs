@@ -598,7 +598,8 @@ fn behaviour_cloning_recovers_a_linear_demonstrator() {
     let p = Params::default();
     let expert = LinearPolicy::new([0.3, 1.0, 12.0, 1.5, 0.0]);
     let mut rng = SmallRng::seed_from_u64(9);
-    let (data, lengths) = imitation::record(&p, |s| expert.action(s), 5, 0.2, &mut rng).unwrap();
+    let rec = imitation::record(&p, |s| expert.action(s), 5, 0.2, &mut rng).unwrap();
+    let (data, lengths) = (rec.pairs, rec.lengths);
     assert_eq!(data.len(), lengths.iter().sum::<usize>());
     let clone = imitation::fit(&data, &CloningConfig::default()).unwrap();
     assert!(clone.agreement(&data) > 0.99, "{}", clone.agreement(&data));

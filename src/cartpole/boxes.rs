@@ -50,7 +50,7 @@ pub const X_EDGES: [f64; 2] = [-0.8, 0.8];
 pub const X_DOT_EDGES: [f64; 2] = [-0.5, 0.5];
 const DEG: f64 = std::f64::consts::PI / 180.0;
 /// θ thresholds (rad): −6°, −1°, 0°, 1°, 6°.
-pub const THETA_EDGES: [f64; 5] = [-6.0 * DEG, -1.0 * DEG, 0.0, 1.0 * DEG, 6.0 * DEG];
+pub const THETA_EDGES: [f64; 5] = [-6.0 * DEG, -DEG, 0.0, DEG, 6.0 * DEG];
 /// θ̇ thresholds (rad/s): ±50°/s.
 pub const THETA_DOT_EDGES: [f64; 2] = [-50.0 * DEG, 50.0 * DEG];
 

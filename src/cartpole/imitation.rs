@@ -173,17 +173,26 @@ pub fn fit(data: &[(State, Action)], config: &CloningConfig) -> Result<ClonedPol
     Ok(ClonedPolicy { weights: w })
 }
 
+/// What [`record`] recorded.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Recording {
+    /// Every visited state with the demonstrator's chosen action.
+    pub pairs: Vec<(State, Action)>,
+    /// The length of each recorded episode.
+    pub lengths: Vec<usize>,
+}
+
 /// Records `episodes` episodes of a demonstrator from random starts: every
 /// visited state with the demonstrator's chosen action. With probability
 /// `exploration` the action executed is random instead (the recorded one is
-/// still the demonstrator's). Returns the pairs and the episode lengths.
+/// still the demonstrator's).
 pub fn record<R: Rng + ?Sized>(
     params: &Params,
     mut demonstrator: impl FnMut(&State) -> Action,
     episodes: usize,
     exploration: f64,
     rng: &mut R,
-) -> Result<(Vec<(State, Action)>, Vec<usize>), LearnerError> {
+) -> Result<Recording, LearnerError> {
     let mut env = CartPole::new(*params)?;
     if !(0.0..=1.0).contains(&exploration) {
         return Err(LearnerError::Config {
@@ -211,7 +220,7 @@ pub fn record<R: Rng + ?Sized>(
         }
         lengths.push(env.steps());
     }
-    Ok((data, lengths))
+    Ok(Recording { pairs: data, lengths })
 }
 
 /// The default demonstrator: a hand-set linear controller, push right iff
@@ -283,10 +292,12 @@ impl Learner for BehaviourCloning {
         }
         let expert = self.expert;
         // The parameters and exploration were validated in `new`.
-        let Ok((data, lengths)) = record(&self.params, |s| expert.action(s), n, self.config.exploration, rng) else {
+        let Ok(Recording { pairs, lengths }) =
+            record(&self.params, |s| expert.action(s), n, self.config.exploration, rng)
+        else {
             return Vec::new();
         };
-        self.data.extend(data);
+        self.data.extend(pairs);
         self.episodes += n;
         if let Ok(c) = fit(&self.data, &self.config) {
             self.clone = c;

@@ -143,6 +143,7 @@ pub(crate) fn dot(a: &[f64; 5], b: &[f64; 5]) -> f64 {
 
 /// Solves the 5 × 5 system A x = b by Gaussian elimination with partial
 /// pivoting; `None` when A is (numerically) singular or the result not finite.
+#[allow(clippy::needless_range_loop)] // the textbook index form reads best here
 pub(crate) fn solve(mut a: [[f64; 5]; 5], mut b: [f64; 5]) -> Option<[f64; 5]> {
     const N: usize = 5;
     let scale = a.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max);

@@ -176,9 +176,9 @@ impl Reinforce {
             // ∇_{θ_Right} log π(a|s) = φ (1[a = Right] − π(Right|s)) and
             // ∇_{θ_Left} log π(a|s) = −∇_{θ_Right} log π(a|s).
             let coef = alpha * advantage * (if *a == Action::Right { 1.0 } else { 0.0 } - p_right);
-            for i in 0..5 {
-                self.weights[1][i] += coef * phi[i];
-                self.weights[0][i] -= coef * phi[i];
+            for (i, f) in phi.iter().enumerate() {
+                self.weights[1][i] += coef * f;
+                self.weights[0][i] -= coef * f;
             }
         }
     }
