@@ -73,7 +73,12 @@ pub struct SweepLog<P> {
 #[derive(Debug, Clone, PartialEq)]
 pub enum StepEvent {
     /// One state's backup.
-    State { state: usize, old: f64, new: f64, sweep_done: bool },
+    State {
+        state: usize,
+        old: f64,
+        new: f64,
+        sweep_done: bool,
+    },
     /// A whole sweep.
     Sweep { residual: f64 },
     /// Policy iteration's exact evaluation.
@@ -180,6 +185,10 @@ impl<P: Clone> Lecture<P> {
     pub fn can_undo(&self) -> bool {
         !self.undo.is_empty()
     }
+    /// Marks the run as not converged (the model changed under it).
+    pub fn unconverge(&mut self) {
+        self.frame.converged = false;
+    }
     pub fn set_stopping(&mut self, stopping: Stopping) {
         self.stopping = stopping;
     }
@@ -206,7 +215,9 @@ impl<P: Clone> Lecture<P> {
     fn backup_policy(&self) -> Option<Policy> {
         match &self.algorithm {
             Algorithm::PolicyEvaluation(Policy::UniformRandom) => Some(Policy::UniformRandom),
-            Algorithm::PolicyEvaluation(_) | Algorithm::PolicyIteration => Some(Policy::Deterministic(self.frame.policy.clone())),
+            Algorithm::PolicyEvaluation(_) | Algorithm::PolicyIteration => {
+                Some(Policy::Deterministic(self.frame.policy.clone()))
+            }
             _ => None,
         }
     }
@@ -291,7 +302,12 @@ impl<P: Clone> Lecture<P> {
             if sweep_done {
                 self.finish_ps_sweep(model, params);
             }
-            return StepEvent::State { state: s, old, new, sweep_done };
+            return StepEvent::State {
+                state: s,
+                old,
+                new,
+                sweep_done,
+            };
         }
         let policy = self.backup_policy();
         self.push_undo();
@@ -355,7 +371,9 @@ impl<P: Clone> Lecture<P> {
                     }
                 }
                 self.squash_undo(mark);
-                Ok(StepEvent::Sweep { residual: self.residual() })
+                Ok(StepEvent::Sweep {
+                    residual: self.residual(),
+                })
             }
             _ => {
                 let policy = self.backup_policy();
@@ -382,13 +400,19 @@ impl<P: Clone> Lecture<P> {
         let utility = match evaluate_exact(model, &policy) {
             Ok(u) => u,
             Err(SolveError::Improper { .. }) | Err(SolveError::TooLarge { .. }) => {
-                evaluate_iterative(model, &policy, self.utility().to_vec(), &self.stopping)?.into_result()?.utility
+                evaluate_iterative(model, &policy, self.utility().to_vec(), &self.stopping)?
+                    .into_result()?
+                    .utility
             }
             Err(e) => return Err(e),
         };
         self.push_undo();
         let before = self.utility().to_vec();
-        let residual = utility.iter().zip(&before).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let residual = utility
+            .iter()
+            .zip(&before)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         let sweeps = self.sweeps() + 1;
         self.frame.vi = rebuild(utility, SweepMode::Synchronous, sweeps, residual, before);
         self.frame.phase = Phase::Improve;
@@ -454,10 +478,16 @@ impl<P: Clone> Lecture<P> {
             Some(mode) if vi.sweeps() > 0 || vi.mid_sweep() => {
                 let done_this_sweep = state < vi.cursor();
                 // Start and end of the sweep in which `state` was last backed up.
-                let (start, end) = if done_this_sweep { (vi.previous(), vi.utility()) } else { (vi.last_start(), vi.previous()) };
+                let (start, end) = if done_this_sweep {
+                    (vi.previous(), vi.utility())
+                } else {
+                    (vi.last_start(), vi.previous())
+                };
                 match mode {
                     SweepMode::Synchronous => start.to_vec(),
-                    SweepMode::InPlace => (0..start.len()).map(|s| if s < state { end[s] } else { start[s] }).collect(),
+                    SweepMode::InPlace => (0..start.len())
+                        .map(|s| if s < state { end[s] } else { start[s] })
+                        .collect(),
                 }
             }
             _ => vi.utility().to_vec(),

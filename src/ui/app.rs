@@ -1,16 +1,31 @@
 //! The app state: a `Reducible` with an [`Action`] enum, the only place the
-//! state changes. Every parameter change re-solves the layout to
-//! convergence (warm-started from the last converged utilities, which value
-//! iteration allows: it converges from any start).
+//! state changes.
+//!
+//! Two ways of looking at a layout:
+//! - **Solve instantly** ([`Mode::Live`]): every parameter change re-solves to
+//!   convergence (warm-started from the last converged utilities, which value
+//!   iteration allows: it converges from any start) — the lecturer drags γ and
+//!   the values move.
+//! - **Step** ([`Mode::Step`]): a [`Lecture`] walks through value iteration,
+//!   policy evaluation, policy iteration or prioritized sweeping one sweep or
+//!   one state at a time. Changing a parameter keeps the current utilities
+//!   and continues from them; `Reset` starts over from U = 0.
 
 use crate::gridworld::{presets, GridModel, Gridworld, NoiseModel, Params, RewardConvention};
-use crate::solve::{self, Convergence, Greedy, Stopping, SweepMode, ValueIteration};
+use crate::mdp::Model;
+use crate::solve::lecture::{Algorithm, Lecture, Phase, StepEvent};
+use crate::solve::{self, Convergence, Greedy, Policy, Stopping, SweepMode, ValueIteration};
+use crate::ui::format::CoordStyle;
+use std::cell::RefCell;
 use std::rc::Rc;
 use yew::prelude::*;
 
 /// At most this many single-state backups per re-solve, so a slider move on
 /// a layout that does not converge (γ = 1 with a trap) stays responsive.
 pub const BACKUP_BUDGET: usize = 4_000_000;
+/// Run speeds, sweeps per second.
+pub const MIN_SPEED: f64 = 1.0;
+pub const MAX_SPEED: f64 = 60.0;
 
 /// The solved view of the current layout.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,9 +44,80 @@ pub struct Notice {
     pub error: bool,
 }
 
+/// The stepping algorithms offered in the UI.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepChoice {
+    ValueIteration,
+    ValueIterationInPlace,
+    EvaluateOptimal,
+    EvaluateRandom,
+    EvaluateCustom,
+    PolicyIteration,
+    PrioritizedSweeping,
+}
+
+impl StepChoice {
+    pub const ALL: [StepChoice; 7] = [
+        StepChoice::ValueIteration,
+        StepChoice::ValueIterationInPlace,
+        StepChoice::PolicyIteration,
+        StepChoice::EvaluateOptimal,
+        StepChoice::EvaluateRandom,
+        StepChoice::EvaluateCustom,
+        StepChoice::PrioritizedSweeping,
+    ];
+    pub fn id(self) -> &'static str {
+        match self {
+            StepChoice::ValueIteration => "value-iteration",
+            StepChoice::ValueIterationInPlace => "value-iteration-in-place",
+            StepChoice::EvaluateOptimal => "evaluate-optimal",
+            StepChoice::EvaluateRandom => "evaluate-random",
+            StepChoice::EvaluateCustom => "evaluate-custom",
+            StepChoice::PolicyIteration => "policy-iteration",
+            StepChoice::PrioritizedSweeping => "prioritized-sweeping",
+        }
+    }
+    pub fn label(self) -> &'static str {
+        match self {
+            StepChoice::ValueIteration => "Value iteration (synchronous)",
+            StepChoice::ValueIterationInPlace => "Value iteration (in place)",
+            StepChoice::EvaluateOptimal => "Policy evaluation: the greedy policy of U*",
+            StepChoice::EvaluateRandom => "Policy evaluation: uniform random policy",
+            StepChoice::EvaluateCustom => "Policy evaluation: my arrows (click a cell)",
+            StepChoice::PolicyIteration => "Policy iteration",
+            StepChoice::PrioritizedSweeping => "Prioritized sweeping",
+        }
+    }
+    pub fn parse(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.id() == id)
+    }
+    pub fn is_evaluation(self) -> bool {
+        matches!(
+            self,
+            StepChoice::EvaluateOptimal | StepChoice::EvaluateRandom | StepChoice::EvaluateCustom
+        )
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Live,
+    Step(StepChoice),
+}
+
+/// What the grid shows right now.
 #[derive(Debug, Clone, PartialEq)]
+pub struct Display {
+    pub utility: Rc<Vec<f64>>,
+    /// Arrows: the greedy ties (value iteration, live) or π (evaluation, PI).
+    pub greedy: Rc<Greedy>,
+    /// Q(s, a) per cell for the Q-values view (None for walls and terminals).
+    pub q: Rc<Vec<Option<[f64; 4]>>>,
+}
+
+#[derive(Debug, Clone)]
 pub struct AppState {
-    /// The preset the layout came from (empty once edited or imported).
+    /// The preset the layout came from (empty for a layout from a link).
     pub preset: String,
     pub grid: Rc<Gridworld>,
     pub model: Rc<GridModel>,
@@ -39,8 +125,51 @@ pub struct AppState {
     /// Decimal places of the values printed in the cells.
     pub decimals: usize,
     pub notice: Option<Notice>,
-    /// Time the last solve took (ms), for the speed budgets.
+    /// Time the last live solve took (ms), for the speed budgets.
     pub solve_ms: f64,
+    pub mode: Mode,
+    /// The stepper (shared and mutated only in `reduce`; `version` marks changes).
+    pub lecture: Rc<RefCell<Lecture<Params>>>,
+    pub version: u64,
+    pub running: bool,
+    /// Sweeps per second while running.
+    pub speed: f64,
+    /// The history slider's position: `None` shows the live values.
+    pub history_view: Option<usize>,
+    pub selected: Option<usize>,
+    pub hover: Option<usize>,
+    pub show_q: bool,
+    pub show_equation: bool,
+    pub coords: CoordStyle,
+    pub presenter: bool,
+    pub help_open: bool,
+    /// What the last step did, in words.
+    pub last_event: String,
+    pub display: Display,
+}
+
+impl PartialEq for AppState {
+    fn eq(&self, other: &Self) -> bool {
+        self.version == other.version
+            && Rc::ptr_eq(&self.lecture, &other.lecture)
+            && self.preset == other.preset
+            && self.grid == other.grid
+            && self.solved == other.solved
+            && self.decimals == other.decimals
+            && self.notice == other.notice
+            && self.mode == other.mode
+            && self.running == other.running
+            && self.speed == other.speed
+            && self.history_view == other.history_view
+            && self.selected == other.selected
+            && self.hover == other.hover
+            && self.show_q == other.show_q
+            && self.show_equation == other.show_equation
+            && self.coords == other.coords
+            && self.presenter == other.presenter
+            && self.help_open == other.help_open
+            && self.display == other.display
+    }
 }
 
 /// Everything a user can do.
@@ -55,6 +184,44 @@ pub enum Action {
     SetDecimals(usize),
     /// A typed entry that did not parse: show why, change nothing.
     Invalid(String),
+    SetMode(Mode),
+    Step,
+    StepState,
+    Back,
+    Reset,
+    ToggleRun,
+    /// One tick of the run timer.
+    Tick,
+    SetSpeed(f64),
+    Evaluate,
+    Improve,
+    ScrubHistory(Option<usize>),
+    /// A cell was clicked or chosen with the keyboard.
+    ClickCell(usize),
+    Select(Option<usize>),
+    /// Moves the selection by (Δrow, Δcol) (arrow keys).
+    MoveSelection(isize, isize),
+    Hover(Option<usize>),
+    ToggleQ,
+    ToggleEquation,
+    SetCoords(CoordStyle),
+    TogglePresenter,
+    ToggleHelp,
+    CloseOverlays,
+}
+
+fn lecture_for(model: &GridModel, solved: &Solved, choice: StepChoice) -> Lecture<Params> {
+    let algorithm = match choice {
+        StepChoice::ValueIteration => Algorithm::ValueIteration(SweepMode::Synchronous),
+        StepChoice::ValueIterationInPlace => Algorithm::ValueIteration(SweepMode::InPlace),
+        StepChoice::EvaluateOptimal | StepChoice::EvaluateCustom => {
+            Algorithm::PolicyEvaluation(Policy::Deterministic(solved.greedy.action.clone()))
+        }
+        StepChoice::EvaluateRandom => Algorithm::PolicyEvaluation(Policy::UniformRandom),
+        StepChoice::PolicyIteration => Algorithm::PolicyIteration,
+        StepChoice::PrioritizedSweeping => Algorithm::PrioritizedSweeping,
+    };
+    Lecture::new(model, algorithm)
 }
 
 impl AppState {
@@ -70,7 +237,7 @@ impl AppState {
             return Self::new();
         }
         match crate::share::decode(fragment) {
-            Ok(grid) => Self::from_grid(String::new(), grid, None),
+            Ok(grid) => Self::from_grid(String::new(), grid),
             Err(e) => {
                 let mut state = Self::new();
                 state.notice = Some(Notice {
@@ -84,22 +251,25 @@ impl AppState {
 
     /// The initial state: from the page's URL fragment if it has one.
     pub fn initial() -> Self {
-        let hash = web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default();
+        let hash = web_sys::window()
+            .and_then(|w| w.location().hash().ok())
+            .unwrap_or_default();
         Self::from_fragment(&hash)
     }
 
     fn from_preset(id: &str) -> Self {
         let preset = presets::find(id).unwrap_or(&presets::PRESETS[0]);
-        Self::from_grid(preset.id.to_string(), preset.layout(), None)
+        Self::from_grid(preset.id.to_string(), preset.layout())
     }
 
-    fn from_grid(preset: String, grid: Gridworld, warm: Option<&[f64]>) -> Self {
+    fn from_grid(preset: String, grid: Gridworld) -> Self {
         let t0 = crate::ui::now_ms();
         let model = grid.model();
-        let solved = solve_view(&model, warm);
+        let solved = solve_view(&model, None);
         let solve_ms = crate::ui::now_ms() - t0;
         let notice = convergence_notice(&solved);
-        AppState {
+        let lecture = lecture_for(&model, &solved, StepChoice::ValueIteration);
+        let mut state = AppState {
             preset,
             grid: Rc::new(grid),
             model: Rc::new(model),
@@ -107,16 +277,54 @@ impl AppState {
             decimals: 2,
             notice,
             solve_ms,
-        }
+            mode: Mode::Live,
+            lecture: Rc::new(RefCell::new(lecture)),
+            version: 0,
+            running: false,
+            speed: 5.0,
+            history_view: None,
+            selected: None,
+            hover: None,
+            show_q: false,
+            show_equation: false,
+            coords: CoordStyle::AimaXy,
+            presenter: false,
+            help_open: false,
+            last_event: String::new(),
+            display: Display {
+                utility: Rc::new(Vec::new()),
+                greedy: Rc::new(Greedy {
+                    action: Vec::new(),
+                    ties: Vec::new(),
+                }),
+                q: Rc::new(Vec::new()),
+            },
+        };
+        state.refresh_display();
+        state
     }
 
+    /// Applies new parameters: re-solves the live view; in step mode the
+    /// lecture keeps its utilities and continues with the new model.
     fn with_params(&self, params: Params) -> Self {
         match self.grid.with_params(params) {
             Ok(grid) => {
-                let warm = (self.solved.convergence == Convergence::Converged && grid.cells() == self.grid.cells())
-                    .then(|| self.solved.utility.as_slice());
-                let mut next = Self::from_grid(self.preset.clone(), grid, warm);
-                next.decimals = self.decimals;
+                let t0 = crate::ui::now_ms();
+                let model = grid.model();
+                let warm = (self.solved.convergence == Convergence::Converged).then(|| self.solved.utility.as_slice());
+                let solved = solve_view(&model, warm);
+                let mut next = self.clone();
+                next.solve_ms = crate::ui::now_ms() - t0;
+                next.notice = if self.mode == Mode::Live {
+                    convergence_notice(&solved)
+                } else {
+                    None
+                };
+                next.grid = Rc::new(grid);
+                next.model = Rc::new(model);
+                next.solved = solved;
+                next.lecture.borrow_mut().unconverge();
+                next.version += 1;
                 next
             }
             Err(e) => {
@@ -129,6 +337,147 @@ impl AppState {
             }
         }
     }
+
+    /// The lecture's log as shown by the history slider.
+    pub fn history_len(&self) -> usize {
+        self.lecture.borrow().log().len()
+    }
+
+    /// Recomputes what the grid shows.
+    fn refresh_display(&mut self) {
+        let model = &*self.model;
+        let (utility, greedy): (Rc<Vec<f64>>, Rc<Greedy>) = match self.mode {
+            Mode::Live => (self.solved.utility.clone(), self.solved.greedy.clone()),
+            Mode::Step(choice) => {
+                let lecture = self.lecture.borrow();
+                let u: Vec<f64> = match self.history_view {
+                    Some(i) if i < lecture.log().len() => lecture.log()[i].utility.clone(),
+                    _ => lecture.utility().to_vec(),
+                };
+                let greedy = if choice.is_evaluation() && choice != StepChoice::EvaluateRandom
+                    || choice == StepChoice::PolicyIteration
+                {
+                    let action = lecture.policy().to_vec();
+                    let ties = action.iter().map(|a| a.map(|a| vec![a]).unwrap_or_default()).collect();
+                    Greedy { action, ties }
+                } else {
+                    solve::greedy(model, &u)
+                };
+                (Rc::new(u), Rc::new(greedy))
+            }
+        };
+        let q = (0..model.num_states())
+            .map(|s| model.is_open(s).then(|| model.q_all(s, &utility)))
+            .collect();
+        self.display = Display {
+            utility,
+            greedy,
+            q: Rc::new(q),
+        };
+    }
+
+    fn step_mode(&self) -> Option<StepChoice> {
+        match self.mode {
+            Mode::Step(c) => Some(c),
+            Mode::Live => None,
+        }
+    }
+
+    /// Runs one stepping action on the lecture and describes it.
+    fn apply_step(&mut self, action: &Action) {
+        let model = self.model.clone();
+        let params = *self.grid.params();
+        self.history_view = None;
+        if *action == Action::Back {
+            let undone = self.lecture.borrow_mut().back();
+            self.last_event = if undone {
+                "Undid the last step."
+            } else {
+                "Back at the start (U = 0)."
+            }
+            .into();
+            self.version += 1;
+            return;
+        }
+        let result = {
+            let mut lecture = self.lecture.borrow_mut();
+            match action {
+                Action::Evaluate => lecture.evaluate(&*model, &params),
+                Action::Improve => Ok(lecture.improve(&*model, &params)),
+                Action::StepState => Ok(lecture.step_state(&*model, &params)),
+                _ => lecture.step(&*model, &params),
+            }
+        };
+        let lecture = self.lecture.borrow();
+        self.last_event = match (action, result) {
+            (_, Err(e)) => {
+                self.running = false;
+                format!("Cannot step: {e}")
+            }
+            (
+                _,
+                Ok(StepEvent::State {
+                    state,
+                    old,
+                    new,
+                    sweep_done,
+                }),
+            ) => {
+                let (r, c) = self.grid.position(state);
+                let at = self.coords.format(&self.grid, r, c);
+                format!(
+                    "Backed up U{at}: {} → {}{}",
+                    crate::report::fmt_value(old, 4),
+                    crate::report::fmt_value(new, 4),
+                    if sweep_done { " (sweep complete)" } else { "" }
+                )
+            }
+            (_, Ok(StepEvent::Sweep { residual })) => {
+                format!("Sweep {} done, max |ΔU| = {residual:.4}", lecture.sweeps())
+            }
+            (_, Ok(StepEvent::Evaluated)) => "Evaluated the policy: U = U^π (exact solve)".into(),
+            (_, Ok(StepEvent::Improved { changed })) => {
+                if changed.is_empty() {
+                    "Improved: no action changed — the policy is optimal.".into()
+                } else {
+                    format!("Improved: {} state(s) changed action (highlighted).", changed.len())
+                }
+            }
+            (_, Ok(StepEvent::Converged)) => "Converged: nothing left to do.".into(),
+        };
+        if lecture.is_converged() && matches!(action, Action::Tick) {
+            self.running = false;
+        }
+        drop(lecture);
+        self.version += 1;
+    }
+
+    /// The status line of the stepping view, e.g. "Value iteration — sweep 7, max |ΔU| = 0.0132".
+    pub fn step_status(&self) -> String {
+        let lecture = self.lecture.borrow();
+        let name = self.step_mode().map(|c| c.label()).unwrap_or("Solve instantly");
+        let residual = lecture.residual();
+        let mut s = format!("{name} — sweep {}", lecture.sweeps());
+        if residual.is_finite() {
+            s.push_str(&format!(", max |ΔU| = {residual:.4}"));
+        }
+        if lecture.mid_sweep() {
+            s.push_str(" (mid-sweep)");
+        }
+        if self.step_mode() == Some(StepChoice::PolicyIteration) {
+            s.push_str(match lecture.phase() {
+                Phase::Evaluate => ", next: evaluate",
+                Phase::Improve => ", next: improve",
+            });
+        }
+        if lecture.is_converged() {
+            s.push_str(" — converged");
+        }
+        if let Some(i) = self.history_view {
+            s.push_str(&format!(" — showing recorded sweep {}", i + 1));
+        }
+        s
+    }
 }
 
 impl Default for AppState {
@@ -139,7 +488,6 @@ impl Default for AppState {
 
 /// Value iteration to convergence within [`BACKUP_BUDGET`].
 pub fn solve_view(model: &GridModel, warm: Option<&[f64]>) -> Solved {
-    use crate::mdp::Model;
     let states = model.num_states().max(1);
     let stopping = Stopping {
         tolerance: solve::DEFAULT_TOLERANCE,
@@ -185,17 +533,30 @@ impl Reducible for AppState {
 
     fn reduce(self: Rc<Self>, action: Action) -> Rc<Self> {
         let p = *self.grid.params();
-        let next = match action {
+        let mut next = match action {
             Action::SelectPreset(id) => {
                 let mut next = AppState::from_preset(&id);
                 next.decimals = self.decimals;
+                next.show_q = self.show_q;
+                next.show_equation = self.show_equation;
+                next.coords = self.coords;
+                next.presenter = self.presenter;
+                next.speed = self.speed;
+                if let Mode::Step(choice) = self.mode {
+                    next.mode = self.mode;
+                    next.lecture = Rc::new(RefCell::new(lecture_for(&next.model, &next.solved, choice)));
+                }
                 next
             }
             Action::SetDiscount(discount) => self.with_params(Params { discount, ..p }),
             Action::SetNoise(noise) => self.with_params(Params { noise, ..p }),
             Action::SetNoiseModel(noise_model) => {
                 // Keep the noise inside the new model's range.
-                let probe = self.grid.with_params(Params { noise: 0.0, noise_model, ..p });
+                let probe = self.grid.with_params(Params {
+                    noise: 0.0,
+                    noise_model,
+                    ..p
+                });
                 let max = probe.map(|g| g.max_noise()).unwrap_or(1.0);
                 self.with_params(Params {
                     noise_model,
@@ -213,7 +574,123 @@ impl Reducible for AppState {
                 notice: Some(Notice { text, error: true }),
                 ..(*self).clone()
             },
+            Action::SetMode(mode) => {
+                let mut next = (*self).clone();
+                next.mode = mode;
+                next.running = false;
+                next.history_view = None;
+                next.last_event.clear();
+                next.notice = if mode == Mode::Live {
+                    convergence_notice(&self.solved)
+                } else {
+                    None
+                };
+                if let Mode::Step(choice) = mode {
+                    next.lecture = Rc::new(RefCell::new(lecture_for(&self.model, &self.solved, choice)));
+                }
+                next.version += 1;
+                next
+            }
+            Action::Reset => {
+                let mut next = (*self).clone();
+                let choice = self.step_mode().unwrap_or(StepChoice::ValueIteration);
+                let keep_policy = choice == StepChoice::EvaluateCustom;
+                let lecture = if keep_policy {
+                    let policy = self.lecture.borrow().policy().to_vec();
+                    Lecture::new(&*self.model, Algorithm::PolicyEvaluation(Policy::Deterministic(policy)))
+                } else {
+                    lecture_for(&self.model, &self.solved, choice)
+                };
+                next.lecture = Rc::new(RefCell::new(lecture));
+                next.running = false;
+                next.history_view = None;
+                next.last_event = "Reset to U = 0.".into();
+                next.version += 1;
+                next
+            }
+            Action::Step | Action::StepState | Action::Back | Action::Evaluate | Action::Improve | Action::Tick => {
+                if self.step_mode().is_none() {
+                    return self;
+                }
+                if action == Action::Tick && !self.running {
+                    return self;
+                }
+                let mut next = (*self).clone();
+                next.apply_step(&action);
+                next
+            }
+            Action::ToggleRun => {
+                if self.step_mode().is_none() {
+                    return self;
+                }
+                let mut next = (*self).clone();
+                next.running = !self.running && !self.lecture.borrow().is_converged();
+                next.history_view = None;
+                next
+            }
+            Action::SetSpeed(speed) => AppState {
+                speed: speed.clamp(MIN_SPEED, MAX_SPEED),
+                ..(*self).clone()
+            },
+            Action::ScrubHistory(view) => AppState {
+                history_view: view.filter(|&i| i + 1 < self.history_len()),
+                running: false,
+                ..(*self).clone()
+            },
+            Action::ClickCell(i) => {
+                let mut next = (*self).clone();
+                if self.step_mode() == Some(StepChoice::EvaluateCustom) && self.model.is_open(i) {
+                    let current = self.lecture.borrow().policy()[i].unwrap_or(0);
+                    next.lecture.borrow_mut().set_action(i, (current + 1) % 4);
+                    next.version += 1;
+                }
+                next.selected = Some(i);
+                next
+            }
+            Action::Select(selected) => AppState {
+                selected,
+                ..(*self).clone()
+            },
+            Action::MoveSelection(dr, dc) => {
+                let g = &self.grid;
+                let (r, c) = self.selected.map(|i| g.position(i)).unwrap_or((g.rows() - 1, 0));
+                let r = (r as isize + dr).clamp(0, g.rows() as isize - 1) as usize;
+                let c = (c as isize + dc).clamp(0, g.cols() as isize - 1) as usize;
+                AppState {
+                    selected: Some(g.index(r, c)),
+                    ..(*self).clone()
+                }
+            }
+            Action::Hover(hover) => AppState {
+                hover,
+                ..(*self).clone()
+            },
+            Action::ToggleQ => AppState {
+                show_q: !self.show_q,
+                ..(*self).clone()
+            },
+            Action::ToggleEquation => AppState {
+                show_equation: !self.show_equation,
+                ..(*self).clone()
+            },
+            Action::SetCoords(coords) => AppState {
+                coords,
+                ..(*self).clone()
+            },
+            Action::TogglePresenter => AppState {
+                presenter: !self.presenter,
+                ..(*self).clone()
+            },
+            Action::ToggleHelp => AppState {
+                help_open: !self.help_open,
+                ..(*self).clone()
+            },
+            Action::CloseOverlays => AppState {
+                help_open: false,
+                ..(*self).clone()
+            },
         };
+        next.refresh_display();
         Rc::new(next)
     }
 }

@@ -1,66 +1,281 @@
 //! The web UI (wasm32 only): a thin yew layer over the core.
 //!
 //! [`app`] holds the state (`Reducible` + `Action`), [`components`] one
-//! component per file, [`palette`] the colour scale.
+//! component per file, [`draw`] the pure canvas drawing functions,
+//! [`palette`] the colour scale, [`format`] the coordinate conventions.
 
 pub mod app;
 pub mod components;
 pub mod draw;
+pub mod format;
 pub mod palette;
 
-use app::{Action, AppState};
-use components::{controls::Controls, grid_view::GridView, legend::Legend};
+use crate::mdp::Model;
+use crate::solve::{self, lecture::Algorithm, Policy, Stopping};
+use app::{Action, AppState, Mode, StepChoice};
+use components::explain_panel::{Combine, ExplainPanel};
+use components::{
+    chart::Charts, controls::Controls, grid_view::GridView, help::Help, legend::Legend, stepper::Stepper,
+};
+use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
+
+/// The key's action, unless focus is in a text field (where keys type).
+fn shortcut(e: &KeyboardEvent) -> Option<Action> {
+    if e.ctrl_key() || e.meta_key() || e.alt_key() {
+        return None;
+    }
+    let typing = e
+        .target()
+        .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+        .map(|el| {
+            let tag = el.tag_name().to_ascii_lowercase();
+            let kind = el.get_attribute("type").unwrap_or_default();
+            tag == "textarea"
+                || tag == "select"
+                || (tag == "input" && !matches!(kind.as_str(), "range" | "checkbox" | "button"))
+        })
+        .unwrap_or(false);
+    if typing {
+        return None;
+    }
+    Some(match e.key().as_str() {
+        " " if e.shift_key() => Action::StepState,
+        " " => Action::Step,
+        "." => Action::StepState,
+        "Backspace" => Action::Back,
+        "Enter" => Action::ToggleRun,
+        "r" | "R" => Action::Reset,
+        "e" | "E" => Action::Evaluate,
+        "i" | "I" => Action::Improve,
+        "q" | "Q" => Action::ToggleQ,
+        "f" | "F" => Action::TogglePresenter,
+        "?" => Action::ToggleHelp,
+        "Escape" => Action::CloseOverlays,
+        "ArrowUp" => Action::MoveSelection(-1, 0),
+        "ArrowDown" => Action::MoveSelection(1, 0),
+        "ArrowLeft" => Action::MoveSelection(0, -1),
+        "ArrowRight" => Action::MoveSelection(0, 1),
+        _ => return None,
+    })
+}
 
 #[component]
 pub fn App() -> Html {
     let state = use_reducer(AppState::initial);
     let on_action = {
-        let state = state.clone();
-        Callback::from(move |a: Action| state.dispatch(a))
+        let dispatcher = state.dispatcher();
+        Callback::from(move |a: Action| dispatcher.dispatch(a))
     };
+    // Keyboard shortcuts, on the whole document.
+    {
+        let dispatcher = state.dispatcher();
+        use_effect_with((), move |_| {
+            let listener = Closure::<dyn Fn(KeyboardEvent)>::new(move |e: KeyboardEvent| {
+                if let Some(action) = shortcut(&e) {
+                    e.prevent_default();
+                    dispatcher.dispatch(action);
+                }
+            });
+            let document = web_sys::window().and_then(|w| w.document());
+            if let Some(d) = &document {
+                let _ = d.add_event_listener_with_callback("keydown", listener.as_ref().unchecked_ref());
+            }
+            move || {
+                if let Some(d) = document {
+                    let _ = d.remove_event_listener_with_callback("keydown", listener.as_ref().unchecked_ref());
+                }
+            }
+        });
+    }
+    // Run: one step per tick at the speed slider's rate.
+    {
+        let dispatcher = state.dispatcher();
+        use_effect_with((state.running, state.speed), move |&(running, speed)| {
+            let window = web_sys::window();
+            let mut handle = None;
+            let tick = Closure::<dyn Fn()>::new(move || dispatcher.dispatch(Action::Tick));
+            if running {
+                if let Some(w) = &window {
+                    let ms = (1000.0 / speed).round() as i32;
+                    handle = w
+                        .set_interval_with_callback_and_timeout_and_arguments_0(tick.as_ref().unchecked_ref(), ms)
+                        .ok();
+                }
+            }
+            move || {
+                if let (Some(w), Some(h)) = (window, handle) {
+                    w.clear_interval_with_handle(h);
+                }
+                drop(tick);
+            }
+        });
+    }
+
     let g = &state.grid;
-    let scale = palette::scale((0..g.cells().len()).filter(|&i| !g.cells()[i].is_wall()).map(|i| state.solved.utility[i]));
-    let status = match state.solved.convergence {
-        crate::solve::Convergence::Converged => format!(
+    let model = &*state.model;
+    let display = &state.display;
+    let scale = palette::scale(
+        (0..g.cells().len())
+            .filter(|&i| !g.cells()[i].is_wall())
+            .map(|i| display.utility[i]),
+    );
+    let step_choice = match state.mode {
+        Mode::Step(c) => Some(c),
+        Mode::Live => None,
+    };
+    let lecture = state.lecture.borrow();
+    let live_status = match state.solved.convergence {
+        solve::Convergence::Converged => format!(
             "Value iteration converged after {} sweeps (max |ΔU| = {:.1e})",
             state.solved.sweeps, state.solved.residual
         ),
-        _ => format!("Value iteration stopped after {} sweeps without converging", state.solved.sweeps),
+        _ => format!(
+            "Value iteration stopped after {} sweeps without converging",
+            state.solved.sweeps
+        ),
     };
+    // Highlights: the state just backed up and its possible successors.
+    let current = step_choice
+        .and(lecture.last_state())
+        .filter(|_| state.history_view.is_none());
+    let successors: Vec<usize> = current
+        .map(|s| {
+            let mut next = Vec::new();
+            if !model.is_terminal(s) {
+                for a in 0..4 {
+                    model.for_each_outcome(s, a, &mut |o| {
+                        if o.next != s && !next.contains(&o.next) {
+                            next.push(o.next)
+                        }
+                    });
+                }
+            }
+            next
+        })
+        .unwrap_or_default();
+    let changed: Vec<usize> = if step_choice == Some(StepChoice::PolicyIteration) {
+        lecture.changed().to_vec()
+    } else {
+        Vec::new()
+    };
+    // The explain panel for the selected cell.
+    let explain = state.selected.filter(|&s| !g.cells()[s].is_wall()).map(|s| {
+        let (record, context) = match step_choice {
+            None => (
+                solve::record(model, s, &state.solved.utility),
+                "at convergence".to_string(),
+            ),
+            Some(_) => {
+                let rec = lecture.explain(model, s);
+                let context = if lecture.sweeps() == 0 && !lecture.mid_sweep() {
+                    "before the first sweep: every U is 0".to_string()
+                } else if matches!(
+                    lecture.algorithm(),
+                    Algorithm::PolicyIteration | Algorithm::PrioritizedSweeping
+                ) {
+                    format!("against the current values (sweep {})", lecture.sweeps())
+                } else {
+                    let k = if s < lecture.next_state(model).unwrap_or(0) && lecture.mid_sweep() {
+                        lecture.sweeps() + 1
+                    } else {
+                        lecture.sweeps()
+                    };
+                    format!(
+                        "its update in sweep {k}, from the values of sweep {}",
+                        k.saturating_sub(1)
+                    )
+                };
+                (rec, context)
+            }
+        };
+        let combine = match lecture.algorithm() {
+            _ if step_choice.is_none() => Combine::Max,
+            Algorithm::PolicyEvaluation(Policy::UniformRandom) => Combine::Average,
+            Algorithm::PolicyEvaluation(_) | Algorithm::PolicyIteration => {
+                Combine::Policy(lecture.policy()[s].unwrap_or(0))
+            }
+            _ => Combine::Max,
+        };
+        (Rc::new(record), combine, context)
+    });
+    let residuals: Vec<f64> = lecture.log().iter().map(|e| e.residual).collect();
+    let threshold = Some(Stopping::default().threshold(g.params().discount)).filter(|t| t.is_finite());
+    let cell_series = state.selected.filter(|&s| !g.cells()[s].is_wall()).map(|s| {
+        let (r, c) = g.position(s);
+        let mut values = vec![0.0];
+        values.extend(lecture.log().iter().map(|e| e.utility[s]));
+        (
+            AttrValue::from(format!("U{} over the sweeps", state.coords.format(g, r, c))),
+            Rc::new(values),
+        )
+    });
+    let status = state.step_status();
+    let history_len = lecture.log().len();
+    drop(lecture);
+    let on_select = on_action.reform(Action::ClickCell);
+    let on_hover = on_action.reform(Action::Hover);
     html! {
-        <div class="app">
+        <div class={classes!("app", state.presenter.then_some("presenter"))}>
             <header class="top">
                 <h1>{"RL Lab"}</h1>
                 <p class="subtitle">{g.name().to_string()}</p>
+                if step_choice.is_some() { <p class="mode-line">{status.clone()}</p> }
             </header>
             <main class="layout">
                 <section class="board" aria-label="Gridworld">
                     if let Some(n) = &state.notice {
                         <div class={classes!("notice", n.error.then_some("error"))} role="alert">{n.text.clone()}</div>
                     }
-                    <GridView grid={state.grid.clone()} utility={state.solved.utility.clone()}
-                        greedy={state.solved.greedy.clone()} decimals={state.decimals} />
+                    <GridView grid={state.grid.clone()} utility={display.utility.clone()}
+                        greedy={display.greedy.clone()} decimals={state.decimals}
+                        current={current} successors={Rc::new(successors)} selected={state.selected}
+                        hover={state.hover} changed={Rc::new(changed)}
+                        q={state.show_q.then(|| display.q.clone())} on_select={on_select} />
                     <Legend scale={scale} decimals={state.decimals} />
-                    <p class="status" role="status" data-solve-ms={format!("{:.2}", state.solve_ms)}>{status}</p>
+                    <p class="status" role="status" data-solve-ms={format!("{:.2}", state.solve_ms)}>{live_status}</p>
+                    <div class="below">
+                        if let Some((record, combine, context)) = explain {
+                            <ExplainPanel grid={state.grid.clone()} record={record} combine={combine}
+                                coords={state.coords} show_equation={state.show_equation} context={context} on_hover={on_hover} />
+                        } else {
+                            <p class="hint">{"Click a cell (or use the arrow keys) to see its update written out."}</p>
+                        }
+                        if step_choice.is_some() {
+                            <Charts residuals={Rc::new(residuals)} threshold={threshold} cell={cell_series} />
+                        }
+                    </div>
                 </section>
-                <Controls preset={state.preset.clone()} params={*g.params()} max_noise={g.max_noise()}
-                    decimals={state.decimals} on_action={on_action} />
+                <aside class="side">
+                    <Controls preset={state.preset.clone()} params={*g.params()} max_noise={g.max_noise()}
+                        decimals={state.decimals} on_action={on_action.clone()} />
+                    <Stepper mode={state.mode} status={status} last_event={state.last_event.clone()}
+                        running={state.running} speed={state.speed} history_len={history_len}
+                        history_view={state.history_view} show_q={state.show_q} show_equation={state.show_equation}
+                        coords={state.coords} presenter={state.presenter} on_action={on_action.clone()} />
+                </aside>
             </main>
+            if state.help_open { <Help on_action={on_action} /> }
         </div>
     }
 }
 
 /// Milliseconds since the page loaded (`performance.now()`), 0 if unavailable.
 pub fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map(|p| p.now()).unwrap_or(0.0)
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map(|p| p.now())
+        .unwrap_or(0.0)
 }
 
 /// Shows a banner with the error at the top of the page; the page never goes
 /// blank on a panic.
 pub fn show_error_banner(message: &str) {
-    let Some(document) = web_sys::window().and_then(|w| w.document()) else { return };
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
     let banner = match document.get_element_by_id("fatal-error") {
         Some(el) => el,
         None => {

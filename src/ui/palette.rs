@@ -29,7 +29,11 @@ pub fn fill(value: f64, scale: f64) -> String {
     // A square root so small values already show their sign.
     let k = t.abs().sqrt();
     let mix = |a: u8, b: u8| (a as f64 + (b as f64 - a as f64) * k).round() as u8;
-    let (r, g, b) = (mix(NEUTRAL.0, target.0), mix(NEUTRAL.1, target.1), mix(NEUTRAL.2, target.2));
+    let (r, g, b) = (
+        mix(NEUTRAL.0, target.0),
+        mix(NEUTRAL.1, target.1),
+        mix(NEUTRAL.2, target.2),
+    );
     format!("rgb({r}, {g}, {b})")
 }
 

@@ -145,7 +145,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
             <ParamSlider id="living-reward" label="Living reward" min={-100.0} max={100.0} step={1.0}
                 position={living_to_slider(p.living_reward)} value={p.living_reward} cubic=true
                 on_value={act.reform(Action::SetLivingReward)} on_invalid={invalid} />
-            <div class="param">
+            <div class="param secondary">
                 <label for="noise-model">{"Noise model"}</label>
                 <select id="noise-model" onchange={on_noise_model}>
                     { for NoiseModel::ALL.iter().map(|m| html! {
@@ -153,7 +153,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
                     }) }
                 </select>
             </div>
-            <div class="param">
+            <div class="param secondary">
                 <label for="convention">{"Reward convention"}</label>
                 <select id="convention" onchange={on_convention}>
                     { for RewardConvention::ALL.iter().map(|c| html! {
@@ -161,7 +161,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
                     }) }
                 </select>
             </div>
-            <div class="param">
+            <div class="param secondary">
                 <label for="decimals">{"Decimals"}</label>
                 <select id="decimals" onchange={on_decimals}>
                     { for (0..=4usize).map(|d| html! {

@@ -32,6 +32,15 @@ pub struct GridViewProps {
     /// The selected cell.
     #[prop_or_default]
     pub selected: Option<usize>,
+    /// A successor hovered in the explain panel.
+    #[prop_or_default]
+    pub hover: Option<usize>,
+    /// States whose action changed in the last policy improvement.
+    #[prop_or_default]
+    pub changed: Rc<Vec<usize>>,
+    /// Q(s, a) per cell: shown as triangles when given.
+    #[prop_or_default]
+    pub q: Option<Rc<Vec<Option<[f64; 4]>>>>,
     /// A cell was clicked or chosen with the keyboard.
     #[prop_or_default]
     pub on_select: Callback<usize>,
@@ -92,29 +101,38 @@ pub fn GridView(props: &GridViewProps) -> Html {
             props.current,
             props.successors.clone(),
             props.selected,
+            props.hover,
+            props.changed.clone(),
+            props.q.clone(),
             *size_tick,
         );
-        use_effect_with(deps, move |(grid, utility, greedy, decimals, current, successors, selected, _)| {
-            let t0 = crate::ui::now_ms();
-            if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
-                let pic = GridPicture {
-                    grid,
-                    utility,
-                    ties: &greedy.ties,
-                    decimals: *decimals,
-                    current: *current,
-                    successors,
-                    selected: *selected,
-                };
-                if let Err(e) = draw_grid(&el, &pic) {
-                    web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
+        use_effect_with(
+            deps,
+            move |(grid, utility, greedy, decimals, current, successors, selected, hover, changed, q, _)| {
+                let t0 = crate::ui::now_ms();
+                if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
+                    let pic = GridPicture {
+                        grid,
+                        utility,
+                        ties: &greedy.ties,
+                        decimals: *decimals,
+                        current: *current,
+                        successors,
+                        selected: *selected,
+                        hover: *hover,
+                        changed,
+                        q: q.as_ref().map(|q| q.as_slice()),
+                    };
+                    if let Err(e) = draw_grid(&el, &pic) {
+                        web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
+                    }
+                    let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
                 }
-                let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
-            }
-            if let Some(root) = overlay.cast::<web_sys::Element>() {
-                write_cell_data(&root, grid, utility, greedy, *current);
-            }
-        });
+                if let Some(root) = overlay.cast::<web_sys::Element>() {
+                    write_cell_data(&root, grid, utility, greedy, *current, changed);
+                }
+            },
+        );
     }
     let g = &props.grid;
     let style = format!("--rows: {}; --cols: {};", g.rows(), g.cols());
@@ -160,12 +178,23 @@ pub fn GridView(props: &GridViewProps) -> Html {
     }
 }
 
-/// Writes `data-utility`, `data-policy`, `data-ties`, `data-current` and the
+/// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`, `data-changed` and the
 /// `aria-label` of every non-wall cell of the overlay.
-fn write_cell_data(root: &web_sys::Element, g: &Gridworld, u: &[f64], greedy: &Greedy, current: Option<usize>) {
-    let Ok(list) = root.query_selector_all("[role=gridcell]") else { return };
+fn write_cell_data(
+    root: &web_sys::Element,
+    g: &Gridworld,
+    u: &[f64],
+    greedy: &Greedy,
+    current: Option<usize>,
+    changed: &[usize],
+) {
+    let Ok(list) = root.query_selector_all("[role=gridcell]") else {
+        return;
+    };
     for k in 0..list.length() {
-        let Some(el) = list.item(k).and_then(|n| n.dyn_into::<web_sys::Element>().ok()) else { continue };
+        let Some(el) = list.item(k).and_then(|n| n.dyn_into::<web_sys::Element>().ok()) else {
+            continue;
+        };
         let i = k as usize;
         if i >= g.cells().len() || g.cells()[i].is_wall() {
             continue;
@@ -178,10 +207,15 @@ fn write_cell_data(root: &web_sys::Element, g: &Gridworld, u: &[f64], greedy: &G
         let _ = el.set_attribute("data-policy", policy);
         let _ = el.set_attribute("data-ties", &names.join(" "));
         let _ = el.set_attribute("aria-label", &cell_label(g, r, c, u[i], ties));
-        if current == Some(i) {
-            let _ = el.set_attribute("data-current", "true");
-        } else {
-            let _ = el.remove_attribute("data-current");
+        for (name, on) in [
+            ("data-current", current == Some(i)),
+            ("data-changed", changed.contains(&i)),
+        ] {
+            if on {
+                let _ = el.set_attribute(name, "true");
+            } else {
+                let _ = el.remove_attribute(name);
+            }
         }
     }
 }

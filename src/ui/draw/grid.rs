@@ -26,6 +26,12 @@ pub struct GridPicture<'a> {
     pub successors: &'a [usize],
     /// The cell whose backup is explained.
     pub selected: Option<usize>,
+    /// A successor hovered in the explain panel.
+    pub hover: Option<usize>,
+    /// States whose action policy iteration just changed.
+    pub changed: &'a [usize],
+    /// Q(s, a) per cell: draws CS188's four triangles instead of U.
+    pub q: Option<&'a [Option<[f64; 4]>]>,
 }
 
 /// The rectangle of cell (row, col) in CSS pixels: (x, y, size).
@@ -62,7 +68,11 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
     let full = s0 + GAP;
     ctx.set_fill_style_str(WALL);
     ctx.fill_rect(x0 - GAP, y0 - GAP, full * cols as f64 + GAP, full * rows as f64 + GAP);
-    let scale = palette::scale((0..g.cells().len()).filter(|&i| !g.cells()[i].is_wall()).map(|i| pic.utility[i]));
+    let scale = palette::scale(
+        (0..g.cells().len())
+            .filter(|&i| !g.cells()[i].is_wall())
+            .map(|i| pic.utility[i]),
+    );
     let value_font = format!("650 {}px system-ui, sans-serif", (s0 * 0.2).clamp(6.0, 44.0).round());
     let badge_font = format!("700 {}px system-ui, sans-serif", (s0 * 0.13).clamp(6.0, 24.0).round());
     ctx.set_text_align("center");
@@ -73,17 +83,27 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
         (x0 + c as f64 * full, y0 + r as f64 * full)
     };
     let cells: Vec<usize> = (0..g.cells().len()).filter(|&i| !g.cells()[i].is_wall()).collect();
-    let light: Vec<bool> = (0..g.cells().len()).map(|i| palette::light_text(pic.utility[i], scale)).collect();
+    let light: Vec<bool> = (0..g.cells().len())
+        .map(|i| palette::light_text(pic.utility[i], scale))
+        .collect();
     // Pass 1: fills and terminal frames.
     for &i in &cells {
         let (x, y) = place(i);
         ctx.set_fill_style_str(&palette::fill(pic.utility[i], scale));
         ctx.fill_rect(x, y, s0, s0);
         if g.cells()[i].is_terminal() {
-            ctx.set_stroke_style_str(if light[i] { "rgba(255,255,255,0.9)" } else { "rgba(0,0,0,0.35)" });
+            ctx.set_stroke_style_str(if light[i] {
+                "rgba(255,255,255,0.9)"
+            } else {
+                "rgba(0,0,0,0.35)"
+            });
             ctx.set_line_width((s0 * 0.03).max(1.5));
             ctx.stroke_rect(x + s0 * 0.08, y + s0 * 0.08, s0 * 0.84, s0 * 0.84);
         }
+    }
+    if let Some(q) = pic.q {
+        draw_q_triangles(&ctx, pic, q, &cells, &place, s0, scale)?;
+        return draw_highlights(&ctx, pic, x0, y0, full, s0);
     }
     // Pass 2: arrows, one path per ink colour.
     ctx.set_global_alpha(0.85);
@@ -136,7 +156,20 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
         }
         ctx.set_text_align("center");
     }
-    // Highlights on top: successors dashed, the current backup and the selection solid.
+    draw_highlights(&ctx, pic, x0, y0, full, s0)
+}
+
+/// Rings on top: successors dashed, changed states, the hovered successor,
+/// the current backup and the selection.
+fn draw_highlights(
+    ctx: &CanvasRenderingContext2d,
+    pic: &GridPicture,
+    x0: f64,
+    y0: f64,
+    full: f64,
+    s0: f64,
+) -> Result<(), DrawError> {
+    let g = pic.grid;
     let ring = |i: usize, colour: &str, width: f64, dash: bool| -> Result<(), DrawError> {
         let (r, c) = g.position(i);
         let (x, y) = (x0 + c as f64 * full, y0 + r as f64 * full);
@@ -152,8 +185,14 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
         Ok(())
     };
     let bold = (s0 * 0.06).clamp(2.0, 6.0);
+    for &i in pic.changed {
+        ring(i, "#8e44ad", bold, true)?;
+    }
     for &i in pic.successors {
         ring(i, "#f2b600", bold * 0.8, true)?;
+    }
+    if let Some(i) = pic.hover {
+        ring(i, "#ff7a00", bold * 1.2, false)?;
     }
     if let Some(i) = pic.current {
         ring(i, "#f2b600", bold, false)?;
@@ -162,5 +201,87 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
         ring(i, "#2456a6", bold, false)?;
     }
     ctx.set_line_dash(&js_sys::Array::new())?;
+    Ok(())
+}
+
+/// CS188's Q-values view: each open cell as four triangles (up, right, down,
+/// left) coloured by Q(s, a), with the value printed; the best outlined.
+fn draw_q_triangles(
+    ctx: &CanvasRenderingContext2d,
+    pic: &GridPicture,
+    q: &[Option<[f64; 4]>],
+    cells: &[usize],
+    place: &dyn Fn(usize) -> (f64, f64),
+    s: f64,
+    scale: f64,
+) -> Result<(), DrawError> {
+    let font = format!("600 {}px system-ui, sans-serif", (s * 0.12).clamp(6.0, 22.0).round());
+    ctx.set_font(&font);
+    ctx.set_text_align("center");
+    ctx.set_text_baseline("middle");
+    for &i in cells {
+        let Some(qs) = q.get(i).copied().flatten() else {
+            // Terminals keep their value.
+            if pic.grid.cells()[i].is_terminal() && s >= 14.0 {
+                let (x, y) = place(i);
+                let v = pic.utility[i];
+                ctx.set_fill_style_str(if palette::light_text(v, scale) {
+                    "#ffffff"
+                } else {
+                    "#1d1d1f"
+                });
+                ctx.fill_text(&fmt_value(v, pic.decimals), x + s / 2.0, y + s / 2.0)?;
+            }
+            continue;
+        };
+        let (x, y) = place(i);
+        let (cx, cy) = (x + s / 2.0, y + s / 2.0);
+        let corners = [(x, y), (x + s, y), (x + s, y + s), (x, y + s)];
+        // Triangle a: centre, and the two corners of edge a (up = top edge, …).
+        let edge = |a: usize| (corners[a], corners[(a + 1) % 4]);
+        let best = qs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        for (a, &qa) in qs.iter().enumerate() {
+            let ((ax, ay), (bx, by)) = edge(a);
+            ctx.begin_path();
+            ctx.move_to(cx, cy);
+            ctx.line_to(ax, ay);
+            ctx.line_to(bx, by);
+            ctx.close_path();
+            ctx.set_fill_style_str(&palette::fill(qa, scale));
+            ctx.fill();
+            ctx.set_stroke_style_str("rgba(46,48,53,0.55)");
+            ctx.set_line_width(1.0);
+            ctx.stroke();
+        }
+        for (a, &qa) in qs.iter().enumerate() {
+            if (best - qa).abs() <= crate::solve::TIE_TOLERANCE * best.abs().max(1.0) {
+                let ((ax, ay), (bx, by)) = edge(a);
+                ctx.begin_path();
+                ctx.move_to(cx, cy);
+                ctx.line_to(ax, ay);
+                ctx.line_to(bx, by);
+                ctx.close_path();
+                ctx.set_stroke_style_str("#1d1d1f");
+                ctx.set_line_width((s * 0.03).max(2.0));
+                ctx.stroke();
+            }
+        }
+        if s >= 40.0 {
+            for (a, &qa) in qs.iter().enumerate() {
+                let (tx, ty) = match a {
+                    0 => (cx, y + s * 0.17),
+                    1 => (x + s * 0.8, cy),
+                    2 => (cx, y + s * 0.83),
+                    _ => (x + s * 0.2, cy),
+                };
+                ctx.set_fill_style_str(if palette::light_text(qa, scale) {
+                    "#ffffff"
+                } else {
+                    "#1d1d1f"
+                });
+                ctx.fill_text(&fmt_value(qa, pic.decimals), tx, ty)?;
+            }
+        }
+    }
     Ok(())
 }

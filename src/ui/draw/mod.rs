@@ -2,6 +2,7 @@
 //! called from `use_effect_with`. The canvas backing store is sized from its
 //! CSS size times the device pixel ratio, so drawings are crisp on HiDPI.
 
+pub mod chart;
 pub mod grid;
 
 use thiserror::Error;
@@ -25,7 +26,10 @@ impl From<JsValue> for DrawError {
 /// Sizes the backing store to CSS size × device pixel ratio and returns the
 /// context scaled so that drawing is in CSS pixels, with the CSS size.
 pub fn prepare(canvas: &HtmlCanvasElement) -> Result<(CanvasRenderingContext2d, f64, f64), DrawError> {
-    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0).max(1.0);
+    let dpr = web_sys::window()
+        .map(|w| w.device_pixel_ratio())
+        .unwrap_or(1.0)
+        .max(1.0);
     let rect = canvas.get_bounding_client_rect();
     let (w, h) = (rect.width().max(1.0), rect.height().max(1.0));
     let (pw, ph) = ((w * dpr).round() as u32, (h * dpr).round() as u32);
