@@ -32,7 +32,11 @@ fn cell(root: &Element, row: usize, col: usize) -> Element {
 }
 
 fn utility(root: &Element, row: usize, col: usize) -> f64 {
-    cell(root, row, col).get_attribute("data-utility").unwrap().parse().unwrap()
+    cell(root, row, col)
+        .get_attribute("data-utility")
+        .unwrap()
+        .parse()
+        .unwrap()
 }
 
 fn fire(el: &Element, kind: &str) {
@@ -45,7 +49,10 @@ fn fire(el: &Element, kind: &str) {
 #[wasm_bindgen_test]
 async fn default_layout_shows_aima_values_and_policy() {
     let root = mount().await;
-    let grid = root.query_selector("[role=grid]").unwrap().expect("a role=grid element");
+    let grid = root
+        .query_selector("[role=grid]")
+        .unwrap()
+        .expect("a role=grid element");
     assert!(grid.get_attribute("aria-label").unwrap().contains("AIMA 4x3"));
     assert_eq!(root.query_selector_all("[role=gridcell]").unwrap().length(), 12);
     // The start cell (bottom left) holds U = 0.705 (AIMA Figure 17.3) and points up.
@@ -53,7 +60,10 @@ async fn default_layout_shows_aima_values_and_policy() {
     assert!((utility(&root, 2, 0) - 0.7053).abs() < 1e-3);
     assert_eq!(start.get_attribute("data-policy").as_deref(), Some("up"));
     let label = start.get_attribute("aria-label").unwrap();
-    assert!(label.starts_with("row 3, column 1, start: utility 0.705, best action up"), "{label}");
+    assert!(
+        label.starts_with("row 3, column 1, start: utility 0.705, best action up"),
+        "{label}"
+    );
     // The wall has no utility; the terminals have theirs.
     assert!(cell(&root, 1, 1).get_attribute("data-utility").is_none());
     assert_eq!(utility(&root, 0, 3), 1.0);
@@ -73,7 +83,12 @@ async fn moving_the_discount_slider_re_solves() {
     assert_ne!(before, after);
     // The page shows what the core computes for γ = 0.5.
     let g = presets::find("aima-4x3").unwrap().layout();
-    let g = g.with_params(Params { discount: 0.5, ..*g.params() }).unwrap();
+    let g = g
+        .with_params(Params {
+            discount: 0.5,
+            ..*g.params()
+        })
+        .unwrap();
     let want = value_iteration::solve(&g.model(), SweepMode::Synchronous, &Stopping::default()).utility[g.index(2, 0)];
     assert!((after - want).abs() < 1e-6, "{after} vs {want}");
     root.remove();
@@ -83,12 +98,20 @@ async fn moving_the_discount_slider_re_solves() {
 async fn a_bad_typed_value_gives_a_message_and_keeps_the_grid() {
     let root = mount().await;
     let before = utility(&root, 2, 0);
-    let exact: HtmlInputElement = root.query_selector("#discount-exact").unwrap().unwrap().dyn_into().unwrap();
+    let exact: HtmlInputElement = root
+        .query_selector("#discount-exact")
+        .unwrap()
+        .unwrap()
+        .dyn_into()
+        .unwrap();
     exact.set_value("1.5");
     fire(&exact, "change");
     yew::scheduler::flush().await;
     let alert = root.query_selector("[role=alert]").unwrap().expect("an alert");
-    assert!(alert.text_content().unwrap().contains("discount γ = 1.5 is out of range"));
+    assert!(alert
+        .text_content()
+        .unwrap()
+        .contains("discount γ = 1.5 is out of range"));
     assert_eq!(utility(&root, 2, 0), before);
     root.remove();
 }
@@ -97,13 +120,21 @@ async fn a_bad_typed_value_gives_a_message_and_keeps_the_grid() {
 async fn gamma_one_trap_says_it_did_not_converge() {
     let root = mount().await;
     // A positive living reward with γ = 1: staying away from the exits pays forever.
-    let exact: HtmlInputElement = root.query_selector("#living-reward-exact").unwrap().unwrap().dyn_into().unwrap();
+    let exact: HtmlInputElement = root
+        .query_selector("#living-reward-exact")
+        .unwrap()
+        .unwrap()
+        .dyn_into()
+        .unwrap();
     exact.set_value("1");
     fire(&exact, "change");
     yew::scheduler::flush().await;
     let alert = root.query_selector("[role=alert]").unwrap().expect("an alert");
     let text = alert.text_content().unwrap();
-    assert!(text.contains("grow without bound") || text.contains("did not converge"), "{text}");
+    assert!(
+        text.contains("grow without bound") || text.contains("did not converge"),
+        "{text}"
+    );
     root.remove();
 }
 
@@ -114,4 +145,101 @@ fn the_panic_banner_appears() {
     assert_eq!(banner.get_attribute("role").as_deref(), Some("alert"));
     assert!(banner.text_content().unwrap().contains("test message"));
     banner.remove();
+}
+
+fn click(el: &Element) {
+    el.dyn_ref::<web_sys::HtmlElement>().expect("an HTML element").click();
+}
+
+fn button(root: &Element, name: &str) -> Element {
+    let list = root.query_selector_all("button").unwrap();
+    (0..list.length())
+        .filter_map(|i| list.item(i).and_then(|n| n.dyn_into::<Element>().ok()))
+        .find(|b| b.text_content().as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no button {name}"))
+}
+
+async fn select_algorithm(root: &Element, id: &str) {
+    let select: web_sys::HtmlSelectElement = root.query_selector("#algorithm").unwrap().unwrap().dyn_into().unwrap();
+    select.set_value(id);
+    fire(&select, "change");
+    yew::scheduler::flush().await;
+}
+
+/// The explain panel's four action totals and its value.
+fn explained(root: &Element) -> (Vec<(String, f64, bool)>, f64, String) {
+    let panel = root.query_selector(".explain").unwrap().expect("an explain panel");
+    let items = panel.query_selector_all(".explain-action").unwrap();
+    let actions = (0..items.length())
+        .filter_map(|i| items.item(i).and_then(|n| n.dyn_into::<Element>().ok()))
+        .map(|li| {
+            (
+                li.get_attribute("data-action").unwrap(),
+                li.get_attribute("data-q").unwrap().parse().unwrap(),
+                li.get_attribute("class").unwrap_or_default().split_whitespace().any(|c| c == "best"),
+            )
+        })
+        .collect();
+    let value = panel.get_attribute("data-value").unwrap().parse().unwrap();
+    (actions, value, panel.text_content().unwrap())
+}
+
+#[wasm_bindgen_test]
+async fn explain_panel_writes_out_the_start_cells_update_at_convergence() {
+    let root = mount().await;
+    click(&cell(&root, 2, 0));
+    yew::scheduler::flush().await;
+    let (actions, value, text) = explained(&root);
+    assert_eq!(actions.iter().map(|a| a.0.as_str()).collect::<Vec<_>>(), ["up", "right", "down", "left"]);
+    let max = actions.iter().map(|a| a.1).fold(f64::NEG_INFINITY, f64::max);
+    assert!((max - value).abs() < 1e-9);
+    assert!((value - utility(&root, 2, 0)).abs() < 1e-6, "{value}");
+    // The best action is up, and it is marked.
+    assert_eq!(actions.iter().filter(|a| a.2).map(|a| a.0.as_str()).collect::<Vec<_>>(), ["up"]);
+    // AIMA coordinates by default: U(1,1) = R(1,1) + γ · max{ up: 0.80·U(1,2) + 0.10·U(1,1) + 0.10·U(2,1) …
+    assert!(text.contains("U(1,1) = R(1,1) + γ · max{"), "{text}");
+    assert!(text.contains("up:0.80·U(1,2) + 0.10·U(1,1) + 0.10·U(2,1)"), "{text}");
+    assert!(text.contains("U(1,1) = -0.0400 + 1.00 · 0.7453 = 0.7053"), "{text}");
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn explain_panel_in_step_mode_uses_the_previous_sweeps_values() {
+    let root = mount().await;
+    select_algorithm(&root, "value-iteration").await;
+    for _ in 0..2 {
+        click(&button(&root, "Step"));
+        yew::scheduler::flush().await;
+    }
+    // (3,3) in AIMA terms is next to +1: row 0, column 2.
+    click(&cell(&root, 0, 2));
+    yew::scheduler::flush().await;
+    let (actions, value, text) = explained(&root);
+    assert_eq!(actions.len(), 4);
+    // Sweep 2 read U_1: U_1(+1) = 1, U_1 elsewhere = -0.04, so right = 0.8·1 + 0.1·(-0.04) + 0.1·(-0.04) = 0.792.
+    let right = actions.iter().find(|a| a.0 == "right").unwrap();
+    assert!((right.1 - (-0.04 + 0.792)).abs() < 1e-12, "{}", right.1);
+    assert!(right.2);
+    assert!((value - utility(&root, 0, 2)).abs() < 1e-12);
+    assert!(text.contains("its update in sweep 2, from the values of sweep 1"), "{text}");
+    assert!(text.contains("0.80·1.0000 + 0.10·(-0.0400) + 0.10·(-0.0400) = 0.7920"), "{text}");
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn transition_convention_shows_rewards_in_the_terms() {
+    let root = mount().await;
+    let select: web_sys::HtmlSelectElement = root.query_selector("#layout").unwrap().unwrap().dyn_into().unwrap();
+    select.set_value("robot-world-stay");
+    fire(&select, "change");
+    yew::scheduler::flush().await;
+    // s31: bottom right (row 1, column 2): U31 = 0.8·[100 + 0.9·0] + 0.2·[0 + 0.9·U31] = 97.56.
+    click(&cell(&root, 1, 2));
+    yew::scheduler::flush().await;
+    let (_, value, text) = explained(&root);
+    assert!((value - 97.5609756).abs() < 1e-5, "{value}");
+    assert!(text.contains("U(3,1) = max{"), "{text}");
+    assert!(text.contains("up:0.80·[r(3,2) + γ·U(3,2)] + 0.20·[r(3,1) + γ·U(3,1)]"), "{text}");
+    assert!(text.contains("0.80·[100.0000 + 0.90·0.0000] + 0.20·[0.0000 + 0.90·97.5610]"), "{text}");
+    root.remove();
 }
