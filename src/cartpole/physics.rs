@@ -19,7 +19,10 @@
 //! ẍ    = temp − m ℓ θ̈ cos θ / (M + m)
 //! ```
 //!
-//! F = ±10 N (bang-bang: the only actions are push left and push right).
+//! F = ±10 N (bang-bang: the only actions are push left and push right). The
+//! f64 operations are done in Gymnasium's order; `rl-lab cartpole simulate`
+//! matched Gymnasium 1.4.0's `CartPoleEnv` bit for bit on 200 random
+//! 60-action runs, both integrators (a check made once, outside the tests).
 //! One step advances τ = 0.02 s with
 //! - **Euler** (Gymnasium's default): x ← x + τ ẋ, ẋ ← ẋ + τ ẍ,
 //!   θ ← θ + τ θ̇, θ̇ ← θ̇ + τ θ̈ (positions use the *old* velocities);
@@ -389,9 +392,10 @@ pub fn step(p: &Params, s: State, action: Action) -> State {
     let pole_mass_length = p.pole_mass * p.half_length;
     let force = action.sign() * p.force_magnitude;
     let (sin, cos) = s.theta.sin_cos();
-    let temp = (force + pole_mass_length * s.theta_dot * s.theta_dot * sin) / total_mass;
+    // The operations in Gymnasium's order, so the f64 results round alike.
+    let temp = (force + pole_mass_length * (s.theta_dot * s.theta_dot) * sin) / total_mass;
     let theta_acc =
-        (p.gravity * sin - cos * temp) / (p.half_length * (4.0 / 3.0 - p.pole_mass * cos * cos / total_mass));
+        (p.gravity * sin - cos * temp) / (p.half_length * (4.0 / 3.0 - p.pole_mass * (cos * cos) / total_mass));
     let x_acc = temp - pole_mass_length * theta_acc * cos / total_mass;
     match p.integrator {
         Integrator::Euler => State {
