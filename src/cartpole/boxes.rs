@@ -162,7 +162,7 @@ impl BoxesLearner {
     pub fn config(&self) -> &BoxesConfig {
         &self.config
     }
-    /// Q[box] = [Q(box, Left), Q(box, Right)] for the 162 boxes.
+    /// `q_table()[b] = [Q(b, Left), Q(b, Right)]` for the 162 boxes b.
     pub fn q_table(&self) -> &[[f64; 2]] {
         &self.q
     }
