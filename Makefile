@@ -16,7 +16,7 @@ dist: setup
 
 ## Run every test: native cargo tests, wasm-bindgen tests in headless Chromium,
 ## and the end-to-end tests against the release build.
-test: setup-test test-native test-wasm dist test-e2e
+test: setup-test test-native test-wasm dist cli test-e2e
 
 test-native:
 	cargo test

@@ -37,6 +37,16 @@ pub const PRESETS: &[Preset] = presets![
 pub const DEFAULT_PRESET: &str = "aima-4x3";
 
 impl Preset {
+    /// The layout's `name:` header, read without parsing the grid (the
+    /// layout picker lists it on every render).
+    pub fn name(&self) -> &'static str {
+        self.text
+            .lines()
+            .find_map(|l| l.trim().strip_prefix("name:"))
+            .map(str::trim)
+            .unwrap_or(self.id)
+    }
+
     /// The parsed layout. Presets are parsed in the tests, so this cannot fail
     /// on a released build.
     pub fn layout(&self) -> Gridworld {
@@ -58,6 +68,7 @@ mod tests {
         for p in PRESETS {
             let g = layout::parse(p.text).unwrap_or_else(|e| panic!("{}: {e}", p.id));
             assert!(!g.name().is_empty(), "{} has no name", p.id);
+            assert_eq!(p.name(), g.name());
             assert_eq!(layout::parse(&layout::print(&g)).unwrap(), g, "{}", p.id);
         }
         assert!(find(DEFAULT_PRESET).is_some());

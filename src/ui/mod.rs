@@ -5,6 +5,7 @@
 //! [`palette`] the colour scale, [`format`] the coordinate conventions.
 
 pub mod app;
+pub mod batch;
 pub mod components;
 pub mod draw;
 pub mod format;
@@ -235,7 +236,9 @@ pub fn App() -> Html {
                         hover={state.hover} changed={Rc::new(changed)}
                         q={state.show_q.then(|| display.q.clone())} on_select={on_select} />
                     <Legend scale={scale} decimals={state.decimals} />
-                    <p class="status" role="status" data-solve-ms={format!("{:.2}", state.solve_ms)}>{live_status}</p>
+                    if step_choice.is_none() {
+                        <p class="status" role="status" data-solve-ms={format!("{:.2}", state.solve_ms)}>{live_status}</p>
+                    }
                     <div class="below">
                         if let Some((record, combine, context)) = explain {
                             <ExplainPanel grid={state.grid.clone()} record={record} combine={combine}

@@ -41,3 +41,17 @@ pub fn fill(value: f64, scale: f64) -> String {
 pub fn light_text(value: f64, scale: f64) -> bool {
     position(value, scale).abs().sqrt() > 0.6
 }
+
+/// Levels on each side of 0 of the quantised scale used for drawing.
+pub const LEVELS: i32 = 200;
+
+/// The value's level on the quantised scale, −LEVELS..=LEVELS.
+pub fn level(value: f64, scale: f64) -> i32 {
+    (position(value, scale) * LEVELS as f64).round() as i32
+}
+
+/// The fill colour of a quantised level (the same colour as [`fill`] to
+/// within 1/200 of the scale).
+pub fn fill_level(level: i32) -> String {
+    fill(level as f64 / LEVELS as f64, 1.0)
+}

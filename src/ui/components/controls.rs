@@ -133,8 +133,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
                 <select id="layout" onchange={on_preset}>
                     if props.preset.is_empty() { <option value="" selected=true>{"Custom"}</option> }
                     { for presets::PRESETS.iter().map(|pr| {
-                        let name = pr.layout().name().to_string();
-                        html! { <option value={pr.id} selected={pr.id == props.preset}>{name}</option> }
+                        html! { <option value={pr.id} selected={pr.id == props.preset}>{pr.name()}</option> }
                     }) }
                 </select>
             </div>

@@ -90,7 +90,10 @@ pub fn GridView(props: &GridViewProps) -> Html {
         });
     }
     let overlay = use_node_ref();
+    // What was last written into each overlay cell, to write only changes.
+    let written = use_mut_ref(|| (None::<Rc<Gridworld>>, Vec::<[String; 6]>::new()));
     {
+        let written = written.clone();
         let canvas = canvas.clone();
         let overlay = overlay.clone();
         let deps = (
@@ -129,7 +132,11 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
                 }
                 if let Some(root) = overlay.cast::<web_sys::Element>() {
-                    write_cell_data(&root, grid, utility, greedy, *current, changed);
+                    let mut cache = written.borrow_mut();
+                    if cache.0.as_ref().is_none_or(|g| !Rc::ptr_eq(g, grid)) {
+                        *cache = (Some(grid.clone()), vec![Default::default(); grid.cells().len()]);
+                    }
+                    write_cell_data(&root, grid, utility, greedy, *current, changed, &mut cache.1);
                 }
             },
         );
@@ -178,8 +185,9 @@ pub fn GridView(props: &GridViewProps) -> Html {
     }
 }
 
-/// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`, `data-changed` and the
-/// `aria-label` of every non-wall cell of the overlay.
+/// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`,
+/// `data-changed` and the `aria-label` of every non-wall cell of the
+/// overlay, in one batch of the cells that changed since the last write.
 fn write_cell_data(
     root: &web_sys::Element,
     g: &Gridworld,
@@ -187,35 +195,36 @@ fn write_cell_data(
     greedy: &Greedy,
     current: Option<usize>,
     changed: &[usize],
+    written: &mut [[String; 6]],
 ) {
-    let Ok(list) = root.query_selector_all("[role=gridcell]") else {
-        return;
-    };
-    for k in 0..list.length() {
-        let Some(el) = list.item(k).and_then(|n| n.dyn_into::<web_sys::Element>().ok()) else {
-            continue;
-        };
-        let i = k as usize;
-        if i >= g.cells().len() || g.cells()[i].is_wall() {
+    use crate::ui::batch::{write_cells, FIELD, RECORD};
+    let mut payload = String::new();
+    for i in 0..g.cells().len() {
+        if g.cells()[i].is_wall() {
             continue;
         }
         let (r, c) = g.position(i);
         let ties = &greedy.ties[i];
         let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
         let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
-        let _ = el.set_attribute("data-utility", &u[i].to_string());
-        let _ = el.set_attribute("data-policy", policy);
-        let _ = el.set_attribute("data-ties", &names.join(" "));
-        let _ = el.set_attribute("aria-label", &cell_label(g, r, c, u[i], ties));
-        for (name, on) in [
-            ("data-current", current == Some(i)),
-            ("data-changed", changed.contains(&i)),
-        ] {
-            if on {
-                let _ = el.set_attribute(name, "true");
-            } else {
-                let _ = el.remove_attribute(name);
+        let flag = |on: bool| if on { "1" } else { "0" }.to_string();
+        let values = [
+            u[i].to_string(),
+            policy.to_string(),
+            names.join(" "),
+            cell_label(g, r, c, u[i], ties),
+            flag(current == Some(i)),
+            flag(changed.contains(&i)),
+        ];
+        if written[i] != values {
+            payload.push_str(&i.to_string());
+            for v in &values {
+                payload.push(FIELD);
+                payload.push_str(v);
             }
+            payload.push(RECORD);
+            written[i] = values;
         }
     }
+    write_cells(root, &payload);
 }

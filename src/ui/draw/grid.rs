@@ -6,8 +6,31 @@
 use super::{prepare, DrawError};
 use crate::gridworld::{Action, Cell, Gridworld};
 use crate::report::fmt_value;
-use crate::ui::palette;
+use crate::ui::{batch, palette};
+use std::cell::RefCell;
+use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+thread_local! {
+    /// The fill colours of the quantised scale as JS strings, made once:
+    /// passing a Rust string to the canvas costs a UTF-8 decode per call.
+    static FILLS: RefCell<Vec<JsValue>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Sets the fill to the colour of `value` on the scale.
+fn set_fill(ctx: &CanvasRenderingContext2d, value: f64, scale: f64) {
+    let index = (palette::level(value, scale) + palette::LEVELS) as usize;
+    FILLS.with(|f| {
+        let mut f = f.borrow_mut();
+        if f.is_empty() {
+            *f = (-palette::LEVELS..=palette::LEVELS)
+                .map(|l| JsValue::from_str(&palette::fill_level(l)))
+                .collect();
+        }
+        #[allow(deprecated)]
+        ctx.set_fill_style(&f[index]);
+    });
+}
 
 /// Gap between cells, in CSS pixels.
 pub const GAP: f64 = 3.0;
@@ -55,7 +78,8 @@ fn arrow(ctx: &CanvasRenderingContext2d, a: Action, x: f64, y: f64, s: f64) {
     for p in &pts[1..] {
         ctx.line_to(x + p.0 * s / 100.0, y + p.1 * s / 100.0);
     }
-    ctx.close_path();
+    // No close_path: fill() closes every subpath, and Chromium's closePath
+    // costs time proportional to the path (3600 arrows on a 30 × 30 grid).
 }
 
 /// Draws the grid filling the canvas.
@@ -89,7 +113,7 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
     // Pass 1: fills and terminal frames.
     for &i in &cells {
         let (x, y) = place(i);
-        ctx.set_fill_style_str(&palette::fill(pic.utility[i], scale));
+        set_fill(&ctx, pic.utility[i], scale);
         ctx.fill_rect(x, y, s0, s0);
         if g.cells()[i].is_terminal() {
             ctx.set_stroke_style_str(if light[i] {
@@ -126,12 +150,19 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
         ctx.set_font(&value_font);
         for (ink, want_light) in [("#1d1d1f", false), ("#ffffff", true)] {
             ctx.set_fill_style_str(ink);
+            let mut texts = String::new();
             for &i in &cells {
                 if light[i] == want_light {
                     let (x, y) = place(i);
-                    ctx.fill_text(&fmt_value(pic.utility[i], pic.decimals), x + s0 / 2.0, y + s0 / 2.0)?;
+                    batch::push_text(
+                        &mut texts,
+                        x + s0 / 2.0,
+                        y + s0 / 2.0,
+                        &fmt_value(pic.utility[i], pic.decimals),
+                    );
                 }
             }
+            batch::fill_texts(&ctx, &texts);
         }
         // Pass 4: badges (start, own rewards, terminal rewards).
         ctx.set_font(&badge_font);
@@ -247,7 +278,7 @@ fn draw_q_triangles(
             ctx.line_to(ax, ay);
             ctx.line_to(bx, by);
             ctx.close_path();
-            ctx.set_fill_style_str(&palette::fill(qa, scale));
+            set_fill(ctx, qa, scale);
             ctx.fill();
             ctx.set_stroke_style_str("rgba(46,48,53,0.55)");
             ctx.set_line_width(1.0);
