@@ -1,8 +1,13 @@
 //! The convergence chart and the selected cell's utility over sweeps, drawn
-//! with plotters; both redraw live as sweeps are recorded.
+//! with plotters; both redraw live as sweeps are recorded. Drawing waits for
+//! the next animation frame, so a burst of steps (Run at 60 sweeps/s) costs
+//! one chart drawing per frame, after the grid has been redrawn.
 
 use crate::ui::draw::chart::{draw_convergence, draw_series};
+use std::cell::RefCell;
 use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
@@ -16,35 +21,59 @@ pub struct ChartProps {
     pub cell: Option<(AttrValue, Rc<Vec<f64>>)>,
 }
 
+type Pending = Rc<RefCell<Option<(i32, Closure<dyn FnMut()>)>>>;
+
+/// Runs `draw` at the next animation frame, replacing a drawing still
+/// pending. The closure stays in `pending` until the next call replaces it
+/// (never dropped while it runs).
+fn on_next_frame(pending: &Pending, draw: impl FnOnce() + 'static) {
+    let Some(window) = web_sys::window() else { return };
+    if let Some((id, _old)) = pending.borrow_mut().take() {
+        let _ = window.cancel_animation_frame(id);
+    }
+    let mut draw = Some(draw);
+    let closure = Closure::<dyn FnMut()>::new(move || {
+        if let Some(f) = draw.take() {
+            f();
+        }
+    });
+    if let Ok(id) = window.request_animation_frame(closure.as_ref().unchecked_ref()) {
+        *pending.borrow_mut() = Some((id, closure));
+    }
+}
+
 #[component]
 pub fn Charts(props: &ChartProps) -> Html {
+    let section = use_node_ref();
     let convergence = use_node_ref();
     let cell = use_node_ref();
+    let pending: Pending = use_mut_ref(|| None);
     {
-        let canvas = convergence.clone();
-        use_effect_with(
-            (props.residuals.clone(), props.threshold),
-            move |(residuals, threshold)| {
-                if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
-                    if let Err(e) = draw_convergence(&el, residuals, *threshold) {
+        let (section, convergence, cell) = (section.clone(), convergence.clone(), cell.clone());
+        let deps = (props.residuals.clone(), props.threshold, props.cell.clone());
+        use_effect_with(deps, move |(residuals, threshold, series)| {
+            let (residuals, threshold, series) = (residuals.clone(), *threshold, series.clone());
+            on_next_frame(&pending, move || {
+                let t0 = crate::ui::now_ms();
+                if let Some(el) = convergence.cast::<HtmlCanvasElement>() {
+                    if let Err(e) = draw_convergence(&el, &residuals, threshold) {
                         web_sys::console::error_1(&format!("drawing the convergence chart failed: {e}").into());
                     }
                 }
-            },
-        );
-    }
-    {
-        let canvas = cell.clone();
-        use_effect_with(props.cell.clone(), move |data| {
-            if let (Some(el), Some((title, values))) = (canvas.cast::<HtmlCanvasElement>(), data) {
-                if let Err(e) = draw_series(&el, values, title) {
-                    web_sys::console::error_1(&format!("drawing the utility chart failed: {e}").into());
+                if let (Some(el), Some((title, values))) = (cell.cast::<HtmlCanvasElement>(), &series) {
+                    if let Err(e) = draw_series(&el, values, title) {
+                        web_sys::console::error_1(&format!("drawing the utility chart failed: {e}").into());
+                    }
                 }
-            }
+                if let Some(el) = section.cast::<web_sys::Element>() {
+                    let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
+                    let _ = el.set_attribute("data-drawn-points", &residuals.len().to_string());
+                }
+            });
         });
     }
     html! {
-        <section class="charts" aria-label="Convergence charts">
+        <section class="charts" aria-label="Convergence charts" ref={section}>
             <canvas ref={convergence} class="chart" role="img" data-points={props.residuals.len().to_string()}
                 aria-label={format!("Convergence: max |ΔU| over {} recorded sweeps, log scale", props.residuals.len())}></canvas>
             if let Some((title, values)) = &props.cell {
