@@ -2,6 +2,7 @@
 //! decode per call; a 30 × 30 grid needs thousands of attribute writes and
 //! text draws per frame, so they travel as one string each and a few lines
 //! of JS apply them. Records are separated by U+001E, fields by U+001F.
+//! The Rust side sends only the cells that changed since its last write.
 
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, Element};
@@ -20,7 +21,7 @@ export function rl_lab_write_cells(root, payload) {
     const f = rec.split('\u001f');
     const el = cells[+f[0]];
     if (!el) continue;
-    for (let k = 0; k < 4; k++) if (el.getAttribute(ATTRS[k]) !== f[k + 1]) el.setAttribute(ATTRS[k], f[k + 1]);
+    for (let k = 0; k < 4; k++) el.setAttribute(ATTRS[k], f[k + 1]);
     if (f[5] === '1') el.setAttribute('data-current', 'true'); else el.removeAttribute('data-current');
     if (f[6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed');
   }
