@@ -99,6 +99,35 @@ impl StepChoice {
     }
 }
 
+/// The app's three views.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tab {
+    /// Value and policy iteration on a known model.
+    Plan,
+    /// Learning from experience: TD, Q-learning, SARSA, ADP.
+    Learn,
+    /// The cart-pole.
+    CartPole,
+}
+
+impl Tab {
+    pub const ALL: [Tab; 3] = [Tab::Plan, Tab::Learn, Tab::CartPole];
+    pub fn label(self) -> &'static str {
+        match self {
+            Tab::Plan => "Plan: value & policy iteration",
+            Tab::Learn => "Learn: TD & Q-learning",
+            Tab::CartPole => "Cart-pole",
+        }
+    }
+    pub fn id(self) -> &'static str {
+        match self {
+            Tab::Plan => "plan",
+            Tab::Learn => "learn",
+            Tab::CartPole => "cartpole",
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     Live,
@@ -143,6 +172,7 @@ pub struct AppState {
     pub coords: CoordStyle,
     pub presenter: bool,
     pub help_open: bool,
+    pub tab: Tab,
     /// What the last step did, in words.
     pub last_event: String,
     pub display: Display,
@@ -168,6 +198,7 @@ impl PartialEq for AppState {
             && self.coords == other.coords
             && self.presenter == other.presenter
             && self.help_open == other.help_open
+            && self.tab == other.tab
             && self.display == other.display
     }
 }
@@ -208,6 +239,7 @@ pub enum Action {
     TogglePresenter,
     ToggleHelp,
     CloseOverlays,
+    SetTab(Tab),
 }
 
 fn lecture_for(model: &GridModel, solved: &Solved, choice: StepChoice) -> Lecture<Params> {
@@ -290,6 +322,7 @@ impl AppState {
             coords: CoordStyle::AimaXy,
             presenter: false,
             help_open: false,
+            tab: Tab::Plan,
             last_event: String::new(),
             display: Display {
                 utility: Rc::new(Vec::new()),
@@ -542,6 +575,7 @@ impl Reducible for AppState {
                 next.coords = self.coords;
                 next.presenter = self.presenter;
                 next.speed = self.speed;
+                next.tab = self.tab;
                 if let Mode::Step(choice) = self.mode {
                     next.mode = self.mode;
                     next.lecture = Rc::new(RefCell::new(lecture_for(&next.model, &next.solved, choice)));
@@ -683,6 +717,11 @@ impl Reducible for AppState {
             },
             Action::ToggleHelp => AppState {
                 help_open: !self.help_open,
+                ..(*self).clone()
+            },
+            Action::SetTab(tab) => AppState {
+                tab,
+                running: false,
                 ..(*self).clone()
             },
             Action::CloseOverlays => AppState {

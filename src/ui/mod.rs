@@ -6,14 +6,16 @@
 
 pub mod app;
 pub mod batch;
+pub mod cartpole;
 pub mod components;
 pub mod draw;
 pub mod format;
+pub mod learn;
 pub mod palette;
 
 use crate::mdp::Model;
 use crate::solve::{self, lecture::Algorithm, Policy, Stopping};
-use app::{Action, AppState, Mode, StepChoice};
+use app::{Action, AppState, Mode, StepChoice, Tab};
 use components::explain_panel::{Combine, ExplainPanel};
 use components::{
     chart::Charts, controls::Controls, grid_view::GridView, help::Help, legend::Legend, stepper::Stepper,
@@ -70,11 +72,17 @@ pub fn App() -> Html {
         let dispatcher = state.dispatcher();
         Callback::from(move |a: Action| dispatcher.dispatch(a))
     };
-    // Keyboard shortcuts, on the whole document.
+    // Keyboard shortcuts, on the whole document, for the Plan view.
+    let tab_now = use_mut_ref(|| Tab::Plan);
+    *tab_now.borrow_mut() = state.tab;
     {
         let dispatcher = state.dispatcher();
+        let tab_now = tab_now.clone();
         use_effect_with((), move |_| {
             let listener = Closure::<dyn Fn(KeyboardEvent)>::new(move |e: KeyboardEvent| {
+                if *tab_now.borrow() != Tab::Plan {
+                    return;
+                }
                 if let Some(action) = shortcut(&e) {
                     e.prevent_default();
                     dispatcher.dispatch(action);
@@ -218,14 +226,46 @@ pub fn App() -> Html {
     drop(lecture);
     let on_select = on_action.reform(Action::ClickCell);
     let on_hover = on_action.reform(Action::Hover);
+    let tabs = Tab::ALL.iter().map(|&t| {
+        let act = on_action.clone();
+        let selected = state.tab == t;
+        html! {
+            <button type="button" role="tab" id={format!("tab-{}", t.id())} aria-selected={selected.to_string()}
+                aria-controls={format!("panel-{}", t.id())} class={classes!("tab", selected.then_some("selected"))}
+                onclick={Callback::from(move |_| act.emit(Action::SetTab(t)))}>{t.label()}</button>
+        }
+    });
+    let tab_bar = html! { <nav class="tabs" role="tablist" aria-label="Views">{ for tabs }</nav> };
+    if state.tab != Tab::Plan {
+        let panel = match state.tab {
+            Tab::Learn => html! {
+                <learn::LearnView grid={state.grid.clone()} true_utility={state.solved.utility.clone()}
+                    true_policy={state.solved.greedy.clone()} />
+            },
+            _ => html! { <cartpole::CartpoleView /> },
+        };
+        return html! {
+            <div class={classes!("app", state.presenter.then_some("presenter"))}>
+                <header class="top">
+                    <h1>{"RL Lab"}</h1>
+                    {tab_bar}
+                    <p class="subtitle">{g.name().to_string()}</p>
+                </header>
+                <div role="tabpanel" id={format!("panel-{}", state.tab.id())} aria-labelledby={format!("tab-{}", state.tab.id())}>
+                    {panel}
+                </div>
+            </div>
+        };
+    }
     html! {
         <div class={classes!("app", state.presenter.then_some("presenter"))}>
             <header class="top">
                 <h1>{"RL Lab"}</h1>
+                {tab_bar}
                 <p class="subtitle">{g.name().to_string()}</p>
                 if step_choice.is_some() { <p class="mode-line">{status.clone()}</p> }
             </header>
-            <main class="layout">
+            <main class="layout" role="tabpanel" id="panel-plan" aria-labelledby="tab-plan">
                 <section class="board" aria-label="Gridworld">
                     if let Some(n) = &state.notice {
                         <div class={classes!("notice", n.error.then_some("error"))} role="alert">{n.text.clone()}</div>
