@@ -7,7 +7,10 @@ pub mod cartpole;
 pub mod gridworld;
 pub mod learn;
 pub mod mdp;
+pub mod palette;
 pub mod report;
+pub mod rng;
+pub mod saved;
 pub mod share;
 pub mod solve;
 

@@ -194,6 +194,105 @@ impl GridReport {
     }
 }
 
+impl GridReport {
+    /// The grid as an SVG picture for slides: cells coloured by utility,
+    /// optionally with the values and the greedy arrows (all ties).
+    pub fn to_svg(&self, grid: &Gridworld, values: bool, arrows: bool, decimals: usize) -> String {
+        const CELL: f64 = 80.0;
+        const GAP: f64 = 3.0;
+        let (w, h) = (self.cols as f64 * CELL + GAP, self.rows as f64 * CELL + GAP);
+        let scale = crate::palette::scale(self.utilities.iter().flatten().flatten().copied());
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+        );
+        let _ = writeln!(out, "<title>{}</title>", xml_escape(grid.name()));
+        let _ = writeln!(out, r##"<rect width="{w}" height="{h}" fill="#2e3035"/>"##);
+        for r in 0..self.rows {
+            for c in 0..self.cols {
+                let cell = grid.cell(r, c);
+                if cell.is_wall() {
+                    continue;
+                }
+                let (x, y, s) = (GAP + c as f64 * CELL, GAP + r as f64 * CELL, CELL - GAP);
+                let u = self.utilities[r][c].unwrap_or(0.0);
+                let ink = if crate::palette::light_text(u, scale) {
+                    "#ffffff"
+                } else {
+                    "#1d1d1f"
+                };
+                let _ = writeln!(
+                    out,
+                    r#"<rect x="{x}" y="{y}" width="{s}" height="{s}" fill="{}"/>"#,
+                    crate::palette::fill(u, scale)
+                );
+                if let Cell::Terminal(reward) = cell {
+                    let _ = writeln!(
+                        out,
+                        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="{ink}" stroke-opacity="0.6" stroke-width="2.5"/>"#,
+                        x + s * 0.08,
+                        y + s * 0.08,
+                        s * 0.84,
+                        s * 0.84
+                    );
+                    let _ = writeln!(
+                        out,
+                        r#"<text x="{}" y="{}" font-size="11" font-weight="700" text-anchor="middle" fill="{ink}">{reward:+}</text>"#,
+                        x + s / 2.0,
+                        y + s * 0.82
+                    );
+                }
+                if arrows {
+                    for a in &self.ties[r][c] {
+                        let pts: [(f64, f64); 3] = match a {
+                            Action::Up => [(50.0, 5.0), (39.0, 19.0), (61.0, 19.0)],
+                            Action::Right => [(95.0, 50.0), (81.0, 39.0), (81.0, 61.0)],
+                            Action::Down => [(50.0, 95.0), (39.0, 81.0), (61.0, 81.0)],
+                            Action::Left => [(5.0, 50.0), (19.0, 39.0), (19.0, 61.0)],
+                        };
+                        let p: Vec<String> = pts
+                            .iter()
+                            .map(|(px, py)| format!("{:.1},{:.1}", x + px * s / 100.0, y + py * s / 100.0))
+                            .collect();
+                        let _ = writeln!(
+                            out,
+                            r#"<polygon points="{}" fill="{ink}" fill-opacity="0.85"/>"#,
+                            p.join(" ")
+                        );
+                    }
+                }
+                if cell == Cell::Start {
+                    let _ = writeln!(
+                        out,
+                        r#"<text x="{}" y="{}" font-size="11" font-weight="700" fill="{ink}">S</text>"#,
+                        x + 5.0,
+                        y + 13.0
+                    );
+                }
+                if values {
+                    let _ = writeln!(
+                        out,
+                        r#"<text x="{}" y="{}" font-size="17" font-weight="650" text-anchor="middle" dominant-baseline="middle" fill="{ink}">{}</text>"#,
+                        x + s / 2.0,
+                        y + s / 2.0,
+                        fmt_value(u, decimals)
+                    );
+                }
+            }
+        }
+        out.push_str("</svg>\n");
+        out
+    }
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
 fn grid_of<T>(rows: usize, cols: usize, at: impl Fn(usize, usize) -> usize, f: impl Fn(usize) -> T) -> Vec<Vec<T>> {
     (0..rows).map(|r| (0..cols).map(|c| f(at(r, c))).collect()).collect()
 }
@@ -257,5 +356,11 @@ mod tests {
         assert!(tex.contains("\\begin{tabular}{|c|c|c|c|}"), "{tex}");
         assert!(tex.contains("0.71 $\\uparrow$"), "{tex}");
         assert_eq!(fmt_value(-0.0001, 2), "0.00");
+        let svg = r.to_svg(&g, true, true, 2);
+        assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""), "{svg}");
+        assert!(svg.contains(">0.71</text>") && svg.contains("<polygon"));
+        assert_eq!(svg.matches("<rect").count(), 1 + 11 + 2);
+        let bare = r.to_svg(&g, false, false, 2);
+        assert!(!bare.contains(">0.71</text>") && !bare.contains("<polygon"));
     }
 }

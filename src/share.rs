@@ -27,11 +27,8 @@ pub enum ShareError {
     Layout(#[from] layout::ParseError),
 }
 
-/// The fragment (without `#`) that reproduces `grid`.
-pub fn encode(grid: &Gridworld) -> String {
-    let text = layout::print(grid);
-    let mut out = String::with_capacity(PREFIX.len() + text.len() * 2);
-    out.push_str(PREFIX);
+/// Percent-encodes everything but RFC 3986's unreserved characters.
+fn escape(text: &str, out: &mut String) {
     for b in text.bytes() {
         if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'.' | b'_' | b'~') {
             out.push(b as char);
@@ -39,22 +36,60 @@ pub fn encode(grid: &Gridworld) -> String {
             out.push_str(&format!("%{b:02X}"));
         }
     }
+}
+
+/// The fragment (without `#`) that reproduces `grid`.
+pub fn encode(grid: &Gridworld) -> String {
+    encode_with(grid, &[])
+}
+
+/// The fragment with extra `;key=value` settings after the layout (the
+/// view's mode and options); keys and values are escaped like the layout.
+pub fn encode_with(grid: &Gridworld, extras: &[(&str, String)]) -> String {
+    let text = layout::print(grid);
+    let mut out = String::with_capacity(PREFIX.len() + text.len() * 2);
+    out.push_str(PREFIX);
+    escape(&text, &mut out);
+    for (k, v) in extras {
+        out.push(';');
+        escape(k, &mut out);
+        out.push('=');
+        escape(v, &mut out);
+    }
     out
 }
 
 /// Reads a fragment (with or without the leading `#`).
 pub fn decode(fragment: &str) -> Result<Gridworld, ShareError> {
+    decode_with(fragment).map(|(g, _)| g)
+}
+
+/// Reads a fragment and its extra settings.
+pub fn decode_with(fragment: &str) -> Result<(Gridworld, Vec<(String, String)>), ShareError> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
     if fragment.len() > MAX_FRAGMENT_LEN {
         return Err(ShareError::TooLong(fragment.len()));
     }
     let body = fragment.strip_prefix(PREFIX).ok_or(ShareError::UnknownFormat)?;
+    let mut parts = body.split(';');
+    let grid = layout::parse(&unescape(parts.next().unwrap_or(""))?)?;
+    let mut extras = Vec::new();
+    for part in parts {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        extras.push((unescape(k)?, unescape(v)?));
+    }
+    Ok((grid, extras))
+}
+
+fn unescape(body: &str) -> Result<String, ShareError> {
     let bytes = body.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = bytes.get(i + 1..i + 3).ok_or(ShareError::BadEscape(PREFIX.len() + i + 1))?;
+            let hex = bytes
+                .get(i + 1..i + 3)
+                .ok_or(ShareError::BadEscape(PREFIX.len() + i + 1))?;
             let text = std::str::from_utf8(hex).map_err(|_| ShareError::BadEscape(PREFIX.len() + i + 1))?;
             let value = u8::from_str_radix(text, 16).map_err(|_| ShareError::BadEscape(PREFIX.len() + i + 1))?;
             out.push(value);
@@ -64,8 +99,7 @@ pub fn decode(fragment: &str) -> Result<Gridworld, ShareError> {
             i += 1;
         }
     }
-    let text = String::from_utf8(out).map_err(|_| ShareError::NotUtf8)?;
-    Ok(layout::parse(&text)?)
+    String::from_utf8(out).map_err(|_| ShareError::NotUtf8)
 }
 
 #[cfg(test)]
@@ -82,6 +116,24 @@ mod tests {
             assert_eq!(decode(&f).unwrap(), g, "{}", p.id);
             assert_eq!(decode(&format!("#{f}")).unwrap(), g);
         }
+    }
+
+    #[test]
+    fn extras_round_trip() {
+        let g = PRESETS[0].layout();
+        let f = encode_with(
+            &g,
+            &[("mode", "value-iteration".into()), ("odd key;=", "a=b;c%".into())],
+        );
+        let (back, extras) = decode_with(&f).unwrap();
+        assert_eq!(back, g);
+        assert_eq!(
+            extras,
+            vec![
+                ("mode".to_string(), "value-iteration".to_string()),
+                ("odd key;=".to_string(), "a=b;c%".to_string())
+            ]
+        );
     }
 
     #[test]

@@ -11,7 +11,7 @@ pub mod components;
 pub mod draw;
 pub mod format;
 pub mod learn;
-pub mod palette;
+pub use crate::palette;
 
 use crate::mdp::Model;
 use crate::solve::{self, lecture::Algorithm, Policy, Stopping};

@@ -1,0 +1,147 @@
+//! What the web app keeps in `localStorage`: the current layout (with its
+//! parameters) and the student's named layouts, as versioned JSON.
+//!
+//! A stored value that is not valid JSON, has another `version`, or holds an
+//! invalid layout is a typed [`StorageError`]; the app then shows a notice,
+//! falls back to the default and keeps the unreadable text under a backup key
+//! (it never deletes it).
+
+use crate::gridworld::layout::{JsonError, LayoutJson};
+use crate::gridworld::Gridworld;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// The format version written now.
+pub const VERSION: u32 = 1;
+/// The `localStorage` key of the saved state.
+pub const KEY: &str = "rl-lab.state";
+/// Prefix of the keys unreadable values are kept under.
+pub const BACKUP_PREFIX: &str = "rl-lab.state.unreadable.";
+/// At most this many named layouts.
+pub const MAX_LAYOUTS: usize = 200;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct SavedJson {
+    version: u32,
+    #[serde(default)]
+    preset: String,
+    current: LayoutJson,
+    #[serde(default)]
+    layouts: Vec<NamedJson>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct NamedJson {
+    name: String,
+    layout: LayoutJson,
+}
+
+/// The saved state, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Saved {
+    /// The preset the current layout came from ("" if edited or imported).
+    pub preset: String,
+    pub current: Gridworld,
+    /// "My layouts": name and layout.
+    pub layouts: Vec<(String, Gridworld)>,
+}
+
+#[derive(Debug, Error)]
+pub enum StorageError {
+    #[error("the saved layout is not readable ({0})")]
+    Corrupt(#[from] serde_json::Error),
+    #[error("the saved layout was written by another version of RL Lab (format {found}, this one reads {VERSION})")]
+    Version { found: u32 },
+    #[error("the saved layout {which} is invalid: {error}")]
+    Layout { which: String, error: JsonError },
+}
+
+/// The JSON text to store.
+pub fn encode(saved: &Saved) -> String {
+    let json = SavedJson {
+        version: VERSION,
+        preset: saved.preset.clone(),
+        current: LayoutJson::from(&saved.current),
+        layouts: saved
+            .layouts
+            .iter()
+            .take(MAX_LAYOUTS)
+            .map(|(name, g)| NamedJson {
+                name: name.clone(),
+                layout: LayoutJson::from(g),
+            })
+            .collect(),
+    };
+    serde_json::to_string(&json).expect("saved layouts of finite numbers always serialise")
+}
+
+/// Reads a stored value.
+pub fn decode(text: &str) -> Result<Saved, StorageError> {
+    // Read the version first, so another format is reported as such.
+    #[derive(Deserialize)]
+    struct Probe {
+        version: u32,
+    }
+    let probe: Probe = serde_json::from_str(text)?;
+    if probe.version != VERSION {
+        return Err(StorageError::Version { found: probe.version });
+    }
+    let json: SavedJson = serde_json::from_str(text)?;
+    let current = Gridworld::try_from(json.current).map_err(|error| StorageError::Layout {
+        which: "(current)".into(),
+        error,
+    })?;
+    let mut layouts = Vec::new();
+    for named in json.layouts.into_iter().take(MAX_LAYOUTS) {
+        let g = Gridworld::try_from(named.layout).map_err(|error| StorageError::Layout {
+            which: format!("`{}`", named.name),
+            error,
+        })?;
+        layouts.push((named.name, g));
+    }
+    Ok(Saved {
+        preset: json.preset,
+        current,
+        layouts,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::presets::PRESETS;
+
+    fn sample() -> Saved {
+        Saved {
+            preset: "aima-4x3".into(),
+            current: PRESETS[0].layout(),
+            layouts: vec![
+                ("maze".into(), PRESETS[9].layout()),
+                ("bridge".into(), PRESETS[6].layout()),
+            ],
+        }
+    }
+
+    #[test]
+    fn round_trips() {
+        let s = sample();
+        assert_eq!(decode(&encode(&s)).unwrap(), s);
+    }
+
+    #[test]
+    fn corrupt_other_version_and_invalid_layouts_are_errors() {
+        let e = decode("{not json").unwrap_err();
+        assert!(e.to_string().starts_with("the saved layout is not readable"), "{e}");
+        let old = encode(&sample()).replacen("\"version\":1", "\"version\":0", 1);
+        let e = decode(&old).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the saved layout was written by another version of RL Lab (format 0, this one reads 1)"
+        );
+        let bad = encode(&sample()).replacen("\"gamma\":1.0", "\"gamma\":7.0", 1);
+        let e = decode(&bad).unwrap_err();
+        assert!(e.to_string().contains("discount γ = 7 is out of range"), "{e}");
+        assert!(decode("").is_err());
+        assert!(decode("null").is_err());
+    }
+}
