@@ -8,8 +8,8 @@
 //!
 //! LEARNER is `boxes`, `reinforce`, `finite-difference` or `imitation` (all
 //! four when none is named). Training runs in chunks of `chunk` episodes from
-//! `SmallRng::seed_from_u64(seed)`; after each chunk the greedy policy is
-//! evaluated on 100 episodes with `SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT)`
+//! `LabRng::new(seed)`; after each chunk the greedy policy is
+//! evaluated on 100 episodes with `LabRng::new(seed ^ EVALUATION_SEED_SALT)`
 //! (a fresh generator each time, so every check sees the same 100 starts).
 //! The first chunk after which all 100 reach the limit is reported: training
 //! episodes, training seconds, seconds including the evaluations, and how
@@ -20,13 +20,12 @@
 //! returns raw, centred, standardised), `decay=0.99` (boxes ε
 //! decay), `step=0.001` `sigma=0.1` `p=10` `rollouts=3` (finite difference).
 
-use rand::rngs::SmallRng;
-use rand::SeedableRng;
 use rl_lab::cartpole::{
     imitation, reinforce::ReturnScaling, AnyLearner, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig,
     FiniteDifference, FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,
     EVALUATION_SEED_SALT,
 };
+use rl_lab::learn::LabRng;
 use std::time::Instant;
 
 fn main() {
@@ -75,7 +74,7 @@ fn main() {
         let mut found = Vec::new();
         for seed in seeds.clone() {
             let mut learner = build(kind, params, &get);
-            let mut rng = SmallRng::seed_from_u64(seed);
+            let mut rng = LabRng::new(seed);
             let start = Instant::now();
             let mut train_time = 0.0;
             let mut reached = None;
@@ -83,7 +82,7 @@ fn main() {
                 let t = Instant::now();
                 learner.train_episodes(chunk, &mut rng);
                 train_time += t.elapsed().as_secs_f64();
-                let mut eval_rng = SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT);
+                let mut eval_rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
                 if learner.evaluate(100, &mut eval_rng).all_succeeded() {
                     reached = Some(learner.episodes_trained());
                     break;
@@ -93,7 +92,7 @@ fn main() {
             match reached {
                 Some(n) => {
                     // How the policy that passed does on 1000 starts it was not checked on.
-                    let mut fresh_rng = SmallRng::seed_from_u64(!(seed ^ EVALUATION_SEED_SALT));
+                    let mut fresh_rng = LabRng::new(!(seed ^ EVALUATION_SEED_SALT));
                     let fresh = learner.evaluate(1000, &mut fresh_rng).successes;
                     println!(
                         "{:<18} {seed:>4}  {n:>8}  {train_time:>7.3}  {total:>7.3}  {fresh:>10}",

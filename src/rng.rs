@@ -1,11 +1,12 @@
 //! The learners' random numbers: xoshiro256++ (Blackman & Vigna) seeded
-//! through SplitMix64, and the two draws built on it.
+//! through SplitMix64, and the draws built on it.
 //!
 //! `rand`'s `SmallRng` is a different generator on 32-bit targets (wasm32)
 //! than on 64-bit ones, and its range sampling depends on the width of
-//! `usize`; the learners use this generator and these draws, which read only
-//! `next_u64`, so one seed gives one run on every platform (a share link made
-//! on the page replays in `rl-lab learn`).
+//! `usize`; the gridworld learners ([`crate::learn`]) and the cart-pole
+//! learners ([`crate::cartpole`]) use this generator and these draws, which
+//! read only `next_u64`, so one seed gives one run on every platform (a run
+//! made on the page replays in `rl-lab learn` and `rl-lab cartpole train`).
 
 use rand::{rand_core, RngCore, SeedableRng};
 
@@ -97,6 +98,19 @@ pub fn unit<R: RngCore + ?Sized>(rng: &mut R) -> f64 {
 #[inline(always)]
 pub fn below<R: RngCore + ?Sized>(rng: &mut R, n: usize) -> usize {
     below_u64(rng, n as u64) as usize
+}
+
+/// A uniform double in [low, high) (`low` when the range is empty), from one
+/// `next_u64`.
+#[inline(always)]
+pub fn uniform<R: RngCore + ?Sized>(rng: &mut R, low: f64, high: f64) -> f64 {
+    low + (high - low) * unit(rng)
+}
+
+/// True with probability `p` (clamped to [0, 1]), from one `next_u64`.
+#[inline(always)]
+pub fn chance<R: RngCore + ?Sized>(rng: &mut R, p: f64) -> bool {
+    unit(rng) < p
 }
 
 /// [`below`] for a 64-bit n (counts), the same on 32-bit targets.

@@ -2,8 +2,6 @@
 //! index at every threshold, the learners (they learn, and a seed replays a
 //! run), and the `rl-lab cartpole` command line.
 
-use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
 use rl_lab::cartpole::boxes::{self, box_index, BoxesConfig, BoxesLearner, NUM_BOXES};
 use rl_lab::cartpole::finite_difference::least_squares;
 use rl_lab::cartpole::imitation::{self, CloningConfig, ImitationError};
@@ -12,6 +10,8 @@ use rl_lab::cartpole::{
     Action, AnyLearner, CartPole, Integrator, Learner, LearnerError, LearnerKind, LinearPolicy, Params, ParamsError,
     RewardMode, State, EVALUATION_SEED_SALT,
 };
+use rl_lab::learn::LabRng;
+use rl_lab::rng::uniform;
 use std::process::Command;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -65,7 +65,7 @@ fn one_step_right_from_zero_euler_and_semi_implicit() {
 #[test]
 fn pushing_left_mirrors_pushing_right() {
     let p = Params::default();
-    let mut rng = SmallRng::seed_from_u64(7);
+    let mut rng = LabRng::new(7);
     for _ in 0..100 {
         let s = p.sample_start(&mut rng);
         let mirror = State::new(-s.x, -s.x_dot, -s.theta, -s.theta_dot);
@@ -164,8 +164,8 @@ fn the_step_limit_truncates() {
 #[test]
 fn start_states_are_uniform_in_the_range_and_seeded() {
     let p = Params::default();
-    let mut a = SmallRng::seed_from_u64(1);
-    let mut b = SmallRng::seed_from_u64(1);
+    let mut a = LabRng::new(1);
+    let mut b = LabRng::new(1);
     let mut lo = [f64::INFINITY; 4];
     let mut hi = [f64::NEG_INFINITY; 4];
     for _ in 0..2000 {
@@ -418,13 +418,13 @@ fn boxes_index_is_get_box_and_covers_all_162_boxes() {
         }
     }
     assert!(seen.iter().all(|&b| b));
-    let mut rng = SmallRng::seed_from_u64(3);
+    let mut rng = LabRng::new(3);
     for _ in 0..10_000 {
         let s = st(
-            rng.random_range(-2.4..2.4),
-            rng.random_range(-2.0..2.0),
-            rng.random_range(-0.21..0.21),
-            rng.random_range(-3.0..3.0),
+            uniform(&mut rng, -2.4, 2.4),
+            uniform(&mut rng, -2.0, 2.0),
+            uniform(&mut rng, -0.21, 0.21),
+            uniform(&mut rng, -3.0, 3.0),
         );
         assert_eq!(box_index(&s), get_box(&s), "{s:?}");
     }
@@ -440,14 +440,14 @@ fn q_learning_backs_up_zero_future_at_failure() {
     };
     let config = BoxesConfig::default();
     let mut l = BoxesLearner::new(p, config).unwrap();
-    let len = l.train_episodes(1, &mut SmallRng::seed_from_u64(5))[0];
+    let len = l.train_episodes(1, &mut LabRng::new(5))[0];
     assert!(len < MAX_STEPS);
     let nonzero: Vec<f64> = l.q_table().iter().flatten().copied().filter(|&q| q != 0.0).collect();
     assert_eq!(nonzero, vec![-config.learning_rate]);
     assert!((l.epsilon() - config.epsilon_decay).abs() < 1e-15);
     // Under +1 per step every visited (box, action) gains.
     let mut g = BoxesLearner::new(Params::default(), config).unwrap();
-    g.train_episodes(1, &mut SmallRng::seed_from_u64(5));
+    g.train_episodes(1, &mut LabRng::new(5));
     assert!(g.q_table().iter().flatten().all(|&q| q >= 0.0));
     assert!(g.q_table().iter().flatten().any(|&q| q > 0.0));
 }
@@ -480,10 +480,10 @@ fn learner_configs_are_validated() {
 /// Trains in chunks of `chunk` episodes, evaluating after each on the same
 /// 100 starts, until all 100 reach the limit; returns the episodes needed.
 fn episodes_to_solve(learner: &mut AnyLearner, seed: u64, chunk: usize, max: usize) -> Option<usize> {
-    let mut rng = SmallRng::seed_from_u64(seed);
+    let mut rng = LabRng::new(seed);
     while learner.episodes_trained() < max {
         learner.train_episodes(chunk, &mut rng);
-        let eval = learner.evaluate(100, &mut SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT));
+        let eval = learner.evaluate(100, &mut LabRng::new(seed ^ EVALUATION_SEED_SALT));
         assert_eq!(eval.episodes, 100);
         if eval.all_succeeded() {
             assert_eq!((eval.min_length, eval.mean_length), (MAX_STEPS, MAX_STEPS as f64));
@@ -519,7 +519,7 @@ fn untrained_policies_do_not_balance() {
     // The test above can fail: before training, no learner balances.
     for kind in LearnerKind::ALL {
         let l = AnyLearner::new(kind, Params::default()).unwrap();
-        let e = l.evaluate(100, &mut SmallRng::seed_from_u64(1));
+        let e = l.evaluate(100, &mut LabRng::new(1));
         assert!(e.max_length < 100, "{kind:?}: {e:?}");
     }
 }
@@ -529,9 +529,9 @@ fn the_same_seed_replays_the_same_run_whatever_the_chunks() {
     for kind in LearnerKind::ALL {
         let run = |seed: u64, chunks: &[usize]| {
             let mut l = AnyLearner::new(kind, Params::default()).unwrap();
-            let mut rng = SmallRng::seed_from_u64(seed);
+            let mut rng = LabRng::new(seed);
             let lengths: Vec<usize> = chunks.iter().flat_map(|&n| l.train_episodes(n, &mut rng)).collect();
-            let eval = l.evaluate(20, &mut SmallRng::seed_from_u64(99));
+            let eval = l.evaluate(20, &mut LabRng::new(99));
             (l, lengths, eval)
         };
         let (a, la, ea) = run(11, &[40]);
@@ -546,12 +546,38 @@ fn the_same_seed_replays_the_same_run_whatever_the_chunks() {
     }
 }
 
+/// The first 12 training episodes of each learner from `LabRng::new(2024)`,
+/// recorded natively; tests/web_cartpole.rs checks the same numbers in the
+/// browser (wasm32), so a seed is one run on every platform.
+pub const GOLDEN_SEED: u64 = 2024;
+pub const GOLDEN_LENGTHS: [(LearnerKind, [usize; 12]); 4] = [
+    (LearnerKind::Boxes, [19, 19, 44, 26, 13, 13, 18, 31, 20, 15, 25, 28]),
+    (LearnerKind::Reinforce, [14, 42, 18, 12, 24, 42, 24, 21, 46, 15, 11, 20]),
+    (
+        LearnerKind::FiniteDifference,
+        [10, 10, 23, 9, 10, 10, 9, 136, 26, 9, 57, 71],
+    ),
+    (
+        LearnerKind::Imitation,
+        [500, 203, 500, 500, 500, 500, 500, 500, 500, 500, 500, 500],
+    ),
+];
+
+#[test]
+fn a_seed_gives_the_recorded_run() {
+    for (kind, want) in GOLDEN_LENGTHS {
+        let mut l = AnyLearner::new(kind, Params::default()).unwrap();
+        let got = l.train_episodes(12, &mut LabRng::new(GOLDEN_SEED));
+        assert_eq!(got, want, "{kind:?}");
+    }
+}
+
 #[test]
 fn least_squares_recovers_a_linear_gradient() {
-    let mut rng = SmallRng::seed_from_u64(2);
+    let mut rng = LabRng::new(2);
     let truth = [3.0, -1.0, 40.0, 7.5, 0.25];
     let deltas: Vec<[f64; 5]> = (0..12)
-        .map(|_| std::array::from_fn(|_| rng.random_range(-0.3..0.3)))
+        .map(|_| std::array::from_fn(|_| uniform(&mut rng, -0.3, 0.3)))
         .collect();
     let dj: Vec<f64> = deltas
         .iter()
@@ -571,7 +597,7 @@ fn reinforce_starts_uniform_and_moves_towards_better_actions() {
     let mut l = rl_lab::cartpole::Reinforce::new(Params::default(), Default::default()).unwrap();
     let s = st(0.0, 0.0, 0.05, 0.0);
     assert_eq!(l.probability_right(&s), 0.5);
-    l.train_episodes(300, &mut SmallRng::seed_from_u64(4));
+    l.train_episodes(300, &mut LabRng::new(4));
     // Leaning and falling right, the learnt policy pushes right (to get
     // under the pole), and left in the mirror state.
     let w = l.weights();
@@ -586,7 +612,7 @@ fn reinforce_starts_uniform_and_moves_towards_better_actions() {
 fn the_demonstrator_balances() {
     let p = Params::default();
     let d = imitation::demonstrator();
-    let mut rng = SmallRng::seed_from_u64(8);
+    let mut rng = LabRng::new(8);
     for _ in 0..100 {
         let s = p.sample_start(&mut rng);
         assert_eq!(physics::run_episode(&p, s, |s| d.action(s)), MAX_STEPS);
@@ -597,7 +623,7 @@ fn the_demonstrator_balances() {
 fn behaviour_cloning_recovers_a_linear_demonstrator() {
     let p = Params::default();
     let expert = LinearPolicy::new([0.3, 1.0, 12.0, 1.5, 0.0]);
-    let mut rng = SmallRng::seed_from_u64(9);
+    let mut rng = LabRng::new(9);
     let rec = imitation::record(&p, |s| expert.action(s), 5, 0.2, &mut rng).unwrap();
     let (data, lengths) = (rec.pairs, rec.lengths);
     assert_eq!(data.len(), lengths.iter().sum::<usize>());
@@ -614,7 +640,7 @@ fn behaviour_cloning_recovers_a_linear_demonstrator() {
         / (norm(&clone.weights) * norm(&expert.weights));
     assert!(cos > 0.95, "cos = {cos}, {:?}", clone.weights);
     // And it balances.
-    let mut eval_rng = SmallRng::seed_from_u64(10);
+    let mut eval_rng = LabRng::new(10);
     for _ in 0..100 {
         let s = p.sample_start(&mut eval_rng);
         assert_eq!(clone.run(&p, s).length, MAX_STEPS);
@@ -754,8 +780,8 @@ fn cli_train_json_is_deterministic() {
 
     // It matches the library run of the same seed.
     let mut l = AnyLearner::new(LearnerKind::FiniteDifference, Params::default()).unwrap();
-    let lengths = l.train_episodes(300, &mut SmallRng::seed_from_u64(7));
-    let eval = l.evaluate(100, &mut SmallRng::seed_from_u64(7 ^ EVALUATION_SEED_SALT));
+    let lengths = l.train_episodes(300, &mut LabRng::new(7));
+    let eval = l.evaluate(100, &mut LabRng::new(7 ^ EVALUATION_SEED_SALT));
     let cli_lengths: Vec<usize> = v["episode_lengths"]
         .as_array()
         .unwrap()

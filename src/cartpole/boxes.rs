@@ -39,7 +39,8 @@
 
 use super::physics::{Action, CartPole, Params, ParamsError, State};
 use super::{Learner, LearnerError};
-use rand::{Rng, RngCore};
+use crate::rng::{below, chance};
+use rand::RngCore;
 use serde::{Deserialize, Serialize};
 
 /// The number of boxes, 3 × 3 × 6 × 3.
@@ -183,12 +184,12 @@ impl BoxesLearner {
 
     fn choose(&self, b: usize, rng: &mut dyn RngCore) -> Action {
         let [l, r] = self.q[b];
-        if self.epsilon > 0.0 && rng.random_bool(self.epsilon) {
-            return Action::from_index(rng.random_range(0..2));
+        if self.epsilon > 0.0 && chance(rng, self.epsilon) {
+            return Action::from_index(below(rng, 2));
         }
         if l == r {
             // Break exact ties at random while learning.
-            Action::from_index(rng.random_range(0..2))
+            Action::from_index(below(rng, 2))
         } else if r > l {
             Action::Right
         } else {

@@ -28,7 +28,8 @@
 
 use super::physics::{rollout, Action, CartPole, Params, Rollout, State};
 use super::{dot, solve, Learner, LearnerError, LinearPolicy};
-use rand::{Rng, RngCore};
+use crate::rng::{below, chance};
+use rand::RngCore;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -186,7 +187,7 @@ pub struct Recording {
 /// visited state with the demonstrator's chosen action. With probability
 /// `exploration` the action executed is random instead (the recorded one is
 /// still the demonstrator's).
-pub fn record<R: Rng + ?Sized>(
+pub fn record<R: RngCore + ?Sized>(
     params: &Params,
     mut demonstrator: impl FnMut(&State) -> Action,
     episodes: usize,
@@ -207,8 +208,8 @@ pub fn record<R: Rng + ?Sized>(
         loop {
             let a = demonstrator(&s);
             data.push((s, a));
-            let executed = if exploration > 0.0 && rng.random_bool(exploration) {
-                Action::from_index(rng.random_range(0..2))
+            let executed = if exploration > 0.0 && chance(rng, exploration) {
+                Action::from_index(below(rng, 2))
             } else {
                 a
             };

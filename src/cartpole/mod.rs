@@ -17,9 +17,11 @@
 //! [`AnyLearner`] holds any of them. All randomness comes from the RNG passed
 //! in, and the learners draw from it in the same order whatever the chunking,
 //! so `train_episodes(10)` twice equals `train_episodes(20)` once and a run is
-//! reproduced by its seed. (`rand::rngs::SmallRng` is a different generator on
-//! 32- and 64-bit targets, so the same seed replays the same run on the same
-//! kind of target; wasm32 and native runs differ.)
+//! reproduced by its seed. The learners draw only through [`crate::rng`]'s
+//! `unit`/`below` (each reads one `next_u64`), and the CLI, the examples, the
+//! tests and the web page all seed [`crate::rng::LabRng`], so one seed is one
+//! run on wasm32 and natively alike. (`rand::rngs::SmallRng` would not do: it
+//! is a different generator on 32- and 64-bit targets.)
 //!
 //! Nothing here reads a clock: the module runs unchanged on wasm32.
 
@@ -35,7 +37,8 @@ pub use imitation::{BehaviourCloning, ClonedPolicy, CloningConfig, ImitationErro
 pub use physics::{run_episode, Action, CartPole, Integrator, Params, ParamsError, RewardMode, State, Transition};
 pub use reinforce::{Reinforce, ReinforceConfig};
 
-use rand::{Rng, RngCore};
+use crate::rng::unit;
+use rand::RngCore;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -174,10 +177,10 @@ pub(crate) fn solve(mut a: [[f64; 5]; 5], mut b: [f64; 5]) -> Option<[f64; 5]> {
 }
 
 /// A standard normal draw (Box–Muller; `rand` without `rand_distr` has none).
-pub(crate) fn standard_normal<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+pub(crate) fn standard_normal<R: RngCore + ?Sized>(rng: &mut R) -> f64 {
     // u1 in (0, 1] so that ln u1 is finite.
-    let u1 = 1.0 - rng.random::<f64>();
-    let u2 = rng.random::<f64>();
+    let u1 = 1.0 - unit(rng);
+    let u2 = unit(rng);
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 

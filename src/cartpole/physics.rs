@@ -39,7 +39,8 @@
 //! "pos./neg. feedback only occurs when pole falls") gives 0 per step and −1
 //! on the step that fails.
 
-use rand::Rng;
+use crate::rng::uniform;
+use rand::RngCore;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -377,10 +378,12 @@ impl Params {
         !(s.x.abs() <= self.x_threshold && s.theta.abs() <= self.theta_threshold)
     }
 
-    /// A start state, each variable uniform in [−start_range, start_range].
-    pub fn sample_start<R: Rng + ?Sized>(&self, rng: &mut R) -> State {
+    /// A start state, each variable uniform in [−start_range, start_range)
+    /// (one `next_u64` each, in the order x, ẋ, θ, θ̇: the same on every
+    /// platform).
+    pub fn sample_start<R: RngCore + ?Sized>(&self, rng: &mut R) -> State {
         let r = self.start_range;
-        let mut u = || rng.random_range(-r..=r);
+        let mut u = || uniform(rng, -r, r);
         State::new(u(), u(), u(), u())
     }
 }
@@ -484,7 +487,7 @@ impl CartPole {
     }
 
     /// Starts a new episode from a random start state.
-    pub fn reset<R: Rng + ?Sized>(&mut self, rng: &mut R) -> State {
+    pub fn reset<R: RngCore + ?Sized>(&mut self, rng: &mut R) -> State {
         let s = self.params.sample_start(rng);
         self.reset_to(s);
         s

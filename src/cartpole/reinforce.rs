@@ -35,7 +35,8 @@
 
 use super::physics::{Action, CartPole, Params, State};
 use super::{dot, Learner, LearnerError};
-use rand::{Rng, RngCore};
+use crate::rng::unit;
+use rand::RngCore;
 use serde::{Deserialize, Serialize};
 
 /// How the returns are shifted and scaled before the update.
@@ -132,7 +133,7 @@ impl Reinforce {
         let mut rewards: Vec<f64> = Vec::new();
         loop {
             let p_right = self.probability_right(&s);
-            let a = if rng.random::<f64>() < p_right {
+            let a = if unit(rng) < p_right {
                 Action::Right
             } else {
                 Action::Left

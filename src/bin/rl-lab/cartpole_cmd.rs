@@ -12,17 +12,17 @@
 //!   `--seed` and evaluates the greedy policy on `--eval-episodes` random
 //!   starts, printing `{"episode_lengths": […], "evaluation": {"episodes": …,
 //!   "mean_length": …, "min_length": …, …}}` with `--format json`. The
-//!   training generator is `SmallRng::seed_from_u64(seed)`, the evaluation one
-//!   `SmallRng::seed_from_u64(seed ^ EVALUATION_SEED_SALT)`: the same seed
-//!   prints the same output.
+//!   training generator is `LabRng::new(seed)`, the evaluation one
+//!   `LabRng::new(seed ^ EVALUATION_SEED_SALT)` (xoshiro256++, the same on
+//!   every platform): the same seed prints the same output, and the same run
+//!   as the web page's Cart-pole tab with that seed.
 
 use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
-use rand::rngs::SmallRng;
-use rand::SeedableRng;
 use rl_lab::cartpole::{
     physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
+use rl_lab::learn::LabRng;
 use serde::Serialize;
 
 /// Most actions `simulate` takes, and most training episodes `train` runs.
@@ -287,9 +287,9 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         ..Params::default()
     };
     let mut learner = AnyLearner::new(kind, params)?;
-    let mut rng = SmallRng::seed_from_u64(args.seed);
+    let mut rng = LabRng::new(args.seed);
     let lengths = learner.train_episodes(episodes, &mut rng);
-    let mut eval_rng = SmallRng::seed_from_u64(args.seed ^ EVALUATION_SEED_SALT);
+    let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
     let evaluation = learner.evaluate(args.eval_episodes, &mut eval_rng);
     match args.format {
         Format::Json => {
