@@ -11,7 +11,8 @@
 //!   one state at a time. Changing a parameter keeps the current utilities
 //!   and continues from them; `Reset` starts over from U = 0.
 
-use crate::gridworld::{presets, GridModel, Gridworld, NoiseModel, Params, RewardConvention};
+use crate::gridworld::edit::{self, Edge, History};
+use crate::gridworld::{layout, presets, Cell, GridModel, Gridworld, NoiseModel, Params, RewardConvention};
 use crate::mdp::Model;
 use crate::solve::lecture::{Algorithm, Lecture, Phase, StepEvent};
 use crate::solve::{self, Convergence, Greedy, Policy, Stopping, SweepMode, ValueIteration};
@@ -99,6 +100,48 @@ impl StepChoice {
     }
 }
 
+/// The editor's painting tools.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tool {
+    Wall,
+    Open,
+    Start,
+    Terminal,
+    Reward,
+    Eraser,
+}
+
+impl Tool {
+    pub const ALL: [Tool; 6] = [
+        Tool::Wall,
+        Tool::Open,
+        Tool::Start,
+        Tool::Terminal,
+        Tool::Reward,
+        Tool::Eraser,
+    ];
+    pub fn label(self) -> &'static str {
+        match self {
+            Tool::Wall => "Wall",
+            Tool::Open => "Open",
+            Tool::Start => "Start",
+            Tool::Terminal => "Terminal",
+            Tool::Reward => "Reward cell",
+            Tool::Eraser => "Eraser",
+        }
+    }
+}
+
+/// The layout text box: its content and the parse error of the last Apply.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextBox {
+    pub text: String,
+    /// (line, column, message) of the last failed Apply.
+    pub error: Option<(usize, usize, String)>,
+    /// The text differs from the current layout (being edited).
+    pub dirty: bool,
+}
+
 /// The app's three views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Tab {
@@ -173,6 +216,19 @@ pub struct AppState {
     pub presenter: bool,
     pub help_open: bool,
     pub tab: Tab,
+    pub editing: bool,
+    pub tool: Tool,
+    /// The reward the Terminal and Reward-cell tools paint.
+    pub terminal_value: f64,
+    pub reward_value: f64,
+    pub history: Rc<History>,
+    /// The layout a paint stroke started from (while the mouse is down).
+    pub stroke: Option<Rc<Gridworld>>,
+    pub text_box: TextBox,
+    /// "My layouts".
+    pub saved: Rc<Vec<(String, Gridworld)>>,
+    /// The last share link made with Copy link.
+    pub share_link: Option<String>,
     /// What the last step did, in words.
     pub last_event: String,
     pub display: Display,
@@ -199,6 +255,15 @@ impl PartialEq for AppState {
             && self.presenter == other.presenter
             && self.help_open == other.help_open
             && self.tab == other.tab
+            && self.editing == other.editing
+            && self.tool == other.tool
+            && self.terminal_value == other.terminal_value
+            && self.reward_value == other.reward_value
+            && Rc::ptr_eq(&self.history, &other.history)
+            && self.stroke == other.stroke
+            && self.text_box == other.text_box
+            && self.saved == other.saved
+            && self.share_link == other.share_link
             && self.display == other.display
     }
 }
@@ -240,6 +305,34 @@ pub enum Action {
     ToggleHelp,
     CloseOverlays,
     SetTab(Tab),
+    ToggleEdit,
+    SetTool(Tool),
+    SetTerminalValue(f64),
+    SetRewardValue(f64),
+    /// Mouse down on a cell in edit mode: starts a stroke and paints.
+    PaintStart(usize),
+    /// The mouse entered a cell: paints if a stroke is going on.
+    PaintEnter(usize),
+    PaintEnd,
+    Undo,
+    Redo,
+    AddLine(Edge),
+    RemoveLine(Edge),
+    Resize(usize, usize),
+    /// The layout text box changed (typing).
+    EditText(String),
+    /// Apply the text box: parse it; keep the layout on an error.
+    ApplyText,
+    /// A file was loaded or dropped: (file name, content).
+    ImportFile(String, String),
+    SaveLayout(String),
+    LoadLayout(usize),
+    RenameLayout(usize, String),
+    DeleteLayout(usize),
+    /// Make the share link (and put it in the URL).
+    MakeLink,
+    /// Saved state restored at start-up, or the reason it could not be.
+    Restored(Option<crate::saved::Saved>, Option<String>),
 }
 
 fn lecture_for(model: &GridModel, solved: &Solved, choice: StepChoice) -> Lecture<Params> {
@@ -268,8 +361,26 @@ impl AppState {
         if fragment.is_empty() {
             return Self::new();
         }
-        match crate::share::decode(fragment) {
-            Ok(grid) => Self::from_grid(String::new(), grid),
+        match crate::share::decode_with(fragment) {
+            Ok((grid, extras)) => {
+                let mut state = Self::from_grid(String::new(), grid);
+                for (k, v) in extras {
+                    match k.as_str() {
+                        "decimals" => state.decimals = v.parse::<usize>().unwrap_or(2).min(6),
+                        "q" => state.show_q = v == "1",
+                        "coords" => state.coords = CoordStyle::parse(&v).unwrap_or(state.coords),
+                        "mode" => {
+                            if let Some(choice) = StepChoice::parse(&v) {
+                                state.mode = Mode::Step(choice);
+                                state.lecture = Rc::new(RefCell::new(lecture_for(&state.model, &state.solved, choice)));
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+                state.refresh_display();
+                state
+            }
             Err(e) => {
                 let mut state = Self::new();
                 state.notice = Some(Notice {
@@ -281,12 +392,59 @@ impl AppState {
         }
     }
 
-    /// The initial state: from the page's URL fragment if it has one.
+    /// The initial state: from the page's URL fragment if it has one, else
+    /// from what was saved in `localStorage`, else the default. The saved
+    /// "My layouts" are restored either way. An unreadable saved value gets a
+    /// notice and is kept under a backup key.
     pub fn initial() -> Self {
         let hash = web_sys::window()
             .and_then(|w| w.location().hash().ok())
             .unwrap_or_default();
-        Self::from_fragment(&hash)
+        let stored = crate::ui::files::storage_get(crate::saved::KEY);
+        let (saved, problem) = match stored.as_deref().map(crate::saved::decode) {
+            None => (None, None),
+            Some(Ok(s)) => (Some(s), None),
+            Some(Err(e)) => {
+                let key = format!("{}{}", crate::saved::BACKUP_PREFIX, js_sys::Date::now() as u64);
+                let kept = stored
+                    .as_deref()
+                    .is_some_and(|v| crate::ui::files::storage_set(&key, v));
+                let where_ = if kept {
+                    format!(" It is kept under the key {key}.")
+                } else {
+                    String::new()
+                };
+                (
+                    None,
+                    Some(format!(
+                        "Could not restore your saved layout: {e}. Showing the default layout instead.{where_}"
+                    )),
+                )
+            }
+        };
+        if !hash.trim_start_matches('#').is_empty() {
+            let mut state = Self::from_fragment(&hash);
+            if let Some(s) = saved {
+                state.saved = Rc::new(s.layouts);
+            }
+            return state;
+        }
+        let mut state = Self::new();
+        match saved {
+            Some(s) => {
+                let preset = s.preset.clone();
+                state.set_grid(s.current);
+                state.preset = preset;
+                state.saved = Rc::new(s.layouts);
+                state.refresh_display();
+            }
+            None => {
+                if let Some(text) = problem {
+                    state.notice = Some(Notice { text, error: true });
+                }
+            }
+        }
+        state
     }
 
     fn from_preset(id: &str) -> Self {
@@ -303,7 +461,7 @@ impl AppState {
         let lecture = lecture_for(&model, &solved, StepChoice::ValueIteration);
         let mut state = AppState {
             preset,
-            grid: Rc::new(grid),
+            grid: Rc::new(grid.clone()),
             model: Rc::new(model),
             solved,
             decimals: 2,
@@ -323,6 +481,19 @@ impl AppState {
             presenter: false,
             help_open: false,
             tab: Tab::Plan,
+            editing: false,
+            tool: Tool::Wall,
+            terminal_value: 1.0,
+            reward_value: -1.0,
+            history: Rc::new(History::default()),
+            stroke: None,
+            text_box: TextBox {
+                text: layout::print(&grid),
+                error: None,
+                dirty: false,
+            },
+            saved: Rc::new(Vec::new()),
+            share_link: None,
             last_event: String::new(),
             display: Display {
                 utility: Rc::new(Vec::new()),
@@ -353,6 +524,10 @@ impl AppState {
                 } else {
                     None
                 };
+                if !next.text_box.dirty {
+                    next.text_box.text = layout::print(&grid);
+                    next.text_box.error = None;
+                }
                 next.grid = Rc::new(grid);
                 next.model = Rc::new(model);
                 next.solved = solved;
@@ -369,6 +544,92 @@ impl AppState {
                 next
             }
         }
+    }
+
+    /// Puts an edited or imported layout in place: re-solves, restarts the
+    /// stepper on it, refreshes the text box. Records undo unless `record` is false.
+    fn replace_grid(&self, grid: Gridworld, record: bool) -> Self {
+        let mut next = self.clone();
+        if record && grid != *self.grid {
+            let mut history = (*self.history).clone();
+            history.record(&self.grid);
+            next.history = Rc::new(history);
+        }
+        next.set_grid(grid);
+        next
+    }
+
+    fn set_grid(&mut self, grid: Gridworld) {
+        let t0 = crate::ui::now_ms();
+        let model = grid.model();
+        let solved = solve_view(&model, None);
+        self.solve_ms = crate::ui::now_ms() - t0;
+        self.notice = convergence_notice(&solved);
+        let choice = self.step_mode().unwrap_or(StepChoice::ValueIteration);
+        self.lecture = Rc::new(RefCell::new(lecture_for(&model, &solved, choice)));
+        self.text_box = TextBox {
+            text: layout::print(&grid),
+            error: None,
+            dirty: false,
+        };
+        self.preset = String::new();
+        if self.selected.is_some_and(|s| s >= grid.cells().len()) {
+            self.selected = None;
+        }
+        self.grid = Rc::new(grid);
+        self.model = Rc::new(model);
+        self.solved = solved;
+        self.running = false;
+        self.history_view = None;
+        self.version += 1;
+    }
+
+    fn edit_error(&self, what: &str, e: impl std::fmt::Display) -> Self {
+        let mut next = self.clone();
+        next.notice = Some(Notice {
+            text: format!("{what}: {e}. The layout is unchanged."),
+            error: true,
+        });
+        next
+    }
+
+    /// The cell the current tool paints.
+    fn tool_cell(&self) -> Cell {
+        match self.tool {
+            Tool::Wall => Cell::Wall,
+            Tool::Open | Tool::Eraser => Cell::Open,
+            Tool::Start => Cell::Start,
+            Tool::Terminal => Cell::Terminal(self.terminal_value),
+            Tool::Reward => Cell::Reward(self.reward_value),
+        }
+    }
+
+    fn paint(&self, i: usize) -> Self {
+        let (r, c) = self.grid.position(i);
+        if self.grid.cell(r, c) == self.tool_cell() {
+            return self.clone();
+        }
+        match edit::set_cell(&self.grid, r, c, self.tool_cell()) {
+            Ok(g) => {
+                let mut next = self.clone();
+                next.set_grid(g);
+                next
+            }
+            Err(e) => self.edit_error("Cannot paint that cell", e),
+        }
+    }
+
+    /// The share-link fragment of this state.
+    pub fn fragment(&self) -> String {
+        let mut extras = vec![("decimals", self.decimals.to_string())];
+        if let Mode::Step(c) = self.mode {
+            extras.push(("mode", c.id().to_string()));
+        }
+        if self.show_q {
+            extras.push(("q", "1".into()));
+        }
+        extras.push(("coords", self.coords.id().to_string()));
+        crate::share::encode_with(&self.grid, &extras)
     }
 
     /// The lecture's log as shown by the history slider.
@@ -576,6 +837,17 @@ impl Reducible for AppState {
                 next.presenter = self.presenter;
                 next.speed = self.speed;
                 next.tab = self.tab;
+                next.editing = self.editing;
+                next.tool = self.tool;
+                next.terminal_value = self.terminal_value;
+                next.reward_value = self.reward_value;
+                next.saved = self.saved.clone();
+                next.share_link = None;
+                let mut history = (*self.history).clone();
+                if *next.grid != *self.grid {
+                    history.record(&self.grid);
+                }
+                next.history = Rc::new(history);
                 if let Mode::Step(choice) = self.mode {
                     next.mode = self.mode;
                     next.lecture = Rc::new(RefCell::new(lecture_for(&next.model, &next.solved, choice)));
@@ -719,6 +991,178 @@ impl Reducible for AppState {
                 help_open: !self.help_open,
                 ..(*self).clone()
             },
+            Action::ToggleEdit => AppState {
+                editing: !self.editing,
+                stroke: None,
+                ..(*self).clone()
+            },
+            Action::SetTool(tool) => AppState {
+                tool,
+                editing: true,
+                ..(*self).clone()
+            },
+            Action::SetTerminalValue(v) => AppState {
+                terminal_value: v,
+                tool: Tool::Terminal,
+                ..(*self).clone()
+            },
+            Action::SetRewardValue(v) => AppState {
+                reward_value: v,
+                tool: Tool::Reward,
+                ..(*self).clone()
+            },
+            Action::PaintStart(i) => {
+                if !self.editing || i >= self.grid.cells().len() {
+                    return self;
+                }
+                let mut next = self.paint(i);
+                next.stroke = Some(self.grid.clone());
+                next
+            }
+            Action::PaintEnter(i) => {
+                if !self.editing || self.stroke.is_none() || i >= self.grid.cells().len() {
+                    return self;
+                }
+                self.paint(i)
+            }
+            Action::PaintEnd => {
+                let Some(before) = self.stroke.clone() else { return self };
+                let mut next = (*self).clone();
+                next.stroke = None;
+                if *before != *self.grid {
+                    let mut history = (*self.history).clone();
+                    history.record(&before);
+                    next.history = Rc::new(history);
+                }
+                next
+            }
+            Action::Undo | Action::Redo => {
+                let mut history = (*self.history).clone();
+                let target = if action == Action::Undo {
+                    history.undo(&self.grid)
+                } else {
+                    history.redo(&self.grid)
+                };
+                match target {
+                    Some(g) => {
+                        let mut next = self.replace_grid(g, false);
+                        next.history = Rc::new(history);
+                        next
+                    }
+                    None => return self,
+                }
+            }
+            Action::AddLine(edge) => match edit::add_line(&self.grid, edge) {
+                Ok(g) => self.replace_grid(g, true),
+                Err(e) => self.edit_error(&format!("Cannot add a line at the {}", edge.name()), e),
+            },
+            Action::RemoveLine(edge) => match edit::remove_line(&self.grid, edge) {
+                Ok(g) => self.replace_grid(g, true),
+                Err(e) => self.edit_error(&format!("Cannot remove the {} line", edge.name()), e),
+            },
+            Action::Resize(rows, cols) => match edit::resize(&self.grid, rows, cols) {
+                Ok(g) => self.replace_grid(g, true),
+                Err(e) => self.edit_error(&format!("Cannot resize to {rows} × {cols}"), e),
+            },
+            Action::EditText(text) => {
+                let mut next = (*self).clone();
+                next.text_box.dirty = text != layout::print(&self.grid);
+                next.text_box.text = text;
+                next
+            }
+            Action::ApplyText => match layout::parse(&self.text_box.text) {
+                Ok(g) => self.replace_grid(g, true),
+                Err(e) => {
+                    let mut next = (*self).clone();
+                    next.text_box.error = Some((e.line, e.column, e.kind.to_string()));
+                    next
+                }
+            },
+            Action::ImportFile(name, text) => {
+                let parsed = if name.to_ascii_lowercase().ends_with(".json") {
+                    layout::from_json(&text).map_err(|e| e.to_string())
+                } else {
+                    layout::parse(&text).map_err(|e| e.to_string())
+                };
+                match parsed {
+                    Ok(g) => {
+                        let mut next = self.replace_grid(g, true);
+                        next.notice = Some(Notice {
+                            text: format!("Loaded {name}."),
+                            error: false,
+                        });
+                        next
+                    }
+                    Err(e) => self.edit_error(&format!("Could not load {name}"), e),
+                }
+            }
+            Action::SaveLayout(name) => {
+                let name = name.trim().to_string();
+                let name = if name.is_empty() {
+                    self.grid.name().to_string()
+                } else {
+                    name
+                };
+                let mut saved = (*self.saved).clone();
+                let grid = (*self.grid).clone().with_name(&name);
+                match saved.iter_mut().find(|(n, _)| *n == name) {
+                    Some(entry) => entry.1 = grid,
+                    None => saved.push((name, grid)),
+                }
+                saved.truncate(crate::saved::MAX_LAYOUTS);
+                AppState {
+                    saved: Rc::new(saved),
+                    ..(*self).clone()
+                }
+            }
+            Action::LoadLayout(k) => match self.saved.get(k) {
+                Some((_, g)) => self.replace_grid(g.clone(), true),
+                None => return self,
+            },
+            Action::RenameLayout(k, name) => {
+                let mut saved = (*self.saved).clone();
+                if let Some(entry) = saved.get_mut(k) {
+                    let name = name.trim();
+                    if !name.is_empty() {
+                        entry.0 = name.to_string();
+                        entry.1 = entry.1.clone().with_name(name);
+                    }
+                }
+                AppState {
+                    saved: Rc::new(saved),
+                    ..(*self).clone()
+                }
+            }
+            Action::DeleteLayout(k) => {
+                let mut saved = (*self.saved).clone();
+                if k < saved.len() {
+                    saved.remove(k);
+                }
+                AppState {
+                    saved: Rc::new(saved),
+                    ..(*self).clone()
+                }
+            }
+            Action::MakeLink => AppState {
+                share_link: Some(self.fragment()),
+                ..(*self).clone()
+            },
+            Action::Restored(saved, problem) => {
+                let mut next = match saved {
+                    Some(s) => {
+                        let mut next = (*self).clone();
+                        next.set_grid(s.current);
+                        next.preset = s.preset;
+                        next.saved = Rc::new(s.layouts);
+                        next
+                    }
+                    None => (*self).clone(),
+                };
+                if let Some(text) = problem {
+                    next.notice = Some(Notice { text, error: true });
+                }
+                next
+            }
             Action::SetTab(tab) => AppState {
                 tab,
                 running: false,

@@ -9,6 +9,7 @@ pub mod batch;
 pub mod cartpole;
 pub mod components;
 pub mod draw;
+pub mod files;
 pub mod format;
 pub mod learn;
 pub use crate::palette;
@@ -16,6 +17,7 @@ pub use crate::palette;
 use crate::mdp::Model;
 use crate::solve::{self, lecture::Algorithm, Policy, Stopping};
 use app::{Action, AppState, Mode, StepChoice, Tab};
+use components::editor::{Editor, Export};
 use components::explain_panel::{Combine, ExplainPanel};
 use components::{
     chart::Charts, controls::Controls, grid_view::GridView, help::Help, legend::Legend, stepper::Stepper,
@@ -27,9 +29,6 @@ use yew::prelude::*;
 
 /// The key's action, unless focus is in a text field (where keys type).
 fn shortcut(e: &KeyboardEvent) -> Option<Action> {
-    if e.ctrl_key() || e.meta_key() || e.alt_key() {
-        return None;
-    }
     let typing = e
         .target()
         .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
@@ -44,6 +43,16 @@ fn shortcut(e: &KeyboardEvent) -> Option<Action> {
     if typing {
         return None;
     }
+    if e.ctrl_key() || e.meta_key() {
+        return match e.key().as_str() {
+            "z" if !e.shift_key() => Some(Action::Undo),
+            "Z" | "z" | "y" => Some(Action::Redo),
+            _ => None,
+        };
+    }
+    if e.alt_key() {
+        return None;
+    }
     Some(match e.key().as_str() {
         " " if e.shift_key() => Action::StepState,
         " " => Action::Step,
@@ -51,8 +60,7 @@ fn shortcut(e: &KeyboardEvent) -> Option<Action> {
         "Backspace" => Action::Back,
         "Enter" => Action::ToggleRun,
         "r" | "R" => Action::Reset,
-        "e" | "E" => Action::Evaluate,
-        "i" | "I" => Action::Improve,
+        "e" | "E" => Action::ToggleEdit,
         "q" | "Q" => Action::ToggleQ,
         "f" | "F" => Action::TogglePresenter,
         "?" => Action::ToggleHelp,
@@ -99,6 +107,37 @@ pub fn App() -> Html {
             }
         });
     }
+    // A paint stroke ends wherever the mouse is released.
+    {
+        let dispatcher = state.dispatcher();
+        use_effect_with((), move |_| {
+            let listener = Closure::<dyn Fn()>::new(move || dispatcher.dispatch(Action::PaintEnd));
+            let window = web_sys::window();
+            if let Some(w) = &window {
+                let _ = w.add_event_listener_with_callback("mouseup", listener.as_ref().unchecked_ref());
+            }
+            move || {
+                if let Some(w) = window {
+                    let _ = w.remove_event_listener_with_callback("mouseup", listener.as_ref().unchecked_ref());
+                }
+            }
+        });
+    }
+    // Autosave the layout, its parameters and "My layouts" on every change.
+    use_effect_with(
+        (state.grid.clone(), state.saved.clone(), state.preset.clone()),
+        |(grid, saved, preset)| {
+            let value = crate::saved::encode(&crate::saved::Saved {
+                preset: preset.clone(),
+                current: (**grid).clone(),
+                layouts: (**saved).clone(),
+            });
+            if !files::storage_set(crate::saved::KEY, &value) {
+                web_sys::console::warn_1(&"RL Lab: could not save to localStorage".into());
+            }
+        },
+    );
+    let export_annotated = use_state(|| true);
     // Run: one step per tick at the speed slider's rate.
     {
         let dispatcher = state.dispatcher();
@@ -226,6 +265,39 @@ pub fn App() -> Html {
     drop(lecture);
     let on_select = on_action.reform(Action::ClickCell);
     let on_hover = on_action.reform(Action::Hover);
+    let on_press = on_action.reform(Action::PaintStart);
+    let on_enter = on_action.reform(Action::PaintEnter);
+    let on_file = {
+        let dispatcher = state.dispatcher();
+        Callback::from(move |file: web_sys::File| {
+            let (ok, failed) = (dispatcher.clone(), dispatcher.clone());
+            files::read_file(
+                file,
+                move |name, text| ok.dispatch(Action::ImportFile(name, text)),
+                move |message| failed.dispatch(Action::Invalid(message)),
+            );
+        })
+    };
+    let on_export = {
+        let state = state.clone();
+        let annotated = *export_annotated;
+        let dispatcher = state.dispatcher();
+        Callback::from(move |what: Export| {
+            if let Err(e) = export(&state, what, annotated) {
+                dispatcher.dispatch(Action::Invalid(format!("Export failed: {e:?}")));
+            }
+        })
+    };
+    let ondragover = Callback::from(|e: DragEvent| e.prevent_default());
+    let ondrop = {
+        let on_file = on_file.clone();
+        Callback::from(move |e: DragEvent| {
+            e.prevent_default();
+            if let Some(file) = e.data_transfer().and_then(|d| d.files()).and_then(|f| f.get(0)) {
+                on_file.emit(file);
+            }
+        })
+    };
     let tabs = Tab::ALL.iter().map(|&t| {
         let act = on_action.clone();
         let selected = state.tab == t;
@@ -258,11 +330,12 @@ pub fn App() -> Html {
         };
     }
     html! {
-        <div class={classes!("app", state.presenter.then_some("presenter"))}>
+        <div class={classes!("app", state.presenter.then_some("presenter"), state.editing.then_some("editing"))} {ondragover} {ondrop}>
             <header class="top">
                 <h1>{"RL Lab"}</h1>
                 {tab_bar}
                 <p class="subtitle">{g.name().to_string()}</p>
+                if state.editing { <p class="mode-line">{"Editing: click or drag to paint"}</p> }
                 if step_choice.is_some() { <p class="mode-line">{status.clone()}</p> }
             </header>
             <main class="layout" role="tabpanel" id="panel-plan" aria-labelledby="tab-plan">
@@ -274,7 +347,8 @@ pub fn App() -> Html {
                         greedy={display.greedy.clone()} decimals={state.decimals}
                         current={current} successors={Rc::new(successors)} selected={state.selected}
                         hover={state.hover} changed={Rc::new(changed)}
-                        q={state.show_q.then(|| display.q.clone())} on_select={on_select} />
+                        q={state.show_q.then(|| display.q.clone())} on_select={on_select}
+                        on_press={on_press} on_enter={on_enter} />
                     <Legend scale={scale} decimals={state.decimals} />
                     if step_choice.is_none() {
                         <p class="status" role="status" data-solve-ms={format!("{:.2}", state.solve_ms)}>{live_status}</p>
@@ -298,10 +372,101 @@ pub fn App() -> Html {
                         running={state.running} speed={state.speed} history_len={history_len}
                         history_view={state.history_view} show_q={state.show_q} show_equation={state.show_equation}
                         coords={state.coords} presenter={state.presenter} on_action={on_action.clone()} />
+                    <Editor editing={state.editing} tool={state.tool} terminal_value={state.terminal_value}
+                        reward_value={state.reward_value} rows={g.rows()} cols={g.cols()}
+                        can_undo={state.history.can_undo()} can_redo={state.history.can_redo()}
+                        text_box={state.text_box.clone()} saved={state.saved.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>()}
+                        share_link={state.share_link.as_ref().map(|f| share_url(f))} export_annotated={*export_annotated}
+                        on_action={on_action.clone()} on_export={on_export}
+                        on_toggle_annotated={let a = export_annotated.clone(); Callback::from(move |_| a.set(!*a))}
+                        on_file={on_file.clone()} />
                 </aside>
             </main>
             if state.help_open { <Help on_action={on_action} /> }
         </div>
+    }
+}
+
+/// The page's own address with `fragment` as its `#` part.
+fn share_url(fragment: &str) -> String {
+    let base = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .map(|h| h.split('#').next().unwrap_or("").to_string())
+        .unwrap_or_default();
+    format!("{base}#{fragment}")
+}
+
+/// Offers the current layout or its results as a file.
+fn export(state: &AppState, what: Export, annotated: bool) -> Result<(), wasm_bindgen::JsValue> {
+    use crate::gridworld::layout;
+    use crate::report::GridReport;
+    let g = &state.grid;
+    let stem: String = {
+        let s: String = g
+            .name()
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() {
+                    c.to_ascii_lowercase()
+                } else {
+                    '-'
+                }
+            })
+            .collect();
+        let s = s.trim_matches('-').to_string();
+        if s.is_empty() {
+            "layout".into()
+        } else {
+            s
+        }
+    };
+    let solution = solve::Solution {
+        utility: (*state.display.utility).clone(),
+        sweeps: state.solved.sweeps,
+        residual: state.solved.residual,
+        convergence: state.solved.convergence,
+    };
+    let report = GridReport::new(g, &state.model, &solution);
+    match what {
+        Export::Text => files::download_text(&format!("{stem}.txt"), "text/plain", &layout::print(g)),
+        Export::Json => files::download_text(&format!("{stem}.json"), "application/json", &layout::to_json(g)),
+        Export::Csv => files::download_text(&format!("{stem}-utilities.csv"), "text/csv", &report.to_csv()),
+        Export::Latex => files::download_text(
+            &format!("{stem}-utilities.tex"),
+            "text/x-tex",
+            &report.to_latex(g, state.decimals),
+        ),
+        Export::Svg => files::download_text(
+            &format!("{stem}.svg"),
+            "image/svg+xml",
+            &report.to_svg(g, annotated, annotated, state.decimals),
+        ),
+        Export::Png => {
+            let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+            let canvas: web_sys::HtmlCanvasElement = document.create_element("canvas")?.dyn_into()?;
+            let no_ties: Vec<Vec<usize>> = vec![Vec::new(); g.cells().len()];
+            let pic = draw::grid::GridPicture {
+                grid: g,
+                utility: &state.display.utility,
+                ties: if annotated {
+                    &state.display.greedy.ties
+                } else {
+                    &no_ties
+                },
+                decimals: state.decimals,
+                current: None,
+                successors: &[],
+                selected: None,
+                hover: None,
+                changed: &[],
+                q: None,
+                values: annotated,
+            };
+            draw::grid::draw_grid_export(&canvas, &pic, 120.0)
+                .map_err(|e| wasm_bindgen::JsValue::from_str(&e.to_string()))?;
+            let url = canvas.to_data_url_with_type("image/png")?;
+            files::download_url(&format!("{stem}.png"), &url)
+        }
     }
 }
 

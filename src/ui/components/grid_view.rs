@@ -44,6 +44,11 @@ pub struct GridViewProps {
     /// A cell was clicked or chosen with the keyboard.
     #[prop_or_default]
     pub on_select: Callback<usize>,
+    /// Mouse down on a cell (painting starts), and the mouse entering a cell.
+    #[prop_or_default]
+    pub on_press: Callback<usize>,
+    #[prop_or_default]
+    pub on_enter: Callback<usize>,
 }
 
 /// The spoken label of a cell.
@@ -125,6 +130,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                         hover: *hover,
                         changed,
                         q: q.as_ref().map(|q| q.as_slice()),
+                        values: true,
                     };
                     if let Err(e) = draw_grid(&el, &pic) {
                         web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
@@ -149,14 +155,27 @@ pub fn GridView(props: &GridViewProps) -> Html {
     // inside one frame.
     let cells = {
         let on_select = props.on_select.clone();
+        let on_press = props.on_press.clone();
+        let on_enter = props.on_enter.clone();
         use_memo((props.grid.clone(), props.selected), move |(g, selected)| {
             let rows = (0..g.rows()).map(|r| {
                 let cells = (0..g.cols()).map(|c| {
                     let i = g.index(r, c);
+                    let onmousedown = {
+                        let on_press = on_press.clone();
+                        Callback::from(move |e: MouseEvent| {
+                            e.prevent_default();
+                            on_press.emit(i)
+                        })
+                    };
+                    let onmouseenter = {
+                        let on_enter = on_enter.clone();
+                        Callback::from(move |_: MouseEvent| on_enter.emit(i))
+                    };
                     if g.cell(r, c).is_wall() {
                         return html! {
                             <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
-                                aria-label={cell_label(g, r, c, 0.0, &[])}></div>
+                                aria-label={cell_label(g, r, c, 0.0, &[])} {onmousedown} {onmouseenter}></div>
                         };
                     }
                     let onclick = {
@@ -167,7 +186,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     html! {
                         <div role="gridcell" class={classes!("cell", is_selected.then_some("selected"))}
                             data-row={r.to_string()} data-col={c.to_string()} aria-selected={is_selected.to_string()}
-                            {onclick}></div>
+                            {onclick} {onmousedown} {onmouseenter}></div>
                     }
                 });
                 html! { <div role="row" class="grid-row">{ for cells }</div> }

@@ -2,6 +2,7 @@
 
 pub mod chart;
 pub mod controls;
+pub mod editor;
 pub mod explain_panel;
 pub mod grid_view;
 pub mod help;

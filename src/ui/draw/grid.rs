@@ -55,6 +55,8 @@ pub struct GridPicture<'a> {
     pub changed: &'a [usize],
     /// Q(s, a) per cell: draws CS188's four triangles instead of U.
     pub q: Option<&'a [Option<[f64; 4]>]>,
+    /// Print the values (off for an export "without values").
+    pub values: bool,
 }
 
 /// The rectangle of cell (row, col) in CSS pixels: (x, y, size).
@@ -85,6 +87,24 @@ fn arrow(ctx: &CanvasRenderingContext2d, a: Action, x: f64, y: f64, s: f64) {
 /// Draws the grid filling the canvas.
 pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), DrawError> {
     let (ctx, w, h) = prepare(canvas)?;
+    render(&ctx, w, h, pic)
+}
+
+/// Draws the grid for an image file: `cell` CSS pixels a cell, at twice the
+/// resolution for slides.
+pub fn draw_grid_export(canvas: &HtmlCanvasElement, pic: &GridPicture, cell: f64) -> Result<(), DrawError> {
+    let (w, h) = (pic.grid.cols() as f64 * cell + GAP, pic.grid.rows() as f64 * cell + GAP);
+    canvas.set_width((w * 2.0) as u32);
+    canvas.set_height((h * 2.0) as u32);
+    let ctx: CanvasRenderingContext2d =
+        wasm_bindgen::JsCast::dyn_into(canvas.get_context("2d")?.ok_or(DrawError::NoContext)?)
+            .map_err(|_| DrawError::NoContext)?;
+    ctx.set_transform(2.0, 0.0, 0.0, 2.0, 0.0, 0.0)?;
+    render(&ctx, w, h, pic)
+}
+
+fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> Result<(), DrawError> {
+    let ctx = ctx.clone();
     let g = pic.grid;
     let (rows, cols) = (g.rows(), g.cols());
     ctx.clear_rect(0.0, 0.0, w, h);
@@ -101,7 +121,7 @@ pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), Dr
     let badge_font = format!("700 {}px system-ui, sans-serif", (s0 * 0.13).clamp(6.0, 24.0).round());
     ctx.set_text_align("center");
     ctx.set_text_baseline("middle");
-    let show_text = s0 >= 14.0;
+    let show_text = s0 >= 14.0 && pic.values;
     let place = |i: usize| {
         let (r, c) = g.position(i);
         (x0 + c as f64 * full, y0 + r as f64 * full)

@@ -4,6 +4,7 @@
 
 pub mod chart;
 pub mod grid;
+pub mod learning;
 
 use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};

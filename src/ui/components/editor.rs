@@ -1,0 +1,238 @@
+//! The layout editor and the layout's ways in and out: edit mode with a
+//! tool palette (click or drag to paint), size controls, undo / redo, the
+//! layout text box with Apply, downloads and file loading, the share link,
+//! exports for slides and handouts, and "My layouts".
+
+use crate::gridworld::edit::Edge;
+use crate::ui::app::{Action, TextBox, Tool};
+use web_sys::{HtmlInputElement, HtmlTextAreaElement};
+use yew::prelude::*;
+
+/// What to export.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Export {
+    Text,
+    Json,
+    Png,
+    Svg,
+    Csv,
+    Latex,
+}
+
+#[derive(Properties, PartialEq)]
+pub struct EditorProps {
+    pub editing: bool,
+    pub tool: Tool,
+    pub terminal_value: f64,
+    pub reward_value: f64,
+    pub rows: usize,
+    pub cols: usize,
+    pub can_undo: bool,
+    pub can_redo: bool,
+    pub text_box: TextBox,
+    pub saved: Vec<String>,
+    pub share_link: Option<String>,
+    /// Exports include values and arrows.
+    pub export_annotated: bool,
+    pub on_action: Callback<Action>,
+    pub on_export: Callback<Export>,
+    pub on_toggle_annotated: Callback<()>,
+    /// A file chosen in the file picker.
+    pub on_file: Callback<web_sys::File>,
+}
+
+fn number_field(
+    id: &'static str,
+    label: &'static str,
+    value: f64,
+    on: Callback<f64>,
+    invalid: Callback<String>,
+) -> Html {
+    let onchange = Callback::from(move |e: Event| {
+        let input: HtmlInputElement = e.target_unchecked_into();
+        match input.value().trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => on.emit(v),
+            _ => invalid.emit(format!("{label}: `{}` is not a number", input.value())),
+        }
+    });
+    html! {
+        <label class="inline" for={id}>{label}
+            <input type="number" id={id} step="any" value={value.to_string()} {onchange} />
+        </label>
+    }
+}
+
+#[component]
+pub fn Editor(props: &EditorProps) -> Html {
+    let act = props.on_action.clone();
+    let invalid = act.reform(Action::Invalid);
+    let btn = |label: String, action: Action, disabled: bool| {
+        let act = act.clone();
+        html! { <button type="button" {disabled} onclick={Callback::from(move |_| act.emit(action.clone()))}>{label}</button> }
+    };
+    let export = |label: &'static str, what: Export| {
+        let on = props.on_export.clone();
+        html! { <button type="button" onclick={Callback::from(move |_| on.emit(what))}>{label}</button> }
+    };
+    let rows_ref = use_node_ref();
+    let cols_ref = use_node_ref();
+    let on_resize = {
+        let (rows_ref, cols_ref, act) = (rows_ref.clone(), cols_ref.clone(), act.clone());
+        Callback::from(move |_| {
+            let read = |r: &NodeRef| r.cast::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default();
+            match (
+                read(&rows_ref).trim().parse::<usize>(),
+                read(&cols_ref).trim().parse::<usize>(),
+            ) {
+                (Ok(r), Ok(c)) => act.emit(Action::Resize(r, c)),
+                _ => act.emit(Action::Invalid("Rows and columns must be whole numbers".into())),
+            }
+        })
+    };
+    let on_text = {
+        let act = act.clone();
+        Callback::from(move |e: InputEvent| {
+            let area: HtmlTextAreaElement = e.target_unchecked_into();
+            act.emit(Action::EditText(area.value()));
+        })
+    };
+    let on_file = {
+        let on = props.on_file.clone();
+        Callback::from(move |e: Event| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            if let Some(file) = input.files().and_then(|f| f.get(0)) {
+                on.emit(file);
+            }
+            input.set_value("");
+        })
+    };
+    let save_name = use_node_ref();
+    let on_save = {
+        let (save_name, act) = (save_name.clone(), act.clone());
+        Callback::from(move |_| {
+            let name = save_name
+                .cast::<HtmlInputElement>()
+                .map(|i| i.value())
+                .unwrap_or_default();
+            act.emit(Action::SaveLayout(name));
+        })
+    };
+    let tools = Tool::ALL.iter().map(|&t| {
+        let act = act.clone();
+        let id = format!("tool-{}", t.label().to_lowercase().replace(' ', "-"));
+        html! {
+            <label class="tool" for={id.clone()}>
+                <input type="radio" name="tool" id={id} checked={props.tool == t}
+                    onchange={Callback::from(move |_| act.emit(Action::SetTool(t)))} />
+                {t.label()}
+            </label>
+        }
+    });
+    let lines = Edge::ALL.iter().map(|&edge| {
+        let kind = if matches!(edge, Edge::Top | Edge::Bottom) {
+            "row"
+        } else {
+            "column"
+        };
+        html! {
+            <div class="line-buttons">
+                {btn(format!("Add {kind} at {}", edge.name()), Action::AddLine(edge), false)}
+                {btn(format!("Remove {kind} at {}", edge.name()), Action::RemoveLine(edge), false)}
+            </div>
+        }
+    });
+    let saved = props.saved.iter().enumerate().map(|(k, name)| {
+        let rename_ref = NodeRef::default();
+        let on_rename = {
+            let (rename_ref, act) = (rename_ref.clone(), act.clone());
+            Callback::from(move |_| {
+                if let Some(i) = rename_ref.cast::<HtmlInputElement>() {
+                    act.emit(Action::RenameLayout(k, i.value()));
+                }
+            })
+        };
+        html! {
+            <li class="saved-layout">
+                <span class="saved-name">{name.clone()}</span>
+                {btn("Load".into(), Action::LoadLayout(k), false)}
+                <input type="text" ref={rename_ref} aria-label={format!("New name for {name}")} placeholder="new name" />
+                <button type="button" onclick={on_rename}>{"Rename"}</button>
+                {btn("Delete".into(), Action::DeleteLayout(k), false)}
+            </li>
+        }
+    });
+    let annotated = props.on_toggle_annotated.clone();
+    html! {
+        <section class="editor" aria-label="Layout editor">
+            <div class="buttons">
+                <button type="button" aria-pressed={props.editing.to_string()} aria-keyshortcuts="E"
+                    onclick={let act = act.clone(); Callback::from(move |_| act.emit(Action::ToggleEdit))}>
+                    {if props.editing { "Stop editing (E)" } else { "Edit layout (E)" }}
+                </button>
+                {btn("Undo".into(), Action::Undo, !props.can_undo)}
+                {btn("Redo".into(), Action::Redo, !props.can_redo)}
+            </div>
+            if props.editing {
+                <fieldset class="tools">
+                    <legend>{"Tool (click or drag on the grid)"}</legend>
+                    { for tools }
+                </fieldset>
+                <div class="values">
+                    {number_field("terminal-value", "Terminal reward", props.terminal_value, act.reform(Action::SetTerminalValue), invalid.clone())}
+                    {number_field("reward-value", "Reward of the cell", props.reward_value, act.reform(Action::SetRewardValue), invalid.clone())}
+                </div>
+                <div class="size">
+                    <label class="inline" for="rows">{"Rows"}<input type="number" id="rows" min="1" max="100" ref={rows_ref} value={props.rows.to_string()} /></label>
+                    <label class="inline" for="cols">{"Columns"}<input type="number" id="cols" min="1" max="100" ref={cols_ref} value={props.cols.to_string()} /></label>
+                    <button type="button" onclick={on_resize}>{"Resize"}</button>
+                </div>
+                { for lines }
+            }
+            <div class="param">
+                <label for="layout-text">{"Layout text"}</label>
+                <textarea id="layout-text" rows="9" spellcheck="false" value={props.text_box.text.clone()} oninput={on_text}
+                    aria-invalid={props.text_box.error.is_some().to_string()} aria-describedby="layout-text-error" />
+            </div>
+            <div id="layout-text-error" class="text-error" role="alert">
+                if let Some((line, col, msg)) = &props.text_box.error {
+                    {format!("Line {line}, column {col}: {msg}")}
+                }
+            </div>
+            <div class="buttons">
+                {btn("Apply".into(), Action::ApplyText, false)}
+                {export("Download .txt", Export::Text)}
+                {export("Download .json", Export::Json)}
+                <label class="file-button" for="load-file">{"Load a layout file"}
+                    <input type="file" id="load-file" accept=".txt,.json,text/plain,application/json" onchange={on_file} />
+                </label>
+            </div>
+            <div class="buttons">
+                {btn("Copy link".into(), Action::MakeLink, false)}
+                if let Some(link) = &props.share_link {
+                    <label class="inline" for="share-link">{"Share link"}
+                        <input type="text" id="share-link" readonly=true value={link.clone()} />
+                    </label>
+                }
+            </div>
+            <fieldset class="exports">
+                <legend>{"Export for slides and handouts"}</legend>
+                <label class="toggle"><input type="checkbox" checked={props.export_annotated}
+                    onchange={Callback::from(move |_| annotated.emit(()))} />{"with values and arrows"}</label>
+                <div class="buttons">
+                    {export("Export PNG", Export::Png)}
+                    {export("Export SVG", Export::Svg)}
+                    {export("Export CSV", Export::Csv)}
+                    {export("Export LaTeX", Export::Latex)}
+                </div>
+            </fieldset>
+            <fieldset class="my-layouts">
+                <legend>{"My layouts"}</legend>
+                <div class="buttons">
+                    <input type="text" ref={save_name} aria-label="Layout name" placeholder="name" />
+                    <button type="button" onclick={on_save}>{"Save"}</button>
+                </div>
+                <ul class="saved-list">{ for saved }</ul>
+            </fieldset>
+        </section>
+    }
+}

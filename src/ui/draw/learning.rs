@@ -1,0 +1,361 @@
+//! The Learn view's drawings: the return per episode with its moving average,
+//! the RMS error of the learned values against the true ones per episode
+//! (both plotters charts, one curve per learner), and the layer drawn over
+//! the grid: the agent, its last move, and the visit counts N(s, a) as a
+//! heat map.
+
+use super::grid::cell_rect;
+use super::{prepare, DrawError};
+use crate::gridworld::{Cell, Gridworld};
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+/// Most points a curve is drawn with; longer series are thinned evenly.
+pub const MAX_POINTS: usize = 800;
+
+/// The colours of learner 1 and learner 2.
+pub const COLOURS: [RGBColor; 2] = [RGBColor(36, 86, 166), RGBColor(214, 104, 16)];
+
+/// One learner's series in a chart.
+pub struct Curve<'a> {
+    pub label: &'a str,
+    pub values: &'a [f64],
+    pub colour: RGBColor,
+}
+
+/// The trailing moving average: entry i is the mean of values[i+1−w ..= i]
+/// (fewer at the start).
+pub fn moving_average(values: &[f64], window: usize) -> Vec<f64> {
+    let w = window.max(1);
+    let mut out = Vec::with_capacity(values.len());
+    let mut sum = 0.0;
+    for (i, &v) in values.iter().enumerate() {
+        sum += v;
+        if i >= w {
+            sum -= values[i - w];
+        }
+        out.push(sum / (i + 1).min(w) as f64);
+    }
+    out
+}
+
+/// The moving-average window for `n` episodes: n/20, between 5 and 500.
+pub fn window_for(n: usize) -> usize {
+    (n / 20).clamp(5, 500)
+}
+
+/// The indices drawn of a series of `n` points: all of them up to
+/// [`MAX_POINTS`], else every k-th and the last.
+pub fn thinned(n: usize) -> Vec<usize> {
+    if n <= MAX_POINTS {
+        return (0..n).collect();
+    }
+    let k = n.div_ceil(MAX_POINTS);
+    let mut idx: Vec<usize> = (0..n).step_by(k).collect();
+    if idx.last() != Some(&(n - 1)) {
+        idx.push(n - 1);
+    }
+    idx
+}
+
+fn size(canvas: &HtmlCanvasElement) -> f64 {
+    let dpr = web_sys::window()
+        .map(|w| w.device_pixel_ratio())
+        .unwrap_or(1.0)
+        .max(1.0);
+    let rect = canvas.get_bounding_client_rect();
+    let (pw, ph) = (
+        (rect.width().max(1.0) * dpr).round() as u32,
+        (rect.height().max(1.0) * dpr).round() as u32,
+    );
+    if canvas.width() != pw || canvas.height() != ph {
+        canvas.set_width(pw);
+        canvas.set_height(ph);
+    }
+    dpr
+}
+
+fn err<E: std::fmt::Display>(e: E) -> DrawError {
+    DrawError::Js(e.to_string())
+}
+
+fn bounds<'a>(series: impl Iterator<Item = &'a [f64]>, floor_zero: bool) -> (f64, f64) {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for s in series {
+        for &v in s.iter().filter(|v| v.is_finite()) {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    if floor_zero {
+        lo = lo.min(0.0);
+    }
+    if (hi - lo).abs() < 1e-12 {
+        lo -= 0.5;
+        hi += 0.5;
+    }
+    let pad = (hi - lo) * 0.06;
+    (if floor_zero && lo >= 0.0 { 0.0 } else { lo - pad }, hi + pad)
+}
+
+/// The return of every episode (thin, faint) and its moving average (bold),
+/// one colour per learner.
+pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), DrawError> {
+    let dpr = size(canvas);
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let font = |px: f64| ("sans-serif", (px * dpr) as u32);
+    let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
+    let window = window_for(n);
+    let averages: Vec<Vec<f64>> = curves.iter().map(|c| moving_average(c.values, window)).collect();
+    // The axis follows the averages (a few very bad episodes, e.g. falls off
+    // the cliff, would otherwise flatten them), widened to most raw returns.
+    let (mut lo, mut hi) = bounds(averages.iter().map(|a| a.as_slice()), false);
+    for c in curves {
+        let mut sorted: Vec<f64> = c.values.iter().copied().filter(|v| v.is_finite()).collect();
+        if sorted.len() >= 20 {
+            sorted.sort_by(|a, b| a.total_cmp(b));
+            lo = lo.min(sorted[sorted.len() / 50]);
+            hi = hi.max(sorted[sorted.len() - 1 - sorted.len() / 50]);
+        }
+    }
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("Return per episode (moving average of {window})"), font(14.0))
+        .margin((8.0 * dpr) as u32)
+        .x_label_area_size((28.0 * dpr) as u32)
+        .y_label_area_size((52.0 * dpr) as u32)
+        .build_cartesian_2d(1..n.max(2), lo..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("episode")
+        .label_style(font(11.0))
+        .draw()
+        .map_err(err)?;
+    let clamp = |v: f64| v.clamp(lo, hi);
+    for c in curves {
+        let idx = thinned(c.values.len());
+        chart
+            .draw_series(LineSeries::new(
+                idx.iter()
+                    .filter(|&&i| c.values[i].is_finite())
+                    .map(|&i| (i + 1, clamp(c.values[i]))),
+                ShapeStyle::from(&c.colour.mix(0.25)).stroke_width(dpr.round().max(1.0) as u32),
+            ))
+            .map_err(err)?;
+    }
+    for (c, avg) in curves.iter().zip(&averages) {
+        let idx = thinned(avg.len());
+        let colour = c.colour;
+        chart
+            .draw_series(LineSeries::new(
+                idx.iter().map(|&i| (i + 1, clamp(avg[i]))),
+                ShapeStyle::from(&colour).stroke_width((2.5 * dpr) as u32),
+            ))
+            .map_err(err)?
+            .label(c.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(3)));
+    }
+    if !curves.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .label_font(font(11.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+/// The RMS error of the learned values against `reference_name` (e.g. U*)
+/// after each episode, one colour per learner.
+pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &str) -> Result<(), DrawError> {
+    let dpr = size(canvas);
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let font = |px: f64| ("sans-serif", (px * dpr) as u32);
+    let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
+    let (_, hi) = bounds(curves.iter().map(|c| c.values), true);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!("RMS error of the learned U against {reference_name}"),
+            font(14.0),
+        )
+        .margin((8.0 * dpr) as u32)
+        .x_label_area_size((28.0 * dpr) as u32)
+        .y_label_area_size((52.0 * dpr) as u32)
+        .build_cartesian_2d(1..n.max(2), 0.0..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("episode")
+        .label_style(font(11.0))
+        .draw()
+        .map_err(err)?;
+    for c in curves {
+        let idx = thinned(c.values.len());
+        let colour = c.colour;
+        chart
+            .draw_series(LineSeries::new(
+                idx.iter()
+                    .filter(|&&i| c.values[i].is_finite())
+                    .map(|&i| (i + 1, c.values[i].min(hi))),
+                ShapeStyle::from(&colour).stroke_width((2.0 * dpr) as u32),
+            ))
+            .map_err(err)?
+            .label(c.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(3)));
+    }
+    if !curves.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(font(11.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+/// What is drawn over the grid.
+pub struct AgentLayer<'a> {
+    pub grid: &'a Gridworld,
+    /// The agent's cell.
+    pub agent: Option<usize>,
+    /// The cell it came from in its last step.
+    pub previous: Option<usize>,
+    /// N(s, a) per state, drawn as a heat map (opaque) when given.
+    pub visits: Option<&'a [[u64; 4]]>,
+    /// The agent's colour.
+    pub colour: &'a str,
+}
+
+/// The heat-map colour of a count on a log scale up to `max`.
+pub fn heat(n: u64, max: u64) -> String {
+    if n == 0 {
+        return "rgb(250, 250, 248)".to_string();
+    }
+    let t = ((1 + n) as f64).ln() / ((1 + max.max(1)) as f64).ln();
+    let mix = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
+    format!("rgb({}, {}, {})", mix(232.0, 16.0), mix(240.0, 52.0), mix(252.0, 128.0))
+}
+
+/// Where the agent sits in the cell at (x, y) of size s.
+fn agent_spot(x: f64, y: f64, s: f64) -> (f64, f64) {
+    (x + s * 0.76, y + s * 0.76)
+}
+
+/// Draws the layer filling the canvas (sized like the grid's canvas, so the
+/// cells line up with [`cell_rect`]).
+pub fn draw_agent_layer(canvas: &HtmlCanvasElement, layer: &AgentLayer) -> Result<(), DrawError> {
+    let (ctx, w, h) = prepare(canvas)?;
+    ctx.clear_rect(0.0, 0.0, w, h);
+    let g = layer.grid;
+    let (rows, cols) = (g.rows(), g.cols());
+    let rect = |i: usize| {
+        let (r, c) = g.position(i);
+        cell_rect(rows, cols, w, h, r, c)
+    };
+    if let Some(visits) = layer.visits {
+        let max = visits.iter().flat_map(|n| n.iter().copied()).max().unwrap_or(0);
+        ctx.set_text_align("center");
+        ctx.set_text_baseline("middle");
+        for i in 0..g.cells().len() {
+            let (x, y, s) = rect(i);
+            match g.cells()[i] {
+                Cell::Wall => continue,
+                Cell::Terminal(rw) => {
+                    ctx.set_fill_style_str("#e4e4e0");
+                    ctx.fill_rect(x, y, s, s);
+                    ctx.set_fill_style_str("#1d1d1f");
+                    ctx.set_font(&format!(
+                        "650 {}px system-ui, sans-serif",
+                        (s * 0.18).clamp(6.0, 36.0).round()
+                    ));
+                    ctx.fill_text(&format!("{rw:+}"), x + s / 2.0, y + s / 2.0)?;
+                    continue;
+                }
+                _ => {}
+            }
+            let n = visits.get(i).copied().unwrap_or([0; 4]);
+            let (cx, cy) = (x + s / 2.0, y + s / 2.0);
+            let corners = [(x, y), (x + s, y), (x + s, y + s), (x, y + s)];
+            for (a, &count) in n.iter().enumerate() {
+                let ((ax, ay), (bx, by)) = (corners[a], corners[(a + 1) % 4]);
+                ctx.begin_path();
+                ctx.move_to(cx, cy);
+                ctx.line_to(ax, ay);
+                ctx.line_to(bx, by);
+                ctx.close_path();
+                ctx.set_fill_style_str(&heat(count, max));
+                ctx.fill();
+                ctx.set_stroke_style_str("rgba(46,48,53,0.4)");
+                ctx.set_line_width(1.0);
+                ctx.stroke();
+            }
+            if s >= 40.0 {
+                ctx.set_font(&format!(
+                    "600 {}px system-ui, sans-serif",
+                    (s * 0.12).clamp(6.0, 22.0).round()
+                ));
+                for (a, &count) in n.iter().enumerate() {
+                    let (tx, ty) = match a {
+                        0 => (cx, y + s * 0.17),
+                        1 => (x + s * 0.8, cy),
+                        2 => (cx, y + s * 0.83),
+                        _ => (x + s * 0.2, cy),
+                    };
+                    let dark = max > 0 && count > 0 && ((1 + count) as f64).ln() / ((1 + max) as f64).ln() > 0.55;
+                    ctx.set_fill_style_str(if dark { "#ffffff" } else { "#1d1d1f" });
+                    ctx.fill_text(&count.to_string(), tx, ty)?;
+                }
+            }
+        }
+    }
+    if let (Some(from), Some(to)) = (layer.previous, layer.agent) {
+        if from != to {
+            let (x0, y0, s0) = rect(from);
+            let (x1, y1, s1) = rect(to);
+            let ((ax, ay), (bx, by)) = (agent_spot(x0, y0, s0), agent_spot(x1, y1, s1));
+            ctx.set_stroke_style_str(layer.colour);
+            ctx.set_global_alpha(0.7);
+            ctx.set_line_width((s0 * 0.05).max(2.0));
+            let dash = js_sys::Array::new();
+            dash.push(&(s0 * 0.08).into());
+            dash.push(&(s0 * 0.06).into());
+            ctx.set_line_dash(&dash)?;
+            ctx.begin_path();
+            ctx.move_to(ax, ay);
+            ctx.line_to(bx, by);
+            ctx.stroke();
+            ctx.set_line_dash(&js_sys::Array::new())?;
+            ctx.set_global_alpha(1.0);
+        }
+    }
+    if let Some(i) = layer.agent {
+        let (x, y, s) = rect(i);
+        // In the lower right corner, clear of the value in the middle.
+        let (cx, cy) = agent_spot(x, y, s);
+        ctx.begin_path();
+        ctx.arc(cx, cy, s * 0.14, 0.0, std::f64::consts::TAU)?;
+        ctx.set_fill_style_str(layer.colour);
+        ctx.fill();
+        ctx.set_stroke_style_str("#ffffff");
+        ctx.set_line_width((s * 0.04).max(2.0));
+        ctx.stroke();
+    }
+    Ok(())
+}

@@ -1,0 +1,82 @@
+//! Files in and out of the browser: downloads (text, JSON, SVG, CSV, LaTeX,
+//! PNG), reading a chosen or dropped file, and `localStorage`.
+
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
+
+/// Offers `content` as a download named `name`.
+pub fn download_text(name: &str, mime: &str, content: &str) -> Result<(), JsValue> {
+    let parts = js_sys::Array::of1(&JsValue::from_str(content));
+    let options = BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = Blob::new_with_str_sequence_and_options(&parts, &options)?;
+    let url = Url::create_object_url_with_blob(&blob)?;
+    let result = download_url(name, &url);
+    Url::revoke_object_url(&url)?;
+    result
+}
+
+/// Offers the resource at `url` (an object or data URL) as a download.
+pub fn download_url(name: &str, url: &str) -> Result<(), JsValue> {
+    let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    let a: HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
+    a.set_href(url);
+    a.set_download(name);
+    let body = document.body().ok_or("no body")?;
+    body.append_child(&a)?;
+    a.click();
+    body.remove_child(&a)?;
+    Ok(())
+}
+
+/// Reads a file's text and calls `done(name, text)` (or `failed(message)`).
+pub fn read_file(
+    file: web_sys::File,
+    done: impl FnOnce(String, String) + 'static,
+    failed: impl FnOnce(String) + 'static,
+) {
+    let name = file.name();
+    let reader = match web_sys::FileReader::new() {
+        Ok(r) => r,
+        Err(_) => return failed(format!("cannot read {name}: no FileReader")),
+    };
+    let r = reader.clone();
+    let mut done = Some(done);
+    let mut failed = Some(failed);
+    let onload = Closure::<dyn FnMut()>::new(move || match r.result().ok().and_then(|v| v.as_string()) {
+        Some(text) => {
+            if let Some(f) = done.take() {
+                f(name.clone(), text)
+            }
+        }
+        None => {
+            if let Some(f) = failed.take() {
+                f(format!("cannot read {name} as text"))
+            }
+        }
+    });
+    reader.set_onload(Some(onload.as_ref().unchecked_ref()));
+    // The reader keeps the closure alive until it has run.
+    onload.forget();
+    let _ = reader.read_as_text(&file);
+}
+
+fn storage() -> Option<web_sys::Storage> {
+    web_sys::window().and_then(|w| w.local_storage().ok().flatten())
+}
+
+pub fn storage_get(key: &str) -> Option<String> {
+    storage().and_then(|s| s.get_item(key).ok().flatten())
+}
+
+pub fn storage_set(key: &str, value: &str) -> bool {
+    storage().is_some_and(|s| s.set_item(key, value).is_ok())
+}
+
+/// Puts `text` on the clipboard if the browser lets the page (best effort).
+pub fn copy_to_clipboard(text: &str) {
+    if let Some(w) = web_sys::window() {
+        let _ = w.navigator().clipboard().write_text(text);
+    }
+}

@@ -1,0 +1,322 @@
+//! What the Learn view's controls set: the learner and its parameters, and
+//! how they become a core [`Config`].
+
+use crate::gridworld::Gridworld;
+use crate::learn::{
+    optimal_policy, schedule, Config, EpsilonSchedule, Exploration, ExplorationFunction, FixedPolicy, LearningRate,
+    Method, Start, TraceKind, Traces, DEFAULT_STEP_CAP,
+};
+
+/// The learners offered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Choice {
+    TdOptimal,
+    TdRandom,
+    QLearning,
+    Sarsa,
+    DynaQ,
+    AdpActive,
+    AdpOptimal,
+    AdpRandom,
+}
+
+impl Choice {
+    pub const ALL: [Choice; 8] = [
+        Choice::TdOptimal,
+        Choice::TdRandom,
+        Choice::QLearning,
+        Choice::Sarsa,
+        Choice::DynaQ,
+        Choice::AdpActive,
+        Choice::AdpOptimal,
+        Choice::AdpRandom,
+    ];
+    pub fn id(self) -> &'static str {
+        match self {
+            Choice::TdOptimal => "td-optimal",
+            Choice::TdRandom => "td-random",
+            Choice::QLearning => "q-learning",
+            Choice::Sarsa => "sarsa",
+            Choice::DynaQ => "dyna-q",
+            Choice::AdpActive => "adp-active",
+            Choice::AdpOptimal => "adp-optimal",
+            Choice::AdpRandom => "adp-random",
+        }
+    }
+    pub fn label(self) -> &'static str {
+        match self {
+            Choice::TdOptimal => "Passive TD: the optimal policy",
+            Choice::TdRandom => "Passive TD: the random policy",
+            Choice::QLearning => "Q-learning",
+            Choice::Sarsa => "SARSA",
+            Choice::DynaQ => "Dyna-Q",
+            Choice::AdpActive => "ADP, active (exploration function)",
+            Choice::AdpOptimal => "ADP, passive: the optimal policy",
+            Choice::AdpRandom => "ADP, passive: the random policy",
+        }
+    }
+    /// A short name for headings and legends.
+    pub fn short(self) -> &'static str {
+        match self {
+            Choice::TdOptimal => "TD (optimal π)",
+            Choice::TdRandom => "TD (random π)",
+            Choice::QLearning => "Q-learning",
+            Choice::Sarsa => "SARSA",
+            Choice::DynaQ => "Dyna-Q",
+            Choice::AdpActive => "ADP (active)",
+            Choice::AdpOptimal => "ADP (optimal π)",
+            Choice::AdpRandom => "ADP (random π)",
+        }
+    }
+    pub fn parse(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.id() == id)
+    }
+    /// Learns Q (else U, with Q from a look-ahead).
+    pub fn learns_q(self) -> bool {
+        matches!(self, Choice::QLearning | Choice::Sarsa | Choice::DynaQ)
+    }
+    /// Follows a fixed policy.
+    pub fn passive(self) -> bool {
+        matches!(
+            self,
+            Choice::TdOptimal | Choice::TdRandom | Choice::AdpOptimal | Choice::AdpRandom
+        )
+    }
+    /// Uses α.
+    pub fn uses_alpha(self) -> bool {
+        !matches!(self, Choice::AdpActive | Choice::AdpOptimal | Choice::AdpRandom)
+    }
+    /// Eligibility traces are supported.
+    pub fn supports_traces(self) -> bool {
+        matches!(
+            self,
+            Choice::TdOptimal | Choice::TdRandom | Choice::QLearning | Choice::Sarsa
+        )
+    }
+    /// Follows the uniform random policy (its true values are U^π, not U*).
+    pub fn random_policy(self) -> bool {
+        matches!(self, Choice::TdRandom | Choice::AdpRandom)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RateKind {
+    Constant,
+    InverseCount,
+    Decay,
+}
+
+impl RateKind {
+    pub const ALL: [RateKind; 3] = [RateKind::Constant, RateKind::InverseCount, RateKind::Decay];
+    pub fn id(self) -> &'static str {
+        match self {
+            RateKind::Constant => "constant",
+            RateKind::InverseCount => "inverse",
+            RateKind::Decay => "decay",
+        }
+    }
+    pub fn label(self) -> &'static str {
+        match self {
+            RateKind::Constant => "constant α",
+            RateKind::InverseCount => "α(N) = 1/N",
+            RateKind::Decay => "α(N) = C/(C + N)",
+        }
+    }
+    pub fn parse(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.id() == id)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExploreKind {
+    EpsilonGreedy,
+    Function,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TraceChoice {
+    Off,
+    Accumulating,
+    Replacing,
+}
+
+impl TraceChoice {
+    pub const ALL: [TraceChoice; 3] = [TraceChoice::Off, TraceChoice::Accumulating, TraceChoice::Replacing];
+    pub fn id(self) -> &'static str {
+        match self {
+            TraceChoice::Off => "off",
+            TraceChoice::Accumulating => "accumulating",
+            TraceChoice::Replacing => "replacing",
+        }
+    }
+    pub fn label(self) -> &'static str {
+        match self {
+            TraceChoice::Off => "off (one-step)",
+            TraceChoice::Accumulating => "accumulating",
+            TraceChoice::Replacing => "replacing",
+        }
+    }
+    pub fn parse(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.id() == id)
+    }
+}
+
+/// Everything that defines a learner's run (a change starts it over).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub learner: Choice,
+    pub rate: RateKind,
+    pub alpha: f64,
+    pub c: f64,
+    pub explore: ExploreKind,
+    pub eps_start: f64,
+    pub eps_end: f64,
+    pub eps_episodes: usize,
+    pub r_plus: f64,
+    pub n_e: u64,
+    pub traces: TraceChoice,
+    pub lambda: f64,
+    pub planning: usize,
+    pub step_cap: usize,
+    pub seed: u64,
+    pub random_start: bool,
+    pub initial: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        let f = schedule::DEFAULT_EXPLORATION_FUNCTION;
+        Settings {
+            learner: Choice::QLearning,
+            rate: RateKind::Constant,
+            alpha: schedule::DEFAULT_ALPHA,
+            c: 60.0,
+            explore: ExploreKind::EpsilonGreedy,
+            eps_start: 1.0,
+            eps_end: 0.05,
+            eps_episodes: 100,
+            r_plus: f.r_plus,
+            n_e: f.n_e,
+            traces: TraceChoice::Off,
+            lambda: 0.9,
+            planning: 5,
+            step_cap: DEFAULT_STEP_CAP,
+            seed: 0,
+            random_start: false,
+            initial: 0.0,
+        }
+    }
+}
+
+impl Settings {
+    /// The same settings for another learner (the side-by-side panel); ADP
+    /// acts by its exploration function as AIMA's does.
+    pub fn with_learner(&self, learner: Choice) -> Settings {
+        Settings {
+            learner,
+            explore: if learner == Choice::AdpActive {
+                ExploreKind::Function
+            } else {
+                self.explore
+            },
+            ..self.clone()
+        }
+    }
+
+    pub fn learning_rate(&self) -> LearningRate {
+        match self.rate {
+            RateKind::Constant => LearningRate::Constant { alpha: self.alpha },
+            RateKind::InverseCount => LearningRate::InverseCount,
+            RateKind::Decay => LearningRate::Decay { c: self.c },
+        }
+    }
+
+    pub fn exploration(&self) -> Exploration {
+        match self.explore {
+            ExploreKind::EpsilonGreedy => Exploration::EpsilonGreedy(EpsilonSchedule {
+                start: self.eps_start,
+                end: self.eps_end,
+                episodes: self.eps_episodes,
+            }),
+            ExploreKind::Function => Exploration::Function(ExplorationFunction {
+                r_plus: self.r_plus,
+                n_e: self.n_e,
+            }),
+        }
+    }
+
+    /// The core config on this grid (validated by [`crate::learn::Agent::new`]).
+    pub fn config(&self, grid: &Gridworld) -> Config {
+        let method = match self.learner {
+            Choice::TdOptimal => Method::Td {
+                policy: optimal_policy(grid),
+            },
+            Choice::TdRandom => Method::Td {
+                policy: FixedPolicy::UniformRandom,
+            },
+            Choice::QLearning => Method::QLearning,
+            Choice::Sarsa => Method::Sarsa,
+            Choice::DynaQ => Method::DynaQ {
+                planning_steps: self.planning,
+            },
+            Choice::AdpActive => Method::Adp { policy: None },
+            Choice::AdpOptimal => Method::Adp {
+                policy: Some(optimal_policy(grid)),
+            },
+            Choice::AdpRandom => Method::Adp {
+                policy: Some(FixedPolicy::UniformRandom),
+            },
+        };
+        let mut config = Config::new(method);
+        config.learning_rate = self.learning_rate();
+        config.exploration = self.exploration();
+        config.traces = match (self.traces, self.learner.supports_traces()) {
+            (TraceChoice::Accumulating, true) => Some(Traces {
+                lambda: self.lambda,
+                kind: TraceKind::Accumulating,
+            }),
+            (TraceChoice::Replacing, true) => Some(Traces {
+                lambda: self.lambda,
+                kind: TraceKind::Replacing,
+            }),
+            _ => None,
+        };
+        config.start = if self.random_start {
+            Start::RandomOpen
+        } else {
+            Start::Layout
+        };
+        config.step_cap = self.step_cap;
+        config.initial_value = self.initial;
+        config.seed = self.seed;
+        config
+    }
+
+    /// The settings in the notes' notation, for the panel heading.
+    pub fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        if self.learner.uses_alpha() {
+            parts.push(self.learning_rate().describe());
+        }
+        if !self.learner.passive() {
+            parts.push(match self.explore {
+                ExploreKind::EpsilonGreedy if self.eps_start == self.eps_end || self.eps_episodes == 0 => {
+                    format!("ε = {}", self.eps_end)
+                }
+                ExploreKind::EpsilonGreedy => format!(
+                    "ε {} → {} over {} episodes",
+                    self.eps_start, self.eps_end, self.eps_episodes
+                ),
+                ExploreKind::Function => format!("f(u, n): R⁺ = {}, Nₑ = {}", self.r_plus, self.n_e),
+            });
+        }
+        if self.learner == Choice::DynaQ {
+            parts.push(format!("{} planning updates per step", self.planning));
+        }
+        if self.learner.supports_traces() && self.traces != TraceChoice::Off {
+            parts.push(format!("λ = {} ({})", self.lambda, self.traces.id()));
+        }
+        parts.push(format!("seed {}", self.seed));
+        parts.join(", ")
+    }
+}
