@@ -21,7 +21,12 @@ export function rl_lab_write_cells(root, payload) {
     const f = rec.split('\u001f');
     const el = cells[+f[0]];
     if (!el) continue;
-    for (let k = 0; k < 4; k++) el.setAttribute(ATTRS[k], f[k + 1]);
+    if (f[7] === 'w') {
+      for (let k = 0; k < 3; k++) el.removeAttribute(ATTRS[k]);
+      el.setAttribute('aria-label', f[4]);
+    } else {
+      for (let k = 0; k < 4; k++) el.setAttribute(ATTRS[k], f[k + 1]);
+    }
     if (f[5] === '1') el.setAttribute('data-current', 'true'); else el.removeAttribute('data-current');
     if (f[6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed');
   }
@@ -35,7 +40,8 @@ export function rl_lab_fill_texts(ctx, payload) {
 }
 "#)]
 extern "C" {
-    /// Applies cell records `index, utility, policy, ties, label, current, changed`.
+    /// Applies cell records `index, utility, policy, ties, label, current, changed, kind`
+    /// (kind `w`: a wall, whose value attributes are removed).
     fn rl_lab_write_cells(root: &Element, payload: &str);
     /// Draws text records `x, y, text` with the context's current font and fill.
     fn rl_lab_fill_texts(ctx: &CanvasRenderingContext2d, payload: &str);

@@ -40,7 +40,7 @@ const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 test('AIMA 4x3: U = 0.705 at the start, the textbook policy, γ slider re-solves, no console errors', async () => {
   const { context, page, errors } = await openApp(browser, server.url);
-  await page.getByLabel('Layout').selectOption('aima-4x3');
+  await page.getByLabel('Layout', { exact: true }).selectOption('aima-4x3');
   const grid = page.getByRole('grid');
   assert.match(await grid.getAttribute('aria-label'), /AIMA 4x3/);
   const start = await utilityAt(page, 2, 0);
@@ -70,10 +70,10 @@ test('AIMA 4x3: U = 0.705 at the start, the textbook policy, γ slider re-solves
 
 test('every preset loads from the Layout picker without errors', async () => {
   const { context, page, errors } = await openApp(browser, server.url);
-  const ids = await page.getByLabel('Layout').locator('option').evaluateAll((os) => os.map((o) => o.value));
+  const ids = await page.getByLabel('Layout', { exact: true }).locator('option').evaluateAll((os) => os.map((o) => o.value));
   assert.ok(ids.length >= 12, `${ids.length} presets`);
   for (const id of ids) {
-    await page.getByLabel('Layout').selectOption(id);
+    await page.getByLabel('Layout', { exact: true }).selectOption(id);
     const n = await page.locator('[role=gridcell]').count();
     assert.ok(n > 0, id);
     const values = Object.values(await allUtilities(page));

@@ -96,7 +96,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
     }
     let overlay = use_node_ref();
     // What was last written into each overlay cell, to write only changes.
-    let written = use_mut_ref(|| (None::<Rc<Gridworld>>, Vec::<[String; 6]>::new()));
+    let written = use_mut_ref(|| (None::<Rc<Gridworld>>, Vec::<[String; 7]>::new()));
     {
         let written = written.clone();
         let canvas = canvas.clone();
@@ -214,15 +214,34 @@ fn write_cell_data(
     greedy: &Greedy,
     current: Option<usize>,
     changed: &[usize],
-    written: &mut [[String; 6]],
+    written: &mut [[String; 7]],
 ) {
     use crate::ui::batch::{write_cells, FIELD, RECORD};
     let mut payload = String::new();
     for i in 0..g.cells().len() {
+        let (r, c) = g.position(i);
         if g.cells()[i].is_wall() {
+            // A cell painted into a wall loses the attributes it had as an open cell.
+            let values: [String; 7] = [
+                String::new(),
+                String::new(),
+                String::new(),
+                cell_label(g, r, c, 0.0, &[]),
+                "0".into(),
+                "0".into(),
+                "w".into(),
+            ];
+            if written[i] != values {
+                payload.push_str(&i.to_string());
+                for v in &values {
+                    payload.push(FIELD);
+                    payload.push_str(v);
+                }
+                payload.push(RECORD);
+                written[i] = values;
+            }
             continue;
         }
-        let (r, c) = g.position(i);
         let ties = &greedy.ties[i];
         let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
         let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
@@ -234,6 +253,7 @@ fn write_cell_data(
             cell_label(g, r, c, u[i], ties),
             flag(current == Some(i)),
             flag(changed.contains(&i)),
+            "o".into(),
         ];
         if written[i] != values {
             payload.push_str(&i.to_string());

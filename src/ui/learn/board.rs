@@ -1,0 +1,113 @@
+//! One learner's grid: the shared [`GridView`] (values or Q-triangles,
+//! greedy arrows, the semantic overlay the tests read) with a canvas of our
+//! own on top of it for the agent, its last move and the visit heat map.
+
+use crate::gridworld::Gridworld;
+use crate::solve::Greedy;
+use crate::ui::components::grid_view::GridView;
+use crate::ui::draw::learning::{draw_agent_layer, AgentLayer};
+use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::JsCast;
+use web_sys::{HtmlCanvasElement, HtmlElement};
+use yew::prelude::*;
+
+#[derive(Properties, PartialEq)]
+pub struct BoardProps {
+    pub grid: Rc<Gridworld>,
+    pub utility: Rc<Vec<f64>>,
+    pub greedy: Rc<Greedy>,
+    pub decimals: usize,
+    #[prop_or_default]
+    pub q: Option<Rc<Vec<Option<[f64; 4]>>>>,
+    #[prop_or_default]
+    pub selected: Option<usize>,
+    #[prop_or_default]
+    pub on_select: Callback<usize>,
+    #[prop_or_default]
+    pub agent: Option<usize>,
+    #[prop_or_default]
+    pub previous: Option<usize>,
+    /// N(s, a): drawn as a heat map over the values when given.
+    #[prop_or_default]
+    pub visits: Option<Rc<Vec<[u64; 4]>>>,
+    pub colour: AttrValue,
+    /// Changes when the page layout around the grid changes (redraw then).
+    #[prop_or_default]
+    pub layout: AttrValue,
+}
+
+#[component]
+pub fn Board(props: &BoardProps) -> Html {
+    let wrap = use_node_ref();
+    let layer = use_node_ref();
+    let size_tick = use_state(|| 0u32);
+    {
+        let size_tick = size_tick.clone();
+        use_effect_with((), move |_| {
+            let listener = Closure::<dyn Fn()>::new(move || size_tick.set(size_tick.wrapping_add(1)));
+            let window = web_sys::window();
+            if let Some(w) = &window {
+                let _ = w.add_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
+            }
+            move || {
+                if let Some(w) = window {
+                    let _ = w.remove_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
+                }
+            }
+        });
+    }
+    {
+        let (wrap, layer) = (wrap.clone(), layer.clone());
+        let deps = (
+            props.grid.clone(),
+            props.agent,
+            props.previous,
+            props.visits.clone(),
+            props.colour.clone(),
+            *size_tick,
+            props.q.is_some(),
+            props.layout.clone(),
+        );
+        use_effect_with(deps, move |(grid, agent, previous, visits, colour, _, _, _)| {
+            let (Some(wrap), Some(canvas)) = (wrap.cast::<web_sys::Element>(), layer.cast::<HtmlCanvasElement>())
+            else {
+                return;
+            };
+            // Cover the grid's own box exactly, wherever the layout put it.
+            if let Some(b) = wrap
+                .query_selector(".grid-box")
+                .ok()
+                .flatten()
+                .and_then(|b| b.dyn_into::<HtmlElement>().ok())
+            {
+                let style = format!(
+                    "left: {}px; top: {}px; width: {}px; height: {}px;",
+                    b.offset_left(),
+                    b.offset_top(),
+                    b.offset_width(),
+                    b.offset_height()
+                );
+                let _ = canvas.set_attribute("style", &style);
+            }
+            let pic = AgentLayer {
+                grid,
+                agent: *agent,
+                previous: *previous,
+                visits: visits.as_ref().map(|v| v.as_slice()),
+                colour,
+            };
+            if let Err(e) = draw_agent_layer(&canvas, &pic) {
+                web_sys::console::error_1(&format!("drawing the agent failed: {e}").into());
+            }
+        });
+    }
+    html! {
+        <div class="learn-grid" ref={wrap} data-agent={props.agent.map(|s| s.to_string()).unwrap_or_default()}
+            data-heat={props.visits.is_some().to_string()}>
+            <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()}
+                decimals={props.decimals} q={props.q.clone()} selected={props.selected} on_select={props.on_select.clone()} />
+            <canvas ref={layer} class="agent-layer" aria-hidden="true"></canvas>
+        </div>
+    }
+}

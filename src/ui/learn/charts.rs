@@ -1,0 +1,112 @@
+//! The Learn view's live charts: return per episode (with its moving
+//! average) and the RMS error against the true values, one curve per
+//! learner. Drawing waits for the next animation frame, so a run redraws
+//! them at most once per frame.
+
+use crate::ui::draw::learning::{draw_returns, draw_rms, Curve, COLOURS};
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::JsCast;
+use web_sys::HtmlCanvasElement;
+use yew::prelude::*;
+
+/// One learner's series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnerSeries {
+    pub label: AttrValue,
+    pub returns: Rc<Vec<f64>>,
+    pub rms: Rc<Vec<f64>>,
+}
+
+#[derive(Properties, PartialEq)]
+pub struct LearnChartsProps {
+    pub series: Rc<Vec<LearnerSeries>>,
+    /// The name of the values the RMS error is measured against.
+    pub reference: AttrValue,
+}
+
+type Pending = Rc<RefCell<Option<(i32, Closure<dyn FnMut()>)>>>;
+
+fn on_next_frame(pending: &Pending, draw: impl FnOnce() + 'static) {
+    let Some(window) = web_sys::window() else { return };
+    if let Some((id, _old)) = pending.borrow_mut().take() {
+        let _ = window.cancel_animation_frame(id);
+    }
+    let mut draw = Some(draw);
+    let closure = Closure::<dyn FnMut()>::new(move || {
+        if let Some(f) = draw.take() {
+            f();
+        }
+    });
+    if let Ok(id) = window.request_animation_frame(closure.as_ref().unchecked_ref()) {
+        *pending.borrow_mut() = Some((id, closure));
+    }
+}
+
+#[component]
+pub fn LearnCharts(props: &LearnChartsProps) -> Html {
+    let section = use_node_ref();
+    let returns = use_node_ref();
+    let rms = use_node_ref();
+    let pending: Pending = use_mut_ref(|| None);
+    {
+        let (section, returns, rms) = (section.clone(), returns.clone(), rms.clone());
+        let pending = pending.clone();
+        use_effect_with(
+            (props.series.clone(), props.reference.clone()),
+            move |(series, reference)| {
+                let (series, reference) = (series.clone(), reference.clone());
+                on_next_frame(&pending, move || {
+                    let t0 = crate::ui::now_ms();
+                    let curves = |pick: fn(&LearnerSeries) -> &[f64]| -> Vec<Curve> {
+                        series
+                            .iter()
+                            .enumerate()
+                            .map(|(i, s)| Curve {
+                                label: s.label.as_str(),
+                                values: pick(s),
+                                colour: COLOURS[i % 2],
+                            })
+                            .collect()
+                    };
+                    if let Some(el) = returns.cast::<HtmlCanvasElement>() {
+                        if let Err(e) = draw_returns(&el, &curves(|s| s.returns.as_slice())) {
+                            web_sys::console::error_1(&format!("drawing the return chart failed: {e}").into());
+                        }
+                    }
+                    if let Some(el) = rms.cast::<HtmlCanvasElement>() {
+                        if let Err(e) = draw_rms(&el, &curves(|s| s.rms.as_slice()), &reference) {
+                            web_sys::console::error_1(&format!("drawing the RMS chart failed: {e}").into());
+                        }
+                    }
+                    if let Some(el) = section.cast::<web_sys::Element>() {
+                        let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
+                        let n = series.first().map(|s| s.returns.len()).unwrap_or(0);
+                        let _ = el.set_attribute("data-drawn-points", &n.to_string());
+                    }
+                });
+            },
+        );
+    }
+    // Cancel a drawing still pending when the view goes away.
+    {
+        let pending = pending.clone();
+        use_effect_with((), move |_| {
+            move || {
+                if let (Some(w), Some((id, _c))) = (web_sys::window(), pending.borrow_mut().take()) {
+                    let _ = w.cancel_animation_frame(id);
+                }
+            }
+        });
+    }
+    let n = props.series.first().map(|s| s.returns.len()).unwrap_or(0);
+    html! {
+        <section class="charts learn-charts" aria-label="Learning curves" ref={section}>
+            <canvas ref={returns} class="chart" id="returns-chart" role="img" data-points={n.to_string()}
+                aria-label={format!("Return per episode over {n} episodes, with its moving average")}></canvas>
+            <canvas ref={rms} class="chart" id="rms-chart" role="img" data-points={n.to_string()}
+                aria-label={format!("RMS error of the learned values against {} over {n} episodes", props.reference)}></canvas>
+        </section>
+    }
+}

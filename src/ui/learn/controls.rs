@@ -1,0 +1,253 @@
+//! The Learn view's parameter controls: sliders with a typed twin, whole
+//! number fields and selects, each with a visible `<label>`. A typed value
+//! that is not a number, or out of range, is reported through `on_invalid`
+//! and changes nothing.
+
+use super::settings::{Choice, ExploreKind, RateKind, Settings, TraceChoice};
+use web_sys::{HtmlInputElement, HtmlSelectElement};
+use yew::prelude::*;
+
+#[derive(Properties, PartialEq)]
+pub struct SliderProps {
+    pub id: AttrValue,
+    pub label: AttrValue,
+    pub min: f64,
+    pub max: f64,
+    pub step: f64,
+    pub value: f64,
+    pub on_value: Callback<f64>,
+    pub on_invalid: Callback<String>,
+}
+
+/// Reads a typed number in [min, max].
+pub fn read_number(label: &str, text: &str, min: f64, max: f64) -> Result<f64, String> {
+    let t = text.trim().replace('−', "-");
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= min && v <= max => Ok(v),
+        Ok(v) if v.is_finite() => Err(format!("{label}: {v} is out of range: it must lie in [{min}, {max}]")),
+        _ => Err(format!("{label}: `{}` is not a number", text.trim())),
+    }
+}
+
+/// Reads a typed whole number in [min, max].
+pub fn read_whole(label: &str, text: &str, min: u64, max: u64) -> Result<u64, String> {
+    match text.trim().parse::<u64>() {
+        Ok(v) if v >= min && v <= max => Ok(v),
+        Ok(v) => Err(format!("{label}: {v} is out of range: it must lie in [{min}, {max}]")),
+        _ => Err(format!(
+            "{label}: `{}` is not a whole number from {min} to {max}",
+            text.trim()
+        )),
+    }
+}
+
+/// A range slider with a typed twin ("<label>, exact value").
+#[component]
+pub fn LabSlider(props: &SliderProps) -> Html {
+    let on_input = {
+        let on_value = props.on_value.clone();
+        Callback::from(move |e: InputEvent| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            if let Ok(v) = input.value().parse::<f64>() {
+                on_value.emit(v);
+            }
+        })
+    };
+    let on_change = {
+        let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
+        let (label, min, max) = (props.label.clone(), props.min, props.max);
+        Callback::from(move |e: Event| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            match read_number(&label, &input.value(), min, max) {
+                Ok(v) => on_value.emit(v),
+                Err(m) => on_invalid.emit(m),
+            }
+        })
+    };
+    let shown = format!("{}", (props.value * 1e6).round() / 1e6);
+    html! {
+        <div class="param">
+            <label for={props.id.clone()}>{props.label.clone()}</label>
+            <input type="range" id={props.id.clone()} min={props.min.to_string()} max={props.max.to_string()}
+                step={props.step.to_string()} value={props.value.to_string()} aria-valuetext={shown.clone()}
+                oninput={on_input} />
+            <input type="text" inputmode="decimal" id={format!("{}-exact", props.id)} class="exact"
+                aria-label={format!("{}, exact value", props.label)} value={shown} onchange={on_change} />
+        </div>
+    }
+}
+
+#[derive(Properties, PartialEq)]
+pub struct WholeProps {
+    pub id: AttrValue,
+    pub label: AttrValue,
+    pub value: u64,
+    pub min: u64,
+    pub max: u64,
+    pub on_value: Callback<u64>,
+    pub on_invalid: Callback<String>,
+}
+
+/// A labelled field for a whole number.
+#[component]
+pub fn WholeField(props: &WholeProps) -> Html {
+    let on_change = {
+        let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
+        let (label, min, max) = (props.label.clone(), props.min, props.max);
+        Callback::from(move |e: Event| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            match read_whole(&label, &input.value(), min, max) {
+                Ok(v) => on_value.emit(v),
+                Err(m) => on_invalid.emit(m),
+            }
+        })
+    };
+    html! {
+        <div class="param whole">
+            <label for={props.id.clone()}>{props.label.clone()}</label>
+            <input type="text" inputmode="numeric" id={props.id.clone()} class="exact" value={props.value.to_string()}
+                onchange={on_change} />
+        </div>
+    }
+}
+
+#[derive(Properties, PartialEq)]
+pub struct SettingsProps {
+    pub settings: Settings,
+    pub on_change: Callback<Settings>,
+    pub on_invalid: Callback<String>,
+}
+
+fn select_cb<T: 'static>(
+    s: &Settings,
+    on_change: &Callback<Settings>,
+    parse: impl Fn(&str) -> Option<T> + 'static,
+    set: impl Fn(&mut Settings, T) + 'static,
+) -> Callback<Event> {
+    let (s, on_change) = (s.clone(), on_change.clone());
+    Callback::from(move |e: Event| {
+        let select: HtmlSelectElement = e.target_unchecked_into();
+        if let Some(v) = parse(&select.value()) {
+            let mut next = s.clone();
+            set(&mut next, v);
+            on_change.emit(next);
+        }
+    })
+}
+
+fn set_cb<T: 'static>(s: &Settings, on_change: &Callback<Settings>, set: impl Fn(&mut Settings, T) + 'static) -> Callback<T> {
+    let (s, on_change) = (s.clone(), on_change.clone());
+    Callback::from(move |v: T| {
+        let mut next = s.clone();
+        set(&mut next, v);
+        on_change.emit(next);
+    })
+}
+
+/// The learner and its parameters.
+#[component]
+pub fn LearnerSettings(props: &SettingsProps) -> Html {
+    let s = &props.settings;
+    let ch = &props.on_change;
+    let inv = props.on_invalid.clone();
+    let on_learner = select_cb(s, ch, Choice::parse, |s, c| *s = s.with_learner(c));
+    let on_rate = select_cb(s, ch, RateKind::parse, |s, r| s.rate = r);
+    let on_explore = select_cb(
+        s,
+        ch,
+        |v| match v {
+            "epsilon" => Some(ExploreKind::EpsilonGreedy),
+            "function" => Some(ExploreKind::Function),
+            _ => None,
+        },
+        |s, k| s.explore = k,
+    );
+    let on_traces = select_cb(s, ch, TraceChoice::parse, |s, t| s.traces = t);
+    let on_random_start = {
+        let (s, ch) = (s.clone(), ch.clone());
+        Callback::from(move |e: Event| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            let mut next = s.clone();
+            next.random_start = input.checked();
+            ch.emit(next);
+        })
+    };
+    let c = s.learner;
+    html! {
+        <section class="controls learn-settings" aria-label="Learner settings">
+            <div class="param">
+                <label for="learner">{"Learner"}</label>
+                <select id="learner" onchange={on_learner}>
+                    { for Choice::ALL.iter().map(|&x| html! {
+                        <option value={x.id()} selected={x == c}>{x.label()}</option>
+                    }) }
+                </select>
+            </div>
+            if c.uses_alpha() {
+                <div class="param">
+                    <label for="alpha-schedule">{"Learning rate schedule"}</label>
+                    <select id="alpha-schedule" onchange={on_rate}>
+                        { for RateKind::ALL.iter().map(|&r| html! {
+                            <option value={r.id()} selected={r == s.rate}>{r.label()}</option>
+                        }) }
+                    </select>
+                </div>
+                if s.rate == RateKind::Constant {
+                    <LabSlider id="alpha" label="Learning rate α" min={0.01} max={1.0} step={0.01} value={s.alpha}
+                        on_value={set_cb(s, ch, |s, v| s.alpha = v)} on_invalid={inv.clone()} />
+                }
+                if s.rate == RateKind::Decay {
+                    <LabSlider id="alpha-c" label="Constant C of C/(C + N)" min={1.0} max={500.0} step={1.0} value={s.c}
+                        on_value={set_cb(s, ch, |s, v| s.c = v)} on_invalid={inv.clone()} />
+                }
+            }
+            if !c.passive() {
+                <div class="param">
+                    <label for="exploration">{"Exploration"}</label>
+                    <select id="exploration" onchange={on_explore}>
+                        <option value="epsilon" selected={s.explore == ExploreKind::EpsilonGreedy}>{"ε-greedy, ε decaying"}</option>
+                        <option value="function" selected={s.explore == ExploreKind::Function}>{"exploration function f(u, n)"}</option>
+                    </select>
+                </div>
+                if s.explore == ExploreKind::EpsilonGreedy {
+                    <LabSlider id="epsilon-start" label="ε at the start" min={0.0} max={1.0} step={0.01} value={s.eps_start}
+                        on_value={set_cb(s, ch, |s, v| s.eps_start = v)} on_invalid={inv.clone()} />
+                    <LabSlider id="epsilon-end" label="ε at the end" min={0.0} max={1.0} step={0.01} value={s.eps_end}
+                        on_value={set_cb(s, ch, |s, v| s.eps_end = v)} on_invalid={inv.clone()} />
+                    <WholeField id="epsilon-decay" label="ε decays over (episodes)" value={s.eps_episodes as u64} min={0}
+                        max={1_000_000} on_value={set_cb(s, ch, |s, v: u64| s.eps_episodes = v as usize)} on_invalid={inv.clone()} />
+                } else {
+                    <LabSlider id="r-plus" label="Optimistic reward R⁺" min={-10.0} max={10.0} step={0.1} value={s.r_plus}
+                        on_value={set_cb(s, ch, |s, v| s.r_plus = v)} on_invalid={inv.clone()} />
+                    <LabSlider id="n-e" label="Tries per action Nₑ" min={0.0} max={50.0} step={1.0} value={s.n_e as f64}
+                        on_value={set_cb(s, ch, |s, v: f64| s.n_e = v.round().max(0.0) as u64)} on_invalid={inv.clone()} />
+                }
+            }
+            if c.supports_traces() {
+                <div class="param">
+                    <label for="traces">{"Eligibility traces"}</label>
+                    <select id="traces" onchange={on_traces}>
+                        { for TraceChoice::ALL.iter().map(|&t| html! {
+                            <option value={t.id()} selected={t == s.traces}>{t.label()}</option>
+                        }) }
+                    </select>
+                </div>
+                if s.traces != TraceChoice::Off {
+                    <LabSlider id="lambda" label="Trace decay λ" min={0.0} max={1.0} step={0.01} value={s.lambda}
+                        on_value={set_cb(s, ch, |s, v| s.lambda = v)} on_invalid={inv.clone()} />
+                }
+            }
+            if c == Choice::DynaQ {
+                <LabSlider id="planning" label="Planning updates per step" min={0.0} max={100.0} step={1.0}
+                    value={s.planning as f64} on_value={set_cb(s, ch, |s, v: f64| s.planning = v.round().max(0.0) as usize)}
+                    on_invalid={inv.clone()} />
+            }
+            <WholeField id="step-cap" label="Step cap per episode" value={s.step_cap as u64} min={1} max={1_000_000}
+                on_value={set_cb(s, ch, |s, v: u64| s.step_cap = v as usize)} on_invalid={inv.clone()} />
+            <WholeField id="seed" label="Seed" value={s.seed} min={0} max={u64::MAX}
+                on_value={set_cb(s, ch, |s, v| s.seed = v)} on_invalid={inv.clone()} />
+            <label class="toggle"><input type="checkbox" id="random-start" checked={s.random_start} onchange={on_random_start} />
+                {"Random start (any open cell)"}</label>
+        </section>
+    }
+}
