@@ -25,7 +25,17 @@ mod bench {
                 }
             })
             .collect();
-        Gridworld::new(format!("{n}x{n}"), n, n, cells, Params { living_reward: -0.04, ..Params::default() }).unwrap()
+        Gridworld::new(
+            format!("{n}x{n}"),
+            n,
+            n,
+            cells,
+            Params {
+                living_reward: -0.04,
+                ..Params::default()
+            },
+        )
+        .unwrap()
     }
 
     pub fn sweeps(c: &mut Criterion) {

@@ -4,7 +4,10 @@
 use std::process::Command;
 
 fn rl_lab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab")).args(args).output().expect("runs rl-lab");
+    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
+        .args(args)
+        .output()
+        .expect("runs rl-lab");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -47,7 +50,10 @@ fn solve_prints_the_json_object_for_every_preset() {
                 if cell.is_open() {
                     assert!(["up", "right", "down", "left"].contains(&pol[r][c].as_str().unwrap()));
                     // U(s) = max_a Q(s, a).
-                    let qs: Vec<f64> = ["up", "right", "down", "left"].iter().map(|a| q[r][c][a].as_f64().unwrap()).collect();
+                    let qs: Vec<f64> = ["up", "right", "down", "left"]
+                        .iter()
+                        .map(|a| q[r][c][a].as_f64().unwrap())
+                        .collect();
                     let max = qs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
                     assert!((max - u[r][c].as_f64().unwrap()).abs() < 1e-5, "{} ({r},{c})", p.id);
                 }
@@ -58,10 +64,26 @@ fn solve_prints_the_json_object_for_every_preset() {
 
 #[test]
 fn robot_world_answers_come_out_of_the_cli() {
-    let v = json(&["solve", "--preset", "robot-world-adjacent", "--format", "json", "--tolerance", "1e-12"]);
+    let v = json(&[
+        "solve",
+        "--preset",
+        "robot-world-adjacent",
+        "--format",
+        "json",
+        "--tolerance",
+        "1e-12",
+    ]);
     // U31 is the bottom-right cell: row 1 (0-based, top first), column 2.
     assert!((v["utilities"][1][2].as_f64().unwrap() - 96.12605235204434).abs() < 1e-6);
-    let v = json(&["solve", "--preset", "robot-world-stay", "--algorithm", "policy-iteration", "--format", "json"]);
+    let v = json(&[
+        "solve",
+        "--preset",
+        "robot-world-stay",
+        "--algorithm",
+        "policy-iteration",
+        "--format",
+        "json",
+    ]);
     assert!((v["utilities"][1][0].as_f64().unwrap() - 75.21655228449967).abs() < 1e-6);
 }
 
@@ -76,13 +98,41 @@ fn sweeps_k_runs_exactly_k_sweeps() {
 
 #[test]
 fn random_policy_and_flag_overrides() {
-    let v = json(&["solve", "--preset", "sutton-barto-4x4", "--policy", "random", "--format", "json"]);
+    let v = json(&[
+        "solve",
+        "--preset",
+        "sutton-barto-4x4",
+        "--policy",
+        "random",
+        "--format",
+        "json",
+    ]);
     assert!((v["utilities"][0][1].as_f64().unwrap() + 14.0).abs() < 1e-9);
     assert!((v["utilities"][0][3].as_f64().unwrap() + 22.0).abs() < 1e-9);
     let a = json(&["solve", "--preset", "aima-4x3", "--format", "json"]);
-    let b = json(&["solve", "--preset", "aima-4x3", "--gamma", "0.5", "--living-reward", "-0.1", "--format", "json"]);
+    let b = json(&[
+        "solve",
+        "--preset",
+        "aima-4x3",
+        "--gamma",
+        "0.5",
+        "--living-reward",
+        "-0.1",
+        "--format",
+        "json",
+    ]);
     assert!(b["utilities"][2][0].as_f64().unwrap() < a["utilities"][2][0].as_f64().unwrap());
-    let c = json(&["solve", "--preset", "robot-world-stay", "--noise-model", "adjacent", "--noise", "0.1", "--format", "json"]);
+    let c = json(&[
+        "solve",
+        "--preset",
+        "robot-world-stay",
+        "--noise-model",
+        "adjacent",
+        "--noise",
+        "0.1",
+        "--format",
+        "json",
+    ]);
     assert!((c["utilities"][1][2].as_f64().unwrap() - 96.12605235204434).abs() < 1e-5);
 }
 
@@ -90,12 +140,37 @@ fn random_policy_and_flag_overrides() {
 fn table_csv_and_latex() {
     let (code, out, _) = rl_lab(&["solve", "--preset", "aima-4x3"]);
     assert_eq!(code, 0);
-    assert!(out.contains("0.705 ↑ S") && out.contains("#####") && out.contains("converged after"), "{out}");
-    let (_, csv, _) = rl_lab(&["solve", "--preset", "robot-world-deterministic", "--format", "csv", "--tolerance", "1e-12"]);
-    let rows: Vec<Vec<f64>> = csv.lines().map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap().round()).collect()).collect();
+    assert!(
+        out.contains("0.705 ↑ S") && out.contains("#####") && out.contains("converged after"),
+        "{out}"
+    );
+    let (_, csv, _) = rl_lab(&[
+        "solve",
+        "--preset",
+        "robot-world-deterministic",
+        "--format",
+        "csv",
+        "--tolerance",
+        "1e-12",
+    ]);
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap().round()).collect())
+        .collect();
     assert_eq!(rows, vec![vec![90.0, 100.0, 0.0], vec![81.0, 90.0, 100.0]]);
-    let (_, tex, _) = rl_lab(&["solve", "--preset", "robot-world-deterministic", "--format", "latex", "--decimals", "0"]);
-    assert!(tex.contains("\\begin{tabular}{|c|c|c|}") && tex.contains("81 $\\uparrow\\rightarrow$"), "{tex}");
+    let (_, tex, _) = rl_lab(&[
+        "solve",
+        "--preset",
+        "robot-world-deterministic",
+        "--format",
+        "latex",
+        "--decimals",
+        "0",
+    ]);
+    assert!(
+        tex.contains("\\begin{tabular}{|c|c|c|}") && tex.contains("81 $\\uparrow\\rightarrow$"),
+        "{tex}"
+    );
 }
 
 #[test]
@@ -108,7 +183,13 @@ fn errors_are_one_clear_line_and_a_non_zero_exit() {
     assert_eq!(code, 1);
     assert!(out.is_empty());
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with(&format!("rl-lab: error: {}: line 3, column 3: unknown cell `x`", bad.display())), "{err}");
+    assert!(
+        err.starts_with(&format!(
+            "rl-lab: error: {}: line 3, column 3: unknown cell `x`",
+            bad.display()
+        )),
+        "{err}"
+    );
 
     let ragged = dir.join("ragged.txt");
     std::fs::write(&ragged, ". . .\n. .\n").unwrap();
@@ -118,7 +199,10 @@ fn errors_are_one_clear_line_and_a_non_zero_exit() {
 
     let (code, _, err) = rl_lab(&["solve", "--preset", "aima-4x3", "--gamma", "1.2"]);
     assert_eq!(code, 1);
-    assert_eq!(err.trim(), "rl-lab: error: bad parameter: discount γ = 1.2 is out of range: it must lie in [0, 1]");
+    assert_eq!(
+        err.trim(),
+        "rl-lab: error: bad parameter: discount γ = 1.2 is out of range: it must lie in [0, 1]"
+    );
 
     let (code, _, err) = rl_lab(&["solve", "--preset", "nope"]);
     assert_eq!(code, 1);
@@ -145,7 +229,14 @@ fn gamma_one_trap_warns_and_reports_not_converged() {
     std::fs::create_dir_all(&dir).unwrap();
     let trap = dir.join("trap.txt");
     std::fs::write(&trap, "gamma: 1\nliving_reward: 1\n. .\n").unwrap();
-    let (code, out, err) = rl_lab(&["solve", trap.to_str().unwrap(), "--format", "json", "--max-sweeps", "500"]);
+    let (code, out, err) = rl_lab(&[
+        "solve",
+        trap.to_str().unwrap(),
+        "--format",
+        "json",
+        "--max-sweeps",
+        "500",
+    ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["converged"], false);

@@ -19,7 +19,11 @@ fn k_steps_equal_k_synchronous_sweeps() {
     let mut l = L::new(&m, Algorithm::ValueIteration(SweepMode::Synchronous));
     for k in 1..=5 {
         l.step(&m, g.params()).unwrap();
-        assert_eq!(l.utility(), value_iteration::sweeps(&m, k).utility.as_slice(), "k = {k}");
+        assert_eq!(
+            l.utility(),
+            value_iteration::sweeps(&m, k).utility.as_slice(),
+            "k = {k}"
+        );
         assert_eq!(l.sweeps(), k);
         assert_eq!(l.log().len(), k);
         assert_eq!(l.log()[k - 1].utility, l.utility());
@@ -98,7 +102,10 @@ fn run_reaches_the_fixed_point_and_stops() {
             assert!(l.is_converged(), "{id} {alg:?}");
             assert!(steps < 10_000);
             for s in 0..m.num_states() {
-                assert!((l.utility()[s] - want.utility[s]).abs() < 1e-4, "{id} {alg:?} state {s}");
+                assert!(
+                    (l.utility()[s] - want.utility[s]).abs() < 1e-4,
+                    "{id} {alg:?} state {s}"
+                );
             }
             // A step after convergence changes nothing that matters.
             let before = l.utility().to_vec();
@@ -130,7 +137,12 @@ fn explain_reproduces_every_backed_up_value() {
                     continue;
                 }
                 let rec = l.explain(&m, s);
-                assert!((rec.value - l.utility()[s]).abs() < 1e-12, "{mode:?} step {k} state {s}: {} vs {}", rec.value, l.utility()[s]);
+                assert!(
+                    (rec.value - l.utility()[s]).abs() < 1e-12,
+                    "{mode:?} step {k} state {s}: {} vs {}",
+                    rec.value,
+                    l.utility()[s]
+                );
                 assert_eq!(rec.actions.len(), 4);
                 let best = rec.actions.iter().map(|a| a.q).fold(f64::NEG_INFINITY, f64::max);
                 assert_eq!(best, rec.value);
@@ -228,7 +240,12 @@ fn changing_parameters_mid_run_continues_from_the_current_values() {
         l.step(&m, g.params()).unwrap();
     }
     let before = l.utility().to_vec();
-    let g2 = g.with_params(Params { discount: 0.5, ..*g.params() }).unwrap();
+    let g2 = g
+        .with_params(Params {
+            discount: 0.5,
+            ..*g.params()
+        })
+        .unwrap();
     let m2 = g2.model();
     l.step(&m2, g2.params()).unwrap();
     // The sweep read the old values: U_6 = B_{γ=0.5}(U_5).

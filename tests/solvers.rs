@@ -472,5 +472,6 @@ fn random_bytes_never_panic_the_parser() {
         let _ = layout::from_json(&text).map_err(|e| assert!(!e.to_string().is_empty()));
         let _ = rl_lab::share::decode(&text).map_err(|e| assert!(!e.to_string().is_empty()));
         let _ = rl_lab::share::decode(&format!("v1:{text}")).map_err(|e| assert!(!e.to_string().is_empty()));
+        let _ = rl_lab::saved::decode(&text).map_err(|e| assert!(!e.to_string().is_empty()));
     }
 }

@@ -176,7 +176,10 @@ fn explained(root: &Element) -> (Vec<(String, f64, bool)>, f64, String) {
             (
                 li.get_attribute("data-action").unwrap(),
                 li.get_attribute("data-q").unwrap().parse().unwrap(),
-                li.get_attribute("class").unwrap_or_default().split_whitespace().any(|c| c == "best"),
+                li.get_attribute("class")
+                    .unwrap_or_default()
+                    .split_whitespace()
+                    .any(|c| c == "best"),
             )
         })
         .collect();
@@ -190,12 +193,18 @@ async fn explain_panel_writes_out_the_start_cells_update_at_convergence() {
     click(&cell(&root, 2, 0));
     yew::scheduler::flush().await;
     let (actions, value, text) = explained(&root);
-    assert_eq!(actions.iter().map(|a| a.0.as_str()).collect::<Vec<_>>(), ["up", "right", "down", "left"]);
+    assert_eq!(
+        actions.iter().map(|a| a.0.as_str()).collect::<Vec<_>>(),
+        ["up", "right", "down", "left"]
+    );
     let max = actions.iter().map(|a| a.1).fold(f64::NEG_INFINITY, f64::max);
     assert!((max - value).abs() < 1e-9);
     assert!((value - utility(&root, 2, 0)).abs() < 1e-6, "{value}");
     // The best action is up, and it is marked.
-    assert_eq!(actions.iter().filter(|a| a.2).map(|a| a.0.as_str()).collect::<Vec<_>>(), ["up"]);
+    assert_eq!(
+        actions.iter().filter(|a| a.2).map(|a| a.0.as_str()).collect::<Vec<_>>(),
+        ["up"]
+    );
     // AIMA coordinates by default: U(1,1) = R(1,1) + γ · max{ up: 0.80·U(1,2) + 0.10·U(1,1) + 0.10·U(2,1) …
     assert!(text.contains("U(1,1) = R(1,1) + γ · max{"), "{text}");
     assert!(text.contains("up:0.80·U(1,2) + 0.10·U(1,1) + 0.10·U(2,1)"), "{text}");
@@ -221,8 +230,14 @@ async fn explain_panel_in_step_mode_uses_the_previous_sweeps_values() {
     assert!((right.1 - (-0.04 + 0.792)).abs() < 1e-12, "{}", right.1);
     assert!(right.2);
     assert!((value - utility(&root, 0, 2)).abs() < 1e-12);
-    assert!(text.contains("its update in sweep 2, from the values of sweep 1"), "{text}");
-    assert!(text.contains("0.80·1.0000 + 0.10·(-0.0400) + 0.10·(-0.0400) = 0.7920"), "{text}");
+    assert!(
+        text.contains("its update in sweep 2, from the values of sweep 1"),
+        "{text}"
+    );
+    assert!(
+        text.contains("0.80·1.0000 + 0.10·(-0.0400) + 0.10·(-0.0400) = 0.7920"),
+        "{text}"
+    );
     root.remove();
 }
 
@@ -239,7 +254,13 @@ async fn transition_convention_shows_rewards_in_the_terms() {
     let (_, value, text) = explained(&root);
     assert!((value - 97.5609756).abs() < 1e-5, "{value}");
     assert!(text.contains("U(3,1) = max{"), "{text}");
-    assert!(text.contains("up:0.80·[r(3,2) + γ·U(3,2)] + 0.20·[r(3,1) + γ·U(3,1)]"), "{text}");
-    assert!(text.contains("0.80·[100.0000 + 0.90·0.0000] + 0.20·[0.0000 + 0.90·97.5610]"), "{text}");
+    assert!(
+        text.contains("up:0.80·[r(3,2) + γ·U(3,2)] + 0.20·[r(3,1) + γ·U(3,1)]"),
+        "{text}"
+    );
+    assert!(
+        text.contains("0.80·[100.0000 + 0.90·0.0000] + 0.20·[0.0000 + 0.90·97.5610]"),
+        "{text}"
+    );
     root.remove();
 }
