@@ -136,3 +136,13 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
   assert.ok(median(loads) < 5000, 'load far over budget');
   assert.ok(sliderMs['30x30'] < 200, 'slider far over budget');
 });
+
+test('the built site works from a sub-folder (relative paths)', async () => {
+  const { serve: serveDir, ROOT: root } = await import('./lib.mjs');
+  const parent = await serveDir(root);
+  const { context, page, errors } = await openApp(browser, parent.url + 'dist/');
+  assert.ok(Math.abs((await utilityAt(page, 2, 0)) - 0.705) < 5e-4);
+  assert.deepEqual(errors, []);
+  await context.close();
+  await parent.close();
+});

@@ -218,43 +218,27 @@ fn write_cell_data(
 ) {
     use crate::ui::batch::{write_cells, FIELD, RECORD};
     let mut payload = String::new();
+    let flag = |on: bool| if on { "1" } else { "0" }.to_string();
     for i in 0..g.cells().len() {
         let (r, c) = g.position(i);
-        if g.cells()[i].is_wall() {
+        let values: [String; 7] = if g.cells()[i].is_wall() {
             // A cell painted into a wall loses the attributes it had as an open cell.
-            let values: [String; 7] = [
-                String::new(),
-                String::new(),
-                String::new(),
-                cell_label(g, r, c, 0.0, &[]),
-                "0".into(),
-                "0".into(),
-                "w".into(),
-            ];
-            if written[i] != values {
-                payload.push_str(&i.to_string());
-                for v in &values {
-                    payload.push(FIELD);
-                    payload.push_str(v);
-                }
-                payload.push(RECORD);
-                written[i] = values;
-            }
-            continue;
-        }
-        let ties = &greedy.ties[i];
-        let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
-        let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
-        let flag = |on: bool| if on { "1" } else { "0" }.to_string();
-        let values = [
-            u[i].to_string(),
-            policy.to_string(),
-            names.join(" "),
-            cell_label(g, r, c, u[i], ties),
-            flag(current == Some(i)),
-            flag(changed.contains(&i)),
-            "o".into(),
-        ];
+            let label = cell_label(g, r, c, 0.0, &[]);
+            [String::new(), String::new(), String::new(), label, flag(false), flag(false), "w".into()]
+        } else {
+            let ties = &greedy.ties[i];
+            let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
+            let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
+            [
+                u[i].to_string(),
+                policy.to_string(),
+                names.join(" "),
+                cell_label(g, r, c, u[i], ties),
+                flag(current == Some(i)),
+                flag(changed.contains(&i)),
+                "o".into(),
+            ]
+        };
         if written[i] != values {
             payload.push_str(&i.to_string());
             for v in &values {
