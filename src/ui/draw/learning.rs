@@ -241,6 +241,9 @@ pub struct AgentLayer<'a> {
     pub visits: Option<&'a [[u64; 4]]>,
     /// The agent's colour.
     pub colour: &'a str,
+    /// Draw the agent in the middle of its cell (free when Q-triangles are
+    /// shown), else in the lower right corner, clear of the value.
+    pub centred: bool,
 }
 
 /// The heat-map colour of a count on a log scale up to `max`.
@@ -254,8 +257,12 @@ pub fn heat(n: u64, max: u64) -> String {
 }
 
 /// Where the agent sits in the cell at (x, y) of size s.
-fn agent_spot(x: f64, y: f64, s: f64) -> (f64, f64) {
-    (x + s * 0.76, y + s * 0.76)
+fn agent_spot(x: f64, y: f64, s: f64, centred: bool) -> (f64, f64) {
+    if centred {
+        (x + s * 0.5, y + s * 0.5)
+    } else {
+        (x + s * 0.76, y + s * 0.76)
+    }
 }
 
 /// Draws the layer filling the canvas (sized like the grid's canvas, so the
@@ -329,7 +336,10 @@ pub fn draw_agent_layer(canvas: &HtmlCanvasElement, layer: &AgentLayer) -> Resul
         if from != to {
             let (x0, y0, s0) = rect(from);
             let (x1, y1, s1) = rect(to);
-            let ((ax, ay), (bx, by)) = (agent_spot(x0, y0, s0), agent_spot(x1, y1, s1));
+            let ((ax, ay), (bx, by)) = (
+                agent_spot(x0, y0, s0, layer.centred),
+                agent_spot(x1, y1, s1, layer.centred),
+            );
             ctx.set_stroke_style_str(layer.colour);
             ctx.set_global_alpha(0.7);
             ctx.set_line_width((s0 * 0.05).max(2.0));
@@ -347,8 +357,7 @@ pub fn draw_agent_layer(canvas: &HtmlCanvasElement, layer: &AgentLayer) -> Resul
     }
     if let Some(i) = layer.agent {
         let (x, y, s) = rect(i);
-        // In the lower right corner, clear of the value in the middle.
-        let (cx, cy) = agent_spot(x, y, s);
+        let (cx, cy) = agent_spot(x, y, s, layer.centred);
         ctx.begin_path();
         ctx.arc(cx, cy, s * 0.14, 0.0, std::f64::consts::TAU)?;
         ctx.set_fill_style_str(layer.colour);

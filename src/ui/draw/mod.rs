@@ -2,6 +2,7 @@
 //! called from `use_effect_with`. The canvas backing store is sized from its
 //! CSS size times the device pixel ratio, so drawings are crisp on HiDPI.
 
+pub mod cartpole;
 pub mod chart;
 pub mod grid;
 pub mod learning;

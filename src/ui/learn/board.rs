@@ -69,7 +69,7 @@ pub fn Board(props: &BoardProps) -> Html {
             props.q.is_some(),
             props.layout.clone(),
         );
-        use_effect_with(deps, move |(grid, agent, previous, visits, colour, _, _, _)| {
+        use_effect_with(deps, move |(grid, agent, previous, visits, colour, _, q_shown, _)| {
             let (Some(wrap), Some(canvas)) = (wrap.cast::<web_sys::Element>(), layer.cast::<HtmlCanvasElement>())
             else {
                 return;
@@ -96,6 +96,7 @@ pub fn Board(props: &BoardProps) -> Html {
                 previous: *previous,
                 visits: visits.as_ref().map(|v| v.as_slice()),
                 colour,
+                centred: *q_shown && visits.is_none(),
             };
             if let Err(e) = draw_agent_layer(&canvas, &pic) {
                 web_sys::console::error_1(&format!("drawing the agent failed: {e}").into());

@@ -135,7 +135,11 @@ fn select_cb<T: 'static>(
     })
 }
 
-fn set_cb<T: 'static>(s: &Settings, on_change: &Callback<Settings>, set: impl Fn(&mut Settings, T) + 'static) -> Callback<T> {
+fn set_cb<T: 'static>(
+    s: &Settings,
+    on_change: &Callback<Settings>,
+    set: impl Fn(&mut Settings, T) + 'static,
+) -> Callback<T> {
     let (s, on_change) = (s.clone(), on_change.clone());
     Callback::from(move |v: T| {
         let mut next = s.clone();

@@ -23,6 +23,17 @@ pub fn num(v: f64) -> String {
     fmt_value(v, DECIMALS).replace('-', "−")
 }
 
+/// A parameter without trailing zeros: 1, 0.9, 0.333.
+pub fn short(v: f64) -> String {
+    let s = fmt_value(v, 3);
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    s.replace('-', "−")
+}
+
 /// A number as a term of a sum: negatives in parentheses.
 fn term(v: f64) -> String {
     let s = num(v);
@@ -115,7 +126,7 @@ pub fn explain(g: &Gridworld, choice: Choice, rec: &StepRecord, by_hand: bool, t
             notes.push(format!(
                 "target r + γ·{next_sym} = {}; α = {} at N = {count}",
                 num(target),
-                fmt_value(alpha, 3)
+                short(alpha)
             ));
             if traces {
                 let delta = target - old;
@@ -125,7 +136,7 @@ pub fn explain(g: &Gridworld, choice: Choice, rec: &StepRecord, by_hand: bool, t
                 let numbers = format!(
                     "δ = {} + {}·{} − {} = {}; {entry}: {} → {}",
                     num(tr.reward),
-                    fmt_value(gamma, 2),
+                    short(gamma),
                     term(next_value),
                     term(old),
                     num(delta),
@@ -138,9 +149,9 @@ pub fn explain(g: &Gridworld, choice: Choice, rec: &StepRecord, by_hand: bool, t
                 let numbers = format!(
                     "{entry} ← {} + {}·({} + {}·{} − {}) = {}",
                     num(old),
-                    fmt_value(alpha, 3),
+                    short(alpha),
                     num(tr.reward),
-                    fmt_value(gamma, 2),
+                    short(gamma),
                     term(next_value),
                     term(old),
                     num(new)

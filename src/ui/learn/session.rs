@@ -78,7 +78,11 @@ impl Session {
         let agent = Agent::new(grid, settings.config(grid))?;
         let reference = Reference::for_learner(settings.learner, grid, true_utility, true_policy);
         let open = agent.env().open_cells().to_vec();
-        let position = agent.env().start();
+        let position = if settings.random_start {
+            None
+        } else {
+            agent.env().start()
+        };
         Ok(Session {
             settings,
             agent,

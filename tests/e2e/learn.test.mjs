@@ -1,0 +1,264 @@
+// End-to-end: the Learn view (TD, Q-learning, SARSA, ADP) driven as a lecturer would.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+import { serve, launch, openApp, dragSlider, ROOT, OUT } from './lib.mjs';
+
+const CLI = process.env.RL_LAB_CLI || join(ROOT, 'target', 'release', 'rl-lab');
+
+/** The core's optimal policy from the command line: per "r,c" the tied best actions (sorted). */
+function coreTies(args) {
+  const out = JSON.parse(execFileSync(CLI, ['solve', ...args, '--format', 'json', '--tolerance', '1e-12'], { encoding: 'utf8' }));
+  const ties = {};
+  const utilities = {};
+  out.q_values.forEach((row, r) => row.forEach((q, c) => {
+    if (!q) return;
+    const best = Math.max(...Object.values(q));
+    ties[`${r},${c}`] = Object.keys(q).filter((a) => Math.abs(q[a] - best) <= 1e-9 * Math.max(1, Math.abs(best))).sort();
+  }));
+  out.utilities.forEach((row, r) => row.forEach((u, c) => { if (u !== null) utilities[`${r},${c}`] = u; }));
+  return { ties, utilities, policy: out.policy };
+}
+
+let server;
+let browser;
+test.before(async () => {
+  await mkdir(OUT, { recursive: true });
+  server = await serve();
+  browser = await launch();
+});
+test.after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function openLearn(page) {
+  await page.getByRole('tab', { name: 'Learn: TD & Q-learning' }).click();
+  await page.getByRole('button', { name: 'Step', exact: true }).waitFor();
+}
+
+/** Types into a labelled text field and commits it (a change event). */
+async function setField(page, label, value) {
+  const field = page.getByLabel(label, { exact: true });
+  await field.fill(String(value));
+  await field.press('Tab');
+}
+
+/** The learner panel's cells: "r,c" -> { policy, ties, utility } for cells with a value. */
+async function panelCells(page, n = 1) {
+  return page.locator(`.learner-${n} [role=gridcell][data-utility]`).evaluateAll((cells) => Object.fromEntries(cells.map((c) => [
+    `${c.dataset.row},${c.dataset.col}`,
+    { policy: c.dataset.policy, ties: (c.dataset.ties || '').split(' ').filter(Boolean).sort(), utility: Number(c.dataset.utility) },
+  ])));
+}
+
+/** Pixel statistics of a canvas: how many pixels are not white, and the variance of their brightness. */
+async function canvasInk(page, selector) {
+  return page.locator(selector).evaluate((cv) => {
+    const ctx = cv.getContext('2d');
+    const { data } = ctx.getImageData(0, 0, cv.width, cv.height);
+    let ink = 0; let sum = 0; let sum2 = 0; const n = data.length / 4;
+    for (let i = 0; i < data.length; i += 4) {
+      const v = (data[i] + data[i + 1] + data[i + 2]) / 3;
+      if (v < 245) ink++;
+      sum += v; sum2 += v * v;
+    }
+    return { ink, variance: sum2 / n - (sum / n) ** 2, dataUrl: cv.toDataURL().length, width: cv.width };
+  });
+}
+
+async function runAndWait(page, timeout = 20000) {
+  await page.getByRole('button', { name: 'Run', exact: true }).click();
+  await page.locator('progress[data-finished="true"]').waitFor({ timeout });
+}
+
+test('200 Q-learning episodes on the (deterministic) AIMA grid: progress finishes, charts drawn, policy optimal', async () => {
+  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  // Noise 0 in the Plan view: with α = 1 Q-learning then learns Q* exactly, so
+  // the learned arrows (ties included) must be value iteration's.
+  await dragSlider(page, 'Noise', 0);
+  await openLearn(page);
+  await setField(page, 'Learning rate α, exact value', 1);
+  assert.equal(await page.getByLabel('Episodes per Run').inputValue(), '200');
+  await runAndWait(page);
+  const progress = page.getByRole('progressbar', { name: 'Training progress' });
+  assert.equal(await progress.getAttribute('value'), '200');
+  assert.equal(await progress.getAttribute('max'), '200');
+  assert.match(await page.locator('.run-status').innerText(), /Ran 200 episodes in \d+ ms/);
+  assert.equal(await page.locator('.learner-1').getAttribute('data-episodes'), '200');
+  // The charts are drawn (on the next frame): not blank.
+  await page.locator('.learn-charts[data-drawn-points="200"]').waitFor();
+  for (const sel of ['#returns-chart', '#rms-chart']) {
+    const ink = await canvasInk(page, sel);
+    assert.ok(ink.ink > 2000 && ink.variance > 100, `${sel} looks blank: ${JSON.stringify(ink)}`);
+  }
+  const want = coreTies(['--preset', 'aima-4x3', '--noise', '0']);
+  const got = await panelCells(page);
+  let compared = 0;
+  for (const [key, ties] of Object.entries(want.ties)) {
+    assert.ok(got[key], `cell ${key} on the page`);
+    assert.ok(ties.includes(got[key].policy), `cell ${key}: learned ${got[key].policy}, optimal ${ties}`);
+    assert.deepEqual(got[key].ties, ties, `cell ${key}: tied best actions`);
+    assert.ok(Math.abs(got[key].utility - want.utilities[key]) < 1e-9, `U at ${key}: ${got[key].utility} vs ${want.utilities[key]}`);
+    compared++;
+  }
+  assert.equal(compared, 9, 'every open non-terminal cell compared');
+  const rms = Number(await page.locator('.learner-1').getAttribute('data-rms'));
+  assert.ok(rms < 1e-9, `RMS error ${rms}`);
+  await page.getByLabel('Show the true values').check();
+  await page.waitForTimeout(150);
+  await page.screenshot({ path: join(OUT, 'learn-q-learning.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('Q-learning on the noisy AIMA grid: the RMS error against U* falls', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await openLearn(page);
+  await setField(page, 'Episodes per Run', 500);
+  await runAndWait(page);
+  const first = await page.locator('.learner-1').getAttribute('data-rms');
+  // Learned values approach U* (the first episodes start from 0, RMS ≈ 0.7).
+  assert.ok(Number(first) < 0.3, `RMS after 500 episodes: ${first}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('Step and Reset: one transition explained with its numbers, then a fresh learner', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await openLearn(page);
+  await page.getByRole('button', { name: 'Step', exact: true }).click();
+  const panel = page.getByRole('region', { name: 'Last step of Learner 1' });
+  const d = await panel.evaluate((el) => ({ ...el.dataset }));
+  assert.equal(d.kind, 'value');
+  assert.equal(Number(d.state), 8, 'the first step leaves the start cell (2,0)');
+  const [oldV, target, alpha, newV] = [d.old, d.target, d.alpha, d.new].map(Number);
+  assert.ok(Math.abs(newV - (oldV + alpha * (target - oldV))) < 1e-12);
+  assert.match(await panel.locator('.update-numbers').innerText(), /^Q\(1,1\),\w+ ← 0\.000 \+ 0\.1·\(−0\.040 \+ 1·/);
+  await page.getByRole('button', { name: 'Reset' }).click();
+  assert.equal(await page.locator('.learner-1').getAttribute('data-steps'), '0');
+  assert.match(await page.getByRole('region', { name: 'Last step of Learner 1' }).innerText(), /no step yet/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the arrow keys drive the agent (passive TD learns from it); SARSA says it cannot be driven', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await openLearn(page);
+  await page.getByLabel('Learner', { exact: true }).selectOption('td-optimal');
+  const board = page.locator('.learner-1 .learn-grid');
+  assert.equal(await board.getAttribute('data-agent'), '8', 'the agent waits at the start');
+  await page.locator('.learn-explain').click();
+  let presses = 0;
+  while ((await board.getAttribute('data-agent')) === '8' && presses < 30) {
+    await page.keyboard.press('ArrowUp');
+    presses++;
+  }
+  assert.ok(presses < 30, 'the agent moved');
+  assert.notEqual(await board.getAttribute('data-agent'), '8');
+  assert.equal(await page.locator('.learner-1').getAttribute('data-steps'), String(presses));
+  const d = await page.getByRole('region', { name: 'Last step of Learner 1' }).evaluate((el) => ({ ...el.dataset }));
+  assert.equal(d.byHand, 'true');
+  assert.equal(d.action, 'up');
+  assert.match(await page.locator('.learn-explain .update-numbers').innerText(), /^U\(1,1\) ← /);
+  // The Plan view's shortcuts stay quiet here: the page did not scroll or switch.
+  assert.equal(await page.getByRole('tab', { name: 'Learn: TD & Q-learning' }).getAttribute('aria-selected'), 'true');
+  await page.getByLabel('Learner', { exact: true }).selectOption('sarsa');
+  await page.locator('.learn-explain').click();
+  await page.keyboard.press('ArrowRight');
+  assert.match(await page.getByRole('alert').innerText(), /SARSA chooses its next action itself/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a bad typed value gives a clear message and changes nothing', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await openLearn(page);
+  await setField(page, 'Seed', 'abc');
+  assert.match(await page.getByRole('alert').innerText(), /Seed: `abc` is not a whole number/);
+  await setField(page, 'Learning rate α, exact value', '1.5');
+  assert.match(await page.getByRole('alert').innerText(), /out of range/);
+  await page.getByRole('button', { name: 'Step', exact: true }).click();
+  assert.equal(await page.locator('.learner-1').getAttribute('data-steps'), '1');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('ADP shows the learned P̂ beside the true P', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await openLearn(page);
+  await page.getByLabel('Learner', { exact: true }).selectOption('adp-active');
+  await setField(page, 'Episodes per Run', 50);
+  await runAndWait(page);
+  await page.locator('.learner-1 [role=gridcell][data-row="2"][data-col="0"]').click();
+  await page.getByLabel('Action a').selectOption('up');
+  const table = page.getByRole('region', { name: 'Learned model' });
+  const rows = await table.locator('tbody tr').evaluateAll((trs) => trs.map((tr) => [
+    tr.querySelector('th').innerText, Number(tr.querySelector('.p-hat').innerText), Number(tr.querySelector('.p-true').innerText)]));
+  // From (1,1) up: (1,2) with 0.8, (1,1) (bumping left) and (2,1) with 0.1 each.
+  assert.deepEqual(rows.map((r) => [r[0], r[2]]).sort(), [['(1,1)', 0.1], ['(1,2)', 0.8], ['(2,1)', 0.1]]);
+  const sum = rows.reduce((s, r) => s + r[1], 0);
+  assert.ok(Math.abs(sum - 1) < 0.002, `P̂ sums to ${sum}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('side by side on the cliff: SARSA and Q-learning, each with its own grid and curve', async () => {
+  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  await page.getByLabel('Layout', { exact: true }).selectOption('cliff-walking');
+  await openLearn(page);
+  await page.getByLabel('Side by side: a second learner').check();
+  await setField(page, 'ε at the start, exact value', 0.1);
+  await setField(page, 'ε at the end, exact value', 0.1);
+  await setField(page, 'Learning rate α, exact value', 0.5);
+  await setField(page, 'Episodes per Run', 500);
+  await runAndWait(page);
+  assert.equal(await page.locator('.learner-1').getAttribute('data-learner'), 'q-learning');
+  assert.equal(await page.locator('.learner-2').getAttribute('data-learner'), 'sarsa');
+  for (const n of [1, 2]) {
+    assert.equal(await page.locator(`.learner-${n} [role=gridcell]`).count(), 48);
+    assert.equal(await page.locator(`.learner-${n}`).getAttribute('data-episodes'), '500');
+  }
+  // Sutton & Barto, Example 6.6: with ε = 0.1 SARSA's online return beats Q-learning's.
+  const mean = async (n) => Number(await page.locator(`.learner-${n}`).getAttribute('data-mean-return'));
+  const [q, sarsa] = [await mean(1), await mean(2)];
+  assert.ok(sarsa > q, `SARSA ${sarsa} vs Q-learning ${q}`);
+  // Q-learning's greedy path runs along the cliff edge: right from the cell above the start.
+  assert.equal(await page.locator('.learner-1 [role=gridcell][data-row="2"][data-col="1"]').getAttribute('data-policy'), 'right');
+  await page.locator('.learn-charts[data-drawn-points="500"]').waitFor();
+  await page.waitForTimeout(100);
+  await page.screenshot({ path: join(OUT, 'learn-side-by-side.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('budget: a 10 000-episode Run on the AIMA grid finishes in under 1 s and the page keeps drawing frames', async () => {
+  const { context, page, errors } = await openApp(browser, server.url);
+  await openLearn(page);
+  await setField(page, 'Episodes per Run', 10000);
+  const result = await page.evaluate(async () => {
+    const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Run');
+    const progress = document.querySelector('#train-progress');
+    let frames = 0; let longest = 0; let last = performance.now(); let done = false;
+    const tick = (t) => { frames++; longest = Math.max(longest, t - last); last = t; if (!done) requestAnimationFrame(tick); };
+    requestAnimationFrame(tick);
+    const t0 = performance.now();
+    button.click();
+    await new Promise((ok) => {
+      const poll = () => (progress.dataset.finished === 'true' ? ok() : setTimeout(poll, 1));
+      poll();
+    });
+    const ms = performance.now() - t0;
+    done = true;
+    return { ms, frames, longest, reported: Number(progress.dataset.runMs) };
+  });
+  console.log(`budget: Learn Run of 10000 Q-learning episodes on aima-4x3: ${result.ms.toFixed(0)} ms in the page (the view reports ${result.reported.toFixed(0)} ms); ${result.frames} animation frames during it, longest gap ${result.longest.toFixed(0)} ms`);
+  assert.ok(result.ms < 1000, `10 000 episodes took ${result.ms} ms`);
+  assert.ok(result.longest < 100, `the page froze for ${result.longest} ms`);
+  assert.ok(result.frames >= 2, `only ${result.frames} frames`);
+  assert.equal(await page.locator('.learner-1').getAttribute('data-episodes'), '10000');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
