@@ -1,0 +1,311 @@
+//! Browser tests of the Learn view (wasm-bindgen-test in headless Chromium):
+//! mount the app, open the Learn tab, act, and check the DOM against the
+//! core's own agent run with the same settings and seed.
+//!
+//! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web_learn`
+#![cfg(target_arch = "wasm32")]
+
+use rl_lab::gridworld::{presets, Action};
+use rl_lab::learn::{Agent, Update};
+use rl_lab::ui::draw::learning::{moving_average, thinned, MAX_POINTS};
+use rl_lab::ui::learn::settings::{Choice, Settings};
+use rl_lab::ui::App;
+use std::time::Duration;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+use web_sys::{Element, HtmlInputElement, HtmlSelectElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn document() -> web_sys::Document {
+    web_sys::window().unwrap().document().unwrap()
+}
+
+fn fire(el: &Element, kind: &str) {
+    let init = web_sys::EventInit::new();
+    init.set_bubbles(true);
+    let event = web_sys::Event::new_with_event_init_dict(kind, &init).unwrap();
+    el.dispatch_event(&event).unwrap();
+}
+
+fn find(root: &Element, selector: &str) -> Element {
+    root.query_selector(selector)
+        .unwrap()
+        .unwrap_or_else(|| panic!("nothing matches {selector}"))
+}
+
+fn button(root: &Element, label: &str) -> web_sys::HtmlElement {
+    let list = root.query_selector_all("button").unwrap();
+    for i in 0..list.length() {
+        let b: web_sys::HtmlElement = list.item(i).unwrap().dyn_into().unwrap();
+        if b.text_content().as_deref() == Some(label) {
+            return b;
+        }
+    }
+    panic!("no button {label}")
+}
+
+async fn mount_learn() -> Element {
+    let root = document().create_element("div").unwrap();
+    document().body().unwrap().append_child(&root).unwrap();
+    yew::Renderer::<App>::with_root(root.clone()).render();
+    yew::scheduler::flush().await;
+    let tab: web_sys::HtmlElement = find(&root, "[role=tab]#tab-learn").dyn_into().unwrap();
+    tab.click();
+    yew::scheduler::flush().await;
+    root
+}
+
+fn attr(el: &Element, name: &str) -> String {
+    el.get_attribute(name).unwrap_or_default()
+}
+
+fn num(el: &Element, name: &str) -> f64 {
+    attr(el, name).parse().unwrap_or(f64::NAN)
+}
+
+/// Sets a text field and commits it.
+async fn set_field(root: &Element, id: &str, value: &str) {
+    let input: HtmlInputElement = find(root, &format!("#{id}")).dyn_into().unwrap();
+    input.set_value(value);
+    fire(&input, "change");
+    yew::scheduler::flush().await;
+}
+
+async fn select(root: &Element, id: &str, value: &str) {
+    let s: HtmlSelectElement = find(root, &format!("#{id}")).dyn_into().unwrap();
+    s.set_value(value);
+    fire(&s, "change");
+    yew::scheduler::flush().await;
+}
+
+/// Waits (animation frames run meanwhile) until `done` holds, at most ~5 s.
+async fn wait_until(done: impl Fn() -> bool) {
+    for _ in 0..500 {
+        if done() {
+            return;
+        }
+        yew::platform::time::sleep(Duration::from_millis(10)).await;
+        yew::scheduler::flush().await;
+    }
+    panic!("timed out");
+}
+
+/// The core's agent with the view's default settings on the AIMA grid.
+fn core_agent(choice: Choice) -> (rl_lab::gridworld::Gridworld, Agent) {
+    let g = presets::find("aima-4x3").unwrap().layout();
+    let settings = Settings::default().with_learner(choice);
+    let agent = Agent::new(&g, settings.config(&g)).unwrap();
+    (g, agent)
+}
+
+#[wasm_bindgen_test]
+async fn the_learn_tab_shows_a_fresh_learner_on_the_layout() {
+    let root = mount_learn().await;
+    let panel = find(&root, ".learner-1");
+    assert_eq!(attr(&panel, "data-learner"), "q-learning");
+    assert_eq!(attr(&panel, "data-episodes"), "0");
+    let cells = panel.query_selector_all("[role=grid] [role=gridcell]").unwrap();
+    assert_eq!(cells.length(), 12);
+    for i in 0..cells.length() {
+        let c: Element = cells.item(i).unwrap().dyn_into().unwrap();
+        if let Some(u) = c.get_attribute("data-utility") {
+            // Nothing learned yet: Q = 0, and the terminals are not known yet either.
+            assert_eq!(u.parse::<f64>().unwrap(), 0.0);
+        }
+    }
+    // The agent waits at the start cell (2, 0) = state 8.
+    assert_eq!(attr(&find(&panel, ".learn-grid"), "data-agent"), "8");
+    let progress = find(&root, "progress#train-progress");
+    assert_eq!(
+        find(&root, "label[for=train-progress]").text_content().as_deref(),
+        Some("Training progress")
+    );
+    assert_eq!(attr(&progress, "data-done"), "0");
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn step_shows_the_transition_and_its_update_as_the_core_makes_it() {
+    let root = mount_learn().await;
+    button(&root, "Step").click();
+    yew::scheduler::flush().await;
+    let (g, mut agent) = core_agent(Choice::QLearning);
+    let rec = agent.step();
+    let panel = find(&root, ".learn-explain");
+    assert_eq!(attr(&panel, "data-state"), rec.transition.state.to_string());
+    assert_eq!(attr(&panel, "data-action"), rec.transition.action.name());
+    assert_eq!(attr(&panel, "data-next"), rec.transition.next.to_string());
+    let Update::Value {
+        target,
+        old,
+        new,
+        alpha,
+        ..
+    } = rec.update
+    else {
+        panic!("Q-learning makes value updates")
+    };
+    assert_eq!(num(&panel, "data-target"), target);
+    assert_eq!(num(&panel, "data-old"), old);
+    assert_eq!(num(&panel, "data-new"), new);
+    assert_eq!(num(&panel, "data-alpha"), alpha);
+    assert_eq!(new, old + alpha * (target - old));
+    // Written out with its numbers: Q(1,1),a ← 0.000 + 0.1·(−0.040 + 1·0.000 − 0.000) = −0.004.
+    let text = find(&panel, ".update-numbers").text_content().unwrap();
+    let want = format!(
+        "Q(1,1),{} ← 0.000 + 0.1·(−0.040 + 1·0.000 − 0.000) = −0.004",
+        rec.transition.action.name()
+    );
+    assert_eq!(text, want);
+    let head = find(&panel, ".transition").text_content().unwrap();
+    assert!(head.starts_with("Episode 1, step 1: s = (1,1), a = "), "{head}");
+    assert!(head.contains("r = −0.040"), "{head}");
+    // The grid shows the learned Q of that cell: max over its actions.
+    let (r, c) = g.position(rec.transition.state);
+    let cell = find(
+        &root,
+        &format!(".learner-1 [role=gridcell][data-row=\"{r}\"][data-col=\"{c}\"]"),
+    );
+    assert_eq!(num(&cell, "data-utility"), agent.utility()[rec.transition.state]);
+    // The agent moved to s'.
+    assert_eq!(
+        attr(&find(&root, ".learner-1 .learn-grid"), "data-agent"),
+        rec.transition.next.to_string()
+    );
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn reset_clears_the_learner() {
+    let root = mount_learn().await;
+    button(&root, "Step").click();
+    button(&root, "Step").click();
+    yew::scheduler::flush().await;
+    assert_eq!(attr(&find(&root, ".learner-1"), "data-steps"), "2");
+    button(&root, "Reset").click();
+    yew::scheduler::flush().await;
+    assert_eq!(attr(&find(&root, ".learner-1"), "data-steps"), "0");
+    assert!(find(&root, ".learn-explain")
+        .text_content()
+        .unwrap()
+        .contains("no step yet"));
+    assert_eq!(attr(&find(&root, ".learner-1 .learn-grid"), "data-agent"), "8");
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn run_replays_the_core_episode_for_episode() {
+    let root = mount_learn().await;
+    set_field(&root, "run-episodes", "30").await;
+    button(&root, "Run").click();
+    yew::scheduler::flush().await;
+    let progress = find(&root, "progress#train-progress");
+    wait_until(|| attr(&progress, "data-finished") == "true").await;
+    assert_eq!(attr(&progress, "value"), "30");
+    let (g, mut agent) = core_agent(Choice::QLearning);
+    agent.run_episodes(30);
+    let panel = find(&root, ".learner-1");
+    assert_eq!(attr(&panel, "data-episodes"), "30");
+    assert_eq!(attr(&panel, "data-steps"), agent.steps().to_string());
+    let u = agent.utility();
+    for s in 0..g.cells().len() {
+        if g.cells()[s].is_wall() {
+            continue;
+        }
+        let (r, c) = g.position(s);
+        let cell = find(
+            &root,
+            &format!(".learner-1 [role=gridcell][data-row=\"{r}\"][data-col=\"{c}\"]"),
+        );
+        assert_eq!(num(&cell, "data-utility"), u[s], "cell ({r}, {c})");
+    }
+    let last100 = agent.returns();
+    let mean = last100.iter().sum::<f64>() / last100.len() as f64;
+    assert!((num(&panel, "data-mean-return") - mean).abs() < 1e-12);
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn the_arrow_keys_drive_passive_td_and_sarsa_refuses_with_a_message() {
+    let root = mount_learn().await;
+    select(&root, "learner", "td-optimal").await;
+    let press = |key: &str| {
+        js_sys::Function::new_no_args(&format!(
+            "document.dispatchEvent(new KeyboardEvent('keydown', {{ key: '{key}', bubbles: true }}))"
+        ))
+        .call0(&JsValue::NULL)
+        .unwrap();
+    };
+    press("ArrowUp");
+    yew::scheduler::flush().await;
+    // The core, driven the same way, gives the same step.
+    let (_, mut agent) = core_agent(Choice::TdOptimal);
+    let rec = agent.step_with(Action::Up).unwrap();
+    let panel = find(&root, ".learn-explain");
+    assert_eq!(attr(&panel, "data-by-hand"), "true");
+    assert_eq!(attr(&panel, "data-action"), "up");
+    assert_eq!(attr(&panel, "data-next"), rec.transition.next.to_string());
+    assert!(find(&panel, ".update-numbers")
+        .text_content()
+        .unwrap()
+        .starts_with("U(1,1) ← 0.000 + 0.1·(−0.040 + 1·0.000 − 0.000)"));
+    assert_eq!(attr(&find(&root, ".learner-1"), "data-steps"), "1");
+    select(&root, "learner", "sarsa").await;
+    press("ArrowLeft");
+    yew::scheduler::flush().await;
+    let alert = find(&root, "[role=alert]").text_content().unwrap();
+    assert!(alert.contains("SARSA chooses its next action itself"), "{alert}");
+    assert_eq!(attr(&find(&root, ".learner-1"), "data-steps"), "0");
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn a_non_number_gives_a_clear_message_and_keeps_the_settings() {
+    let root = mount_learn().await;
+    set_field(&root, "seed", "seven").await;
+    let alert = find(&root, "[role=alert]").text_content().unwrap();
+    assert!(alert.contains("Seed: `seven` is not a whole number"), "{alert}");
+    assert_eq!(
+        find(&root, "#seed").dyn_into::<HtmlInputElement>().unwrap().value(),
+        "0"
+    );
+    set_field(&root, "alpha-exact", "2").await;
+    let alert = find(&root, "[role=alert]").text_content().unwrap();
+    assert!(alert.contains("Learning rate α: 2 is out of range"), "{alert}");
+    assert!(find(&root, ".learner-1 .panel-settings")
+        .text_content()
+        .unwrap()
+        .contains("α = 0.1"));
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+async fn side_by_side_shows_two_learners_with_their_own_grids() {
+    let root = mount_learn().await;
+    let compare: HtmlInputElement = find(&root, "#compare").dyn_into().unwrap();
+    compare.set_checked(true);
+    fire(&compare, "change");
+    yew::scheduler::flush().await;
+    assert_eq!(attr(&find(&root, ".learner-2"), "data-learner"), "sarsa");
+    assert_eq!(
+        root.query_selector_all(".learner-panel [role=grid]").unwrap().length(),
+        2
+    );
+    button(&root, "Step").click();
+    yew::scheduler::flush().await;
+    assert_eq!(attr(&find(&root, ".learner-1"), "data-steps"), "1");
+    assert_eq!(attr(&find(&root, ".learner-2"), "data-steps"), "1");
+    assert_eq!(root.query_selector_all(".learn-explain").unwrap().length(), 2);
+    root.remove();
+}
+
+#[wasm_bindgen_test]
+fn chart_helpers_average_and_thin() {
+    assert_eq!(moving_average(&[1.0, 3.0, 5.0, 7.0], 2), vec![1.0, 2.0, 4.0, 6.0]);
+    assert_eq!(thinned(5), vec![0, 1, 2, 3, 4]);
+    let idx = thinned(10_000);
+    assert!(idx.len() <= MAX_POINTS + 1);
+    assert_eq!(idx.first(), Some(&0));
+    assert_eq!(idx.last(), Some(&9_999));
+}
