@@ -30,6 +30,7 @@ pub mod finite_difference;
 pub mod imitation;
 pub mod physics;
 pub mod reinforce;
+pub mod trig;
 
 pub use boxes::{BoxesConfig, BoxesLearner};
 pub use finite_difference::{FiniteDifference, FiniteDifferenceConfig};

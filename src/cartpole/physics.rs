@@ -20,9 +20,14 @@
 //! ```
 //!
 //! F = ±10 N (bang-bang: the only actions are push left and push right). The
-//! f64 operations are done in Gymnasium's order; `rl-lab cartpole simulate`
-//! matched Gymnasium 1.4.0's `CartPoleEnv` bit for bit on 200 random
-//! 60-action runs, both integrators (a check made once, outside the tests).
+//! f64 operations are done in Gymnasium's order; with the system's sin/cos,
+//! `rl-lab cartpole simulate` matched Gymnasium 1.4.0's `CartPoleEnv` bit for
+//! bit on 200 random 60-action runs, both integrators (a check made once,
+//! outside the tests). sin and cos now come from [`super::trig`] (FreeBSD's
+//! msun, what wasm32 uses), so the browser and the command line compute the
+//! same bits; glibc's sin/cos (which Gymnasium uses on Linux) differ from
+//! them in the last bit for about 3 % of angles, so a state now agrees with
+//! Gymnasium's to about one ulp per step rather than bit for bit.
 //! One step advances τ = 0.02 s with
 //! - **Euler** (Gymnasium's default): x ← x + τ ẋ, ẋ ← ẋ + τ ẍ,
 //!   θ ← θ + τ θ̇, θ̇ ← θ̇ + τ θ̈ (positions use the *old* velocities);
@@ -394,7 +399,8 @@ pub fn step(p: &Params, s: State, action: Action) -> State {
     let total_mass = p.cart_mass + p.pole_mass;
     let pole_mass_length = p.pole_mass * p.half_length;
     let force = action.sign() * p.force_magnitude;
-    let (sin, cos) = s.theta.sin_cos();
+    // Portable sin and cos: the same bits natively and on wasm32.
+    let (sin, cos) = (super::trig::sin(s.theta), super::trig::cos(s.theta));
     // The operations in Gymnasium's order, so the f64 results round alike.
     let temp = (force + pole_mass_length * (s.theta_dot * s.theta_dot) * sin) / total_mass;
     let theta_acc =
