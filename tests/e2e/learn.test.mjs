@@ -234,6 +234,39 @@ test('side by side on the cliff: SARSA and Q-learning, each with its own grid an
   await context.close();
 });
 
+test('Episode animates one episode at the chosen speed; Stop halts it; the heat map counts the visits', async () => {
+  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  await openLearn(page);
+  const section = page.getByRole('region', { name: 'Learning from experience' });
+  // Slowly: the episode is still going after a few hundred ms, and Stop halts it.
+  await setField(page, 'Speed (steps per second), exact value', 5);
+  await page.getByRole('button', { name: 'Episode' }).click();
+  await page.waitForTimeout(700);
+  assert.equal(await section.getAttribute('data-running'), 'true');
+  const steps = Number(await page.locator('.learner-1').getAttribute('data-steps'));
+  assert.ok(steps >= 2 && steps <= 6, `${steps} steps in 0.7 s at 5 steps/s`);
+  await page.getByRole('button', { name: 'Stop' }).click();
+  assert.equal(await section.getAttribute('data-running'), 'false');
+  const stopped = await page.locator('.learner-1').getAttribute('data-steps');
+  await page.waitForTimeout(400);
+  assert.equal(await page.locator('.learner-1').getAttribute('data-steps'), stopped, 'nothing moves after Stop');
+  // Fast: the episode runs to its end (a terminal) and the animation stops by itself.
+  await setField(page, 'Speed (steps per second), exact value', 100);
+  await page.getByRole('button', { name: 'Episode' }).click();
+  await page.locator('.learn[data-running="false"]').waitFor({ timeout: 30000 });
+  assert.equal(await page.locator('.learner-1').getAttribute('data-episodes'), '1');
+  assert.ok(['3', '7'].includes(await page.locator('.learner-1 .learn-grid').getAttribute('data-agent')), 'ends in a terminal');
+  assert.match(await page.locator('.learn-explain').innerText(), /episode 1 ended after \d+ steps \(reached a terminal\)/);
+  // The heat map: drawn over the grid, with the counts N(s,a).
+  await page.getByLabel('Visit counts N(s,a) (heat map)').check();
+  assert.equal(await page.locator('.learner-1 .learn-grid').getAttribute('data-heat'), 'true');
+  const ink = await canvasInk(page, '.learner-1 .agent-layer');
+  assert.ok(ink.ink > 10000, `heat map drawn: ${JSON.stringify(ink)}`);
+  await page.screenshot({ path: join(OUT, 'learn-heat-map.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('budget: a 10 000-episode Run on the AIMA grid finishes in under 1 s and the page keeps drawing frames', async () => {
   const { context, page, errors } = await openApp(browser, server.url);
   await openLearn(page);

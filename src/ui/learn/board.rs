@@ -96,7 +96,7 @@ pub fn Board(props: &BoardProps) -> Html {
                 previous: *previous,
                 visits: visits.as_ref().map(|v| v.as_slice()),
                 colour,
-                centred: *q_shown && visits.is_none(),
+                centred: *q_shown || visits.is_some(),
             };
             if let Err(e) = draw_agent_layer(&canvas, &pic) {
                 web_sys::console::error_1(&format!("drawing the agent failed: {e}").into());

@@ -262,11 +262,14 @@ fn s_name(s: &Settings) -> &'static str {
     s.learner.short()
 }
 
+/// The frame loop's callback, made once per mount.
+type Ticker = Rc<RefCell<Option<Closure<dyn FnMut(f64)>>>>;
+
 /// The handles the handlers need: the state, the frame loop and a re-render.
 #[derive(Clone)]
 struct Ctl {
     lab: Rc<RefCell<Lab>>,
-    ticker: Rc<RefCell<Option<Closure<dyn FnMut(f64)>>>>,
+    ticker: Ticker,
     redraw: UseForceUpdateHandle,
 }
 
@@ -323,7 +326,7 @@ fn greedy_of(ties: Vec<Vec<Action>>) -> Greedy {
 pub fn LearnView(props: &LearnViewProps) -> Html {
     let lab = use_mut_ref(Lab::new);
     let redraw = use_force_update();
-    let ticker: Rc<RefCell<Option<Closure<dyn FnMut(f64)>>>> = use_mut_ref(|| None);
+    let ticker: Ticker = use_mut_ref(|| None);
     let ctl = Ctl {
         lab: lab.clone(),
         ticker: ticker.clone(),
@@ -492,7 +495,12 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         let returns = agent.returns();
         let tail = &returns[returns.len().saturating_sub(20)..];
         let mean = (!tail.is_empty()).then(|| tail.iter().sum::<f64>() / tail.len() as f64);
-        let mut status = format!("{} episodes, {} steps", agent.episodes(), agent.steps());
+        let plural = |n: u64, word: &str| format!("{n} {word}{}", if n == 1 { "" } else { "s" });
+        let mut status = format!(
+            "{}, {}",
+            plural(agent.episodes() as u64, "episode"),
+            plural(agent.steps(), "step")
+        );
         if agent.episode_steps() > 0 {
             status.push_str(&format!(" (episode {}: step {})", agent.episodes() + 1, agent.episode_steps()));
         }
@@ -500,7 +508,11 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
             status.push_str(&format!(", ε = {}", fmt_value(eps, 3)));
         }
         if let Some(m) = mean {
-            status.push_str(&format!(", mean return of the last {} = {}", tail.len(), fmt_value(m, 3)));
+            status.push_str(&format!(
+                ", mean return of the last {} = {}",
+                plural(tail.len() as u64, "episode"),
+                fmt_value(m, 3)
+            ));
         }
         if let (Some(r), Some(reference)) = (rms, &s.reference) {
             status.push_str(&format!(", RMS(U − {}) = {}", reference.name, fmt_value(r, 3)));
@@ -600,8 +612,10 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         });
         lab.reset();
     });
-    let by_hand_ok = !matches!(l.settings.learner, Choice::Sarsa)
-        && !(l.settings.learner == Choice::QLearning && l.settings.traces != settings::TraceChoice::Off);
+    // SARSA and Q(λ) choose their next action themselves.
+    let chooses_ahead = l.settings.learner == Choice::Sarsa
+        || (l.settings.learner == Choice::QLearning && l.settings.traces != settings::TraceChoice::Off);
+    let by_hand_ok = !chooses_ahead;
     html! {
         <section class="learn" aria-label="Learning from experience" data-running={(!idle).to_string()}>
             <div class="learn-layout">
