@@ -19,7 +19,12 @@
 //! ```
 //!
 //! (e_rem_pio2 optimized by Bruce D. Evans.)
-#![allow(clippy::excessive_precision, clippy::approx_constant, clippy::unreadable_literal)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::approx_constant,
+    clippy::unreadable_literal,
+    clippy::eq_op // x - x is the NaN of an infinite or NaN argument
+)]
 
 const S1: f64 = -1.66666666666666324348e-01; /* 0xBFC55555, 0x55555549 */
 const S2: f64 = 8.33333333332248946124e-03; /* 0x3F811111, 0x1110F8A6 */

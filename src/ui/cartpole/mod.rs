@@ -1,8 +1,712 @@
-//! The cart-pole view (being built).
+//! The Cart-pole view: play the cart-pole yourself (← / →), watch it in real
+//! time, slowed down or sped up, edit every physics parameter, and train the
+//! four learners (two side by side on one seed) in chunks between animation
+//! frames.
+//!
+//! The state lives in [`model::Model`] (no web API); this component keeps it
+//! in a `RefCell`, runs one `requestAnimationFrame` loop while mounted (the
+//! animation steps, a training chunk, the canvases) and re-renders when the
+//! model changed. The keydown listener is on the document only while the
+//! view is mounted.
+//!
+//! The markup is the test contract: the animation canvas (role="img") carries
+//! `data-step`, `data-x`, `data-theta` and an aria-label with the same state;
+//! every run's section carries `data-status`, `data-episodes`,
+//! `data-solved-episodes` and `data-solved-ms`.
 
+pub mod model;
+pub mod params;
+
+use crate::cartpole::boxes::box_index;
+use crate::cartpole::{Action, State};
+use crate::ui::draw::cartpole::{
+    draw_boxes, draw_cart, draw_curves, draw_imitation, draw_trace, BoxesPicture, CartFrame, Curve, ImitationPicture,
+    Trace,
+};
+use crate::ui::draw::DrawError;
+use model::{Driver, End, Model, Msg, Run, RunPolicy, RunStatus, UiLearner, SPEEDS};
+use params::ParamsPanel;
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::JsCast;
+use web_sys::{HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+/// Plotters charts redraw at most this often (ms) while they change.
+const CHART_PERIOD_MS: f64 = 80.0;
+
+type Shared = Rc<RefCell<Model>>;
+
+/// The canvases the frame loop draws.
+#[derive(Clone, PartialEq)]
+struct Canvases {
+    anim: NodeRef,
+    trace: NodeRef,
+    curves: NodeRef,
+    boxes: NodeRef,
+    imitation: NodeRef,
+}
+
+/// What was drawn last, so unchanged canvases are left alone.
+#[derive(Default)]
+struct Drawn {
+    anim: Option<u64>,
+    trace: Option<(usize, usize, u64)>,
+    trace_ms: f64,
+    curves: Option<u64>,
+    curves_ms: f64,
+    boxes: Option<(u64, Option<usize>)>,
+    imitation: Option<u64>,
+}
+
+fn report(what: &str, r: Result<(), DrawError>) {
+    if let Err(e) = r {
+        web_sys::console::error_1(&format!("drawing the {what} failed: {e}").into());
+    }
+}
+
+/// The canvas when it exists and is laid out.
+fn canvas(r: &NodeRef) -> Option<HtmlCanvasElement> {
+    r.cast::<HtmlCanvasElement>()
+        .filter(|c| c.get_bounding_client_rect().width() > 0.0)
+}
+
+/// A canvas whose backing store no longer matches its size (new or resized)
+/// must be drawn again even if its data did not change.
+fn resized(c: &HtmlCanvasElement) -> bool {
+    let dpr = web_sys::window()
+        .map(|w| w.device_pixel_ratio())
+        .unwrap_or(1.0)
+        .max(1.0);
+    let rect = c.get_bounding_client_rect();
+    c.width() != (rect.width().max(1.0) * dpr).round() as u32
+        || c.height() != (rect.height().max(1.0) * dpr).round() as u32
+}
+
+fn caption(m: &Model) -> String {
+    match m.driver {
+        Driver::Play => "You are pushing (← →)".into(),
+        Driver::Watch(slot) => {
+            let name = m.runs[slot].as_ref().map_or("", |r| r.kind.label());
+            format!("Watching {}: {name}", slot_name(slot))
+        }
+    }
+}
+
+fn banner(m: &Model) -> Option<String> {
+    let p = &m.params;
+    match m.sim.end {
+        Some(End::Fell) => Some(format!(
+            "The pole fell (θ = {:.1}°) after {} steps",
+            m.sim.state.theta / DEG,
+            m.sim.steps
+        )),
+        Some(End::LeftTrack) => Some(format!(
+            "The cart left the track (x = {:.2} m) after {} steps",
+            m.sim.state.x, m.sim.steps
+        )),
+        Some(End::Limit) => Some(format!("Balanced for all {} steps!", p.max_steps)),
+        None if m.waiting() => Some("Press ← or → (or Push left / Push right) to start".into()),
+        None if m.paused => Some("Paused".into()),
+        None => None,
+    }
+}
+
+fn slot_name(slot: usize) -> &'static str {
+    if slot == 0 {
+        "A"
+    } else {
+        "B"
+    }
+}
+
+/// Draws whatever changed since the last frame.
+fn draw(m: &Model, c: &Canvases, d: &mut Drawn, now: f64) {
+    let p = &m.params;
+    if let Some(el) = canvas(&c.anim) {
+        if d.anim != Some(m.version) || resized(&el) {
+            let caption = caption(m);
+            let banner = banner(m);
+            let frame = CartFrame {
+                state: m.sim.state,
+                x_threshold: p.x_threshold,
+                theta_threshold: p.theta_threshold,
+                half_length: p.half_length,
+                force: p.force_magnitude,
+                push: m.sim.push,
+                steps: m.sim.steps,
+                time_s: m.sim.steps as f64 * p.tau,
+                caption: &caption,
+                banner: banner.as_deref(),
+            };
+            report("cart-pole", draw_cart(&el, &frame));
+            d.anim = Some(m.version);
+        }
+    }
+    if let Some(el) = canvas(&c.trace) {
+        let key = (m.sim.trace.len(), m.sim.trace.as_ptr() as usize, m.version);
+        let stale = d.trace.map(|(n, ptr, _)| (n, ptr)) != Some((key.0, key.1));
+        if (stale && now - d.trace_ms >= CHART_PERIOD_MS) || d.trace.is_none() || resized(&el) {
+            let t = Trace {
+                points: &m.sim.trace,
+                tau: p.tau,
+                x_threshold: p.x_threshold,
+                theta_threshold: p.theta_threshold,
+            };
+            report("x/θ trace", draw_trace(&el, &t));
+            d.trace = Some(key);
+            d.trace_ms = now;
+        }
+    }
+    if let Some(el) = canvas(&c.curves) {
+        if (d.curves != Some(m.curve_version) && now - d.curves_ms >= CHART_PERIOD_MS)
+            || d.curves.is_none()
+            || resized(&el)
+        {
+            let curves: Vec<Curve> = m
+                .runs
+                .iter()
+                .enumerate()
+                .filter_map(|(i, r)| {
+                    let r = r.as_ref()?;
+                    Some(Curve {
+                        label: format!("{}: {}", slot_name(i), r.kind.label()),
+                        lengths: &r.lengths,
+                        solved_at: r.solved.map(|s| s.0),
+                        colour: i,
+                    })
+                })
+                .collect();
+            report("learning curves", draw_curves(&el, &curves, p.max_steps));
+            d.curves = Some(m.curve_version);
+            d.curves_ms = now;
+        }
+    }
+    if let Some(el) = canvas(&c.boxes) {
+        let current = Some(box_index(&m.sim.state));
+        let key = (m.curve_version, current);
+        if d.boxes != Some(key) || resized(&el) {
+            let q = boxes_run(m).and_then(|(_, r)| r.q_table());
+            report("BOXES", draw_boxes(&el, &BoxesPicture { q, current }));
+            d.boxes = Some(key);
+        }
+    }
+    if let Some(el) = canvas(&c.imitation) {
+        if d.imitation != Some(m.curve_version) || resized(&el) {
+            if let Some((_, run)) = imitation_run(m) {
+                let recorded: Vec<State> = m.play.iter().flatten().map(|(s, _)| *s).collect();
+                let failure = run.failure.as_ref().map_or(&[][..], |f| &f.trajectory[..]);
+                let picture = ImitationPicture {
+                    recorded: &recorded,
+                    failure,
+                    theta_threshold: run.params.theta_threshold,
+                };
+                report("imitation picture", draw_imitation(&el, &picture));
+            }
+            d.imitation = Some(m.curve_version);
+        }
+    }
+}
+
+/// The BOXES run to show: the watched one, else the first.
+fn boxes_run(m: &Model) -> Option<(usize, &Run)> {
+    if let Driver::Watch(slot) = m.driver {
+        if let Some(r) = m.runs[slot].as_ref().filter(|r| r.kind == UiLearner::Boxes) {
+            return Some((slot, r));
+        }
+    }
+    m.runs
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.as_ref().filter(|r| r.kind == UiLearner::Boxes).map(|r| (i, r)))
+}
+
+fn imitation_run(m: &Model) -> Option<(usize, &Run)> {
+    m.runs.iter().enumerate().find_map(|(i, r)| {
+        r.as_ref()
+            .filter(|r| r.kind == UiLearner::ImitationPlay)
+            .map(|r| (i, r))
+    })
+}
+
+/// Keys go to the cart unless focus is in a field that uses them.
+fn key_push(e: &KeyboardEvent) -> Option<Action> {
+    if e.ctrl_key() || e.meta_key() || e.alt_key() {
+        return None;
+    }
+    let in_field = e
+        .target()
+        .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+        .map(|el| {
+            matches!(
+                el.tag_name().to_ascii_lowercase().as_str(),
+                "input" | "select" | "textarea"
+            )
+        })
+        .unwrap_or(false);
+    if in_field {
+        return None;
+    }
+    match e.key().as_str() {
+        "ArrowLeft" => Some(Action::Left),
+        "ArrowRight" => Some(Action::Right),
+        _ => None,
+    }
+}
+
+fn now_ms() -> f64 {
+    crate::ui::now_ms()
+}
 
 #[component]
 pub fn CartpoleView() -> Html {
-    html! { <section class="cartpole" aria-label="Cart-pole"><p>{"The cart-pole view is not available yet."}</p></section> }
+    let model: Shared = use_mut_ref(Model::new);
+    let update = use_force_update();
+    let canvases = Canvases {
+        anim: use_node_ref(),
+        trace: use_node_ref(),
+        curves: use_node_ref(),
+        boxes: use_node_ref(),
+        imitation: use_node_ref(),
+    };
+    let on_msg = {
+        let model = model.clone();
+        let update = update.clone();
+        Callback::from(move |msg: Msg| {
+            // A message sent while the model is busy (it never is: every
+            // borrow ends before a render) is dropped rather than panicking.
+            if let Ok(mut m) = model.try_borrow_mut() {
+                m.apply(msg, now_ms());
+            }
+            update.force_update();
+        })
+    };
+    // The keyboard, only while mounted.
+    {
+        let on_msg = on_msg.clone();
+        use_effect_with((), move |_| {
+            let listener = Closure::<dyn Fn(KeyboardEvent)>::new(move |e: KeyboardEvent| {
+                if let Some(a) = key_push(&e) {
+                    e.prevent_default();
+                    on_msg.emit(Msg::Push(a));
+                }
+            });
+            let document = web_sys::window().and_then(|w| w.document());
+            if let Some(d) = &document {
+                let _ = d.add_event_listener_with_callback("keydown", listener.as_ref().unchecked_ref());
+            }
+            move || {
+                if let Some(d) = document {
+                    let _ = d.remove_event_listener_with_callback("keydown", listener.as_ref().unchecked_ref());
+                }
+            }
+        });
+    }
+    // The frame loop, only while mounted.
+    {
+        let model = model.clone();
+        let canvases = canvases.clone();
+        use_effect_with((), move |_| {
+            type Slot = Rc<RefCell<Option<Closure<dyn FnMut(f64)>>>>;
+            let slot: Slot = Rc::new(RefCell::new(None));
+            let handle = Rc::new(std::cell::Cell::new(None::<i32>));
+            let alive = Rc::new(std::cell::Cell::new(true));
+            let mut drawn = Drawn::default();
+            {
+                let (slot2, handle2, alive2) = (slot.clone(), handle.clone(), alive.clone());
+                *slot.borrow_mut() = Some(Closure::new(move |t: f64| {
+                    if !alive2.get() {
+                        return;
+                    }
+                    let changed = match model.try_borrow_mut() {
+                        Ok(mut m) => {
+                            let changed = m.frame(t, &now_ms);
+                            draw(&m, &canvases, &mut drawn, t);
+                            changed
+                        }
+                        Err(_) => false,
+                    };
+                    if let (Some(w), Some(f)) = (web_sys::window(), slot2.borrow().as_ref()) {
+                        handle2.set(w.request_animation_frame(f.as_ref().unchecked_ref()).ok());
+                    }
+                    if changed {
+                        update.force_update();
+                    }
+                }));
+            }
+            if let (Some(w), Some(f)) = (web_sys::window(), slot.borrow().as_ref()) {
+                handle.set(w.request_animation_frame(f.as_ref().unchecked_ref()).ok());
+            }
+            move || {
+                alive.set(false);
+                if let (Some(w), Some(id)) = (web_sys::window(), handle.get()) {
+                    let _ = w.cancel_animation_frame(id);
+                }
+                // Breaks the closure's reference to itself.
+                slot.borrow_mut().take();
+            }
+        });
+    }
+
+    let m = model.borrow();
+    html! {
+        <section class="cartpole" aria-label="Cart-pole">
+            <div class="cp-top">
+                { stage(&m, &canvases, &on_msg) }
+                <aside class="cp-side">
+                    <ParamsPanel params={m.params} error={m.error.clone()} on_msg={on_msg.clone()} />
+                </aside>
+            </div>
+            { learners(&m, &canvases, &on_msg) }
+        </section>
+    }
+}
+
+/// The animation, its controls and the student's record.
+fn stage(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
+    let s = m.sim.state;
+    let p = &m.params;
+    let push = |a: Action| on_msg.reform(move |_| Msg::Push(a));
+    let on_speed = on_msg.reform(|e: Event| {
+        let select: HtmlSelectElement = e.target_unchecked_into();
+        // Give the arrow keys back to the cart.
+        let _ = select.blur();
+        Msg::SetSpeed(select.value().parse().unwrap_or(1.0))
+    });
+    let driver = match m.driver {
+        Driver::Play => "play".to_string(),
+        Driver::Watch(slot) => format!("watch-{}", slot_name(slot).to_ascii_lowercase()),
+    };
+    let end = match m.sim.end {
+        None => "",
+        Some(End::Fell) => "fell",
+        Some(End::LeftTrack) => "left-track",
+        Some(End::Limit) => "limit",
+    };
+    let label = format!(
+        "Cart-pole animation ({}): step {}, t = {:.2} s, x = {:.3} m, θ = {:.2}°{}{}",
+        caption(m),
+        m.sim.steps,
+        m.sim.steps as f64 * p.tau,
+        s.x,
+        s.theta / DEG,
+        match m.sim.push {
+            Some(Action::Left) => ", pushing left",
+            Some(Action::Right) => ", pushing right",
+            None => "",
+        },
+        banner(m).map(|b| format!(". {b}")).unwrap_or_default()
+    );
+    let play_line = if m.play.is_empty() {
+        "Your episodes are recorded (state, action) for the imitation learner.".to_string()
+    } else {
+        format!(
+            "Recorded {} episode{} ({} state–action pairs) for the imitation learner.",
+            m.play.len(),
+            if m.play.len() == 1 { "" } else { "s" },
+            m.play_pairs()
+        )
+    };
+    html! {
+        <div class="cp-stage">
+            <canvas ref={c.anim.clone()} class="cp-anim" role="img" aria-label={label}
+                data-step={m.sim.steps.to_string()} data-x={format!("{:.6}", s.x)}
+                data-theta={format!("{:.6}", s.theta)} data-driver={driver} data-end={end}
+                data-paused={m.paused.to_string()}></canvas>
+            <div class="buttons cp-buttons">
+                <button type="button" class="cp-push" onclick={push(Action::Left)}>{"← Push left"}</button>
+                <button type="button" class="cp-push" onclick={push(Action::Right)}>{"Push right →"}</button>
+                <button type="button" aria-pressed={m.paused.to_string()} onclick={on_msg.reform(|_| Msg::TogglePause)}>
+                    { if m.paused { "Resume" } else { "Pause" } }</button>
+                <button type="button" onclick={on_msg.reform(|_| Msg::NewEpisode)}>{"New episode"}</button>
+                <label class="cp-inline" for="cp-speed">{"Speed"}</label>
+                <select id="cp-speed" onchange={on_speed}>
+                    { for SPEEDS.iter().map(|&v| html! {
+                        <option value={v.to_string()} selected={v == m.speed}>{speed_text(v)}</option>
+                    }) }
+                </select>
+            </div>
+            <p class="cp-score" role="status">
+                <strong>{format!("Best so far: {} steps", m.best_play)}</strong>
+                {format!(" · {play_line}")}
+                if !m.play.is_empty() {
+                    {" "}<button type="button" class="link" onclick={on_msg.reform(|_| Msg::ClearPlay)}>{"Forget my play"}</button>
+                }
+            </p>
+            <canvas ref={c.trace.clone()} class="cp-trace" role="img"
+                aria-label={format!("x and θ over the current episode, {} steps", m.sim.steps)}
+                data-points={m.sim.trace.len().to_string()}></canvas>
+        </div>
+    }
+}
+
+fn speed_text(v: f64) -> String {
+    if v == 1.0 {
+        "real time (1×)".into()
+    } else if v < 1.0 {
+        format!("slow motion {v}×")
+    } else {
+        format!("fast forward {v}×")
+    }
+}
+
+/// The learners: two slots, training controls, stats, the curves, BOXES and
+/// where the clone fails.
+fn learners(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
+    let on_seed = on_msg.reform(|e: Event| {
+        let input: HtmlInputElement = e.target_unchecked_into();
+        match input.value().trim().parse::<u64>() {
+            Ok(s) => Msg::SetSeed(s),
+            Err(_) => Msg::BadSetting(format!("Seed: `{}` is not a whole number ≥ 0.", input.value())),
+        }
+    });
+    let on_limit = on_msg.reform(|e: Event| {
+        let input: HtmlInputElement = e.target_unchecked_into();
+        match input.value().trim().parse::<usize>() {
+            Ok(n) => Msg::SetLimit(n),
+            Err(_) => Msg::BadSetting(format!("Episode limit: `{}` is not a whole number.", input.value())),
+        }
+    });
+    let training = m.training();
+    let boxes = boxes_run(m);
+    let imitation = imitation_run(m);
+    html! {
+        <section class="cp-learners" aria-label="Learners">
+            <h2>{"Learners"}</h2>
+            <div class="cp-train-controls">
+                { slot_picker(m, 0, on_msg) }
+                { slot_picker(m, 1, on_msg) }
+                <div class="param">
+                    <label for="cp-seed">{"Seed"}</label>
+                    <input type="number" id="cp-seed" min="0" step="1" value={m.seed.to_string()} onchange={on_seed} />
+                </div>
+                <div class="param">
+                    <label for="cp-limit">{"Episode limit"}</label>
+                    <input type="number" id="cp-limit" min="1" step="1" value={m.limit.to_string()} onchange={on_limit} />
+                </div>
+                <div class="buttons">
+                    <button type="button" class="primary" onclick={on_msg.reform(|_| Msg::Train)} disabled={training}>
+                        {"Train"}</button>
+                    <button type="button" onclick={on_msg.reform(|_| Msg::Stop)} disabled={!training}>{"Stop"}</button>
+                </div>
+            </div>
+            <p class="hint">{format!(
+                "Training stops when the greedy policy reaches {} steps on {} of {} evaluation episodes from random \
+                 starts (checked every {} episodes), or at the episode limit. Both learners use the same seed.",
+                m.params.max_steps, model::EVAL_EPISODES, model::EVAL_EPISODES, model::CHUNK)}</p>
+            if let Some(e) = &m.train_error {
+                <div class="notice error" role="alert">{e.clone()}</div>
+            }
+            <div class="cp-runs">
+                { for (0..2).filter(|&i| m.learners[i].is_some()).map(|i| run_panel(m, i, on_msg)) }
+            </div>
+            <canvas ref={c.curves.clone()} class="cp-curves" role="img"
+                aria-label={curves_label(m)}
+                data-points={m.runs.iter().flatten().map(|r| r.lengths.len()).sum::<usize>().to_string()}></canvas>
+            if let Some((slot, run)) = boxes {
+                { boxes_panel(m, slot, run, c) }
+            }
+            if let Some((slot, run)) = imitation {
+                { imitation_panel(m, slot, run, c, on_msg) }
+            }
+        </section>
+    }
+}
+
+fn curves_label(m: &Model) -> String {
+    let parts: Vec<String> = m
+        .runs
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| {
+            let r = r.as_ref()?;
+            Some(format!(
+                "{} {} over {} episodes",
+                slot_name(i),
+                r.kind.label(),
+                r.lengths.len()
+            ))
+        })
+        .collect();
+    if parts.is_empty() {
+        "Learning curves: no training yet".into()
+    } else {
+        format!("Learning curves (episode length per episode): {}", parts.join("; "))
+    }
+}
+
+fn slot_picker(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
+    let id = format!("cp-learner-{}", slot_name(slot).to_ascii_lowercase());
+    let on_change = on_msg.reform(move |e: Event| {
+        let select: HtmlSelectElement = e.target_unchecked_into();
+        Msg::SetLearner(slot, UiLearner::parse(&select.value()))
+    });
+    let current = m.learners[slot];
+    html! {
+        <div class="param">
+            <label for={id.clone()}>{ if slot == 0 { "Learner A" } else { "Learner B (side by side)" } }</label>
+            <select id={id} onchange={on_change}>
+                if slot == 1 { <option value="none" selected={current.is_none()}>{"none"}</option> }
+                { for UiLearner::ALL.iter().map(|l| html! {
+                    <option value={l.id()} selected={Some(*l) == current}>{l.label()}</option>
+                }) }
+            </select>
+        </div>
+    }
+}
+
+fn run_panel(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
+    let name = slot_name(slot);
+    let kind = m.learners[slot];
+    let run = m.runs[slot].as_ref();
+    let title = format!("{name}: {}", kind.map_or("", |k| k.label()));
+    let Some(r) = run else {
+        return html! {
+            <section class={classes!("cp-run", format!("cp-run-{}", name.to_ascii_lowercase()))} aria-label={title.clone()}
+                data-status="idle" data-episodes="0">
+                <h3>{title}</h3>
+                <p class="hint">{"Not trained yet: press Train."}</p>
+            </section>
+        };
+    };
+    let status = match r.status {
+        RunStatus::Training => format!("Training… {:.1} s", r.wall_ms / 1000.0),
+        RunStatus::Stopped => "Stopped (Train continues)".into(),
+        RunStatus::Solved => match r.solved {
+            Some((n, ms)) if r.kind != UiLearner::ImitationPlay => format!(
+                "Reached {} steps on {}/{} evaluation episodes after {n} episodes in {:.2} s",
+                r.params.max_steps,
+                model::EVAL_EPISODES,
+                model::EVAL_EPISODES,
+                ms / 1000.0
+            ),
+            _ => format!(
+                "The clone reaches {} steps on all {} evaluation episodes",
+                r.params.max_steps,
+                model::EVAL_EPISODES
+            ),
+        },
+        RunStatus::OutOfEpisodes if r.kind == UiLearner::ImitationPlay => "The clone does not always balance".into(),
+        RunStatus::OutOfEpisodes => format!("Not solved within {} episodes", r.limit),
+    };
+    let eval = r
+        .evaluation
+        .as_ref()
+        .map(|e| {
+            format!(
+                "greedy policy: {}/{} evaluation episodes reach {} (mean {:.1} steps)",
+                e.successes, e.episodes, r.params.max_steps, e.mean_length
+            )
+        })
+        .unwrap_or_default();
+    let stale = r.params != m.params;
+    let (solved_episodes, solved_ms) = r
+        .solved
+        .map(|(n, ms)| (n.to_string(), format!("{ms:.1}")))
+        .unwrap_or_default();
+    let progress_id = format!("cp-progress-{}", name.to_ascii_lowercase());
+    let (value, max) = match r.status {
+        RunStatus::Training | RunStatus::Stopped => (r.episodes(), r.limit.max(1)),
+        _ => (1, 1),
+    };
+    let is_play = r.kind == UiLearner::ImitationPlay;
+    html! {
+        <section class={classes!("cp-run", format!("cp-run-{}", name.to_ascii_lowercase()))} aria-label={title.clone()}
+            data-status={r.status.id()} data-episodes={r.episodes().to_string()}
+            data-solved-episodes={solved_episodes} data-solved-ms={solved_ms}
+            data-compute-ms={format!("{:.1}", r.compute_ms)} data-seed={r.seed.to_string()}>
+            <h3><span class={classes!("swatch", format!("swatch-{}", name.to_ascii_lowercase()))}></span>{title}</h3>
+            <label for={progress_id.clone()}>{format!("Training progress {name}")}</label>
+            <progress id={progress_id} value={value.to_string()} max={max.to_string()}
+                aria-label={format!("Training progress {name}")}></progress>
+            <p class="cp-status">{status}</p>
+            <p class="cp-stats">
+                { if is_play { format!("Your {} episodes ({} pairs)", r.episodes(), r.pairs) }
+                  else { format!("Episodes {}", r.episodes()) } }
+                {format!(" · best {} · average of the last 100: {:.1}", r.best, r.recent_mean())}
+            </p>
+            <p class="cp-stats">{eval}</p>
+            if stale { <p class="hint">{"Trained on earlier physics parameters; Watch runs it on the current ones."}</p> }
+            <div class="buttons">
+                <button type="button" onclick={on_msg.reform(move |_| Msg::Watch(slot))}>{format!("Watch {name}")}</button>
+            </div>
+        </section>
+    }
+}
+
+fn boxes_panel(m: &Model, slot: usize, run: &Run, c: &Canvases) -> Html {
+    let current = box_index(&m.sim.state);
+    let preferred = match run.q_table().and_then(|q| q.get(current)) {
+        Some([l, r]) if r > l => "push right",
+        Some([l, r]) if l > r => "push left",
+        _ => "no preference yet",
+    };
+    let label = format!(
+        "BOXES of learner {}: 3 × 3 × 6 × 3 = 162 boxes; the cart-pole is in box {current}, which prefers to {preferred}",
+        slot_name(slot)
+    );
+    html! {
+        <section class="cp-boxes" aria-label="BOXES">
+            <h3>{format!("The 162 BOXES ({}): each box's preferred push", slot_name(slot))}</h3>
+            <canvas ref={c.boxes.clone()} class="cp-boxes-canvas" role="img" aria-label={label}
+                data-box={current.to_string()} data-preferred={preferred}></canvas>
+            <p class="hint">{"Rows: θ̇ (3 groups) × θ (6 bins); columns: ẋ (3 groups) × x (3 bins). ← blue, → orange \
+                (stronger colour: larger Q difference), grey: not tried yet; the yellow box holds the cart-pole now."}</p>
+        </section>
+    }
+}
+
+fn imitation_panel(m: &Model, slot: usize, run: &Run, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
+    let text = match (&run.failure, &run.evaluation) {
+        (Some(f), Some(e)) => {
+            let last = f.trajectory.last().copied().unwrap_or(f.start);
+            let how = if last.x.abs() > run.params.x_threshold {
+                format!("the cart left the track at x = {:.2} m", last.x)
+            } else {
+                format!(
+                    "the pole fell to the {} (θ = {:.1}°)",
+                    if last.theta > 0.0 { "right" } else { "left" },
+                    last.theta / DEG
+                )
+            };
+            format!(
+                "The clone balanced {}/{} evaluation episodes. In episode {} {how} after {} steps, in a state {:.1} \
+                 standard deviations from anything you recorded: it fails where your play never went.",
+                e.successes,
+                e.episodes,
+                f.episode + 1,
+                f.trajectory.len().saturating_sub(1),
+                f.novelty
+            )
+        }
+        (None, Some(e)) => format!(
+            "The clone balanced all {} evaluation episodes: your play covered the states it meets.",
+            e.episodes
+        ),
+        _ => String::new(),
+    };
+    let weights = match &run.policy {
+        RunPolicy::Clone(c) => format!(
+            "Clone: push right iff {:.2}·x + {:.2}·ẋ + {:.2}·θ + {:.2}·θ̇ + {:.2} > 0",
+            c.weights[0], c.weights[1], c.weights[2], c.weights[3], c.weights[4]
+        ),
+        RunPolicy::Learner(_) => String::new(),
+    };
+    let _ = m;
+    html! {
+        <section class="cp-imitation" aria-label="Where the clone fails">
+            <h3>{"Imitation: where the clone of your play fails"}</h3>
+            <p>{text}</p>
+            <p class="hint">{weights}</p>
+            if run.failure.is_some() {
+                <div class="buttons">
+                    <button type="button" onclick={on_msg.reform(move |_| Msg::WatchFailure(slot))}>{"Watch it fail"}</button>
+                </div>
+            }
+            <canvas ref={c.imitation.clone()} class="cp-imitation-canvas" role="img"
+                aria-label="Your recorded states (θ, θ̇) and the clone's failing episode"></canvas>
+        </section>
+    }
 }

@@ -6,7 +6,7 @@
 //! No web API is used here: the component passes the clock (`now_ms`) in, so
 //! [`Model::apply`] and [`Model::frame`] are plain state transitions.
 
-use crate::cartpole::imitation::{self, CloningConfig, ClonedPolicy};
+use crate::cartpole::imitation::{self, ClonedPolicy, CloningConfig};
 use crate::cartpole::{
     physics, Action, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State,
     EVALUATION_SEED_SALT,
@@ -298,9 +298,30 @@ pub struct FieldSpec {
 }
 
 pub const FIELDS: [FieldSpec; 10] = [
-    FieldSpec { field: Field::Gravity, id: "cp-gravity", label: "Gravity g (m/s²)", min: 0.0, max: 30.0, step: 0.1 },
-    FieldSpec { field: Field::CartMass, id: "cp-cart-mass", label: "Cart mass M (kg)", min: 0.1, max: 10.0, step: 0.1 },
-    FieldSpec { field: Field::PoleMass, id: "cp-pole-mass", label: "Pole mass m (kg)", min: 0.01, max: 5.0, step: 0.01 },
+    FieldSpec {
+        field: Field::Gravity,
+        id: "cp-gravity",
+        label: "Gravity g (m/s²)",
+        min: 0.0,
+        max: 30.0,
+        step: 0.1,
+    },
+    FieldSpec {
+        field: Field::CartMass,
+        id: "cp-cart-mass",
+        label: "Cart mass M (kg)",
+        min: 0.1,
+        max: 10.0,
+        step: 0.1,
+    },
+    FieldSpec {
+        field: Field::PoleMass,
+        id: "cp-pole-mass",
+        label: "Pole mass m (kg)",
+        min: 0.01,
+        max: 5.0,
+        step: 0.01,
+    },
     FieldSpec {
         field: Field::HalfLength,
         id: "cp-half-length",
@@ -309,8 +330,22 @@ pub const FIELDS: [FieldSpec; 10] = [
         max: 5.0,
         step: 0.05,
     },
-    FieldSpec { field: Field::Force, id: "cp-force", label: "Push force |F| (N)", min: 0.5, max: 50.0, step: 0.5 },
-    FieldSpec { field: Field::Tau, id: "cp-tau", label: "Time step τ (s)", min: 0.002, max: 0.1, step: 0.002 },
+    FieldSpec {
+        field: Field::Force,
+        id: "cp-force",
+        label: "Push force |F| (N)",
+        min: 0.5,
+        max: 50.0,
+        step: 0.5,
+    },
+    FieldSpec {
+        field: Field::Tau,
+        id: "cp-tau",
+        label: "Time step τ (s)",
+        min: 0.002,
+        max: 0.1,
+        step: 0.002,
+    },
     FieldSpec {
         field: Field::ThetaThreshold,
         id: "cp-theta-threshold",
@@ -327,7 +362,14 @@ pub const FIELDS: [FieldSpec; 10] = [
         max: 10.0,
         step: 0.1,
     },
-    FieldSpec { field: Field::MaxSteps, id: "cp-max-steps", label: "Step limit", min: 10.0, max: 5000.0, step: 10.0 },
+    FieldSpec {
+        field: Field::MaxSteps,
+        id: "cp-max-steps",
+        label: "Step limit",
+        min: 10.0,
+        max: 5000.0,
+        step: 10.0,
+    },
     FieldSpec {
         field: Field::StartRange,
         id: "cp-start-range",
@@ -378,7 +420,13 @@ impl Field {
                 }
             }
             Field::XThreshold => q.x_threshold = v,
-            Field::MaxSteps => q.max_steps = if v.is_finite() && v >= 0.0 { v.round() as usize } else { 0 },
+            Field::MaxSteps => {
+                q.max_steps = if v.is_finite() && v >= 0.0 {
+                    v.round() as usize
+                } else {
+                    0
+                }
+            }
             Field::StartRange => q.start_range = v,
         }
         q
@@ -488,10 +536,7 @@ impl Model {
     }
 
     pub fn training(&self) -> bool {
-        self.runs
-            .iter()
-            .flatten()
-            .any(|r| r.status == RunStatus::Training)
+        self.runs.iter().flatten().any(|r| r.status == RunStatus::Training)
     }
 
     /// The simulation is waiting for the student's first push.
@@ -602,7 +647,10 @@ impl Model {
                 }
             }
             Msg::WatchFailure(slot) => {
-                let start = self.runs.get(slot).and_then(|r| r.as_ref()?.failure.as_ref().map(|f| f.start));
+                let start = self
+                    .runs
+                    .get(slot)
+                    .and_then(|r| r.as_ref()?.failure.as_ref().map(|f| f.start));
                 if let Some(start) = start {
                     self.finish_play_episode();
                     self.driver = Driver::Watch(slot);
