@@ -25,7 +25,7 @@ test-wasm:
 	wasm-pack test --headless --chrome --mode no-install --chromedriver $(CHROMEDRIVER) -- --test web --test web_learn --test web_cartpole
 
 test-e2e:
-	cd tests/e2e && node --test
+	cd tests/e2e && node --test --test-concurrency=1
 
 ## The benchmarks quoted in the README.
 bench:
