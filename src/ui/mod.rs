@@ -11,6 +11,7 @@ pub mod components;
 pub mod draw;
 pub mod files;
 pub mod format;
+pub mod frame;
 pub mod learn;
 pub use crate::palette;
 

@@ -4,10 +4,8 @@
 //! one chart drawing per frame, after the grid has been redrawn.
 
 use crate::ui::draw::chart::{draw_convergence, draw_series};
-use std::cell::RefCell;
+use crate::ui::frame::{on_next_frame, Pending};
 use std::rc::Rc;
-use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
@@ -19,27 +17,6 @@ pub struct ChartProps {
     pub threshold: Option<f64>,
     /// The selected cell's utility at U_0 and after each recorded sweep.
     pub cell: Option<(AttrValue, Rc<Vec<f64>>)>,
-}
-
-type Pending = Rc<RefCell<Option<(i32, Closure<dyn FnMut()>)>>>;
-
-/// Runs `draw` at the next animation frame, replacing a drawing still
-/// pending. The closure stays in `pending` until the next call replaces it
-/// (never dropped while it runs).
-fn on_next_frame(pending: &Pending, draw: impl FnOnce() + 'static) {
-    let Some(window) = web_sys::window() else { return };
-    if let Some((id, _old)) = pending.borrow_mut().take() {
-        let _ = window.cancel_animation_frame(id);
-    }
-    let mut draw = Some(draw);
-    let closure = Closure::<dyn FnMut()>::new(move || {
-        if let Some(f) = draw.take() {
-            f();
-        }
-    });
-    if let Ok(id) = window.request_animation_frame(closure.as_ref().unchecked_ref()) {
-        *pending.borrow_mut() = Some((id, closure));
-    }
 }
 
 #[component]

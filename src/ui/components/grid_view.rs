@@ -224,7 +224,15 @@ fn write_cell_data(
         let values: [String; 7] = if g.cells()[i].is_wall() {
             // A cell painted into a wall loses the attributes it had as an open cell.
             let label = cell_label(g, r, c, 0.0, &[]);
-            [String::new(), String::new(), String::new(), label, flag(false), flag(false), "w".into()]
+            [
+                String::new(),
+                String::new(),
+                String::new(),
+                label,
+                flag(false),
+                flag(false),
+                "w".into(),
+            ]
         } else {
             let ties = &greedy.ties[i];
             let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");

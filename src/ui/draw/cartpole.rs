@@ -3,7 +3,7 @@
 //! and the imitation picture with plotters; the 3 × 3 × 6 × 3 BOXES.
 //! Each is a pure `draw_*(canvas, data) -> Result<(), DrawError>`.
 
-use super::{prepare, DrawError};
+use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::cartpole::boxes::{NUM_BOXES, THETA_EDGES};
 use crate::cartpole::{Action, State};
 use plotters::prelude::*;
@@ -210,28 +210,6 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     Ok(())
 }
 
-/// Sizes the canvas for plotters (device pixels) and returns the ratio.
-fn size(canvas: &HtmlCanvasElement) -> f64 {
-    let dpr = web_sys::window()
-        .map(|w| w.device_pixel_ratio())
-        .unwrap_or(1.0)
-        .max(1.0);
-    let rect = canvas.get_bounding_client_rect();
-    let (pw, ph) = (
-        (rect.width().max(1.0) * dpr).round() as u32,
-        (rect.height().max(1.0) * dpr).round() as u32,
-    );
-    if canvas.width() != pw || canvas.height() != ph {
-        canvas.set_width(pw);
-        canvas.set_height(ph);
-    }
-    dpr
-}
-
-fn err<E: std::fmt::Display>(e: E) -> DrawError {
-    DrawError::Js(e.to_string())
-}
-
 /// At most `n` points of a long series: the mean of each bucket.
 pub fn downsample(values: &[f64], n: usize) -> Vec<(f64, f64)> {
     if values.len() <= n || n == 0 {
@@ -258,10 +236,10 @@ pub struct Trace<'a> {
 }
 
 pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let areas = root.split_evenly((2, 1));
     let end = ((t.points.len().max(2) - 1) as f64 * t.tau).max(t.tau);
@@ -282,7 +260,7 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
             .x_label_area_size((22.0 * dpr) as u32)
             .y_label_area_size((46.0 * dpr) as u32)
             .build_cartesian_2d(0.0..end, -hi..hi)
-            .map_err(err)?;
+            .map_err(plot_error)?;
         chart
             .configure_mesh()
             .x_desc("t (s)")
@@ -290,7 +268,7 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
             .x_labels(8)
             .y_labels(3)
             .draw()
-            .map_err(err)?;
+            .map_err(plot_error)?;
         for side in [-1.0, 1.0] {
             chart
                 .draw_series(DashedLineSeries::new(
@@ -299,7 +277,7 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
                     (4.0 * dpr) as u32,
                     ShapeStyle::from(&RGBColor(200, 40, 31)).stroke_width((1.5 * dpr) as u32),
                 ))
-                .map_err(err)?;
+                .map_err(plot_error)?;
         }
         let pts = downsample(&values, 1500);
         chart
@@ -309,9 +287,9 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
                     .map(|(i, v)| (i * t.tau, v.clamp(-hi, hi))),
                 ShapeStyle::from(&colour).stroke_width((2.0 * dpr) as u32),
             ))
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
-    root.present().map_err(err)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }
 
@@ -327,10 +305,10 @@ pub struct Curve<'a> {
 
 /// Episode length per training episode for one or two runs on one chart.
 pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usize) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.lengths.len()).max().unwrap_or(0).max(10) as f64;
     let top = curves
@@ -347,7 +325,7 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((50.0 * dpr) as u32)
         .build_cartesian_2d(0.0..n, 0.0..top)
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc("training episode")
@@ -356,7 +334,7 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .draw_series(DashedLineSeries::new(
             [(0.0, max_steps as f64), (n, max_steps as f64)],
@@ -364,7 +342,7 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
             (4.0 * dpr) as u32,
             ShapeStyle::from(&BLACK.mix(0.4)).stroke_width((1.0 * dpr) as u32),
         ))
-        .map_err(err)?;
+        .map_err(plot_error)?;
     for c in curves {
         let colour = SERIES[c.colour.min(1)];
         let values: Vec<f64> = c.lengths.iter().map(|&l| l as f64).collect();
@@ -374,7 +352,7 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
                 pts,
                 ShapeStyle::from(&colour).stroke_width((2.0 * dpr) as u32),
             ))
-            .map_err(err)?
+            .map_err(plot_error)?
             .label(c.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(3)));
         if let Some(k) = c.solved_at {
@@ -384,7 +362,7 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
                     (5.0 * dpr) as i32,
                     colour.filled(),
                 )))
-                .map_err(err)?;
+                .map_err(plot_error)?;
         }
     }
     if !curves.is_empty() {
@@ -395,9 +373,9 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.3))
             .draw()
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
-    root.present().map_err(err)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }
 
@@ -506,10 +484,10 @@ pub struct ImitationPicture<'a> {
 }
 
 pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let pt = |s: &State| (s.theta / DEG, s.theta_dot / DEG);
     let all = p
@@ -530,14 +508,14 @@ pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Resul
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((50.0 * dpr) as u32)
         .build_cartesian_2d(-tx..tx, -ty..ty)
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc("θ (°)")
         .y_desc("θ̇ (°/s)")
         .label_style(font(11.0))
         .draw()
-        .map_err(err)?;
+        .map_err(plot_error)?;
     let step = (p.recorded.len() / 4000).max(1);
     chart
         .draw_series(
@@ -548,13 +526,13 @@ pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Resul
                 .filter(|(a, b)| a.is_finite() && b.is_finite())
                 .map(|c| Circle::new(c, (2.0 * dpr) as i32, RGBColor(150, 150, 155).mix(0.5).filled())),
         )
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .draw_series(LineSeries::new(
             p.failure.iter().map(pt).filter(|(a, b)| a.is_finite() && b.is_finite()),
             ShapeStyle::from(&RGBColor(200, 40, 31)).stroke_width((2.5 * dpr) as u32),
         ))
-        .map_err(err)?;
+        .map_err(plot_error)?;
     if let Some(last) = p.failure.last() {
         chart
             .draw_series(std::iter::once(Cross::new(
@@ -562,8 +540,8 @@ pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Resul
                 (7.0 * dpr) as i32,
                 RGBColor(200, 40, 31).stroke_width((3.0 * dpr) as u32),
             )))
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
-    root.present().map_err(err)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }

@@ -2,33 +2,10 @@
 //! sweep on a log scale with the stopping threshold ε(1 − γ)/γ, and one
 //! cell's utility over the sweeps.
 
-use super::DrawError;
+use super::{plot_error, size_for_plotters, DrawError};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
-
-/// Sizes the canvas backing store to CSS size × device pixel ratio (identity
-/// transform: plotters draws in device pixels) and returns the ratio.
-fn size(canvas: &HtmlCanvasElement) -> f64 {
-    let dpr = web_sys::window()
-        .map(|w| w.device_pixel_ratio())
-        .unwrap_or(1.0)
-        .max(1.0);
-    let rect = canvas.get_bounding_client_rect();
-    let (pw, ph) = (
-        (rect.width().max(1.0) * dpr).round() as u32,
-        (rect.height().max(1.0) * dpr).round() as u32,
-    );
-    if canvas.width() != pw || canvas.height() != ph {
-        canvas.set_width(pw);
-        canvas.set_height(ph);
-    }
-    dpr
-}
-
-fn err<E: std::fmt::Display>(e: E) -> DrawError {
-    DrawError::Js(e.to_string())
-}
 
 /// max |ΔU| per sweep (log scale) and the threshold as a dashed line.
 pub fn draw_convergence(
@@ -36,10 +13,10 @@ pub fn draw_convergence(
     residuals: &[f64],
     threshold: Option<f64>,
 ) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let points: Vec<(usize, f64)> = residuals
         .iter()
@@ -65,27 +42,27 @@ pub fn draw_convergence(
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((56.0 * dpr) as u32)
         .build_cartesian_2d(1..n, (lo..hi).log_scale())
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc("sweep")
         .label_style(font(11.0))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .draw_series(LineSeries::new(
             points.iter().copied(),
             ShapeStyle::from(&RGBColor(36, 86, 166)).stroke_width((2.0 * dpr) as u32),
         ))
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .draw_series(
             points
                 .iter()
                 .map(|&p| Circle::new(p, (2.5 * dpr) as i32, RGBColor(36, 86, 166).filled())),
         )
-        .map_err(err)?;
+        .map_err(plot_error)?;
     if let Some(t) = threshold.filter(|t| t.is_finite() && *t > 0.0) {
         chart
             .draw_series(DashedLineSeries::new(
@@ -94,7 +71,7 @@ pub fn draw_convergence(
                 (4.0 * dpr) as u32,
                 ShapeStyle::from(&RGBColor(200, 40, 35)).stroke_width((2.0 * dpr) as u32),
             ))
-            .map_err(err)?
+            .map_err(plot_error)?
             .label("ε(1 − γ)/γ")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(200, 40, 35)));
         chart
@@ -103,18 +80,18 @@ pub fn draw_convergence(
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK.mix(0.3))
             .draw()
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
-    root.present().map_err(err)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }
 
 /// One cell's utility over the sweeps.
 pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
     let mut lo = finite.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);
@@ -131,13 +108,13 @@ pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> R
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((56.0 * dpr) as u32)
         .build_cartesian_2d(0..n, (lo - pad)..(hi + pad))
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc("sweep")
         .label_style(font(11.0))
         .draw()
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .draw_series(LineSeries::new(
             values
@@ -147,7 +124,7 @@ pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> R
                 .map(|(i, &v)| (i, v)),
             ShapeStyle::from(&RGBColor(26, 140, 70)).stroke_width((2.0 * dpr) as u32),
         ))
-        .map_err(err)?;
-    root.present().map_err(err)?;
+        .map_err(plot_error)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }

@@ -5,7 +5,7 @@
 //! heat map.
 
 use super::grid::cell_rect;
-use super::{prepare, DrawError};
+use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::gridworld::{Cell, Gridworld};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -59,27 +59,6 @@ pub fn thinned(n: usize) -> Vec<usize> {
     idx
 }
 
-fn size(canvas: &HtmlCanvasElement) -> f64 {
-    let dpr = web_sys::window()
-        .map(|w| w.device_pixel_ratio())
-        .unwrap_or(1.0)
-        .max(1.0);
-    let rect = canvas.get_bounding_client_rect();
-    let (pw, ph) = (
-        (rect.width().max(1.0) * dpr).round() as u32,
-        (rect.height().max(1.0) * dpr).round() as u32,
-    );
-    if canvas.width() != pw || canvas.height() != ph {
-        canvas.set_width(pw);
-        canvas.set_height(ph);
-    }
-    dpr
-}
-
-fn err<E: std::fmt::Display>(e: E) -> DrawError {
-    DrawError::Js(e.to_string())
-}
-
 fn bounds<'a>(series: impl Iterator<Item = &'a [f64]>, floor_zero: bool) -> (f64, f64) {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
@@ -106,10 +85,10 @@ fn bounds<'a>(series: impl Iterator<Item = &'a [f64]>, floor_zero: bool) -> (f64
 /// The return of every episode (thin, faint) and its moving average (bold),
 /// one colour per learner.
 pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
     let window = window_for(n);
@@ -131,13 +110,13 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((52.0 * dpr) as u32)
         .build_cartesian_2d(1..n.max(2), lo..hi)
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc("episode")
         .label_style(font(11.0))
         .draw()
-        .map_err(err)?;
+        .map_err(plot_error)?;
     let clamp = |v: f64| v.clamp(lo, hi);
     for c in curves {
         let idx = thinned(c.values.len());
@@ -148,7 +127,7 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
                     .map(|&i| (i + 1, clamp(c.values[i]))),
                 ShapeStyle::from(&c.colour.mix(0.25)).stroke_width(dpr.round().max(1.0) as u32),
             ))
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
     for (c, avg) in curves.iter().zip(&averages) {
         let idx = thinned(avg.len());
@@ -158,7 +137,7 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
                 idx.iter().map(|&i| (i + 1, clamp(avg[i]))),
                 ShapeStyle::from(&colour).stroke_width((2.5 * dpr) as u32),
             ))
-            .map_err(err)?
+            .map_err(plot_error)?
             .label(c.label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(3)));
     }
@@ -170,19 +149,19 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.3))
             .draw()
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
-    root.present().map_err(err)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }
 
 /// The RMS error of the learned values against `reference_name` (e.g. U*)
 /// after each episode, one colour per learner.
 pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &str) -> Result<(), DrawError> {
-    let dpr = size(canvas);
+    let dpr = size_for_plotters(canvas);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
     let (_, hi) = bounds(curves.iter().map(|c| c.values), true);
@@ -195,13 +174,13 @@ pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &s
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((52.0 * dpr) as u32)
         .build_cartesian_2d(1..n.max(2), 0.0..hi)
-        .map_err(err)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc("episode")
         .label_style(font(11.0))
         .draw()
-        .map_err(err)?;
+        .map_err(plot_error)?;
     for c in curves {
         let idx = thinned(c.values.len());
         let colour = c.colour;
@@ -212,7 +191,7 @@ pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &s
                     .map(|&i| (i + 1, c.values[i].min(hi))),
                 ShapeStyle::from(&colour).stroke_width((2.0 * dpr) as u32),
             ))
-            .map_err(err)?
+            .map_err(plot_error)?
             .label(c.label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(3)));
     }
@@ -224,9 +203,9 @@ pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &s
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.3))
             .draw()
-            .map_err(err)?;
+            .map_err(plot_error)?;
     }
-    root.present().map_err(err)?;
+    root.present().map_err(plot_error)?;
     Ok(())
 }
 

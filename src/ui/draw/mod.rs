@@ -47,3 +47,27 @@ pub fn prepare(canvas: &HtmlCanvasElement) -> Result<(CanvasRenderingContext2d, 
     ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)?;
     Ok((ctx, w, h))
 }
+
+/// Sizes the backing store to CSS size × device pixel ratio with the
+/// identity transform (plotters draws in device pixels) and returns the ratio.
+pub fn size_for_plotters(canvas: &HtmlCanvasElement) -> f64 {
+    let dpr = web_sys::window()
+        .map(|w| w.device_pixel_ratio())
+        .unwrap_or(1.0)
+        .max(1.0);
+    let rect = canvas.get_bounding_client_rect();
+    let (pw, ph) = (
+        (rect.width().max(1.0) * dpr).round() as u32,
+        (rect.height().max(1.0) * dpr).round() as u32,
+    );
+    if canvas.width() != pw || canvas.height() != ph {
+        canvas.set_width(pw);
+        canvas.set_height(ph);
+    }
+    dpr
+}
+
+/// A plotters error as a [`DrawError`].
+pub fn plot_error<E: std::fmt::Display>(e: E) -> DrawError {
+    DrawError::Js(e.to_string())
+}

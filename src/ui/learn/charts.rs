@@ -4,10 +4,8 @@
 //! them at most once per frame.
 
 use crate::ui::draw::learning::{draw_returns, draw_rms, Curve, COLOURS};
-use std::cell::RefCell;
+use crate::ui::frame::{on_next_frame, Pending};
 use std::rc::Rc;
-use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
@@ -24,24 +22,6 @@ pub struct LearnChartsProps {
     pub series: Rc<Vec<LearnerSeries>>,
     /// The name of the values the RMS error is measured against.
     pub reference: AttrValue,
-}
-
-type Pending = Rc<RefCell<Option<(i32, Closure<dyn FnMut()>)>>>;
-
-fn on_next_frame(pending: &Pending, draw: impl FnOnce() + 'static) {
-    let Some(window) = web_sys::window() else { return };
-    if let Some((id, _old)) = pending.borrow_mut().take() {
-        let _ = window.cancel_animation_frame(id);
-    }
-    let mut draw = Some(draw);
-    let closure = Closure::<dyn FnMut()>::new(move || {
-        if let Some(f) = draw.take() {
-            f();
-        }
-    });
-    if let Ok(id) = window.request_animation_frame(closure.as_ref().unchecked_ref()) {
-        *pending.borrow_mut() = Some((id, closure));
-    }
 }
 
 #[component]
