@@ -11,6 +11,8 @@ use web_sys::{CanvasRenderingContext2d, Element};
 pub const FIELD: char = '\u{1f}';
 /// Record separator.
 pub const RECORD: char = '\u{1e}';
+/// A field that did not change since the last write.
+pub const SAME: char = '\u{15}';
 
 #[wasm_bindgen(inline_js = r#"
 const ATTRS = ['data-utility', 'data-policy', 'data-ties', 'aria-label'];
@@ -21,14 +23,16 @@ export function rl_lab_write_cells(root, payload) {
     const f = rec.split('\u001f');
     const el = cells[+f[0]];
     if (!el) continue;
+    // A field of U+0015 alone is unchanged since the last write.
+    const same = (k) => f[k] === '\u0015';
     if (f[7] === 'w') {
       for (let k = 0; k < 3; k++) el.removeAttribute(ATTRS[k]);
-      el.setAttribute('aria-label', f[4]);
+      if (!same(4)) el.setAttribute('aria-label', f[4]);
     } else {
-      for (let k = 0; k < 4; k++) el.setAttribute(ATTRS[k], f[k + 1]);
+      for (let k = 0; k < 4; k++) if (!same(k + 1)) el.setAttribute(ATTRS[k], f[k + 1]);
     }
-    if (f[5] === '1') el.setAttribute('data-current', 'true'); else el.removeAttribute('data-current');
-    if (f[6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed');
+    if (!same(5)) { if (f[5] === '1') el.setAttribute('data-current', 'true'); else el.removeAttribute('data-current'); }
+    if (!same(6)) { if (f[6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed'); }
   }
 }
 export function rl_lab_fill_texts(ctx, payload) {

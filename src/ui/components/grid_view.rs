@@ -216,7 +216,7 @@ fn write_cell_data(
     changed: &[usize],
     written: &mut [[String; 7]],
 ) {
-    use crate::ui::batch::{write_cells, FIELD, RECORD};
+    use crate::ui::batch::{write_cells, FIELD, RECORD, SAME};
     let mut payload = String::new();
     let flag = |on: bool| if on { "1" } else { "0" }.to_string();
     for i in 0..g.cells().len() {
@@ -248,10 +248,16 @@ fn write_cell_data(
             ]
         };
         if written[i] != values {
+            // Only the fields that changed; the kind (wall or open) always.
+            let kind_changed = written[i][6] != values[6];
             payload.push_str(&i.to_string());
-            for v in &values {
+            for (k, v) in values.iter().enumerate() {
                 payload.push(FIELD);
-                payload.push_str(v);
+                if k < 6 && !kind_changed && written[i][k] == *v {
+                    payload.push(SAME);
+                } else {
+                    payload.push_str(v);
+                }
             }
             payload.push(RECORD);
             written[i] = values;
