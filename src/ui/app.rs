@@ -206,6 +206,8 @@ pub struct AppState {
     pub running: bool,
     /// Sweeps per second while running.
     pub speed: f64,
+    /// While running: when the run (at this speed) started, and the sweeps done since.
+    pub run_clock: Option<(f64, usize)>,
     /// The history slider's position: `None` shows the live values.
     pub history_view: Option<usize>,
     pub selected: Option<usize>,
@@ -286,8 +288,10 @@ pub enum Action {
     Back,
     Reset,
     ToggleRun,
-    /// One tick of the run timer.
-    Tick,
+    /// One tick of the run timer, at this time (ms): does the sweeps that
+    /// are due at the speed slider's rate since the run started (at most 8
+    /// a tick), so the rate holds even when a redraw takes longer than a tick.
+    Tick(f64),
     SetSpeed(f64),
     Evaluate,
     Improve,
@@ -472,6 +476,7 @@ impl AppState {
             version: 0,
             running: false,
             speed: 5.0,
+            run_clock: None,
             history_view: None,
             selected: None,
             hover: None,
@@ -739,7 +744,7 @@ impl AppState {
             }
             (_, Ok(StepEvent::Converged)) => "Converged: nothing left to do.".into(),
         };
-        if lecture.is_converged() && matches!(action, Action::Tick) {
+        if lecture.is_converged() && matches!(action, Action::Tick(_)) {
             self.running = false;
         }
         drop(lecture);
@@ -914,11 +919,28 @@ impl Reducible for AppState {
                 next.version += 1;
                 next
             }
-            Action::Step | Action::StepState | Action::Back | Action::Evaluate | Action::Improve | Action::Tick => {
-                if self.step_mode().is_none() {
+            Action::Tick(now) => {
+                if self.step_mode().is_none() || !self.running {
                     return self;
                 }
-                if action == Action::Tick && !self.running {
+                let (start, done) = self.run_clock.unwrap_or((now, 0));
+                let due = ((now - start).max(0.0) / 1000.0 * self.speed).floor() as usize + 1;
+                let n = due.saturating_sub(done).min(8);
+                if n == 0 {
+                    return self;
+                }
+                let mut next = (*self).clone();
+                for _ in 0..n {
+                    next.apply_step(&action);
+                    if !next.running {
+                        break;
+                    }
+                }
+                next.run_clock = next.running.then_some((start, done + n));
+                next
+            }
+            Action::Step | Action::StepState | Action::Back | Action::Evaluate | Action::Improve => {
+                if self.step_mode().is_none() {
                     return self;
                 }
                 let mut next = (*self).clone();
@@ -931,11 +953,13 @@ impl Reducible for AppState {
                 }
                 let mut next = (*self).clone();
                 next.running = !self.running && !self.lecture.borrow().is_converged();
+                next.run_clock = None;
                 next.history_view = None;
                 next
             }
             Action::SetSpeed(speed) => AppState {
                 speed: speed.clamp(MIN_SPEED, MAX_SPEED),
+                run_clock: None,
                 ..(*self).clone()
             },
             Action::ScrubHistory(view) => AppState {

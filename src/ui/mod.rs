@@ -145,7 +145,7 @@ pub fn App() -> Html {
         use_effect_with((state.running, state.speed), move |&(running, speed)| {
             let window = web_sys::window();
             let mut handle = None;
-            let tick = Closure::<dyn Fn()>::new(move || dispatcher.dispatch(Action::Tick));
+            let tick = Closure::<dyn Fn()>::new(move || dispatcher.dispatch(Action::Tick(now_ms())));
             if running {
                 if let Some(w) = &window {
                     let ms = (1000.0 / speed).round() as i32;
