@@ -110,18 +110,24 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
   }
   // Slider input → redrawn grid, on AIMA and on a 30 × 30 grid.
   const sliderMs = {};
+  const sliderTaskMs = {};
   for (const [name, hash] of [['AIMA 4x3', ''], ['30x30', bigLayoutFragment(30)]]) {
     const { context, page, errors } = await openApp(browser, server.url, { hash });
     if (name === '30x30') assert.equal(await page.locator('[role=gridcell]').count(), 900);
     const times = [];
+    const tasks = [];
     for (let k = 0; k < 21; k++) {
       const g = (0.5 + 0.02 * k).toFixed(2);
       const before = await page.locator('[role=gridcell][data-row="2"][data-col="0"]').getAttribute('data-utility');
-      times.push(await dragSlider(page, 'Discount γ', g));
+      const t = await dragSlider(page, 'Discount γ', g);
+      assert.ok(t.app > 0, 'the grid redrew');
+      times.push(t.app);
+      tasks.push(t.task);
       const after = await page.locator('[role=gridcell][data-row="2"][data-col="0"]').getAttribute('data-utility');
       assert.notEqual(after, before, `${name}: γ = ${g} changed nothing`);
     }
     sliderMs[name] = median(times);
+    sliderTaskMs[name] = median(tasks);
     if (name === '30x30') await page.screenshot({ path: join(OUT, 'grid-30x30.png') });
     assert.deepEqual(errors, []);
     await context.close();
@@ -129,7 +135,7 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
   console.log(`budget: bundle (wasm + js) ${(raw / 1024).toFixed(0)} KiB raw, ${(gz / 1024).toFixed(0)} KiB gzipped (aim ≤ 400 KB)`);
   console.log(`budget: navigation to visible grid, median of 5: ${median(loads)} ms (aim ≤ 1000 ms)`);
   for (const [name, ms] of Object.entries(sliderMs)) {
-    console.log(`budget: slider input to redrawn grid on ${name}, median of 21: ${ms.toFixed(1)} ms (aim ≤ 16 ms)`);
+    console.log(`budget: slider input to the app's redraw done on ${name}, median of 21: ${ms.toFixed(1)} ms (aim ≤ 16 ms); to the next task: ${sliderTaskMs[name].toFixed(1)} ms`);
   }
   // Hard limits well above the aims, to catch regressions without flaking.
   assert.ok(gz < 800 * 1024, 'bundle far over budget');

@@ -73,13 +73,20 @@ export async function allUtilities(page) {
     Object.fromEntries(cells.map((c) => [`${c.dataset.row},${c.dataset.col}`, Number(c.dataset.utility)])));
 }
 
-/** Sets a range input's value and fires `input` as dragging does; resolves after the app re-rendered. */
+/**
+ * Sets a range input's value and fires `input` as dragging does (one event a
+ * frame: it waits for a frame boundary first); resolves after the app
+ * re-rendered, with the milliseconds from the event to the grid's redraw
+ * (its `data-drawn-at` stamp) and to the next task.
+ */
 export async function dragSlider(page, label, value) {
   return page.getByLabel(label, { exact: true }).evaluate(async (el, v) => {
+    await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
+    const grid = document.querySelector('[role=grid]');
     const t0 = performance.now();
     el.value = String(v);
     el.dispatchEvent(new Event('input', { bubbles: true }));
     await new Promise((ok) => setTimeout(ok, 0));
-    return performance.now() - t0;
+    return { app: Number(grid.dataset.drawnAt) - t0, task: performance.now() - t0 };
   }, value);
 }

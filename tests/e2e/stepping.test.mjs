@@ -166,17 +166,26 @@ test('speed: one step redraws within a frame on 30 × 30; Run holds 60 sweeps/s 
   };
   const { context, page, errors } = await openApp(browser, server.url, { hash: grid(30) });
   await stepMode(page);
+  // Two figures: click → the app finished redrawing (canvas and overlay), and
+  // click → the next task (which also includes whatever the browser did in between).
   const times = await page.getByRole('button', { name: 'Step', exact: true }).evaluate(async (b) => {
-    const out = [];
+    const grid = document.querySelector('[role=grid]');
+    const app = [];
+    const task = [];
     for (let i = 0; i < 21; i++) {
       const t0 = performance.now();
       b.click();
       await new Promise((ok) => setTimeout(ok, 0));
-      out.push(performance.now() - t0);
+      task.push(performance.now() - t0);
+      app.push(Number(grid.dataset.drawnAt) - t0);
+      await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
     }
-    return out.sort((x, y) => x - y);
+    const sort = (xs) => xs.sort((x, y) => x - y);
+    return { app: sort(app), task: sort(task) };
   });
-  const stepMs = times[10];
+  assert.ok(times.app.every((t) => t > 0), 'each step redrew the grid');
+  const stepMs = times.app[10];
+  const taskMs = times.task[10];
   await context.close();
 
   const run = await openApp(browser, server.url, { hash: grid(20) });
@@ -192,7 +201,7 @@ test('speed: one step redraws within a frame on 30 × 30; Run holds 60 sweeps/s 
   const rate = (await sweeps() - s0) / ((Date.now() - t0) / 1000);
   await run.page.getByRole('button', { name: 'Pause' }).click();
   await run.page.screenshot({ path: join(OUT, 'run-20x20-q.png') });
-  console.log(`budget: one Step on a 30x30 grid, click to redrawn grid, median of 21: ${stepMs.toFixed(1)} ms (aim ≤ 16 ms)`);
+  console.log(`budget: one Step on a 30x30 grid, click to the app's redraw done, median of 21: ${stepMs.toFixed(1)} ms (aim ≤ 16 ms); to the next task: ${taskMs.toFixed(1)} ms`);
   console.log(`budget: Run at 60 sweeps/s on a 20x20 grid with Q-triangles: ${rate.toFixed(1)} sweeps/s measured over 3 s`);
   assert.ok(stepMs < 200, 'step far over budget');
   assert.ok(rate > 20, 'run far below its rate');

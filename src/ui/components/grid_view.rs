@@ -51,6 +51,37 @@ pub struct GridViewProps {
     pub on_enter: Callback<usize>,
 }
 
+/// What the overlay's structure depends on: the size and the cells, not
+/// the parameters (a slider move must not rebuild 900 elements).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shape {
+    rows: usize,
+    cols: usize,
+    cells: Vec<Cell>,
+}
+
+impl Shape {
+    pub fn of(g: &Gridworld) -> Self {
+        Shape {
+            rows: g.rows(),
+            cols: g.cols(),
+            cells: g.cells().to_vec(),
+        }
+    }
+    fn rows(&self) -> usize {
+        self.rows
+    }
+    fn cols(&self) -> usize {
+        self.cols
+    }
+    fn index(&self, r: usize, c: usize) -> usize {
+        r * self.cols + c
+    }
+    fn cell(&self, r: usize, c: usize) -> Cell {
+        self.cells[r * self.cols + c]
+    }
+}
+
 /// The spoken label of a cell.
 pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize]) -> String {
     let place = format!("row {}, column {}", r + 1, c + 1);
@@ -96,7 +127,9 @@ pub fn GridView(props: &GridViewProps) -> Html {
     }
     let overlay = use_node_ref();
     // What was last written into each overlay cell, to write only changes.
-    let written = use_mut_ref(|| (None::<Rc<Gridworld>>, Vec::<[String; 7]>::new()));
+    // (The overlay's DOM is rebuilt only when the grid's shape changes, so
+    // this cache too is kept across parameter changes.)
+    let written = use_mut_ref(|| (None::<Shape>, Vec::<[String; 7]>::new()));
     {
         let written = written.clone();
         let canvas = canvas.clone();
@@ -139,10 +172,13 @@ pub fn GridView(props: &GridViewProps) -> Html {
                 }
                 if let Some(root) = overlay.cast::<web_sys::Element>() {
                     let mut cache = written.borrow_mut();
-                    if cache.0.as_ref().is_none_or(|g| !Rc::ptr_eq(g, grid)) {
-                        *cache = (Some(grid.clone()), vec![Default::default(); grid.cells().len()]);
+                    let shape = Shape::of(grid);
+                    if cache.0.as_ref() != Some(&shape) {
+                        *cache = (Some(shape), vec![Default::default(); grid.cells().len()]);
                     }
                     write_cell_data(&root, grid, utility, greedy, *current, changed, &mut cache.1);
+                    // When the redraw (canvas and overlay) finished, for the speed budgets.
+                    let _ = root.set_attribute("data-drawn-at", &format!("{:.3}", crate::ui::now_ms()));
                 }
             },
         );
@@ -157,7 +193,8 @@ pub fn GridView(props: &GridViewProps) -> Html {
         let on_select = props.on_select.clone();
         let on_press = props.on_press.clone();
         let on_enter = props.on_enter.clone();
-        use_memo((props.grid.clone(), props.selected), move |(g, selected)| {
+        use_memo((Shape::of(&props.grid), props.selected), move |(shape, selected)| {
+            let g = shape;
             let rows = (0..g.rows()).map(|r| {
                 let cells = (0..g.cols()).map(|c| {
                     let i = g.index(r, c);
@@ -175,7 +212,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     if g.cell(r, c).is_wall() {
                         return html! {
                             <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
-                                aria-label={cell_label(g, r, c, 0.0, &[])} {onmousedown} {onmouseenter}></div>
+                                aria-label={format!("row {}, column {}: wall", r + 1, c + 1)} {onmousedown} {onmouseenter}></div>
                         };
                     }
                     let onclick = {
