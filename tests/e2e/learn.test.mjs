@@ -267,6 +267,24 @@ test('Episode animates one episode at the chosen speed; Stop halts it; the heat 
   await context.close();
 });
 
+test('eligibility traces as a heat map: none without λ, e(s,a) with SARSA(λ)', async () => {
+  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  await openLearn(page);
+  await page.getByLabel('Learner', { exact: true }).selectOption('sarsa');
+  await page.getByLabel('Eligibility traces e(s,a) (heat map; set λ)').check();
+  assert.equal(await page.locator('.learner-1 .learn-grid').getAttribute('data-heat-kind'), 'traces-off');
+  await page.getByText('This learner keeps no eligibility traces').waitFor();
+  await page.getByLabel('Eligibility traces', { exact: true }).selectOption('accumulating');
+  for (let i = 0; i < 6; i++) await page.getByRole('button', { name: 'Step', exact: true }).click();
+  assert.equal(await page.locator('.learner-1 .learn-grid').getAttribute('data-heat-kind'), 'traces');
+  assert.equal(await page.getByText('This learner keeps no eligibility traces').count(), 0);
+  const ink = await canvasInk(page, '.learner-1 .agent-layer');
+  assert.ok(ink.ink > 10000, `traces drawn: ${JSON.stringify(ink)}`);
+  await page.screenshot({ path: join(OUT, 'learn-traces.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('budget: a 10 000-episode Run on the AIMA grid finishes in under 1 s and the page keeps drawing frames', async () => {
   const { context, page, errors } = await openApp(browser, server.url);
   await openLearn(page);

@@ -217,7 +217,10 @@ pub struct AgentLayer<'a> {
     /// The cell it came from in its last step.
     pub previous: Option<usize>,
     /// N(s, a) per state, drawn as a heat map (opaque) when given.
-    pub visits: Option<&'a [[u64; 4]]>,
+    /// Per-action values drawn as a heat map: visit counts N(s,a) or traces e(s,a).
+    pub heat: Option<&'a [[f64; 4]]>,
+    /// Decimal places of the heat map's numbers (0 for counts).
+    pub heat_decimals: usize,
     /// The agent's colour.
     pub colour: &'a str,
     /// Draw the agent in the middle of its cell (free when Q-triangles are
@@ -226,13 +229,20 @@ pub struct AgentLayer<'a> {
 }
 
 /// The heat-map colour of a count on a log scale up to `max`.
-pub fn heat(n: u64, max: u64) -> String {
-    if n == 0 {
+/// The heat map's colour of `n` (≥ 0) on a log scale up to `max`.
+pub fn heat(n: f64, max: f64) -> String {
+    if n <= 0.0 || !n.is_finite() {
         return "rgb(250, 250, 248)".to_string();
     }
-    let t = ((1 + n) as f64).ln() / ((1 + max.max(1)) as f64).ln();
+    let t = heat_level(n, max);
     let mix = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
     format!("rgb({}, {}, {})", mix(232.0, 16.0), mix(240.0, 52.0), mix(252.0, 128.0))
+}
+
+/// Where `n` sits on the heat map's log scale, in [0, 1].
+fn heat_level(n: f64, max: f64) -> f64 {
+    let top = max.max(1e-12);
+    ((1.0 + n / top * 1000.0).ln() / (1001.0_f64).ln()).clamp(0.0, 1.0)
 }
 
 /// Where the agent sits in the cell at (x, y) of size s.
@@ -255,8 +265,8 @@ pub fn draw_agent_layer(canvas: &HtmlCanvasElement, layer: &AgentLayer) -> Resul
         let (r, c) = g.position(i);
         cell_rect(rows, cols, w, h, r, c)
     };
-    if let Some(visits) = layer.visits {
-        let max = visits.iter().flat_map(|n| n.iter().copied()).max().unwrap_or(0);
+    if let Some(visits) = layer.heat {
+        let max = visits.iter().flat_map(|n| n.iter().copied()).fold(0.0, f64::max);
         ctx.set_text_align("center");
         ctx.set_text_baseline("middle");
         for i in 0..g.cells().len() {
@@ -276,7 +286,7 @@ pub fn draw_agent_layer(canvas: &HtmlCanvasElement, layer: &AgentLayer) -> Resul
                 }
                 _ => {}
             }
-            let n = visits.get(i).copied().unwrap_or([0; 4]);
+            let n = visits.get(i).copied().unwrap_or([0.0; 4]);
             let (cx, cy) = (x + s / 2.0, y + s / 2.0);
             let corners = [(x, y), (x + s, y), (x + s, y + s), (x, y + s)];
             for (a, &count) in n.iter().enumerate() {
@@ -304,9 +314,9 @@ pub fn draw_agent_layer(canvas: &HtmlCanvasElement, layer: &AgentLayer) -> Resul
                         2 => (cx, y + s * 0.83),
                         _ => (x + s * 0.2, cy),
                     };
-                    let dark = max > 0 && count > 0 && ((1 + count) as f64).ln() / ((1 + max) as f64).ln() > 0.55;
+                    let dark = count > 0.0 && heat_level(count, max) > 0.55;
                     ctx.set_fill_style_str(if dark { "#ffffff" } else { "#1d1d1f" });
-                    ctx.fill_text(&count.to_string(), tx, ty)?;
+                    ctx.fill_text(&format!("{count:.prec$}", prec = layer.heat_decimals), tx, ty)?;
                 }
             }
         }

@@ -98,6 +98,8 @@ pub struct Lab {
     pub show_q: bool,
     pub show_true: bool,
     pub show_heat: bool,
+    /// The heat map shows eligibility traces e(s,a) instead of N(s,a).
+    pub show_traces: bool,
     pub selected: Option<usize>,
     pub model_action: Option<Action>,
 }
@@ -127,6 +129,7 @@ impl Lab {
             show_q: true,
             show_true: false,
             show_heat: false,
+            show_traces: false,
             selected: None,
             model_action: None,
         }
@@ -396,7 +399,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     let layout_key = format!(
         "{}{}{}{}",
         l.show_true,
-        l.show_heat,
+        l.show_heat || l.show_traces,
         l.sessions.len(),
         l.error.is_some()
     );
@@ -489,7 +492,23 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         let utility = Rc::new(agent.utility());
         let greedy = Rc::new(greedy_of(agent.greedy_ties()));
         let q = l.show_q.then(|| Rc::new(agent.q_values()));
-        let visits = l.show_heat.then(|| Rc::new(agent.visits()));
+        // The heat map: traces e(s,a) (per action for control, the state's
+        // trace on all four for TD), else visit counts N(s,a).
+        let traces = l.show_traces.then(|| {
+            agent
+                .action_traces()
+                .or_else(|| agent.state_traces().map(|e| e.into_iter().map(|x| [x; 4]).collect()))
+        });
+        let (visits, heat_decimals, heat_kind) = match traces {
+            Some(Some(t)) => (Some(Rc::new(t)), 2usize, "traces"),
+            Some(None) => (Some(Rc::new(vec![[0.0; 4]; g.cells().len()])), 2, "traces-off"),
+            None => (
+                l.show_heat
+                    .then(|| Rc::new(agent.visits().iter().map(|n| n.map(|c| c as f64)).collect::<Vec<_>>())),
+                0,
+                "visits",
+            ),
+        };
         let eps = agent.epsilon();
         let rms = s.rms.last().copied();
         let returns = agent.returns();
@@ -532,9 +551,13 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     {title}<span class="panel-settings">{format!(" — {}", s.settings.describe())}</span></h2>
                 <Board grid={g.clone()} utility={utility} greedy={greedy} decimals={decimals} q={q}
                     selected={if i == 0 { l.selected } else { None }} on_select={select}
-                    agent={s.position} previous={s.previous} visits={visits} colour={AGENT_COLOURS[i % 2]}
+                    agent={s.position} previous={s.previous} heat={visits} heat_decimals={heat_decimals}
+                    heat_kind={heat_kind} colour={AGENT_COLOURS[i % 2]}
                     layout={layout_key.clone()} />
                 <p class="status learner-status" role="status">{status}</p>
+                if heat_kind == "traces-off" {
+                    <p class="notice">{"This learner keeps no eligibility traces: choose traces with λ > 0 under Eligibility traces to see e(s,a)."}</p>
+                }
             </section>
         }
     });
@@ -667,6 +690,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                             { toggle("show-q", "Show Q-values (triangles)", l.show_q, |lab, v| lab.show_q = v) }
                             { toggle("show-true", "Show the true values", l.show_true, |lab, v| lab.show_true = v) }
                             { toggle("show-visits", "Visit counts N(s,a) (heat map)", l.show_heat, |lab, v| lab.show_heat = v) }
+                            { toggle("show-traces", "Eligibility traces e(s,a) (heat map; set λ)", l.show_traces, |lab, v| lab.show_traces = v) }
                             <label class="toggle"><input type="checkbox" id="compare" checked={compare_on} onchange={on_compare} />
                                 {"Side by side: a second learner"}</label>
                         </div>
