@@ -87,6 +87,11 @@ export async function dragSlider(page, label, value) {
     el.value = String(v);
     el.dispatchEvent(new Event('input', { bubbles: true }));
     await new Promise((ok) => setTimeout(ok, 0));
-    return { app: Number(grid.dataset.drawnAt) - t0, task: performance.now() - t0 };
+    const task = performance.now() - t0;
+    // The scheduler may finish the render after that task on a busy machine: wait for the stamp.
+    while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
+      await new Promise((ok) => setTimeout(ok, 1));
+    }
+    return { app: Number(grid.dataset.drawnAt) - t0, task };
   }, value);
 }

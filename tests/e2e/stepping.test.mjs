@@ -177,6 +177,9 @@ test('speed: one step redraws within a frame on 30 × 30; Run holds 60 sweeps/s 
       b.click();
       await new Promise((ok) => setTimeout(ok, 0));
       task.push(performance.now() - t0);
+      while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
+        await new Promise((ok) => setTimeout(ok, 1));
+      }
       app.push(Number(grid.dataset.drawnAt) - t0);
       await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
     }
