@@ -1,10 +1,35 @@
-//! Work for the next animation frame: charts redraw once per frame however
-//! many steps happened since the last one.
+//! Drawing in step with the page: work for the next animation frame (charts
+//! redraw once per frame however many steps happened since the last one),
+//! and a tick that changes when the window is resized.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
+use yew::prelude::*;
+
+/// A number that changes whenever the window is resized: put it in a
+/// drawing effect's dependencies to redraw at the new size.
+#[hook]
+pub fn use_resize_tick() -> u32 {
+    let tick = use_state(|| 0u32);
+    {
+        let tick = tick.clone();
+        use_effect_with((), move |_| {
+            let listener = Closure::<dyn Fn()>::new(move || tick.set(tick.wrapping_add(1)));
+            let window = web_sys::window();
+            if let Some(w) = &window {
+                let _ = w.add_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
+            }
+            move || {
+                if let Some(w) = window {
+                    let _ = w.remove_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
+                }
+            }
+        });
+    }
+    *tick
+}
 
 /// The drawing waiting for the next frame, if any.
 pub type Pending = Rc<RefCell<Option<(i32, Closure<dyn FnMut()>)>>>;

@@ -13,8 +13,6 @@ use crate::report::fmt_value;
 use crate::solve::Greedy;
 use crate::ui::draw::grid::{draw_grid, GridPicture};
 use std::rc::Rc;
-use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
@@ -109,22 +107,7 @@ pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize])
 pub fn GridView(props: &GridViewProps) -> Html {
     let canvas = use_node_ref();
     // Redraw when the window is resized.
-    let size_tick = use_state(|| 0u32);
-    {
-        let size_tick = size_tick.clone();
-        use_effect_with((), move |_| {
-            let listener = Closure::<dyn Fn()>::new(move || size_tick.set(size_tick.wrapping_add(1)));
-            let window = web_sys::window();
-            if let Some(w) = &window {
-                let _ = w.add_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
-            }
-            move || {
-                if let Some(w) = window {
-                    let _ = w.remove_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
-                }
-            }
-        });
-    }
+    let size_tick = crate::ui::frame::use_resize_tick();
     let overlay = use_node_ref();
     // What was last written into each overlay cell, to write only changes.
     // (The overlay's DOM is rebuilt only when the grid's shape changes, so
@@ -145,7 +128,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
             props.hover,
             props.changed.clone(),
             props.q.clone(),
-            *size_tick,
+            size_tick,
         );
         use_effect_with(
             deps,

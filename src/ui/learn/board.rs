@@ -7,7 +7,6 @@ use crate::solve::Greedy;
 use crate::ui::components::grid_view::GridView;
 use crate::ui::draw::learning::{draw_agent_layer, AgentLayer};
 use std::rc::Rc;
-use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, HtmlElement};
 use yew::prelude::*;
@@ -47,22 +46,7 @@ pub struct BoardProps {
 pub fn Board(props: &BoardProps) -> Html {
     let wrap = use_node_ref();
     let layer = use_node_ref();
-    let size_tick = use_state(|| 0u32);
-    {
-        let size_tick = size_tick.clone();
-        use_effect_with((), move |_| {
-            let listener = Closure::<dyn Fn()>::new(move || size_tick.set(size_tick.wrapping_add(1)));
-            let window = web_sys::window();
-            if let Some(w) = &window {
-                let _ = w.add_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
-            }
-            move || {
-                if let Some(w) = window {
-                    let _ = w.remove_event_listener_with_callback("resize", listener.as_ref().unchecked_ref());
-                }
-            }
-        });
-    }
+    let size_tick = crate::ui::frame::use_resize_tick();
     {
         let (wrap, layer) = (wrap.clone(), layer.clone());
         let deps = (
@@ -72,7 +56,7 @@ pub fn Board(props: &BoardProps) -> Html {
             props.heat.clone(),
             props.heat_decimals,
             props.colour.clone(),
-            *size_tick,
+            size_tick,
             props.q.is_some(),
             props.layout.clone(),
         );
