@@ -281,6 +281,8 @@ test('eligibility traces as a heat map: none without λ, e(s,a) with SARSA(λ)',
   const ink = await canvasInk(page, '.learner-1 .agent-layer');
   assert.ok(ink.ink > 10000, `traces drawn: ${JSON.stringify(ink)}`);
   await page.screenshot({ path: join(OUT, 'learn-traces.png') });
+  // Each grid on the page has its own accessible name.
+  assert.equal(await page.getByRole('grid', { name: 'Learner 1: SARSA: learned values on AIMA 4x3' }).count(), 1);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -42,6 +42,9 @@ pub struct GridViewProps {
     /// A cell was clicked or chosen with the keyboard.
     #[prop_or_default]
     pub on_select: Callback<usize>,
+    /// The grid's accessible name (default: "<layout>: utilities and best actions").
+    #[prop_or_default]
+    pub label: Option<AttrValue>,
     /// Mouse down on a cell (painting starts), and the mouse entering a cell.
     #[prop_or_default]
     pub on_press: Callback<usize>,
@@ -217,7 +220,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
     html! {
         <div class="grid-box" style={style}>
             <canvas ref={canvas} class="grid-canvas" aria-hidden="true"></canvas>
-            <div class="grid" role="grid" ref={overlay} aria-label={format!("{}: utilities and best actions", g.name())}>
+            <div class="grid" role="grid" ref={overlay} aria-label={props.label.clone().unwrap_or_else(|| format!("{}: utilities and best actions", g.name()).into())}>
                 { (*cells).clone() }
             </div>
         </div>

@@ -40,6 +40,9 @@ pub struct BoardProps {
     /// Changes when the page layout around the grid changes (redraw then).
     #[prop_or_default]
     pub layout: AttrValue,
+    /// The grid's accessible name.
+    #[prop_or_default]
+    pub label: Option<AttrValue>,
 }
 
 #[component]
@@ -102,7 +105,8 @@ pub fn Board(props: &BoardProps) -> Html {
         <div class="learn-grid" ref={wrap} data-agent={props.agent.map(|s| s.to_string()).unwrap_or_default()}
             data-heat={props.heat.is_some().to_string()} data-heat-kind={props.heat_kind.clone()}>
             <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()}
-                decimals={props.decimals} q={props.q.clone()} selected={props.selected} on_select={props.on_select.clone()} />
+                decimals={props.decimals} q={props.q.clone()} selected={props.selected} on_select={props.on_select.clone()}
+                label={props.label.clone()} />
             <canvas ref={layer} class="agent-layer" aria-hidden="true"></canvas>
         </div>
     }

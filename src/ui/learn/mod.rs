@@ -548,11 +548,12 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                 data-learner={s.settings.learner.id()} data-episodes={agent.episodes().to_string()}
                 data-steps={agent.steps().to_string()} data-rms={rms.map(|r| r.to_string()).unwrap_or_default()} data-mean-return={mean100}>
                 <h2 class="panel-title"><span class="swatch" style={format!("background: {}", AGENT_COLOURS[i % 2])}></span>
-                    {title}<span class="panel-settings">{format!(" — {}", s.settings.describe())}</span></h2>
+                    {title.clone()}<span class="panel-settings">{format!(" — {}", s.settings.describe())}</span></h2>
                 <Board grid={g.clone()} utility={utility} greedy={greedy} decimals={decimals} q={q}
                     selected={if i == 0 { l.selected } else { None }} on_select={select}
                     agent={s.position} previous={s.previous} heat={visits} heat_decimals={heat_decimals}
                     heat_kind={heat_kind} colour={AGENT_COLOURS[i % 2]}
+                    label={AttrValue::from(format!("{title}: learned values on {}", g.name()))}
                     layout={layout_key.clone()} />
                 <p class="status learner-status" role="status">{status}</p>
                 if heat_kind == "traces-off" {
@@ -725,7 +726,8 @@ fn GridViewTrue(props: &TrueProps) -> Html {
     use crate::ui::components::grid_view::GridView;
     html! {
         <div class="learn-grid true-grid">
-            <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()} decimals={2} />
+            <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()} decimals={2}
+                label={AttrValue::from(format!("{}: true values", props.grid.name()))} />
         </div>
     }
 }
