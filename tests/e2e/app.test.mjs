@@ -1,22 +1,12 @@
 // End-to-end: the release build in Debian's Chromium, driven as a person would.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdir, readdir, readFile } from 'node:fs/promises';
+import { readdir, readFile } from 'node:fs/promises';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
-import { serve, launch, openApp, utilityAt, allUtilities, dragSlider, DIST, OUT } from './lib.mjs';
+import { serve, openApp, utilityAt, allUtilities, dragSlider, DIST, OUT, useBrowser } from './lib.mjs';
 
-let server;
-let browser;
-test.before(async () => {
-  await mkdir(OUT, { recursive: true });
-  server = await serve();
-  browser = await launch();
-});
-test.after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 /** A 30 × 30 layout as a share-link fragment. */
 function bigLayoutFragment(n = 30) {
@@ -39,7 +29,7 @@ function bigLayoutFragment(n = 30) {
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 test('AIMA 4x3: U = 0.705 at the start, the textbook policy, γ slider re-solves, no console errors', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await page.getByLabel('Layout', { exact: true }).selectOption('aima-4x3');
   const grid = page.getByRole('grid');
   assert.match(await grid.getAttribute('aria-label'), /AIMA 4x3/);
@@ -69,7 +59,7 @@ test('AIMA 4x3: U = 0.705 at the start, the textbook policy, γ slider re-solves
 });
 
 test('every preset loads from the Layout picker without errors', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   const ids = await page.getByLabel('Layout', { exact: true }).locator('option').evaluateAll((os) => os.map((o) => o.value));
   assert.ok(ids.length >= 12, `${ids.length} presets`);
   for (const id of ids) {
@@ -84,7 +74,7 @@ test('every preset loads from the Layout picker without errors', async () => {
 });
 
 test('a damaged share link shows a message and the default layout', async () => {
-  const { context, page, errors } = await openApp(browser, server.url, { hash: '#v1:%zz' });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { hash: '#v1:%zz' });
   await assert.doesNotReject(page.getByRole('alert').filter({ hasText: 'Could not open the link' }).waitFor());
   assert.ok(Math.abs((await utilityAt(page, 2, 0)) - 0.705) < 5e-4);
   assert.deepEqual(errors, []);
@@ -104,7 +94,7 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
   // Time from navigation to the grid being visible (median of 5 fresh contexts).
   const loads = [];
   for (let i = 0; i < 5; i++) {
-    const { context, loadMs } = await openApp(browser, server.url);
+    const { context, loadMs } = await openApp(env.browser, env.server.url);
     loads.push(loadMs);
     await context.close();
   }
@@ -112,7 +102,7 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
   const sliderMs = {};
   const sliderTaskMs = {};
   for (const [name, hash] of [['AIMA 4x3', ''], ['30x30', bigLayoutFragment(30)]]) {
-    const { context, page, errors } = await openApp(browser, server.url, { hash });
+    const { context, page, errors } = await openApp(env.browser, env.server.url, { hash });
     if (name === '30x30') assert.equal(await page.locator('[role=gridcell]').count(), 900);
     const times = [];
     const tasks = [];
@@ -146,7 +136,7 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
 test('the built site works from a sub-folder (relative paths)', async () => {
   const { serve: serveDir, ROOT: root } = await import('./lib.mjs');
   const parent = await serveDir(root);
-  const { context, page, errors } = await openApp(browser, parent.url + 'dist/');
+  const { context, page, errors } = await openApp(env.browser, parent.url + 'dist/');
   assert.ok(Math.abs((await utilityAt(page, 2, 0)) - 0.705) < 5e-4);
   assert.deepEqual(errors, []);
   await context.close();

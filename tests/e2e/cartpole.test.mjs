@@ -3,25 +3,15 @@
 // budget, side by side, and imitation of the student's play.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdir } from 'node:fs/promises';
-import { join } from 'node:path';
-import { serve, launch, openApp, OUT } from './lib.mjs';
 
-let server;
-let browser;
-test.before(async () => {
-  await mkdir(OUT, { recursive: true });
-  server = await serve();
-  browser = await launch();
-});
-test.after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+import { join } from 'node:path';
+import { openApp, OUT, useBrowser } from './lib.mjs';
+
+const env = useBrowser();
 
 /** Opens the app on the Cart-pole tab; resolves to { context, page, errors, anim }. */
 async function openCartpole(options) {
-  const opened = await openApp(browser, server.url, options);
+  const opened = await openApp(env.browser, env.server.url, options);
   await opened.page.getByRole('tab', { name: 'Cart-pole' }).click();
   const anim = opened.page.getByRole('img', { name: /^Cart-pole animation/ });
   await anim.waitFor({ state: 'visible' });

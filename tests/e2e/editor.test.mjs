@@ -1,21 +1,11 @@
 // End-to-end: editing layouts, undo, autosave, share links, import errors, exports.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdir, readFile, stat } from 'node:fs/promises';
+import { readFile, stat } from 'node:fs/promises';
 import { join } from 'node:path';
-import { serve, launch, openApp, allUtilities, OUT } from './lib.mjs';
+import { openApp, allUtilities, OUT, useBrowser } from './lib.mjs';
 
-let server;
-let browser;
-test.before(async () => {
-  await mkdir(OUT, { recursive: true });
-  server = await serve();
-  browser = await launch();
-});
-test.after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 const cell = (page, r, c) => page.locator(`[role=gridcell][data-row="${r}"][data-col="${c}"]`);
 
@@ -30,7 +20,7 @@ async function drag(page, [r1, c1], [r2, c2]) {
 }
 
 test('paint a wall, the policy changes; undo restores it; reload keeps the edit', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   assert.equal(await cell(page, 2, 0).getAttribute('data-policy'), 'up');
   const before = await allUtilities(page);
   await page.keyboard.press('e');
@@ -61,7 +51,7 @@ test('paint a wall, the policy changes; undo restores it; reload keeps the edit'
 });
 
 test('Copy link opens the same state in a fresh browser context', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await page.getByLabel('Layout', { exact: true }).selectOption('cs188-discount');
   await page.getByLabel('Discount γ, exact value').fill('0.77');
   await page.getByLabel('Discount γ, exact value').press('Enter');
@@ -78,7 +68,7 @@ test('Copy link opens the same state in a fresh browser context', async () => {
   assert.match(link, /#v1:/);
   const want = await allUtilities(page);
   await context.close();
-  const fresh = await browser.newContext();
+  const fresh = await env.browser.newContext();
   const p2 = await fresh.newPage();
   const errs2 = [];
   p2.on('pageerror', (e) => errs2.push(String(e)));
@@ -106,7 +96,7 @@ test('Copy link opens the same state in a fresh browser context', async () => {
 });
 
 test('a text layout with an error shows the line and keeps the grid; a good one applies', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   const before = await allUtilities(page);
   const box = page.getByLabel('Layout text');
   await box.fill('gamma: 0.9\n. . +1\n. x .\n');
@@ -129,7 +119,7 @@ test('a text layout with an error shows the line and keeps the grid; a good one 
 });
 
 test('a corrupt saved entry gives a notice, the default layout, and a backup key', async () => {
-  const context = await browser.newContext();
+  const context = await env.browser.newContext();
   await context.addInitScript(() => {
     if (!sessionStorage.getItem('seeded')) {
       localStorage.setItem('rl-lab.state', '{"version": 1, "current": {broken');
@@ -139,7 +129,7 @@ test('a corrupt saved entry gives a notice, the default layout, and a backup key
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(server.url);
+  await page.goto(env.server.url);
   await page.getByRole('grid').waitFor();
   await page.getByRole('alert').filter({ hasText: 'Could not restore your saved layout' }).waitFor();
   assert.match(await page.getByRole('grid').getAttribute('aria-label'), /AIMA 4x3/);
@@ -152,7 +142,7 @@ test('a corrupt saved entry gives a notice, the default layout, and a backup key
 });
 
 test('exports: PNG, SVG, CSV and LaTeX download non-empty files; My layouts save, rename, load, delete', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   const download = async (name) => {
     const [d] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name }).click()]);
     const path = join(OUT, d.suggestedFilename());

@@ -2,9 +2,9 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdir } from 'node:fs/promises';
+
 import { join } from 'node:path';
-import { serve, launch, openApp, dragSlider, ROOT, OUT } from './lib.mjs';
+import { openApp, dragSlider, ROOT, OUT, useBrowser } from './lib.mjs';
 
 const CLI = process.env.RL_LAB_CLI || join(ROOT, 'target', 'release', 'rl-lab');
 
@@ -22,17 +22,7 @@ function coreTies(args) {
   return { ties, utilities, policy: out.policy };
 }
 
-let server;
-let browser;
-test.before(async () => {
-  await mkdir(OUT, { recursive: true });
-  server = await serve();
-  browser = await launch();
-});
-test.after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 async function openLearn(page) {
   await page.getByRole('tab', { name: 'Learn: TD & Q-learning' }).click();
@@ -75,7 +65,7 @@ async function runAndWait(page, timeout = 20000) {
 }
 
 test('200 Q-learning episodes on the (deterministic) AIMA grid: progress finishes, charts drawn, policy optimal', async () => {
-  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1440, height: 900 } });
   // Noise 0 in the Plan view: with α = 1 Q-learning then learns Q* exactly, so
   // the learned arrows (ties included) must be value iteration's.
   await dragSlider(page, 'Noise', 0);
@@ -115,7 +105,7 @@ test('200 Q-learning episodes on the (deterministic) AIMA grid: progress finishe
 });
 
 test('Q-learning on the noisy AIMA grid: the RMS error against U* falls', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await setField(page, 'Episodes per Run', 500);
   await runAndWait(page);
@@ -127,7 +117,7 @@ test('Q-learning on the noisy AIMA grid: the RMS error against U* falls', async 
 });
 
 test('Step and Reset: one transition explained with its numbers, then a fresh learner', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await page.getByRole('button', { name: 'Step', exact: true }).click();
   const panel = page.getByRole('region', { name: 'Last step of Learner 1' });
@@ -145,7 +135,7 @@ test('Step and Reset: one transition explained with its numbers, then a fresh le
 });
 
 test('the arrow keys drive the agent (passive TD learns from it); SARSA says it cannot be driven', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await page.getByLabel('Learner', { exact: true }).selectOption('td-optimal');
   const board = page.locator('.learner-1 .learn-grid');
@@ -174,7 +164,7 @@ test('the arrow keys drive the agent (passive TD learns from it); SARSA says it 
 });
 
 test('a bad typed value gives a clear message and changes nothing', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await setField(page, 'Seed', 'abc');
   assert.match(await page.getByRole('alert').innerText(), /Seed: `abc` is not a whole number/);
@@ -187,7 +177,7 @@ test('a bad typed value gives a clear message and changes nothing', async () => 
 });
 
 test('ADP shows the learned P̂ beside the true P', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await page.getByLabel('Learner', { exact: true }).selectOption('adp-active');
   await setField(page, 'Episodes per Run', 50);
@@ -206,7 +196,7 @@ test('ADP shows the learned P̂ beside the true P', async () => {
 });
 
 test('side by side on the cliff: SARSA and Q-learning, each with its own grid and curve', async () => {
-  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1440, height: 900 } });
   await page.getByLabel('Layout', { exact: true }).selectOption('cliff-walking');
   await openLearn(page);
   await page.getByLabel('Side by side: a second learner').check();
@@ -235,7 +225,7 @@ test('side by side on the cliff: SARSA and Q-learning, each with its own grid an
 });
 
 test('Episode animates one episode at the chosen speed; Stop halts it; the heat map counts the visits', async () => {
-  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1440, height: 900 } });
   await openLearn(page);
   const section = page.getByRole('region', { name: 'Learning from experience' });
   // Slowly: the episode is still going after a few hundred ms, and Stop halts it.
@@ -268,7 +258,7 @@ test('Episode animates one episode at the chosen speed; Stop halts it; the heat 
 });
 
 test('eligibility traces as a heat map: none without λ, e(s,a) with SARSA(λ)', async () => {
-  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1440, height: 900 } });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1440, height: 900 } });
   await openLearn(page);
   await page.getByLabel('Learner', { exact: true }).selectOption('sarsa');
   await page.getByLabel('Eligibility traces e(s,a) (heat map; set λ)').check();
@@ -288,7 +278,7 @@ test('eligibility traces as a heat map: none without λ, e(s,a) with SARSA(λ)',
 });
 
 test('budget: a 10 000-episode Run on the AIMA grid finishes in under 1 s and the page keeps drawing frames', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await setField(page, 'Episodes per Run', 10000);
   const result = await page.evaluate(async () => {

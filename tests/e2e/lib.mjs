@@ -4,6 +4,8 @@ import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { mkdir } from 'node:fs/promises';
+import test from 'node:test';
 import { chromium } from 'playwright-core';
 
 export const ROOT = resolve(fileURLToPath(new URL('../..', import.meta.url)));
@@ -94,4 +96,23 @@ export async function dragSlider(page, label, value) {
     }
     return { app: Number(grid.dataset.drawnAt) - t0, task };
   }, value);
+}
+
+/**
+ * Starts the static server and the browser before a test file's tests and
+ * stops them after; resolves nothing itself: read `env.server` and
+ * `env.browser` inside the tests.
+ */
+export function useBrowser() {
+  const env = { server: null, browser: null };
+  test.before(async () => {
+    await mkdir(OUT, { recursive: true });
+    env.server = await serve();
+    env.browser = await launch();
+  });
+  test.after(async () => {
+    await env.browser?.close();
+    await env.server?.close();
+  });
+  return env;
 }

@@ -2,9 +2,9 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdir } from 'node:fs/promises';
+
 import { join } from 'node:path';
-import { serve, launch, openApp, allUtilities, ROOT, OUT } from './lib.mjs';
+import { openApp, allUtilities, ROOT, OUT, useBrowser } from './lib.mjs';
 
 const CLI = process.env.RL_LAB_CLI || join(ROOT, 'target', 'release', 'rl-lab');
 
@@ -23,17 +23,7 @@ function assertClose(got, want, tol, what) {
   for (const k of Object.keys(want)) assert.ok(Math.abs(got[k] - want[k]) <= tol, `${what} at ${k}: ${got[k]} vs ${want[k]}`);
 }
 
-let server;
-let browser;
-test.before(async () => {
-  await mkdir(OUT, { recursive: true });
-  server = await serve();
-  browser = await launch();
-});
-test.after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 async function stepMode(page, algorithm = 'value-iteration') {
   await page.getByLabel('Algorithm').selectOption(algorithm);
@@ -41,7 +31,7 @@ async function stepMode(page, algorithm = 'value-iteration') {
 }
 
 test('k sweeps match the core for k = 1, 2, 3 and at convergence; Back restores exactly', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await stepMode(page);
   const step = page.getByRole('button', { name: 'Step', exact: true });
   const seen = [await allUtilities(page)];
@@ -68,7 +58,7 @@ test('k sweeps match the core for k = 1, 2, 3 and at convergence; Back restores 
 });
 
 test('Step state walks the documented order, highlighting the state being updated', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await stepMode(page);
   const order = [];
   for (let i = 0; i < 11; i++) {
@@ -85,7 +75,7 @@ test('Step state walks the documented order, highlighting the state being update
 });
 
 test('the explain panel for the start cell lists four actions whose maximum is its value', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await stepMode(page);
   for (let i = 0; i < 4; i++) await page.getByRole('button', { name: 'Step', exact: true }).click();
   await page.getByRole('gridcell', { name: /^row 3, column 1, start/ }).click();
@@ -105,7 +95,7 @@ test('the explain panel for the start cell lists four actions whose maximum is i
 });
 
 test('keyboard shortcuts: Space, Shift+Space, Backspace, R, Q, F, ? and Escape', async () => {
-  const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 720 } });
   await stepMode(page);
   await page.locator('body').click({ position: { x: 5, y: 5 } });
   await page.keyboard.press('Space');
@@ -138,7 +128,7 @@ test('keyboard shortcuts: Space, Shift+Space, Backspace, R, Q, F, ? and Escape',
 });
 
 test('policy iteration: Evaluate and Improve, changed states highlighted, reaches the optimum', async () => {
-  const { context, page, errors } = await openApp(browser, server.url);
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
   await stepMode(page, 'policy-iteration');
   for (let round = 0; round < 10; round++) {
     await page.getByRole('button', { name: 'Evaluate' }).click();
@@ -164,7 +154,7 @@ test('speed: one step redraws within a frame on 30 × 30; Run holds 60 sweeps/s 
     }
     return '#v1:' + encodeURIComponent(`name: ${n}x${n}\ngamma: 0.99\nliving_reward: -0.01\n${rows.join('\n')}\n`);
   };
-  const { context, page, errors } = await openApp(browser, server.url, { hash: grid(30) });
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { hash: grid(30) });
   await stepMode(page);
   // Two figures: click → the app finished redrawing (canvas and overlay), and
   // click → the next task (which also includes whatever the browser did in between).
@@ -191,7 +181,7 @@ test('speed: one step redraws within a frame on 30 × 30; Run holds 60 sweeps/s 
   const taskMs = times.task[10];
   await context.close();
 
-  const run = await openApp(browser, server.url, { hash: grid(20) });
+  const run = await openApp(env.browser, env.server.url, { hash: grid(20) });
   await stepMode(run.page);
   await run.page.getByLabel('Q-values').check();
   await run.page.getByLabel('Speed (sweeps per second)').fill('60');
