@@ -183,7 +183,8 @@ pub struct Display {
     pub utility: Rc<Vec<f64>>,
     /// Arrows: the greedy ties (value iteration, live) or π (evaluation, PI).
     pub greedy: Rc<Greedy>,
-    /// Q(s, a) per cell for the Q-values view (None for walls and terminals).
+    /// Q(s, a) per cell for the Q-values view (None for walls and terminals;
+    /// empty while the view is off).
     pub q: Rc<Vec<Option<[f64; 4]>>>,
 }
 
@@ -665,9 +666,14 @@ impl AppState {
                 (Rc::new(u), Rc::new(greedy))
             }
         };
-        let q = (0..model.num_states())
-            .map(|s| model.is_open(s).then(|| model.q_all(s, &utility)))
-            .collect();
+        // Q per cell only while the Q-values view shows it.
+        let q = if self.show_q {
+            (0..model.num_states())
+                .map(|s| model.is_open(s).then(|| model.q_all(s, &utility)))
+                .collect()
+        } else {
+            Vec::new()
+        };
         self.display = Display {
             utility,
             greedy,
