@@ -25,7 +25,7 @@ use rl_lab::cartpole::{
     FiniteDifference, FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,
     EVALUATION_SEED_SALT,
 };
-use rl_lab::learn::LabRng;
+use rl_lab::rng::LabRng;
 use std::time::Instant;
 
 fn main() {

@@ -5,12 +5,17 @@
 
 pub mod cartpole;
 pub mod gridworld;
+pub mod lab;
 pub mod learn;
 pub mod mdp;
+pub mod notice;
+pub mod number;
 pub mod palette;
+pub mod plan;
 pub mod report;
 pub mod rng;
 pub mod saved;
+pub mod series;
 pub mod share;
 pub mod solve;
 

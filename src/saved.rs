@@ -36,14 +36,21 @@ struct NamedJson {
     layout: LayoutJson,
 }
 
+/// One of "My layouts".
+#[derive(Debug, Clone, PartialEq)]
+pub struct SavedLayout {
+    pub name: String,
+    pub grid: Gridworld,
+}
+
 /// The saved state, validated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Saved {
     /// The preset the current layout came from ("" if edited or imported).
     pub preset: String,
     pub current: Gridworld,
-    /// "My layouts": name and layout.
-    pub layouts: Vec<(String, Gridworld)>,
+    /// "My layouts".
+    pub layouts: Vec<SavedLayout>,
 }
 
 #[derive(Debug, Error)]
@@ -66,9 +73,9 @@ pub fn encode(saved: &Saved) -> String {
             .layouts
             .iter()
             .take(MAX_LAYOUTS)
-            .map(|(name, g)| NamedJson {
-                name: name.clone(),
-                layout: LayoutJson::from(g),
+            .map(|l| NamedJson {
+                name: l.name.clone(),
+                layout: LayoutJson::from(&l.grid),
             })
             .collect(),
     };
@@ -97,7 +104,7 @@ pub fn decode(text: &str) -> Result<Saved, StorageError> {
             which: format!("`{}`", named.name),
             error,
         })?;
-        layouts.push((named.name, g));
+        layouts.push(SavedLayout { name: named.name, grid: g });
     }
     Ok(Saved {
         preset: json.preset,
@@ -116,8 +123,14 @@ mod tests {
             preset: "aima-4x3".into(),
             current: PRESETS[0].layout(),
             layouts: vec![
-                ("maze".into(), PRESETS[9].layout()),
-                ("bridge".into(), PRESETS[6].layout()),
+                SavedLayout {
+                    name: "maze".into(),
+                    grid: PRESETS[9].layout(),
+                },
+                SavedLayout {
+                    name: "bridge".into(),
+                    grid: PRESETS[6].layout(),
+                },
             ],
         }
     }

@@ -10,7 +10,7 @@ use rl_lab::cartpole::{
     Action, AnyLearner, CartPole, Integrator, Learner, LearnerError, LearnerKind, LinearPolicy, Params, ParamsError,
     RewardMode, State, EVALUATION_SEED_SALT,
 };
-use rl_lab::learn::LabRng;
+use rl_lab::rng::LabRng;
 use rl_lab::rng::uniform;
 use std::process::Command;
 

@@ -6,7 +6,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use rl_lab::cartpole::{AnyLearner, Learner, LearnerKind, Params};
-use rl_lab::learn::LabRng;
+use rl_lab::rng::LabRng;
 use rl_lab::ui::App;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;

@@ -8,7 +8,7 @@
 use rl_lab::gridworld::{presets, Action};
 use rl_lab::learn::{Agent, Update};
 use rl_lab::ui::draw::learning::{moving_average, thinned, MAX_POINTS};
-use rl_lab::ui::learn::settings::{Choice, Settings};
+use rl_lab::ui::learn::settings::{LearnerChoice, Settings};
 use rl_lab::ui::App;
 use std::time::Duration;
 use wasm_bindgen::{JsCast, JsValue};
@@ -92,7 +92,7 @@ async fn wait_until(done: impl Fn() -> bool) {
 }
 
 /// The core's agent with the view's default settings on the AIMA grid.
-fn core_agent(choice: Choice) -> (rl_lab::gridworld::Gridworld, Agent) {
+fn core_agent(choice: LearnerChoice) -> (rl_lab::gridworld::Gridworld, Agent) {
     let g = presets::find("aima-4x3").unwrap().layout();
     let settings = Settings::default().with_learner(choice);
     let agent = Agent::new(&g, settings.config(&g)).unwrap();
@@ -130,7 +130,7 @@ async fn step_shows_the_transition_and_its_update_as_the_core_makes_it() {
     let root = mount_learn().await;
     button(&root, "Step").click();
     yew::scheduler::flush().await;
-    let (g, mut agent) = core_agent(Choice::QLearning);
+    let (g, mut agent) = core_agent(LearnerChoice::QLearning);
     let rec = agent.step();
     let panel = find(&root, ".learn-explain");
     assert_eq!(attr(&panel, "data-state"), rec.transition.state.to_string());
@@ -203,7 +203,7 @@ async fn run_replays_the_core_episode_for_episode() {
     let progress = find(&root, "progress#train-progress");
     wait_until(|| attr(&progress, "data-finished") == "true").await;
     assert_eq!(attr(&progress, "value"), "30");
-    let (g, mut agent) = core_agent(Choice::QLearning);
+    let (g, mut agent) = core_agent(LearnerChoice::QLearning);
     agent.run_episodes(30);
     let panel = find(&root, ".learner-1");
     assert_eq!(attr(&panel, "data-episodes"), "30");
@@ -240,7 +240,7 @@ async fn the_arrow_keys_drive_passive_td_and_sarsa_refuses_with_a_message() {
     press("ArrowUp");
     yew::scheduler::flush().await;
     // The core, driven the same way, gives the same step.
-    let (_, mut agent) = core_agent(Choice::TdOptimal);
+    let (_, mut agent) = core_agent(LearnerChoice::TdOptimal);
     let rec = agent.step_with(Action::Up).unwrap();
     let panel = find(&root, ".learn-explain");
     assert_eq!(attr(&panel, "data-by-hand"), "true");

@@ -28,6 +28,7 @@
 pub mod boxes;
 pub mod finite_difference;
 pub mod imitation;
+pub mod lab;
 pub mod physics;
 pub mod reinforce;
 pub mod trig;

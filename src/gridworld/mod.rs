@@ -26,6 +26,7 @@
 //! Both compile to the general form of [`crate::mdp`]:
 //! r(s, a, s') = R(s) in the state convention and r(s') in the transition one.
 
+pub mod coords;
 pub mod edit;
 pub mod layout;
 pub mod presets;

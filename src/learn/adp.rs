@@ -28,7 +28,7 @@
 
 use super::agent::Update;
 use super::env::Transition;
-use super::rng::below_u64;
+use crate::rng::below_u64;
 use super::schedule::ExplorationFunction;
 use super::FixedPolicy;
 use crate::gridworld::Action;

@@ -20,7 +20,7 @@
 use super::adp::AdpLearner;
 use super::control::{ControlKind, ControlLearner};
 use super::env::{GridEnv, Transition};
-use super::rng::{below, unit, LabRng};
+use crate::rng::{below, unit, LabRng};
 use super::schedule::{EpsilonSchedule, Exploration, ExplorationFunction};
 use super::td::TdLearner;
 use super::{validate, Config, FixedPolicy, LearnError, Method, Start};
@@ -83,7 +83,7 @@ pub struct StepRecord {
 
 /// The learner inside an agent.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Learner {
+pub enum GridLearner {
     Td(TdLearner),
     Control(ControlLearner),
     Adp(AdpLearner),
@@ -103,7 +103,7 @@ enum Behaviour {
 pub struct Agent {
     env: GridEnv,
     config: Config,
-    learner: Learner,
+    learner: GridLearner,
     behaviour: Behaviour,
     chooses_ahead: bool,
     rng: LabRng,
@@ -182,19 +182,19 @@ impl Agent {
         };
         let (learner, behaviour) = match &config.method {
             Method::Td { policy } => (
-                Learner::Td(TdLearner::new(n, g, rate, traces, initial)),
+                GridLearner::Td(TdLearner::new(n, g, rate, traces, initial)),
                 fixed_behaviour(&env, policy)?,
             ),
             Method::QLearning => (
-                Learner::Control(ControlLearner::new(ControlKind::QLearning, n, g, rate, traces, initial)),
+                GridLearner::Control(ControlLearner::new(ControlKind::QLearning, n, g, rate, traces, initial)),
                 acting,
             ),
             Method::Sarsa => (
-                Learner::Control(ControlLearner::new(ControlKind::Sarsa, n, g, rate, traces, initial)),
+                GridLearner::Control(ControlLearner::new(ControlKind::Sarsa, n, g, rate, traces, initial)),
                 acting,
             ),
             Method::DynaQ { planning_steps } => (
-                Learner::Control(ControlLearner::dyna(n, g, rate, initial, *planning_steps)),
+                GridLearner::Control(ControlLearner::dyna(n, g, rate, initial, *planning_steps)),
                 acting,
             ),
             Method::Adp { policy } => {
@@ -206,10 +206,10 @@ impl Agent {
                     Some(p) => fixed_behaviour(&env, p)?,
                     None => acting,
                 };
-                (Learner::Adp(AdpLearner::new(n, g, explore, policy.clone())), behaviour)
+                (GridLearner::Adp(AdpLearner::new(n, g, explore, policy.clone())), behaviour)
             }
         };
-        let chooses_ahead = matches!(&learner, Learner::Control(c) if c.chooses_ahead());
+        let chooses_ahead = matches!(&learner, GridLearner::Control(c) if c.chooses_ahead());
         Ok(Agent {
             rng: LabRng::new(config.seed),
             env,
@@ -238,7 +238,7 @@ impl Agent {
     pub fn config(&self) -> &Config {
         &self.config
     }
-    pub fn learner(&self) -> &Learner {
+    pub fn learner(&self) -> &GridLearner {
         &self.learner
     }
     /// Completed episodes.
@@ -282,9 +282,9 @@ impl Agent {
     #[inline(always)]
     fn greedy_action(&self, s: usize) -> usize {
         match &self.learner {
-            Learner::Control(c) => c.greedy(s),
-            Learner::Adp(l) => l.act(s),
-            Learner::Td(_) => 0,
+            GridLearner::Control(c) => c.greedy(s),
+            GridLearner::Adp(l) => l.act(s),
+            GridLearner::Td(_) => 0,
         }
     }
 
@@ -301,15 +301,15 @@ impl Agent {
                 }
             }
             Behaviour::Optimistic(f) => match &self.learner {
-                Learner::Control(c) => {
+                GridLearner::Control(c) => {
                     let a = c.optimistic(s, f);
                     (a, c.visits()[s][a] < f.n_e)
                 }
-                Learner::Adp(l) => {
+                GridLearner::Adp(l) => {
                     let a = l.act(s);
                     (a, l.is_exploring(s, a))
                 }
-                Learner::Td(_) => (0, false),
+                GridLearner::Td(_) => (0, false),
             },
         }
     }
@@ -340,15 +340,15 @@ impl Agent {
         };
         self.returns.push(self.episode_return);
         self.last_residual = match &mut self.learner {
-            Learner::Td(l) => {
+            GridLearner::Td(l) => {
                 l.end_episode();
                 l.take_residual()
             }
-            Learner::Control(c) => {
+            GridLearner::Control(c) => {
                 c.end_episode();
                 c.take_residual()
             }
-            Learner::Adp(l) => l.solve().residual,
+            GridLearner::Adp(l) => l.solve().residual,
         };
         self.episodes += 1;
         self.in_episode = false;
@@ -359,13 +359,13 @@ impl Agent {
     #[inline(always)]
     fn learn(&mut self, tr: &Transition, next_action: Option<usize>) -> (Update, usize) {
         match &mut self.learner {
-            Learner::Td(l) => (l.observe(tr), 0),
-            Learner::Control(c) => {
+            GridLearner::Td(l) => (l.observe(tr), 0),
+            GridLearner::Control(c) => {
                 let update = c.observe(tr, next_action);
                 let planned = c.plan(&mut self.rng);
                 (update, planned)
             }
-            Learner::Adp(l) => (l.observe(tr), 0),
+            GridLearner::Adp(l) => (l.observe(tr), 0),
         }
     }
 
@@ -467,9 +467,9 @@ impl Agent {
         let (update, planning_updates) = self.learn(tr, None);
         if tr.done {
             match &mut self.learner {
-                Learner::Td(l) => l.end_episode(),
-                Learner::Control(c) => c.end_episode(),
-                Learner::Adp(l) => {
+                GridLearner::Td(l) => l.end_episode(),
+                GridLearner::Control(c) => c.end_episode(),
+                GridLearner::Adp(l) => {
                     l.solve();
                 }
             }
@@ -520,7 +520,7 @@ impl Agent {
     /// anyway). `None` for the other learners.
     pub fn solve_model(&mut self) -> Option<super::SolveSummary> {
         match &mut self.learner {
-            Learner::Adp(l) => Some(l.solve()),
+            GridLearner::Adp(l) => Some(l.solve()),
             _ => None,
         }
     }
@@ -530,9 +530,9 @@ impl Agent {
     /// under the exploration function).
     pub fn utility(&self) -> Vec<f64> {
         match &self.learner {
-            Learner::Td(l) => l.utility().to_vec(),
-            Learner::Adp(l) => l.utility().to_vec(),
-            Learner::Control(c) => (0..self.env.num_states())
+            GridLearner::Td(l) => l.utility().to_vec(),
+            GridLearner::Adp(l) => l.utility().to_vec(),
+            GridLearner::Control(c) => (0..self.env.num_states())
                 .map(|s| {
                     if self.env.is_open(s) {
                         let q = &c.q()[s];
@@ -551,15 +551,15 @@ impl Agent {
     /// (the notes: "transition model is needed to extract a policy").
     pub fn q_values(&self) -> Vec<Option<[f64; 4]>> {
         let u = match &self.learner {
-            Learner::Td(l) => Some(l.utility()),
+            GridLearner::Td(l) => Some(l.utility()),
             _ => None,
         };
         (0..self.env.num_states())
             .map(|s| {
                 self.env.is_open(s).then(|| match &self.learner {
-                    Learner::Control(c) => c.q()[s],
-                    Learner::Adp(l) => l.q_all(s),
-                    Learner::Td(_) => self.env.model().q_all(s, u.unwrap_or(&[])),
+                    GridLearner::Control(c) => c.q()[s],
+                    GridLearner::Adp(l) => l.q_all(s),
+                    GridLearner::Td(_) => self.env.model().q_all(s, u.unwrap_or(&[])),
                 })
             })
             .collect()
@@ -568,9 +568,9 @@ impl Agent {
     /// N(s, a) of real steps, per state.
     pub fn visits(&self) -> Vec<[u64; 4]> {
         match &self.learner {
-            Learner::Td(l) => l.action_visits().to_vec(),
-            Learner::Control(c) => c.visits().to_vec(),
-            Learner::Adp(l) => l.model().counts().to_vec(),
+            GridLearner::Td(l) => l.action_visits().to_vec(),
+            GridLearner::Control(c) => c.visits().to_vec(),
+            GridLearner::Adp(l) => l.model().counts().to_vec(),
         }
     }
 
@@ -582,7 +582,7 @@ impl Agent {
     /// e(s, a) per state, if the learner keeps action traces.
     pub fn action_traces(&self) -> Option<Vec<[f64; 4]>> {
         match &self.learner {
-            Learner::Control(c) => c
+            GridLearner::Control(c) => c
                 .traces()
                 .map(|e| e.chunks_exact(4).map(|x| [x[0], x[1], x[2], x[3]]).collect()),
             _ => None,
@@ -592,9 +592,9 @@ impl Agent {
     /// e(s) per state (TD), or Σ_a e(s, a) (SARSA, Q(λ)), if traces are on.
     pub fn state_traces(&self) -> Option<Vec<f64>> {
         match &self.learner {
-            Learner::Td(l) => l.traces().map(|e| e.to_vec()),
-            Learner::Control(c) => c.traces().map(|e| e.chunks_exact(4).map(|x| x.iter().sum()).collect()),
-            Learner::Adp(_) => None,
+            GridLearner::Td(l) => l.traces().map(|e| e.to_vec()),
+            GridLearner::Control(c) => c.traces().map(|e| e.chunks_exact(4).map(|x| x.iter().sum()).collect()),
+            GridLearner::Adp(_) => None,
         }
     }
 
@@ -623,9 +623,9 @@ impl Agent {
             return None;
         }
         match &self.learner {
-            Learner::Adp(l) => Some(l.p_hat(s, a)),
-            Learner::Control(c) => c.model().map(|m| m.p_hat(s, a)),
-            Learner::Td(_) => None,
+            GridLearner::Adp(l) => Some(l.p_hat(s, a)),
+            GridLearner::Control(c) => c.model().map(|m| m.p_hat(s, a)),
+            GridLearner::Td(_) => None,
         }
     }
 
@@ -640,7 +640,7 @@ impl Agent {
         let ties = self.greedy_ties();
         let at = |r: usize, c: usize| r * cols + c;
         let converged = match &self.learner {
-            Learner::Adp(l) => l.last_solve().is_some_and(|s| s.convergence == Convergence::Converged),
+            GridLearner::Adp(l) => l.last_solve().is_some_and(|s| s.convergence == Convergence::Converged),
             _ => self.episodes > 0 && self.last_residual < solve::DEFAULT_TOLERANCE,
         };
         GridReport {

@@ -23,7 +23,7 @@
 use super::adp::CountModel;
 use super::agent::Update;
 use super::env::Transition;
-use super::rng::below;
+use crate::rng::below;
 use super::schedule::{ExplorationFunction, LearningRate};
 use super::traces::{TraceTable, Traces};
 use rand::RngCore;

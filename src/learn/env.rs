@@ -273,7 +273,7 @@ impl GridEnv {
 mod tests {
     use super::*;
     use crate::gridworld::presets;
-    use crate::learn::LabRng;
+    use crate::rng::LabRng;
 
     #[test]
     fn sampled_frequencies_match_p() {

@@ -222,6 +222,29 @@ impl<P: Clone> Lecture<P> {
         }
     }
 
+    /// Which values the explained update of `state` uses, in words: "before
+    /// the first sweep: every U is 0", "its update in sweep k, from the
+    /// values of sweep k − 1" (mid-sweep, a state already backed up in this
+    /// sweep counts as sweep k + 1), or "against the current values (sweep
+    /// k)" for policy iteration and prioritized sweeping.
+    pub fn context(&self, model: &impl Model, state: usize) -> String {
+        if self.sweeps() == 0 && !self.mid_sweep() {
+            return "before the first sweep: every U is 0".to_string();
+        }
+        if matches!(self.algorithm, Algorithm::PolicyIteration | Algorithm::PrioritizedSweeping) {
+            return format!("against the current values (sweep {})", self.sweeps());
+        }
+        let k = if self.mid_sweep() && state < self.next_state(model).unwrap_or(0) {
+            self.sweeps() + 1
+        } else {
+            self.sweeps()
+        };
+        format!(
+            "its update in sweep {k}, from the values of sweep {}",
+            k.saturating_sub(1)
+        )
+    }
+
     /// The next state `step_state` backs up.
     pub fn next_state(&self, model: &impl Model) -> Option<usize> {
         match self.algorithm {

@@ -22,7 +22,7 @@ use clap::{Subcommand, ValueEnum};
 use rl_lab::cartpole::{
     physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
-use rl_lab::learn::LabRng;
+use rl_lab::rng::LabRng;
 use serde::Serialize;
 
 /// Most actions `simulate` takes, and most training episodes `train` runs.

@@ -3,7 +3,7 @@
 //! that is not a number, or out of range, is reported through `on_invalid`
 //! and changes nothing.
 
-use super::settings::{Choice, ExploreKind, RateKind, Settings, TraceChoice};
+use super::settings::{LearnerChoice, ExploreKind, RateKind, Settings, TraceChoice};
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
 
@@ -154,7 +154,7 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
     let s = &props.settings;
     let ch = &props.on_change;
     let inv = props.on_invalid.clone();
-    let on_learner = select_cb(s, ch, Choice::parse, |s, c| *s = s.with_learner(c));
+    let on_learner = select_cb(s, ch, LearnerChoice::parse, |s, c| *s = s.with_learner(c));
     let on_rate = select_cb(s, ch, RateKind::parse, |s, r| s.rate = r);
     let on_explore = select_cb(
         s,
@@ -182,7 +182,7 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
             <div class="param">
                 <label for="learner">{"Learner"}</label>
                 <select id="learner" onchange={on_learner}>
-                    { for Choice::ALL.iter().map(|&x| html! {
+                    { for LearnerChoice::ALL.iter().map(|&x| html! {
                         <option value={x.id()} selected={x == c}>{x.label()}</option>
                     }) }
                 </select>
@@ -241,7 +241,7 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
                         on_value={set_cb(s, ch, |s, v| s.lambda = v)} on_invalid={inv.clone()} />
                 }
             }
-            if c == Choice::DynaQ {
+            if c == LearnerChoice::DynaQ {
                 <LabSlider id="planning" label="Planning updates per step" min={0.0} max={100.0} step={1.0}
                     value={s.planning as f64} on_value={set_cb(s, ch, |s, v: f64| s.planning = v.round().max(0.0) as usize)}
                     on_invalid={inv.clone()} />

@@ -1,213 +1,23 @@
-//! "Explain this step": the last transition (s, a, r, s′) and its update
-//! written out with its numbers, e.g.
-//!
-//! ```text
-//! Q(1,1),up ← −0.120 + 0.500·(−0.040 + 1·0.660 − (−0.120)) = 0.250
-//! ```
-//!
-//! and, for the model-based learners, P̂(s′|s, a) beside the true P.
+//! The Learn view's explain panels: one learner's last step and its update
+//! written out (the texts come from [`crate::learn::explain`]), and the
+//! learned model P̂(s′|s, a) beside the true P for the model-based learners.
 
-use super::session::Session;
-use super::settings::Choice;
 use crate::gridworld::{Action, Gridworld};
+use crate::learn::explain::{at, explain, num, Truth};
+use crate::learn::settings::LearnerChoice;
 use crate::learn::{StepRecord, Update};
 use crate::report::fmt_value;
-use crate::ui::format::CoordStyle;
 use yew::prelude::*;
-
-/// Decimals of the explain texts.
-pub const DECIMALS: usize = 3;
-
-/// A number with a real minus sign.
-pub fn num(v: f64) -> String {
-    fmt_value(v, DECIMALS).replace('-', "−")
-}
-
-/// A parameter without trailing zeros: 1, 0.9, 0.333.
-pub fn short(v: f64) -> String {
-    let s = fmt_value(v, 3);
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    s.replace('-', "−")
-}
-
-/// A number as a term of a sum: negatives in parentheses.
-fn term(v: f64) -> String {
-    let s = num(v);
-    if s.starts_with('−') {
-        format!("({s})")
-    } else {
-        s
-    }
-}
-
-/// The cell's name in AIMA's (x, y) coordinates.
-pub fn at(g: &Gridworld, s: usize) -> String {
-    let (r, c) = g.position(s);
-    CoordStyle::AimaXy.format(g, r, c)
-}
-
-/// The texts of one step's explanation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Explained {
-    /// "Episode 3, step 5: s = (1,1), a = up (greedy), r = −0.04, s′ = (1,2)".
-    pub transition: String,
-    /// The rule in symbols.
-    pub rule: String,
-    /// The rule with the numbers.
-    pub numbers: String,
-    /// What else happened (traces, planning, the end of the episode).
-    pub notes: Vec<String>,
-}
-
-/// Explains `rec` made by a learner of kind `choice` on `g` (γ `discount`).
-pub fn explain(g: &Gridworld, choice: Choice, rec: &StepRecord, by_hand: bool, traces: bool) -> Explained {
-    let tr = &rec.transition;
-    let gamma = g.params().discount;
-    let (s, s2) = (at(g, tr.state), at(g, tr.next));
-    let a = tr.action.name();
-    let how = if by_hand {
-        "by hand".to_string()
-    } else if choice.passive() {
-        if choice.random_policy() {
-            "π: random".to_string()
-        } else {
-            "π(s)".to_string()
-        }
-    } else if rec.epsilon > 0.0 {
-        if rec.explored {
-            format!("explored, ε = {}", fmt_value(rec.epsilon, 2))
-        } else {
-            format!("greedy, ε = {}", fmt_value(rec.epsilon, 2))
-        }
-    } else if rec.explored {
-        "optimistic: N(s,a) < Nₑ".to_string()
-    } else {
-        "greedy".to_string()
-    };
-    let mut transition = format!(
-        "Episode {}, step {}: s = {s}, a = {a} ({how}), r = {}, s′ = {s2}",
-        rec.episode + 1,
-        rec.t + 1,
-        num(tr.reward)
-    );
-    if tr.done {
-        transition.push_str(&format!(" — a terminal, U{s2} = {}", num(tr.terminal_reward)));
-    }
-    let mut notes = Vec::new();
-    let (rule, numbers) = match rec.update {
-        Update::Value {
-            target,
-            old,
-            new,
-            alpha,
-            count,
-        } => {
-            let (entry, entry_name, next_sym) = if choice.learns_q() {
-                let next_sym = match choice {
-                    Choice::Sarsa => "Q(s′,a′)",
-                    _ => "maxₐ′ Q(s′,a′)",
-                };
-                (format!("Q{s},{a}"), "Q(s,a)", next_sym)
-            } else {
-                (format!("U{s}"), "U(s)", "U(s′)")
-            };
-            let next_sym = if tr.done { "U(t)" } else { next_sym };
-            let next_value = if tr.done {
-                tr.terminal_reward
-            } else if gamma != 0.0 {
-                (target - tr.reward) / gamma
-            } else {
-                0.0
-            };
-            notes.push(format!(
-                "target r + γ·{next_sym} = {}; α = {} at N = {count}",
-                num(target),
-                short(alpha)
-            ));
-            if traces {
-                let delta = target - old;
-                let rule = format!(
-                    "δ = r + γ·{next_sym} − {entry_name}; every entry x moves by α·δ·e(x), e the eligibility trace"
-                );
-                let numbers = format!(
-                    "δ = {} + {}·{} − {} = {}; {entry}: {} → {}",
-                    num(tr.reward),
-                    short(gamma),
-                    term(next_value),
-                    term(old),
-                    num(delta),
-                    num(old),
-                    num(new)
-                );
-                (rule, numbers)
-            } else {
-                let rule = format!("{entry_name} ← {entry_name} + α·(r + γ·{next_sym} − {entry_name})");
-                let numbers = format!(
-                    "{entry} ← {} + {}·({} + {}·{} − {}) = {}",
-                    num(old),
-                    short(alpha),
-                    num(tr.reward),
-                    short(gamma),
-                    term(next_value),
-                    term(old),
-                    num(new)
-                );
-                (rule, numbers)
-            }
-        }
-        Update::Model {
-            count,
-            count_next,
-            p_hat,
-        } => (
-            "N(s,a) and N(s,a,s′) count the transition; P̂(s′|s,a) = N(s,a,s′)/N(s,a); U is solved from P̂ and r̂ after each episode"
-                .to_string(),
-            format!(
-                "N({s},{a}) = {count}, N({s},{a},{s2}) = {count_next}, P̂({s2}|{s},{a}) = {count_next}/{count} = {}",
-                fmt_value(p_hat, 3)
-            ),
-        ),
-    };
-    if rec.planning_updates > 0 {
-        notes.push(format!(
-            "then {} planning updates from the learned model",
-            rec.planning_updates
-        ));
-    }
-    if let Some(end) = rec.end {
-        notes.push(format!(
-            "episode {} ended after {} steps ({}), return G = {}",
-            end.episode + 1,
-            end.steps,
-            if end.terminal {
-                "reached a terminal"
-            } else {
-                "hit the step cap"
-            },
-            num(end.return_)
-        ));
-    }
-    Explained {
-        transition,
-        rule,
-        numbers,
-        notes,
-    }
-}
 
 #[derive(Properties, PartialEq)]
 pub struct ExplainStepProps {
     pub grid: std::rc::Rc<Gridworld>,
     pub title: AttrValue,
-    pub choice: Choice,
+    pub choice: LearnerChoice,
     pub record: Option<(StepRecord, bool)>,
     pub traces: bool,
     /// The true value of the entry updated (U*(s), Q*(s,a) or U^π(s)), with its name.
-    pub truth: Option<(AttrValue, f64)>,
+    pub truth: Option<Truth>,
 }
 
 /// The explain panel of one learner's last step.
@@ -244,8 +54,8 @@ pub fn ExplainStep(props: &ExplainStepProps) -> Html {
             <p class="rule">{e.rule}</p>
             <p class="equation update-numbers">{e.numbers}</p>
             { for e.notes.iter().map(|n| html! { <p class="note">{n.clone()}</p> }) }
-            if let Some((name, v)) = &props.truth {
-                <p class="truth">{format!("true {name} = {}", num(*v))}</p>
+            if let Some(t) = &props.truth {
+                <p class="truth">{format!("true {} = {}", t.name, num(t.value))}</p>
             }
         </section>
     }
@@ -314,16 +124,3 @@ pub fn ModelTable(props: &ModelTableProps) -> Html {
     }
 }
 
-/// The true value of the entry `rec` updated, with its name.
-pub fn truth(session: &Session, rec: &StepRecord) -> Option<(AttrValue, f64)> {
-    let r = session.reference.as_ref()?;
-    let g_env = session.agent.env();
-    let s = rec.transition.state;
-    if session.settings.learner.learns_q() && r.name == "U*" {
-        let q = g_env.model().q_all(s, &r.utility)[rec.transition.action.index()];
-        Some((format!("Q*(s,{})", rec.transition.action.name()).into(), q))
-    } else {
-        let name = if r.name == "U*" { "U*(s)" } else { "U^π(s)" };
-        Some((name.into(), r.utility[s]))
-    }
-}

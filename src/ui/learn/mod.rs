@@ -29,7 +29,7 @@ use charts::{LearnCharts, LearnerSeries};
 use controls::{LabSlider, LearnerSettings, WholeField};
 use explain::{ExplainStep, ModelTable};
 use session::Session;
-use settings::{Choice, Settings};
+use settings::{LearnerChoice, Settings};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
@@ -79,8 +79,8 @@ pub struct Lab {
     true_policy: Rc<Greedy>,
     pub settings: Settings,
     /// The learner of the side-by-side panel.
-    pub second: Option<Choice>,
-    built: Option<(Rc<Gridworld>, Settings, Option<Choice>)>,
+    pub second: Option<LearnerChoice>,
+    built: Option<(Rc<Gridworld>, Settings, Option<LearnerChoice>)>,
     pub sessions: Vec<Session>,
     /// Why the learners could not be set up.
     pub error: Option<String>,
@@ -476,7 +476,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     };
     let on_second = ctl.cb(|lab: &mut Lab, e: Event| {
         let select: HtmlSelectElement = e.target_unchecked_into();
-        if let Some(c) = Choice::parse(&select.value()) {
+        if let Some(c) = LearnerChoice::parse(&select.value()) {
             lab.second = Some(c);
             lab.reset();
         }
@@ -628,17 +628,17 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     let on_compare = ctl.cb(|lab: &mut Lab, e: Event| {
         let input: HtmlInputElement = e.target_unchecked_into();
         lab.second = input.checked().then(|| {
-            if lab.settings.learner == Choice::Sarsa {
-                Choice::QLearning
+            if lab.settings.learner == LearnerChoice::Sarsa {
+                LearnerChoice::QLearning
             } else {
-                Choice::Sarsa
+                LearnerChoice::Sarsa
             }
         });
         lab.reset();
     });
     // SARSA and Q(λ) choose their next action themselves.
-    let chooses_ahead = l.settings.learner == Choice::Sarsa
-        || (l.settings.learner == Choice::QLearning && l.settings.traces != settings::TraceChoice::Off);
+    let chooses_ahead = l.settings.learner == LearnerChoice::Sarsa
+        || (l.settings.learner == LearnerChoice::QLearning && l.settings.traces != settings::TraceChoice::Off);
     let by_hand_ok = !chooses_ahead;
     html! {
         <section class="learn" aria-label="Learning from experience" data-running={(!idle).to_string()}>
@@ -699,7 +699,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                             <div class="param">
                                 <label for="second-learner">{"Second learner"}</label>
                                 <select id="second-learner" onchange={on_second}>
-                                    { for Choice::ALL.iter().map(|&x| html! {
+                                    { for LearnerChoice::ALL.iter().map(|&x| html! {
                                         <option value={x.id()} selected={x == second}>{x.label()}</option>
                                     }) }
                                 </select>

@@ -9,7 +9,7 @@ use crate::learn::{
 
 /// The learners offered.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Choice {
+pub enum LearnerChoice {
     TdOptimal,
     TdRandom,
     QLearning,
@@ -20,52 +20,52 @@ pub enum Choice {
     AdpRandom,
 }
 
-impl Choice {
-    pub const ALL: [Choice; 8] = [
-        Choice::TdOptimal,
-        Choice::TdRandom,
-        Choice::QLearning,
-        Choice::Sarsa,
-        Choice::DynaQ,
-        Choice::AdpActive,
-        Choice::AdpOptimal,
-        Choice::AdpRandom,
+impl LearnerChoice {
+    pub const ALL: [LearnerChoice; 8] = [
+        LearnerChoice::TdOptimal,
+        LearnerChoice::TdRandom,
+        LearnerChoice::QLearning,
+        LearnerChoice::Sarsa,
+        LearnerChoice::DynaQ,
+        LearnerChoice::AdpActive,
+        LearnerChoice::AdpOptimal,
+        LearnerChoice::AdpRandom,
     ];
     pub fn id(self) -> &'static str {
         match self {
-            Choice::TdOptimal => "td-optimal",
-            Choice::TdRandom => "td-random",
-            Choice::QLearning => "q-learning",
-            Choice::Sarsa => "sarsa",
-            Choice::DynaQ => "dyna-q",
-            Choice::AdpActive => "adp-active",
-            Choice::AdpOptimal => "adp-optimal",
-            Choice::AdpRandom => "adp-random",
+            LearnerChoice::TdOptimal => "td-optimal",
+            LearnerChoice::TdRandom => "td-random",
+            LearnerChoice::QLearning => "q-learning",
+            LearnerChoice::Sarsa => "sarsa",
+            LearnerChoice::DynaQ => "dyna-q",
+            LearnerChoice::AdpActive => "adp-active",
+            LearnerChoice::AdpOptimal => "adp-optimal",
+            LearnerChoice::AdpRandom => "adp-random",
         }
     }
     pub fn label(self) -> &'static str {
         match self {
-            Choice::TdOptimal => "Passive TD: the optimal policy",
-            Choice::TdRandom => "Passive TD: the random policy",
-            Choice::QLearning => "Q-learning",
-            Choice::Sarsa => "SARSA",
-            Choice::DynaQ => "Dyna-Q",
-            Choice::AdpActive => "ADP, active (exploration function)",
-            Choice::AdpOptimal => "ADP, passive: the optimal policy",
-            Choice::AdpRandom => "ADP, passive: the random policy",
+            LearnerChoice::TdOptimal => "Passive TD: the optimal policy",
+            LearnerChoice::TdRandom => "Passive TD: the random policy",
+            LearnerChoice::QLearning => "Q-learning",
+            LearnerChoice::Sarsa => "SARSA",
+            LearnerChoice::DynaQ => "Dyna-Q",
+            LearnerChoice::AdpActive => "ADP, active (exploration function)",
+            LearnerChoice::AdpOptimal => "ADP, passive: the optimal policy",
+            LearnerChoice::AdpRandom => "ADP, passive: the random policy",
         }
     }
     /// A short name for headings and legends.
     pub fn short(self) -> &'static str {
         match self {
-            Choice::TdOptimal => "TD (optimal π)",
-            Choice::TdRandom => "TD (random π)",
-            Choice::QLearning => "Q-learning",
-            Choice::Sarsa => "SARSA",
-            Choice::DynaQ => "Dyna-Q",
-            Choice::AdpActive => "ADP (active)",
-            Choice::AdpOptimal => "ADP (optimal π)",
-            Choice::AdpRandom => "ADP (random π)",
+            LearnerChoice::TdOptimal => "TD (optimal π)",
+            LearnerChoice::TdRandom => "TD (random π)",
+            LearnerChoice::QLearning => "Q-learning",
+            LearnerChoice::Sarsa => "SARSA",
+            LearnerChoice::DynaQ => "Dyna-Q",
+            LearnerChoice::AdpActive => "ADP (active)",
+            LearnerChoice::AdpOptimal => "ADP (optimal π)",
+            LearnerChoice::AdpRandom => "ADP (random π)",
         }
     }
     pub fn parse(id: &str) -> Option<Self> {
@@ -73,29 +73,29 @@ impl Choice {
     }
     /// Learns Q (else U, with Q from a look-ahead).
     pub fn learns_q(self) -> bool {
-        matches!(self, Choice::QLearning | Choice::Sarsa | Choice::DynaQ)
+        matches!(self, LearnerChoice::QLearning | LearnerChoice::Sarsa | LearnerChoice::DynaQ)
     }
     /// Follows a fixed policy.
     pub fn passive(self) -> bool {
         matches!(
             self,
-            Choice::TdOptimal | Choice::TdRandom | Choice::AdpOptimal | Choice::AdpRandom
+            LearnerChoice::TdOptimal | LearnerChoice::TdRandom | LearnerChoice::AdpOptimal | LearnerChoice::AdpRandom
         )
     }
     /// Uses α.
     pub fn uses_alpha(self) -> bool {
-        !matches!(self, Choice::AdpActive | Choice::AdpOptimal | Choice::AdpRandom)
+        !matches!(self, LearnerChoice::AdpActive | LearnerChoice::AdpOptimal | LearnerChoice::AdpRandom)
     }
     /// Eligibility traces are supported.
     pub fn supports_traces(self) -> bool {
         matches!(
             self,
-            Choice::TdOptimal | Choice::TdRandom | Choice::QLearning | Choice::Sarsa
+            LearnerChoice::TdOptimal | LearnerChoice::TdRandom | LearnerChoice::QLearning | LearnerChoice::Sarsa
         )
     }
     /// Follows the uniform random policy (its true values are U^π, not U*).
     pub fn random_policy(self) -> bool {
-        matches!(self, Choice::TdRandom | Choice::AdpRandom)
+        matches!(self, LearnerChoice::TdRandom | LearnerChoice::AdpRandom)
     }
 }
 
@@ -164,7 +164,7 @@ impl TraceChoice {
 /// Everything that defines a learner's run (a change starts it over).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
-    pub learner: Choice,
+    pub learner: LearnerChoice,
     pub rate: RateKind,
     pub alpha: f64,
     pub c: f64,
@@ -187,7 +187,7 @@ impl Default for Settings {
     fn default() -> Self {
         let f = schedule::DEFAULT_EXPLORATION_FUNCTION;
         Settings {
-            learner: Choice::QLearning,
+            learner: LearnerChoice::QLearning,
             rate: RateKind::Constant,
             alpha: schedule::DEFAULT_ALPHA,
             c: 60.0,
@@ -211,10 +211,10 @@ impl Default for Settings {
 impl Settings {
     /// The same settings for another learner (the side-by-side panel); ADP
     /// acts by its exploration function as AIMA's does.
-    pub fn with_learner(&self, learner: Choice) -> Settings {
+    pub fn with_learner(&self, learner: LearnerChoice) -> Settings {
         Settings {
             learner,
-            explore: if learner == Choice::AdpActive {
+            explore: if learner == LearnerChoice::AdpActive {
                 ExploreKind::Function
             } else {
                 self.explore
@@ -248,22 +248,22 @@ impl Settings {
     /// The core config on this grid (validated by [`crate::learn::Agent::new`]).
     pub fn config(&self, grid: &Gridworld) -> Config {
         let method = match self.learner {
-            Choice::TdOptimal => Method::Td {
+            LearnerChoice::TdOptimal => Method::Td {
                 policy: optimal_policy(grid),
             },
-            Choice::TdRandom => Method::Td {
+            LearnerChoice::TdRandom => Method::Td {
                 policy: FixedPolicy::UniformRandom,
             },
-            Choice::QLearning => Method::QLearning,
-            Choice::Sarsa => Method::Sarsa,
-            Choice::DynaQ => Method::DynaQ {
+            LearnerChoice::QLearning => Method::QLearning,
+            LearnerChoice::Sarsa => Method::Sarsa,
+            LearnerChoice::DynaQ => Method::DynaQ {
                 planning_steps: self.planning,
             },
-            Choice::AdpActive => Method::Adp { policy: None },
-            Choice::AdpOptimal => Method::Adp {
+            LearnerChoice::AdpActive => Method::Adp { policy: None },
+            LearnerChoice::AdpOptimal => Method::Adp {
                 policy: Some(optimal_policy(grid)),
             },
-            Choice::AdpRandom => Method::Adp {
+            LearnerChoice::AdpRandom => Method::Adp {
                 policy: Some(FixedPolicy::UniformRandom),
             },
         };
@@ -310,7 +310,7 @@ impl Settings {
                 ExploreKind::Function => format!("f(u, n): R⁺ = {}, Nₑ = {}", self.r_plus, self.n_e),
             });
         }
-        if self.learner == Choice::DynaQ {
+        if self.learner == LearnerChoice::DynaQ {
             parts.push(format!("{} planning updates per step", self.planning));
         }
         if self.learner.supports_traces() && self.traces != TraceChoice::Off {

@@ -1,16 +1,26 @@
-//! The cart-pole view's state and every change to it: the simulation being
-//! animated (played by the student or by a learner's greedy policy), the
-//! physics parameters, the student's recorded play, and up to two training
-//! runs that advance in chunks between animation frames.
+//! The Cart-pole view's state ([`CartpoleLab`]) and every change to it: the
+//! simulation being animated (played by the student or by a learner's greedy
+//! policy), the physics parameters, the student's recorded play, and up to
+//! two [`TrainingRun`]s that advance in chunks between animation frames.
 //!
-//! No web API is used here: the component passes the clock (`now_ms`) in, so
-//! [`Model::apply`] and [`Model::frame`] are plain state transitions.
+//! **The training protocol** ([`TrainingRun`], also used by
+//! `examples/cartpole_learning.rs` and the tests): train [`CHUNK`] episodes,
+//! then run the greedy policy on the same [`EVAL_EPISODES`] random starts
+//! (`LabRng::new(seed ^ EVALUATION_SEED_SALT)`); the run is solved when every
+//! evaluation episode reaches the step limit, and out of episodes at its
+//! limit. Behaviour cloning of the student's play is one fit, the same
+//! evaluation, and the search for where the clone fails: the first failing
+//! evaluation episode and how far its last state lies from anything recorded.
+//!
+//! No clock is read here: the time comes in with each message and frame, so
+//! [`CartpoleLab::apply`] and [`CartpoleLab::frame`] are plain state transitions.
 
 use crate::cartpole::imitation::{self, ClonedPolicy, CloningConfig};
 use crate::cartpole::{
     physics, Action, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State,
     EVALUATION_SEED_SALT,
 };
+use crate::lab::Lab;
 use crate::rng::LabRng;
 
 /// Episodes per training chunk; the greedy policy is evaluated after each
@@ -36,7 +46,7 @@ pub const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 20.0];
 
 /// The learners the page offers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum UiLearner {
+pub enum LabLearner {
     Boxes,
     Reinforce,
     FiniteDifference,
@@ -46,34 +56,34 @@ pub enum UiLearner {
     ImitationDemo,
 }
 
-impl UiLearner {
-    pub const ALL: [UiLearner; 5] = [
-        UiLearner::Boxes,
-        UiLearner::Reinforce,
-        UiLearner::FiniteDifference,
-        UiLearner::ImitationPlay,
-        UiLearner::ImitationDemo,
+impl LabLearner {
+    pub const ALL: [LabLearner; 5] = [
+        LabLearner::Boxes,
+        LabLearner::Reinforce,
+        LabLearner::FiniteDifference,
+        LabLearner::ImitationPlay,
+        LabLearner::ImitationDemo,
     ];
     pub fn id(self) -> &'static str {
         match self {
-            UiLearner::Boxes => "boxes",
-            UiLearner::Reinforce => "reinforce",
-            UiLearner::FiniteDifference => "finite-difference",
-            UiLearner::ImitationPlay => "imitation-play",
-            UiLearner::ImitationDemo => "imitation-demo",
+            LabLearner::Boxes => "boxes",
+            LabLearner::Reinforce => "reinforce",
+            LabLearner::FiniteDifference => "finite-difference",
+            LabLearner::ImitationPlay => "imitation-play",
+            LabLearner::ImitationDemo => "imitation-demo",
         }
     }
     pub fn label(self) -> &'static str {
         match self {
-            UiLearner::Boxes => "BOXES + Q-learning",
-            UiLearner::Reinforce => "REINFORCE",
-            UiLearner::FiniteDifference => "Finite-difference policy search",
-            UiLearner::ImitationPlay => "Imitation: clone my play",
-            UiLearner::ImitationDemo => "Imitation: clone the built-in controller",
+            LabLearner::Boxes => "BOXES + Q-learning",
+            LabLearner::Reinforce => "REINFORCE",
+            LabLearner::FiniteDifference => "Finite-difference policy search",
+            LabLearner::ImitationPlay => "Imitation: clone my play",
+            LabLearner::ImitationDemo => "Imitation: clone the built-in controller",
         }
     }
-    pub fn parse(id: &str) -> Option<UiLearner> {
-        UiLearner::ALL.into_iter().find(|l| l.id() == id)
+    pub fn parse(id: &str) -> Option<LabLearner> {
+        LabLearner::ALL.into_iter().find(|l| l.id() == id)
     }
 }
 
@@ -196,8 +206,8 @@ pub struct Failure {
 
 /// One training run.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Run {
-    pub kind: UiLearner,
+pub struct TrainingRun {
+    pub kind: LabLearner,
     pub seed: u64,
     /// The parameters it trains on.
     pub params: Params,
@@ -207,6 +217,8 @@ pub struct Run {
     pub lengths: Vec<usize>,
     pub best: usize,
     pub limit: usize,
+    /// Training episodes between evaluations ([`CHUNK`] on the page).
+    pub chunk: usize,
     pub status: RunStatus,
     pub evaluation: Option<Evaluation>,
     /// (episodes, wall-clock ms from Train) when it was solved.
@@ -224,7 +236,7 @@ pub struct Run {
     pub pairs: usize,
 }
 
-impl Run {
+impl TrainingRun {
     pub fn episodes(&self) -> usize {
         self.lengths.len()
     }
@@ -247,13 +259,130 @@ impl Run {
         }
     }
 
+    /// A run of `learner` from `seed` that stops at `limit` training episodes.
+    pub fn new(learner: AnyLearner, seed: u64, limit: usize, now_ms: f64) -> TrainingRun {
+        let kind = match learner.kind() {
+            LearnerKind::Boxes => LabLearner::Boxes,
+            LearnerKind::Reinforce => LabLearner::Reinforce,
+            LearnerKind::FiniteDifference => LabLearner::FiniteDifference,
+            LearnerKind::Imitation => LabLearner::ImitationDemo,
+        };
+        TrainingRun {
+            kind,
+            seed,
+            params: *learner.params(),
+            policy: RunPolicy::Learner(Box::new(learner)),
+            rng: LabRng::new(seed),
+            lengths: Vec::new(),
+            best: 0,
+            limit,
+            chunk: CHUNK,
+            status: RunStatus::Training,
+            evaluation: None,
+            solved: None,
+            compute_ms: 0.0,
+            started_ms: now_ms,
+            wall_ms: 0.0,
+            failure: None,
+            pairs: 0,
+        }
+    }
+
+    /// The same run evaluated after every `n` training episodes instead of
+    /// [`CHUNK`].
+    pub fn with_chunk(mut self, n: usize) -> TrainingRun {
+        self.chunk = n.max(1);
+        self
+    }
+
+    /// Behaviour cloning of the student's recorded play on `params`: one
+    /// fit, the evaluation, and where the clone first fails.
+    pub fn imitate(
+        play: &[Vec<(State, Action)>],
+        params: Params,
+        seed: u64,
+        now_ms: f64,
+    ) -> Result<TrainingRun, String> {
+        let pairs: Vec<(State, Action)> = play.iter().flatten().copied().collect();
+        if pairs.is_empty() {
+            return Err("Imitation: nothing recorded yet. Play a few episodes with ← and → first.".into());
+        }
+        let clone = imitation::fit(&pairs, &CloningConfig::default()).map_err(|e| format!("Imitation: {e}"))?;
+        let lengths: Vec<usize> = play.iter().map(Vec::len).collect();
+        let mut run = TrainingRun {
+            kind: LabLearner::ImitationPlay,
+            seed,
+            params,
+            policy: RunPolicy::Clone(ClonedPolicy::default()),
+            rng: LabRng::new(seed),
+            best: lengths.iter().copied().max().unwrap_or(0),
+            lengths,
+            limit: 0,
+            chunk: CHUNK,
+            status: RunStatus::Training,
+            evaluation: None,
+            solved: None,
+            compute_ms: 0.0,
+            started_ms: now_ms,
+            wall_ms: 0.0,
+            failure: None,
+            pairs: pairs.len(),
+        };
+        run.limit = run.lengths.len();
+        let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
+        let mut eval_lengths = Vec::with_capacity(EVAL_EPISODES);
+        for episode in 0..EVAL_EPISODES {
+            let start = params.sample_start(&mut rng);
+            let r = clone.run(&params, start);
+            eval_lengths.push(r.length);
+            if r.terminated && run.failure.is_none() {
+                let trajectory = clone.trajectory(&params, start);
+                let last = *trajectory.last().unwrap_or(&start);
+                run.failure = Some(Failure {
+                    episode,
+                    start,
+                    novelty: novelty(&pairs, &last),
+                    trajectory,
+                });
+            }
+        }
+        let eval = Evaluation::new(eval_lengths, params.max_steps);
+        run.status = if eval.all_succeeded() {
+            run.solved = Some((run.lengths.len(), 0.0));
+            RunStatus::Solved
+        } else {
+            RunStatus::OutOfEpisodes
+        };
+        run.evaluation = Some(eval);
+        run.policy = RunPolicy::Clone(clone);
+        Ok(run)
+    }
+
+    /// Trains chunk after chunk until the run is solved or out of episodes
+    /// (no clock: for the command line, the examples and the tests); the
+    /// training episodes it took, if it was solved.
+    pub fn run_to_end(&mut self) -> Option<usize> {
+        while self.status == RunStatus::Training {
+            self.chunk(0.0);
+        }
+        self.solved.map(|(n, _)| n)
+    }
+
+    /// The learner being trained (`None` for a clone of the student's play).
+    pub fn learner(&self) -> Option<&AnyLearner> {
+        match &self.policy {
+            RunPolicy::Learner(l) => Some(l),
+            RunPolicy::Clone(_) => None,
+        }
+    }
+
     /// One chunk: train, then evaluate on the fixed 100 starts.
-    fn chunk(&mut self, now_ms: f64) {
+    pub fn chunk(&mut self, now_ms: f64) {
         let RunPolicy::Learner(learner) = &mut self.policy else {
             self.status = RunStatus::Stopped;
             return;
         };
-        let n = CHUNK.min(self.limit.saturating_sub(self.lengths.len()));
+        let n = self.chunk.min(self.limit.saturating_sub(self.lengths.len()));
         if n > 0 {
             let lengths = learner.train_episodes(n, &mut self.rng);
             self.best = self.best.max(lengths.iter().copied().max().unwrap_or(0));
@@ -435,7 +564,7 @@ impl Field {
 
 /// Everything the page can ask for.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Msg {
+pub enum CartpoleMsg {
     /// ← / → or the on-screen buttons: the student pushes (and takes over the
     /// animation from a watched policy).
     Push(Action),
@@ -449,7 +578,7 @@ pub enum Msg {
     SetIntegrator(Integrator),
     SetReward(RewardMode),
     ResetDefaults,
-    SetLearner(usize, Option<UiLearner>),
+    SetLearner(usize, Option<LabLearner>),
     SetSeed(u64),
     SetLimit(usize),
     BadSetting(String),
@@ -463,7 +592,7 @@ pub enum Msg {
 
 /// The view's state.
 #[derive(Debug, Clone)]
-pub struct Model {
+pub struct CartpoleLab {
     pub params: Params,
     /// The last rejected edit, shown on the page.
     pub error: Option<String>,
@@ -483,8 +612,8 @@ pub struct Model {
     current_play: Vec<(State, Action)>,
     pub best_play: usize,
     /// The two learner slots (the second is optional: side by side).
-    pub learners: [Option<UiLearner>; 2],
-    pub runs: [Option<Run>; 2],
+    pub learners: [Option<LabLearner>; 2],
+    pub runs: [Option<TrainingRun>; 2],
     pub seed: u64,
     pub limit: usize,
     /// A training message (e.g. nothing recorded to imitate).
@@ -495,18 +624,18 @@ pub struct Model {
     pub curve_version: u64,
 }
 
-impl Default for Model {
+impl Default for CartpoleLab {
     fn default() -> Self {
-        Model::new()
+        CartpoleLab::new()
     }
 }
 
-impl Model {
-    pub fn new() -> Model {
+impl CartpoleLab {
+    pub fn new() -> CartpoleLab {
         let params = Params::default();
         let mut anim_rng = LabRng::new(ANIMATION_SALT);
         let start = params.sample_start(&mut anim_rng);
-        Model {
+        CartpoleLab {
             params,
             error: None,
             sim: Sim::new(start),
@@ -520,7 +649,7 @@ impl Model {
             play: Vec::new(),
             current_play: Vec::new(),
             best_play: 0,
-            learners: [Some(UiLearner::Boxes), Some(UiLearner::Reinforce)],
+            learners: [Some(LabLearner::Boxes), Some(LabLearner::Reinforce)],
             runs: [None, None],
             seed: 0,
             limit: 20_000,
@@ -560,10 +689,10 @@ impl Model {
         }
     }
 
-    pub fn apply(&mut self, msg: Msg, now_ms: f64) {
+    fn handle(&mut self, msg: CartpoleMsg, now_ms: f64) {
         self.version += 1;
         match msg {
-            Msg::Push(a) => {
+            CartpoleMsg::Push(a) => {
                 if self.driver != Driver::Play {
                     self.driver = Driver::Play;
                     self.new_episode(None);
@@ -573,19 +702,19 @@ impl Model {
                 self.human = Some(a);
                 self.paused = false;
             }
-            Msg::TogglePause => self.paused = !self.paused,
-            Msg::SetSpeed(s) => {
+            CartpoleMsg::TogglePause => self.paused = !self.paused,
+            CartpoleMsg::SetSpeed(s) => {
                 if s.is_finite() && s > 0.0 {
                     self.speed = s;
                 }
             }
-            Msg::NewEpisode => {
+            CartpoleMsg::NewEpisode => {
                 self.driver = Driver::Play;
                 self.human = None;
                 self.new_episode(None);
             }
-            Msg::SetParam(field, v) => self.set_params(field, field.set(&self.params, v)),
-            Msg::BadNumber(field, text) => {
+            CartpoleMsg::SetParam(field, v) => self.set_params(field, field.set(&self.params, v)),
+            CartpoleMsg::BadNumber(field, text) => {
                 let spec = field.spec();
                 self.error = Some(format!(
                     "{}: `{text}` is not a number; {} is kept.",
@@ -593,20 +722,20 @@ impl Model {
                     shown(field.get(&self.params))
                 ));
             }
-            Msg::SetIntegrator(i) => {
+            CartpoleMsg::SetIntegrator(i) => {
                 self.params.integrator = i;
                 self.params_changed();
             }
-            Msg::SetReward(r) => {
+            CartpoleMsg::SetReward(r) => {
                 self.params.reward = r;
                 self.params_changed();
             }
-            Msg::ResetDefaults => {
+            CartpoleMsg::ResetDefaults => {
                 self.params = Params::default();
                 self.params_changed();
                 self.new_episode(None);
             }
-            Msg::SetLearner(slot, l) => {
+            CartpoleMsg::SetLearner(slot, l) => {
                 if slot < 2 && !(slot == 0 && l.is_none()) {
                     self.learners[slot] = l;
                     if self.runs[slot].as_ref().map(|r| Some(r.kind)) != Some(l) {
@@ -620,8 +749,8 @@ impl Model {
                     self.curve_version += 1;
                 }
             }
-            Msg::SetSeed(s) => self.seed = s,
-            Msg::SetLimit(n) => {
+            CartpoleMsg::SetSeed(s) => self.seed = s,
+            CartpoleMsg::SetLimit(n) => {
                 if (1..=1_000_000).contains(&n) {
                     self.limit = n;
                     self.train_error = None;
@@ -629,16 +758,16 @@ impl Model {
                     self.train_error = Some(format!("Episode limit must lie in [1, 1000000], got {n}."));
                 }
             }
-            Msg::BadSetting(text) => self.train_error = Some(text),
-            Msg::Train => self.train(now_ms),
-            Msg::Stop => {
+            CartpoleMsg::BadSetting(text) => self.train_error = Some(text),
+            CartpoleMsg::Train => self.train(now_ms),
+            CartpoleMsg::Stop => {
                 for r in self.runs.iter_mut().flatten() {
                     if r.status == RunStatus::Training {
                         r.status = RunStatus::Stopped;
                     }
                 }
             }
-            Msg::Watch(slot) => {
+            CartpoleMsg::Watch(slot) => {
                 if self.runs.get(slot).is_some_and(Option::is_some) {
                     self.finish_play_episode();
                     self.driver = Driver::Watch(slot);
@@ -646,7 +775,7 @@ impl Model {
                     self.paused = false;
                 }
             }
-            Msg::WatchFailure(slot) => {
+            CartpoleMsg::WatchFailure(slot) => {
                 let start = self
                     .runs
                     .get(slot)
@@ -658,7 +787,7 @@ impl Model {
                     self.paused = false;
                 }
             }
-            Msg::ClearPlay => {
+            CartpoleMsg::ClearPlay => {
                 self.play.clear();
                 self.current_play.clear();
                 self.best_play = 0;
@@ -718,7 +847,7 @@ impl Model {
                     && r.seed == self.seed
                     && r.params == self.params
                     && r.status == RunStatus::Stopped
-                    && kind != UiLearner::ImitationPlay
+                    && kind != LabLearner::ImitationPlay
                 {
                     r.status = RunStatus::Training;
                     r.limit = self.limit.max(r.lengths.len());
@@ -737,81 +866,22 @@ impl Model {
         self.curve_version += 1;
     }
 
-    fn start_run(&self, kind: UiLearner, now_ms: f64) -> Result<Run, String> {
-        let p = self.params;
-        let mut run = Run {
-            kind,
-            seed: self.seed,
-            params: p,
-            policy: RunPolicy::Clone(ClonedPolicy::default()),
-            rng: LabRng::new(self.seed),
-            lengths: Vec::new(),
-            best: 0,
-            limit: self.limit,
-            status: RunStatus::Training,
-            evaluation: None,
-            solved: None,
-            compute_ms: 0.0,
-            started_ms: now_ms,
-            wall_ms: 0.0,
-            failure: None,
-            pairs: 0,
-        };
+    fn start_run(&self, kind: LabLearner, now_ms: f64) -> Result<TrainingRun, String> {
         let core = match kind {
-            UiLearner::Boxes => Some(LearnerKind::Boxes),
-            UiLearner::Reinforce => Some(LearnerKind::Reinforce),
-            UiLearner::FiniteDifference => Some(LearnerKind::FiniteDifference),
-            UiLearner::ImitationDemo => Some(LearnerKind::Imitation),
-            UiLearner::ImitationPlay => None,
+            LabLearner::Boxes => LearnerKind::Boxes,
+            LabLearner::Reinforce => LearnerKind::Reinforce,
+            LabLearner::FiniteDifference => LearnerKind::FiniteDifference,
+            LabLearner::ImitationDemo => LearnerKind::Imitation,
+            LabLearner::ImitationPlay => return TrainingRun::imitate(&self.play, self.params, self.seed, now_ms),
         };
-        if let Some(k) = core {
-            let learner = AnyLearner::new(k, p).map_err(|e| e.to_string())?;
-            run.policy = RunPolicy::Learner(Box::new(learner));
-            return Ok(run);
-        }
-        // Behaviour cloning of the student's play: one fit, then the
-        // evaluation and where it fails.
-        let pairs: Vec<(State, Action)> = self.play.iter().flatten().copied().collect();
-        if pairs.is_empty() {
-            return Err("Imitation: nothing recorded yet. Play a few episodes with ← and → first.".into());
-        }
-        let clone = imitation::fit(&pairs, &CloningConfig::default()).map_err(|e| format!("Imitation: {e}"))?;
-        run.lengths = self.play.iter().map(Vec::len).collect();
-        run.best = self.best_play;
-        run.pairs = pairs.len();
-        let mut rng = LabRng::new(self.seed ^ EVALUATION_SEED_SALT);
-        let mut lengths = Vec::with_capacity(EVAL_EPISODES);
-        for episode in 0..EVAL_EPISODES {
-            let start = p.sample_start(&mut rng);
-            let r = clone.run(&p, start);
-            lengths.push(r.length);
-            if r.terminated && run.failure.is_none() {
-                let trajectory = clone.trajectory(&p, start);
-                let last = *trajectory.last().unwrap_or(&start);
-                run.failure = Some(Failure {
-                    episode,
-                    start,
-                    novelty: novelty(&pairs, &last),
-                    trajectory,
-                });
-            }
-        }
-        let eval = Evaluation::new(lengths, p.max_steps);
-        run.status = if eval.all_succeeded() {
-            run.solved = Some((run.lengths.len(), 0.0));
-            RunStatus::Solved
-        } else {
-            RunStatus::OutOfEpisodes
-        };
-        run.evaluation = Some(eval);
-        run.policy = RunPolicy::Clone(clone);
-        Ok(run)
+        let learner = AnyLearner::new(core, self.params).map_err(|e| e.to_string())?;
+        Ok(TrainingRun::new(learner, self.seed, self.limit, now_ms))
     }
 
     /// One animation frame at time `now_ms`: advance the animation by the
     /// steps real time (times the speed) owes it, then train for at most
     /// [`TRAIN_BUDGET_MS`], reading the clock through `clock`.
-    pub fn frame(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
+    fn advance(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
         let dt = match self.last_frame_ms {
             Some(t) => (now_ms - t).clamp(0.0, 100.0),
             None => 0.0,
@@ -912,6 +982,33 @@ impl Model {
             }
             r.compute_ms += clock() - t0;
         }
+    }
+}
+
+impl Lab for CartpoleLab {
+    type Msg = CartpoleMsg;
+
+    fn apply(&mut self, msg: CartpoleMsg, now_ms: f64) {
+        let was_busy = self.busy();
+        self.handle(msg, now_ms);
+        if !was_busy {
+            // The frame loop starts again: real time counts from its first frame.
+            self.last_frame_ms = None;
+        }
+    }
+
+    /// Training, or an episode being animated (played or watched).
+    fn busy(&self) -> bool {
+        self.training()
+            || (!self.paused
+                && match self.driver {
+                    Driver::Watch(_) => true,
+                    Driver::Play => (self.human.is_some() && self.sim.end.is_none()) || !self.current_play.is_empty(),
+                })
+    }
+
+    fn frame(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
+        self.advance(now_ms, clock)
     }
 }
 

@@ -1,10 +1,10 @@
-//! One learner of the Learn view: the core [`Agent`], what it has done
+//! One learner of the Learn view ([`super::lab::LearnLab`]): the core [`Agent`], what it has done
 //! (the last step, the RMS error after each episode), and the values it is
 //! compared with.
 
-use super::settings::{Choice, Settings};
+use super::settings::{LearnerChoice, Settings};
 use crate::gridworld::{Action, Gridworld};
-use crate::learn::{Agent, LearnError, StepRecord};
+use super::{Agent, LearnError, StepRecord};
 use crate::solve::{self, Greedy, Policy, Stopping};
 use std::rc::Rc;
 
@@ -22,7 +22,7 @@ impl Reference {
     /// policy (policy evaluation) for learners that follow it. `None` when
     /// the random policy's values do not exist (γ = 1 and a trap).
     pub fn for_learner(
-        choice: Choice,
+        choice: LearnerChoice,
         grid: &Gridworld,
         true_utility: &Rc<Vec<f64>>,
         true_policy: &Rc<Greedy>,
@@ -53,6 +53,7 @@ impl Reference {
 }
 
 /// A learner and its history.
+#[derive(Debug, Clone)]
 pub struct Session {
     pub settings: Settings,
     pub agent: Agent,

@@ -1,0 +1,649 @@
+//! The Learn view's state ([`LearnLab`]): one learner, or two side by side,
+//! on the layout chosen in the Plan view; what they have done; and the
+//! long work — an episode animated at a speed, or a `Run` of many episodes —
+//! advanced one animation frame at a time within a time budget
+//! ([`FRAME_BUDGET_MS`]), so the page never freezes.
+//!
+//! The learners keep the layout they were built on: when the Plan view's
+//! layout changes, learners that have not learned anything yet move to it,
+//! and learners with progress keep learning on theirs, with a notice and
+//! [`LearnMsg::UseNewLayout`] to start over on the new one. A run keeps
+//! going while the user looks at another tab.
+
+use super::explain::{truth, Truth};
+use super::session::Session;
+use super::settings::{LearnerChoice, Settings, TraceChoice};
+use crate::gridworld::{Action, Gridworld};
+use crate::lab::Lab;
+use crate::notice::Notice;
+use crate::report::fmt_value;
+use crate::series::tail_mean;
+use crate::solve::{self, Greedy, Stopping, SweepMode};
+use std::rc::Rc;
+
+/// Milliseconds of learning per animation frame during `Run`.
+pub const FRAME_BUDGET_MS: f64 = 10.0;
+/// Most episodes one `Run` may ask for.
+pub const MAX_RUN_EPISODES: u64 = 1_000_000;
+/// Animation speeds, steps per second.
+pub const MIN_SPEED: f64 = 1.0;
+pub const MAX_SPEED: f64 = 100.0;
+
+/// What the frame loop is doing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Activity {
+    Idle,
+    /// Stepping at the speed slider's rate until every learner ends an episode.
+    Animate { anchor: f64 },
+    /// Running `target` episodes per learner as fast as the frame budget allows.
+    Run { target: usize, done: usize, started: f64 },
+}
+
+/// Episodes done and asked for by the current or last Run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Progress {
+    pub done: usize,
+    pub target: usize,
+}
+
+/// A finished (or stopped) Run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSummary {
+    pub episodes: usize,
+    /// Wall-clock milliseconds from Run to the end.
+    pub ms: f64,
+}
+
+/// The view's switches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LearnToggle {
+    /// Q-values as CS188's triangles.
+    QValues,
+    /// The true values beside the learned ones.
+    TrueValues,
+    /// Visit counts N(s,a) as a heat map.
+    Visits,
+    /// Eligibility traces e(s,a) as a heat map.
+    Traces,
+}
+
+/// Everything the Learn view can ask for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LearnMsg {
+    /// The Plan view's layout (with its parameters) changed, or the view mounted.
+    Layout(Rc<Gridworld>),
+    /// Start over on the layout the Plan view has now.
+    UseNewLayout,
+    Step,
+    Episode,
+    Run,
+    Stop,
+    Reset,
+    SetSettings(Settings),
+    /// A typed value that was refused: show why, change nothing.
+    Invalid(String),
+    SetSpeed(f64),
+    SetRunEpisodes(usize),
+    Toggle(LearnToggle, bool),
+    /// The side-by-side panel on or off.
+    SetCompare(bool),
+    SetSecond(LearnerChoice),
+    Select(usize),
+    /// The action whose learned model P̂(·|s, a) is shown.
+    ModelAction(Action),
+    /// An arrow key: one step of learner 1 with this action.
+    Drive(Action),
+}
+
+/// What the heat map over a learner's grid shows.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Heat {
+    /// Visit counts N(s, a).
+    Visits(Vec<[f64; 4]>),
+    /// Eligibility traces e(s, a) (TD's state trace on all four actions).
+    Traces(Vec<[f64; 4]>),
+    /// Traces were asked for, but this learner keeps none.
+    NoTraces,
+}
+
+/// The Learn view's state.
+#[derive(Debug, Clone)]
+pub struct LearnLab {
+    /// The layout the learners learn on.
+    grid: Option<Rc<Gridworld>>,
+    /// The Plan view's layout when it differs from `grid` and the learners
+    /// have progress to lose.
+    pending: Option<Rc<Gridworld>>,
+    true_utility: Rc<Vec<f64>>,
+    true_policy: Rc<Greedy>,
+    pub settings: Settings,
+    /// The learner of the side-by-side panel.
+    pub second: Option<LearnerChoice>,
+    pub sessions: Vec<Session>,
+    /// Why the learners could not be set up.
+    pub setup_error: Option<String>,
+    pub notice: Option<Notice>,
+    pub activity: Activity,
+    ended: Vec<bool>,
+    pub speed: f64,
+    pub run_episodes: usize,
+    pub progress: Progress,
+    pub last_run: Option<RunSummary>,
+    pub show_q: bool,
+    pub show_true: bool,
+    pub show_visits: bool,
+    pub show_traces: bool,
+    pub selected: Option<usize>,
+    pub model_action: Option<Action>,
+}
+
+impl Default for LearnLab {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl LearnLab {
+    pub fn new() -> Self {
+        LearnLab {
+            grid: None,
+            pending: None,
+            true_utility: Rc::new(Vec::new()),
+            true_policy: Rc::new(Greedy {
+                action: Vec::new(),
+                ties: Vec::new(),
+            }),
+            settings: Settings::default(),
+            second: None,
+            sessions: Vec::new(),
+            setup_error: None,
+            notice: None,
+            activity: Activity::Idle,
+            ended: Vec::new(),
+            speed: 8.0,
+            run_episodes: 200,
+            progress: Progress::default(),
+            last_run: None,
+            show_q: true,
+            show_true: false,
+            show_visits: false,
+            show_traces: false,
+            selected: None,
+            model_action: None,
+        }
+    }
+
+    /// The layout the learners learn on.
+    pub fn grid(&self) -> Option<&Rc<Gridworld>> {
+        self.grid.as_ref()
+    }
+
+    /// The Plan view's newer layout, when the learners keep an older one.
+    pub fn pending_layout(&self) -> Option<&Rc<Gridworld>> {
+        self.pending.as_ref()
+    }
+
+    pub fn idle(&self) -> bool {
+        self.activity == Activity::Idle
+    }
+
+    pub fn running(&self) -> bool {
+        matches!(self.activity, Activity::Run { .. })
+    }
+
+    /// Some learner has done something that a rebuild would throw away.
+    fn has_progress(&self) -> bool {
+        self.sessions.iter().any(|s| s.agent.steps() > 0)
+    }
+
+    /// Starts every learner over on `grid` (with U* solved on it).
+    fn build(&mut self, grid: Rc<Gridworld>) {
+        let model = grid.model();
+        let solution = solve::value_iteration::solve(
+            &model,
+            SweepMode::Synchronous,
+            &Stopping {
+                tolerance: 1e-10,
+                ..Stopping::default()
+            },
+        );
+        self.true_policy = Rc::new(solve::greedy(&model, &solution.utility));
+        self.true_utility = Rc::new(solution.utility);
+        self.grid = Some(grid);
+        self.pending = None;
+        self.rebuild();
+    }
+
+    /// Starts every learner over on the current layout.
+    fn rebuild(&mut self) {
+        let Some(grid) = self.grid.clone() else { return };
+        self.activity = Activity::Idle;
+        self.progress = Progress::default();
+        if self.selected.is_some_and(|s| s >= grid.cells().len()) {
+            self.selected = None;
+        }
+        let mut all = vec![self.settings.clone()];
+        if let Some(c) = self.second {
+            all.push(self.settings.with_learner(c));
+        }
+        let mut sessions = Vec::new();
+        for s in all {
+            match Session::new(&grid, s, &self.true_utility, &self.true_policy) {
+                Ok(x) => sessions.push(x),
+                Err(e) => {
+                    self.setup_error = Some(format!("{}: {e}", self.settings.learner.short()));
+                    self.sessions = Vec::new();
+                    return;
+                }
+            }
+        }
+        self.setup_error = None;
+        self.sessions = sessions;
+    }
+
+    fn reset(&mut self) {
+        self.notice = None;
+        self.last_run = None;
+        match self.pending.take() {
+            Some(g) => self.build(g),
+            None => self.rebuild(),
+        }
+    }
+
+    /// The arrow keys: one step of learner 1 with the action chosen by hand.
+    fn drive(&mut self, action: Action) {
+        self.activity = Activity::Idle;
+        let Some(s) = self.sessions.first_mut() else { return };
+        match s.step_with(action) {
+            Ok(_) => self.notice = None,
+            Err(e) => self.notice = Some(Notice::error(format!("Driving by hand: {e}"))),
+        }
+    }
+
+    /// The arrow keys drive learner 1 (SARSA and Q(λ) choose their next
+    /// action themselves, so they cannot be driven).
+    pub fn can_drive(&self) -> bool {
+        let s = &self.settings;
+        !(s.learner == LearnerChoice::Sarsa
+            || (s.learner == LearnerChoice::QLearning && s.traces != TraceChoice::Off))
+    }
+
+    /// The status line of learner `i`: episodes, steps, ε, the mean return
+    /// of the last 20 episodes and the RMS error against the true values.
+    pub fn status(&self, i: usize) -> String {
+        let Some(s) = self.sessions.get(i) else { return String::new() };
+        let agent = &s.agent;
+        let plural = |n: u64, word: &str| format!("{n} {word}{}", if n == 1 { "" } else { "s" });
+        let mut status = format!(
+            "{}, {}",
+            plural(agent.episodes() as u64, "episode"),
+            plural(agent.steps(), "step")
+        );
+        if agent.episode_steps() > 0 {
+            status.push_str(&format!(
+                " (episode {}: step {})",
+                agent.episodes() + 1,
+                agent.episode_steps()
+            ));
+        }
+        let eps = agent.epsilon();
+        if !s.settings.learner.passive() && eps > 0.0 {
+            status.push_str(&format!(", ε = {}", fmt_value(eps, 3)));
+        }
+        let returns = agent.returns();
+        let tail = returns.len().min(20);
+        if let Some(m) = tail_mean(returns, 20) {
+            status.push_str(&format!(
+                ", mean return of the last {} = {}",
+                plural(tail as u64, "episode"),
+                fmt_value(m, 3)
+            ));
+        }
+        if let (Some(r), Some(reference)) = (s.rms.last(), &s.reference) {
+            status.push_str(&format!(", RMS(U − {}) = {}", reference.name, fmt_value(*r, 3)));
+        }
+        status
+    }
+
+    /// The heat map of learner `i`, if one is asked for.
+    pub fn heat(&self, i: usize) -> Option<Heat> {
+        let agent = &self.sessions.get(i)?.agent;
+        if self.show_traces {
+            let traces = agent
+                .action_traces()
+                .or_else(|| agent.state_traces().map(|e| e.into_iter().map(|x| [x; 4]).collect()));
+            return Some(match traces {
+                Some(t) => Heat::Traces(t),
+                None => Heat::NoTraces,
+            });
+        }
+        self.show_visits.then(|| {
+            Heat::Visits(
+                agent
+                    .visits()
+                    .iter()
+                    .map(|n| n.map(|c| c as f64))
+                    .collect(),
+            )
+        })
+    }
+
+    /// The true value of the entry learner `i`'s last step updated.
+    pub fn truth(&self, i: usize) -> Option<Truth> {
+        let s = self.sessions.get(i)?;
+        let (rec, _) = s.last.as_ref()?;
+        truth(s, rec)
+    }
+
+    /// The text of the run status: what the frame loop is doing or did.
+    pub fn run_text(&self) -> String {
+        match (self.activity, self.last_run) {
+            (Activity::Run { done, target, .. }, _) => format!("Running: episode {done} of {target}"),
+            (Activity::Animate { .. }, _) => "Animating one episode…".to_string(),
+            (_, Some(r)) => format!("Ran {} episodes in {:.0} ms", r.episodes, r.ms),
+            _ => "Idle".to_string(),
+        }
+    }
+}
+
+/// The greedy ties as the grid view draws them (action indices).
+pub fn greedy_of(ties: Vec<Vec<Action>>) -> Greedy {
+    let ties: Vec<Vec<usize>> = ties
+        .into_iter()
+        .map(|t| t.into_iter().map(|a| a.index()).collect())
+        .collect();
+    Greedy {
+        action: ties.iter().map(|t| t.first().copied()).collect(),
+        ties,
+    }
+}
+
+impl Lab for LearnLab {
+    type Msg = LearnMsg;
+
+    fn apply(&mut self, msg: LearnMsg, now_ms: f64) {
+        match msg {
+            LearnMsg::Layout(grid) => {
+                let same = self.grid.as_ref().is_some_and(|g| Rc::ptr_eq(g, &grid) || **g == *grid);
+                if same {
+                    self.pending = None;
+                } else if self.grid.is_none() || !self.has_progress() {
+                    self.build(grid);
+                } else {
+                    self.pending = Some(grid);
+                }
+            }
+            LearnMsg::UseNewLayout => {
+                if let Some(g) = self.pending.take() {
+                    self.notice = None;
+                    self.last_run = None;
+                    self.build(g);
+                }
+            }
+            LearnMsg::Step => {
+                if self.sessions.is_empty() {
+                    return;
+                }
+                self.activity = Activity::Idle;
+                self.notice = None;
+                for s in &mut self.sessions {
+                    s.step();
+                }
+            }
+            LearnMsg::Episode => {
+                if self.sessions.is_empty() {
+                    return;
+                }
+                self.notice = None;
+                self.ended = vec![false; self.sessions.len()];
+                let period = 1000.0 / self.speed.clamp(MIN_SPEED, MAX_SPEED);
+                // The first step right away.
+                self.activity = Activity::Animate {
+                    anchor: now_ms - period,
+                };
+            }
+            LearnMsg::Run => {
+                if self.sessions.is_empty() {
+                    return;
+                }
+                self.notice = None;
+                self.last_run = None;
+                self.progress = Progress {
+                    done: 0,
+                    target: self.run_episodes,
+                };
+                self.activity = Activity::Run {
+                    target: self.run_episodes,
+                    done: 0,
+                    started: now_ms,
+                };
+            }
+            LearnMsg::Stop => {
+                if let Activity::Run { done, started, .. } = self.activity {
+                    self.last_run = Some(RunSummary {
+                        episodes: done,
+                        ms: now_ms - started,
+                    });
+                }
+                self.activity = Activity::Idle;
+            }
+            LearnMsg::Reset => self.reset(),
+            LearnMsg::SetSettings(s) => {
+                self.settings = s;
+                self.reset();
+            }
+            LearnMsg::Invalid(text) => self.notice = Some(Notice::error(text)),
+            LearnMsg::SetSpeed(v) => {
+                if v.is_finite() {
+                    self.speed = v.clamp(MIN_SPEED, MAX_SPEED);
+                }
+            }
+            LearnMsg::SetRunEpisodes(n) => self.run_episodes = n.clamp(1, MAX_RUN_EPISODES as usize),
+            LearnMsg::Toggle(which, on) => match which {
+                LearnToggle::QValues => self.show_q = on,
+                LearnToggle::TrueValues => self.show_true = on,
+                LearnToggle::Visits => self.show_visits = on,
+                LearnToggle::Traces => self.show_traces = on,
+            },
+            LearnMsg::SetCompare(on) => {
+                self.second = on.then(|| {
+                    if self.settings.learner == LearnerChoice::Sarsa {
+                        LearnerChoice::QLearning
+                    } else {
+                        LearnerChoice::Sarsa
+                    }
+                });
+                self.reset();
+            }
+            LearnMsg::SetSecond(c) => {
+                self.second = Some(c);
+                self.reset();
+            }
+            LearnMsg::Select(s) => self.selected = Some(s),
+            LearnMsg::ModelAction(a) => self.model_action = Some(a),
+            LearnMsg::Drive(a) => self.drive(a),
+        }
+    }
+
+    fn busy(&self) -> bool {
+        !self.idle()
+    }
+
+    fn frame(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
+        match self.activity {
+            Activity::Idle => false,
+            Activity::Animate { anchor } => {
+                let period = 1000.0 / self.speed.clamp(MIN_SPEED, MAX_SPEED);
+                let due = ((now_ms - anchor) / period).floor().max(0.0) as usize;
+                for _ in 0..due.min(1000) {
+                    for (i, s) in self.sessions.iter_mut().enumerate() {
+                        if !self.ended.get(i).copied().unwrap_or(true) && s.step().end.is_some() {
+                            self.ended[i] = true;
+                        }
+                    }
+                    if self.ended.iter().all(|&e| e) {
+                        self.activity = Activity::Idle;
+                        return true;
+                    }
+                }
+                self.activity = Activity::Animate {
+                    anchor: anchor + due as f64 * period,
+                };
+                due > 0
+            }
+            Activity::Run {
+                target,
+                mut done,
+                started,
+            } => {
+                let t0 = clock();
+                while done < target {
+                    for s in &mut self.sessions {
+                        s.run_episode();
+                    }
+                    done += 1;
+                    if clock() - t0 >= FRAME_BUDGET_MS {
+                        break;
+                    }
+                }
+                self.progress = Progress { done, target };
+                if done >= target || self.sessions.is_empty() {
+                    self.activity = Activity::Idle;
+                    self.last_run = Some(RunSummary {
+                        episodes: done,
+                        ms: clock() - started,
+                    });
+                } else {
+                    self.activity = Activity::Run { target, done, started };
+                }
+                true
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::presets;
+    use crate::learn::Agent;
+    use std::cell::Cell;
+
+    fn aima() -> Rc<Gridworld> {
+        Rc::new(presets::find("aima-4x3").unwrap().layout())
+    }
+
+    fn lab() -> LearnLab {
+        let mut lab = LearnLab::new();
+        lab.apply(LearnMsg::Layout(aima()), 0.0);
+        lab
+    }
+
+    /// A clock that advances 1 ms each time it is read.
+    fn ticking() -> impl Fn() -> f64 {
+        let t = Cell::new(0.0);
+        move || {
+            t.set(t.get() + 1.0);
+            t.get()
+        }
+    }
+
+    #[test]
+    fn a_run_advances_in_frames_and_replays_the_core_agent() {
+        let mut lab = lab();
+        lab.apply(LearnMsg::SetRunEpisodes(50), 0.0);
+        lab.apply(LearnMsg::Run, 0.0);
+        let clock = ticking();
+        let mut frames = 0;
+        while lab.busy() {
+            lab.frame(0.0, &clock);
+            frames += 1;
+            assert!(frames < 1000);
+        }
+        // The 1 ms clock and the 10 ms budget: about 10 episodes a frame.
+        assert!(frames > 1, "{frames}");
+        assert_eq!(lab.progress, Progress { done: 50, target: 50 });
+        assert_eq!(lab.last_run.map(|r| r.episodes), Some(50));
+        let g = aima();
+        let mut agent = Agent::new(&g, Settings::default().config(&g)).unwrap();
+        agent.run_episodes(50);
+        assert_eq!(lab.sessions[0].agent.returns(), agent.returns());
+        assert_eq!(lab.sessions[0].rms.len(), 50);
+    }
+
+    #[test]
+    fn an_episode_animates_at_the_speed() {
+        let mut lab = lab();
+        lab.apply(LearnMsg::SetSpeed(10.0), 0.0);
+        lab.apply(LearnMsg::Episode, 1000.0);
+        // The first step at once, then one every 100 ms.
+        assert!(lab.frame(1000.0, &|| 0.0));
+        assert_eq!(lab.sessions[0].agent.steps(), 1);
+        assert!(!lab.frame(1050.0, &|| 0.0));
+        lab.frame(1300.0, &|| 0.0);
+        assert_eq!(lab.sessions[0].agent.steps(), 4);
+        let mut t = 1300.0;
+        while lab.busy() {
+            t += 100.0;
+            lab.frame(t, &|| 0.0);
+        }
+        assert_eq!(lab.sessions[0].agent.episodes(), 1);
+    }
+
+    #[test]
+    fn a_new_layout_waits_while_the_learners_have_progress() {
+        let mut lab = lab();
+        let other = Rc::new(presets::find("cliff-walking").unwrap().layout());
+        // Nothing learned yet: the learners move to the new layout at once.
+        lab.apply(LearnMsg::Layout(other.clone()), 0.0);
+        assert_eq!(lab.grid().unwrap().name(), other.name());
+        lab.apply(LearnMsg::Step, 0.0);
+        lab.apply(LearnMsg::Layout(aima()), 0.0);
+        assert_eq!(lab.grid().unwrap().name(), other.name());
+        assert!(lab.pending_layout().is_some());
+        assert_eq!(lab.sessions[0].agent.steps(), 1);
+        lab.apply(LearnMsg::UseNewLayout, 0.0);
+        assert_eq!(lab.grid().unwrap().name(), aima().name());
+        assert_eq!(lab.sessions[0].agent.steps(), 0);
+        assert!(lab.pending_layout().is_none());
+    }
+
+    #[test]
+    fn driving_sarsa_is_refused_with_a_message() {
+        let mut lab = lab();
+        let s = lab.settings.with_learner(LearnerChoice::Sarsa);
+        lab.apply(LearnMsg::SetSettings(s), 0.0);
+        assert!(!lab.can_drive());
+        lab.apply(LearnMsg::Drive(Action::Up), 0.0);
+        assert!(lab.notice.as_ref().is_some_and(|n| n.is_error()));
+        let td = lab.settings.with_learner(LearnerChoice::TdOptimal);
+        lab.apply(LearnMsg::SetSettings(td), 0.0);
+        lab.apply(LearnMsg::Drive(Action::Up), 0.0);
+        assert!(lab.notice.is_none());
+        assert_eq!(lab.sessions[0].agent.steps(), 1);
+        assert_eq!(lab.sessions[0].last.map(|(_, by_hand)| by_hand), Some(true));
+    }
+
+    #[test]
+    fn the_status_line_counts_in_words() {
+        let mut lab = lab();
+        assert!(lab.status(0).starts_with("0 episodes, 0 steps"), "{}", lab.status(0));
+        lab.apply(LearnMsg::Step, 0.0);
+        assert!(lab.status(0).starts_with("0 episodes, 1 step (episode 1: step 1)"));
+        assert_eq!(lab.status(7), "");
+    }
+
+    #[test]
+    fn traces_asked_of_a_learner_without_them_say_so() {
+        let mut lab = lab();
+        lab.apply(LearnMsg::Toggle(LearnToggle::Traces, true), 0.0);
+        assert_eq!(lab.heat(0), Some(Heat::NoTraces));
+        lab.apply(LearnMsg::Toggle(LearnToggle::Traces, false), 0.0);
+        lab.apply(LearnMsg::Toggle(LearnToggle::Visits, true), 0.0);
+        lab.apply(LearnMsg::Step, 0.0);
+        match lab.heat(0) {
+            Some(Heat::Visits(v)) => assert_eq!(v.iter().flatten().sum::<f64>(), 1.0),
+            other => panic!("{other:?}"),
+        }
+    }
+}

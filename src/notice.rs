@@ -1,0 +1,37 @@
+//! A message shown to the user above a view: an error (something was
+//! refused and nothing changed) or information (something happened). One
+//! type for every view, so they all look and announce alike.
+
+/// How a notice is shown and announced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoticeKind {
+    /// Something happened ("Loaded maze.txt").
+    Info,
+    /// Something was refused; the state is as it was.
+    Error,
+}
+
+/// A message above a view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Notice {
+    pub text: String,
+    pub kind: NoticeKind,
+}
+
+impl Notice {
+    pub fn info(text: impl Into<String>) -> Notice {
+        Notice {
+            text: text.into(),
+            kind: NoticeKind::Info,
+        }
+    }
+    pub fn error(text: impl Into<String>) -> Notice {
+        Notice {
+            text: text.into(),
+            kind: NoticeKind::Error,
+        }
+    }
+    pub fn is_error(&self) -> bool {
+        self.kind == NoticeKind::Error
+    }
+}

@@ -1,0 +1,234 @@
+//! Typed numbers: the one parser behind every number a person types into
+//! RL Lab (the typed twin of each slider, the whole-number fields), and the
+//! short way numbers are quoted back in messages.
+//!
+//! Accepted: an optional sign (`-`, `+` or the typographic minus `−`), digits
+//! with one decimal point (`.`, or `,` as in German and Slovenian, where the
+//! text has no `.`), an optional exponent; surrounding white space is
+//! ignored. A value must be finite and lie in the field's range, with its
+//! unit; whole-number fields refuse fractions instead of rounding them.
+
+use std::fmt;
+use thiserror::Error;
+
+/// What a field accepts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NumberSpec {
+    pub min: f64,
+    pub max: f64,
+    /// The minimum itself is excluded: (min, max].
+    pub min_exclusive: bool,
+    /// Only whole numbers.
+    pub whole: bool,
+    /// The unit as printed after a number ("°", " m", " kg"); empty for none.
+    pub unit: &'static str,
+}
+
+impl NumberSpec {
+    /// A real number in [min, max].
+    pub const fn range(min: f64, max: f64) -> NumberSpec {
+        NumberSpec {
+            min,
+            max,
+            min_exclusive: false,
+            whole: false,
+            unit: "",
+        }
+    }
+    /// A whole number in [min, max].
+    pub const fn whole(min: f64, max: f64) -> NumberSpec {
+        NumberSpec {
+            min,
+            max,
+            min_exclusive: false,
+            whole: true,
+            unit: "",
+        }
+    }
+    pub const fn with_unit(self, unit: &'static str) -> NumberSpec {
+        NumberSpec { unit, ..self }
+    }
+    pub const fn min_exclusive(self) -> NumberSpec {
+        NumberSpec {
+            min_exclusive: true,
+            ..self
+        }
+    }
+    /// Whether `v` is allowed.
+    pub fn admits(&self, v: f64) -> bool {
+        let above = if self.min_exclusive { v > self.min } else { v >= self.min };
+        v.is_finite() && above && v <= self.max && (!self.whole || v.fract() == 0.0)
+    }
+    /// The range as a person writes it: "[0, 1]", "(0°, 90°]".
+    pub fn describe(&self) -> String {
+        format!(
+            "{}{}{u}, {}{u}]",
+            if self.min_exclusive { "(" } else { "[" },
+            short(self.min),
+            short(self.max),
+            u = self.unit
+        )
+    }
+}
+
+/// Why a typed number was refused.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum NumberError {
+    #[error("nothing was typed: type a number")]
+    Empty,
+    #[error("“{text}” is not a number")]
+    NotANumber { text: String },
+    #[error("{} is not a whole number", short(*value))]
+    NotWhole { value: f64 },
+    #[error("{}{} is out of range: it must lie in {}", short(*value), spec.unit, spec.describe())]
+    OutOfRange { value: f64, spec: NumberSpec },
+}
+
+/// Reads `text` as a number `spec` admits.
+pub fn parse_number(text: &str, spec: &NumberSpec) -> Result<f64, NumberError> {
+    let t = text.trim();
+    if t.is_empty() {
+        return Err(NumberError::Empty);
+    }
+    let mut s = t.replace(['−', '–'], "-");
+    if !s.contains('.') && s.matches(',').count() == 1 {
+        s = s.replace(',', ".");
+    }
+    // Rust's parser also takes "inf" and "NaN": a person typing them did not mean a value.
+    let looks_numeric = s
+        .chars()
+        .all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'))
+        && s.chars().any(|c| c.is_ascii_digit());
+    let v: f64 = match s.parse() {
+        Ok(v) if looks_numeric => v,
+        _ => {
+            return Err(NumberError::NotANumber {
+                text: excerpt(t, 24),
+            })
+        }
+    };
+    if !v.is_finite() {
+        return Err(NumberError::OutOfRange { value: v, spec: *spec });
+    }
+    if spec.whole && v.fract() != 0.0 {
+        return Err(NumberError::NotWhole { value: v });
+    }
+    if !spec.admits(v) {
+        return Err(NumberError::OutOfRange { value: v, spec: *spec });
+    }
+    Ok(v)
+}
+
+/// A number for a message: at most 6 significant digits, no trailing zeros,
+/// scientific notation outside [10⁻⁴, 10⁷): 0.9, −0.04, 12.5664, 1e+308.
+pub fn short(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".into();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "∞" } else { "−∞" }.into();
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    let text = if !(1e-4..1e7).contains(&a) {
+        let s = format!("{v:.3e}");
+        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = trim_zeros(mantissa);
+        let exp: i32 = exp.parse().unwrap_or(0);
+        format!("{mantissa}e{}{}", if exp >= 0 { "+" } else { "" }, exp)
+    } else {
+        let digits = (6 - 1 - a.log10().floor() as i32).clamp(0, 10) as usize;
+        trim_zeros(&format!("{v:.digits$}"))
+    };
+    match text.strip_prefix('-') {
+        Some(rest) => format!("−{rest}"),
+        None => text,
+    }
+}
+
+fn trim_zeros(s: &str) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+/// At most `max` characters of `text`, with "…" when cut: long input is
+/// quoted, never echoed whole.
+pub fn excerpt(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        text.to_string()
+    } else {
+        let cut: String = text.chars().take(max.saturating_sub(1)).collect();
+        format!("{cut}…")
+    }
+}
+
+impl fmt::Display for NumberSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.describe())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const UNIT: NumberSpec = NumberSpec::range(0.0, 1.0);
+
+    #[test]
+    fn accepts_the_ways_people_type_numbers() {
+        assert_eq!(parse_number(" 0.9 ", &UNIT), Ok(0.9));
+        assert_eq!(parse_number("0,25", &UNIT), Ok(0.25));
+        assert_eq!(parse_number("1e-2", &UNIT), Ok(0.01));
+        let signed = NumberSpec::range(-10.0, 10.0);
+        assert_eq!(parse_number("−0.04", &signed), Ok(-0.04));
+        assert_eq!(parse_number("-2", &signed), Ok(-2.0));
+        assert_eq!(parse_number("+3", &signed), Ok(3.0));
+    }
+
+    #[test]
+    fn refuses_with_a_reason() {
+        assert_eq!(parse_number("", &UNIT), Err(NumberError::Empty));
+        assert!(matches!(parse_number("abc", &UNIT), Err(NumberError::NotANumber { .. })));
+        assert!(matches!(parse_number("inf", &UNIT), Err(NumberError::NotANumber { .. })));
+        assert!(matches!(parse_number("NaN", &UNIT), Err(NumberError::NotANumber { .. })));
+        assert!(matches!(parse_number("1.2.3", &UNIT), Err(NumberError::NotANumber { .. })));
+        let e = parse_number("1.5", &UNIT).unwrap_err();
+        assert_eq!(e.to_string(), "1.5 is out of range: it must lie in [0, 1]");
+        let steps = NumberSpec::whole(1.0, 100_000.0);
+        assert_eq!(
+            parse_number("1.5", &steps).unwrap_err().to_string(),
+            "1.5 is not a whole number"
+        );
+        let angle = NumberSpec::range(0.0, 90.0).with_unit("°").min_exclusive();
+        assert_eq!(
+            parse_number("720", &angle).unwrap_err().to_string(),
+            "720° is out of range: it must lie in (0°, 90°]"
+        );
+        assert!(parse_number("0", &angle).is_err());
+    }
+
+    #[test]
+    fn long_and_huge_input_is_quoted_short() {
+        let e = parse_number("1e308", &UNIT).unwrap_err().to_string();
+        assert_eq!(e, "1e+308 is out of range: it must lie in [0, 1]");
+        let junk = "x".repeat(10_000);
+        let e = parse_number(&junk, &UNIT).unwrap_err().to_string();
+        assert!(e.chars().count() < 50, "{e}");
+    }
+
+    #[test]
+    fn short_numbers() {
+        assert_eq!(short(0.9), "0.9");
+        assert_eq!(short(-0.04), "−0.04");
+        assert_eq!(short(4.0 * std::f64::consts::PI), "12.5664");
+        assert_eq!(short(100_000.0), "100000");
+        assert_eq!(short(1e308), "1e+308");
+        assert_eq!(short(2.5e-7), "2.5e-7");
+        assert_eq!(short(0.0), "0");
+    }
+}

@@ -1,0 +1,257 @@
+//! Stepping through an algorithm in the Plan view: the choice of algorithm,
+//! the [`Lecture`] that runs it one sweep or one state at a time, Run at a
+//! rate, the history slider, and the words for what a step did.
+
+use super::problem::Solved;
+use crate::gridworld::coords::CoordStyle;
+use crate::gridworld::{GridModel, Gridworld, Params};
+use crate::report::fmt_value;
+use crate::solve::lecture::{Algorithm, Lecture, Phase, StepEvent};
+use crate::solve::{Policy, SweepMode};
+
+/// Run speeds, sweeps per second.
+pub const MIN_SPEED: f64 = 1.0;
+pub const MAX_SPEED: f64 = 60.0;
+/// At most this many sweeps per animation frame while running (a slow
+/// frame does not slow the run, a stalled page does not flood it).
+pub const MAX_SWEEPS_PER_FRAME: usize = 8;
+
+/// The stepping algorithms offered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepChoice {
+    ValueIteration,
+    ValueIterationInPlace,
+    EvaluateOptimal,
+    EvaluateRandom,
+    EvaluateCustom,
+    PolicyIteration,
+    PrioritizedSweeping,
+}
+
+impl StepChoice {
+    pub const ALL: [StepChoice; 7] = [
+        StepChoice::ValueIteration,
+        StepChoice::ValueIterationInPlace,
+        StepChoice::PolicyIteration,
+        StepChoice::EvaluateOptimal,
+        StepChoice::EvaluateRandom,
+        StepChoice::EvaluateCustom,
+        StepChoice::PrioritizedSweeping,
+    ];
+    pub fn id(self) -> &'static str {
+        match self {
+            StepChoice::ValueIteration => "value-iteration",
+            StepChoice::ValueIterationInPlace => "value-iteration-in-place",
+            StepChoice::EvaluateOptimal => "evaluate-optimal",
+            StepChoice::EvaluateRandom => "evaluate-random",
+            StepChoice::EvaluateCustom => "evaluate-custom",
+            StepChoice::PolicyIteration => "policy-iteration",
+            StepChoice::PrioritizedSweeping => "prioritized-sweeping",
+        }
+    }
+    pub fn label(self) -> &'static str {
+        match self {
+            StepChoice::ValueIteration => "Value iteration (synchronous)",
+            StepChoice::ValueIterationInPlace => "Value iteration (in place)",
+            StepChoice::EvaluateOptimal => "Policy evaluation: the greedy policy of U*",
+            StepChoice::EvaluateRandom => "Policy evaluation: uniform random policy",
+            StepChoice::EvaluateCustom => "Policy evaluation: my arrows (click a cell)",
+            StepChoice::PolicyIteration => "Policy iteration",
+            StepChoice::PrioritizedSweeping => "Prioritized sweeping",
+        }
+    }
+    pub fn parse(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.id() == id)
+    }
+    pub fn is_evaluation(self) -> bool {
+        matches!(
+            self,
+            StepChoice::EvaluateOptimal | StepChoice::EvaluateRandom | StepChoice::EvaluateCustom
+        )
+    }
+    /// The arrows drawn are the policy being evaluated or improved (not the
+    /// greedy policy of the values).
+    pub fn shows_policy(self) -> bool {
+        (self.is_evaluation() && self != StepChoice::EvaluateRandom) || self == StepChoice::PolicyIteration
+    }
+    /// The lecture of this algorithm on `model` from U = 0 (`solved` gives
+    /// the greedy policy of U* to evaluate).
+    pub fn lecture(self, model: &GridModel, solved: &Solved) -> Lecture<Params> {
+        let algorithm = match self {
+            StepChoice::ValueIteration => Algorithm::ValueIteration(SweepMode::Synchronous),
+            StepChoice::ValueIterationInPlace => Algorithm::ValueIteration(SweepMode::InPlace),
+            StepChoice::EvaluateOptimal | StepChoice::EvaluateCustom => {
+                Algorithm::PolicyEvaluation(Policy::Deterministic(solved.greedy.action.clone()))
+            }
+            StepChoice::EvaluateRandom => Algorithm::PolicyEvaluation(Policy::UniformRandom),
+            StepChoice::PolicyIteration => Algorithm::PolicyIteration,
+            StepChoice::PrioritizedSweeping => Algorithm::PrioritizedSweeping,
+        };
+        Lecture::new(model, algorithm)
+    }
+}
+
+/// Solve instantly, or step through an algorithm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Live,
+    Step(StepChoice),
+}
+
+impl Mode {
+    pub fn choice(self) -> Option<StepChoice> {
+        match self {
+            Mode::Step(c) => Some(c),
+            Mode::Live => None,
+        }
+    }
+    pub fn id(self) -> &'static str {
+        match self {
+            Mode::Live => "live",
+            Mode::Step(c) => c.id(),
+        }
+    }
+}
+
+/// One stepping action.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepKind {
+    /// One sweep (policy iteration: the next phase).
+    Sweep,
+    /// One state's backup.
+    State,
+    /// Undo the last step.
+    Back,
+    /// Policy iteration: the exact evaluation.
+    Evaluate,
+    /// Policy iteration: the improvement.
+    Improve,
+}
+
+/// When a run started at its speed, and the sweeps done since.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunClock {
+    pub started_ms: f64,
+    pub sweeps: usize,
+}
+
+/// The stepping state.
+#[derive(Debug, Clone)]
+pub struct Stepping {
+    pub mode: Mode,
+    pub lecture: Lecture<Params>,
+    pub running: bool,
+    /// Sweeps per second while running.
+    pub speed: f64,
+    pub run_clock: Option<RunClock>,
+    /// The history slider's position: `None` shows the live values.
+    pub history_view: Option<usize>,
+    /// What the last step did, in words.
+    pub last_event: String,
+}
+
+impl Stepping {
+    pub fn new(lecture: Lecture<Params>) -> Stepping {
+        Stepping {
+            mode: Mode::Live,
+            lecture,
+            running: false,
+            speed: 5.0,
+            run_clock: None,
+            history_view: None,
+            last_event: String::new(),
+        }
+    }
+
+    /// Runs one stepping action on the lecture and says what it did.
+    pub fn step(&mut self, kind: StepKind, grid: &Gridworld, model: &GridModel, coords: CoordStyle) {
+        let params = *grid.params();
+        self.history_view = None;
+        if kind == StepKind::Back {
+            self.last_event = if self.lecture.back() {
+                "Undid the last step."
+            } else {
+                "Back at the start (U = 0)."
+            }
+            .into();
+            return;
+        }
+        let result = match kind {
+            StepKind::Evaluate => self.lecture.evaluate(model, &params),
+            StepKind::Improve => Ok(self.lecture.improve(model, &params)),
+            StepKind::State => Ok(self.lecture.step_state(model, &params)),
+            _ => self.lecture.step(model, &params),
+        };
+        self.last_event = match result {
+            Err(e) => {
+                self.running = false;
+                format!("Cannot step: {e}")
+            }
+            Ok(StepEvent::State {
+                state,
+                old,
+                new,
+                sweep_done,
+            }) => {
+                let (r, c) = grid.position(state);
+                format!(
+                    "Backed up U{}: {} → {}{}",
+                    coords.format(grid, r, c),
+                    fmt_value(old, 4),
+                    fmt_value(new, 4),
+                    if sweep_done { " (sweep complete)" } else { "" }
+                )
+            }
+            Ok(StepEvent::Sweep { residual }) => {
+                format!("Sweep {} done, max |ΔU| = {residual:.4}", self.lecture.sweeps())
+            }
+            Ok(StepEvent::Evaluated) => "Evaluated the policy: U = U^π (exact solve)".into(),
+            Ok(StepEvent::Improved { changed }) => {
+                if changed.is_empty() {
+                    "Improved: no action changed — the policy is optimal.".into()
+                } else {
+                    format!("Improved: {} state(s) changed action (highlighted).", changed.len())
+                }
+            }
+            Ok(StepEvent::Converged) => "Converged: nothing left to do.".into(),
+        };
+    }
+
+    /// The sweeps a run owes at `now_ms` (at most [`MAX_SWEEPS_PER_FRAME`]),
+    /// counting from the run's first frame.
+    pub fn sweeps_due(&mut self, now_ms: f64) -> usize {
+        let clock = *self.run_clock.get_or_insert(RunClock {
+            started_ms: now_ms,
+            sweeps: 0,
+        });
+        let due = ((now_ms - clock.started_ms).max(0.0) / 1000.0 * self.speed).floor() as usize + 1;
+        due.saturating_sub(clock.sweeps).min(MAX_SWEEPS_PER_FRAME)
+    }
+
+    /// The status line, e.g. "Value iteration (synchronous) — sweep 7, max |ΔU| = 0.0132".
+    pub fn status(&self) -> String {
+        let lecture = &self.lecture;
+        let name = self.mode.choice().map(|c| c.label()).unwrap_or("Solve instantly");
+        let residual = lecture.residual();
+        let mut s = format!("{name} — sweep {}", lecture.sweeps());
+        if residual.is_finite() {
+            s.push_str(&format!(", max |ΔU| = {residual:.4}"));
+        }
+        if lecture.mid_sweep() {
+            s.push_str(" (mid-sweep)");
+        }
+        if self.mode == Mode::Step(StepChoice::PolicyIteration) {
+            s.push_str(match lecture.phase() {
+                Phase::Evaluate => ", next: evaluate",
+                Phase::Improve => ", next: improve",
+            });
+        }
+        if lecture.is_converged() {
+            s.push_str(" — converged");
+        }
+        if let Some(i) = self.history_view {
+            s.push_str(&format!(" — showing recorded sweep {}", i + 1));
+        }
+        s
+    }
+}
