@@ -7,7 +7,8 @@
 //! ```
 //!
 //! LEARNER is `boxes`, `reinforce`, `finite-difference` or `imitation` (all
-//! four when none is named). Training runs in chunks of `chunk` episodes from
+//! four when none is named). Training is the page's own protocol
+//! (`cartpole::lab::TrainingRun`): chunks of `chunk` episodes from
 //! `LabRng::new(seed)`; after each chunk the greedy policy is
 //! evaluated on 100 episodes with `LabRng::new(seed ^ EVALUATION_SEED_SALT)`
 //! (a fresh generator each time, so every check sees the same 100 starts).
@@ -20,6 +21,7 @@
 //! returns raw, centred, standardised), `decay=0.99` (boxes ε
 //! decay), `step=0.001` `sigma=0.1` `p=10` `rollouts=3` (finite difference).
 
+use rl_lab::cartpole::lab::{RunStatus, TrainingRun};
 use rl_lab::cartpole::{
     imitation, reinforce::ReturnScaling, AnyLearner, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig,
     FiniteDifference, FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,
@@ -73,24 +75,15 @@ fn main() {
     for kind in kinds {
         let mut found = Vec::new();
         for seed in seeds.clone() {
-            let mut learner = build(kind, params, &get);
-            let mut rng = LabRng::new(seed);
             let start = Instant::now();
-            let mut train_time = 0.0;
-            let mut reached = None;
-            while learner.episodes_trained() < max {
-                let t = Instant::now();
-                learner.train_episodes(chunk, &mut rng);
-                train_time += t.elapsed().as_secs_f64();
-                let mut eval_rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
-                if learner.evaluate(100, &mut eval_rng).all_succeeded() {
-                    reached = Some(learner.episodes_trained());
-                    break;
-                }
+            let clock = || start.elapsed().as_secs_f64() * 1000.0;
+            let mut run = TrainingRun::new(build(kind, params, &get), seed, max, clock()).with_chunk(chunk);
+            while run.status == RunStatus::Training {
+                run.chunk(&clock);
             }
-            let total = start.elapsed().as_secs_f64();
-            match reached {
-                Some(n) => {
+            let (train_time, total) = (run.train_ms / 1000.0, run.compute_ms / 1000.0);
+            match (run.solved, run.learner()) {
+                (Some((n, _)), Some(learner)) => {
                     // How the policy that passed does on 1000 starts it was not checked on.
                     let mut fresh_rng = LabRng::new(!(seed ^ EVALUATION_SEED_SALT));
                     let fresh = learner.evaluate(1000, &mut fresh_rng).successes;
@@ -100,7 +93,7 @@ fn main() {
                     );
                     found.push((n, train_time, total, fresh));
                 }
-                None => println!(
+                _ => println!(
                     "{:<18} {seed:>4}  not within {max} episodes ({total:.3} s)",
                     kind.name()
                 ),

@@ -56,7 +56,11 @@ impl NumberSpec {
     }
     /// Whether `v` is allowed.
     pub fn admits(&self, v: f64) -> bool {
-        let above = if self.min_exclusive { v > self.min } else { v >= self.min };
+        let above = if self.min_exclusive {
+            v > self.min
+        } else {
+            v >= self.min
+        };
         v.is_finite() && above && v <= self.max && (!self.whole || v.fract() == 0.0)
     }
     /// The range as a person writes it: "[0, 1]", "(0°, 90°]".
@@ -74,10 +78,10 @@ impl NumberSpec {
 /// Why a typed number was refused.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum NumberError {
-    #[error("nothing was typed: type a number")]
+    #[error("an empty field is not a number")]
     Empty,
-    #[error("“{text}” is not a number")]
-    NotANumber { text: String },
+    #[error("`{text}` is not {}", if *whole { "a whole number" } else { "a number" })]
+    NotANumber { text: String, whole: bool },
     #[error("{} is not a whole number", short(*value))]
     NotWhole { value: f64 },
     #[error("{}{} is out of range: it must lie in {}", short(*value), spec.unit, spec.describe())]
@@ -104,6 +108,7 @@ pub fn parse_number(text: &str, spec: &NumberSpec) -> Result<f64, NumberError> {
         _ => {
             return Err(NumberError::NotANumber {
                 text: excerpt(t, 24),
+                whole: spec.whole,
             })
         }
     };
@@ -117,6 +122,32 @@ pub fn parse_number(text: &str, spec: &NumberSpec) -> Result<f64, NumberError> {
         return Err(NumberError::OutOfRange { value: v, spec: *spec });
     }
     Ok(v)
+}
+
+/// Reads `text` as a whole number in [min, max], exactly (seeds and counts
+/// beyond 2⁵³ keep every digit).
+pub fn parse_whole(text: &str, min: u64, max: u64) -> Result<u64, NumberError> {
+    let t = text.trim();
+    if t.is_empty() {
+        return Err(NumberError::Empty);
+    }
+    let digits = t.strip_prefix('+').unwrap_or(t);
+    match digits.parse::<u64>() {
+        Ok(v) if (min..=max).contains(&v) => Ok(v),
+        Ok(v) => Err(NumberError::OutOfRange {
+            value: v as f64,
+            spec: NumberSpec::whole(min as f64, max as f64),
+        }),
+        // A fraction or a negative number is a number, just not an allowed one.
+        Err(_) => match parse_number(t, &NumberSpec::whole(f64::MIN, f64::MAX)) {
+            Ok(v) => Err(NumberError::OutOfRange {
+                value: v,
+                spec: NumberSpec::whole(min as f64, max as f64),
+            }),
+            Err(NumberError::NotANumber { text, .. }) => Err(NumberError::NotANumber { text, whole: true }),
+            Err(e) => Err(e),
+        },
+    }
 }
 
 /// A number for a message: at most 6 significant digits, no trailing zeros,
@@ -156,6 +187,12 @@ fn trim_zeros(s: &str) -> String {
     }
 }
 
+/// A value as a typed field shows it: at most 6 decimals, no trailing zeros
+/// ("0.02", "1", "-0.04").
+pub fn shown(v: f64) -> String {
+    format!("{}", (v * 1e6).round() / 1e6)
+}
+
 /// At most `max` characters of `text`, with "…" when cut: long input is
 /// quoted, never echoed whole.
 pub fn excerpt(text: &str, max: usize) -> String {
@@ -193,10 +230,22 @@ mod tests {
     #[test]
     fn refuses_with_a_reason() {
         assert_eq!(parse_number("", &UNIT), Err(NumberError::Empty));
-        assert!(matches!(parse_number("abc", &UNIT), Err(NumberError::NotANumber { .. })));
-        assert!(matches!(parse_number("inf", &UNIT), Err(NumberError::NotANumber { .. })));
-        assert!(matches!(parse_number("NaN", &UNIT), Err(NumberError::NotANumber { .. })));
-        assert!(matches!(parse_number("1.2.3", &UNIT), Err(NumberError::NotANumber { .. })));
+        assert!(matches!(
+            parse_number("abc", &UNIT),
+            Err(NumberError::NotANumber { .. })
+        ));
+        assert!(matches!(
+            parse_number("inf", &UNIT),
+            Err(NumberError::NotANumber { .. })
+        ));
+        assert!(matches!(
+            parse_number("NaN", &UNIT),
+            Err(NumberError::NotANumber { .. })
+        ));
+        assert!(matches!(
+            parse_number("1.2.3", &UNIT),
+            Err(NumberError::NotANumber { .. })
+        ));
         let e = parse_number("1.5", &UNIT).unwrap_err();
         assert_eq!(e.to_string(), "1.5 is out of range: it must lie in [0, 1]");
         let steps = NumberSpec::whole(1.0, 100_000.0);
@@ -219,6 +268,25 @@ mod tests {
         let junk = "x".repeat(10_000);
         let e = parse_number(&junk, &UNIT).unwrap_err().to_string();
         assert!(e.chars().count() < 50, "{e}");
+    }
+
+    #[test]
+    fn whole_numbers_keep_every_digit() {
+        assert_eq!(parse_whole("18446744073709551615", 0, u64::MAX), Ok(u64::MAX));
+        assert_eq!(parse_whole(" 7 ", 0, 10), Ok(7));
+        assert_eq!(
+            parse_whole("seven", 0, 10).unwrap_err().to_string(),
+            "`seven` is not a whole number"
+        );
+        assert_eq!(
+            parse_whole("1.5", 1, 10).unwrap_err().to_string(),
+            "1.5 is not a whole number"
+        );
+        assert_eq!(
+            parse_whole("0", 1, 10).unwrap_err().to_string(),
+            "0 is out of range: it must lie in [1, 10]"
+        );
+        assert!(parse_whole("-3", 1, 10).is_err());
     }
 
     #[test]

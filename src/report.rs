@@ -55,29 +55,19 @@ impl GridReport {
         let greedy = solve::greedy(model, u);
         let (rows, cols) = (grid.rows(), grid.cols());
         let at = |r: usize, c: usize| grid.index(r, c);
-        let utilities = grid_of(rows, cols, |r, c| at(r, c), |s| (!model.is_wall(s)).then(|| u[s]));
-        let policy = grid_of(
-            rows,
-            cols,
-            |r, c| at(r, c),
-            |s| greedy.action[s].map(Action::from_index),
-        );
-        let q_values = grid_of(
-            rows,
-            cols,
-            |r, c| at(r, c),
-            |s| {
-                model.is_open(s).then(|| {
-                    let q = model.q_all(s, u);
-                    CellQ {
-                        up: q[0],
-                        right: q[1],
-                        down: q[2],
-                        left: q[3],
-                    }
-                })
-            },
-        );
+        let utilities = grid_of(rows, cols, at, |s| (!model.is_wall(s)).then(|| u[s]));
+        let policy = grid_of(rows, cols, at, |s| greedy.action[s].map(Action::from_index));
+        let q_values = grid_of(rows, cols, at, |s| {
+            model.is_open(s).then(|| {
+                let q = model.q_all(s, u);
+                CellQ {
+                    up: q[0],
+                    right: q[1],
+                    down: q[2],
+                    left: q[3],
+                }
+            })
+        });
         let ties = (0..rows)
             .map(|r| {
                 (0..cols)

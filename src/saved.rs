@@ -104,7 +104,10 @@ pub fn decode(text: &str) -> Result<Saved, StorageError> {
             which: format!("`{}`", named.name),
             error,
         })?;
-        layouts.push(SavedLayout { name: named.name, grid: g });
+        layouts.push(SavedLayout {
+            name: named.name,
+            grid: g,
+        });
     }
     Ok(Saved {
         preset: json.preset,

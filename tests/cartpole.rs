@@ -2,17 +2,22 @@
 //! index at every threshold, the learners (they learn, and a seed replays a
 //! run), and the `rl-lab cartpole` command line.
 
+mod common;
+
+use common::golden::{EPISODES_TO_SOLVE, GOLDEN_LENGTHS, GOLDEN_SEED};
+use common::{rl_lab, CliRun};
+
 use rl_lab::cartpole::boxes::{self, box_index, BoxesConfig, BoxesLearner, NUM_BOXES};
 use rl_lab::cartpole::finite_difference::least_squares;
 use rl_lab::cartpole::imitation::{self, CloningConfig, ImitationError};
+use rl_lab::cartpole::lab::TrainingRun;
 use rl_lab::cartpole::physics::{self, MAX_STEPS, THETA_THRESHOLD};
 use rl_lab::cartpole::{
     Action, AnyLearner, CartPole, Integrator, Learner, LearnerError, LearnerKind, LinearPolicy, Params, ParamsError,
     RewardMode, State, EVALUATION_SEED_SALT,
 };
-use rl_lab::rng::LabRng;
 use rl_lab::rng::uniform;
-use std::process::Command;
+use rl_lab::rng::LabRng;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -478,40 +483,53 @@ fn learner_configs_are_validated() {
 // -------------------------------------------------------------- learners
 
 /// Trains in chunks of `chunk` episodes, evaluating after each on the same
-/// 100 starts, until all 100 reach the limit; returns the episodes needed.
-fn episodes_to_solve(learner: &mut AnyLearner, seed: u64, chunk: usize, max: usize) -> Option<usize> {
-    let mut rng = LabRng::new(seed);
-    while learner.episodes_trained() < max {
-        learner.train_episodes(chunk, &mut rng);
-        let eval = learner.evaluate(100, &mut LabRng::new(seed ^ EVALUATION_SEED_SALT));
-        assert_eq!(eval.episodes, 100);
-        if eval.all_succeeded() {
-            assert_eq!((eval.min_length, eval.mean_length), (MAX_STEPS, MAX_STEPS as f64));
-            return Some(learner.episodes_trained());
-        }
+/// 100 starts, until all 100 reach the limit (the page's protocol,
+/// `cartpole::lab::TrainingRun`); returns the episodes needed.
+fn episodes_to_solve(learner: AnyLearner, seed: u64, chunk: usize, max: usize) -> Option<usize> {
+    let mut run = TrainingRun::new(learner, seed, max, 0.0).with_chunk(chunk);
+    let solved = run.run_to_end();
+    let eval = run.evaluation.clone().expect("evaluated after the first chunk");
+    assert_eq!(eval.episodes, 100);
+    if solved.is_some() {
+        assert_eq!((eval.min_length, eval.mean_length), (MAX_STEPS, MAX_STEPS as f64));
+        assert_eq!(run.learner().map(|l| l.episodes_trained()), solved);
     }
-    None
+    solved
 }
 
 #[test]
 fn finite_difference_balances_100_of_100_evaluation_episodes() {
-    let mut l = AnyLearner::new(LearnerKind::FiniteDifference, Params::default()).unwrap();
-    let n = episodes_to_solve(&mut l, 0, 11, 3000);
+    let l = AnyLearner::new(LearnerKind::FiniteDifference, Params::default()).unwrap();
+    let n = episodes_to_solve(l, 0, 11, 3000);
     assert!(n.is_some(), "not within 3000 episodes");
 }
 
 #[test]
 fn reinforce_balances_100_of_100_evaluation_episodes() {
-    let mut l = AnyLearner::new(LearnerKind::Reinforce, Params::default()).unwrap();
-    let n = episodes_to_solve(&mut l, 0, 10, 3000);
+    let l = AnyLearner::new(LearnerKind::Reinforce, Params::default()).unwrap();
+    let n = episodes_to_solve(l, 0, 10, 3000);
     assert!(n.is_some(), "not within 3000 episodes");
 }
 
 #[test]
 fn boxes_q_learning_balances_100_of_100_evaluation_episodes() {
-    let mut l = AnyLearner::new(LearnerKind::Boxes, Params::default()).unwrap();
-    let n = episodes_to_solve(&mut l, 0, 100, 20_000);
+    let l = AnyLearner::new(LearnerKind::Boxes, Params::default()).unwrap();
+    let n = episodes_to_solve(l, 0, 100, 20_000);
     assert!(n.is_some(), "not within 20000 episodes");
+}
+
+/// The example's recorded figures (tests/web_cartpole.rs checks the same in
+/// the browser).
+#[test]
+fn episodes_to_solve_are_the_recorded_ones() {
+    for (kind, seed, episodes) in EPISODES_TO_SOLVE {
+        let l = AnyLearner::new(kind, Params::default()).unwrap();
+        assert_eq!(
+            episodes_to_solve(l, seed, 10, 20_000),
+            Some(episodes),
+            "{kind:?} seed {seed}"
+        );
+    }
 }
 
 #[test]
@@ -545,23 +563,6 @@ fn the_same_seed_replays_the_same_run_whatever_the_chunks() {
         assert!(ld != la && d != a, "{kind:?}: another seed gives another run");
     }
 }
-
-/// The first 12 training episodes of each learner from `LabRng::new(2024)`,
-/// recorded natively; tests/web_cartpole.rs checks the same numbers in the
-/// browser (wasm32), so a seed is one run on every platform.
-pub const GOLDEN_SEED: u64 = 2024;
-pub const GOLDEN_LENGTHS: [(LearnerKind, [usize; 12]); 4] = [
-    (LearnerKind::Boxes, [19, 19, 44, 26, 13, 13, 18, 31, 20, 15, 25, 28]),
-    (LearnerKind::Reinforce, [14, 42, 18, 12, 24, 42, 24, 21, 46, 15, 11, 20]),
-    (
-        LearnerKind::FiniteDifference,
-        [10, 10, 23, 9, 10, 10, 9, 136, 26, 9, 57, 71],
-    ),
-    (
-        LearnerKind::Imitation,
-        [500, 203, 500, 500, 500, 500, 500, 500, 500, 500, 500, 500],
-    ),
-];
 
 #[test]
 fn a_seed_gives_the_recorded_run() {
@@ -675,21 +676,9 @@ fn behaviour_cloning_rejects_bad_data() {
 
 // ------------------------------------------------------------------- CLI
 
-fn rl_lab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
-        .args(args)
-        .output()
-        .expect("run rl-lab");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 #[test]
 fn cli_simulate_json() {
-    let (code, out, err) = rl_lab(&[
+    let CliRun { code, out, err } = rl_lab(&[
         "cartpole",
         "simulate",
         "--state",
@@ -708,7 +697,7 @@ fn cli_simulate_json() {
     assert_eq!(s(0), [0.0; 4]);
     close(State::from_array(s(1)), [0.0, 0.195122, 0.0, -0.292683], 1e-6);
 
-    let (code, out, _) = rl_lab(&[
+    let CliRun { code, out, err: _ } = rl_lab(&[
         "cartpole",
         "simulate",
         "--state",
@@ -736,7 +725,7 @@ fn cli_simulate_json() {
     );
 
     // A negative start and too few actions to fall: terminated_at is null.
-    let (code, out, err) = rl_lab(&[
+    let CliRun { code, out, err } = rl_lab(&[
         "cartpole",
         "simulate",
         "--state",
@@ -767,9 +756,13 @@ fn cli_train_json_is_deterministic() {
         "--format",
         "json",
     ];
-    let (code, a, err) = rl_lab(&args);
+    let CliRun { code, out: a, err } = rl_lab(&args);
     assert_eq!(code, 0, "{err}");
-    let (_, b, _) = rl_lab(&args);
+    let CliRun {
+        code: _,
+        out: b,
+        err: _,
+    } = rl_lab(&args);
     assert_eq!(a, b);
     let v: serde_json::Value = serde_json::from_str(&a).unwrap();
     assert_eq!(v["episode_lengths"].as_array().unwrap().len(), 300);
@@ -804,9 +797,9 @@ fn cli_train_json_is_deterministic() {
             "--format",
             "json",
         ];
-        let (code, a, err) = rl_lab(&args);
+        let CliRun { code, out: a, err } = rl_lab(&args);
         assert_eq!(code, 0, "{err}");
-        assert_eq!(a, rl_lab(&args).1, "{learner}");
+        assert_eq!(a, rl_lab(&args).out, "{learner}");
         let other = rl_lab(&[
             "cartpole",
             "train",
@@ -819,14 +812,14 @@ fn cli_train_json_is_deterministic() {
             "--format",
             "json",
         ])
-        .1;
+        .out;
         assert_ne!(a, other, "{learner}: another seed");
     }
 }
 
 #[test]
 fn cli_train_table_for_humans() {
-    let (code, out, err) = rl_lab(&["cartpole", "train", "--learner", "reinforce", "--episodes", "20"]);
+    let CliRun { code, out, err } = rl_lab(&["cartpole", "train", "--learner", "reinforce", "--episodes", "20"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("reinforce learner, seed 0, 20 training episodes"), "{out}");
     assert!(out.contains("greedy policy on 100 evaluation episodes"), "{out}");
@@ -857,7 +850,7 @@ fn cli_errors_are_one_line_without_a_panic() {
         ),
     ];
     for (args, message) in cases {
-        let (code, out, err) = rl_lab(args);
+        let CliRun { code, out, err } = rl_lab(args);
         assert_ne!(code, 0, "{args:?}");
         assert!(out.is_empty(), "{args:?}: {out}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");

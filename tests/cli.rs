@@ -1,29 +1,13 @@
 //! The `rl-lab` command line: its JSON for every preset, its formats, and
 //! its error messages.
 
-use std::process::Command;
+mod common;
 
-fn rl_lab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
-        .args(args)
-        .output()
-        .expect("runs rl-lab");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let (code, out, err) = rl_lab(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}\n{out}"))
-}
+use common::{rl_lab, rl_lab_json as json, CliRun};
 
 #[test]
 fn layouts_lists_every_preset() {
-    let (code, out, _) = rl_lab(&["layouts"]);
+    let CliRun { code, out, err: _ } = rl_lab(&["layouts"]);
     assert_eq!(code, 0);
     for p in rl_lab::gridworld::presets::PRESETS {
         assert!(out.lines().any(|l| l.starts_with(p.id)), "{} missing from\n{out}", p.id);
@@ -138,13 +122,17 @@ fn random_policy_and_flag_overrides() {
 
 #[test]
 fn table_csv_and_latex() {
-    let (code, out, _) = rl_lab(&["solve", "--preset", "aima-4x3"]);
+    let CliRun { code, out, err: _ } = rl_lab(&["solve", "--preset", "aima-4x3"]);
     assert_eq!(code, 0);
     assert!(
         out.contains("0.705 ↑ S") && out.contains("#####") && out.contains("converged after"),
         "{out}"
     );
-    let (_, csv, _) = rl_lab(&[
+    let CliRun {
+        code: _,
+        out: csv,
+        err: _,
+    } = rl_lab(&[
         "solve",
         "--preset",
         "robot-world-deterministic",
@@ -158,7 +146,11 @@ fn table_csv_and_latex() {
         .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap().round()).collect())
         .collect();
     assert_eq!(rows, vec![vec![90.0, 100.0, 0.0], vec![81.0, 90.0, 100.0]]);
-    let (_, tex, _) = rl_lab(&[
+    let CliRun {
+        code: _,
+        out: tex,
+        err: _,
+    } = rl_lab(&[
         "solve",
         "--preset",
         "robot-world-deterministic",
@@ -179,7 +171,7 @@ fn errors_are_one_clear_line_and_a_non_zero_exit() {
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.txt");
     std::fs::write(&bad, "gamma: 0.9\n. . +1\n. x .\n").unwrap();
-    let (code, out, err) = rl_lab(&["solve", bad.to_str().unwrap()]);
+    let CliRun { code, out, err } = rl_lab(&["solve", bad.to_str().unwrap()]);
     assert_eq!(code, 1);
     assert!(out.is_empty());
     assert_eq!(err.lines().count(), 1, "{err}");
@@ -193,30 +185,30 @@ fn errors_are_one_clear_line_and_a_non_zero_exit() {
 
     let ragged = dir.join("ragged.txt");
     std::fs::write(&ragged, ". . .\n. .\n").unwrap();
-    let (code, _, err) = rl_lab(&["solve", ragged.to_str().unwrap()]);
+    let CliRun { code, out: _, err } = rl_lab(&["solve", ragged.to_str().unwrap()]);
     assert_eq!(code, 1);
     assert!(err.contains("line 2, column 1: ragged rows"), "{err}");
 
-    let (code, _, err) = rl_lab(&["solve", "--preset", "aima-4x3", "--gamma", "1.2"]);
+    let CliRun { code, out: _, err } = rl_lab(&["solve", "--preset", "aima-4x3", "--gamma", "1.2"]);
     assert_eq!(code, 1);
     assert_eq!(
         err.trim(),
         "rl-lab: error: bad parameter: discount γ = 1.2 is out of range: it must lie in [0, 1]"
     );
 
-    let (code, _, err) = rl_lab(&["solve", "--preset", "nope"]);
+    let CliRun { code, out: _, err } = rl_lab(&["solve", "--preset", "nope"]);
     assert_eq!(code, 1);
     assert!(err.contains("no preset `nope`; the presets are: aima-4x3"), "{err}");
 
-    let (code, _, err) = rl_lab(&["solve", dir.join("missing.txt").to_str().unwrap()]);
+    let CliRun { code, out: _, err } = rl_lab(&["solve", dir.join("missing.txt").to_str().unwrap()]);
     assert_eq!(code, 1);
     assert!(err.contains("cannot read") && err.contains("missing.txt"), "{err}");
 
-    let (code, _, err) = rl_lab(&["solve", "--preset", "robot-world-adjacent", "--noise", "0.5"]);
+    let CliRun { code, out: _, err } = rl_lab(&["solve", "--preset", "robot-world-adjacent", "--noise", "0.5"]);
     assert_eq!(code, 1);
     assert!(err.contains("too large for the adjacent model"), "{err}");
 
-    let (code, _, err) = rl_lab(&["solve", "--preset", "aima-4x3", "--format", "yaml"]);
+    let CliRun { code, out: _, err } = rl_lab(&["solve", "--preset", "aima-4x3", "--format", "yaml"]);
     assert_eq!(code, 2);
     assert!(err.contains("invalid value 'yaml'"), "{err}");
     assert!(!err.contains("panicked"));
@@ -229,7 +221,7 @@ fn gamma_one_trap_warns_and_reports_not_converged() {
     std::fs::create_dir_all(&dir).unwrap();
     let trap = dir.join("trap.txt");
     std::fs::write(&trap, "gamma: 1\nliving_reward: 1\n. .\n").unwrap();
-    let (code, out, err) = rl_lab(&[
+    let CliRun { code, out, err } = rl_lab(&[
         "solve",
         trap.to_str().unwrap(),
         "--format",

@@ -2,14 +2,18 @@
 //! results, with fixed seeds (every run here is reproducible, so these
 //! either always pass or always fail on a given build).
 
+mod common;
+
+use common::{rl_lab, CliRun};
+
 use rl_lab::gridworld::{layout, presets, Action, Gridworld};
 use rl_lab::learn::{
     optimal_policy, Agent, Config, ControlKind, ControlLearner, EpsilonSchedule, Exploration, ExplorationFunction,
-    FixedPolicy, LearnError, Learner, LearningRate, Method, Start, StepRecord, TraceKind, Traces, Transition, Update,
+    FixedPolicy, GridLearner, LearnError, LearningRate, Method, Start, StepRecord, TraceKind, Traces, Transition,
+    Update,
 };
 use rl_lab::mdp::Model;
 use rl_lab::solve::{self, value_iteration, Stopping, SweepMode};
-use std::process::Command;
 
 fn preset(id: &str) -> Gridworld {
     presets::find(id).unwrap_or_else(|| panic!("no preset {id}")).layout()
@@ -282,7 +286,9 @@ fn adp_p_hat_converges_to_the_true_p() {
         "{}",
         agent.utility()[start]
     );
-    let Learner::Adp(adp) = agent.learner() else { panic!() };
+    let GridLearner::Adp(adp) = agent.learner() else {
+        panic!()
+    };
     assert!(adp.last_solve().unwrap().convergence == solve::Convergence::Converged);
 }
 
@@ -798,18 +804,6 @@ fn report_has_the_solve_shape() {
 
 // ---------------------------------------------------------------- CLI
 
-fn cli(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
-        .args(args)
-        .output()
-        .expect("the rl-lab binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 #[test]
 fn cli_learn_prints_the_solve_fields_and_returns() {
     for learner in ["td", "q-learning", "sarsa", "adp", "dyna-q"] {
@@ -826,7 +820,7 @@ fn cli_learn_prints_the_solve_fields_and_returns() {
             "--format",
             "json",
         ];
-        let (code, out, err) = cli(&args);
+        let CliRun { code, out, err } = rl_lab(&args);
         assert_eq!(code, 0, "{learner}: {err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
         for field in [
@@ -847,12 +841,12 @@ fn cli_learn_prints_the_solve_fields_and_returns() {
         assert_eq!(v["q_values"][2][0].as_object().unwrap().len(), 4);
         assert_eq!(v["policy"][1][1], serde_json::Value::Null);
         // Same seed, same output; another seed, another.
-        assert_eq!(cli(&args).1, out, "{learner}");
+        assert_eq!(rl_lab(&args).out, out, "{learner}");
         let mut other = args;
         other[7] = "6";
-        assert_ne!(cli(&other).1, out, "{learner}");
+        assert_ne!(rl_lab(&other).out, out, "{learner}");
     }
-    let (code, out, _) = cli(&[
+    let CliRun { code, out, err: _ } = rl_lab(&[
         "learn",
         "--preset",
         "cliff-walking",
@@ -889,7 +883,7 @@ fn cli_learn_errors_are_one_line() {
     for (extra, want) in cases {
         let mut args = vec!["learn", "--preset", "aima-4x3"];
         args.extend_from_slice(extra);
-        let (code, out, err) = cli(&args);
+        let CliRun { code, out, err } = rl_lab(&args);
         assert_ne!(code, 0, "{args:?}");
         assert!(out.is_empty(), "{args:?}: {out}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
@@ -899,9 +893,9 @@ fn cli_learn_errors_are_one_line() {
         );
         assert!(!err.contains("panicked"));
     }
-    let (code, _, err) = cli(&["learn", "--preset", "nope", "--learner", "td"]);
+    let CliRun { code, out: _, err } = rl_lab(&["learn", "--preset", "nope", "--learner", "td"]);
     assert_eq!(code, 1);
     assert!(err.contains("no preset `nope`"), "{err}");
-    let (code, _, _) = cli(&["learn", "--preset", "aima-4x3", "--learner", "monte-carlo"]);
+    let CliRun { code, out: _, err: _ } = rl_lab(&["learn", "--preset", "aima-4x3", "--learner", "monte-carlo"]);
     assert_eq!(code, 2, "clap rejects an unknown learner");
 }

@@ -5,6 +5,10 @@
 //! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web_cartpole`
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
+use common::golden::{BOXES_BLOCKS_SEED_0, EPISODES_TO_SOLVE, GOLDEN_LENGTHS, GOLDEN_SEED};
+use rl_lab::cartpole::lab::TrainingRun;
 use rl_lab::cartpole::{AnyLearner, Learner, LearnerKind, Params};
 use rl_lab::rng::LabRng;
 use rl_lab::ui::App;
@@ -254,66 +258,40 @@ async fn imitation_without_play_says_so() {
     root.remove();
 }
 
-/// The same numbers as `GOLDEN_LENGTHS` in tests/cartpole.rs, recorded
-/// natively: a seed gives the same run in the browser.
+/// The golden runs of tests/common/golden.rs, recorded natively: a seed
+/// gives the same run in the browser.
 #[wasm_bindgen_test]
 fn a_seed_gives_the_natively_recorded_run_in_wasm32() {
-    let golden: [(LearnerKind, [usize; 12]); 4] = [
-        (LearnerKind::Boxes, [19, 19, 44, 26, 13, 13, 18, 31, 20, 15, 25, 28]),
-        (LearnerKind::Reinforce, [14, 42, 18, 12, 24, 42, 24, 21, 46, 15, 11, 20]),
-        (
-            LearnerKind::FiniteDifference,
-            [10, 10, 23, 9, 10, 10, 9, 136, 26, 9, 57, 71],
-        ),
-        (
-            LearnerKind::Imitation,
-            [500, 203, 500, 500, 500, 500, 500, 500, 500, 500, 500, 500],
-        ),
-    ];
-    for (kind, want) in golden {
+    for (kind, want) in GOLDEN_LENGTHS {
         let mut l = AnyLearner::new(kind, Params::default()).unwrap();
-        assert_eq!(l.train_episodes(12, &mut LabRng::new(2024)), want, "{kind:?}");
+        assert_eq!(l.train_episodes(12, &mut LabRng::new(GOLDEN_SEED)), want, "{kind:?}");
     }
 }
 
-/// BOXES seed 0 natively: the sums of each block of 500 training episode
-/// lengths (`rl-lab cartpole train --learner boxes --episodes 6000 --seed 0`).
-/// Some 500 000 physics steps and their box boundaries: with the system's
-/// sin/cos instead of `cartpole::trig` the last four blocks differed.
+/// BOXES seed 0: the sums of each block of 500 training episode lengths.
 #[wasm_bindgen_test]
 fn boxes_blocks_of_500_episodes_match_native() {
-    let native = [
-        34243usize, 59601, 60019, 57190, 69226, 75441, 79380, 89520, 91819, 85006, 96098, 89340,
-    ];
     let mut l = AnyLearner::new(LearnerKind::Boxes, Params::default()).unwrap();
     let lengths = l.train_episodes(6000, &mut LabRng::new(0));
     let blocks: Vec<usize> = lengths.chunks(500).map(|c| c.iter().sum()).collect();
-    assert_eq!(blocks, native);
+    assert_eq!(blocks, BOXES_BLOCKS_SEED_0);
 }
 
 /// Episodes until 100/100 evaluation episodes reach the limit, in chunks of
-/// 10 (as `examples/cartpole_learning.rs` and the page count them).
+/// 10, by the page's own protocol.
 fn episodes_to_solve(kind: LearnerKind, seed: u64) -> Option<usize> {
-    let mut l = AnyLearner::new(kind, Params::default()).unwrap();
-    let mut rng = LabRng::new(seed);
-    while l.episodes_trained() < 20_000 {
-        l.train_episodes(10, &mut rng);
-        let eval = l.evaluate(100, &mut LabRng::new(seed ^ rl_lab::cartpole::EVALUATION_SEED_SALT));
-        if eval.all_succeeded() {
-            return Some(l.episodes_trained());
-        }
-    }
-    None
+    let learner = AnyLearner::new(kind, Params::default()).unwrap();
+    TrainingRun::new(learner, seed, 20_000, 0.0).run_to_end()
 }
 
-/// The native figures of `cargo run --release --example cartpole_learning`
-/// for seeds 0 and 3. (Not REINFORCE seed 3: its softmax uses the platform's
-/// `exp`, which differs from glibc's in the last bit now and then, and that
-/// run drifts apart after 260 episodes — 270 natively, 440 here. The physics'
-/// sin/cos are portable, see `cartpole::trig`; exp and ln are not yet.)
+/// The native figures of `cargo run --release --example cartpole_learning`.
+/// (Not REINFORCE seed 3: its softmax uses the platform's `exp`, which
+/// differs from glibc's in the last bit now and then, and that run drifts
+/// apart after 260 episodes — 270 natively, 440 here. The physics' sin/cos
+/// are portable, see `cartpole::trig`; exp and ln are not yet.)
 #[wasm_bindgen_test]
 fn episodes_to_solve_match_the_native_example() {
-    assert_eq!(episodes_to_solve(LearnerKind::Reinforce, 0), Some(180));
-    assert_eq!(episodes_to_solve(LearnerKind::FiniteDifference, 3), Some(200));
-    assert_eq!(episodes_to_solve(LearnerKind::Boxes, 0), Some(5610));
+    for (kind, seed, episodes) in EPISODES_TO_SOLVE {
+        assert_eq!(episodes_to_solve(kind, seed), Some(episodes), "{kind:?} seed {seed}");
+    }
 }

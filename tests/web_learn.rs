@@ -6,9 +6,8 @@
 #![cfg(target_arch = "wasm32")]
 
 use rl_lab::gridworld::{presets, Action};
+use rl_lab::learn::settings::{LearnerChoice, Settings};
 use rl_lab::learn::{Agent, Update};
-use rl_lab::ui::draw::learning::{moving_average, thinned, MAX_POINTS};
-use rl_lab::ui::learn::settings::{LearnerChoice, Settings};
 use rl_lab::ui::App;
 use std::time::Duration;
 use wasm_bindgen::{JsCast, JsValue};
@@ -209,7 +208,7 @@ async fn run_replays_the_core_episode_for_episode() {
     assert_eq!(attr(&panel, "data-episodes"), "30");
     assert_eq!(attr(&panel, "data-steps"), agent.steps().to_string());
     let u = agent.utility();
-    for s in 0..g.cells().len() {
+    for (s, &us) in u.iter().enumerate() {
         if g.cells()[s].is_wall() {
             continue;
         }
@@ -218,7 +217,7 @@ async fn run_replays_the_core_episode_for_episode() {
             &root,
             &format!(".learner-1 [role=gridcell][data-row=\"{r}\"][data-col=\"{c}\"]"),
         );
-        assert_eq!(num(&cell, "data-utility"), u[s], "cell ({r}, {c})");
+        assert_eq!(num(&cell, "data-utility"), us, "cell ({r}, {c})");
     }
     let last100 = agent.returns();
     let mean = last100.iter().sum::<f64>() / last100.len() as f64;
@@ -298,14 +297,4 @@ async fn side_by_side_shows_two_learners_with_their_own_grids() {
     assert_eq!(attr(&find(&root, ".learner-2"), "data-steps"), "1");
     assert_eq!(root.query_selector_all(".learn-explain").unwrap().length(), 2);
     root.remove();
-}
-
-#[wasm_bindgen_test]
-fn chart_helpers_average_and_thin() {
-    assert_eq!(moving_average(&[1.0, 3.0, 5.0, 7.0], 2), vec![1.0, 2.0, 4.0, 6.0]);
-    assert_eq!(thinned(5), vec![0, 1, 2, 3, 4]);
-    let idx = thinned(10_000);
-    assert!(idx.len() <= MAX_POINTS + 1);
-    assert_eq!(idx.first(), Some(&0));
-    assert_eq!(idx.last(), Some(&9_999));
 }

@@ -21,6 +21,7 @@ use crate::cartpole::{
     EVALUATION_SEED_SALT,
 };
 use crate::lab::Lab;
+use crate::number::shown;
 use crate::rng::LabRng;
 
 /// Episodes per training chunk; the greedy policy is evaluated after each
@@ -226,6 +227,8 @@ pub struct TrainingRun {
     /// Milliseconds spent training and evaluating (the page's work, without
     /// the idle time between frames).
     pub compute_ms: f64,
+    /// Milliseconds of that spent training (without the evaluations).
+    pub train_ms: f64,
     /// The clock when Train was pressed (for the wall-clock time).
     started_ms: f64,
     /// Wall-clock ms of training so far (while Training).
@@ -281,6 +284,7 @@ impl TrainingRun {
             evaluation: None,
             solved: None,
             compute_ms: 0.0,
+            train_ms: 0.0,
             started_ms: now_ms,
             wall_ms: 0.0,
             failure: None,
@@ -323,6 +327,7 @@ impl TrainingRun {
             evaluation: None,
             solved: None,
             compute_ms: 0.0,
+            train_ms: 0.0,
             started_ms: now_ms,
             wall_ms: 0.0,
             failure: None,
@@ -363,7 +368,7 @@ impl TrainingRun {
     /// training episodes it took, if it was solved.
     pub fn run_to_end(&mut self) -> Option<usize> {
         while self.status == RunStatus::Training {
-            self.chunk(0.0);
+            self.chunk(&|| 0.0);
         }
         self.solved.map(|(n, _)| n)
     }
@@ -376,20 +381,26 @@ impl TrainingRun {
         }
     }
 
-    /// One chunk: train, then evaluate on the fixed 100 starts.
-    pub fn chunk(&mut self, now_ms: f64) {
+    /// One chunk: train, then evaluate on the fixed 100 starts; `clock`
+    /// (milliseconds) times the training and the whole chunk.
+    pub fn chunk(&mut self, clock: &dyn Fn() -> f64) {
         let RunPolicy::Learner(learner) = &mut self.policy else {
             self.status = RunStatus::Stopped;
             return;
         };
+        let t0 = clock();
         let n = self.chunk.min(self.limit.saturating_sub(self.lengths.len()));
         if n > 0 {
             let lengths = learner.train_episodes(n, &mut self.rng);
             self.best = self.best.max(lengths.iter().copied().max().unwrap_or(0));
             self.lengths.extend(lengths);
         }
+        let t1 = clock();
         let eval = learner.evaluate(EVAL_EPISODES, &mut LabRng::new(self.seed ^ EVALUATION_SEED_SALT));
-        self.wall_ms = now_ms - self.started_ms;
+        let t2 = clock();
+        self.train_ms += t1 - t0;
+        self.compute_ms += t2 - t0;
+        self.wall_ms = t2 - self.started_ms;
         if eval.all_succeeded() {
             self.status = RunStatus::Solved;
             self.solved = Some((self.lengths.len(), self.wall_ms));
@@ -573,8 +584,8 @@ pub enum CartpoleMsg {
     /// A fresh episode from a random start (the student's turn).
     NewEpisode,
     SetParam(Field, f64),
-    /// A typed value that is not a number.
-    BadNumber(Field, String),
+    /// A typed value that was refused: show why, change nothing.
+    Invalid(String),
     SetIntegrator(Integrator),
     SetReward(RewardMode),
     ResetDefaults,
@@ -714,14 +725,7 @@ impl CartpoleLab {
                 self.new_episode(None);
             }
             CartpoleMsg::SetParam(field, v) => self.set_params(field, field.set(&self.params, v)),
-            CartpoleMsg::BadNumber(field, text) => {
-                let spec = field.spec();
-                self.error = Some(format!(
-                    "{}: `{text}` is not a number; {} is kept.",
-                    spec.label,
-                    shown(field.get(&self.params))
-                ));
-            }
+            CartpoleMsg::Invalid(text) => self.error = Some(text),
             CartpoleMsg::SetIntegrator(i) => {
                 self.params.integrator = i;
                 self.params_changed();
@@ -975,12 +979,11 @@ impl CartpoleLab {
             }
             let t0 = clock();
             loop {
-                r.chunk(clock());
+                r.chunk(clock);
                 if r.status != RunStatus::Training || clock() - t0 >= budget {
                     break;
                 }
             }
-            r.compute_ms += clock() - t0;
         }
     }
 }
@@ -1042,9 +1045,4 @@ fn novelty(pairs: &[(State, Action)], s: &State) -> f64 {
                 .sqrt()
         })
         .fold(f64::INFINITY, f64::min)
-}
-
-/// A number as the page shows it (at most 6 decimals, no trailing zeros).
-pub fn shown(v: f64) -> String {
-    format!("{}", (v * 1e6).round() / 1e6)
 }

@@ -731,8 +731,8 @@ impl Model for GridModel {
                 if s != intended {
                     add(s, n);
                 }
-                for k in 0..4 {
-                    let c = d[k] as usize;
+                for &c in &d {
+                    let c = c as usize;
                     if c != s && c != intended {
                         add(c, n);
                     }
@@ -820,7 +820,7 @@ mod tests {
         // Robot world: s21 (bottom middle) up -> s22 with 0.7, s21, s11, s31 0.1 each.
         let g = grid("noise: 0.1\nnoise_model: adjacent\n. . 100\nS . .\n");
         let mut t = g.transition(1, 1, Action::Up);
-        t.sort_by(|a, b| a.0.cmp(&b.0));
+        t.sort_by_key(|a| a.0);
         let expect = [((0, 1), 0.7), ((1, 0), 0.1), ((1, 1), 0.1), ((1, 2), 0.1)];
         for (got, want) in t.iter().zip(expect) {
             assert_eq!(got.0, want.0);

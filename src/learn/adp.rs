@@ -28,11 +28,11 @@
 
 use super::agent::Update;
 use super::env::Transition;
-use crate::rng::below_u64;
 use super::schedule::ExplorationFunction;
 use super::FixedPolicy;
 use crate::gridworld::Action;
 use crate::mdp::{Model, Outcome};
+use crate::rng::below_u64;
 use crate::solve::{Convergence, Stopping, SweepMode, ValueIteration};
 use rand::RngCore;
 use serde::Serialize;

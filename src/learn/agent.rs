@@ -20,13 +20,13 @@
 use super::adp::AdpLearner;
 use super::control::{ControlKind, ControlLearner};
 use super::env::{GridEnv, Transition};
-use crate::rng::{below, unit, LabRng};
 use super::schedule::{EpsilonSchedule, Exploration, ExplorationFunction};
 use super::td::TdLearner;
 use super::{validate, Config, FixedPolicy, LearnError, Method, Start};
 use crate::gridworld::{Action, Gridworld};
 use crate::mdp::Model;
 use crate::report::{CellQ, GridReport};
+use crate::rng::{below, unit, LabRng};
 use crate::solve::{self, backup::arg_max, Convergence, Stopping, SweepMode};
 use serde::Serialize;
 
@@ -206,7 +206,10 @@ impl Agent {
                     Some(p) => fixed_behaviour(&env, p)?,
                     None => acting,
                 };
-                (GridLearner::Adp(AdpLearner::new(n, g, explore, policy.clone())), behaviour)
+                (
+                    GridLearner::Adp(AdpLearner::new(n, g, explore, policy.clone())),
+                    behaviour,
+                )
             }
         };
         let chooses_ahead = matches!(&learner, GridLearner::Control(c) if c.chooses_ahead());

@@ -23,9 +23,9 @@
 use super::adp::CountModel;
 use super::agent::Update;
 use super::env::Transition;
-use crate::rng::below;
 use super::schedule::{ExplorationFunction, LearningRate};
 use super::traces::{TraceTable, Traces};
+use crate::rng::below;
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
 

@@ -34,9 +34,15 @@ pub const MAX_SPEED: f64 = 100.0;
 pub enum Activity {
     Idle,
     /// Stepping at the speed slider's rate until every learner ends an episode.
-    Animate { anchor: f64 },
+    Animate {
+        anchor: f64,
+    },
     /// Running `target` episodes per learner as fast as the frame budget allows.
-    Run { target: usize, done: usize, started: f64 },
+    Run {
+        target: usize,
+        done: usize,
+        started: f64,
+    },
 }
 
 /// Episodes done and asked for by the current or last Run.
@@ -264,14 +270,15 @@ impl LearnLab {
     /// action themselves, so they cannot be driven).
     pub fn can_drive(&self) -> bool {
         let s = &self.settings;
-        !(s.learner == LearnerChoice::Sarsa
-            || (s.learner == LearnerChoice::QLearning && s.traces != TraceChoice::Off))
+        !(s.learner == LearnerChoice::Sarsa || (s.learner == LearnerChoice::QLearning && s.traces != TraceChoice::Off))
     }
 
     /// The status line of learner `i`: episodes, steps, ε, the mean return
     /// of the last 20 episodes and the RMS error against the true values.
     pub fn status(&self, i: usize) -> String {
-        let Some(s) = self.sessions.get(i) else { return String::new() };
+        let Some(s) = self.sessions.get(i) else {
+            return String::new();
+        };
         let agent = &s.agent;
         let plural = |n: u64, word: &str| format!("{n} {word}{}", if n == 1 { "" } else { "s" });
         let mut status = format!(
@@ -317,15 +324,8 @@ impl LearnLab {
                 None => Heat::NoTraces,
             });
         }
-        self.show_visits.then(|| {
-            Heat::Visits(
-                agent
-                    .visits()
-                    .iter()
-                    .map(|n| n.map(|c| c as f64))
-                    .collect(),
-            )
-        })
+        self.show_visits
+            .then(|| Heat::Visits(agent.visits().iter().map(|n| n.map(|c| c as f64)).collect()))
     }
 
     /// The true value of the entry learner `i`'s last step updated.
@@ -343,6 +343,48 @@ impl LearnLab {
             (_, Some(r)) => format!("Ran {} episodes in {:.0} ms", r.episodes, r.ms),
             _ => "Idle".to_string(),
         }
+    }
+}
+
+/// The learned model P̂(s′|s, a) beside the true P(s′|s, a) for one cell
+/// and action (model-based learners only).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelView {
+    pub state: usize,
+    pub action: Action,
+    pub p_hat: Vec<(usize, f64)>,
+    pub p_true: Vec<(usize, f64)>,
+    /// N(s, a).
+    pub count: u64,
+}
+
+impl LearnLab {
+    /// Learner 1's learned model at the selected cell (else the last step's
+    /// state, the start, the first open cell) for the chosen action (else
+    /// the last step's); `None` for a model-free learner.
+    pub fn model_view(&self) -> Option<ModelView> {
+        let s = self.sessions.first()?;
+        let agent = &s.agent;
+        let state = self
+            .selected
+            .filter(|&c| agent.env().is_open(c))
+            .or_else(|| s.last.map(|(r, _)| r.transition.state))
+            .or_else(|| agent.env().start())
+            .or_else(|| agent.env().open_cells().first().copied())?;
+        let action = self
+            .model_action
+            .or_else(|| s.last.map(|(r, _)| r.transition.action))
+            .unwrap_or(Action::Up);
+        let p_hat = agent.p_hat(state, action)?;
+        let p_true = agent.env().true_p(state, action).unwrap_or_default();
+        let count = agent.visits().get(state).map(|n| n[action.index()]).unwrap_or(0);
+        Some(ModelView {
+            state,
+            action,
+            p_hat,
+            p_true,
+            count,
+        })
     }
 }
 

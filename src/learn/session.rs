@@ -3,8 +3,8 @@
 //! compared with.
 
 use super::settings::{LearnerChoice, Settings};
-use crate::gridworld::{Action, Gridworld};
 use super::{Agent, LearnError, StepRecord};
+use crate::gridworld::{Action, Gridworld};
 use crate::solve::{self, Greedy, Policy, Stopping};
 use std::rc::Rc;
 

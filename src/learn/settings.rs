@@ -73,7 +73,10 @@ impl LearnerChoice {
     }
     /// Learns Q (else U, with Q from a look-ahead).
     pub fn learns_q(self) -> bool {
-        matches!(self, LearnerChoice::QLearning | LearnerChoice::Sarsa | LearnerChoice::DynaQ)
+        matches!(
+            self,
+            LearnerChoice::QLearning | LearnerChoice::Sarsa | LearnerChoice::DynaQ
+        )
     }
     /// Follows a fixed policy.
     pub fn passive(self) -> bool {
@@ -84,7 +87,10 @@ impl LearnerChoice {
     }
     /// Uses α.
     pub fn uses_alpha(self) -> bool {
-        !matches!(self, LearnerChoice::AdpActive | LearnerChoice::AdpOptimal | LearnerChoice::AdpRandom)
+        !matches!(
+            self,
+            LearnerChoice::AdpActive | LearnerChoice::AdpOptimal | LearnerChoice::AdpRandom
+        )
     }
     /// Eligibility traces are supported.
     pub fn supports_traces(self) -> bool {

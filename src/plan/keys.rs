@@ -241,7 +241,10 @@ mod tests {
         for s in SHORTCUTS {
             if let PlanCommand::Move(..) = s.command {
                 for k in ["ArrowUp", "ArrowDown", "ArrowLeft", "ArrowRight"] {
-                    assert!(matches!(command_for(&KeyPress::plain(k), false), Some(PlanCommand::Move(..))));
+                    assert!(matches!(
+                        command_for(&KeyPress::plain(k), false),
+                        Some(PlanCommand::Move(..))
+                    ));
                 }
                 continue;
             }
@@ -273,7 +276,10 @@ mod tests {
     #[test]
     fn modifiers_pick_the_right_command() {
         assert_eq!(command_for(&with(" ", false, false), false), Some(PlanCommand::Step));
-        assert_eq!(command_for(&with(" ", true, false), false), Some(PlanCommand::StepState));
+        assert_eq!(
+            command_for(&with(" ", true, false), false),
+            Some(PlanCommand::StepState)
+        );
         assert_eq!(command_for(&with("z", false, true), false), Some(PlanCommand::Undo));
         assert_eq!(command_for(&with("Z", true, true), false), Some(PlanCommand::Redo));
         assert_eq!(command_for(&with("y", false, true), false), Some(PlanCommand::Redo));

@@ -41,7 +41,6 @@ pub struct Prefs {
     pub show_q: bool,
     pub show_equation: bool,
     pub coords: CoordStyle,
-    pub presenter: bool,
 }
 
 impl Default for Prefs {
@@ -51,7 +50,6 @@ impl Default for Prefs {
             show_q: false,
             show_equation: false,
             coords: CoordStyle::AimaXy,
-            presenter: false,
         }
     }
 }
@@ -121,7 +119,6 @@ pub enum PlanMsg {
     ToggleQ,
     ToggleEquation,
     SetCoords(CoordStyle),
-    TogglePresenter,
     ToggleHelp,
     CloseOverlays,
     ToggleEdit,
@@ -143,7 +140,10 @@ pub enum PlanMsg {
     /// Apply the text box: parse it; keep the layout on an error.
     ApplyText,
     /// A file was loaded or dropped.
-    ImportFile { name: String, text: String },
+    ImportFile {
+        name: String,
+        text: String,
+    },
     SaveLayout(String),
     LoadLayout(usize),
     RenameLayout(usize, String),
@@ -383,7 +383,9 @@ impl PlanLab {
     /// The selected cell's update, with its numbers (none for a wall).
     pub fn explanation(&self) -> Option<Explanation> {
         let g = &self.problem.grid;
-        let s = self.selected.filter(|&s| s < g.cells().len() && !g.cells()[s].is_wall())?;
+        let s = self
+            .selected
+            .filter(|&s| s < g.cells().len() && !g.cells()[s].is_wall())?;
         let model = &*self.problem.model;
         let lecture = &self.stepping.lecture;
         let (record, context) = match self.step_choice() {
@@ -422,11 +424,16 @@ impl PlanLab {
     /// the chart's title.
     pub fn cell_series(&self) -> Option<(String, Vec<f64>)> {
         let g = &self.problem.grid;
-        let s = self.selected.filter(|&s| s < g.cells().len() && !g.cells()[s].is_wall())?;
+        let s = self
+            .selected
+            .filter(|&s| s < g.cells().len() && !g.cells()[s].is_wall())?;
         let (r, c) = g.position(s);
         let mut values = vec![0.0];
         values.extend(self.stepping.lecture.log().iter().map(|e| e.utility[s]));
-        Some((format!("U{} over the sweeps", self.prefs.coords.format(g, r, c)), values))
+        Some((
+            format!("U{} over the sweeps", self.prefs.coords.format(g, r, c)),
+            values,
+        ))
     }
 
     /// Applies new parameters: re-solves the live view; while stepping, the
@@ -652,7 +659,6 @@ impl Lab for PlanLab {
             PlanMsg::ToggleQ => self.prefs.show_q = !self.prefs.show_q,
             PlanMsg::ToggleEquation => self.prefs.show_equation = !self.prefs.show_equation,
             PlanMsg::SetCoords(coords) => self.prefs.coords = coords,
-            PlanMsg::TogglePresenter => self.prefs.presenter = !self.prefs.presenter,
             PlanMsg::ToggleHelp => self.help_open = !self.help_open,
             PlanMsg::CloseOverlays => self.help_open = false,
             PlanMsg::ToggleEdit => {
@@ -855,7 +861,10 @@ mod tests {
             ],
         );
         assert_eq!(lab.stepping.lecture.sweeps(), 2);
-        assert!(lab.stepping.status().starts_with("Value iteration (synchronous) — sweep 2"));
+        assert!(lab
+            .stepping
+            .status()
+            .starts_with("Value iteration (synchronous) — sweep 2"));
         assert_eq!(lab.residuals().len(), 2);
         apply(&mut lab, [PlanMsg::ClickCell(8)]);
         let e = lab.explanation().unwrap();
@@ -953,7 +962,10 @@ mod tests {
         assert!(lab.notice.as_ref().is_some_and(|n| n.is_error()));
         let good = PlanLab::new();
         let mut stepping = PlanLab::new();
-        apply(&mut stepping, [PlanMsg::SetMode(Mode::Step(StepChoice::PolicyIteration))]);
+        apply(
+            &mut stepping,
+            [PlanMsg::SetMode(Mode::Step(StepChoice::PolicyIteration))],
+        );
         let again = PlanLab::from_fragment(&stepping.fragment(), no_clock);
         assert_eq!(again.stepping.mode, Mode::Step(StepChoice::PolicyIteration));
         assert_eq!(**again.grid(), **good.grid());
@@ -970,13 +982,19 @@ mod tests {
             })
         );
         let text = &lab.notice.as_ref().unwrap().text;
-        assert!(text.contains("kept under the key rl-lab.state.unreadable.1234"), "{text}");
+        assert!(
+            text.contains("kept under the key rl-lab.state.unreadable.1234"),
+            "{text}"
+        );
         let mut lab = lab;
         apply(&mut lab, [PlanMsg::BackupFailed]);
         assert!(!lab.notice.as_ref().unwrap().text.contains("kept under"));
         // A good saved state comes back.
         let mut edited = PlanLab::new();
-        apply(&mut edited, [PlanMsg::SetDiscount(0.5), PlanMsg::SaveLayout("x".into())]);
+        apply(
+            &mut edited,
+            [PlanMsg::SetDiscount(0.5), PlanMsg::SaveLayout("x".into())],
+        );
         let stored = crate::saved::encode(&edited.to_saved());
         let (restored, backup) = PlanLab::start("", Some(&stored), 0.0, no_clock);
         assert!(backup.is_none());

@@ -231,7 +231,10 @@ impl<P: Clone> Lecture<P> {
         if self.sweeps() == 0 && !self.mid_sweep() {
             return "before the first sweep: every U is 0".to_string();
         }
-        if matches!(self.algorithm, Algorithm::PolicyIteration | Algorithm::PrioritizedSweeping) {
+        if matches!(
+            self.algorithm,
+            Algorithm::PolicyIteration | Algorithm::PrioritizedSweeping
+        ) {
             return format!("against the current values (sweep {})", self.sweeps());
         }
         let k = if self.mid_sweep() && state < self.next_state(model).unwrap_or(0) {
@@ -321,7 +324,7 @@ impl<P: Clone> Lecture<P> {
             self.frame.vi.set_value(s, new);
             self.frame.backups += 1;
             self.frame.last_state = Some(s);
-            let sweep_done = self.frame.backups % model.num_states().max(1) == 0;
+            let sweep_done = self.frame.backups.is_multiple_of(model.num_states().max(1));
             if sweep_done {
                 self.finish_ps_sweep(model, params);
             }
@@ -385,7 +388,7 @@ impl<P: Clone> Lecture<P> {
                         StepEvent::State { .. } => {}
                         _ => {
                             // Converged mid-sweep: close the sweep here.
-                            if self.frame.backups % n != 0 {
+                            if !self.frame.backups.is_multiple_of(n) {
                                 self.frame.backups += n - self.frame.backups % n;
                                 self.finish_ps_sweep(model, params);
                             }

@@ -213,11 +213,11 @@ pub fn toward_terminals(model: &impl Model) -> Vec<Option<usize>> {
     }
     let mut dist = vec![usize::MAX; n];
     let mut queue = VecDeque::new();
-    for s in 0..n {
+    for (s, d) in dist.iter_mut().enumerate() {
         // Unreachable walls are terminals too; only real ones seed the search,
         // but a wall never appears as a successor so seeding it is harmless.
         if model.is_terminal(s) {
-            dist[s] = 0;
+            *d = 0;
             queue.push_back(s);
         }
     }

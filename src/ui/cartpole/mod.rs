@@ -3,41 +3,39 @@
 //! four learners (two side by side on one seed) in chunks between animation
 //! frames.
 //!
-//! The state lives in [`model::Model`] (no web API); this component keeps it
-//! in a `RefCell`, runs one `requestAnimationFrame` loop while mounted (the
-//! animation steps, a training chunk, the canvases) and re-renders when the
-//! model changed. The keydown listener is on the document only while the
-//! view is mounted.
+//! The state is the core's [`CartpoleLab`] (mounted with [`use_lab`], whose
+//! frame loop runs the animation and the training chunks while the lab is
+//! busy); this component draws the canvases after each change, and sends
+//! ← / → to the cart while the view is shown. Training keeps going while
+//! another tab is shown.
 //!
 //! The markup is the test contract: the animation canvas (role="img") carries
 //! `data-step`, `data-x`, `data-theta` and an aria-label with the same state;
 //! every run's section carries `data-status`, `data-episodes`,
 //! `data-solved-episodes` and `data-solved-ms`.
 
-pub mod model;
 pub mod params;
 
 use crate::cartpole::boxes::box_index;
+use crate::cartpole::lab::{
+    self, CartpoleLab, CartpoleMsg, Driver, End, LabLearner, RunPolicy, RunStatus, TrainingRun, SPEEDS,
+};
 use crate::cartpole::{Action, State};
 use crate::ui::draw::cartpole::{
     draw_boxes, draw_cart, draw_curves, draw_imitation, draw_trace, BoxesPicture, CartFrame, Curve, ImitationPicture,
     Trace,
 };
 use crate::ui::draw::DrawError;
-use model::{Driver, End, Model, Msg, Run, RunPolicy, RunStatus, UiLearner, SPEEDS};
+use crate::ui::hooks::{now_ms, use_event_listener, use_lab, use_size, uses_key, Target};
+use crate::ui::widgets::WholeField;
+use gloo_timers::callback::Timeout;
 use params::ParamsPanel;
-use std::cell::RefCell;
-use std::rc::Rc;
-use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast;
-use web_sys::{HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
+use web_sys::{HtmlCanvasElement, HtmlSelectElement};
 use yew::prelude::*;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 /// Plotters charts redraw at most this often (ms) while they change.
 const CHART_PERIOD_MS: f64 = 80.0;
-
-type Shared = Rc<RefCell<Model>>;
 
 /// The canvases the frame loop draws.
 #[derive(Clone, PartialEq)]
@@ -85,7 +83,7 @@ fn resized(c: &HtmlCanvasElement) -> bool {
         || c.height() != (rect.height().max(1.0) * dpr).round() as u32
 }
 
-fn caption(m: &Model) -> String {
+fn caption(m: &CartpoleLab) -> String {
     match m.driver {
         Driver::Play => "You are pushing (← →)".into(),
         Driver::Watch(slot) => {
@@ -95,7 +93,7 @@ fn caption(m: &Model) -> String {
     }
 }
 
-fn banner(m: &Model) -> Option<String> {
+fn banner(m: &CartpoleLab) -> Option<String> {
     let p = &m.params;
     match m.sim.end {
         Some(End::Fell) => Some(format!(
@@ -122,9 +120,11 @@ fn slot_name(slot: usize) -> &'static str {
     }
 }
 
-/// Draws whatever changed since the last frame.
-fn draw(m: &Model, c: &Canvases, d: &mut Drawn, now: f64) {
+/// Draws whatever changed since the last drawing; true when a chart was
+/// left for later to keep its redraw rate.
+fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
     let p = &m.params;
+    let mut skipped = false;
     if let Some(el) = canvas(&c.anim) {
         if d.anim != Some(m.version) || resized(&el) {
             let caption = caption(m);
@@ -148,6 +148,7 @@ fn draw(m: &Model, c: &Canvases, d: &mut Drawn, now: f64) {
     if let Some(el) = canvas(&c.trace) {
         let key = (m.sim.trace.len(), m.sim.trace.as_ptr() as usize, m.version);
         let stale = d.trace.map(|(n, ptr, _)| (n, ptr)) != Some((key.0, key.1));
+        skipped |= stale && now - d.trace_ms < CHART_PERIOD_MS;
         if (stale && now - d.trace_ms >= CHART_PERIOD_MS) || d.trace.is_none() || resized(&el) {
             let t = Trace {
                 points: &m.sim.trace,
@@ -161,6 +162,7 @@ fn draw(m: &Model, c: &Canvases, d: &mut Drawn, now: f64) {
         }
     }
     if let Some(el) = canvas(&c.curves) {
+        skipped |= d.curves != Some(m.curve_version) && now - d.curves_ms < CHART_PERIOD_MS;
         if (d.curves != Some(m.curve_version) && now - d.curves_ms >= CHART_PERIOD_MS)
             || d.curves.is_none()
             || resized(&el)
@@ -208,45 +210,33 @@ fn draw(m: &Model, c: &Canvases, d: &mut Drawn, now: f64) {
             d.imitation = Some(m.curve_version);
         }
     }
+    skipped
 }
 
 /// The BOXES run to show: the watched one, else the first.
-fn boxes_run(m: &Model) -> Option<(usize, &Run)> {
+fn boxes_run(m: &CartpoleLab) -> Option<(usize, &TrainingRun)> {
     if let Driver::Watch(slot) = m.driver {
-        if let Some(r) = m.runs[slot].as_ref().filter(|r| r.kind == UiLearner::Boxes) {
+        if let Some(r) = m.runs[slot].as_ref().filter(|r| r.kind == LabLearner::Boxes) {
             return Some((slot, r));
         }
     }
     m.runs
         .iter()
         .enumerate()
-        .find_map(|(i, r)| r.as_ref().filter(|r| r.kind == UiLearner::Boxes).map(|r| (i, r)))
+        .find_map(|(i, r)| r.as_ref().filter(|r| r.kind == LabLearner::Boxes).map(|r| (i, r)))
 }
 
-fn imitation_run(m: &Model) -> Option<(usize, &Run)> {
+fn imitation_run(m: &CartpoleLab) -> Option<(usize, &TrainingRun)> {
     m.runs.iter().enumerate().find_map(|(i, r)| {
         r.as_ref()
-            .filter(|r| r.kind == UiLearner::ImitationPlay)
+            .filter(|r| r.kind == LabLearner::ImitationPlay)
             .map(|r| (i, r))
     })
 }
 
-/// Keys go to the cart unless focus is in a field that uses them.
+/// ← / → push the cart, unless the focused control uses the key.
 fn key_push(e: &KeyboardEvent) -> Option<Action> {
-    if e.ctrl_key() || e.meta_key() || e.alt_key() {
-        return None;
-    }
-    let in_field = e
-        .target()
-        .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-        .map(|el| {
-            matches!(
-                el.tag_name().to_ascii_lowercase().as_str(),
-                "input" | "select" | "textarea"
-            )
-        })
-        .unwrap_or(false);
-    if in_field {
+    if e.ctrl_key() || e.meta_key() || e.alt_key() || uses_key(e) {
         return None;
     }
     match e.key().as_str() {
@@ -256,14 +246,16 @@ fn key_push(e: &KeyboardEvent) -> Option<Action> {
     }
 }
 
-fn now_ms() -> f64 {
-    crate::ui::now_ms()
+#[derive(Properties, PartialEq)]
+pub struct CartpoleViewProps {
+    /// The Cart-pole tab is the one shown (← and → push the cart).
+    pub active: bool,
 }
 
 #[component]
-pub fn CartpoleView() -> Html {
-    let model: Shared = use_mut_ref(Model::new);
-    let update = use_force_update();
+pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
+    let handle = use_lab(CartpoleLab::new);
+    let on_msg = handle.dispatch.clone();
     let canvases = Canvases {
         anim: use_node_ref(),
         trace: use_node_ref(),
@@ -271,88 +263,48 @@ pub fn CartpoleView() -> Html {
         boxes: use_node_ref(),
         imitation: use_node_ref(),
     };
-    let on_msg = {
-        let model = model.clone();
-        let update = update.clone();
-        Callback::from(move |msg: Msg| {
-            // A message sent while the model is busy (it never is: every
-            // borrow ends before a render) is dropped rather than panicking.
-            if let Ok(mut m) = model.try_borrow_mut() {
-                m.apply(msg, now_ms());
-            }
-            update.force_update();
-        })
-    };
-    // The keyboard, only while mounted.
+    let section = use_node_ref();
+    let size = use_size(section.clone());
+    // The keyboard, while this view is shown.
     {
         let on_msg = on_msg.clone();
-        use_effect_with((), move |_| {
-            let listener = Closure::<dyn Fn(KeyboardEvent)>::new(move |e: KeyboardEvent| {
-                if let Some(a) = key_push(&e) {
-                    e.prevent_default();
-                    on_msg.emit(Msg::Push(a));
-                }
-            });
-            let document = web_sys::window().and_then(|w| w.document());
-            if let Some(d) = &document {
-                let _ = d.add_event_listener_with_callback("keydown", listener.as_ref().unchecked_ref());
-            }
-            move || {
-                if let Some(d) = document {
-                    let _ = d.remove_event_listener_with_callback("keydown", listener.as_ref().unchecked_ref());
-                }
+        use_event_listener(Target::Document, "keydown", props.active, move |e: KeyboardEvent| {
+            if let Some(a) = key_push(&e) {
+                e.prevent_default();
+                on_msg.emit(CartpoleMsg::Push(a));
             }
         });
     }
-    // The frame loop, only while mounted.
+    // Draw what changed, after every change (and at every new size). A chart
+    // skipped to keep its redraw rate is drawn a moment later.
+    let drawn = use_mut_ref(Drawn::default);
+    let later = use_mut_ref(|| None::<Timeout>);
     {
-        let model = model.clone();
-        let canvases = canvases.clone();
-        use_effect_with((), move |_| {
-            type Slot = Rc<RefCell<Option<Closure<dyn FnMut(f64)>>>>;
-            let slot: Slot = Rc::new(RefCell::new(None));
-            let handle = Rc::new(std::cell::Cell::new(None::<i32>));
-            let alive = Rc::new(std::cell::Cell::new(true));
-            let mut drawn = Drawn::default();
-            {
-                let (slot2, handle2, alive2) = (slot.clone(), handle.clone(), alive.clone());
-                *slot.borrow_mut() = Some(Closure::new(move |t: f64| {
-                    if !alive2.get() {
-                        return;
-                    }
-                    let changed = match model.try_borrow_mut() {
-                        Ok(mut m) => {
-                            let changed = m.frame(t, &now_ms);
-                            draw(&m, &canvases, &mut drawn, t);
-                            changed
-                        }
-                        Err(_) => false,
-                    };
-                    if let (Some(w), Some(f)) = (web_sys::window(), slot2.borrow().as_ref()) {
-                        handle2.set(w.request_animation_frame(f.as_ref().unchecked_ref()).ok());
-                    }
-                    if changed {
-                        update.force_update();
-                    }
-                }));
+        let (shared, canvases, drawn, later) = (handle.shared(), canvases.clone(), drawn.clone(), later.clone());
+        use_effect_with((handle.version, size), move |_| {
+            fn redraw(
+                shared: std::rc::Rc<std::cell::RefCell<CartpoleLab>>,
+                canvases: Canvases,
+                drawn: std::rc::Rc<std::cell::RefCell<Drawn>>,
+                later: std::rc::Rc<std::cell::RefCell<Option<Timeout>>>,
+            ) {
+                let skipped = match shared.try_borrow() {
+                    Ok(lab) => draw(&lab, &canvases, &mut drawn.borrow_mut(), now_ms()),
+                    Err(_) => false,
+                };
+                let next = skipped.then(|| {
+                    let l = later.clone();
+                    Timeout::new(CHART_PERIOD_MS as u32, move || redraw(shared, canvases, drawn, l))
+                });
+                *later.borrow_mut() = next;
             }
-            if let (Some(w), Some(f)) = (web_sys::window(), slot.borrow().as_ref()) {
-                handle.set(w.request_animation_frame(f.as_ref().unchecked_ref()).ok());
-            }
-            move || {
-                alive.set(false);
-                if let (Some(w), Some(id)) = (web_sys::window(), handle.get()) {
-                    let _ = w.cancel_animation_frame(id);
-                }
-                // Breaks the closure's reference to itself.
-                slot.borrow_mut().take();
-            }
+            redraw(shared, canvases, drawn, later);
         });
     }
 
-    let m = model.borrow();
+    let m = handle.borrow();
     html! {
-        <section class="cartpole" aria-label="Cart-pole">
+        <section class="cartpole" aria-label="Cart-pole" ref={section}>
             <div class="cp-top">
                 { stage(&m, &canvases, &on_msg) }
                 <aside class="cp-side">
@@ -365,15 +317,15 @@ pub fn CartpoleView() -> Html {
 }
 
 /// The animation, its controls and the student's record.
-fn stage(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
+fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Html {
     let s = m.sim.state;
     let p = &m.params;
-    let push = |a: Action| on_msg.reform(move |_| Msg::Push(a));
+    let push = |a: Action| on_msg.reform(move |_| CartpoleMsg::Push(a));
     let on_speed = on_msg.reform(|e: Event| {
         let select: HtmlSelectElement = e.target_unchecked_into();
         // Give the arrow keys back to the cart.
         let _ = select.blur();
-        Msg::SetSpeed(select.value().parse().unwrap_or(1.0))
+        CartpoleMsg::SetSpeed(select.value().parse().unwrap_or(1.0))
     });
     let driver = match m.driver {
         Driver::Play => "play".to_string(),
@@ -418,9 +370,9 @@ fn stage(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
             <div class="buttons cp-buttons">
                 <button type="button" class="cp-push" onclick={push(Action::Left)}>{"← Push left"}</button>
                 <button type="button" class="cp-push" onclick={push(Action::Right)}>{"Push right →"}</button>
-                <button type="button" aria-pressed={m.paused.to_string()} onclick={on_msg.reform(|_| Msg::TogglePause)}>
+                <button type="button" aria-pressed={m.paused.to_string()} onclick={on_msg.reform(|_| CartpoleMsg::TogglePause)}>
                     { if m.paused { "Resume" } else { "Pause" } }</button>
-                <button type="button" onclick={on_msg.reform(|_| Msg::NewEpisode)}>{"New episode"}</button>
+                <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::NewEpisode)}>{"New episode"}</button>
                 <label class="cp-inline" for="cp-speed">{"Speed"}</label>
                 <select id="cp-speed" onchange={on_speed}>
                     { for SPEEDS.iter().map(|&v| html! {
@@ -432,7 +384,7 @@ fn stage(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
                 <strong>{format!("Best so far: {} steps", m.best_play)}</strong>
                 {format!(" · {play_line}")}
                 if !m.play.is_empty() {
-                    {" "}<button type="button" class="link" onclick={on_msg.reform(|_| Msg::ClearPlay)}>{"Forget my play"}</button>
+                    {" "}<button type="button" class="link" onclick={on_msg.reform(|_| CartpoleMsg::ClearPlay)}>{"Forget my play"}</button>
                 }
             </p>
             <canvas ref={c.trace.clone()} class="cp-trace" role="img"
@@ -454,21 +406,8 @@ fn speed_text(v: f64) -> String {
 
 /// The learners: two slots, training controls, stats, the curves, BOXES and
 /// where the clone fails.
-fn learners(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
-    let on_seed = on_msg.reform(|e: Event| {
-        let input: HtmlInputElement = e.target_unchecked_into();
-        match input.value().trim().parse::<u64>() {
-            Ok(s) => Msg::SetSeed(s),
-            Err(_) => Msg::BadSetting(format!("Seed: `{}` is not a whole number ≥ 0.", input.value())),
-        }
-    });
-    let on_limit = on_msg.reform(|e: Event| {
-        let input: HtmlInputElement = e.target_unchecked_into();
-        match input.value().trim().parse::<usize>() {
-            Ok(n) => Msg::SetLimit(n),
-            Err(_) => Msg::BadSetting(format!("Episode limit: `{}` is not a whole number.", input.value())),
-        }
-    });
+fn learners(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Html {
+    let bad = on_msg.reform(CartpoleMsg::BadSetting);
     let training = m.training();
     let boxes = boxes_run(m);
     let imitation = imitation_run(m);
@@ -478,24 +417,20 @@ fn learners(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
             <div class="cp-train-controls">
                 { slot_picker(m, 0, on_msg) }
                 { slot_picker(m, 1, on_msg) }
-                <div class="param">
-                    <label for="cp-seed">{"Seed"}</label>
-                    <input type="number" id="cp-seed" min="0" step="1" value={m.seed.to_string()} onchange={on_seed} />
-                </div>
-                <div class="param">
-                    <label for="cp-limit">{"Episode limit"}</label>
-                    <input type="number" id="cp-limit" min="1" step="1" value={m.limit.to_string()} onchange={on_limit} />
-                </div>
+                <WholeField id="cp-seed" label="Seed" value={m.seed} min={0} max={u64::MAX}
+                    on_value={on_msg.reform(CartpoleMsg::SetSeed)} on_invalid={bad.clone()} />
+                <WholeField id="cp-limit" label="Episode limit" value={m.limit as u64} min={1} max={1_000_000}
+                    on_value={on_msg.reform(|n: u64| CartpoleMsg::SetLimit(n as usize))} on_invalid={bad} />
                 <div class="buttons">
-                    <button type="button" class="primary" onclick={on_msg.reform(|_| Msg::Train)} disabled={training}>
+                    <button type="button" class="primary" onclick={on_msg.reform(|_| CartpoleMsg::Train)} disabled={training}>
                         {"Train"}</button>
-                    <button type="button" onclick={on_msg.reform(|_| Msg::Stop)} disabled={!training}>{"Stop"}</button>
+                    <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::Stop)} disabled={!training}>{"Stop"}</button>
                 </div>
             </div>
             <p class="hint">{format!(
                 "Training stops when the greedy policy reaches {} steps on {} of {} evaluation episodes from random \
                  starts (checked every {} episodes), or at the episode limit. Both learners use the same seed.",
-                m.params.max_steps, model::EVAL_EPISODES, model::EVAL_EPISODES, model::CHUNK)}</p>
+                m.params.max_steps, lab::EVAL_EPISODES, lab::EVAL_EPISODES, lab::CHUNK)}</p>
             if let Some(e) = &m.train_error {
                 <div class="notice error" role="alert">{e.clone()}</div>
             }
@@ -515,7 +450,7 @@ fn learners(m: &Model, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
     }
 }
 
-fn curves_label(m: &Model) -> String {
+fn curves_label(m: &CartpoleLab) -> String {
     let parts: Vec<String> = m
         .runs
         .iter()
@@ -537,11 +472,11 @@ fn curves_label(m: &Model) -> String {
     }
 }
 
-fn slot_picker(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
+fn slot_picker(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> Html {
     let id = format!("cp-learner-{}", slot_name(slot).to_ascii_lowercase());
     let on_change = on_msg.reform(move |e: Event| {
         let select: HtmlSelectElement = e.target_unchecked_into();
-        Msg::SetLearner(slot, UiLearner::parse(&select.value()))
+        CartpoleMsg::SetLearner(slot, LabLearner::parse(&select.value()))
     });
     let current = m.learners[slot];
     html! {
@@ -549,7 +484,7 @@ fn slot_picker(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
             <label for={id.clone()}>{ if slot == 0 { "Learner A" } else { "Learner B (side by side)" } }</label>
             <select id={id} onchange={on_change}>
                 if slot == 1 { <option value="none" selected={current.is_none()}>{"none"}</option> }
-                { for UiLearner::ALL.iter().map(|l| html! {
+                { for LabLearner::ALL.iter().map(|l| html! {
                     <option value={l.id()} selected={Some(*l) == current}>{l.label()}</option>
                 }) }
             </select>
@@ -557,7 +492,7 @@ fn slot_picker(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
     }
 }
 
-fn run_panel(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
+fn run_panel(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> Html {
     let name = slot_name(slot);
     let kind = m.learners[slot];
     let run = m.runs[slot].as_ref();
@@ -575,20 +510,20 @@ fn run_panel(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
         RunStatus::Training => format!("Training… {:.1} s", r.wall_ms / 1000.0),
         RunStatus::Stopped => "Stopped (Train continues)".into(),
         RunStatus::Solved => match r.solved {
-            Some((n, ms)) if r.kind != UiLearner::ImitationPlay => format!(
+            Some((n, ms)) if r.kind != LabLearner::ImitationPlay => format!(
                 "Reached {} steps on {}/{} evaluation episodes after {n} episodes in {:.2} s",
                 r.params.max_steps,
-                model::EVAL_EPISODES,
-                model::EVAL_EPISODES,
+                lab::EVAL_EPISODES,
+                lab::EVAL_EPISODES,
                 ms / 1000.0
             ),
             _ => format!(
                 "The clone reaches {} steps on all {} evaluation episodes",
                 r.params.max_steps,
-                model::EVAL_EPISODES
+                lab::EVAL_EPISODES
             ),
         },
-        RunStatus::OutOfEpisodes if r.kind == UiLearner::ImitationPlay => "The clone does not always balance".into(),
+        RunStatus::OutOfEpisodes if r.kind == LabLearner::ImitationPlay => "The clone does not always balance".into(),
         RunStatus::OutOfEpisodes => format!("Not solved within {} episodes", r.limit),
     };
     let eval = r
@@ -611,7 +546,7 @@ fn run_panel(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
         RunStatus::Training | RunStatus::Stopped => (r.episodes(), r.limit.max(1)),
         _ => (1, 1),
     };
-    let is_play = r.kind == UiLearner::ImitationPlay;
+    let is_play = r.kind == LabLearner::ImitationPlay;
     html! {
         <section class={classes!("cp-run", format!("cp-run-{}", name.to_ascii_lowercase()))} aria-label={title.clone()}
             data-status={r.status.id()} data-episodes={r.episodes().to_string()}
@@ -630,13 +565,13 @@ fn run_panel(m: &Model, slot: usize, on_msg: &Callback<Msg>) -> Html {
             <p class="cp-stats">{eval}</p>
             if stale { <p class="hint">{"Trained on earlier physics parameters; Watch runs it on the current ones."}</p> }
             <div class="buttons">
-                <button type="button" onclick={on_msg.reform(move |_| Msg::Watch(slot))}>{format!("Watch {name}")}</button>
+                <button type="button" onclick={on_msg.reform(move |_| CartpoleMsg::Watch(slot))}>{format!("Watch {name}")}</button>
             </div>
         </section>
     }
 }
 
-fn boxes_panel(m: &Model, slot: usize, run: &Run, c: &Canvases) -> Html {
+fn boxes_panel(m: &CartpoleLab, slot: usize, run: &TrainingRun, c: &Canvases) -> Html {
     let current = box_index(&m.sim.state);
     let preferred = match run.q_table().and_then(|q| q.get(current)) {
         Some([l, r]) if r > l => "push right",
@@ -658,7 +593,13 @@ fn boxes_panel(m: &Model, slot: usize, run: &Run, c: &Canvases) -> Html {
     }
 }
 
-fn imitation_panel(m: &Model, slot: usize, run: &Run, c: &Canvases, on_msg: &Callback<Msg>) -> Html {
+fn imitation_panel(
+    m: &CartpoleLab,
+    slot: usize,
+    run: &TrainingRun,
+    c: &Canvases,
+    on_msg: &Callback<CartpoleMsg>,
+) -> Html {
     let text = match (&run.failure, &run.evaluation) {
         (Some(f), Some(e)) => {
             let last = f.trajectory.last().copied().unwrap_or(f.start);
@@ -702,7 +643,7 @@ fn imitation_panel(m: &Model, slot: usize, run: &Run, c: &Canvases, on_msg: &Cal
             <p class="hint">{weights}</p>
             if run.failure.is_some() {
                 <div class="buttons">
-                    <button type="button" onclick={on_msg.reform(move |_| Msg::WatchFailure(slot))}>{"Watch it fail"}</button>
+                    <button type="button" onclick={on_msg.reform(move |_| CartpoleMsg::WatchFailure(slot))}>{"Watch it fail"}</button>
                 </div>
             }
             <canvas ref={c.imitation.clone()} class="cp-imitation-canvas" role="img"

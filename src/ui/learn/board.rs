@@ -4,8 +4,8 @@
 
 use crate::gridworld::Gridworld;
 use crate::solve::Greedy;
-use crate::ui::components::grid_view::GridView;
 use crate::ui::draw::learning::{draw_agent_layer, AgentLayer};
+use crate::ui::widgets::GridView;
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
 use web_sys::{HtmlCanvasElement, HtmlElement};
@@ -49,7 +49,7 @@ pub struct BoardProps {
 pub fn Board(props: &BoardProps) -> Html {
     let wrap = use_node_ref();
     let layer = use_node_ref();
-    let size_tick = crate::ui::frame::use_resize_tick();
+    let size_tick = crate::ui::hooks::use_size(wrap.clone());
     {
         let (wrap, layer) = (wrap.clone(), layer.clone());
         let deps = (

@@ -4,7 +4,7 @@
 //! them at most once per frame.
 
 use crate::ui::draw::learning::{draw_returns, draw_rms, Curve, COLOURS};
-use crate::ui::frame::{on_next_frame, Pending};
+use crate::ui::hooks::{now_ms, use_next_frame, use_size};
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -29,16 +29,16 @@ pub fn LearnCharts(props: &LearnChartsProps) -> Html {
     let section = use_node_ref();
     let returns = use_node_ref();
     let rms = use_node_ref();
-    let pending: Pending = use_mut_ref(|| None);
+    let next_frame = use_next_frame();
+    let size_tick = use_size(section.clone());
     {
         let (section, returns, rms) = (section.clone(), returns.clone(), rms.clone());
-        let pending = pending.clone();
         use_effect_with(
-            (props.series.clone(), props.reference.clone()),
-            move |(series, reference)| {
+            (props.series.clone(), props.reference.clone(), size_tick),
+            move |(series, reference, _)| {
                 let (series, reference) = (series.clone(), reference.clone());
-                on_next_frame(&pending, move || {
-                    let t0 = crate::ui::now_ms();
+                next_frame.schedule(move || {
+                    let t0 = now_ms();
                     let curves = |pick: fn(&LearnerSeries) -> &[f64]| -> Vec<Curve> {
                         series
                             .iter()
@@ -61,24 +61,13 @@ pub fn LearnCharts(props: &LearnChartsProps) -> Html {
                         }
                     }
                     if let Some(el) = section.cast::<web_sys::Element>() {
-                        let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
+                        let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", now_ms() - t0));
                         let n = series.first().map(|s| s.returns.len()).unwrap_or(0);
                         let _ = el.set_attribute("data-drawn-points", &n.to_string());
                     }
                 });
             },
         );
-    }
-    // Cancel a drawing still pending when the view goes away.
-    {
-        let pending = pending.clone();
-        use_effect_with((), move |_| {
-            move || {
-                if let (Some(w), Some((id, _c))) = (web_sys::window(), pending.borrow_mut().take()) {
-                    let _ = w.cancel_animation_frame(id);
-                }
-            }
-        });
     }
     let n = props.series.first().map(|s| s.returns.len()).unwrap_or(0);
     html! {

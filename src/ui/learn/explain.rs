@@ -123,4 +123,3 @@ pub fn ModelTable(props: &ModelTableProps) -> Html {
         </section>
     }
 }
-

@@ -3,8 +3,8 @@
 //! history slider, and the view toggles. Every button has a keyboard
 //! shortcut, listed in the help overlay (`?`).
 
-use crate::ui::app::{Action, Mode, StepChoice, MAX_SPEED, MIN_SPEED};
-use crate::ui::format::CoordStyle;
+use crate::gridworld::coords::CoordStyle;
+use crate::plan::{Mode, PlanMsg, StepChoice, StepKind, MAX_SPEED, MIN_SPEED};
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
 
@@ -21,18 +21,19 @@ pub struct StepperProps {
     pub show_equation: bool,
     pub coords: CoordStyle,
     pub presenter: bool,
-    pub on_action: Callback<Action>,
+    pub on_presenter: Callback<bool>,
+    pub on_msg: Callback<PlanMsg>,
 }
 
 #[component]
 pub fn Stepper(props: &StepperProps) -> Html {
-    let act = props.on_action.clone();
+    let act = props.on_msg.clone();
     let on_mode = {
         let act = act.clone();
         Callback::from(move |e: Event| {
             let select: HtmlSelectElement = e.target_unchecked_into();
             let mode = StepChoice::parse(&select.value()).map(Mode::Step).unwrap_or(Mode::Live);
-            act.emit(Action::SetMode(mode));
+            act.emit(PlanMsg::SetMode(mode));
         })
     };
     let on_speed = {
@@ -40,7 +41,7 @@ pub fn Stepper(props: &StepperProps) -> Html {
         Callback::from(move |e: InputEvent| {
             let input: HtmlInputElement = e.target_unchecked_into();
             if let Ok(v) = input.value().parse() {
-                act.emit(Action::SetSpeed(v));
+                act.emit(PlanMsg::SetSpeed(v));
             }
         })
     };
@@ -50,7 +51,7 @@ pub fn Stepper(props: &StepperProps) -> Html {
         Callback::from(move |e: InputEvent| {
             let input: HtmlInputElement = e.target_unchecked_into();
             if let Ok(v) = input.value().parse::<usize>() {
-                act.emit(Action::ScrubHistory((v + 1 < len).then_some(v)));
+                act.emit(PlanMsg::ScrubHistory((v + 1 < len).then_some(v)));
             }
         })
     };
@@ -59,11 +60,11 @@ pub fn Stepper(props: &StepperProps) -> Html {
         Callback::from(move |e: Event| {
             let select: HtmlSelectElement = e.target_unchecked_into();
             if let Some(c) = CoordStyle::parse(&select.value()) {
-                act.emit(Action::SetCoords(c));
+                act.emit(PlanMsg::SetCoords(c));
             }
         })
     };
-    let button = |label: &'static str, key: &'static str, action: Action, disabled: bool| {
+    let button = |label: &'static str, key: &'static str, action: PlanMsg, disabled: bool| {
         let act = act.clone();
         html! {
             <button type="button" onclick={Callback::from(move |_| act.emit(action.clone()))} {disabled}
@@ -72,11 +73,8 @@ pub fn Stepper(props: &StepperProps) -> Html {
     };
     let stepping = matches!(props.mode, Mode::Step(_));
     let is_pi = props.mode == Mode::Step(StepChoice::PolicyIteration);
-    let current = match props.mode {
-        Mode::Live => "live",
-        Mode::Step(c) => c.id(),
-    };
-    let toggle = |label: &'static str, checked: bool, action: Action| {
+    let current = props.mode.id();
+    let toggle = |label: &'static str, checked: bool, action: PlanMsg| {
         let act = act.clone();
         html! {
             <label class="toggle"><input type="checkbox" {checked} onchange={Callback::from(move |_| act.emit(action.clone()))} />{label}</label>
@@ -97,14 +95,14 @@ pub fn Stepper(props: &StepperProps) -> Html {
             if stepping {
                 <p class="step-status" role="status" aria-live="polite">{props.status.clone()}</p>
                 <div class="buttons">
-                    {button("Step", "Space", Action::Step, false)}
-                    {button("Step state", "Shift+Space .", Action::StepState, false)}
-                    {button("Back", "Backspace", Action::Back, false)}
-                    {button(if props.running { "Pause" } else { "Run" }, "Enter", Action::ToggleRun, false)}
-                    {button("Reset", "R", Action::Reset, false)}
+                    {button("Step", "Space", PlanMsg::Step(StepKind::Sweep), false)}
+                    {button("Step state", "Shift+Space .", PlanMsg::Step(StepKind::State), false)}
+                    {button("Back", "Backspace", PlanMsg::Step(StepKind::Back), false)}
+                    {button(if props.running { "Pause" } else { "Run" }, "Enter", PlanMsg::ToggleRun, false)}
+                    {button("Reset", "R", PlanMsg::Reset, false)}
                     if is_pi {
-                        {button("Evaluate", "E", Action::Evaluate, false)}
-                        {button("Improve", "I", Action::Improve, false)}
+                        {button("Evaluate", "V", PlanMsg::Step(StepKind::Evaluate), false)}
+                        {button("Improve", "I", PlanMsg::Step(StepKind::Improve), false)}
                     }
                 </div>
                 <p class="last-event">{props.last_event.clone()}</p>
@@ -125,9 +123,11 @@ pub fn Stepper(props: &StepperProps) -> Html {
                 }
             }
             <div class="toggles">
-                {toggle("Q-values", props.show_q, Action::ToggleQ)}
-                {toggle("Show the equation", props.show_equation, Action::ToggleEquation)}
-                {toggle("Presenter mode", props.presenter, Action::TogglePresenter)}
+                {toggle("Q-values", props.show_q, PlanMsg::ToggleQ)}
+                {toggle("Show the equation", props.show_equation, PlanMsg::ToggleEquation)}
+                <label class="toggle"><input type="checkbox" checked={props.presenter}
+                    onchange={let on = props.on_presenter.clone(); let now = props.presenter; Callback::from(move |_| on.emit(!now))} />
+                    {"Presenter mode"}</label>
             </div>
             <div class="param">
                 <label for="coords">{"Coordinates"}</label>
@@ -138,7 +138,7 @@ pub fn Stepper(props: &StepperProps) -> Html {
                 </select>
             </div>
             <button type="button" class="help-button" aria-keyshortcuts="?"
-                onclick={let act = act.clone(); Callback::from(move |_| act.emit(Action::ToggleHelp))}>{"Keyboard shortcuts (?)"}</button>
+                onclick={let act = act.clone(); Callback::from(move |_| act.emit(PlanMsg::ToggleHelp))}>{"Keyboard shortcuts (?)"}</button>
         </section>
     }
 }

@@ -4,7 +4,7 @@
 //! one chart drawing per frame, after the grid has been redrawn.
 
 use crate::ui::draw::chart::{draw_convergence, draw_series};
-use crate::ui::frame::{on_next_frame, Pending};
+use crate::ui::hooks::{now_ms, use_next_frame, use_size};
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -24,14 +24,15 @@ pub fn Charts(props: &ChartProps) -> Html {
     let section = use_node_ref();
     let convergence = use_node_ref();
     let cell = use_node_ref();
-    let pending: Pending = use_mut_ref(|| None);
+    let next_frame = use_next_frame();
+    let size_tick = use_size(section.clone());
     {
         let (section, convergence, cell) = (section.clone(), convergence.clone(), cell.clone());
-        let deps = (props.residuals.clone(), props.threshold, props.cell.clone());
-        use_effect_with(deps, move |(residuals, threshold, series)| {
+        let deps = (props.residuals.clone(), props.threshold, props.cell.clone(), size_tick);
+        use_effect_with(deps, move |(residuals, threshold, series, _)| {
             let (residuals, threshold, series) = (residuals.clone(), *threshold, series.clone());
-            on_next_frame(&pending, move || {
-                let t0 = crate::ui::now_ms();
+            next_frame.schedule(move || {
+                let t0 = now_ms();
                 if let Some(el) = convergence.cast::<HtmlCanvasElement>() {
                     if let Err(e) = draw_convergence(&el, &residuals, threshold) {
                         web_sys::console::error_1(&format!("drawing the convergence chart failed: {e}").into());
@@ -43,7 +44,7 @@ pub fn Charts(props: &ChartProps) -> Html {
                     }
                 }
                 if let Some(el) = section.cast::<web_sys::Element>() {
-                    let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
+                    let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", now_ms() - t0));
                     let _ = el.set_attribute("data-drawn-points", &residuals.len().to_string());
                 }
             });

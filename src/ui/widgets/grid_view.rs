@@ -12,6 +12,7 @@ use crate::gridworld::{Action, Cell, Gridworld};
 use crate::report::fmt_value;
 use crate::solve::Greedy;
 use crate::ui::draw::grid::{draw_grid, GridPicture};
+use crate::ui::hooks::now_ms;
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -109,8 +110,8 @@ pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize])
 #[component]
 pub fn GridView(props: &GridViewProps) -> Html {
     let canvas = use_node_ref();
-    // Redraw when the window is resized.
-    let size_tick = crate::ui::frame::use_resize_tick();
+    // Redraw at the canvas's size whenever it changes.
+    let size_tick = crate::ui::hooks::use_size(canvas.clone());
     let overlay = use_node_ref();
     // What was last written into each overlay cell, to write only changes.
     // (The overlay's DOM is rebuilt only when the grid's shape changes, so
@@ -136,7 +137,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
         use_effect_with(
             deps,
             move |(grid, utility, greedy, decimals, current, successors, selected, hover, changed, q, _)| {
-                let t0 = crate::ui::now_ms();
+                let t0 = now_ms();
                 if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
                     let pic = GridPicture {
                         grid,
@@ -154,7 +155,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     if let Err(e) = draw_grid(&el, &pic) {
                         web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
                     }
-                    let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", crate::ui::now_ms() - t0));
+                    let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", now_ms() - t0));
                 }
                 if let Some(root) = overlay.cast::<web_sys::Element>() {
                     let mut cache = written.borrow_mut();
@@ -164,7 +165,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     }
                     write_cell_data(&root, grid, utility, greedy, *current, changed, &mut cache.1);
                     // When the redraw (canvas and overlay) finished, for the speed budgets.
-                    let _ = root.set_attribute("data-drawn-at", &format!("{:.3}", crate::ui::now_ms()));
+                    let _ = root.set_attribute("data-drawn-at", &format!("{:.3}", now_ms()));
                 }
             },
         );

@@ -4,21 +4,12 @@
 //! visible `<label>`; its typed twin is labelled "<name>, exact value".
 
 use crate::gridworld::{presets, NoiseModel, Params, RewardConvention};
-use crate::ui::app::Action;
-use web_sys::{HtmlInputElement, HtmlSelectElement};
+use crate::number::NumberSpec;
+use crate::plan::PlanMsg;
+use crate::ui::widgets::slider::Scale;
+use crate::ui::widgets::NumberSlider;
+use web_sys::HtmlSelectElement;
 use yew::prelude::*;
-
-/// Living-reward slider: position p ∈ [−100, 100] maps to 10 · sign(p) · (|p|/100)³,
-/// so steps are fine near 0 (p = 16 ≈ −0.04) and coarse near ±10.
-pub fn living_from_slider(p: f64) -> f64 {
-    let v = 10.0 * p.signum() * (p.abs() / 100.0).powi(3);
-    let step = if v.abs() < 1.0 { 0.01 } else { 0.1 };
-    (v / step).round() * step
-}
-
-pub fn living_to_slider(v: f64) -> f64 {
-    (100.0 * v.signum() * (v.abs().min(10.0) / 10.0).cbrt()).round()
-}
 
 #[derive(Properties, PartialEq)]
 pub struct ControlsProps {
@@ -26,76 +17,21 @@ pub struct ControlsProps {
     pub params: Params,
     pub max_noise: f64,
     pub decimals: usize,
-    pub on_action: Callback<Action>,
+    pub on_msg: Callback<PlanMsg>,
 }
 
-#[derive(Properties, PartialEq)]
-struct SliderProps {
-    id: AttrValue,
-    label: AttrValue,
-    /// Slider position bounds and step.
-    min: f64,
-    max: f64,
-    step: f64,
-    /// The slider position.
-    position: f64,
-    /// The parameter's value (shown and typed).
-    value: f64,
-    /// The position maps to the value through [`living_from_slider`].
-    #[prop_or(false)]
-    cubic: bool,
-    on_value: Callback<f64>,
-    on_invalid: Callback<String>,
-}
-
-#[component]
-fn ParamSlider(props: &SliderProps) -> Html {
-    let on_input = {
-        let on_value = props.on_value.clone();
-        let cubic = props.cubic;
-        Callback::from(move |e: InputEvent| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            if let Ok(p) = input.value().parse::<f64>() {
-                on_value.emit(if cubic { living_from_slider(p) } else { p });
-            }
-        })
-    };
-    let on_change = {
-        let on_value = props.on_value.clone();
-        let on_invalid = props.on_invalid.clone();
-        let label = props.label.clone();
-        Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            let text = input.value();
-            match text.trim().parse::<f64>() {
-                Ok(v) if v.is_finite() => on_value.emit(v),
-                _ => on_invalid.emit(format!("{label}: `{text}` is not a number")),
-            }
-        })
-    };
-    let shown = format!("{}", (props.value * 1e6).round() / 1e6);
-    let number_id = format!("{}-exact", props.id);
-    html! {
-        <div class="param">
-            <label for={props.id.clone()}>{props.label.clone()}</label>
-            <input type="range" id={props.id.clone()} min={props.min.to_string()} max={props.max.to_string()}
-                step={props.step.to_string()} value={props.position.to_string()} aria-valuetext={shown.clone()}
-                oninput={on_input} />
-            <input type="number" id={number_id} class="exact" aria-label={format!("{}, exact value", props.label)}
-                step="any" value={shown} onchange={on_change} />
-        </div>
-    }
-}
+/// Any finite typed value goes to the layout, which says why a value is out of range.
+const ANY: NumberSpec = NumberSpec::range(f64::MIN, f64::MAX);
 
 #[component]
 pub fn Controls(props: &ControlsProps) -> Html {
-    let act = props.on_action.clone();
+    let act = props.on_msg.clone();
     let p = props.params;
     let on_preset = {
         let act = act.clone();
         Callback::from(move |e: Event| {
             let select: HtmlSelectElement = e.target_unchecked_into();
-            act.emit(Action::SelectPreset(select.value()));
+            act.emit(PlanMsg::SelectPreset(select.value()));
         })
     };
     let on_noise_model = {
@@ -103,7 +39,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
         Callback::from(move |e: Event| {
             let select: HtmlSelectElement = e.target_unchecked_into();
             if let Some(m) = NoiseModel::parse(&select.value()) {
-                act.emit(Action::SetNoiseModel(m));
+                act.emit(PlanMsg::SetNoiseModel(m));
             }
         })
     };
@@ -112,7 +48,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
         Callback::from(move |e: Event| {
             let select: HtmlSelectElement = e.target_unchecked_into();
             if let Some(c) = RewardConvention::parse(&select.value()) {
-                act.emit(Action::SetConvention(c));
+                act.emit(PlanMsg::SetConvention(c));
             }
         })
     };
@@ -121,11 +57,11 @@ pub fn Controls(props: &ControlsProps) -> Html {
         Callback::from(move |e: Event| {
             let select: HtmlSelectElement = e.target_unchecked_into();
             if let Ok(d) = select.value().parse() {
-                act.emit(Action::SetDecimals(d));
+                act.emit(PlanMsg::SetDecimals(d));
             }
         })
     };
-    let invalid = act.reform(Action::Invalid);
+    let invalid = act.reform(PlanMsg::Invalid);
     html! {
         <section class="controls" aria-label="Parameters">
             <div class="param">
@@ -137,13 +73,13 @@ pub fn Controls(props: &ControlsProps) -> Html {
                     }) }
                 </select>
             </div>
-            <ParamSlider id="discount" label="Discount γ" min={0.0} max={1.0} step={0.01} position={p.discount}
-                value={p.discount} on_value={act.reform(Action::SetDiscount)} on_invalid={invalid.clone()} />
-            <ParamSlider id="noise" label="Noise" min={0.0} max={props.max_noise} step={0.01} position={p.noise}
-                value={p.noise} on_value={act.reform(Action::SetNoise)} on_invalid={invalid.clone()} />
-            <ParamSlider id="living-reward" label="Living reward" min={-100.0} max={100.0} step={1.0}
-                position={living_to_slider(p.living_reward)} value={p.living_reward} cubic=true
-                on_value={act.reform(Action::SetLivingReward)} on_invalid={invalid} />
+            <NumberSlider id="discount" label="Discount γ" min={0.0} max={1.0} step={0.01}
+                value={p.discount} spec={ANY} on_value={act.reform(PlanMsg::SetDiscount)} on_invalid={invalid.clone()} />
+            <NumberSlider id="noise" label="Noise" min={0.0} max={props.max_noise} step={0.01}
+                value={p.noise} spec={ANY} on_value={act.reform(PlanMsg::SetNoise)} on_invalid={invalid.clone()} />
+            <NumberSlider id="living-reward" label="Living reward" min={-100.0} max={100.0} step={1.0}
+                scale={Scale::Cubic} value={p.living_reward} spec={ANY}
+                on_value={act.reform(PlanMsg::SetLivingReward)} on_invalid={invalid} />
             <div class="param secondary">
                 <label for="noise-model">{"Noise model"}</label>
                 <select id="noise-model" onchange={on_noise_model}>

@@ -1,115 +1,12 @@
-//! The Learn view's parameter controls: sliders with a typed twin, whole
-//! number fields and selects, each with a visible `<label>`. A typed value
-//! that is not a number, or out of range, is reported through `on_invalid`
-//! and changes nothing.
+//! The Learn view's learner settings: the learner and its parameters, each
+//! with a visible `<label>` (sliders with a typed twin, whole-number fields,
+//! selects). A typed value that is not a number, or out of range, is
+//! reported through `on_invalid` and changes nothing.
 
-use super::settings::{LearnerChoice, ExploreKind, RateKind, Settings, TraceChoice};
+use crate::learn::settings::{ExploreKind, LearnerChoice, RateKind, Settings, TraceChoice};
+use crate::ui::widgets::{NumberSlider, WholeField};
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
-
-#[derive(Properties, PartialEq)]
-pub struct SliderProps {
-    pub id: AttrValue,
-    pub label: AttrValue,
-    pub min: f64,
-    pub max: f64,
-    pub step: f64,
-    pub value: f64,
-    pub on_value: Callback<f64>,
-    pub on_invalid: Callback<String>,
-}
-
-/// Reads a typed number in [min, max].
-pub fn read_number(label: &str, text: &str, min: f64, max: f64) -> Result<f64, String> {
-    let t = text.trim().replace('−', "-");
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= min && v <= max => Ok(v),
-        Ok(v) if v.is_finite() => Err(format!("{label}: {v} is out of range: it must lie in [{min}, {max}]")),
-        _ => Err(format!("{label}: `{}` is not a number", text.trim())),
-    }
-}
-
-/// Reads a typed whole number in [min, max].
-pub fn read_whole(label: &str, text: &str, min: u64, max: u64) -> Result<u64, String> {
-    match text.trim().parse::<u64>() {
-        Ok(v) if v >= min && v <= max => Ok(v),
-        Ok(v) => Err(format!("{label}: {v} is out of range: it must lie in [{min}, {max}]")),
-        _ => Err(format!(
-            "{label}: `{}` is not a whole number from {min} to {max}",
-            text.trim()
-        )),
-    }
-}
-
-/// A range slider with a typed twin ("<label>, exact value").
-#[component]
-pub fn LabSlider(props: &SliderProps) -> Html {
-    let on_input = {
-        let on_value = props.on_value.clone();
-        Callback::from(move |e: InputEvent| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            if let Ok(v) = input.value().parse::<f64>() {
-                on_value.emit(v);
-            }
-        })
-    };
-    let on_change = {
-        let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
-        let (label, min, max) = (props.label.clone(), props.min, props.max);
-        Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            match read_number(&label, &input.value(), min, max) {
-                Ok(v) => on_value.emit(v),
-                Err(m) => on_invalid.emit(m),
-            }
-        })
-    };
-    let shown = format!("{}", (props.value * 1e6).round() / 1e6);
-    html! {
-        <div class="param">
-            <label for={props.id.clone()}>{props.label.clone()}</label>
-            <input type="range" id={props.id.clone()} min={props.min.to_string()} max={props.max.to_string()}
-                step={props.step.to_string()} value={props.value.to_string()} aria-valuetext={shown.clone()}
-                oninput={on_input} />
-            <input type="text" inputmode="decimal" id={format!("{}-exact", props.id)} class="exact"
-                aria-label={format!("{}, exact value", props.label)} value={shown} onchange={on_change} />
-        </div>
-    }
-}
-
-#[derive(Properties, PartialEq)]
-pub struct WholeProps {
-    pub id: AttrValue,
-    pub label: AttrValue,
-    pub value: u64,
-    pub min: u64,
-    pub max: u64,
-    pub on_value: Callback<u64>,
-    pub on_invalid: Callback<String>,
-}
-
-/// A labelled field for a whole number.
-#[component]
-pub fn WholeField(props: &WholeProps) -> Html {
-    let on_change = {
-        let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
-        let (label, min, max) = (props.label.clone(), props.min, props.max);
-        Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            match read_whole(&label, &input.value(), min, max) {
-                Ok(v) => on_value.emit(v),
-                Err(m) => on_invalid.emit(m),
-            }
-        })
-    };
-    html! {
-        <div class="param whole">
-            <label for={props.id.clone()}>{props.label.clone()}</label>
-            <input type="text" inputmode="numeric" id={props.id.clone()} class="exact" value={props.value.to_string()}
-                onchange={on_change} />
-        </div>
-    }
-}
 
 #[derive(Properties, PartialEq)]
 pub struct SettingsProps {
@@ -197,11 +94,11 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
                     </select>
                 </div>
                 if s.rate == RateKind::Constant {
-                    <LabSlider id="alpha" label="Learning rate α" min={0.01} max={1.0} step={0.01} value={s.alpha}
+                    <NumberSlider id="alpha" label="Learning rate α" min={0.01} max={1.0} step={0.01} value={s.alpha}
                         on_value={set_cb(s, ch, |s, v| s.alpha = v)} on_invalid={inv.clone()} />
                 }
                 if s.rate == RateKind::Decay {
-                    <LabSlider id="alpha-c" label="Constant C of C/(C + N)" min={1.0} max={500.0} step={1.0} value={s.c}
+                    <NumberSlider id="alpha-c" label="Constant C of C/(C + N)" min={1.0} max={500.0} step={1.0} value={s.c}
                         on_value={set_cb(s, ch, |s, v| s.c = v)} on_invalid={inv.clone()} />
                 }
             }
@@ -214,16 +111,16 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
                     </select>
                 </div>
                 if s.explore == ExploreKind::EpsilonGreedy {
-                    <LabSlider id="epsilon-start" label="ε at the start" min={0.0} max={1.0} step={0.01} value={s.eps_start}
+                    <NumberSlider id="epsilon-start" label="ε at the start" min={0.0} max={1.0} step={0.01} value={s.eps_start}
                         on_value={set_cb(s, ch, |s, v| s.eps_start = v)} on_invalid={inv.clone()} />
-                    <LabSlider id="epsilon-end" label="ε at the end" min={0.0} max={1.0} step={0.01} value={s.eps_end}
+                    <NumberSlider id="epsilon-end" label="ε at the end" min={0.0} max={1.0} step={0.01} value={s.eps_end}
                         on_value={set_cb(s, ch, |s, v| s.eps_end = v)} on_invalid={inv.clone()} />
                     <WholeField id="epsilon-decay" label="ε decays over (episodes)" value={s.eps_episodes as u64} min={0}
                         max={1_000_000} on_value={set_cb(s, ch, |s, v: u64| s.eps_episodes = v as usize)} on_invalid={inv.clone()} />
                 } else {
-                    <LabSlider id="r-plus" label="Optimistic reward R⁺" min={-10.0} max={10.0} step={0.1} value={s.r_plus}
+                    <NumberSlider id="r-plus" label="Optimistic reward R⁺" min={-10.0} max={10.0} step={0.1} value={s.r_plus}
                         on_value={set_cb(s, ch, |s, v| s.r_plus = v)} on_invalid={inv.clone()} />
-                    <LabSlider id="n-e" label="Tries per action Nₑ" min={0.0} max={50.0} step={1.0} value={s.n_e as f64}
+                    <NumberSlider id="n-e" label="Tries per action Nₑ" min={0.0} max={50.0} step={1.0} value={s.n_e as f64}
                         on_value={set_cb(s, ch, |s, v: f64| s.n_e = v.round().max(0.0) as u64)} on_invalid={inv.clone()} />
                 }
             }
@@ -237,12 +134,12 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
                     </select>
                 </div>
                 if s.traces != TraceChoice::Off {
-                    <LabSlider id="lambda" label="Trace decay λ" min={0.0} max={1.0} step={0.01} value={s.lambda}
+                    <NumberSlider id="lambda" label="Trace decay λ" min={0.0} max={1.0} step={0.01} value={s.lambda}
                         on_value={set_cb(s, ch, |s, v| s.lambda = v)} on_invalid={inv.clone()} />
                 }
             }
             if c == LearnerChoice::DynaQ {
-                <LabSlider id="planning" label="Planning updates per step" min={0.0} max={100.0} step={1.0}
+                <NumberSlider id="planning" label="Planning updates per step" min={0.0} max={100.0} step={1.0}
                     value={s.planning as f64} on_value={set_cb(s, ch, |s, v: f64| s.planning = v.round().max(0.0) as usize)}
                     on_invalid={inv.clone()} />
             }

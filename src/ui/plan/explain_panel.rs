@@ -9,10 +9,11 @@
 //! the maximum highlighted and the resulting value. Hovering a term
 //! highlights that successor on the grid.
 
+use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::{Action, Gridworld, RewardConvention};
+use crate::plan::Combine;
 use crate::report::fmt_value;
 use crate::solve::BackupRecord;
-use crate::ui::format::CoordStyle;
 use std::rc::Rc;
 use yew::prelude::*;
 
@@ -24,17 +25,6 @@ fn term_value(v: f64, d: usize) -> String {
     } else {
         s
     }
-}
-
-/// How the actions' values combine into U(s).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Combine {
-    /// max_a (value iteration, prioritized sweeping, the solved view).
-    Max,
-    /// π(s) = a (policy evaluation, policy iteration).
-    Policy(usize),
-    /// The uniform random policy's average.
-    Average,
 }
 
 #[derive(Properties, PartialEq)]

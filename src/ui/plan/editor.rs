@@ -4,7 +4,9 @@
 //! exports for slides and handouts, and "My layouts".
 
 use crate::gridworld::edit::Edge;
-use crate::ui::app::{Action, TextBox, Tool};
+use crate::number::NumberSpec;
+use crate::plan::{PlanMsg, TextBox, Tool};
+use crate::ui::widgets::NumberField;
 use web_sys::{HtmlInputElement, HtmlTextAreaElement};
 use yew::prelude::*;
 
@@ -34,39 +36,21 @@ pub struct EditorProps {
     pub share_link: Option<String>,
     /// Exports include values and arrows.
     pub export_annotated: bool,
-    pub on_action: Callback<Action>,
+    pub on_msg: Callback<PlanMsg>,
     pub on_export: Callback<Export>,
     pub on_toggle_annotated: Callback<()>,
     /// A file chosen in the file picker.
     pub on_file: Callback<web_sys::File>,
 }
 
-fn number_field(
-    id: &'static str,
-    label: &'static str,
-    value: f64,
-    on: Callback<f64>,
-    invalid: Callback<String>,
-) -> Html {
-    let onchange = Callback::from(move |e: Event| {
-        let input: HtmlInputElement = e.target_unchecked_into();
-        match input.value().trim().parse::<f64>() {
-            Ok(v) if v.is_finite() => on.emit(v),
-            _ => invalid.emit(format!("{label}: `{}` is not a number", input.value())),
-        }
-    });
-    html! {
-        <label class="inline" for={id}>{label}
-            <input type="number" id={id} step="any" value={value.to_string()} {onchange} />
-        </label>
-    }
-}
+/// A typed reward: any finite number (the layout format takes any).
+const REWARD: NumberSpec = NumberSpec::range(-1e9, 1e9);
 
 #[component]
 pub fn Editor(props: &EditorProps) -> Html {
-    let act = props.on_action.clone();
-    let invalid = act.reform(Action::Invalid);
-    let btn = |label: String, action: Action, disabled: bool| {
+    let act = props.on_msg.clone();
+    let invalid = act.reform(PlanMsg::Invalid);
+    let btn = |label: String, action: PlanMsg, disabled: bool| {
         let act = act.clone();
         html! { <button type="button" {disabled} onclick={Callback::from(move |_| act.emit(action.clone()))}>{label}</button> }
     };
@@ -84,8 +68,8 @@ pub fn Editor(props: &EditorProps) -> Html {
                 read(&rows_ref).trim().parse::<usize>(),
                 read(&cols_ref).trim().parse::<usize>(),
             ) {
-                (Ok(r), Ok(c)) => act.emit(Action::Resize(r, c)),
-                _ => act.emit(Action::Invalid("Rows and columns must be whole numbers".into())),
+                (Ok(r), Ok(c)) => act.emit(PlanMsg::Resize(r, c)),
+                _ => act.emit(PlanMsg::Invalid("Rows and columns must be whole numbers".into())),
             }
         })
     };
@@ -93,7 +77,7 @@ pub fn Editor(props: &EditorProps) -> Html {
         let act = act.clone();
         Callback::from(move |e: InputEvent| {
             let area: HtmlTextAreaElement = e.target_unchecked_into();
-            act.emit(Action::EditText(area.value()));
+            act.emit(PlanMsg::EditText(area.value()));
         })
     };
     let on_file = {
@@ -114,16 +98,16 @@ pub fn Editor(props: &EditorProps) -> Html {
                 .cast::<HtmlInputElement>()
                 .map(|i| i.value())
                 .unwrap_or_default();
-            act.emit(Action::SaveLayout(name));
+            act.emit(PlanMsg::SaveLayout(name));
         })
     };
     let tools = Tool::ALL.iter().map(|&t| {
         let act = act.clone();
-        let id = format!("tool-{}", t.label().to_lowercase().replace(' ', "-"));
+        let id = t.id();
         html! {
             <label class="tool" for={id.clone()}>
                 <input type="radio" name="tool" id={id} checked={props.tool == t}
-                    onchange={Callback::from(move |_| act.emit(Action::SetTool(t)))} />
+                    onchange={Callback::from(move |_| act.emit(PlanMsg::SetTool(t)))} />
                 {t.label()}
             </label>
         }
@@ -136,8 +120,8 @@ pub fn Editor(props: &EditorProps) -> Html {
         };
         html! {
             <div class="line-buttons">
-                {btn(format!("Add {kind} at {}", edge.name()), Action::AddLine(edge), false)}
-                {btn(format!("Remove {kind} at {}", edge.name()), Action::RemoveLine(edge), false)}
+                {btn(format!("Add {kind} at {}", edge.name()), PlanMsg::AddLine(edge), false)}
+                {btn(format!("Remove {kind} at {}", edge.name()), PlanMsg::RemoveLine(edge), false)}
             </div>
         }
     });
@@ -147,17 +131,17 @@ pub fn Editor(props: &EditorProps) -> Html {
             let (rename_ref, act) = (rename_ref.clone(), act.clone());
             Callback::from(move |_| {
                 if let Some(i) = rename_ref.cast::<HtmlInputElement>() {
-                    act.emit(Action::RenameLayout(k, i.value()));
+                    act.emit(PlanMsg::RenameLayout(k, i.value()));
                 }
             })
         };
         html! {
             <li class="saved-layout">
                 <span class="saved-name">{name.clone()}</span>
-                {btn("Load".into(), Action::LoadLayout(k), false)}
+                {btn("Load".into(), PlanMsg::LoadLayout(k), false)}
                 <input type="text" ref={rename_ref} aria-label={format!("New name for {name}")} placeholder="new name" />
                 <button type="button" onclick={on_rename}>{"Rename"}</button>
-                {btn("Delete".into(), Action::DeleteLayout(k), false)}
+                {btn("Delete".into(), PlanMsg::DeleteLayout(k), false)}
             </li>
         }
     });
@@ -166,11 +150,11 @@ pub fn Editor(props: &EditorProps) -> Html {
         <section class="editor" aria-label="Layout editor">
             <div class="buttons">
                 <button type="button" aria-pressed={props.editing.to_string()} aria-keyshortcuts="E"
-                    onclick={let act = act.clone(); Callback::from(move |_| act.emit(Action::ToggleEdit))}>
+                    onclick={let act = act.clone(); Callback::from(move |_| act.emit(PlanMsg::ToggleEdit))}>
                     {if props.editing { "Stop editing (E)" } else { "Edit layout (E)" }}
                 </button>
-                {btn("Undo".into(), Action::Undo, !props.can_undo)}
-                {btn("Redo".into(), Action::Redo, !props.can_redo)}
+                {btn("Undo".into(), PlanMsg::Undo, !props.can_undo)}
+                {btn("Redo".into(), PlanMsg::Redo, !props.can_redo)}
             </div>
             if props.editing {
                 <fieldset class="tools">
@@ -178,8 +162,10 @@ pub fn Editor(props: &EditorProps) -> Html {
                     { for tools }
                 </fieldset>
                 <div class="values">
-                    {number_field("terminal-value", "Terminal reward", props.terminal_value, act.reform(Action::SetTerminalValue), invalid.clone())}
-                    {number_field("reward-value", "Reward of the cell", props.reward_value, act.reform(Action::SetRewardValue), invalid.clone())}
+                    <NumberField id="terminal-value" label="Terminal reward" value={props.terminal_value} spec={REWARD}
+                        on_value={act.reform(PlanMsg::SetTerminalValue)} on_invalid={invalid.clone()} />
+                    <NumberField id="reward-value" label="Reward of the cell" value={props.reward_value} spec={REWARD}
+                        on_value={act.reform(PlanMsg::SetRewardValue)} on_invalid={invalid.clone()} />
                 </div>
                 <div class="size">
                     <label class="inline" for="rows">{"Rows"}<input type="number" id="rows" min="1" max="100" ref={rows_ref} value={props.rows.to_string()} /></label>
@@ -194,12 +180,12 @@ pub fn Editor(props: &EditorProps) -> Html {
                     aria-invalid={props.text_box.error.is_some().to_string()} aria-describedby="layout-text-error" />
             </div>
             <div id="layout-text-error" class="text-error" role="alert">
-                if let Some((line, col, msg)) = &props.text_box.error {
-                    {format!("Line {line}, column {col}: {msg}")}
+                if let Some(e) = &props.text_box.error {
+                    {format!("Line {}, column {}: {}", e.line, e.column, e.message)}
                 }
             </div>
             <div class="buttons">
-                {btn("Apply".into(), Action::ApplyText, false)}
+                {btn("Apply".into(), PlanMsg::ApplyText, false)}
                 {export("Download .txt", Export::Text)}
                 {export("Download .json", Export::Json)}
                 <label class="file-button" for="load-file">{"Load a layout file"}
@@ -207,7 +193,7 @@ pub fn Editor(props: &EditorProps) -> Html {
                 </label>
             </div>
             <div class="buttons">
-                {btn("Copy link".into(), Action::MakeLink, false)}
+                {btn("Copy link".into(), PlanMsg::MakeLink, false)}
                 if let Some(link) = &props.share_link {
                     <label class="inline" for="share-link">{"Share link"}
                         <input type="text" id="share-link" readonly=true value={link.clone()} />

@@ -1,0 +1,258 @@
+//! The Plan view: value and policy iteration on a known model. Its state is
+//! the core's [`PlanLab`] (mounted with [`use_lab`]); this component turns
+//! events into [`PlanMsg`]s and the state into the grid, the explain panel,
+//! the charts and the controls, and does the browser's part: the saved
+//! state in `localStorage`, the keyboard shortcuts, files in and out.
+
+pub mod charts;
+pub mod controls;
+pub mod editor;
+pub mod explain_panel;
+pub mod export;
+pub mod help;
+pub mod legend;
+pub mod stepper;
+
+use crate::gridworld::Gridworld;
+use crate::plan::keys::{command_for, KeyPress, PlanCommand};
+use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
+use crate::ui::files;
+use crate::ui::hooks::{now_ms, use_event_listener, use_lab, uses_key, Target};
+use crate::ui::palette;
+use crate::ui::widgets::{GridView, NoticeView};
+use charts::Charts;
+use controls::Controls;
+use editor::{Editor, Export};
+use explain_panel::ExplainPanel;
+use help::Help;
+use legend::Legend;
+use std::rc::Rc;
+use stepper::Stepper;
+use yew::prelude::*;
+
+#[derive(Properties, PartialEq)]
+pub struct PlanViewProps {
+    /// The Plan tab is the one shown (its keyboard shortcuts are on).
+    pub active: bool,
+    pub presenter: bool,
+    pub on_presenter: Callback<bool>,
+    /// The layout (with its parameters) whenever it changes, for the other views.
+    pub on_layout: Callback<Rc<Gridworld>>,
+}
+
+/// The start-up state: the URL fragment, else the saved state; an
+/// unreadable saved value is kept under a backup key.
+fn start() -> PlanLab {
+    let hash = web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default();
+    let stored = files::storage_get(crate::saved::KEY);
+    let (mut lab, backup) = PlanLab::start(&hash, stored.as_deref(), js_sys::Date::now(), now_ms);
+    if let Some(Backup { key, value }) = backup {
+        if !files::storage_set(&key, &value) {
+            crate::lab::Lab::apply(&mut lab, PlanMsg::BackupFailed, now_ms());
+        }
+    }
+    lab
+}
+
+/// The message of a shortcut (presenter mode is the app's, not the view's).
+fn plan_msg(command: PlanCommand) -> Option<PlanMsg> {
+    Some(match command {
+        PlanCommand::Step => PlanMsg::Step(StepKind::Sweep),
+        PlanCommand::StepState => PlanMsg::Step(StepKind::State),
+        PlanCommand::Back => PlanMsg::Step(StepKind::Back),
+        PlanCommand::Evaluate => PlanMsg::Step(StepKind::Evaluate),
+        PlanCommand::Improve => PlanMsg::Step(StepKind::Improve),
+        PlanCommand::ToggleRun => PlanMsg::ToggleRun,
+        PlanCommand::Reset => PlanMsg::Reset,
+        PlanCommand::ToggleQ => PlanMsg::ToggleQ,
+        PlanCommand::ToggleEdit => PlanMsg::ToggleEdit,
+        PlanCommand::ToggleHelp => PlanMsg::ToggleHelp,
+        PlanCommand::CloseOverlays => PlanMsg::CloseOverlays,
+        PlanCommand::Undo => PlanMsg::Undo,
+        PlanCommand::Redo => PlanMsg::Redo,
+        PlanCommand::Move(dr, dc) => PlanMsg::MoveSelection(dr as isize, dc as isize),
+        PlanCommand::TogglePresenter => return None,
+    })
+}
+
+#[component]
+pub fn PlanView(props: &PlanViewProps) -> Html {
+    let handle = use_lab(start);
+    let dispatch = handle.dispatch.clone();
+    let lab = handle.borrow();
+    // Keyboard shortcuts, while this view is shown.
+    {
+        let dispatch = dispatch.clone();
+        let policy_iteration = lab.step_choice() == Some(StepChoice::PolicyIteration);
+        let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
+        use_event_listener(Target::Document, "keydown", props.active, move |e: KeyboardEvent| {
+            if uses_key(&e) {
+                return;
+            }
+            let press = KeyPress {
+                key: e.key(),
+                shift: e.shift_key(),
+                ctrl: e.ctrl_key() || e.meta_key(),
+                alt: e.alt_key(),
+            };
+            let Some(command) = command_for(&press, policy_iteration) else {
+                return;
+            };
+            e.prevent_default();
+            match plan_msg(command) {
+                Some(msg) => dispatch.emit(msg),
+                None => on_presenter.emit(!presenter),
+            }
+        });
+    }
+    // A paint stroke ends wherever the pointer is released.
+    {
+        let dispatch = dispatch.clone();
+        let painting = lab.editor.stroke.is_some();
+        use_event_listener(Target::Window, "pointerup", true, move |_: web_sys::Event| {
+            if painting {
+                dispatch.emit(PlanMsg::PaintEnd)
+            }
+        });
+    }
+    // Autosave the layout, its parameters and "My layouts" on every change.
+    {
+        let saved = (lab.problem.grid.clone(), lab.saved.clone(), lab.problem.preset.clone());
+        let to_save = crate::saved::encode(&lab.to_saved());
+        use_effect_with(saved, move |_| {
+            if !files::storage_set(crate::saved::KEY, &to_save) {
+                web_sys::console::warn_1(&"RL Lab: could not save to localStorage".into());
+            }
+        });
+    }
+    // The other views learn on this layout.
+    {
+        let on_layout = props.on_layout.clone();
+        use_effect_with(lab.problem.grid.clone(), move |g| on_layout.emit(g.clone()));
+    }
+    let export_annotated = use_state(|| true);
+    // A file being read (the reader is cancelled when dropped).
+    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+
+    let g = &lab.problem.grid;
+    let display = &lab.display;
+    let scale = palette::scale(
+        (0..g.cells().len())
+            .filter(|&i| !g.cells()[i].is_wall())
+            .map(|i| display.utility[i]),
+    );
+    let stepping = lab.step_choice().is_some();
+    let status = lab.stepping.status();
+    let cell_series = lab
+        .cell_series()
+        .map(|(title, values)| (AttrValue::from(title), Rc::new(values)));
+    let on_select = dispatch.reform(PlanMsg::ClickCell);
+    let on_hover = dispatch.reform(PlanMsg::Hover);
+    let on_press = dispatch.reform(PlanMsg::PaintStart);
+    let on_enter = dispatch.reform(PlanMsg::PaintEnter);
+    let on_file = {
+        let (dispatch, reading) = (dispatch.clone(), reading.clone());
+        Callback::from(move |file: web_sys::File| {
+            let name = file.name();
+            let dispatch = dispatch.clone();
+            let blob = gloo_file::Blob::from(file);
+            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
+                Ok(text) => dispatch.emit(PlanMsg::ImportFile { name, text }),
+                Err(e) => dispatch.emit(PlanMsg::Invalid(format!("Could not read {name}: {e}"))),
+            });
+            *reading.borrow_mut() = Some(reader);
+        })
+    };
+    let on_export = {
+        let annotated = *export_annotated;
+        let dispatch = dispatch.clone();
+        let shared = handle.shared();
+        Callback::from(move |what: Export| {
+            let result = export::export(&shared.borrow(), what, annotated);
+            if let Err(e) = result {
+                dispatch.emit(PlanMsg::Invalid(format!("Export failed: {e:?}")));
+            }
+        })
+    };
+    let ondragover = Callback::from(|e: DragEvent| e.prevent_default());
+    let ondrop = {
+        let on_file = on_file.clone();
+        Callback::from(move |e: DragEvent| {
+            e.prevent_default();
+            if let Some(file) = e.data_transfer().and_then(|d| d.files()).and_then(|f| f.get(0)) {
+                on_file.emit(file);
+            }
+        })
+    };
+    let explain = lab.explanation();
+    html! {
+        <div class={classes!("plan", lab.editor.editing.then_some("editing"))} {ondragover} {ondrop}>
+            if lab.editor.editing || stepping {
+                <div class="mode-lines">
+                    if lab.editor.editing { <p class="mode-line">{"Editing: click or drag to paint"}</p> }
+                    if stepping { <p class="mode-line">{status.clone()}</p> }
+                </div>
+            }
+            <div class="layout">
+                <section class="board" aria-label="Gridworld">
+                    <NoticeView notice={lab.notice.clone()} />
+                    <GridView grid={g.clone()} utility={display.utility.clone()}
+                        greedy={display.greedy.clone()} decimals={lab.prefs.decimals}
+                        current={lab.current()} successors={Rc::new(lab.successors())} selected={lab.selected}
+                        hover={lab.hover} changed={Rc::new(lab.changed())}
+                        q={lab.prefs.show_q.then(|| display.q.clone())} on_select={on_select}
+                        on_press={on_press} on_enter={on_enter} />
+                    <Legend scale={scale} decimals={lab.prefs.decimals} />
+                    if !stepping {
+                        <p class="status" role="status" data-solve-ms={format!("{:.2}", lab.problem.solve_ms)}>{lab.problem.status()}</p>
+                    }
+                    <div class="below">
+                        if let Some(e) = explain {
+                            <ExplainPanel grid={g.clone()} record={Rc::new(e.record)} combine={e.combine}
+                                coords={lab.prefs.coords} show_equation={lab.prefs.show_equation}
+                                context={e.context} on_hover={on_hover} />
+                        } else {
+                            <p class="hint">{"Click a cell (or use the arrow keys) to see its update written out."}</p>
+                        }
+                        if stepping {
+                            <Charts residuals={Rc::new(lab.residuals())} threshold={lab.threshold()} cell={cell_series} />
+                        }
+                    </div>
+                </section>
+                <aside class="side">
+                    <Controls preset={lab.problem.preset.clone()} params={*g.params()} max_noise={g.max_noise()}
+                        decimals={lab.prefs.decimals} on_msg={dispatch.clone()} />
+                    <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.clone()}
+                        running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
+                        history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
+                        show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}
+                        presenter={props.presenter} on_presenter={props.on_presenter.clone()} on_msg={dispatch.clone()} />
+                    <Editor editing={lab.editor.editing} tool={lab.editor.tool}
+                        terminal_value={lab.editor.terminal_value} reward_value={lab.editor.reward_value}
+                        rows={g.rows()} cols={g.cols()}
+                        can_undo={lab.editor.history.can_undo()} can_redo={lab.editor.history.can_redo()}
+                        text_box={lab.editor.text_box.clone()} saved={lab.saved.iter().map(|l| l.name.clone()).collect::<Vec<_>>()}
+                        share_link={lab.share_link.as_ref().map(|f| share_url(f))} export_annotated={*export_annotated}
+                        on_msg={dispatch.clone()} on_export={on_export}
+                        on_toggle_annotated={let a = export_annotated.clone(); Callback::from(move |_| a.set(!*a))}
+                        on_file={on_file.clone()} />
+                </aside>
+            </div>
+            if lab.help_open {
+                <Help on_msg={dispatch.clone()}
+                    policy_iteration={lab.step_choice() == Some(StepChoice::PolicyIteration)} />
+            }
+        </div>
+    }
+}
+
+/// The page's own address with `fragment` as its `#` part.
+fn share_url(fragment: &str) -> String {
+    let base = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .map(|h| h.split('#').next().unwrap_or("").to_string())
+        .unwrap_or_default();
+    format!("{base}#{fragment}")
+}
