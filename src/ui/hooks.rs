@@ -14,7 +14,7 @@
 //!   rather than to a shortcut.
 
 use crate::lab::Lab;
-use gloo_events::EventListener;
+use gloo_events::{EventListener, EventListenerOptions};
 use gloo_render::{request_animation_frame, AnimationFrame};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -31,12 +31,29 @@ pub fn now_ms() -> f64 {
 }
 
 /// A mounted lab: read it with `borrow()` while rendering, change it only
-/// through `dispatch`.
+/// through `dispatch`. Handles compare equal while the lab is unchanged, so a
+/// view given one re-renders only when its lab changed.
 pub struct LabHandle<L: Lab> {
     lab: Rc<RefCell<L>>,
     /// Changes with every message and every frame that changed the lab.
     pub version: u64,
     pub dispatch: Callback<L::Msg>,
+}
+
+impl<L: Lab> Clone for LabHandle<L> {
+    fn clone(&self) -> Self {
+        LabHandle {
+            lab: self.lab.clone(),
+            version: self.version,
+            dispatch: self.dispatch.clone(),
+        }
+    }
+}
+
+impl<L: Lab> PartialEq for LabHandle<L> {
+    fn eq(&self, other: &Self) -> bool {
+        Rc::ptr_eq(&self.lab, &other.lab) && self.version == other.version
+    }
 }
 
 impl<L: Lab> LabHandle<L> {
@@ -49,7 +66,8 @@ impl<L: Lab> LabHandle<L> {
     }
 }
 
-/// Mounts the lab `init` makes, for the life of the component.
+/// Mounts the lab `init` makes, for the life of the component (the root,
+/// so that a view's state and its running work outlive a tab switch).
 #[hook]
 pub fn use_lab<L, F>(init: F) -> LabHandle<L>
 where
@@ -168,7 +186,13 @@ where
                     Target::Document => window.document()?.into(),
                     Target::Window => window.into(),
                 };
-                Some(EventListener::new(&target, event, on))
+                // Not passive: the handlers may call preventDefault (a shortcut's key).
+                Some(EventListener::new_with_options(
+                    &target,
+                    event,
+                    EventListenerOptions::enable_prevent_default(),
+                    on,
+                ))
             })
             .flatten();
         move || drop(listener)

@@ -1,11 +1,12 @@
 //! The web UI (wasm32 only): a thin yew face over the core.
 //!
-//! - [`App`]: the root; it owns only the tabs, presenter mode and the layout
-//!   the Plan view hands to the Learn view;
-//! - one folder per view — [`plan`], [`learn`], [`cartpole`] — whose state is
-//!   a core [`crate::lab::Lab`] mounted with [`hooks::use_lab`]; every view
-//!   stays mounted (the hidden ones keep their state, and a training run
-//!   keeps going while another tab is shown);
+//! - [`App`]: the root; it owns the tabs, presenter mode and the views'
+//!   states — each a core [`crate::lab::Lab`] mounted with
+//!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
+//!   running work (a training run) keeps going while another tab is shown;
+//! - one folder per view — [`plan`], [`learn`], [`cartpole`] — whose
+//!   component gets its lab's handle and renders it (only the shown view is
+//!   in the page);
 //! - [`hooks`]: the shared hooks (the lab, event listeners, animation
 //!   frames, element sizes, the focus rule for shortcuts);
 //! - [`widgets`]: components every view uses (grid, slider, number field,
@@ -24,8 +25,9 @@ pub mod widgets;
 pub use crate::palette;
 pub use hooks::now_ms;
 
-use crate::gridworld::Gridworld;
-use std::rc::Rc;
+use crate::cartpole::lab::CartpoleLab;
+use crate::learn::lab::LearnLab;
+use hooks::use_lab;
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
 
@@ -62,19 +64,10 @@ impl Tab {
 pub fn App() -> Html {
     let tab = use_state(|| Tab::Plan);
     let presenter = use_state(|| false);
-    // The Plan view's layout, written without a re-render; the Learn view
-    // reads it when the app renders (a tab switch).
-    let layout = use_mut_ref(|| None::<Rc<Gridworld>>);
-    let layout_name = use_state(String::new);
-    let on_layout = {
-        let (layout, layout_name) = (layout.clone(), layout_name.clone());
-        Callback::from(move |g: Rc<Gridworld>| {
-            if *layout_name != g.name() {
-                layout_name.set(g.name().to_string());
-            }
-            *layout.borrow_mut() = Some(g);
-        })
-    };
+    let plan = use_lab(plan::start);
+    let learn = use_lab(LearnLab::new);
+    let cartpole = use_lab(CartpoleLab::new);
+    let layout = plan.borrow().grid().clone();
     let on_presenter = {
         let presenter = presenter.clone();
         Callback::from(move |on: bool| presenter.set(on))
@@ -84,62 +77,32 @@ pub fn App() -> Html {
         let selected = *tab == t;
         html! {
             <button type="button" role="tab" id={format!("tab-{}", t.id())} aria-selected={selected.to_string()}
-                aria-controls={format!("panel-{}", t.id())} tabindex={if selected { "0" } else { "-1" }}
+                aria-controls={selected.then(|| format!("panel-{}", t.id()))}
                 class={classes!("tab", selected.then_some("selected"))}
                 onclick={Callback::from(move |_| set.set(t))}>{t.label()}</button>
         }
     });
-    // Arrow keys move between the tabs (the WAI-ARIA tabs pattern).
-    let on_tab_key = {
-        let tab = tab.clone();
-        Callback::from(move |e: KeyboardEvent| {
-            let i = Tab::ALL.iter().position(|&t| t == *tab).unwrap_or(0);
-            let n = Tab::ALL.len();
-            let next = match e.key().as_str() {
-                "ArrowRight" => (i + 1) % n,
-                "ArrowLeft" => (i + n - 1) % n,
-                "Home" => 0,
-                "End" => n - 1,
-                _ => return,
-            };
-            e.prevent_default();
-            e.stop_propagation();
-            tab.set(Tab::ALL[next]);
-            if let Some(el) = web_sys::window()
-                .and_then(|w| w.document())
-                .and_then(|d| d.get_element_by_id(&format!("tab-{}", Tab::ALL[next].id())))
-                .and_then(|el| el.dyn_into::<web_sys::HtmlElement>().ok())
-            {
-                let _ = el.focus();
-            }
-        })
-    };
     let subtitle = match *tab {
         Tab::CartPole => "CartPole-v1 (Barto, Sutton & Anderson 1983)".to_string(),
-        _ => (*layout_name).clone(),
+        _ => layout.name().to_string(),
     };
-    let panel = |t: Tab, body: Html| {
-        html! {
-            <div role="tabpanel" id={format!("panel-{}", t.id())} aria-labelledby={format!("tab-{}", t.id())}
-                hidden={*tab != t}>{body}</div>
-        }
+    let view = match *tab {
+        Tab::Plan => html! {
+            <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter} />
+        },
+        Tab::Learn => html! { <learn::LearnView lab={learn.clone()} layout={layout} /> },
+        Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
     };
     html! {
         <div class={classes!("app", presenter.then_some("presenter"))}>
             <header class="top">
                 <h1>{"RL Lab"}</h1>
-                <nav class="tabs" role="tablist" aria-label="Views" onkeydown={on_tab_key}>{ for tabs }</nav>
+                <nav class="tabs" role="tablist" aria-label="Views">{ for tabs }</nav>
                 <p class="subtitle">{subtitle}</p>
             </header>
-            <main class="views">
-                { panel(Tab::Plan, html! {
-                    <plan::PlanView active={*tab == Tab::Plan} presenter={*presenter}
-                        on_presenter={on_presenter.clone()} on_layout={on_layout} />
-                }) }
-                { panel(Tab::Learn, html! {
-                    <learn::LearnView active={*tab == Tab::Learn} layout={layout.borrow().clone()} />
-                }) }
-                { panel(Tab::CartPole, html! { <cartpole::CartpoleView active={*tab == Tab::CartPole} /> }) }
+            <main class="views" role="tabpanel" id={format!("panel-{}", tab.id())}
+                aria-labelledby={format!("tab-{}", tab.id())}>
+                {view}
             </main>
         </div>
     }

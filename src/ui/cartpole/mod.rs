@@ -26,7 +26,7 @@ use crate::ui::draw::cartpole::{
     Trace,
 };
 use crate::ui::draw::DrawError;
-use crate::ui::hooks::{now_ms, use_event_listener, use_lab, use_size, uses_key, Target};
+use crate::ui::hooks::{now_ms, use_event_listener, use_size, uses_key, LabHandle, Target};
 use crate::ui::widgets::WholeField;
 use gloo_timers::callback::Timeout;
 use params::ParamsPanel;
@@ -248,13 +248,12 @@ fn key_push(e: &KeyboardEvent) -> Option<Action> {
 
 #[derive(Properties, PartialEq)]
 pub struct CartpoleViewProps {
-    /// The Cart-pole tab is the one shown (← and → push the cart).
-    pub active: bool,
+    pub lab: LabHandle<CartpoleLab>,
 }
 
 #[component]
 pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
-    let handle = use_lab(CartpoleLab::new);
+    let handle = &props.lab;
     let on_msg = handle.dispatch.clone();
     let canvases = Canvases {
         anim: use_node_ref(),
@@ -268,7 +267,7 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
     // The keyboard, while this view is shown.
     {
         let on_msg = on_msg.clone();
-        use_event_listener(Target::Document, "keydown", props.active, move |e: KeyboardEvent| {
+        use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
             if let Some(a) = key_push(&e) {
                 e.prevent_default();
                 on_msg.emit(CartpoleMsg::Push(a));

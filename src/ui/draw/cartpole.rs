@@ -6,6 +6,7 @@
 use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::cartpole::boxes::{NUM_BOXES, THETA_EDGES};
 use crate::cartpole::{Action, State};
+use crate::series::downsample;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -210,22 +211,6 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     Ok(())
 }
 
-/// At most `n` points of a long series: the mean of each bucket.
-pub fn downsample(values: &[f64], n: usize) -> Vec<(f64, f64)> {
-    if values.len() <= n || n == 0 {
-        return values.iter().enumerate().map(|(i, &v)| (i as f64, v)).collect();
-    }
-    let bucket = values.len().div_ceil(n);
-    values
-        .chunks(bucket)
-        .enumerate()
-        .map(|(k, c)| {
-            let mid = (k * bucket) as f64 + (c.len() as f64 - 1.0) / 2.0;
-            (mid, c.iter().sum::<f64>() / c.len() as f64)
-        })
-        .collect()
-}
-
 /// The current episode's x (m) and θ (°) against time.
 pub struct Trace<'a> {
     /// (x, θ) at steps 0, 1, …
@@ -236,7 +221,9 @@ pub struct Trace<'a> {
 }
 
 pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
@@ -305,7 +292,9 @@ pub struct Curve<'a> {
 
 /// Episode length per training episode for one or two runs on one chart.
 pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usize) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
@@ -484,7 +473,9 @@ pub struct ImitationPicture<'a> {
 }
 
 pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;

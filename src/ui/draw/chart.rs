@@ -13,7 +13,9 @@ pub fn draw_convergence(
     residuals: &[f64],
     threshold: Option<f64>,
 ) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
@@ -88,7 +90,9 @@ pub fn draw_convergence(
 
 /// One cell's utility over the sweeps.
 pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;

@@ -59,12 +59,18 @@ pub struct GridPicture<'a> {
     pub values: bool,
 }
 
-/// The rectangle of cell (row, col) in CSS pixels: (x, y, size).
+/// The rectangle of cell (row, col) in CSS pixels: (x, y, size), the size
+/// never negative (a canvas smaller than the gaps gives empty cells).
 pub fn cell_rect(rows: usize, cols: usize, width: f64, height: f64, row: usize, col: usize) -> (f64, f64, f64) {
-    let size = ((width - GAP) / cols as f64).min((height - GAP) / rows as f64);
-    let x0 = (width - size * cols as f64 - GAP) / 2.0;
-    let y0 = (height - size * rows as f64 - GAP) / 2.0;
-    (x0 + GAP + col as f64 * size, y0 + GAP + row as f64 * size, size - GAP)
+    let (rows, cols) = (rows.max(1) as f64, cols.max(1) as f64);
+    let size = ((width - GAP) / cols).min((height - GAP) / rows).max(0.0);
+    let x0 = ((width - size * cols - GAP) / 2.0).max(0.0);
+    let y0 = ((height - size * rows - GAP) / 2.0).max(0.0);
+    (
+        x0 + GAP + col as f64 * size,
+        y0 + GAP + row as f64 * size,
+        (size - GAP).max(0.0),
+    )
 }
 
 /// Adds the arrow of `a` in the cell at (x, y) of size s to the current path.
@@ -232,7 +238,7 @@ fn draw_highlights(
             pattern.push(&(width * 1.5).into());
         }
         ctx.set_line_dash(&pattern)?;
-        ctx.stroke_rect(x + width / 2.0, y + width / 2.0, s0 - width, s0 - width);
+        ctx.stroke_rect(x + width / 2.0, y + width / 2.0, (s0 - width).max(0.0), (s0 - width).max(0.0));
         Ok(())
     };
     let bold = (s0 * 0.06).clamp(2.0, 6.0);

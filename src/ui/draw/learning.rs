@@ -7,12 +7,10 @@
 use super::grid::cell_rect;
 use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::gridworld::{Cell, Gridworld};
+use crate::series::{moving_average, padded_range as bounds, thinned, window_for};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
-
-/// Most points a curve is drawn with; longer series are thinned evenly.
-pub const MAX_POINTS: usize = 800;
 
 /// The colours of learner 1 and learner 2.
 pub const COLOURS: [RGBColor; 2] = [RGBColor(36, 86, 166), RGBColor(214, 104, 16)];
@@ -24,68 +22,12 @@ pub struct Curve<'a> {
     pub colour: RGBColor,
 }
 
-/// The trailing moving average: entry i is the mean of values[i+1−w ..= i]
-/// (fewer at the start).
-pub fn moving_average(values: &[f64], window: usize) -> Vec<f64> {
-    let w = window.max(1);
-    let mut out = Vec::with_capacity(values.len());
-    let mut sum = 0.0;
-    for (i, &v) in values.iter().enumerate() {
-        sum += v;
-        if i >= w {
-            sum -= values[i - w];
-        }
-        out.push(sum / (i + 1).min(w) as f64);
-    }
-    out
-}
-
-/// The moving-average window for `n` episodes: n/20, between 5 and 500.
-pub fn window_for(n: usize) -> usize {
-    (n / 20).clamp(5, 500)
-}
-
-/// The indices drawn of a series of `n` points: all of them up to
-/// [`MAX_POINTS`], else every k-th and the last.
-pub fn thinned(n: usize) -> Vec<usize> {
-    if n <= MAX_POINTS {
-        return (0..n).collect();
-    }
-    let k = n.div_ceil(MAX_POINTS);
-    let mut idx: Vec<usize> = (0..n).step_by(k).collect();
-    if idx.last() != Some(&(n - 1)) {
-        idx.push(n - 1);
-    }
-    idx
-}
-
-fn bounds<'a>(series: impl Iterator<Item = &'a [f64]>, floor_zero: bool) -> (f64, f64) {
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for s in series {
-        for &v in s.iter().filter(|v| v.is_finite()) {
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    if floor_zero {
-        lo = lo.min(0.0);
-    }
-    if (hi - lo).abs() < 1e-12 {
-        lo -= 0.5;
-        hi += 0.5;
-    }
-    let pad = (hi - lo) * 0.06;
-    (if floor_zero && lo >= 0.0 { 0.0 } else { lo - pad }, hi + pad)
-}
-
 /// The return of every episode (thin, faint) and its moving average (bold),
 /// one colour per learner.
 pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
@@ -158,7 +100,9 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
 /// The RMS error of the learned values against `reference_name` (e.g. U*)
 /// after each episode, one colour per learner.
 pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &str) -> Result<(), DrawError> {
-    let dpr = size_for_plotters(canvas);
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(());
+    };
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;

@@ -1,6 +1,9 @@
 //! Pure drawing functions: `draw_*(canvas, data) -> Result<(), DrawError>`,
 //! called from `use_effect_with`. The canvas backing store is sized from its
 //! CSS size times the device pixel ratio, so drawings are crisp on HiDPI.
+//! Every function draws into a canvas of any size without an error — 0 × 0
+//! (hidden, not laid out yet) included: geometry is clamped (no negative
+//! sizes or radii), and a chart too small for its axes is only cleared.
 
 pub mod cartpole;
 pub mod chart;
@@ -48,9 +51,16 @@ pub fn prepare(canvas: &HtmlCanvasElement) -> Result<(CanvasRenderingContext2d, 
     Ok((ctx, w, h))
 }
 
+/// The smallest chart (CSS pixels) worth drawing: below it, margins and
+/// labels would not fit, and the canvas is only cleared.
+pub const MIN_CHART_WIDTH: f64 = 120.0;
+pub const MIN_CHART_HEIGHT: f64 = 80.0;
+
 /// Sizes the backing store to CSS size × device pixel ratio with the
-/// identity transform (plotters draws in device pixels) and returns the ratio.
-pub fn size_for_plotters(canvas: &HtmlCanvasElement) -> f64 {
+/// identity transform (plotters draws in device pixels) and returns the
+/// ratio; `None` (the canvas cleared) when the canvas is too small for a
+/// chart — hidden, not laid out yet, or in a very narrow window.
+pub fn size_for_plotters(canvas: &HtmlCanvasElement) -> Option<f64> {
     let dpr = web_sys::window()
         .map(|w| w.device_pixel_ratio())
         .unwrap_or(1.0)
@@ -64,7 +74,18 @@ pub fn size_for_plotters(canvas: &HtmlCanvasElement) -> f64 {
         canvas.set_width(pw);
         canvas.set_height(ph);
     }
-    dpr
+    if rect.width() < MIN_CHART_WIDTH || rect.height() < MIN_CHART_HEIGHT {
+        if let Some(ctx) = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+        {
+            ctx.clear_rect(0.0, 0.0, pw as f64, ph as f64);
+        }
+        return None;
+    }
+    Some(dpr)
 }
 
 /// A plotters error as a [`DrawError`].

@@ -17,7 +17,7 @@ use crate::gridworld::{Action, Gridworld};
 use crate::learn::lab::{greedy_of, Heat, LearnLab, LearnMsg, LearnToggle, MAX_RUN_EPISODES, MAX_SPEED, MIN_SPEED};
 use crate::learn::settings::LearnerChoice;
 use crate::solve::Greedy;
-use crate::ui::hooks::{use_event_listener, use_lab, uses_key, Target};
+use crate::ui::hooks::{use_event_listener, uses_key, LabHandle, Target};
 use crate::ui::widgets::{GridView, NoticeView, NumberSlider, WholeField};
 use board::Board;
 use charts::{LearnCharts, LearnerSeries};
@@ -32,29 +32,24 @@ pub const AGENT_COLOURS: [&str; 2] = ["#2456a6", "#d66810"];
 
 #[derive(Properties, PartialEq)]
 pub struct LearnViewProps {
-    /// The Learn tab is the one shown (the arrow keys drive the agent).
-    pub active: bool,
+    pub lab: LabHandle<LearnLab>,
     /// The Plan view's layout with its parameters.
-    pub layout: Option<Rc<Gridworld>>,
+    pub layout: Rc<Gridworld>,
 }
 
 #[component]
 pub fn LearnView(props: &LearnViewProps) -> Html {
-    let handle = use_lab(LearnLab::new);
+    let handle = &props.lab;
     let dispatch = handle.dispatch.clone();
-    // The Plan view's layout, when this view is shown.
+    // The Plan view's layout, whenever this view is shown or it changes.
     {
         let dispatch = dispatch.clone();
-        use_effect_with((props.layout.clone(), props.active), move |(layout, active)| {
-            if let (Some(g), true) = (layout, *active) {
-                dispatch.emit(LearnMsg::Layout(g.clone()));
-            }
-        });
+        use_effect_with(props.layout.clone(), move |layout| dispatch.emit(LearnMsg::Layout(layout.clone())));
     }
     // The arrow keys drive learner 1, while this view is shown.
     {
         let dispatch = dispatch.clone();
-        use_event_listener(Target::Document, "keydown", props.active, move |e: KeyboardEvent| {
+        use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
             if e.ctrl_key() || e.meta_key() || e.alt_key() || uses_key(&e) {
                 return;
             }

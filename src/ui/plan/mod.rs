@@ -13,11 +13,10 @@ pub mod help;
 pub mod legend;
 pub mod stepper;
 
-use crate::gridworld::Gridworld;
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
 use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
 use crate::ui::files;
-use crate::ui::hooks::{now_ms, use_event_listener, use_lab, uses_key, Target};
+use crate::ui::hooks::{now_ms, use_event_listener, uses_key, LabHandle, Target};
 use crate::ui::palette;
 use crate::ui::widgets::{GridView, NoticeView};
 use charts::Charts;
@@ -32,17 +31,14 @@ use yew::prelude::*;
 
 #[derive(Properties, PartialEq)]
 pub struct PlanViewProps {
-    /// The Plan tab is the one shown (its keyboard shortcuts are on).
-    pub active: bool,
+    pub lab: LabHandle<PlanLab>,
     pub presenter: bool,
     pub on_presenter: Callback<bool>,
-    /// The layout (with its parameters) whenever it changes, for the other views.
-    pub on_layout: Callback<Rc<Gridworld>>,
 }
 
 /// The start-up state: the URL fragment, else the saved state; an
 /// unreadable saved value is kept under a backup key.
-fn start() -> PlanLab {
+pub fn start() -> PlanLab {
     let hash = web_sys::window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
@@ -79,7 +75,7 @@ fn plan_msg(command: PlanCommand) -> Option<PlanMsg> {
 
 #[component]
 pub fn PlanView(props: &PlanViewProps) -> Html {
-    let handle = use_lab(start);
+    let handle = &props.lab;
     let dispatch = handle.dispatch.clone();
     let lab = handle.borrow();
     // Keyboard shortcuts, while this view is shown.
@@ -87,7 +83,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         let dispatch = dispatch.clone();
         let policy_iteration = lab.step_choice() == Some(StepChoice::PolicyIteration);
         let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
-        use_event_listener(Target::Document, "keydown", props.active, move |e: KeyboardEvent| {
+        use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
             if uses_key(&e) {
                 return;
             }
@@ -126,11 +122,6 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                 web_sys::console::warn_1(&"RL Lab: could not save to localStorage".into());
             }
         });
-    }
-    // The other views learn on this layout.
-    {
-        let on_layout = props.on_layout.clone();
-        use_effect_with(lab.problem.grid.clone(), move |g| on_layout.emit(g.clone()));
     }
     let export_annotated = use_state(|| true);
     // A file being read (the reader is cancelled when dropped).

@@ -1,0 +1,170 @@
+//! Every `draw_*` function draws into canvases of any size without an error:
+//! 0 × 0 (hidden, or not laid out yet), 1 × 1, 50 × 30, a hidden one, and a
+//! normal one — with the data of a running view (wasm-bindgen-test in
+//! headless Chromium).
+//!
+//! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web_draw`
+#![cfg(target_arch = "wasm32")]
+
+use rl_lab::cartpole::{Action, State};
+use rl_lab::gridworld::presets;
+use rl_lab::mdp::Model;
+use rl_lab::solve::{self, value_iteration, Stopping, SweepMode};
+use rl_lab::ui::draw::{cartpole, chart, grid, learning, DrawError};
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+use web_sys::HtmlCanvasElement;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// Canvases of these CSS sizes (and one hidden with `display: none`).
+const SIZES: [(u32, u32); 5] = [(0, 0), (1, 1), (50, 30), (320, 240), (900, 600)];
+
+fn canvases() -> Vec<HtmlCanvasElement> {
+    let document = web_sys::window().unwrap().document().unwrap();
+    let mut out = Vec::new();
+    for (w, h) in SIZES {
+        let c: HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+        c.set_attribute("style", &format!("display: block; width: {w}px; height: {h}px"))
+            .unwrap();
+        document.body().unwrap().append_child(&c).unwrap();
+        out.push(c);
+    }
+    let hidden: HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+    hidden.set_attribute("style", "display: none").unwrap();
+    document.body().unwrap().append_child(&hidden).unwrap();
+    out.push(hidden);
+    out
+}
+
+fn each(what: &str, draw: impl Fn(&HtmlCanvasElement) -> Result<(), DrawError>) {
+    for c in canvases() {
+        let size = c.get_attribute("style").unwrap_or_default();
+        if let Err(e) = draw(&c) {
+            panic!("{what} at {size}: {e}");
+        }
+        c.remove();
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_grid_and_the_agent_layer_draw_at_any_size() {
+    for id in ["aima-4x3", "cliff-walking", "cs188-maze"] {
+        let g = presets::find(id).unwrap().layout();
+        let model = g.model();
+        let u = value_iteration::solve(&model, SweepMode::Synchronous, &Stopping::default()).utility;
+        let greedy = solve::greedy(&model, &u);
+        let q: Vec<Option<[f64; 4]>> = (0..model.num_states())
+            .map(|s| model.is_open(s).then(|| model.q_all(s, &u)))
+            .collect();
+        for with_q in [false, true] {
+            let pic = grid::GridPicture {
+                grid: &g,
+                utility: &u,
+                ties: &greedy.ties,
+                decimals: 3,
+                current: Some(0),
+                successors: &[1],
+                selected: Some(1),
+                hover: Some(0),
+                changed: &[0],
+                q: with_q.then_some(q.as_slice()),
+                values: true,
+            };
+            each("draw_grid", |c| grid::draw_grid(c, &pic));
+        }
+        let heat = vec![[3.0, 0.0, 1.0, 7.0]; g.cells().len()];
+        for centred in [false, true] {
+            let layer = learning::AgentLayer {
+                grid: &g,
+                agent: Some(1),
+                previous: Some(0),
+                heat: Some(&heat),
+                heat_decimals: 0,
+                colour: "#2456a6",
+                centred,
+            };
+            each("draw_agent_layer", |c| learning::draw_agent_layer(c, &layer));
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_charts_draw_at_any_size() {
+    let returns: Vec<f64> = (0..3000).map(|i| (i as f64 * 0.01).sin() - 0.5).collect();
+    let rms: Vec<f64> = (0..3000).map(|i| 1.0 / (1.0 + i as f64)).collect();
+    for values in [&returns[..], &[][..], &[f64::NAN, 1.0][..]] {
+        let curves = [learning::Curve {
+            label: "1: Q-learning",
+            values,
+            colour: learning::COLOURS[0],
+        }];
+        each("draw_returns", |c| learning::draw_returns(c, &curves));
+        let curves = [learning::Curve {
+            label: "1: Q-learning",
+            values: if values.is_empty() { values } else { &rms },
+            colour: learning::COLOURS[1],
+        }];
+        each("draw_rms", |c| learning::draw_rms(c, &curves, "U*"));
+        each("draw_convergence", |c| chart::draw_convergence(c, values, Some(1e-6)));
+        each("draw_series", |c| chart::draw_series(c, values, "U(1,1) over the sweeps"));
+    }
+    each("draw_convergence without a threshold", |c| chart::draw_convergence(c, &rms, None));
+}
+
+#[wasm_bindgen_test]
+fn the_cart_pole_drawings_draw_at_any_size() {
+    let state = State {
+        x: 0.3,
+        x_dot: -0.1,
+        theta: 0.05,
+        theta_dot: 0.2,
+    };
+    let frame = cartpole::CartFrame {
+        state,
+        x_threshold: 2.4,
+        theta_threshold: 12f64.to_radians(),
+        half_length: 0.5,
+        force: 10.0,
+        push: Some(Action::Right),
+        steps: 42,
+        time_s: 0.84,
+        caption: "You are pushing (← →)",
+        banner: Some("The pole fell (θ = 12.3°) after 42 steps"),
+    };
+    each("draw_cart", |c| cartpole::draw_cart(c, &frame));
+    let points: Vec<(f64, f64)> = (0..2000).map(|i| (i as f64 * 1e-3, (i as f64 * 0.01).sin() * 0.1)).collect();
+    let trace = cartpole::Trace {
+        points: &points,
+        tau: 0.02,
+        x_threshold: 2.4,
+        theta_threshold: 0.21,
+    };
+    each("draw_trace", |c| cartpole::draw_trace(c, &trace));
+    let lengths: Vec<usize> = (0..700).map(|i| (i % 500) + 1).collect();
+    let curves = [cartpole::Curve {
+        label: "A: BOXES".into(),
+        lengths: &lengths,
+        solved_at: Some(600),
+        colour: 0,
+    }];
+    each("draw_curves", |c| cartpole::draw_curves(c, &curves, 500));
+    each("draw_curves with none", |c| cartpole::draw_curves(c, &[], 500));
+    let q = vec![[0.5, -0.25]; 162];
+    each("draw_boxes", |c| {
+        cartpole::draw_boxes(
+            c,
+            &cartpole::BoxesPicture {
+                q: Some(&q),
+                current: Some(80),
+            },
+        )
+    });
+    let recorded = vec![state; 300];
+    let picture = cartpole::ImitationPicture {
+        recorded: &recorded,
+        failure: &recorded[..20],
+        theta_threshold: 0.21,
+    };
+    each("draw_imitation", |c| cartpole::draw_imitation(c, &picture));
+}
