@@ -4,7 +4,7 @@ SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 CHROMEDRIVER ?= /usr/bin/chromedriver
 
-.PHONY: serve test dist setup setup-test test-native test-wasm test-e2e bench cli
+.PHONY: serve test dist setup setup-test lint test-native test-wasm test-e2e bench cli
 
 ## Build and serve the app at http://127.0.0.1:8080 (rebuilds on change).
 serve: setup
@@ -14,9 +14,15 @@ serve: setup
 dist: setup
 	trunk build --release --offline
 
-## Run every test: native cargo tests, wasm-bindgen tests in headless Chromium,
-## and the end-to-end tests against the release build.
-test: setup-test test-native test-wasm dist cli test-e2e
+## Run every test: formatting and clippy (native and wasm32), native cargo
+## tests, wasm-bindgen tests in headless Chromium, and the end-to-end tests
+## against the release build.
+test: setup-test lint test-native test-wasm dist cli test-e2e
+
+lint:
+	cargo fmt --check
+	cargo clippy --all-targets -- -D warnings
+	cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
 
 test-native:
 	cargo test

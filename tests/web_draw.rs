@@ -107,9 +107,13 @@ fn the_charts_draw_at_any_size() {
         }];
         each("draw_rms", |c| learning::draw_rms(c, &curves, "U*"));
         each("draw_convergence", |c| chart::draw_convergence(c, values, Some(1e-6)));
-        each("draw_series", |c| chart::draw_series(c, values, "U(1,1) over the sweeps"));
+        each("draw_series", |c| {
+            chart::draw_series(c, values, "U(1,1) over the sweeps")
+        });
     }
-    each("draw_convergence without a threshold", |c| chart::draw_convergence(c, &rms, None));
+    each("draw_convergence without a threshold", |c| {
+        chart::draw_convergence(c, &rms, None)
+    });
 }
 
 #[wasm_bindgen_test]
@@ -133,7 +137,9 @@ fn the_cart_pole_drawings_draw_at_any_size() {
         banner: Some("The pole fell (θ = 12.3°) after 42 steps"),
     };
     each("draw_cart", |c| cartpole::draw_cart(c, &frame));
-    let points: Vec<(f64, f64)> = (0..2000).map(|i| (i as f64 * 1e-3, (i as f64 * 0.01).sin() * 0.1)).collect();
+    let points: Vec<(f64, f64)> = (0..2000)
+        .map(|i| (i as f64 * 1e-3, (i as f64 * 0.01).sin() * 0.1))
+        .collect();
     let trace = cartpole::Trace {
         points: &points,
         tau: 0.02,

@@ -1,7 +1,7 @@
 //! Files in and out of the browser: downloads (text, JSON, SVG, CSV, LaTeX,
-//! PNG), reading a chosen or dropped file, and `localStorage`.
+//! PNG) and `localStorage`. (Reading a chosen or dropped file is gloo-file's
+//! `read_as_text`, in the Plan view.)
 
-use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
 
@@ -28,38 +28,6 @@ pub fn download_url(name: &str, url: &str) -> Result<(), JsValue> {
     a.click();
     body.remove_child(&a)?;
     Ok(())
-}
-
-/// Reads a file's text and calls `done(name, text)` (or `failed(message)`).
-pub fn read_file(
-    file: web_sys::File,
-    done: impl FnOnce(String, String) + 'static,
-    failed: impl FnOnce(String) + 'static,
-) {
-    let name = file.name();
-    let reader = match web_sys::FileReader::new() {
-        Ok(r) => r,
-        Err(_) => return failed(format!("cannot read {name}: no FileReader")),
-    };
-    let r = reader.clone();
-    let mut done = Some(done);
-    let mut failed = Some(failed);
-    let onload = Closure::<dyn FnMut()>::new(move || match r.result().ok().and_then(|v| v.as_string()) {
-        Some(text) => {
-            if let Some(f) = done.take() {
-                f(name.clone(), text)
-            }
-        }
-        None => {
-            if let Some(f) = failed.take() {
-                f(format!("cannot read {name} as text"))
-            }
-        }
-    });
-    reader.set_onload(Some(onload.as_ref().unchecked_ref()));
-    // The reader keeps the closure alive until it has run.
-    onload.forget();
-    let _ = reader.read_as_text(&file);
 }
 
 fn storage() -> Option<web_sys::Storage> {

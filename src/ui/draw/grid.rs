@@ -238,7 +238,12 @@ fn draw_highlights(
             pattern.push(&(width * 1.5).into());
         }
         ctx.set_line_dash(&pattern)?;
-        ctx.stroke_rect(x + width / 2.0, y + width / 2.0, (s0 - width).max(0.0), (s0 - width).max(0.0));
+        ctx.stroke_rect(
+            x + width / 2.0,
+            y + width / 2.0,
+            (s0 - width).max(0.0),
+            (s0 - width).max(0.0),
+        );
         Ok(())
     };
     let bold = (s0 * 0.06).clamp(2.0, 6.0);

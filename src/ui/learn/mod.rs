@@ -44,7 +44,9 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     // The Plan view's layout, whenever this view is shown or it changes.
     {
         let dispatch = dispatch.clone();
-        use_effect_with(props.layout.clone(), move |layout| dispatch.emit(LearnMsg::Layout(layout.clone())));
+        use_effect_with(props.layout.clone(), move |layout| {
+            dispatch.emit(LearnMsg::Layout(layout.clone()))
+        });
     }
     // The arrow keys drive learner 1, while this view is shown.
     {
