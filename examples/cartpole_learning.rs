@@ -8,7 +8,7 @@
 //!
 //! LEARNER is `boxes`, `reinforce`, `finite-difference` or `imitation` (all
 //! four when none is named). Training is the page's own protocol
-//! (`cartpole::lab::TrainingRun`): chunks of `chunk` episodes from
+//! (`cartpole::training::TrainingRun`): chunks of `chunk` episodes from
 //! `LabRng::new(seed)`; after each chunk the greedy policy is
 //! evaluated on 100 episodes with `LabRng::new(seed ^ EVALUATION_SEED_SALT)`
 //! (a fresh generator each time, so every check sees the same 100 starts).
@@ -21,7 +21,7 @@
 //! returns raw, centred, standardised), `decay=0.99` (boxes ε
 //! decay), `step=0.001` `sigma=0.1` `p=10` `rollouts=3` (finite difference).
 
-use rl_lab::cartpole::lab::{RunStatus, TrainingRun};
+use rl_lab::cartpole::training::{RunStatus, TrainingRun};
 use rl_lab::cartpole::{
     imitation, reinforce::ReturnScaling, AnyLearner, BehaviourCloning, BoxesConfig, BoxesLearner, CloningConfig,
     FiniteDifference, FiniteDifferenceConfig, Learner, LearnerKind, Params, Reinforce, ReinforceConfig,

@@ -10,8 +10,8 @@ use common::{rl_lab, CliRun};
 use rl_lab::cartpole::boxes::{self, box_index, BoxesConfig, BoxesLearner, NUM_BOXES};
 use rl_lab::cartpole::finite_difference::least_squares;
 use rl_lab::cartpole::imitation::{self, CloningConfig, ImitationError};
-use rl_lab::cartpole::lab::TrainingRun;
 use rl_lab::cartpole::physics::{self, MAX_STEPS, THETA_THRESHOLD};
+use rl_lab::cartpole::training::TrainingRun;
 use rl_lab::cartpole::{
     Action, AnyLearner, CartPole, Integrator, Learner, LearnerError, LearnerKind, LinearPolicy, Params, ParamsError,
     RewardMode, State, EVALUATION_SEED_SALT,
@@ -484,7 +484,7 @@ fn learner_configs_are_validated() {
 
 /// Trains in chunks of `chunk` episodes, evaluating after each on the same
 /// 100 starts, until all 100 reach the limit (the page's protocol,
-/// `cartpole::lab::TrainingRun`); returns the episodes needed.
+/// `cartpole::training::TrainingRun`); returns the episodes needed.
 fn episodes_to_solve(learner: AnyLearner, seed: u64, chunk: usize, max: usize) -> Option<usize> {
     let mut run = TrainingRun::new(learner, seed, max, 0.0).with_chunk(chunk);
     let solved = run.run_to_end();

@@ -8,7 +8,7 @@
 mod common;
 
 use common::golden::{BOXES_BLOCKS_SEED_0, EPISODES_TO_SOLVE, GOLDEN_LENGTHS, GOLDEN_SEED};
-use rl_lab::cartpole::lab::TrainingRun;
+use rl_lab::cartpole::training::TrainingRun;
 use rl_lab::cartpole::{AnyLearner, Learner, LearnerKind, Params};
 use rl_lab::rng::LabRng;
 use rl_lab::ui::App;

@@ -1,35 +1,19 @@
 //! The Cart-pole view's state ([`CartpoleLab`]) and every change to it: the
 //! simulation being animated (played by the student or by a learner's greedy
 //! policy), the physics parameters, the student's recorded play, and up to
-//! two [`TrainingRun`]s that advance in chunks between animation frames.
-//!
-//! **The training protocol** ([`TrainingRun`], also used by
-//! `examples/cartpole_learning.rs` and the tests): train [`CHUNK`] episodes,
-//! then run the greedy policy on the same [`EVAL_EPISODES`] random starts
-//! (`LabRng::new(seed ^ EVALUATION_SEED_SALT)`); the run is solved when every
-//! evaluation episode reaches the step limit, and out of episodes at its
-//! limit. Behaviour cloning of the student's play is one fit, the same
-//! evaluation, and the search for where the clone fails: the first failing
-//! evaluation episode and how far its last state lies from anything recorded.
+//! two [`TrainingRun`]s that advance in chunks between animation frames
+//! (see [`super::training`] for the protocol).
 //!
 //! No clock is read here: the time comes in with each message and frame, so
 //! [`CartpoleLab::apply`] and [`CartpoleLab::frame`] are plain state transitions.
 
-use crate::cartpole::imitation::{self, ClonedPolicy, CloningConfig};
-use crate::cartpole::{
-    physics, Action, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State,
-    EVALUATION_SEED_SALT,
-};
+use super::fields::Field;
+use super::training::{LabLearner, RunStatus, TrainingRun};
+use crate::cartpole::{physics, Action, AnyLearner, Integrator, LearnerKind, Params, RewardMode, State};
 use crate::lab::Lab;
 use crate::number::shown;
 use crate::rng::LabRng;
 
-/// Episodes per training chunk; the greedy policy is evaluated after each
-/// chunk on the same 100 starts (`LabRng::new(seed ^ EVALUATION_SEED_SALT)`),
-/// exactly as `examples/cartpole_learning.rs` does with `chunk=10`.
-pub const CHUNK: usize = 10;
-/// Evaluation episodes after each chunk.
-pub const EVAL_EPISODES: usize = 100;
 /// Milliseconds of training per animation frame (shared by the runs).
 pub const TRAIN_BUDGET_MS: f64 = 12.0;
 /// The step limit the page accepts (the core allows more, but a single
@@ -44,49 +28,6 @@ const ANIMATION_SALT: u64 = 0xa417_2a7e;
 
 /// The speeds offered: slow motion, real time, fast forward.
 pub const SPEEDS: [f64; 7] = [0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 20.0];
-
-/// The learners the page offers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LabLearner {
-    Boxes,
-    Reinforce,
-    FiniteDifference,
-    /// Behaviour cloning of the student's recorded play.
-    ImitationPlay,
-    /// Behaviour cloning of the core's built-in demonstrator.
-    ImitationDemo,
-}
-
-impl LabLearner {
-    pub const ALL: [LabLearner; 5] = [
-        LabLearner::Boxes,
-        LabLearner::Reinforce,
-        LabLearner::FiniteDifference,
-        LabLearner::ImitationPlay,
-        LabLearner::ImitationDemo,
-    ];
-    pub fn id(self) -> &'static str {
-        match self {
-            LabLearner::Boxes => "boxes",
-            LabLearner::Reinforce => "reinforce",
-            LabLearner::FiniteDifference => "finite-difference",
-            LabLearner::ImitationPlay => "imitation-play",
-            LabLearner::ImitationDemo => "imitation-demo",
-        }
-    }
-    pub fn label(self) -> &'static str {
-        match self {
-            LabLearner::Boxes => "BOXES + Q-learning",
-            LabLearner::Reinforce => "REINFORCE",
-            LabLearner::FiniteDifference => "Finite-difference policy search",
-            LabLearner::ImitationPlay => "Imitation: clone my play",
-            LabLearner::ImitationDemo => "Imitation: clone the built-in controller",
-        }
-    }
-    pub fn parse(id: &str) -> Option<LabLearner> {
-        LabLearner::ALL.into_iter().find(|l| l.id() == id)
-    }
-}
 
 /// How an animated episode ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -152,424 +93,6 @@ impl Sim {
         } else if self.steps >= p.max_steps {
             self.end = Some(End::Limit);
         }
-    }
-}
-
-/// The policy a run has learnt.
-#[derive(Debug, Clone, PartialEq)]
-pub enum RunPolicy {
-    Learner(Box<AnyLearner>),
-    Clone(ClonedPolicy),
-}
-
-impl RunPolicy {
-    pub fn action(&self, s: &State) -> Action {
-        match self {
-            RunPolicy::Learner(l) => l.greedy_action(s),
-            RunPolicy::Clone(c) => c.action(s),
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RunStatus {
-    Training,
-    Stopped,
-    /// Every evaluation episode reached the step limit.
-    Solved,
-    /// The episode limit was reached first.
-    OutOfEpisodes,
-}
-
-impl RunStatus {
-    pub fn id(self) -> &'static str {
-        match self {
-            RunStatus::Training => "training",
-            RunStatus::Stopped => "stopped",
-            RunStatus::Solved => "solved",
-            RunStatus::OutOfEpisodes => "out-of-episodes",
-        }
-    }
-}
-
-/// Where the clone of the student's play first failed among the evaluation starts.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Failure {
-    /// Which evaluation episode (0-based).
-    pub episode: usize,
-    pub start: State,
-    /// The states the clone visited, the start first.
-    pub trajectory: Vec<State>,
-    /// The distance (in units of the state variables' spread in the play)
-    /// from the failing state to the nearest recorded state.
-    pub novelty: f64,
-}
-
-/// One training run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TrainingRun {
-    pub kind: LabLearner,
-    pub seed: u64,
-    /// The parameters it trains on.
-    pub params: Params,
-    pub policy: RunPolicy,
-    rng: LabRng,
-    /// Length of every training episode.
-    pub lengths: Vec<usize>,
-    pub best: usize,
-    pub limit: usize,
-    /// Training episodes between evaluations ([`CHUNK`] on the page).
-    pub chunk: usize,
-    pub status: RunStatus,
-    pub evaluation: Option<Evaluation>,
-    /// (episodes, wall-clock ms from Train) when it was solved.
-    pub solved: Option<(usize, f64)>,
-    /// Milliseconds spent training and evaluating (the page's work, without
-    /// the idle time between frames).
-    pub compute_ms: f64,
-    /// Milliseconds of that spent training (without the evaluations).
-    pub train_ms: f64,
-    /// The clock when Train was pressed (for the wall-clock time).
-    started_ms: f64,
-    /// Wall-clock ms of training so far (while Training).
-    pub wall_ms: f64,
-    /// Imitation of the student's play: where the clone fails.
-    pub failure: Option<Failure>,
-    /// Pairs the clone was fitted on.
-    pub pairs: usize,
-}
-
-impl TrainingRun {
-    pub fn episodes(&self) -> usize {
-        self.lengths.len()
-    }
-    /// Mean length of the last 100 training episodes.
-    pub fn recent_mean(&self) -> f64 {
-        let tail = &self.lengths[self.lengths.len().saturating_sub(100)..];
-        if tail.is_empty() {
-            0.0
-        } else {
-            tail.iter().sum::<usize>() as f64 / tail.len() as f64
-        }
-    }
-    pub fn q_table(&self) -> Option<&[[f64; 2]]> {
-        match &self.policy {
-            RunPolicy::Learner(l) => match l.as_ref() {
-                AnyLearner::Boxes(b) => Some(b.q_table()),
-                _ => None,
-            },
-            RunPolicy::Clone(_) => None,
-        }
-    }
-
-    /// A run of `learner` from `seed` that stops at `limit` training episodes.
-    pub fn new(learner: AnyLearner, seed: u64, limit: usize, now_ms: f64) -> TrainingRun {
-        let kind = match learner.kind() {
-            LearnerKind::Boxes => LabLearner::Boxes,
-            LearnerKind::Reinforce => LabLearner::Reinforce,
-            LearnerKind::FiniteDifference => LabLearner::FiniteDifference,
-            LearnerKind::Imitation => LabLearner::ImitationDemo,
-        };
-        TrainingRun {
-            kind,
-            seed,
-            params: *learner.params(),
-            policy: RunPolicy::Learner(Box::new(learner)),
-            rng: LabRng::new(seed),
-            lengths: Vec::new(),
-            best: 0,
-            limit,
-            chunk: CHUNK,
-            status: RunStatus::Training,
-            evaluation: None,
-            solved: None,
-            compute_ms: 0.0,
-            train_ms: 0.0,
-            started_ms: now_ms,
-            wall_ms: 0.0,
-            failure: None,
-            pairs: 0,
-        }
-    }
-
-    /// The same run evaluated after every `n` training episodes instead of
-    /// [`CHUNK`].
-    pub fn with_chunk(mut self, n: usize) -> TrainingRun {
-        self.chunk = n.max(1);
-        self
-    }
-
-    /// Behaviour cloning of the student's recorded play on `params`: one
-    /// fit, the evaluation, and where the clone first fails.
-    pub fn imitate(
-        play: &[Vec<(State, Action)>],
-        params: Params,
-        seed: u64,
-        now_ms: f64,
-    ) -> Result<TrainingRun, String> {
-        let pairs: Vec<(State, Action)> = play.iter().flatten().copied().collect();
-        if pairs.is_empty() {
-            return Err("Imitation: nothing recorded yet. Play a few episodes with ← and → first.".into());
-        }
-        let clone = imitation::fit(&pairs, &CloningConfig::default()).map_err(|e| format!("Imitation: {e}"))?;
-        let lengths: Vec<usize> = play.iter().map(Vec::len).collect();
-        let mut run = TrainingRun {
-            kind: LabLearner::ImitationPlay,
-            seed,
-            params,
-            policy: RunPolicy::Clone(ClonedPolicy::default()),
-            rng: LabRng::new(seed),
-            best: lengths.iter().copied().max().unwrap_or(0),
-            lengths,
-            limit: 0,
-            chunk: CHUNK,
-            status: RunStatus::Training,
-            evaluation: None,
-            solved: None,
-            compute_ms: 0.0,
-            train_ms: 0.0,
-            started_ms: now_ms,
-            wall_ms: 0.0,
-            failure: None,
-            pairs: pairs.len(),
-        };
-        run.limit = run.lengths.len();
-        let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
-        let mut eval_lengths = Vec::with_capacity(EVAL_EPISODES);
-        for episode in 0..EVAL_EPISODES {
-            let start = params.sample_start(&mut rng);
-            let r = clone.run(&params, start);
-            eval_lengths.push(r.length);
-            if r.terminated && run.failure.is_none() {
-                let trajectory = clone.trajectory(&params, start);
-                let last = *trajectory.last().unwrap_or(&start);
-                run.failure = Some(Failure {
-                    episode,
-                    start,
-                    novelty: novelty(&pairs, &last),
-                    trajectory,
-                });
-            }
-        }
-        let eval = Evaluation::new(eval_lengths, params.max_steps);
-        run.status = if eval.all_succeeded() {
-            run.solved = Some((run.lengths.len(), 0.0));
-            RunStatus::Solved
-        } else {
-            RunStatus::OutOfEpisodes
-        };
-        run.evaluation = Some(eval);
-        run.policy = RunPolicy::Clone(clone);
-        Ok(run)
-    }
-
-    /// Trains chunk after chunk until the run is solved or out of episodes
-    /// (no clock: for the command line, the examples and the tests); the
-    /// training episodes it took, if it was solved.
-    pub fn run_to_end(&mut self) -> Option<usize> {
-        while self.status == RunStatus::Training {
-            self.chunk(&|| 0.0);
-        }
-        self.solved.map(|(n, _)| n)
-    }
-
-    /// The learner being trained (`None` for a clone of the student's play).
-    pub fn learner(&self) -> Option<&AnyLearner> {
-        match &self.policy {
-            RunPolicy::Learner(l) => Some(l),
-            RunPolicy::Clone(_) => None,
-        }
-    }
-
-    /// One chunk: train, then evaluate on the fixed 100 starts; `clock`
-    /// (milliseconds) times the training and the whole chunk.
-    pub fn chunk(&mut self, clock: &dyn Fn() -> f64) {
-        let RunPolicy::Learner(learner) = &mut self.policy else {
-            self.status = RunStatus::Stopped;
-            return;
-        };
-        let t0 = clock();
-        let n = self.chunk.min(self.limit.saturating_sub(self.lengths.len()));
-        if n > 0 {
-            let lengths = learner.train_episodes(n, &mut self.rng);
-            self.best = self.best.max(lengths.iter().copied().max().unwrap_or(0));
-            self.lengths.extend(lengths);
-        }
-        let t1 = clock();
-        let eval = learner.evaluate(EVAL_EPISODES, &mut LabRng::new(self.seed ^ EVALUATION_SEED_SALT));
-        let t2 = clock();
-        self.train_ms += t1 - t0;
-        self.compute_ms += t2 - t0;
-        self.wall_ms = t2 - self.started_ms;
-        if eval.all_succeeded() {
-            self.status = RunStatus::Solved;
-            self.solved = Some((self.lengths.len(), self.wall_ms));
-        } else if self.lengths.len() >= self.limit {
-            self.status = RunStatus::OutOfEpisodes;
-        }
-        self.evaluation = Some(eval);
-    }
-}
-
-/// A physics parameter edited with a slider and a typed value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Field {
-    Gravity,
-    CartMass,
-    PoleMass,
-    HalfLength,
-    Force,
-    Tau,
-    /// Shown in degrees.
-    ThetaThreshold,
-    XThreshold,
-    MaxSteps,
-    StartRange,
-}
-
-/// How a field is shown: id, visible label, slider bounds and step.
-pub struct FieldSpec {
-    pub field: Field,
-    pub id: &'static str,
-    pub label: &'static str,
-    pub min: f64,
-    pub max: f64,
-    pub step: f64,
-}
-
-pub const FIELDS: [FieldSpec; 10] = [
-    FieldSpec {
-        field: Field::Gravity,
-        id: "cp-gravity",
-        label: "Gravity g (m/s²)",
-        min: 0.0,
-        max: 30.0,
-        step: 0.1,
-    },
-    FieldSpec {
-        field: Field::CartMass,
-        id: "cp-cart-mass",
-        label: "Cart mass M (kg)",
-        min: 0.1,
-        max: 10.0,
-        step: 0.1,
-    },
-    FieldSpec {
-        field: Field::PoleMass,
-        id: "cp-pole-mass",
-        label: "Pole mass m (kg)",
-        min: 0.01,
-        max: 5.0,
-        step: 0.01,
-    },
-    FieldSpec {
-        field: Field::HalfLength,
-        id: "cp-half-length",
-        label: "Pole half-length ℓ (m)",
-        min: 0.05,
-        max: 5.0,
-        step: 0.05,
-    },
-    FieldSpec {
-        field: Field::Force,
-        id: "cp-force",
-        label: "Push force |F| (N)",
-        min: 0.5,
-        max: 50.0,
-        step: 0.5,
-    },
-    FieldSpec {
-        field: Field::Tau,
-        id: "cp-tau",
-        label: "Time step τ (s)",
-        min: 0.002,
-        max: 0.1,
-        step: 0.002,
-    },
-    FieldSpec {
-        field: Field::ThetaThreshold,
-        id: "cp-theta-threshold",
-        label: "Angle limit θ_max (°)",
-        min: 1.0,
-        max: 90.0,
-        step: 1.0,
-    },
-    FieldSpec {
-        field: Field::XThreshold,
-        id: "cp-x-threshold",
-        label: "Track limit x_max (m)",
-        min: 0.5,
-        max: 10.0,
-        step: 0.1,
-    },
-    FieldSpec {
-        field: Field::MaxSteps,
-        id: "cp-max-steps",
-        label: "Step limit",
-        min: 10.0,
-        max: 5000.0,
-        step: 10.0,
-    },
-    FieldSpec {
-        field: Field::StartRange,
-        id: "cp-start-range",
-        label: "Start range ± (each variable)",
-        min: 0.0,
-        max: 0.2,
-        step: 0.005,
-    },
-];
-
-const DEG: f64 = std::f64::consts::PI / 180.0;
-
-impl Field {
-    pub fn spec(self) -> &'static FieldSpec {
-        FIELDS.iter().find(|s| s.field == self).unwrap_or(&FIELDS[0])
-    }
-    /// The value as the page shows it.
-    pub fn get(self, p: &Params) -> f64 {
-        match self {
-            Field::Gravity => p.gravity,
-            Field::CartMass => p.cart_mass,
-            Field::PoleMass => p.pole_mass,
-            Field::HalfLength => p.half_length,
-            Field::Force => p.force_magnitude,
-            Field::Tau => p.tau,
-            Field::ThetaThreshold => p.theta_threshold / DEG,
-            Field::XThreshold => p.x_threshold,
-            Field::MaxSteps => p.max_steps as f64,
-            Field::StartRange => p.start_range,
-        }
-    }
-    /// `p` with the field set to `v` (in the page's units); not validated.
-    pub fn set(self, p: &Params, v: f64) -> Params {
-        let mut q = *p;
-        match self {
-            Field::Gravity => q.gravity = v,
-            Field::CartMass => q.cart_mass = v,
-            Field::PoleMass => q.pole_mass = v,
-            Field::HalfLength => q.half_length = v,
-            Field::Force => q.force_magnitude = v,
-            Field::Tau => q.tau = v,
-            Field::ThetaThreshold => {
-                // 90° exactly is π/2, the largest angle limit allowed.
-                q.theta_threshold = if (v - 90.0).abs() < 1e-12 {
-                    std::f64::consts::FRAC_PI_2
-                } else {
-                    v * DEG
-                }
-            }
-            Field::XThreshold => q.x_threshold = v,
-            Field::MaxSteps => {
-                q.max_steps = if v.is_finite() && v >= 0.0 {
-                    v.round() as usize
-                } else {
-                    0
-                }
-            }
-            Field::StartRange => q.start_range = v,
-        }
-        q
     }
 }
 
@@ -853,9 +376,7 @@ impl CartpoleLab {
                     && r.status == RunStatus::Stopped
                     && kind != LabLearner::ImitationPlay
                 {
-                    r.status = RunStatus::Training;
-                    r.limit = self.limit.max(r.lengths.len());
-                    r.started_ms = now_ms - r.wall_ms;
+                    r.resume(self.limit, now_ms);
                     continue;
                 }
             }
@@ -935,7 +456,8 @@ impl CartpoleLab {
             return false;
         }
         self.debt += dt / 1000.0 * self.speed / self.params.tau;
-        let mut n = self.debt.floor().max(0.0) as usize;
+        // (A step owed up to rounding is owed: 20 ms frames at τ = 0.02 s are one step each.)
+        let mut n = (self.debt + 1e-9).floor().max(0.0) as usize;
         self.debt -= n as f64;
         if n > MAX_STEPS_PER_FRAME {
             n = MAX_STEPS_PER_FRAME;
@@ -1015,34 +537,107 @@ impl Lab for CartpoleLab {
     }
 }
 
-/// The smallest distance from `s` to a recorded state, each variable scaled
-/// by its standard deviation over the recording.
-fn novelty(pairs: &[(State, Action)], s: &State) -> f64 {
-    let n = pairs.len().max(1) as f64;
-    let mut mean = [0.0; 4];
-    for (p, _) in pairs {
-        for (m, v) in mean.iter_mut().zip(p.to_array()) {
-            *m += v / n;
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    /// A clock that advances `step` ms each time it is read.
+    fn ticking(step: f64) -> impl Fn() -> f64 {
+        let t = Cell::new(0.0);
+        move || {
+            t.set(t.get() + step);
+            t.get()
         }
     }
-    let mut sd = [0.0; 4];
-    for (p, _) in pairs {
-        for ((d, v), m) in sd.iter_mut().zip(p.to_array()).zip(mean) {
-            *d += (v - m) * (v - m) / n;
+
+    #[test]
+    fn a_push_animates_at_real_time_until_the_pole_falls() {
+        let mut lab = CartpoleLab::new();
+        assert!(!lab.busy(), "waiting for the first push");
+        lab.apply(CartpoleMsg::Push(Action::Right), 0.0);
+        assert!(lab.busy());
+        // Frames 20 ms apart at τ = 0.02 s: one step a frame (the first frame only starts the clock).
+        let mut t = 0.0;
+        for _ in 0..5 {
+            lab.frame(t, &|| 0.0);
+            t += 20.0;
         }
+        assert_eq!(lab.sim.steps, 4);
+        assert!(lab.sim.state.x_dot > 0.0, "pushed right");
+        while lab.busy() {
+            lab.frame(t, &|| 0.0);
+            t += 20.0;
+            assert!(t < 60_000.0);
+        }
+        assert!(matches!(lab.sim.end, Some(End::Fell | End::LeftTrack)));
+        assert_eq!(lab.play.len(), 1, "the student's episode is recorded");
+        assert_eq!(lab.best_play, lab.play[0].len());
     }
-    let sd = sd.map(|v: f64| v.sqrt().max(1e-6));
-    let target = s.to_array();
-    pairs
-        .iter()
-        .map(|(p, _)| {
-            p.to_array()
-                .iter()
-                .zip(target)
-                .zip(sd)
-                .map(|((a, b), d)| ((a - b) / d).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        })
-        .fold(f64::INFINITY, f64::min)
+
+    #[test]
+    fn a_bad_parameter_is_refused_and_the_old_value_kept() {
+        let mut lab = CartpoleLab::new();
+        lab.apply(CartpoleMsg::SetParam(Field::Tau, 0.0), 0.0);
+        let e = lab.error.clone().unwrap();
+        assert!(e.contains("Time step τ (s) = 0 rejected"), "{e}");
+        assert!(e.contains("The previous value 0.02 is kept"), "{e}");
+        assert_eq!(lab.params.tau, 0.02);
+        lab.apply(CartpoleMsg::SetParam(Field::Tau, 0.01), 0.0);
+        assert!(lab.error.is_none());
+        assert_eq!(lab.params.tau, 0.01);
+        lab.apply(CartpoleMsg::ResetDefaults, 0.0);
+        assert_eq!(lab.params, Params::default());
+    }
+
+    #[test]
+    fn training_in_frames_solves_reinforce_as_the_protocol_does() {
+        let mut lab = CartpoleLab::new();
+        lab.apply(CartpoleMsg::SetLearner(0, Some(LabLearner::Reinforce)), 0.0);
+        lab.apply(CartpoleMsg::SetLearner(1, None), 0.0);
+        lab.apply(CartpoleMsg::Train, 0.0);
+        assert!(lab.busy());
+        let clock = ticking(1.0);
+        let mut frames = 0;
+        while lab.training() {
+            lab.frame(clock(), &clock);
+            frames += 1;
+            assert!(frames < 100_000);
+        }
+        let run = lab.runs[0].as_ref().unwrap();
+        assert_eq!(run.status, RunStatus::Solved);
+        let mut same = TrainingRun::new(
+            AnyLearner::new(LearnerKind::Reinforce, Params::default()).unwrap(),
+            0,
+            20_000,
+            0.0,
+        );
+        assert_eq!(run.solved.map(|s| s.0), same.run_to_end());
+        assert!(run.compute_ms > 0.0 && run.train_ms <= run.compute_ms);
+    }
+
+    #[test]
+    fn imitating_nothing_says_so_and_a_recorded_play_is_cloned() {
+        let mut lab = CartpoleLab::new();
+        lab.apply(CartpoleMsg::SetLearner(0, Some(LabLearner::ImitationPlay)), 0.0);
+        lab.apply(CartpoleMsg::Train, 0.0);
+        assert!(lab
+            .train_error
+            .as_ref()
+            .is_some_and(|e| e.contains("nothing recorded yet")));
+        // A student who always pushes right: the clone does the same and fails.
+        let p = Params::default();
+        let mut s = p.sample_start(&mut LabRng::new(1));
+        let mut play = Vec::new();
+        for _ in 0..30 {
+            play.push((s, Action::Right));
+            s = physics::step(&p, s, Action::Right);
+        }
+        let run = TrainingRun::imitate(&[play.clone(), play], p, 0, 0.0).unwrap();
+        assert_eq!(run.pairs, 60);
+        assert_eq!(run.status, RunStatus::OutOfEpisodes);
+        let failure = run.failure.as_ref().expect("the clone fails somewhere");
+        assert!(failure.novelty > 0.0);
+        assert_eq!(failure.trajectory.first(), Some(&failure.start));
+    }
 }

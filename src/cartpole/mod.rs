@@ -26,11 +26,13 @@
 //! Nothing here reads a clock: the module runs unchanged on wasm32.
 
 pub mod boxes;
+pub mod fields;
 pub mod finite_difference;
 pub mod imitation;
 pub mod lab;
 pub mod physics;
 pub mod reinforce;
+pub mod training;
 pub mod trig;
 
 pub use boxes::{BoxesConfig, BoxesLearner};

@@ -17,9 +17,8 @@
 pub mod params;
 
 use crate::cartpole::boxes::box_index;
-use crate::cartpole::lab::{
-    self, CartpoleLab, CartpoleMsg, Driver, End, LabLearner, RunPolicy, RunStatus, TrainingRun, SPEEDS,
-};
+use crate::cartpole::lab::{CartpoleLab, CartpoleMsg, Driver, End, SPEEDS};
+use crate::cartpole::training::{self, LabLearner, RunPolicy, RunStatus, TrainingRun};
 use crate::cartpole::{Action, State};
 use crate::ui::draw::cartpole::{
     draw_boxes, draw_cart, draw_curves, draw_imitation, draw_trace, BoxesPicture, CartFrame, Curve, ImitationPicture,
@@ -429,7 +428,7 @@ fn learners(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Ht
             <p class="hint">{format!(
                 "Training stops when the greedy policy reaches {} steps on {} of {} evaluation episodes from random \
                  starts (checked every {} episodes), or at the episode limit. Both learners use the same seed.",
-                m.params.max_steps, lab::EVAL_EPISODES, lab::EVAL_EPISODES, lab::CHUNK)}</p>
+                m.params.max_steps, training::EVAL_EPISODES, training::EVAL_EPISODES, training::CHUNK)}</p>
             if let Some(e) = &m.train_error {
                 <div class="notice error" role="alert">{e.clone()}</div>
             }
@@ -512,14 +511,14 @@ fn run_panel(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> Ht
             Some((n, ms)) if r.kind != LabLearner::ImitationPlay => format!(
                 "Reached {} steps on {}/{} evaluation episodes after {n} episodes in {:.2} s",
                 r.params.max_steps,
-                lab::EVAL_EPISODES,
-                lab::EVAL_EPISODES,
+                training::EVAL_EPISODES,
+                training::EVAL_EPISODES,
                 ms / 1000.0
             ),
             _ => format!(
                 "The clone reaches {} steps on all {} evaluation episodes",
                 r.params.max_steps,
-                lab::EVAL_EPISODES
+                training::EVAL_EPISODES
             ),
         },
         RunStatus::OutOfEpisodes if r.kind == LabLearner::ImitationPlay => "The clone does not always balance".into(),

@@ -3,7 +3,8 @@
 //! integrator and the reward, "Reset to defaults", and the last rejected
 //! edit as an alert.
 
-use crate::cartpole::lab::{CartpoleMsg, FIELDS};
+use crate::cartpole::fields::FIELDS;
+use crate::cartpole::lab::CartpoleMsg;
 use crate::cartpole::{Integrator, Params, RewardMode};
 use crate::number::NumberSpec;
 use crate::ui::widgets::NumberSlider;

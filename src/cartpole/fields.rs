@@ -1,0 +1,167 @@
+//! The physics parameters as the Cart-pole view edits them: each with its
+//! id, label (with the unit), slider range and step, and the page's units
+//! (degrees for the angle limit).
+
+use crate::cartpole::Params;
+
+/// A physics parameter edited with a slider and a typed value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    Gravity,
+    CartMass,
+    PoleMass,
+    HalfLength,
+    Force,
+    Tau,
+    /// Shown in degrees.
+    ThetaThreshold,
+    XThreshold,
+    MaxSteps,
+    StartRange,
+}
+
+/// How a field is shown: id, visible label, slider bounds and step.
+pub struct FieldSpec {
+    pub field: Field,
+    pub id: &'static str,
+    pub label: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub step: f64,
+}
+
+pub const FIELDS: [FieldSpec; 10] = [
+    FieldSpec {
+        field: Field::Gravity,
+        id: "cp-gravity",
+        label: "Gravity g (m/s²)",
+        min: 0.0,
+        max: 30.0,
+        step: 0.1,
+    },
+    FieldSpec {
+        field: Field::CartMass,
+        id: "cp-cart-mass",
+        label: "Cart mass M (kg)",
+        min: 0.1,
+        max: 10.0,
+        step: 0.1,
+    },
+    FieldSpec {
+        field: Field::PoleMass,
+        id: "cp-pole-mass",
+        label: "Pole mass m (kg)",
+        min: 0.01,
+        max: 5.0,
+        step: 0.01,
+    },
+    FieldSpec {
+        field: Field::HalfLength,
+        id: "cp-half-length",
+        label: "Pole half-length ℓ (m)",
+        min: 0.05,
+        max: 5.0,
+        step: 0.05,
+    },
+    FieldSpec {
+        field: Field::Force,
+        id: "cp-force",
+        label: "Push force |F| (N)",
+        min: 0.5,
+        max: 50.0,
+        step: 0.5,
+    },
+    FieldSpec {
+        field: Field::Tau,
+        id: "cp-tau",
+        label: "Time step τ (s)",
+        min: 0.002,
+        max: 0.1,
+        step: 0.002,
+    },
+    FieldSpec {
+        field: Field::ThetaThreshold,
+        id: "cp-theta-threshold",
+        label: "Angle limit θ_max (°)",
+        min: 1.0,
+        max: 90.0,
+        step: 1.0,
+    },
+    FieldSpec {
+        field: Field::XThreshold,
+        id: "cp-x-threshold",
+        label: "Track limit x_max (m)",
+        min: 0.5,
+        max: 10.0,
+        step: 0.1,
+    },
+    FieldSpec {
+        field: Field::MaxSteps,
+        id: "cp-max-steps",
+        label: "Step limit",
+        min: 10.0,
+        max: 5000.0,
+        step: 10.0,
+    },
+    FieldSpec {
+        field: Field::StartRange,
+        id: "cp-start-range",
+        label: "Start range ± (each variable)",
+        min: 0.0,
+        max: 0.2,
+        step: 0.005,
+    },
+];
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl Field {
+    pub fn spec(self) -> &'static FieldSpec {
+        FIELDS.iter().find(|s| s.field == self).unwrap_or(&FIELDS[0])
+    }
+    /// The value as the page shows it.
+    pub fn get(self, p: &Params) -> f64 {
+        match self {
+            Field::Gravity => p.gravity,
+            Field::CartMass => p.cart_mass,
+            Field::PoleMass => p.pole_mass,
+            Field::HalfLength => p.half_length,
+            Field::Force => p.force_magnitude,
+            Field::Tau => p.tau,
+            Field::ThetaThreshold => p.theta_threshold / DEG,
+            Field::XThreshold => p.x_threshold,
+            Field::MaxSteps => p.max_steps as f64,
+            Field::StartRange => p.start_range,
+        }
+    }
+    /// `p` with the field set to `v` (in the page's units); not validated.
+    pub fn set(self, p: &Params, v: f64) -> Params {
+        let mut q = *p;
+        match self {
+            Field::Gravity => q.gravity = v,
+            Field::CartMass => q.cart_mass = v,
+            Field::PoleMass => q.pole_mass = v,
+            Field::HalfLength => q.half_length = v,
+            Field::Force => q.force_magnitude = v,
+            Field::Tau => q.tau = v,
+            Field::ThetaThreshold => {
+                // 90° exactly is π/2, the largest angle limit allowed.
+                q.theta_threshold = if (v - 90.0).abs() < 1e-12 {
+                    std::f64::consts::FRAC_PI_2
+                } else {
+                    v * DEG
+                }
+            }
+            Field::XThreshold => q.x_threshold = v,
+            Field::MaxSteps => {
+                q.max_steps = if v.is_finite() && v >= 0.0 {
+                    v.round() as usize
+                } else {
+                    0
+                }
+            }
+            Field::StartRange => q.start_range = v,
+        }
+        q
+    }
+}
