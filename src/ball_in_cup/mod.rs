@@ -1,0 +1,14 @@
+//! Ball-in-a-cup: policy search for robots (the robot-learning notes).
+
+pub mod demonstration;
+pub mod maths;
+pub mod physics;
+pub mod primitive;
+pub mod reward;
+pub mod task;
+
+pub use maths::Vec2;
+pub use physics::{CupParams, CupParamsError, CupState};
+pub use primitive::{Demonstration, MotorPrimitive, PrimitiveBasis, PrimitiveError, PrimitiveShape};
+pub use reward::{CatchReward, Crossing};
+pub use task::{BallInCup, TaskError, Trial, TrialTrace};
