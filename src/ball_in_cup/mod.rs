@@ -12,3 +12,12 @@ pub use physics::{CupParams, CupParamsError, CupState};
 pub use primitive::{Demonstration, MotorPrimitive, PrimitiveBasis, PrimitiveError, PrimitiveShape};
 pub use reward::{CatchReward, Crossing};
 pub use task::{BallInCup, TaskError, Trial, TrialTrace};
+pub mod finite_difference;
+pub mod power;
+pub mod reinforce;
+pub mod search;
+
+pub use finite_difference::{FiniteDifferenceSearch, FiniteDifferenceSearchConfig};
+pub use power::{PowerSearch, PowerSearchConfig};
+pub use reinforce::{ReinforceSearch, ReinforceSearchConfig};
+pub use search::{PolicySearch, RolloutRecord, SearchConfig, SearchError, SearchMethod, SearchState};
