@@ -38,7 +38,7 @@ impl Default for FiniteDifferenceSearchConfig {
     /// (the fastest α of a sweep over seeds 0–9; see the README).
     fn default() -> Self {
         FiniteDifferenceSearchConfig {
-            step_size: 1000.0,
+            step_size: 100.0,
             perturbations: 0,
         }
     }

@@ -21,3 +21,5 @@ pub use finite_difference::{FiniteDifferenceSearch, FiniteDifferenceSearchConfig
 pub use power::{PowerSearch, PowerSearchConfig};
 pub use reinforce::{ReinforceSearch, ReinforceSearchConfig};
 pub use search::{PolicySearch, RolloutRecord, SearchConfig, SearchError, SearchMethod, SearchState};
+pub mod setup;
+pub use setup::{SetupError, TaskSetup};

@@ -8,7 +8,7 @@
 //! ```text
 //! x(t) = exp(−α_x t / τ)                                   (canonical system τ ẋ = −α_x x)
 //! τ² ÿ = α_z (β_z (g − y) − τ ẏ) + f(x)                    (transformation system, per axis)
-//! f(x) = x · Σ_i ψ_i(x) w_i / Σ_i ψ_i(x),   ψ_i(x) = exp(−h_i (x − c_i)²)
+//! f(x) = Σ_i ψ_i(x) w_i (x / c_i) / Σ_i ψ_i(x),   ψ_i(x) = exp(−h_i (x − c_i)²)
 //! ```
 //!
 //! with α_x = ln 100 (x(τ) = 0.01), α_z = 25 and β_z = α_z / 4 (critically
@@ -20,7 +20,13 @@
 //! goal, whatever its weights: the weights shape the way, the goal fixes the
 //! end. Ijspeert et al. scale f by (g − y_0); a ball-in-a-cup swing starts and
 //! ends at the same place (g = y_0), which would switch f off, so f is not
-//! scaled here (as in Kober & Peters' ball-in-a-cup).
+//! scaled here. Ijspeert et al. fade f with the factor x; here each
+//! basis function's term fades with x / c_i instead, which is 1 at its own
+//! centre: so every weight w_i is the forcing f (m) while its basis function
+//! is active, early or late (with x alone the last weight, at c = 0.01, would
+//! have to be 100 times the first to push as hard, and no single exploration
+//! scale σ would suit both). f still goes to 0 with x, so the primitive still
+//! ends at its goal.
 //!
 //! The policy parameters θ are the weights of both axes, θ = (w_x,1 … w_x,K,
 //! w_y,1 … w_y,K), and optionally the goal (g_x, g_y) at the end
@@ -32,7 +38,7 @@
 //! y_{k+1} = y_k + τ_s ẏ_k + ½ τ_s² ÿ_k, ẏ_{k+1} = ẏ_k + τ_s ÿ_k (the same
 //! constant-acceleration step as the physics). The basis values depend on the
 //! time only, so [`PrimitiveBasis`] computes the features
-//! φ_i(t_k) = x_k ψ_i(x_k) / Σ_j ψ_j(x_k) once per rollout length, and a
+//! φ_i(t_k) = (x_k / c_i) ψ_i(x_k) / Σ_j ψ_j(x_k) once per rollout length, and a
 //! rollout costs K multiply-adds per axis and step.
 //!
 //! **Kinesthetic teach-in** ([`teach_in`]): the demonstration (hand positions
@@ -263,7 +269,7 @@ pub struct PrimitiveBasis {
     pub steps: usize,
     /// x(t_k), k = 0 … steps − 1.
     pub phase: Vec<f64>,
-    /// φ_i(t_k) = x ψ_i / Σ_j ψ_j, row-major: entry k · K + i.
+    /// φ_i(t_k) = (x / c_i) ψ_i / Σ_j ψ_j, row-major: entry k · K + i.
     pub features: Vec<f64>,
 }
 
@@ -288,7 +294,7 @@ impl PrimitiveBasis {
             }
             // Far past τ every ψ underflows together; x ≈ 0 there anyway.
             let scale = if sum > 1e-300 { x / sum } else { 0.0 };
-            features.extend(psi.iter().map(|p| p * scale));
+            features.extend(psi.iter().zip(&c).map(|(p, c)| p * scale / c));
         }
         Ok(PrimitiveBasis {
             shape,
@@ -311,27 +317,16 @@ impl PrimitiveBasis {
         &self.features[k * n..(k + 1) * n]
     }
 
-    /// The basis functions over time for drawing: `curves[i][k]` = ψ_i(x(t_k))
-    /// normalised as in f, i.e. ψ_i / Σ_j ψ_j (without the factor x), and the
-    /// times t_k, every `stride` steps.
+    /// The basis functions over time for drawing: `curves[i][k]` = the
+    /// feature φ_i(t_k) = (x / c_i) ψ_i / Σ_j ψ_j, the share of w_i in f at t_k
+    /// (f = Σ_i φ_i w_i), and the times t_k, every `stride` steps.
     pub fn curves(&self, stride: usize) -> BasisCurves {
         let stride = stride.max(1);
         let n = self.shape.basis_count;
         let ks: Vec<usize> = (0..self.steps).step_by(stride).collect();
         let times = ks.iter().map(|&k| k as f64 * self.time_step).collect();
         let curves = (0..n)
-            .map(|i| {
-                ks.iter()
-                    .map(|&k| {
-                        let x = self.phase[k];
-                        if x > 0.0 {
-                            self.features[k * n + i] / x
-                        } else {
-                            0.0
-                        }
-                    })
-                    .collect()
-            })
+            .map(|i| ks.iter().map(|&k| self.features[k * n + i]).collect())
             .collect();
         BasisCurves {
             times,
@@ -418,7 +413,7 @@ pub struct BasisCurves {
     pub times: Vec<f64>,
     /// x(t).
     pub phase: Vec<f64>,
-    /// One curve per basis function, ψ_i / Σ_j ψ_j at each time.
+    /// One curve per basis function, φ_i at each time.
     pub curves: Vec<Vec<f64>>,
 }
 

@@ -31,7 +31,7 @@ pub struct ReinforceSearchConfig {
 impl Default for ReinforceSearchConfig {
     fn default() -> Self {
         ReinforceSearchConfig {
-            step_size: 1000.0,
+            step_size: 100.0,
             batch: 10,
         }
     }

@@ -17,9 +17,10 @@ use crate::rng::LabRng;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-/// σ_w, the exploration scale of a DMP weight (m): f / τ² changes by about
-/// 2 m/s² at τ = 1.6 s.
-pub const WEIGHT_EXPLORATION: f64 = 5.0;
+/// σ_w, the exploration scale of a DMP weight (m of forcing f): f / τ²
+/// changes by about 0.8 m/s² at τ = 1.6 s while that basis function is
+/// active, which moves the hand's path by a few centimetres.
+pub const WEIGHT_EXPLORATION: f64 = 2.0;
 /// σ_g, the exploration scale of a goal coordinate (m).
 pub const GOAL_EXPLORATION: f64 = 0.02;
 /// The default budget of rollouts for a learning run.

@@ -27,6 +27,8 @@ enum Command {
     Cartpole(crate::cartpole_cmd::CartpoleArgs),
     /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q) and print what was learned.
     Learn(crate::learn_cmd::LearnArgs),
+    /// Simulate ball-in-a-cup, or learn it by policy search (finite differences, PoWER, REINFORCE).
+    BallInCup(crate::ball_in_cup_cmd::BallInCupArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -139,6 +141,7 @@ pub fn main() -> i32 {
         Command::Solve(args) => run_solve(args),
         Command::Cartpole(args) => crate::cartpole_cmd::run(args),
         Command::Learn(args) => crate::learn_cmd::run(args),
+        Command::BallInCup(args) => crate::ball_in_cup_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

@@ -4,6 +4,8 @@
 //! here panics on bad input.
 
 #[cfg(not(target_arch = "wasm32"))]
+mod ball_in_cup_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod cartpole_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
