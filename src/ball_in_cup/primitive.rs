@@ -121,6 +121,8 @@ pub enum PrimitiveError {
     },
     #[error("θ[{index}] = {value} is not a finite number within ±1e6")]
     ThetaValue { index: usize, value: f64 },
+    #[error("a demonstration needs as many positions as times, got {positions} positions and {times} times")]
+    LengthMismatch { times: usize, positions: usize },
     #[error("a demonstration needs at least 2 samples, got {0}")]
     TooFewSamples(usize),
     #[error("a demonstration has at most 1000000 samples, got {0}")]
@@ -443,8 +445,14 @@ impl Demonstration {
     /// Checks the samples: at least 2, finite, strictly increasing times,
     /// a length τ in [0.1, 10] s.
     pub fn validate(&self) -> Result<(), PrimitiveError> {
-        let n = self.times.len().min(self.positions.len());
-        if n < 2 || self.times.len() != self.positions.len() {
+        if self.times.len() != self.positions.len() {
+            return Err(PrimitiveError::LengthMismatch {
+                times: self.times.len(),
+                positions: self.positions.len(),
+            });
+        }
+        let n = self.times.len();
+        if n < 2 {
             return Err(PrimitiveError::TooFewSamples(n));
         }
         if n > MAX_DEMONSTRATION_SAMPLES {
