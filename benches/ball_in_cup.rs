@@ -17,7 +17,9 @@ mod bench {
         // The flat θ = 0 never brings the ball over the rim: the full 2 s.
         let flat = vec![0.0; theta.len()];
         let mut group = c.benchmark_group("ball_in_cup_rollout");
-        group.bench_function("evaluate_full_2s", |b| b.iter(|| black_box(task.score(black_box(&flat)))));
+        group.bench_function("evaluate_full_2s", |b| {
+            b.iter(|| black_box(task.score(black_box(&flat))))
+        });
         group.bench_function("evaluate_demonstration_to_t_c", |b| {
             b.iter(|| black_box(task.score(black_box(&theta))))
         });

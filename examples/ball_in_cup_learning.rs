@@ -36,7 +36,11 @@ fn main() {
         let Some((key, value)) = arg.split_once('=') else {
             fail(&format!("unknown argument `{arg}`"))
         };
-        let number = || value.parse::<f64>().unwrap_or_else(|_| fail(&format!("`{arg}` needs a number")));
+        let number = || {
+            value
+                .parse::<f64>()
+                .unwrap_or_else(|_| fail(&format!("`{arg}` needs a number")))
+        };
         match key {
             "budget" => budget = number() as usize,
             "seeds" => {

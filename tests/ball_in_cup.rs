@@ -95,7 +95,11 @@ fn the_energy_of_a_taut_pendulum_does_not_drift_over_10_s() {
     assert!(drift < 1e-6, "drift {drift}");
     assert!(states.iter().all(|st| st.taut));
     // It swings: it comes back to the other side at the same height.
-    let highest_left = states.iter().filter(|st| st.ball.x < 0.0).map(|st| st.ball.y).fold(f64::MIN, f64::max);
+    let highest_left = states
+        .iter()
+        .filter(|st| st.ball.x < 0.0)
+        .map(|st| st.ball.y)
+        .fold(f64::MIN, f64::max);
     assert!((highest_left - (-l * angle.cos())).abs() < 1e-3, "{highest_left}");
 }
 
@@ -119,16 +123,26 @@ fn snapping_taut_removes_the_outward_speed_and_its_energy() {
     let r = snapped.expect("the string snaps taut");
     // v² = 1 + 2 g · 0.1 just before the jerk; all of it is radial and removed.
     let v = (1.0f64 + 2.0 * p.gravity * 0.1).sqrt();
-    assert!((r.string_impulse - p.ball_mass * v).abs() < 0.01 * p.ball_mass * v, "{r:?}");
+    assert!(
+        (r.string_impulse - p.ball_mass * v).abs() < 0.01 * p.ball_mass * v,
+        "{r:?}"
+    );
     assert!(s.ball_velocity.norm() < 0.02, "{:?}", s.ball_velocity);
     let lost = before - p.ball_energy(&s);
-    assert!((lost - 0.5 * p.ball_mass * v * v).abs() < 0.02 * p.ball_mass * v * v, "lost {lost}");
+    assert!(
+        (lost - 0.5 * p.ball_mass * v * v).abs() < 0.02 * p.ball_mass * v * v,
+        "lost {lost}"
+    );
 }
 
 #[test]
 fn a_ball_through_the_opening_is_caught_and_one_on_the_outside_falls() {
     let p = CupParams::default();
-    for (x, inside) in [(0.0, true), (0.03, true), (p.cup_inner_radius + p.cup_wall + 0.01, false)] {
+    for (x, inside) in [
+        (0.0, true),
+        (0.03, true),
+        (p.cup_inner_radius + p.cup_wall + 0.01, false),
+    ] {
         let mut s = p.hanging_start(Vec2::ZERO);
         s.ball = Vec2::new(x, 0.3);
         s.taut = false;
@@ -148,17 +162,35 @@ fn every_parameter_is_validated() {
     let d = CupParams::default();
     let bad = [
         CupParams { gravity: -1.0, ..d },
-        CupParams { string_length: 0.0, ..d },
-        CupParams { ball_radius: f64::NAN, ..d },
+        CupParams {
+            string_length: 0.0,
+            ..d
+        },
+        CupParams {
+            ball_radius: f64::NAN,
+            ..d
+        },
         CupParams { ball_mass: 0.0, ..d },
-        CupParams { cup_inner_radius: -0.1, ..d },
+        CupParams {
+            cup_inner_radius: -0.1,
+            ..d
+        },
         CupParams { cup_depth: 2.0, ..d },
         CupParams { cup_wall: 0.0, ..d },
         CupParams { restitution: 1.5, ..d },
-        CupParams { contact_friction: -0.1, ..d },
+        CupParams {
+            contact_friction: -0.1,
+            ..d
+        },
         CupParams { time_step: 0.0, ..d },
-        CupParams { duration: f64::INFINITY, ..d },
-        CupParams { max_hand_acceleration: 0.0, ..d },
+        CupParams {
+            duration: f64::INFINITY,
+            ..d
+        },
+        CupParams {
+            max_hand_acceleration: 0.0,
+            ..d
+        },
     ];
     for p in bad {
         assert!(matches!(p.validate(), Err(CupParamsError::OutOfRange { .. })), "{p:?}");
@@ -168,11 +200,20 @@ fn every_parameter_is_validated() {
         Err(CupParamsError::BallTooBig { .. })
     ));
     assert!(matches!(
-        CupParams { string_length: 0.1, ..d }.validate(),
+        CupParams {
+            string_length: 0.1,
+            ..d
+        }
+        .validate(),
         Err(CupParamsError::StringTooShort { .. })
     ));
     assert!(matches!(
-        CupParams { time_step: 1e-5, duration: 20.0, ..d }.validate(),
+        CupParams {
+            time_step: 1e-5,
+            duration: 20.0,
+            ..d
+        }
+        .validate(),
         Err(CupParamsError::TooManySteps { .. })
     ));
     let e = CupParams { ball_mass: 0.0, ..d }.validate().unwrap_err().to_string();
@@ -183,7 +224,15 @@ fn every_parameter_is_validated() {
         BallInCup::new(CupParams { gravity: -9.81, ..d }, CatchReward::default(), prim.clone()),
         Err(TaskError::Params(_))
     ));
-    assert!(BallInCup::new(d, CatchReward { alpha: 0.0, shaping: 0.0 }, prim).is_err());
+    assert!(BallInCup::new(
+        d,
+        CatchReward {
+            alpha: 0.0,
+            shaping: 0.0
+        },
+        prim
+    )
+    .is_err());
 }
 
 // ------------------------------------------------------- motor primitives
@@ -298,10 +347,16 @@ fn basis_functions_peak_at_evenly_spaced_times() {
     assert_eq!(curves.curves.len(), k);
     let tau = t.shape().duration;
     for (i, c) in curves.curves.iter().enumerate().take(k - 1) {
-        let (arg, _) = c.iter().enumerate().fold((0, f64::MIN), |a, (j, &v)| if v > a.1 { (j, v) } else { a });
+        let (arg, _) = c
+            .iter()
+            .enumerate()
+            .fold((0, f64::MIN), |a, (j, &v)| if v > a.1 { (j, v) } else { a });
         let peak = curves.times[arg];
         let centre = i as f64 * tau / (k - 1) as f64;
-        assert!((peak - centre).abs() < 0.06, "basis {i}: peak at {peak} s, centre {centre} s");
+        assert!(
+            (peak - centre).abs() < 0.06,
+            "basis {i}: peak at {peak} s, centre {centre} s"
+        );
     }
 }
 
@@ -322,7 +377,10 @@ fn demonstrations_and_thetas_are_validated() {
     let good = Demonstration::new(vec![0.0, 1.0], vec![p, Vec2::new(0.1, 0.0)]);
     assert_eq!(teach_in(&good, 1, false, 0.001), Err(PrimitiveError::BasisCount(1)));
     let t = task();
-    assert!(matches!(t.evaluate(&[0.0; 3]), Err(TaskError::Primitive(PrimitiveError::ThetaLength { .. }))));
+    assert!(matches!(
+        t.evaluate(&[0.0; 3]),
+        Err(TaskError::Primitive(PrimitiveError::ThetaLength { .. }))
+    ));
     let mut theta = t.initial_theta();
     theta[4] = f64::INFINITY;
     assert!(t.evaluate(&theta).is_err());
@@ -335,7 +393,10 @@ fn demonstrations_and_thetas_are_validated() {
 fn the_reward_is_the_notes_formula_at_the_first_downward_crossing() {
     let t = task();
     let trace = t.simulate(&t.initial_theta(), 1).unwrap();
-    let c = trace.trial.crossing.expect("the demonstration brings the ball over the rim");
+    let c = trace
+        .trial
+        .crossing
+        .expect("the demonstration brings the ball over the rim");
     let alpha = t.reward().alpha;
     let want = (-alpha * (c.cup.x - c.ball.x).powi(2) - alpha * (c.cup.y - c.ball.y).powi(2)).exp();
     assert!((c.reward - want).abs() < 1e-12);
@@ -396,7 +457,9 @@ fn the_least_squares_gradient_equals_the_true_gradient_of_a_quadratic() {
     let n = 6;
     let mut rng = LabRng::new(2);
     let a: Vec<Vec<f64>> = {
-        let m: Vec<Vec<f64>> = (0..n).map(|_| (0..n).map(|_| uniform(&mut rng, -1.0, 1.0)).collect()).collect();
+        let m: Vec<Vec<f64>> = (0..n)
+            .map(|_| (0..n).map(|_| uniform(&mut rng, -1.0, 1.0)).collect())
+            .collect();
         (0..n).map(|i| (0..n).map(|j| m[i][j] + m[j][i]).collect()).collect()
     };
     let b: Vec<f64> = (0..n).map(|_| uniform(&mut rng, -2.0, 2.0)).collect();
@@ -405,7 +468,9 @@ fn the_least_squares_gradient_equals_the_true_gradient_of_a_quadratic() {
         3.0 + b.iter().zip(t).map(|(b, t)| b * t).sum::<f64>() + 0.5 * quad
     };
     let theta: Vec<f64> = (0..n).map(|_| uniform(&mut rng, -1.0, 1.0)).collect();
-    let truth: Vec<f64> = (0..n).map(|i| b[i] + (0..n).map(|k| a[i][k] * theta[k]).sum::<f64>()).collect();
+    let truth: Vec<f64> = (0..n)
+        .map(|i| b[i] + (0..n).map(|k| a[i][k] * theta[k]).sum::<f64>())
+        .collect();
     let dj = |deltas: &[Vec<f64>]| -> Vec<f64> {
         deltas
             .iter()
@@ -414,7 +479,9 @@ fn the_least_squares_gradient_equals_the_true_gradient_of_a_quadratic() {
     };
     // Mirrored perturbations ±Δθ_p: the quadratic term is even and drops out
     // of ΔΘᵀΔĴ, so the fit is the gradient exactly (to rounding).
-    let half: Vec<Vec<f64>> = (0..n).map(|_| (0..n).map(|_| uniform(&mut rng, -0.5, 0.5)).collect()).collect();
+    let half: Vec<Vec<f64>> = (0..n)
+        .map(|_| (0..n).map(|_| uniform(&mut rng, -0.5, 0.5)).collect())
+        .collect();
     let mirrored: Vec<Vec<f64>> = half
         .iter()
         .cloned()
@@ -426,13 +493,17 @@ fn the_least_squares_gradient_equals_the_true_gradient_of_a_quadratic() {
     }
     // One-sided perturbations of size σ: the error is O(σ) and shrinks with σ.
     let err = |sigma: f64, rng: &mut LabRng| {
-        let deltas: Vec<Vec<f64>> =
-            (0..3 * n).map(|_| (0..n).map(|_| sigma * uniform(rng, -1.0, 1.0)).collect()).collect();
+        let deltas: Vec<Vec<f64>> = (0..3 * n)
+            .map(|_| (0..n).map(|_| sigma * uniform(rng, -1.0, 1.0)).collect())
+            .collect();
         let g = least_squares_gradient(&deltas, &dj(&deltas)).unwrap();
         g.iter().zip(&truth).map(|(g, t)| (g - t).powi(2)).sum::<f64>().sqrt()
     };
     let (coarse, fine) = (err(0.1, &mut rng), err(0.001, &mut rng));
-    assert!(fine < 1e-2 && fine < coarse / 10.0, "σ = 0.1: {coarse}, σ = 0.001: {fine}");
+    assert!(
+        fine < 1e-2 && fine < coarse / 10.0,
+        "σ = 0.1: {coarse}, σ = 0.001: {fine}"
+    );
     // Fewer perturbations than parameters: ΔΘᵀΔΘ is singular.
     assert!(least_squares_gradient(&half[..n - 1], &dj(&half[..n - 1])).is_none());
 }
@@ -458,7 +529,10 @@ fn the_power_update_equals_a_hand_computed_example() {
         rollout(2, vec![9.0, -9.0], 0.0, 2.0),
     ];
     let new = power_update(&theta, &rollouts).unwrap();
-    assert!((new[0] - 1.625).abs() < 1e-15 && (new[1] - 1.75).abs() < 1e-15, "{new:?}");
+    assert!(
+        (new[0] - 1.625).abs() < 1e-15 && (new[1] - 1.75).abs() < 1e-15,
+        "{new:?}"
+    );
     // It is the q-weighted mean of the rollouts' θ: "reward-weighted imitation".
     assert_eq!(power_update(&[5.0, -5.0], &rollouts), Some(new));
     assert_eq!(power_update(&theta, &rollouts[2..]), None);
@@ -478,7 +552,9 @@ fn the_power_update_equals_a_hand_computed_example() {
 fn power_weights_each_rollout_by_t_c_times_its_return() {
     let mut run = PolicySearch::new(task(), SearchMethod::Power, SearchConfig::default(), 4).unwrap();
     run.train(30);
-    let SearchState::Power(s) = run.state() else { panic!("a PoWER run") };
+    let SearchState::Power(s) = run.state() else {
+        panic!("a PoWER run")
+    };
     assert_eq!(s.best().len(), 5);
     for b in s.best() {
         let r = &run.rollouts()[b.index];
@@ -489,7 +565,11 @@ fn power_weights_each_rollout_by_t_c_times_its_return() {
     // The best so far, best first, and no rollout outside them is better.
     let worst_kept = s.best().last().unwrap().reward;
     let kept: Vec<usize> = s.best().iter().map(|b| b.index).collect();
-    assert!(run.rollouts().iter().filter(|r| !kept.contains(&r.index)).all(|r| r.trial.reward <= worst_kept));
+    assert!(run
+        .rollouts()
+        .iter()
+        .filter(|r| !kept.contains(&r.index))
+        .all(|r| r.trial.reward <= worst_kept));
     assert_eq!(run.last_update_rollouts().len(), 5);
 }
 
@@ -525,7 +605,10 @@ fn power_catches_within_the_budget_and_needs_fewer_rollouts_than_finite_differen
     println!("  finite differences: {fd:?}, median {}", median(&fd));
     let caught = power.iter().filter(|f| f.is_some()).count();
     assert!(caught >= 8, "PoWER caught on {caught} of 10 seeds: {power:?}");
-    assert!(median(&power) < median(&fd), "PoWER {power:?} vs finite differences {fd:?}");
+    assert!(
+        median(&power) < median(&fd),
+        "PoWER {power:?} vs finite differences {fd:?}"
+    );
 }
 
 #[test]
@@ -543,7 +626,10 @@ fn a_catch_is_a_ball_inside_the_cup() {
     let trace = run.task().simulate(&r.theta, 1).unwrap();
     let (hand, ball) = (*trace.hand.last().unwrap(), *trace.ball.last().unwrap());
     let rel = ball - hand;
-    assert!(rel.x.abs() < p.cup_inner_radius && rel.y > 0.0 && rel.y < p.cup_depth, "{rel:?}");
+    assert!(
+        rel.x.abs() < p.cup_inner_radius && rel.y > 0.0 && rel.y < p.cup_depth,
+        "{rel:?}"
+    );
 }
 
 #[test]
@@ -624,13 +710,19 @@ fn the_parameter_file_is_checked() {
     assert_eq!(theta, task().initial_theta());
     assert_eq!(t.params(), task().params());
     let e = TaskSetup::from_json(r#"{"physics": {"strng_length": 0.4}}"#).unwrap_err();
-    assert!(matches!(e, SetupError::Json(_)) && e.to_string().contains("strng_length"), "{e}");
+    assert!(
+        matches!(e, SetupError::Json(_)) && e.to_string().contains("strng_length"),
+        "{e}"
+    );
     let s = TaskSetup::from_json(r#"{"physics": {"string_length": -1}}"#).unwrap();
     assert!(s.build().unwrap_err().to_string().contains("string_length"));
     let s = TaskSetup::from_json(r#"{"theta": [1, 2, 3]}"#).unwrap();
     assert!(s.build().unwrap_err().to_string().contains("θ needs 20 numbers"));
     let demo = r#"{"times": [0, 0.5, 1.0], "positions": [{"x": 0, "y": 0}, {"x": 0.1, "y": 0}, {"x": 0, "y": 0}]}"#;
-    let s = TaskSetup::from_json(&format!(r#"{{"demonstration": {demo}, "basis_count": 4, "learn_goal": true}}"#)).unwrap();
+    let s = TaskSetup::from_json(&format!(
+        r#"{{"demonstration": {demo}, "basis_count": 4, "learn_goal": true}}"#
+    ))
+    .unwrap();
     let (t, theta) = s.build().unwrap();
     assert_eq!(theta.len(), 10);
     assert_eq!(t.shape().duration, 1.0);
@@ -641,7 +733,10 @@ fn the_parameter_file_is_checked() {
         SetupError::PrimitiveAndDemonstration
     );
     // A primitive written out and read back is the same task.
-    let (t2, theta2) = TaskSetup::from_json(&format!(r#"{{"primitive": {prim}}}"#)).unwrap().build().unwrap();
+    let (t2, theta2) = TaskSetup::from_json(&format!(r#"{{"primitive": {prim}}}"#))
+        .unwrap()
+        .build()
+        .unwrap();
     assert_eq!(theta2, task().initial_theta());
     assert_eq!(t2.evaluate(&theta2), task().evaluate(&theta2));
 }
@@ -684,7 +779,14 @@ fn cli_simulate_json() {
     assert!(v["crossing"]["cup"]["x"].is_f64());
     // A θ that never brings the ball up: t_c is null.
     let flat = temp_file("flat.json", &format!("{{\"theta\": {:?}}}", vec![0.0; 20]));
-    let (code, out, _) = rl_lab(&["ball-in-cup", "simulate", "--params", flat.to_str().unwrap(), "--format", "json"]);
+    let (code, out, _) = rl_lab(&[
+        "ball-in-cup",
+        "simulate",
+        "--params",
+        flat.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["t_c"].is_null() && v["reward"] == 0.0 && v["caught"] == false);
@@ -695,39 +797,87 @@ fn cli_simulate_json() {
 
 #[test]
 fn cli_train_json_is_deterministic_and_its_params_replay_the_best_rollout() {
-    let args = ["ball-in-cup", "train", "--learner", "power", "--rollouts", "40", "--seed", "3", "--format", "json"];
+    let args = [
+        "ball-in-cup",
+        "train",
+        "--learner",
+        "power",
+        "--rollouts",
+        "40",
+        "--seed",
+        "3",
+        "--format",
+        "json",
+    ];
     let (code, out, err) = rl_lab(&args);
     assert_eq!(code, 0, "{err}");
     assert_eq!(rl_lab(&args).1, out);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let returns: Vec<f64> = v["returns"].as_array().unwrap().iter().map(|r| r.as_f64().unwrap()).collect();
+    let returns: Vec<f64> = v["returns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_f64().unwrap())
+        .collect();
     assert_eq!(returns.len(), 40);
     let best = v["best_return"].as_f64().unwrap();
     assert_eq!(best, returns.iter().cloned().fold(f64::MIN, f64::max));
-    let first = v["first_catch"].as_u64().expect("PoWER catches within 40 rollouts on seed 3") as usize;
+    let first = v["first_catch"]
+        .as_u64()
+        .expect("PoWER catches within 40 rollouts on seed 3") as usize;
     assert!(first < 40);
     // The same run through the library.
     let mut run = PolicySearch::new(task(), SearchMethod::Power, SearchConfig::default(), 3).unwrap();
     run.train(40);
     // (compared as printed: serde_json's default float parsing may be an ulp off)
-    assert!(out.contains(&format!("\"returns\":{},", serde_json::to_string(&run.returns()).unwrap())));
+    assert!(out.contains(&format!(
+        "\"returns\":{},",
+        serde_json::to_string(&run.returns()).unwrap()
+    )));
     assert_eq!(run.first_catch(), Some(first));
     // `params` is the best rollout's θ: simulating it gives the best return.
     let params = serde_json::to_string(&v["params"]).unwrap();
     let file = temp_file("best.json", &format!("{{\"theta\": {params}}}"));
-    let (code, out, _) = rl_lab(&["ball-in-cup", "simulate", "--params", file.to_str().unwrap(), "--format", "json"]);
+    let (code, out, _) = rl_lab(&[
+        "ball-in-cup",
+        "simulate",
+        "--params",
+        file.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
     assert_eq!(code, 0);
     let sim: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(sim["reward"].as_f64().unwrap(), best);
     // Finite differences too, and another seed gives another run.
-    let fd = ["ball-in-cup", "train", "--learner", "finite-difference", "--rollouts", "30", "--format", "json"];
+    let fd = [
+        "ball-in-cup",
+        "train",
+        "--learner",
+        "finite-difference",
+        "--rollouts",
+        "30",
+        "--format",
+        "json",
+    ];
     let (code, a, _) = rl_lab(&fd);
     assert_eq!(code, 0);
     assert_eq!(rl_lab(&fd).1, a);
     let v: serde_json::Value = serde_json::from_str(&a).unwrap();
     assert_eq!(v["returns"].as_array().unwrap().len(), 30);
     assert_eq!(v["params"].as_array().unwrap().len(), 20);
-    let (_, other, _) = rl_lab(&["ball-in-cup", "train", "--learner", "power", "--rollouts", "40", "--seed", "4", "--format", "json"]);
+    let (_, other, _) = rl_lab(&[
+        "ball-in-cup",
+        "train",
+        "--learner",
+        "power",
+        "--rollouts",
+        "40",
+        "--seed",
+        "4",
+        "--format",
+        "json",
+    ]);
     assert_ne!(other, rl_lab(&args).1);
     let (code, table, _) = rl_lab(&["ball-in-cup", "train", "--learner", "reinforce", "--rollouts", "20"]);
     assert_eq!(code, 0);
@@ -743,7 +893,13 @@ fn cli_errors_are_one_line_without_a_panic() {
         vec!["simulate".into(), "--params".into(), bad_json.to_str().unwrap().into()],
         vec!["simulate".into(), "--params".into(), typo.to_str().unwrap().into()],
         vec!["simulate".into(), "--stride".into(), "0".into()],
-        vec!["train".into(), "--learner".into(), "power".into(), "--rollouts".into(), "0".into()],
+        vec![
+            "train".into(),
+            "--learner".into(),
+            "power".into(),
+            "--rollouts".into(),
+            "0".into(),
+        ],
     ];
     for case in cases {
         let mut args = vec!["ball-in-cup".to_string()];

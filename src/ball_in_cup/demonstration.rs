@@ -114,6 +114,11 @@ impl SwingDemonstration {
 pub fn default_primitive(params: &CupParams) -> MotorPrimitive {
     // The recording is valid (2+ increasing samples over 1.6 s) and
     // τ_s ≤ 0.01 s ≤ τ / 10 for any valid `params`.
-    teach_in(&SwingDemonstration::default().record(), BASIS_COUNT, false, params.time_step)
-        .expect("the built-in demonstration fits")
+    teach_in(
+        &SwingDemonstration::default().record(),
+        BASIS_COUNT,
+        false,
+        params.time_step,
+    )
+    .expect("the built-in demonstration fits")
 }

@@ -264,7 +264,11 @@ impl CupParams {
     /// from the top of the left rim down, across and up to the right rim,
     /// then back along the inner edge (a closed polygon).
     pub fn cup_outline(&self) -> Vec<Vec2> {
-        let (ri, ro, h) = (self.cup_inner_radius, self.cup_inner_radius + self.cup_wall, self.cup_depth);
+        let (ri, ro, h) = (
+            self.cup_inner_radius,
+            self.cup_inner_radius + self.cup_wall,
+            self.cup_depth,
+        );
         let half = 0.5 * self.cup_wall;
         vec![
             Vec2::new(-ro, h),
@@ -380,7 +384,11 @@ pub fn step(p: &CupParams, s: &mut CupState, hand_acceleration: Vec2) -> StepRep
         // Taut: pull back along the old string direction n onto |b − h'| = L.
         let old = s.ball - s.hand;
         let old_len = old.norm();
-        let n = if old_len > 0.0 { old.scale(1.0 / old_len) } else { d.scale(1.0 / d.norm()) };
+        let n = if old_len > 0.0 {
+            old.scale(1.0 / old_len)
+        } else {
+            d.scale(1.0 / d.norm())
+        };
         let dn = d.dot(n);
         let disc = dn * dn - (d.dot(d) - len * len);
         let ball = if dn > 0.0 && disc >= 0.0 {
@@ -429,7 +437,11 @@ fn resolve_contacts(p: &CupParams, s: &mut CupState) -> bool {
         touched = true;
         let dist = dist2.sqrt();
         // The normal from the wall to the ball (straight up for a ball exactly on the segment).
-        let n = if dist > 1e-12 { off.scale(1.0 / dist) } else { Vec2::new(0.0, 1.0) };
+        let n = if dist > 1e-12 {
+            off.scale(1.0 / dist)
+        } else {
+            Vec2::new(0.0, 1.0)
+        };
         rel = q + n.scale(reach);
         let v_rel = s.ball_velocity - s.hand_velocity;
         let vn = v_rel.dot(n);

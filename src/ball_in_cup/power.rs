@@ -143,7 +143,7 @@ impl PowerSearch {
 /// update over `rollouts`); `None` when Σ q_l = 0.
 pub fn power_update(theta: &[f64], rollouts: &[WeightedRollout]) -> Option<Vec<f64>> {
     let total: f64 = rollouts.iter().map(|r| r.weight).sum();
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return None;
     }
     let mut numerator = vec![0.0; theta.len()];

@@ -178,9 +178,7 @@ impl PrimitiveShape {
     /// The centres c_i and widths h_i of the basis functions (in phase).
     pub fn centres_and_widths(&self) -> (Vec<f64>, Vec<f64>) {
         let k = self.basis_count;
-        let c: Vec<f64> = (0..k)
-            .map(|i| exp(-ALPHA_X * i as f64 / (k - 1) as f64))
-            .collect();
+        let c: Vec<f64> = (0..k).map(|i| exp(-ALPHA_X * i as f64 / (k - 1) as f64)).collect();
         let h = (0..k)
             .map(|i| {
                 let gap = if i + 1 < k { c[i] - c[i + 1] } else { c[i - 1] - c[i] };
@@ -594,7 +592,11 @@ mod tests {
         assert_eq!(p.theta(), theta);
         assert!(matches!(
             MotorPrimitive::from_theta(s, &theta[..7], Vec2::ZERO),
-            Err(PrimitiveError::ThetaLength { expected: 8, got: 7, .. })
+            Err(PrimitiveError::ThetaLength {
+                expected: 8,
+                got: 7,
+                ..
+            })
         ));
         let mut bad = theta.clone();
         bad[2] = f64::NAN;

@@ -115,7 +115,12 @@ impl ReinforceSearch {
         let m = self.batch.len() as f64;
         let baseline = self.batch.iter().map(|(_, j)| j).sum::<f64>() / m;
         for (j, (t, s)) in self.theta.iter_mut().zip(&self.scales).enumerate() {
-            let g: f64 = self.batch.iter().map(|(e, r)| (r - baseline) * e[j] / (s * s)).sum::<f64>() / m;
+            let g: f64 = self
+                .batch
+                .iter()
+                .map(|(e, r)| (r - baseline) * e[j] / (s * s))
+                .sum::<f64>()
+                / m;
             *t += self.config.step_size * g;
         }
         self.batch.clear();

@@ -107,14 +107,7 @@ impl Crossing {
     pub fn formula(&self) -> String {
         format!(
             "r(t_c = {:.3} s) = exp(−{}·({:.4} − {:.4})² − {}·({:.4} − {:.4})²) = {:.4}",
-            self.time,
-            self.alpha,
-            self.cup.x,
-            self.ball.x,
-            self.alpha,
-            self.cup.y,
-            self.ball.y,
-            self.reward
+            self.time, self.alpha, self.cup.x, self.ball.x, self.alpha, self.cup.y, self.ball.y, self.reward
         )
     }
 }

@@ -49,7 +49,11 @@ pub enum SearchMethod {
 }
 
 impl SearchMethod {
-    pub const ALL: [SearchMethod; 3] = [SearchMethod::Power, SearchMethod::FiniteDifference, SearchMethod::Reinforce];
+    pub const ALL: [SearchMethod; 3] = [
+        SearchMethod::Power,
+        SearchMethod::FiniteDifference,
+        SearchMethod::Reinforce,
+    ];
     pub fn name(self) -> &'static str {
         match self {
             SearchMethod::FiniteDifference => "finite-difference",
@@ -124,7 +128,12 @@ pub struct PolicySearch {
 
 impl PolicySearch {
     /// A run of `method` on `task` from θ_0 = the task's starting policy.
-    pub fn new(task: BallInCup, method: SearchMethod, config: SearchConfig, seed: u64) -> Result<PolicySearch, SearchError> {
+    pub fn new(
+        task: BallInCup,
+        method: SearchMethod,
+        config: SearchConfig,
+        seed: u64,
+    ) -> Result<PolicySearch, SearchError> {
         let theta = task.initial_theta();
         PolicySearch::from_theta(task, method, config, seed, theta)
     }

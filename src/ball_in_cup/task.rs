@@ -95,8 +95,12 @@ impl BallInCup {
     pub fn standard() -> BallInCup {
         let params = CupParams::default();
         // The defaults are valid (checked by the tests).
-        BallInCup::new(params, CatchReward::default(), super::demonstration::default_primitive(&params))
-            .expect("the default task is valid")
+        BallInCup::new(
+            params,
+            CatchReward::default(),
+            super::demonstration::default_primitive(&params),
+        )
+        .expect("the default task is valid")
     }
 
     pub fn params(&self) -> &CupParams {

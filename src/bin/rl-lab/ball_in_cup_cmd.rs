@@ -169,7 +169,11 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
                 Some(c) => println!(
                     "{}\n{}",
                     c.formula(),
-                    if c.caught { "caught" } else { "missed: the ball passed the rim line outside the cup" }
+                    if c.caught {
+                        "caught"
+                    } else {
+                        "missed: the ball passed the rim line outside the cup"
+                    }
                 ),
                 None => println!("r = 0: the ball never came down past the rim line"),
             }
