@@ -415,7 +415,12 @@ fn the_reward_is_the_notes_formula_at_the_first_downward_crossing() {
     assert!((c.cup.y - c.ball.y).abs() < 0.01);
     // `evaluate` stops at t_c with the same numbers.
     assert_eq!(t.evaluate(&t.initial_theta()).unwrap(), trace.trial);
-    assert!(c.formula().starts_with("r(t_c = "), "{}", c.formula());
+    let f = c.formula();
+    assert!(
+        f.starts_with(&format!("r(t_c = {:.3} s) = exp(−100·((−0.", c.time)),
+        "{f}"
+    );
+    assert!(f.ends_with(&format!(" = {:.4}", c.reward)), "{f}");
 }
 
 #[test]

@@ -34,8 +34,11 @@ pub struct FiniteDifferenceSearchConfig {
 }
 
 impl Default for FiniteDifferenceSearchConfig {
-    /// Tuned on the default task with `examples/ball_in_cup_learning.rs`
-    /// (the fastest α of a sweep over seeds 0–9; see the README).
+    /// α = 100, the best median rollouts-to-first-catch of a sweep
+    /// α ∈ {20, 50, 100, 200, 300, 1000, 3000} on the default task with
+    /// σ_w = 2 m, over seeds 100–119 (`examples/ball_in_cup_learning.rs
+    /// finite-difference fd_step=… seeds=100..120`; the tests and the README
+    /// use seeds 0–9). p = n = 20: the fewest that make ΔΘᵀΔΘ invertible.
     fn default() -> Self {
         FiniteDifferenceSearchConfig {
             step_size: 100.0,

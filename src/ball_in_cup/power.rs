@@ -10,10 +10,11 @@
 //! ε_l ~ N(0, Σ̂), Σ̂ = diag(σ_j²) (σ_j the exploration scale of parameter j);
 //! ε is drawn once per rollout and held for all its steps, ε_t = ε_l.
 //!
-//! **Constant W.** For DMP weights, Kober & Peters simplify W(s, t) to a
-//! constant (the basis functions' normalised activations vary slowly and the
-//! constant cancels between the two expectations when it is a multiple of
-//! the identity); with W = I and ε_t = ε_l the update becomes
+//! **Constant W.** For the weights of motor primitives W(s, t) is taken
+//! constant, W(s, t) = W (the constant-W simplification). A constant,
+//! invertible W then cancels between the two expectations,
+//! (W Σ q)⁻¹ W Σ ε q = Σ ε q / Σ q for scalar q, and with ε_t = ε_l the update
+//! becomes
 //!
 //! ```text
 //! θ' = θ + Σ_l q_l ε_l / Σ_l q_l,    q_l = Σ_t Q^π_l(s_t, a_t, t) τ_s,    ε_l = θ_l − θ
@@ -30,8 +31,7 @@
 //! reuses earlier rollouts, each with its own ε_l = θ_l − θ relative to the
 //! *current* θ, so θ' = Σ_l q_l θ_l / Σ_l q_l — "a reward-weighted imitation
 //! (recombination) of previously seen episodes". θ is updated after every
-//! rollout. When all σ best have q = 0, θ stays (Kober's code divides by
-//! q + 10⁻¹⁰, which gives the same).
+//! rollout. When all σ best have q = 0, θ stays.
 
 use super::maths::standard_normal;
 use super::search::SearchError;
@@ -47,6 +47,8 @@ pub struct PowerSearchConfig {
 }
 
 impl Default for PowerSearchConfig {
+    /// σ = 5: of {3, 5, 10} on seeds 100–119 (σ_w = 2 m), 3 was a rollout
+    /// faster in the median and 10 two slower; 5 is the middle.
     fn default() -> Self {
         PowerSearchConfig { best_rollouts: 5 }
     }

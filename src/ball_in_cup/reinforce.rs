@@ -29,6 +29,8 @@ pub struct ReinforceSearchConfig {
 }
 
 impl Default for ReinforceSearchConfig {
+    /// α = 100 and m = 10: the best α of the same sweep as the finite
+    /// differences' (seeds 100–119; α = 200 tied).
     fn default() -> Self {
         ReinforceSearchConfig {
             step_size: 100.0,

@@ -103,11 +103,26 @@ pub struct Crossing {
 
 impl Crossing {
     /// The formula with the numbers, e.g.
-    /// `r(t_c = 1.234 s) = exp(−100·(0.0123 − 0.0456)² − 100·(0.2100 − 0.2098)²) = 0.8951`.
+    /// `r(t_c = 1.484 s) = exp(−100·((−0.1998) − (−0.3727))² − 100·(0.4482 − 0.4481)²) = 0.0503`.
     pub fn formula(&self) -> String {
+        // Negative numbers in parentheses, with a real minus sign.
+        let n = |v: f64| {
+            if v < 0.0 {
+                format!("(−{:.4})", -v)
+            } else {
+                format!("{v:.4}")
+            }
+        };
         format!(
-            "r(t_c = {:.3} s) = exp(−{}·({:.4} − {:.4})² − {}·({:.4} − {:.4})²) = {:.4}",
-            self.time, self.alpha, self.cup.x, self.ball.x, self.alpha, self.cup.y, self.ball.y, self.reward
+            "r(t_c = {:.3} s) = exp(−{}·({} − {})² − {}·({} − {})²) = {:.4}",
+            self.time,
+            self.alpha,
+            n(self.cup.x),
+            n(self.ball.x),
+            self.alpha,
+            n(self.cup.y),
+            n(self.ball.y),
+            self.reward
         )
     }
 }

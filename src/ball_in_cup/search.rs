@@ -19,11 +19,14 @@ use thiserror::Error;
 
 /// σ_w, the exploration scale of a DMP weight (m of forcing f): f / τ²
 /// changes by about 0.8 m/s² at τ = 1.6 s while that basis function is
-/// active, which moves the hand's path by a few centimetres.
+/// active, which moves the hand's path by a few centimetres. Larger scales
+/// (5 m and up) make the first catch a matter of exploration luck for every
+/// method (about 5–10 rollouts for all three); at 2 m the learning shows.
 pub const WEIGHT_EXPLORATION: f64 = 2.0;
 /// σ_g, the exploration scale of a goal coordinate (m).
 pub const GOAL_EXPLORATION: f64 = 0.02;
-/// The default budget of rollouts for a learning run.
+/// The default budget of rollouts for a learning run (`rl-lab ball-in-cup
+/// train --rollouts`, the learning test).
 pub const ROLLOUT_BUDGET: usize = 200;
 
 /// Why a search could not be set up.
