@@ -4,6 +4,10 @@
 //! learning itself (PoWER versus finite differences from the built-in
 //! demonstration), determinism, and the `rl-lab ball-in-cup` command line.
 
+mod common;
+
+use common::{rl_lab, CliRun};
+
 use rl_lab::ball_in_cup::finite_difference::least_squares_gradient;
 use rl_lab::ball_in_cup::physics::{self, CupParams, CupParamsError, CupState};
 use rl_lab::ball_in_cup::power::{power_update, WeightedRollout};
@@ -14,7 +18,6 @@ use rl_lab::ball_in_cup::{
     SearchConfig, SearchError, SearchMethod, SearchState, SetupError, TaskError, TaskSetup, Vec2,
 };
 use rl_lab::rng::{uniform, LabRng};
-use std::process::Command;
 
 fn task() -> BallInCup {
     BallInCup::standard()
@@ -748,18 +751,6 @@ fn the_parameter_file_is_checked() {
 
 // ------------------------------------------------------------------- CLI
 
-fn rl_lab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
-        .args(args)
-        .output()
-        .expect("run rl-lab");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 fn temp_file(name: &str, text: &str) -> std::path::PathBuf {
     let path = std::env::temp_dir().join(format!("rl-lab-ball-in-cup-{}-{name}", std::process::id()));
     std::fs::write(&path, text).unwrap();
@@ -768,7 +759,7 @@ fn temp_file(name: &str, text: &str) -> std::path::PathBuf {
 
 #[test]
 fn cli_simulate_json() {
-    let (code, out, err) = rl_lab(&["ball-in-cup", "simulate", "--format", "json"]);
+    let CliRun { code, out, err } = rl_lab(&["ball-in-cup", "simulate", "--format", "json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["caught"], false);
@@ -784,7 +775,7 @@ fn cli_simulate_json() {
     assert!(v["crossing"]["cup"]["x"].is_f64());
     // A θ that never brings the ball up: t_c is null.
     let flat = temp_file("flat.json", &format!("{{\"theta\": {:?}}}", vec![0.0; 20]));
-    let (code, out, _) = rl_lab(&[
+    let CliRun { code, out, err: _ } = rl_lab(&[
         "ball-in-cup",
         "simulate",
         "--params",
@@ -795,7 +786,7 @@ fn cli_simulate_json() {
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["t_c"].is_null() && v["reward"] == 0.0 && v["caught"] == false);
-    let (code, out, _) = rl_lab(&["ball-in-cup", "simulate"]);
+    let CliRun { code, out, err: _ } = rl_lab(&["ball-in-cup", "simulate"]);
     assert_eq!(code, 0);
     assert!(out.contains("r(t_c = ") && out.contains("missed"), "{out}");
 }
@@ -814,9 +805,9 @@ fn cli_train_json_is_deterministic_and_its_params_replay_the_best_rollout() {
         "--format",
         "json",
     ];
-    let (code, out, err) = rl_lab(&args);
+    let CliRun { code, out, err } = rl_lab(&args);
     assert_eq!(code, 0, "{err}");
-    assert_eq!(rl_lab(&args).1, out);
+    assert_eq!(rl_lab(&args).out, out);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let returns: Vec<f64> = v["returns"]
         .as_array()
@@ -843,7 +834,7 @@ fn cli_train_json_is_deterministic_and_its_params_replay_the_best_rollout() {
     // `params` is the best rollout's θ: simulating it gives the best return.
     let params = serde_json::to_string(&v["params"]).unwrap();
     let file = temp_file("best.json", &format!("{{\"theta\": {params}}}"));
-    let (code, out, _) = rl_lab(&[
+    let CliRun { code, out, err: _ } = rl_lab(&[
         "ball-in-cup",
         "simulate",
         "--params",
@@ -865,13 +856,17 @@ fn cli_train_json_is_deterministic_and_its_params_replay_the_best_rollout() {
         "--format",
         "json",
     ];
-    let (code, a, _) = rl_lab(&fd);
+    let CliRun { code, out: a, err: _ } = rl_lab(&fd);
     assert_eq!(code, 0);
-    assert_eq!(rl_lab(&fd).1, a);
+    assert_eq!(rl_lab(&fd).out, a);
     let v: serde_json::Value = serde_json::from_str(&a).unwrap();
     assert_eq!(v["returns"].as_array().unwrap().len(), 30);
     assert_eq!(v["params"].as_array().unwrap().len(), 20);
-    let (_, other, _) = rl_lab(&[
+    let CliRun {
+        code: _,
+        out: other,
+        err: _,
+    } = rl_lab(&[
         "ball-in-cup",
         "train",
         "--learner",
@@ -883,8 +878,12 @@ fn cli_train_json_is_deterministic_and_its_params_replay_the_best_rollout() {
         "--format",
         "json",
     ]);
-    assert_ne!(other, rl_lab(&args).1);
-    let (code, table, _) = rl_lab(&["ball-in-cup", "train", "--learner", "reinforce", "--rollouts", "20"]);
+    assert_ne!(other, rl_lab(&args).out);
+    let CliRun {
+        code,
+        out: table,
+        err: _,
+    } = rl_lab(&["ball-in-cup", "train", "--learner", "reinforce", "--rollouts", "20"]);
     assert_eq!(code, 0);
     assert!(table.contains("best return"), "{table}");
 }
@@ -910,13 +909,13 @@ fn cli_errors_are_one_line_without_a_panic() {
         let mut args = vec!["ball-in-cup".to_string()];
         args.extend(case);
         let refs: Vec<&str> = args.iter().map(String::as_str).collect();
-        let (code, out, err) = rl_lab(&refs);
+        let CliRun { code, out, err } = rl_lab(&refs);
         assert_eq!(code, 1, "{args:?}: {out} {err}");
         assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
         assert!(err.starts_with("rl-lab: error: ") && !err.contains("panicked"), "{err}");
     }
-    let (code, _, _) = rl_lab(&["ball-in-cup", "train"]);
+    let CliRun { code, out: _, err: _ } = rl_lab(&["ball-in-cup", "train"]);
     assert_eq!(code, 2);
-    let (code, _, _) = rl_lab(&["ball-in-cup", "train", "--learner", "magic"]);
+    let CliRun { code, out: _, err: _ } = rl_lab(&["ball-in-cup", "train", "--learner", "magic"]);
     assert_eq!(code, 2);
 }
