@@ -6,6 +6,7 @@
 pub mod cartpole;
 pub mod gridworld;
 pub mod learn;
+pub mod math;
 pub mod mdp;
 pub mod palette;
 pub mod report;

@@ -97,7 +97,7 @@ pub struct ClonedPolicy {
 
 impl ClonedPolicy {
     pub fn probability_right(&self, s: &State) -> f64 {
-        1.0 / (1.0 + (-dot(&self.weights, &s.features())).exp())
+        crate::math::sigmoid(dot(&self.weights, &s.features()))
     }
     pub fn action(&self, s: &State) -> Action {
         if dot(&self.weights, &s.features()) > 0.0 {
@@ -151,7 +151,7 @@ pub fn fit(data: &[(State, Action)], config: &CloningConfig) -> Result<ClonedPol
         }
         for (s, a) in data {
             let phi = s.features();
-            let p = 1.0 / (1.0 + (-dot(&w, &phi)).exp());
+            let p = crate::math::sigmoid(dot(&w, &phi));
             let y = if *a == Action::Right { 1.0 } else { 0.0 };
             let c = p * (1.0 - p);
             for i in 0..5 {

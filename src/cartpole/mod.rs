@@ -182,7 +182,8 @@ pub(crate) fn standard_normal<R: RngCore + ?Sized>(rng: &mut R) -> f64 {
     // u1 in (0, 1] so that ln u1 is finite.
     let u1 = 1.0 - unit(rng);
     let u2 = unit(rng);
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    // Portable ln and cos: the same draws natively and on wasm32.
+    (-2.0 * crate::math::ln(u1)).sqrt() * trig::cos(std::f64::consts::TAU * u2)
 }
 
 /// Which learner.

@@ -122,7 +122,8 @@ impl Reinforce {
     pub fn probability_right(&self, s: &State) -> f64 {
         let phi = s.features();
         let z = dot(&self.weights[1], &phi) - dot(&self.weights[0], &phi);
-        1.0 / (1.0 + (-z).exp())
+        // The portable e^x: the same bits natively and on wasm32.
+        crate::math::sigmoid(z)
     }
 
     fn train_one(&mut self, rng: &mut dyn RngCore) -> usize {
