@@ -8,6 +8,7 @@ pub mod gridworld;
 pub mod learn;
 pub mod math;
 pub mod mdp;
+pub mod nn;
 pub mod palette;
 pub mod report;
 pub mod rng;
