@@ -99,14 +99,14 @@ impl Default for DqnConfig {
 
 impl DqnConfig {
     /// Tuned for the cart-pole with `examples/deep_learning.rs` (see the
-    /// README's table): two hidden layers of 64 ReLU units, Adam α = 10⁻³,
+    /// README's table): one hidden layer of 128 ReLU units, Adam α = 10⁻³,
     /// γ = 0.99, B = 64, N = 50 000, learning from 1000 transitions, one
     /// gradient step per environment step, C = 500, ε from 1 to 0.02 over
     /// 10 000 steps, Huber loss, ‖∇‖ ≤ 10, double DQN.
     pub fn cartpole() -> DqnConfig {
         DqnConfig {
             network: Architecture {
-                hidden: vec![64, 64],
+                hidden: vec![128],
                 activation: Activation::Relu,
             },
             learning_rate: 1e-3,

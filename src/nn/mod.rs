@@ -43,10 +43,11 @@
 //! fixed order (no fused multiply-add, no reordered sums), so a network
 //! computes the same bits natively and on wasm32.
 //!
-//! **Storage.** `weights[i * outputs + j]` holds W_ji (the weight from input
-//! i to output j): input-major, so the forward pass adds scaled rows
-//! (z += x_i W_{·i}, which the compiler vectorises) and the weight gradient
-//! is the same shape of outer product.
+//! **Storage.** `weights[j * inputs + i]` holds W_ji (the weight from input
+//! i to unit j): W row-major, one row per unit, as it is written. The
+//! forward pass is one dot product per unit, z_j = b_j + W_j· x; the
+//! backward pass adds scaled rows, ∂L/∂W_j· += δ_j a_{l−1} and
+//! W_lᵀ δ_l = Σ_j δ_j W_j· (skipping units with δ_j = 0, as dead ReLUs are).
 //!
 //! **Saving.** A network serialises with serde; [`Network::to_json`] and
 //! [`Network::from_json`] use the documented format
@@ -54,7 +55,7 @@
 //! ```text
 //! {"format": "rl-lab-network", "version": 1,
 //!  "layers": [{"inputs": 4, "outputs": 32, "activation": "relu",
-//!              "weights": [… inputs × outputs numbers, input-major …],
+//!              "weights": [… outputs × inputs numbers: W row-major, row j = unit j …],
 //!              "biases": [… outputs numbers …]}, …]}
 //! ```
 //!
@@ -137,7 +138,7 @@ pub struct Dense {
     pub inputs: usize,
     pub outputs: usize,
     pub activation: Activation,
-    /// W_ji at `[i * outputs + j]` (input-major).
+    /// W_ji at `[j * inputs + i]` (row-major: row j holds unit j's weights).
     pub weights: Vec<f64>,
     /// b_j.
     pub biases: Vec<f64>,
@@ -158,18 +159,15 @@ impl Dense {
 
     /// W_ji, the weight from input i to output j.
     pub fn weight(&self, output: usize, input: usize) -> f64 {
-        self.weights[input * self.outputs + output]
+        self.weights[output * self.inputs + input]
     }
 
     /// a = f(W x + b) into `out` (`x.len() == inputs`, `out.len() == outputs`).
     #[inline]
     pub fn forward_into(&self, x: &[f64], out: &mut [f64]) {
-        out.copy_from_slice(&self.biases);
-        // z = b + Σ_i x_i W_{·i}
-        for (xi, column) in x.iter().zip(self.weights.chunks_exact(self.outputs)) {
-            for (z, w) in out.iter_mut().zip(column) {
-                *z += xi * w;
-            }
+        // z_j = b_j + W_j· x
+        for ((z, b), row) in out.iter_mut().zip(&self.biases).zip(self.weights.chunks_exact(self.inputs)) {
+            *z = b + dot(row, x);
         }
         self.activation.apply_all(out);
     }
@@ -282,7 +280,7 @@ pub struct LayerMagnitudes {
     pub inputs: usize,
     pub outputs: usize,
     pub activation: Activation,
-    /// |W_ji| at `[j * inputs + i]` (output-major: one row per unit).
+    /// |W_ji| at `[j * inputs + i]` (one row per unit, as the weights).
     pub weights: Vec<f64>,
     /// |b_j|.
     pub biases: Vec<f64>,
@@ -386,23 +384,26 @@ impl Network {
                     *d *= layer.activation.derivative_from_output(*a);
                 }
             }
-            // ∂L/∂b_l = δ_l.
-            for (g, d) in grads.biases[l].iter_mut().zip(delta.iter()) {
-                *g += d;
-            }
-            // ∂L/∂W_l = δ_l a_{l−1}ᵀ (input-major, as the weights).
+            // ∂L/∂b_l = δ_l;  ∂L/∂W_j· += δ_j a_{l−1};  ∂L/∂a_{l−1} = Σ_j δ_j W_j·.
             let input = &trace.activations[l];
-            for (x, g_column) in input.iter().zip(grads.weights[l].chunks_exact_mut(layer.outputs)) {
-                if *x != 0.0 {
-                    for (g, d) in g_column.iter_mut().zip(delta.iter()) {
-                        *g += x * d;
-                    }
-                }
-            }
-            // ∂L/∂a_{l−1} = W_lᵀ δ_l (not needed below the first layer).
+            let below = &mut below[l];
             if l > 0 {
-                for (out, w_column) in below[l].iter_mut().zip(layer.weights.chunks_exact(layer.outputs)) {
-                    *out = dot(w_column, delta);
+                below.fill(0.0);
+            }
+            let rows = layer.weights.chunks_exact(layer.inputs);
+            let g_rows = grads.weights[l].chunks_exact_mut(layer.inputs);
+            for (((d, gb), g_row), w_row) in delta.iter().zip(grads.biases[l].iter_mut()).zip(g_rows).zip(rows) {
+                if *d == 0.0 {
+                    continue;
+                }
+                *gb += d;
+                for (g, x) in g_row.iter_mut().zip(input) {
+                    *g += d * x;
+                }
+                if l > 0 {
+                    for (out, w) in below.iter_mut().zip(w_row) {
+                        *out += d * w;
+                    }
                 }
             }
         }
@@ -412,7 +413,13 @@ impl Network {
     /// pass through `trace` (for checks; a_0's δ is computed only when asked).
     pub fn input_gradient(&self, trace: &Trace) -> Vec<f64> {
         let layer = &self.layers[0];
-        layer.weights.chunks_exact(layer.outputs).map(|w| dot(w, &trace.deltas[1])).collect()
+        let mut gx = vec![0.0; layer.inputs];
+        for (d, row) in trace.deltas[1].iter().zip(layer.weights.chunks_exact(layer.inputs)) {
+            for (g, w) in gx.iter_mut().zip(row) {
+                *g += d * w;
+            }
+        }
+        gx
     }
 
     /// Copies `other`'s parameters into this network (the target network's
@@ -429,12 +436,7 @@ impl Network {
         self.layers
             .iter()
             .map(|l| {
-                let mut weights = vec![0.0; l.weights.len()];
-                for i in 0..l.inputs {
-                    for j in 0..l.outputs {
-                        weights[j * l.inputs + i] = l.weight(j, i).abs();
-                    }
-                }
+                let weights: Vec<f64> = l.weights.iter().map(|w| w.abs()).collect();
                 let n = weights.len().max(1) as f64;
                 LayerMagnitudes {
                     inputs: l.inputs,
