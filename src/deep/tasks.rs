@@ -28,6 +28,8 @@ use super::{Catch, Environment, Outcome};
 use crate::cartpole::{physics, CartPole, Params, State};
 use crate::gridworld::{Action, Gridworld};
 use crate::learn::{GridEnv, Start};
+use crate::report::{CellQ, GridReport};
+use crate::solve::backup::arg_max as arg_max_ties;
 use crate::rng::{below, LabRng};
 use serde::{Deserialize, Serialize};
 
@@ -257,6 +259,61 @@ impl GridTask {
                 out[0] = scale(r, self.env.rows());
                 out[1] = scale(c, self.env.cols());
             }
+        }
+    }
+
+    /// Q per cell (as [`GridTask::q_table`] gives it) in the shape
+    /// `rl-lab solve` prints: U = max_a Q on open cells, U(t) = R(t) or 0 on
+    /// terminals (what the targets use), the greedy policy with ties
+    /// (within [`crate::solve::TIE_TOLERANCE`]); `sweeps` = episodes and
+    /// `residual` as given, `converged` when the residual is below
+    /// [`crate::solve::DEFAULT_TOLERANCE`].
+    pub fn report(&self, q: &[Option<[f64; 4]>], episodes: usize, residual: f64) -> GridReport {
+        let (rows, cols) = (self.env.rows(), self.env.cols());
+        let at = |r: usize, c: usize| r * cols + c;
+        let ties: Vec<Vec<Action>> = q
+            .iter()
+            .map(|cell| match cell {
+                Some(v) => arg_max_ties(v).1.into_iter().map(Action::from_index).collect(),
+                None => Vec::new(),
+            })
+            .collect();
+        let utility = |s: usize| -> Option<f64> {
+            if self.env.is_wall(s) {
+                None
+            } else if let Some(v) = q[s] {
+                Some(v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+            } else {
+                Some(self.env.terminal_value(s))
+            }
+        };
+        GridReport {
+            rows,
+            cols,
+            utilities: (0..rows).map(|r| (0..cols).map(|c| utility(at(r, c))).collect()).collect(),
+            policy: (0..rows)
+                .map(|r| (0..cols).map(|c| ties[at(r, c)].first().copied()).collect())
+                .collect(),
+            q_values: (0..rows)
+                .map(|r| {
+                    (0..cols)
+                        .map(|c| {
+                            q[at(r, c)].map(|v| CellQ {
+                                up: v[0],
+                                right: v[1],
+                                down: v[2],
+                                left: v[3],
+                            })
+                        })
+                        .collect()
+                })
+                .collect(),
+            sweeps: episodes,
+            residual,
+            converged: residual < crate::solve::DEFAULT_TOLERANCE,
+            ties: (0..rows)
+                .map(|r| (0..cols).map(|c| ties[at(r, c)].clone()).collect())
+                .collect(),
         }
     }
 

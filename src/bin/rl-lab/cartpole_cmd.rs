@@ -16,14 +16,28 @@
 //!   `LabRng::new(seed ^ EVALUATION_SEED_SALT)` (xoshiro256++, the same on
 //!   every platform): the same seed prints the same output, and the same run
 //!   as the web page's Cart-pole tab with that seed.
+//! - `train --learner dqn|reinforce-nn` trains the deep learners
+//!   ([`rl_lab::deep`]) with their cart-pole defaults and the seed in their
+//!   config, and prints the same fields; with `--until-solved` training
+//!   stops after the first chunk of 10 episodes whose greedy policy has a
+//!   mean length ≥ 475 on the evaluation episodes (the protocol of the
+//!   README's tables), and `--save-network FILE` writes the trained network
+//!   in the `rl-lab-network` JSON format.
 
 use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
 use rl_lab::cartpole::{
     physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
+use rl_lab::deep::{CartPoleTask, Dqn, DqnConfig, ReinforceNn, ReinforceNnConfig};
 use rl_lab::learn::LabRng;
 use serde::Serialize;
+use std::path::PathBuf;
+
+/// Mean evaluation length that counts as balanced (Gymnasium's CartPole-v1 threshold).
+const SOLVED_MEAN_LENGTH: f64 = 475.0;
+/// `--until-solved` checks the greedy policy after every this many episodes.
+const SOLVED_CHECK_EVERY: usize = 10;
 
 /// Most actions `simulate` takes, and most training episodes `train` runs.
 const MAX_ACTIONS: usize = physics::MAX_STEP_LIMIT;
@@ -63,6 +77,10 @@ enum LearnerArg {
     Reinforce,
     FiniteDifference,
     Imitation,
+    /// Deep Q-learning with experience replay (a network of 128 ReLU units).
+    Dqn,
+    /// REINFORCE with a network policy and a learned baseline.
+    ReinforceNn,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -89,9 +107,17 @@ struct SimulateArgs {
 struct TrainArgs {
     #[arg(long, value_enum)]
     learner: LearnerArg,
-    /// Training episodes (default: boxes 10000, reinforce 1000, finite-difference 2000, imitation 10).
+    /// Training episodes (default: boxes 10000, reinforce 1000, finite-difference 2000, imitation 10,
+    /// dqn 500, reinforce-nn 1000).
     #[arg(long)]
     episodes: Option<usize>,
+    /// dqn, reinforce-nn: stop once the greedy policy's mean evaluation length reaches 475
+    /// (checked every 10 episodes).
+    #[arg(long)]
+    until_solved: bool,
+    /// dqn, reinforce-nn: write the trained network to FILE (JSON).
+    #[arg(long)]
+    save_network: Option<PathBuf>,
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Evaluation episodes of the greedy policy after training.
@@ -255,18 +281,107 @@ impl From<&Evaluation> for EvaluationReport {
     }
 }
 
+/// The deep learners behind one interface for the command.
+enum DeepLearner {
+    Dqn(Box<Dqn<CartPoleTask>>),
+    ReinforceNn(Box<ReinforceNn<CartPoleTask>>),
+}
+
+impl DeepLearner {
+    fn train(&mut self, n: usize) -> Vec<usize> {
+        match self {
+            DeepLearner::Dqn(d) => d.train_episodes(n).iter().map(|e| e.length).collect(),
+            DeepLearner::ReinforceNn(r) => r.train_episodes(n).iter().map(|e| e.length).collect(),
+        }
+    }
+    fn evaluate(&self, episodes: usize, seed: u64, max_steps: usize) -> Evaluation {
+        let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
+        let lengths = match self {
+            DeepLearner::Dqn(d) => d.evaluate(episodes, &mut rng, max_steps).iter().map(|e| e.length).collect(),
+            DeepLearner::ReinforceNn(r) => (0..episodes)
+                .map(|_| r.greedy_rollout(&mut rng, max_steps).actions.len())
+                .collect(),
+        };
+        Evaluation::new(lengths, max_steps)
+    }
+    fn network_json(&self) -> String {
+        match self {
+            DeepLearner::Dqn(d) => d.network().to_json(),
+            DeepLearner::ReinforceNn(r) => r.network().to_json(),
+        }
+    }
+}
+
+/// Trains a deep learner: all `episodes`, or (`until_solved`) until the
+/// greedy policy balances; returns the lengths and the final evaluation.
+fn train_deep(
+    kind: LearnerArg,
+    params: Params,
+    args: &TrainArgs,
+    episodes: usize,
+) -> Result<(Vec<usize>, Evaluation), Failure> {
+    let task = CartPoleTask::new(params)?;
+    let mut learner = match kind {
+        LearnerArg::Dqn => DeepLearner::Dqn(Box::new(Dqn::new(
+            task,
+            DqnConfig {
+                seed: args.seed,
+                ..DqnConfig::cartpole()
+            },
+        )?)),
+        _ => DeepLearner::ReinforceNn(Box::new(ReinforceNn::new(
+            task,
+            ReinforceNnConfig {
+                seed: args.seed,
+                ..ReinforceNnConfig::cartpole()
+            },
+        )?)),
+    };
+    let mut lengths = Vec::with_capacity(episodes);
+    if args.until_solved {
+        while lengths.len() < episodes {
+            let chunk = SOLVED_CHECK_EVERY.min(episodes - lengths.len());
+            lengths.extend(learner.train(chunk));
+            // A quick look at 10 episodes first; the full evaluation decides.
+            let quick = learner.evaluate(args.eval_episodes.min(10), args.seed, params.max_steps);
+            if quick.mean_length >= SOLVED_MEAN_LENGTH.min(params.max_steps as f64)
+                && learner.evaluate(args.eval_episodes, args.seed, params.max_steps).mean_length
+                    >= SOLVED_MEAN_LENGTH.min(params.max_steps as f64)
+            {
+                break;
+            }
+        }
+    } else {
+        lengths = learner.train(episodes);
+    }
+    if let Some(path) = &args.save_network {
+        std::fs::write(path, learner.network_json())
+            .map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?;
+    }
+    let evaluation = learner.evaluate(args.eval_episodes, args.seed, params.max_steps);
+    Ok((lengths, evaluation))
+}
+
 fn train(args: TrainArgs) -> Result<(), Failure> {
     let kind = match args.learner {
-        LearnerArg::Boxes => LearnerKind::Boxes,
-        LearnerArg::Reinforce => LearnerKind::Reinforce,
-        LearnerArg::FiniteDifference => LearnerKind::FiniteDifference,
-        LearnerArg::Imitation => LearnerKind::Imitation,
+        LearnerArg::Boxes => Some(LearnerKind::Boxes),
+        LearnerArg::Reinforce => Some(LearnerKind::Reinforce),
+        LearnerArg::FiniteDifference => Some(LearnerKind::FiniteDifference),
+        LearnerArg::Imitation => Some(LearnerKind::Imitation),
+        LearnerArg::Dqn | LearnerArg::ReinforceNn => None,
     };
-    let episodes = args.episodes.unwrap_or(match kind {
-        LearnerKind::Boxes => 10_000,
-        LearnerKind::Reinforce => 1000,
-        LearnerKind::FiniteDifference => 2000,
-        LearnerKind::Imitation => 10,
+    let name = match (kind, args.learner) {
+        (Some(k), _) => k.name(),
+        (None, LearnerArg::Dqn) => "dqn",
+        (None, _) => "reinforce-nn",
+    };
+    let episodes = args.episodes.unwrap_or(match args.learner {
+        LearnerArg::Boxes => 10_000,
+        LearnerArg::Reinforce => 1000,
+        LearnerArg::FiniteDifference => 2000,
+        LearnerArg::Imitation => 10,
+        LearnerArg::Dqn => 500,
+        LearnerArg::ReinforceNn => 1000,
     });
     if episodes > MAX_EPISODES {
         return Err(Failure(format!("--episodes: at most {MAX_EPISODES}, got {episodes}")));
@@ -275,6 +390,11 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         return Err(Failure(format!(
             "--eval-episodes: at most {MAX_EPISODES}, got {}",
             args.eval_episodes
+        )));
+    }
+    if kind.is_some() && (args.until_solved || args.save_network.is_some()) {
+        return Err(Failure(format!(
+            "--until-solved and --save-network are for --learner dqn or reinforce-nn, not {name}"
         )));
     }
     let params = Params {
@@ -286,15 +406,21 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         max_steps: args.max_steps,
         ..Params::default()
     };
-    let mut learner = AnyLearner::new(kind, params)?;
-    let mut rng = LabRng::new(args.seed);
-    let lengths = learner.train_episodes(episodes, &mut rng);
-    let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
-    let evaluation = learner.evaluate(args.eval_episodes, &mut eval_rng);
+    let (lengths, evaluation) = match kind {
+        Some(kind) => {
+            let mut learner = AnyLearner::new(kind, params)?;
+            let mut rng = LabRng::new(args.seed);
+            let lengths = learner.train_episodes(episodes, &mut rng);
+            let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
+            (lengths, learner.evaluate(args.eval_episodes, &mut eval_rng))
+        }
+        None => train_deep(args.learner, params, &args, episodes)?,
+    };
+    let episodes = lengths.len();
     match args.format {
         Format::Json => {
             let report = TrainReport {
-                learner: kind.name(),
+                learner: name,
                 seed: args.seed,
                 episodes,
                 episode_lengths: &lengths,
@@ -305,7 +431,7 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         Format::Table => {
             println!(
                 "cart-pole, {} learner, seed {}, {} training episodes ({} integration, {} reward, limit {} steps)",
-                kind.name(),
+                name,
                 args.seed,
                 episodes,
                 params.integrator.name(),

@@ -25,8 +25,10 @@ enum Command {
     Solve(SolveArgs),
     /// Simulate the cart-pole, or train a cart-pole learner.
     Cartpole(crate::cartpole_cmd::CartpoleArgs),
-    /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q) and print what was learned.
+    /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q, DQN) and print what was learned.
     Learn(crate::learn_cmd::LearnArgs),
+    /// Learn the Catch game from its pixels (DQN, REINFORCE with a network).
+    Catch(crate::catch_cmd::CatchArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -139,6 +141,7 @@ pub fn main() -> i32 {
         Command::Solve(args) => run_solve(args),
         Command::Cartpole(args) => crate::cartpole_cmd::run(args),
         Command::Learn(args) => crate::learn_cmd::run(args),
+        Command::Catch(args) => crate::catch_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

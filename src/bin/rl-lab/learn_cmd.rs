@@ -11,13 +11,26 @@
 //! learns U only; its `q_values` and `policy` are the one-step look-ahead
 //! through the layout's true model. Every random draw comes from `--seed`:
 //! the same arguments print the same output.
+//!
+//! `--learner dqn` trains a deep Q-network ([`rl_lab::deep::Dqn`], its
+//! gridworld defaults with the layout's γ) on `--features one-hot` (one
+//! input per cell) or `coordinates` ((row, column) scaled to [−1, 1]), and
+//! prints the same fields with Q(s, ·) read from the network for every open
+//! cell; `returns` are Σ γ^t r_t (the last step's r including γ U(t)), as
+//! for the tabular learners, and `residual` is the largest |TD error| of the
+//! last minibatch. `--alpha` sets Adam's step size; ε decays over
+//! environment steps by the DQN defaults. `--save-q FILE` writes the learned
+//! Q in the `rl-lab-q-table` JSON format (every learner), `--save-network
+//! FILE` the DQN's network.
 
 use crate::cli::{load_layout, Failure, LayoutArgs};
 use clap::ValueEnum;
+use rl_lab::deep::{Dqn, DqnConfig, Environment, Features, GridTask};
 use rl_lab::learn::{
     optimal_policy, schedule, Agent, Config, EpsilonSchedule, Exploration, ExplorationFunction, FixedPolicy,
-    LearningRate, Method, Start, TraceKind, Traces, DEFAULT_STEP_CAP,
+    LearningRate, Method, QTable, Start, TraceKind, Traces, DEFAULT_STEP_CAP,
 };
+use std::path::PathBuf;
 use rl_lab::report::GridReport;
 use serde::Serialize;
 
@@ -35,6 +48,16 @@ enum LearnerArg {
     /// Model-based ADP: active, or passive with --policy.
     Adp,
     DynaQ,
+    /// A deep Q-network with experience replay (see --features).
+    Dqn,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum FeaturesArg {
+    /// One input per cell.
+    OneHot,
+    /// (row, column) scaled to [−1, 1].
+    Coordinates,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -67,13 +90,23 @@ pub struct LearnArgs {
     episodes: usize,
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Learning rate: a number in (0, 1], `1/N`, or `C/(C+N)` such as `60/(60+N)`.
-    #[arg(long, default_value = "0.1")]
-    alpha: String,
+    /// Learning rate: a number in (0, 1], `1/N`, or `C/(C+N)` such as `60/(60+N)` [default: 0.1]
+    /// (dqn: Adam's step size, a number [default: 0.001]).
+    #[arg(long)]
+    alpha: Option<String>,
     /// ε-greedy exploration: a number in [0, 1], or START..END decaying
-    /// linearly over --decay-episodes.
-    #[arg(long, default_value = "1..0.05")]
-    epsilon: String,
+    /// linearly over --decay-episodes [default: 1..0.05] (not for dqn).
+    #[arg(long)]
+    epsilon: Option<String>,
+    /// dqn: the network's input features [default: one-hot].
+    #[arg(long, value_enum)]
+    features: Option<FeaturesArg>,
+    /// Write the learned Q per cell to FILE (rl-lab-q-table JSON).
+    #[arg(long)]
+    save_q: Option<PathBuf>,
+    /// dqn: write the trained network to FILE (rl-lab-network JSON).
+    #[arg(long)]
+    save_network: Option<PathBuf>,
     /// Episodes over which ε decays (default: half of --episodes).
     #[arg(long)]
     decay_episodes: Option<usize>,
@@ -130,6 +163,12 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
             args.episodes
         )));
     }
+    if args.learner == LearnerArg::Dqn {
+        return run_dqn(&grid, &args);
+    }
+    if args.features.is_some() || args.save_network.is_some() {
+        return Err(Failure("--features and --save-network are for --learner dqn".into()));
+    }
     let fixed = |p: PolicyArg| match p {
         PolicyArg::Optimal => optimal_policy(&grid),
         PolicyArg::Random => FixedPolicy::UniformRandom,
@@ -146,9 +185,11 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
         LearnerArg::Adp => Method::Adp {
             policy: args.policy.map(fixed),
         },
+        LearnerArg::Dqn => unreachable!("handled by run_dqn above"),
     };
     let mut config = Config::new(method);
-    config.learning_rate = LearningRate::parse(&args.alpha).map_err(|e| Failure(format!("--alpha: {e}")))?;
+    config.learning_rate = LearningRate::parse(args.alpha.as_deref().unwrap_or("0.1"))
+        .map_err(|e| Failure(format!("--alpha: {e}")))?;
     config.exploration = if args.r_plus.is_some() || args.n_e.is_some() {
         let d = schedule::DEFAULT_EXPLORATION_FUNCTION;
         Exploration::Function(ExplorationFunction {
@@ -158,7 +199,8 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
     } else {
         let decay = args.decay_episodes.unwrap_or((args.episodes / 2).max(1));
         Exploration::EpsilonGreedy(
-            EpsilonSchedule::parse(&args.epsilon, decay).map_err(|e| Failure(format!("--epsilon: {e}")))?,
+            EpsilonSchedule::parse(args.epsilon.as_deref().unwrap_or("1..0.05"), decay)
+                .map_err(|e| Failure(format!("--epsilon: {e}")))?,
         )
     };
     config.traces = args.lambda.map(|lambda| Traces {
@@ -196,6 +238,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
             args.planning
         ),
         LearnerArg::QLearning | LearnerArg::Sarsa => format!("{describe_rate}, {describe_exploration}"),
+        LearnerArg::Dqn => String::new(),
     };
     if let Some(t) = &config.traces {
         settings.push_str(&format!(", λ = {} ({} traces)", t.lambda, t.kind.name()));
@@ -203,6 +246,9 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
 
     let mut agent = Agent::new(&grid, config)?;
     agent.run_episodes(args.episodes);
+    if let Some(path) = &args.save_q {
+        write_file(path, &QTable::from_agent(&agent).to_json())?;
+    }
     let report = agent.report();
     match args.format {
         LearnFormat::Json => {
@@ -244,6 +290,107 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
                 mean
             );
             print!("{}", report.to_table(&grid, args.decimals));
+        }
+    }
+    Ok(())
+}
+
+fn write_file(path: &PathBuf, text: &str) -> Result<(), Failure> {
+    std::fs::write(path, text).map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))
+}
+
+/// `--learner dqn`: a deep Q-network on the layout.
+fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), Failure> {
+    let unused = [
+        ("--epsilon", args.epsilon.is_some()),
+        ("--decay-episodes", args.decay_episodes.is_some()),
+        ("--r-plus", args.r_plus.is_some()),
+        ("--n-e", args.n_e.is_some()),
+        ("--lambda", args.lambda.is_some()),
+        ("--policy", args.policy.is_some()),
+    ];
+    if let Some((flag, _)) = unused.iter().find(|(_, given)| *given) {
+        return Err(Failure(format!(
+            "{flag} is not used by --learner dqn (it explores ε-greedily with ε from 1 to 0.1 over its first 5000 steps)"
+        )));
+    }
+    if args.step_cap == 0 {
+        return Err(Failure("--step-cap must be at least 1".into()));
+    }
+    let features = match args.features.unwrap_or(FeaturesArg::OneHot) {
+        FeaturesArg::OneHot => Features::OneHot,
+        FeaturesArg::Coordinates => Features::Coordinates,
+    };
+    let start = if args.random_start {
+        Start::RandomOpen
+    } else {
+        Start::Layout
+    };
+    let task = GridTask::new(grid, features, start, args.step_cap);
+    let mut config = DqnConfig {
+        seed: args.seed,
+        ..DqnConfig::gridworld(task.discount())
+    };
+    if let Some(alpha) = &args.alpha {
+        config.learning_rate = alpha
+            .parse::<f64>()
+            .map_err(|_| Failure(format!("--alpha: `{alpha}` is not a number (dqn takes Adam's step size, e.g. 0.001)")))?;
+    }
+    let mut dqn = Dqn::new(task, config)?;
+    dqn.train_episodes(args.episodes);
+    let q = dqn.env().q_table(|obs| dqn.q_values(obs));
+    let residual = dqn
+        .last_batch()
+        .map_or(0.0, |b| b.td_errors.iter().fold(0.0, |m: f64, d| m.max(d.abs())));
+    let report = dqn.env().report(&q, dqn.episodes().len(), residual);
+    if let Some(path) = &args.save_q {
+        write_file(path, &QTable::from_cells(grid.rows(), grid.cols(), &q).to_json())?;
+    }
+    if let Some(path) = &args.save_network {
+        write_file(path, &dqn.network().to_json())?;
+    }
+    match args.format {
+        LearnFormat::Json => {
+            let json = LearnJson {
+                report: &report,
+                returns: dqn.discounted_returns(),
+                learner: "dqn",
+                episodes: dqn.episodes().len(),
+                steps: dqn.steps(),
+                seed: args.seed,
+            };
+            let text = serde_json::to_string(&json).map_err(|e| Failure(format!("cannot write JSON: {e}")))?;
+            println!("{text}");
+        }
+        LearnFormat::Table => {
+            let p = grid.params();
+            let c = dqn.config();
+            println!(
+                "{} — dqn ({} features, {} inputs, hidden {:?}), {} episodes from seed {}; γ = {}, noise {} ({}), living reward {}, {} convention",
+                grid.name(),
+                features.name(),
+                dqn.env().observation_size(),
+                c.network.hidden,
+                dqn.episodes().len(),
+                args.seed,
+                p.discount,
+                p.noise,
+                p.noise_model.name(),
+                p.living_reward,
+                p.convention.name()
+            );
+            let returns = dqn.discounted_returns();
+            let tail = &returns[returns.len() - (returns.len() / 10).max(1).min(returns.len())..];
+            let mean = if tail.is_empty() { 0.0 } else { tail.iter().sum::<f64>() / tail.len() as f64 };
+            println!(
+                "{} steps, {} gradient steps, {} target syncs; mean return of the last {} episodes {:.3}\n",
+                dqn.steps(),
+                dqn.gradient_steps(),
+                dqn.target_syncs().len(),
+                tail.len(),
+                mean
+            );
+            print!("{}", report.to_table(grid, args.decimals));
         }
     }
     Ok(())

@@ -6,6 +6,8 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod cartpole_cmd;
 #[cfg(not(target_arch = "wasm32"))]
+mod catch_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod learn_cmd;
