@@ -44,7 +44,9 @@ fn main() {
                     std::process::exit(2);
                 };
                 if k == "seeds" {
-                    let r = v.split_once("..").and_then(|(a, b)| Some(a.parse().ok()?..b.parse().ok()?));
+                    let r = v
+                        .split_once("..")
+                        .and_then(|(a, b)| Some(a.parse().ok()?..b.parse().ok()?));
                     seeds = r.unwrap_or_else(|| {
                         eprintln!("deep_learning: seeds=A..B");
                         std::process::exit(2)
@@ -94,7 +96,11 @@ fn main() {
             (score >= goal).then_some((steps, episodes, train, score))
         };
         if learner == "dqn" {
-            let mut c = if cartpole { DqnConfig::cartpole() } else { DqnConfig::catch() };
+            let mut c = if cartpole {
+                DqnConfig::cartpole()
+            } else {
+                DqnConfig::catch()
+            };
             c.seed = seed;
             if let Some(h) = &hidden {
                 c.network.hidden = h.clone();
@@ -112,7 +118,11 @@ fn main() {
             c.gradient_clip = num("clip").map_or(c.gradient_clip, |v| (v > 0.0).then_some(v));
             c.double = num("double").map_or(c.double, |v| v != 0.0);
             if let Some(d) = num("huber") {
-                c.loss = if d > 0.0 { Loss::Huber { delta: d } } else { Loss::SquaredError };
+                c.loss = if d > 0.0 {
+                    Loss::Huber { delta: d }
+                } else {
+                    Loss::SquaredError
+                };
             }
             if cartpole {
                 let mut dqn = Dqn::new(CartPoleTask::new(Params::default()).unwrap(), c).unwrap();

@@ -5,11 +5,13 @@
 //! fail on a given build.
 
 use rl_lab::cartpole::{Params, EVALUATION_SEED_SALT};
-use rl_lab::deep::{CartPoleTask, Catch, Dqn, DqnConfig, Environment, Features, GridTask, ReinforceNn, ReinforceNnConfig};
+use rl_lab::deep::{
+    CartPoleTask, Catch, Dqn, DqnConfig, Environment, Features, GridTask, ReinforceNn, ReinforceNnConfig,
+};
 use rl_lab::gridworld::{presets, Gridworld};
 use rl_lab::learn::{LabRng, QTable, Start};
 use rl_lab::nn::{Activation, Gradients, Loss, Network};
-use rl_lab::solve::{self, backup::arg_max, value_iteration, Stopping, SweepMode};
+use rl_lab::solve::{backup::arg_max, value_iteration, Stopping, SweepMode};
 use std::process::Command;
 
 /// Gymnasium's "solved" mean length for CartPole-v1.
@@ -77,10 +79,21 @@ fn the_dqn_loss_gradient_matches_finite_differences() {
 /// reached 475, or `None`.
 fn dqn_episodes_to_balance(seed: u64, budget: usize) -> Option<(usize, u64)> {
     let task = CartPoleTask::new(Params::default()).unwrap();
-    let mut dqn = Dqn::new(task, DqnConfig { seed, ..DqnConfig::cartpole() }).unwrap();
+    let mut dqn = Dqn::new(
+        task,
+        DqnConfig {
+            seed,
+            ..DqnConfig::cartpole()
+        },
+    )
+    .unwrap();
     let mean = |dqn: &Dqn<CartPoleTask>, n: usize| {
         let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
-        dqn.evaluate(n, &mut rng, 500).iter().map(|e| e.length as f64).sum::<f64>() / n as f64
+        dqn.evaluate(n, &mut rng, 500)
+            .iter()
+            .map(|e| e.length as f64)
+            .sum::<f64>()
+            / n as f64
     };
     while dqn.episodes().len() < budget {
         dqn.train_episodes(10);
@@ -105,7 +118,14 @@ fn untrained_networks_do_not_balance() {
     // random network falls within a few dozen steps.
     for seed in 0..3 {
         let task = CartPoleTask::new(Params::default()).unwrap();
-        let dqn = Dqn::new(task, DqnConfig { seed, ..DqnConfig::cartpole() }).unwrap();
+        let dqn = Dqn::new(
+            task,
+            DqnConfig {
+                seed,
+                ..DqnConfig::cartpole()
+            },
+        )
+        .unwrap();
         let e = dqn.evaluate(20, &mut LabRng::new(1), 500);
         assert!(e.iter().all(|e| e.length < 100), "{e:?}");
     }
@@ -115,12 +135,22 @@ fn untrained_networks_do_not_balance() {
 fn reinforce_nn_balances_the_cartpole() {
     for seed in 0..3 {
         let task = CartPoleTask::new(Params::default()).unwrap();
-        let mut agent = ReinforceNn::new(task, ReinforceNnConfig { seed, ..ReinforceNnConfig::cartpole() }).unwrap();
+        let mut agent = ReinforceNn::new(
+            task,
+            ReinforceNnConfig {
+                seed,
+                ..ReinforceNnConfig::cartpole()
+            },
+        )
+        .unwrap();
         let mut balanced = false;
         while agent.episodes().len() < 1000 && !balanced {
             agent.train_episodes(10);
             let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
-            let mean = (0..100).map(|_| agent.greedy_rollout(&mut rng, 500).actions.len()).sum::<usize>() as f64 / 100.0;
+            let mean = (0..100)
+                .map(|_| agent.greedy_rollout(&mut rng, 500).actions.len())
+                .sum::<usize>() as f64
+                / 100.0;
             balanced = mean >= BALANCED;
         }
         assert!(balanced, "seed {seed}: not within 1000 episodes");
@@ -136,7 +166,14 @@ fn catch_rate(games: &[f64]) -> f64 {
 #[test]
 fn dqn_and_reinforce_nn_learn_catch_from_pixels() {
     for seed in 0..3 {
-        let mut dqn = Dqn::new(Catch::new(), DqnConfig { seed, ..DqnConfig::catch() }).unwrap();
+        let mut dqn = Dqn::new(
+            Catch::new(),
+            DqnConfig {
+                seed,
+                ..DqnConfig::catch()
+            },
+        )
+        .unwrap();
         dqn.train_episodes(500);
         let games: Vec<f64> = dqn
             .evaluate(100, &mut LabRng::new(seed ^ EVALUATION_SEED_SALT), 9)
@@ -145,17 +182,35 @@ fn dqn_and_reinforce_nn_learn_catch_from_pixels() {
             .collect();
         assert!(catch_rate(&games) >= 0.9, "dqn seed {seed}: {}", catch_rate(&games));
 
-        let mut pg = ReinforceNn::new(Catch::new(), ReinforceNnConfig { seed, ..ReinforceNnConfig::catch() }).unwrap();
+        let mut pg = ReinforceNn::new(
+            Catch::new(),
+            ReinforceNnConfig {
+                seed,
+                ..ReinforceNnConfig::catch()
+            },
+        )
+        .unwrap();
         pg.train_episodes(2000);
         let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
-        let games: Vec<f64> = (0..100).map(|_| pg.greedy_rollout(&mut rng, 9).total_reward()).collect();
-        assert!(catch_rate(&games) >= 0.9, "reinforce-nn seed {seed}: {}", catch_rate(&games));
+        let games: Vec<f64> = (0..100)
+            .map(|_| pg.greedy_rollout(&mut rng, 9).total_reward())
+            .collect();
+        assert!(
+            catch_rate(&games) >= 0.9,
+            "reinforce-nn seed {seed}: {}",
+            catch_rate(&games)
+        );
     }
     // A random paddle catches far less often (so the test can fail).
     let mut game = Catch::new();
     let mut rng = LabRng::new(5);
     let random: Vec<f64> = (0..1000)
-        .map(|_| rl_lab::deep::play(&mut game, &mut LabRng::new(rng_next(&mut rng)), 9, |_| rng_next(&mut rng) as usize % 3).total_reward())
+        .map(|_| {
+            rl_lab::deep::play(&mut game, &mut LabRng::new(rng_next(&mut rng)), 9, |_| {
+                rng_next(&mut rng) as usize % 3
+            })
+            .total_reward()
+        })
         .collect();
     assert!(catch_rate(&random) < 0.5, "{}", catch_rate(&random));
 }
@@ -166,13 +221,24 @@ fn rng_next(rng: &mut LabRng) -> u64 {
 
 #[test]
 fn the_q_picture_of_catch_moves_the_paddle_under_the_ball() {
-    let mut dqn = Dqn::new(Catch::new(), DqnConfig { seed: 1, ..DqnConfig::catch() }).unwrap();
+    let mut dqn = Dqn::new(
+        Catch::new(),
+        DqnConfig {
+            seed: 1,
+            ..DqnConfig::catch()
+        },
+    )
+    .unwrap();
     dqn.train_episodes(500);
     // One step before the bottom, only the move under the ball catches it
     // (+1); the other two miss (−1).
     for (ball, paddle, want) in [(0, 1, 0), (1, 0, 2), (2, 2, 1), (3, 4, 0), (4, 3, 2), (2, 1, 2)] {
         let q = dqn.q_values(&Catch::screen_of(8, ball, paddle));
-        assert_eq!(rl_lab::deep::arg_max(&q), want, "ball in column {ball}, paddle {paddle}: Q = {q:?}");
+        assert_eq!(
+            rl_lab::deep::arg_max(&q),
+            want,
+            "ball in column {ball}, paddle {paddle}: Q = {q:?}"
+        );
     }
 }
 
@@ -202,7 +268,14 @@ fn one_hot_dqn_finds_value_iterations_policy_on_deterministic_layouts() {
         let g = deterministic(id);
         let task = GridTask::new(&g, Features::OneHot, Start::RandomOpen, 100);
         let gamma = task.discount();
-        let mut dqn = Dqn::new(task, DqnConfig { seed: 3, ..DqnConfig::gridworld(gamma) }).unwrap();
+        let mut dqn = Dqn::new(
+            task,
+            DqnConfig {
+                seed: 3,
+                ..DqnConfig::gridworld(gamma)
+            },
+        )
+        .unwrap();
         dqn.train_episodes(1000);
         let learned = dqn.env().q_table(|obs| dqn.q_values(obs));
         for (s, (mine, truth)) in learned.iter().zip(value_iteration_q(&g)).enumerate() {
@@ -212,9 +285,17 @@ fn one_hot_dqn_finds_value_iterations_policy_on_deterministic_layouts() {
             };
             let (best, ties) = arg_max(&truth);
             let greedy = rl_lab::deep::arg_max(mine);
-            assert!(ties.contains(&greedy), "{id}, cell {:?}: DQN {mine:?}, value iteration {truth:?}", g.position(s));
+            assert!(
+                ties.contains(&greedy),
+                "{id}, cell {:?}: DQN {mine:?}, value iteration {truth:?}",
+                g.position(s)
+            );
             let u = mine.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            assert!((u - best).abs() < 0.05 * best.abs().max(1.0), "{id}, cell {:?}: U {u} vs {best}", g.position(s));
+            assert!(
+                (u - best).abs() < 0.05 * best.abs().max(1.0),
+                "{id}, cell {:?}: U {u} vs {best}",
+                g.position(s)
+            );
         }
     }
 }
@@ -224,7 +305,14 @@ fn coordinate_features_are_two_inputs_and_generalise_across_cells() {
     let g = deterministic("aima-4x3");
     let task = GridTask::new(&g, Features::Coordinates, Start::RandomOpen, 100);
     assert_eq!(task.observation_size(), 2);
-    let mut dqn = Dqn::new(task, DqnConfig { seed: 0, ..DqnConfig::gridworld(1.0) }).unwrap();
+    let mut dqn = Dqn::new(
+        task,
+        DqnConfig {
+            seed: 0,
+            ..DqnConfig::gridworld(1.0)
+        },
+    )
+    .unwrap();
     // One update moves Q of every cell (a table would move one).
     dqn.train_steps(250);
     let before = dqn.env().q_table(|obs| dqn.q_values(obs));
@@ -238,10 +326,24 @@ fn coordinate_features_are_two_inputs_and_generalise_across_cells() {
 
 #[test]
 fn an_exported_network_imports_with_the_same_q_values() {
-    let mut dqn = Dqn::new(Catch::new(), DqnConfig { seed: 4, ..DqnConfig::catch() }).unwrap();
+    let mut dqn = Dqn::new(
+        Catch::new(),
+        DqnConfig {
+            seed: 4,
+            ..DqnConfig::catch()
+        },
+    )
+    .unwrap();
     dqn.train_episodes(50);
     let text = dqn.network().to_json();
-    let mut fresh = Dqn::new(Catch::new(), DqnConfig { seed: 99, ..DqnConfig::catch() }).unwrap();
+    let mut fresh = Dqn::new(
+        Catch::new(),
+        DqnConfig {
+            seed: 99,
+            ..DqnConfig::catch()
+        },
+    )
+    .unwrap();
     fresh.set_network(Network::from_json(&text).unwrap()).unwrap();
     for ball in 0..5 {
         let screen = Catch::screen_of(4, ball, 2);
@@ -283,12 +385,18 @@ fn the_view_data_is_there_while_training() {
     // Per-episode series, ε falling.
     let eps: Vec<f64> = dqn.episodes().iter().map(|e| e.epsilon).collect();
     assert!(eps.windows(2).all(|w| w[1] <= w[0]) && eps[0] < 1.0);
-    assert_eq!(dqn.episodes().last().unwrap().end_step, dqn.steps() - dqn.episode_steps() as u64);
+    assert_eq!(
+        dqn.episodes().last().unwrap().end_step,
+        dqn.steps() - dqn.episode_steps() as u64
+    );
     // Q over the (θ, θ̇) plane and the layers' weights.
     let picture = dqn.env().phase_picture(21, 11, 2.0, |phi| dqn.q_values(phi));
     assert_eq!((picture.values.len(), picture.greedy().len()), (231, 231));
     let layers = dqn.network().magnitudes();
-    assert_eq!((layers.len(), layers[0].weights.len(), layers[1].weights.len()), (2, 4 * 128, 128 * 2));
+    assert_eq!(
+        (layers.len(), layers[0].weights.len(), layers[1].weights.len()),
+        (2, 4 * 128, 128 * 2)
+    );
 }
 
 // ----------------------------------------------------------- determinism
@@ -299,18 +407,68 @@ fn rl_lab(args: &[&str]) -> std::process::Output {
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = rl_lab(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 #[test]
 fn the_same_seed_prints_the_same_json() {
     for args in [
-        vec!["cartpole", "train", "--learner", "dqn", "--episodes", "30", "--format", "json"],
-        vec!["cartpole", "train", "--learner", "reinforce-nn", "--episodes", "30", "--format", "json"],
-        vec!["catch", "train", "--learner", "dqn", "--episodes", "60", "--format", "json"],
-        vec!["catch", "train", "--learner", "reinforce-nn", "--episodes", "60", "--format", "json"],
-        vec!["learn", "--preset", "aima-4x3", "--learner", "dqn", "--episodes", "40", "--format", "json"],
+        vec![
+            "cartpole",
+            "train",
+            "--learner",
+            "dqn",
+            "--episodes",
+            "30",
+            "--format",
+            "json",
+        ],
+        vec![
+            "cartpole",
+            "train",
+            "--learner",
+            "reinforce-nn",
+            "--episodes",
+            "30",
+            "--format",
+            "json",
+        ],
+        vec![
+            "catch",
+            "train",
+            "--learner",
+            "dqn",
+            "--episodes",
+            "60",
+            "--format",
+            "json",
+        ],
+        vec![
+            "catch",
+            "train",
+            "--learner",
+            "reinforce-nn",
+            "--episodes",
+            "60",
+            "--format",
+            "json",
+        ],
+        vec![
+            "learn",
+            "--preset",
+            "aima-4x3",
+            "--learner",
+            "dqn",
+            "--episodes",
+            "40",
+            "--format",
+            "json",
+        ],
     ] {
         let seeded = |seed: &str| {
             let mut a = args.clone();
@@ -328,7 +486,16 @@ fn the_same_seed_prints_the_same_json() {
 
 #[test]
 fn cli_cartpole_dqn_prints_the_fields_of_the_other_learners() {
-    let v = json(&["cartpole", "train", "--learner", "dqn", "--episodes", "20", "--format", "json"]);
+    let v = json(&[
+        "cartpole",
+        "train",
+        "--learner",
+        "dqn",
+        "--episodes",
+        "20",
+        "--format",
+        "json",
+    ]);
     assert_eq!(v["learner"], "dqn");
     assert_eq!(v["episode_lengths"].as_array().unwrap().len(), 20);
     let e = &v["evaluation"];
@@ -336,10 +503,18 @@ fn cli_cartpole_dqn_prints_the_fields_of_the_other_learners() {
     assert!(e["mean_length"].as_f64().is_some() && e["min_length"].as_u64().is_some());
     // --until-solved stops at the first chunk that balances, and that is what it reports.
     let v = json(&[
-        "cartpole", "train", "--learner", "dqn", "--seed", "0", "--until-solved", "--format", "json",
+        "cartpole",
+        "train",
+        "--learner",
+        "dqn",
+        "--seed",
+        "0",
+        "--until-solved",
+        "--format",
+        "json",
     ]);
     let n = v["episode_lengths"].as_array().unwrap().len();
-    assert!(n < 500 && n % 10 == 0, "{n}");
+    assert!(n < 500 && n.is_multiple_of(10), "{n}");
     assert!(v["evaluation"]["mean_length"].as_f64().unwrap() >= BALANCED);
 }
 
@@ -377,8 +552,24 @@ fn cli_learn_dqn_matches_value_iteration_and_saves_its_q_table() {
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("q.json");
     let learned = json(&[
-        "learn", "--preset", "aima-4x3", "--noise", "0", "--learner", "dqn", "--features", "one-hot",
-        "--random-start", "--episodes", "1000", "--seed", "3", "--save-q", file.to_str().unwrap(), "--format", "json",
+        "learn",
+        "--preset",
+        "aima-4x3",
+        "--noise",
+        "0",
+        "--learner",
+        "dqn",
+        "--features",
+        "one-hot",
+        "--random-start",
+        "--episodes",
+        "1000",
+        "--seed",
+        "3",
+        "--save-q",
+        file.to_str().unwrap(),
+        "--format",
+        "json",
     ]);
     let truth = json(&["solve", "--preset", "aima-4x3", "--noise", "0", "--format", "json"]);
     for key in ["rows", "cols"] {
@@ -401,18 +592,35 @@ fn cli_learn_dqn_matches_value_iteration_and_saves_its_q_table() {
     let table = QTable::from_json(&std::fs::read_to_string(&file).unwrap()).unwrap();
     assert_eq!(table.check_layout(&g), Ok(()));
     // The tabular learners save theirs too.
-    let out = rl_lab(&["learn", "--preset", "aima-4x3", "--learner", "q-learning", "--episodes", "50", "--save-q", file.to_str().unwrap()]);
+    let out = rl_lab(&[
+        "learn",
+        "--preset",
+        "aima-4x3",
+        "--learner",
+        "q-learning",
+        "--episodes",
+        "50",
+        "--save-q",
+        file.to_str().unwrap(),
+    ]);
     assert!(out.status.success());
     assert!(QTable::from_json(&std::fs::read_to_string(&file).unwrap()).is_ok());
     std::fs::remove_dir_all(&dir).ok();
-    let _ = solve::DEFAULT_TOLERANCE;
 }
 
 #[test]
 fn cli_errors_are_one_line_and_exit_1() {
     for (args, want) in [
         (
-            vec!["learn", "--preset", "aima-4x3", "--learner", "q-learning", "--features", "one-hot"],
+            vec![
+                "learn",
+                "--preset",
+                "aima-4x3",
+                "--learner",
+                "q-learning",
+                "--features",
+                "one-hot",
+            ],
             "--features and --save-network are for --learner dqn",
         ),
         (

@@ -230,7 +230,12 @@ impl DqnConfig {
             "it must lie in 1..=10000000 gradient steps",
         )?;
         let e = self.epsilon;
-        check("ε start", e.start, (0.0..=1.0).contains(&e.start), "it must lie in [0, 1]")?;
+        check(
+            "ε start",
+            e.start,
+            (0.0..=1.0).contains(&e.start),
+            "it must lie in [0, 1]",
+        )?;
         check("ε end", e.end, (0.0..=1.0).contains(&e.end), "it must lie in [0, 1]")?;
         if let Loss::Huber { delta } = self.loss {
             check("Huber δ", delta, delta > 0.0, "it must be positive")?;
@@ -501,7 +506,7 @@ impl<E: Environment> Dqn<E> {
         let mut made = 0;
         let mut synced = false;
         if self.replay.len() >= self.config.learning_starts.max(1)
-            && self.steps % self.config.train_every as u64 == 0
+            && self.steps.is_multiple_of(self.config.train_every as u64)
         {
             for _ in 0..self.config.gradient_steps {
                 synced |= self.gradient_step();
@@ -588,7 +593,7 @@ impl<E: Environment> Dqn<E> {
         self.episode_loss += record.loss;
         self.episode_losses += 1;
         self.last_batch = Some(record);
-        if self.gradient_steps % self.config.target_sync as u64 == 0 {
+        if self.gradient_steps.is_multiple_of(self.config.target_sync as u64) {
             self.target.copy_from(&self.online);
             self.syncs.push(TargetSync {
                 step: self.steps,
@@ -695,7 +700,10 @@ mod tests {
         // Gradient steps start at step 10 (|D| = 10): 91 of them, 11 syncs.
         assert_eq!(dqn.gradient_steps(), 91);
         assert_eq!(syncs.len(), 11);
-        assert!(syncs.iter().enumerate().all(|(k, s)| s.gradient_step == 8 * (k as u64 + 1)));
+        assert!(syncs
+            .iter()
+            .enumerate()
+            .all(|(k, s)| s.gradient_step == 8 * (k as u64 + 1)));
         assert_eq!(syncs[0].step, 17);
         // Between syncs θ⁻ lags θ; right after one they are equal.
         assert!(dqn.network() != dqn.target_network());

@@ -102,12 +102,7 @@ pub enum DeepError {
 }
 
 /// Checks a setting against a range, with a message in the user's words.
-pub(crate) fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    expected: &'static str,
-) -> Result<(), DeepError> {
+pub(crate) fn check(name: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), DeepError> {
     if ok && value.is_finite() {
         Ok(())
     } else {

@@ -123,7 +123,12 @@ impl ReinforceNnConfig {
         if let Some(b) = &self.baseline {
             b.network.validate()?;
             let lr = b.learning_rate;
-            check("baseline learning rate", lr, lr > 0.0 && lr <= 1.0, "it must lie in (0, 1]")?;
+            check(
+                "baseline learning rate",
+                lr,
+                lr > 0.0 && lr <= 1.0,
+                "it must lie in (0, 1]",
+            )?;
         }
         if let Some(c) = self.gradient_clip {
             check("gradient clip", c, c > 0.0, "it must be positive")?;
@@ -173,7 +178,12 @@ impl<E: Environment> ReinforceNn<E> {
         let policy_optimizer = Optimizer::new(OptimizerConfig::adam(config.learning_rate), &policy)?;
         let baseline = match &config.baseline {
             Some(b) => {
-                let v = Network::new(&b.network.sizes(n, 1), b.network.activation, Activation::Identity, &mut rng)?;
+                let v = Network::new(
+                    &b.network.sizes(n, 1),
+                    b.network.activation,
+                    Activation::Identity,
+                    &mut rng,
+                )?;
                 let opt = Optimizer::new(OptimizerConfig::adam(b.learning_rate), &v)?;
                 Some((v, opt))
             }
@@ -226,9 +236,7 @@ impl<E: Environment> ReinforceNn<E> {
     }
     /// V(φ) of the baseline (`None` without one).
     pub fn value(&self, observation: &[f64]) -> Option<f64> {
-        self.baseline()
-            .and_then(|v| v.output(observation).ok())
-            .map(|o| o[0])
+        self.baseline().and_then(|v| v.output(observation).ok()).map(|o| o[0])
     }
     /// argmax_a π(a|φ).
     pub fn greedy_action(&self, observation: &[f64]) -> usize {

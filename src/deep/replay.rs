@@ -184,7 +184,10 @@ mod tests {
         let rewards: Vec<f64> = d.iter().map(|t| t.reward).collect();
         assert_eq!(rewards, vec![20.0, 30.0, 40.0]);
         let t = d.get(1).unwrap();
-        assert_eq!((t.state, t.action, t.next_state, t.terminal), (&[4.0, -4.0][..], 0, &[5.0, 0.0][..], true));
+        assert_eq!(
+            (t.state, t.action, t.next_state, t.terminal),
+            (&[4.0, -4.0][..], 0, &[5.0, 0.0][..], true)
+        );
         assert_eq!((d.age(1), d.age(0), d.age(2)), (Some(0), Some(1), Some(2)));
         assert_eq!(d.get(3), None);
         assert_eq!(d.state_component(0), vec![3.0, 4.0, 2.0]);

@@ -29,8 +29,8 @@ use crate::cartpole::{physics, CartPole, Params, State};
 use crate::gridworld::{Action, Gridworld};
 use crate::learn::{GridEnv, Start};
 use crate::report::{CellQ, GridReport};
-use crate::solve::backup::arg_max as arg_max_ties;
 use crate::rng::{below, LabRng};
+use crate::solve::backup::arg_max as arg_max_ties;
 use serde::{Deserialize, Serialize};
 
 /// ẋ is divided by this (m/s) in φ(s).
@@ -290,7 +290,9 @@ impl GridTask {
         GridReport {
             rows,
             cols,
-            utilities: (0..rows).map(|r| (0..cols).map(|c| utility(at(r, c))).collect()).collect(),
+            utilities: (0..rows)
+                .map(|r| (0..cols).map(|c| utility(at(r, c))).collect())
+                .collect(),
             policy: (0..rows)
                 .map(|r| (0..cols).map(|c| ties[at(r, c)].first().copied()).collect())
                 .collect(),
@@ -382,11 +384,11 @@ impl Environment for GridTask {
     }
 }
 
-/// Any of the three tasks.
+/// Any of the three tasks (the gridworld boxed: it is the largest).
 #[derive(Debug, Clone)]
 pub enum Task {
     CartPole(CartPoleTask),
-    Grid(GridTask),
+    Grid(Box<GridTask>),
     Catch(Catch),
 }
 
@@ -394,14 +396,14 @@ impl Task {
     fn inner(&self) -> &dyn Environment {
         match self {
             Task::CartPole(t) => t,
-            Task::Grid(t) => t,
+            Task::Grid(t) => t.as_ref(),
             Task::Catch(t) => t,
         }
     }
     fn inner_mut(&mut self) -> &mut dyn Environment {
         match self {
             Task::CartPole(t) => t,
-            Task::Grid(t) => t,
+            Task::Grid(t) => t.as_mut(),
             Task::Catch(t) => t,
         }
     }
@@ -454,7 +456,12 @@ mod tests {
         assert_eq!(one_hot.observation_size(), 12);
         assert_eq!(one_hot.observation_of(g.index(0, 3))[3], 1.0);
         // Into +1 from (0, 2), noise off: r = R(s) + γ R(t) = −0.04 + 1.
-        let g0 = g.with_params(crate::gridworld::Params { noise: 0.0, ..*g.params() }).unwrap();
+        let g0 = g
+            .with_params(crate::gridworld::Params {
+                noise: 0.0,
+                ..*g.params()
+            })
+            .unwrap();
         let mut t = GridTask::new(&g0, Features::OneHot, Start::Layout, 100);
         t.state = g0.index(0, 2);
         let out = t.step(1, &mut rng);

@@ -41,7 +41,11 @@ pub enum QTableError {
     #[error("the table says {rows} × {cols} but {what}")]
     Shape { rows: usize, cols: usize, what: String },
     #[error("Q at row {}, column {}, action {action} is not a finite number", .row + 1, .col + 1)]
-    Value { row: usize, col: usize, action: &'static str },
+    Value {
+        row: usize,
+        col: usize,
+        action: &'static str,
+    },
     #[error("the table is {rows} × {cols} but the layout is {layout_rows} × {layout_cols}")]
     LayoutSize {
         rows: usize,
@@ -219,6 +223,10 @@ mod tests {
         // A wall given values.
         let mut wrong = table.clone();
         wrong.q[1][1] = Some([0.0; 4]);
-        assert!(wrong.check_layout(&g).unwrap_err().to_string().contains("row 2, column 2"));
+        assert!(wrong
+            .check_layout(&g)
+            .unwrap_err()
+            .to_string()
+            .contains("row 2, column 2"));
     }
 }

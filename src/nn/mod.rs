@@ -166,7 +166,11 @@ impl Dense {
     #[inline]
     pub fn forward_into(&self, x: &[f64], out: &mut [f64]) {
         // z_j = b_j + W_j· x
-        for ((z, b), row) in out.iter_mut().zip(&self.biases).zip(self.weights.chunks_exact(self.inputs)) {
+        for ((z, b), row) in out
+            .iter_mut()
+            .zip(&self.biases)
+            .zip(self.weights.chunks_exact(self.inputs))
+        {
             *z = b + dot(row, x);
         }
         self.activation.apply_all(out);
@@ -233,7 +237,10 @@ impl Gradients {
 
     /// Sets every entry to 0 (before a new batch).
     pub fn clear(&mut self) {
-        self.weights.iter_mut().chain(self.biases.iter_mut()).for_each(|v| v.fill(0.0));
+        self.weights
+            .iter_mut()
+            .chain(self.biases.iter_mut())
+            .for_each(|v| v.fill(0.0));
     }
 
     /// ‖∇‖₂ over all parameters.

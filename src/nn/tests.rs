@@ -169,14 +169,22 @@ fn adam_takes_the_hand_computed_steps() {
     // m̂ = 0.2/0.1 = 2, v̂ = 0.004/0.001 = 4, w ← 0.5 − 0.1·2/(2 + 1e-8).
     adam.step(&mut net, &grad(2.0));
     let w1 = 0.5 - 0.1 * 2.0 / (2.0 + 1e-8);
-    assert!((net.layers[0].weights[0] - w1).abs() < 1e-15, "{}", net.layers[0].weights[0]);
+    assert!(
+        (net.layers[0].weights[0] - w1).abs() < 1e-15,
+        "{}",
+        net.layers[0].weights[0]
+    );
     // Step 2, g = −1: m = 0.9·0.2 − 0.1 = 0.08, v = 0.999·0.004 + 0.001 = 0.004996,
     // m̂ = 0.08/0.19 = 0.4210526315…, v̂ = 0.004996/0.001999 = 2.4992496248…,
     // √v̂ = 1.5809015228…, step = 0.1 · 0.4210526315/(1.5809015228 + 1e-8)
     // = 0.0266337037…
     adam.step(&mut net, &grad(-1.0));
     let w2 = w1 - 0.026_633_703_8;
-    assert!((net.layers[0].weights[0] - w2).abs() < 1e-10, "{}", net.layers[0].weights[0]);
+    assert!(
+        (net.layers[0].weights[0] - w2).abs() < 1e-10,
+        "{}",
+        net.layers[0].weights[0]
+    );
     assert_eq!(adam.steps(), 2);
     // SGD: w ← w − α g.
     let mut sgd = Optimizer::new(OptimizerConfig::Sgd { learning_rate: 0.5 }, &net).unwrap();
@@ -222,7 +230,13 @@ fn learns_xor() {
         .map(|&(a, b, y)| (vec![a, b], vec![y]))
         .collect();
     for seed in 0..5 {
-        let mut net = Network::new(&[2, 8, 1], Activation::Tanh, Activation::Identity, &mut LabRng::new(seed)).unwrap();
+        let mut net = Network::new(
+            &[2, 8, 1],
+            Activation::Tanh,
+            Activation::Identity,
+            &mut LabRng::new(seed),
+        )
+        .unwrap();
         let loss = fit(&mut net, &data, 0.05, 4000);
         assert!(loss < 1e-3, "seed {seed}: loss {loss}");
         for (x, y) in &data {
@@ -240,7 +254,13 @@ fn fits_a_sine() {
             (vec![x], vec![math::sin(x)])
         })
         .collect();
-    let mut net = Network::new(&[1, 32, 32, 1], Activation::Tanh, Activation::Identity, &mut LabRng::new(1)).unwrap();
+    let mut net = Network::new(
+        &[1, 32, 32, 1],
+        Activation::Tanh,
+        Activation::Identity,
+        &mut LabRng::new(1),
+    )
+    .unwrap();
     let loss = fit(&mut net, &data, 0.01, 3000);
     assert!(loss < 1e-3, "mean squared error {loss}");
     // Between the training points too.
@@ -318,7 +338,10 @@ fn json_round_trip_and_malformed_files() {
     let mut broken = net.clone();
     broken.layers[1].inputs = 7;
     broken.layers[1].weights.truncate(14);
-    assert!(Network::from_json(&broken.to_json()).unwrap_err().to_string().contains("layer 1"));
+    assert!(Network::from_json(&broken.to_json())
+        .unwrap_err()
+        .to_string()
+        .contains("layer 1"));
     // Sizes are checked before use.
     assert!(net.output(&[1.0]).is_err());
     assert!(Network::new(&[3], Activation::Relu, Activation::Identity, &mut LabRng::new(0)).is_err());

@@ -297,7 +297,11 @@ impl DeepLearner {
     fn evaluate(&self, episodes: usize, seed: u64, max_steps: usize) -> Evaluation {
         let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
         let lengths = match self {
-            DeepLearner::Dqn(d) => d.evaluate(episodes, &mut rng, max_steps).iter().map(|e| e.length).collect(),
+            DeepLearner::Dqn(d) => d
+                .evaluate(episodes, &mut rng, max_steps)
+                .iter()
+                .map(|e| e.length)
+                .collect(),
             DeepLearner::ReinforceNn(r) => (0..episodes)
                 .map(|_| r.greedy_rollout(&mut rng, max_steps).actions.len())
                 .collect(),
@@ -345,7 +349,9 @@ fn train_deep(
             // A quick look at 10 episodes first; the full evaluation decides.
             let quick = learner.evaluate(args.eval_episodes.min(10), args.seed, params.max_steps);
             if quick.mean_length >= SOLVED_MEAN_LENGTH.min(params.max_steps as f64)
-                && learner.evaluate(args.eval_episodes, args.seed, params.max_steps).mean_length
+                && learner
+                    .evaluate(args.eval_episodes, args.seed, params.max_steps)
+                    .mean_length
                     >= SOLVED_MEAN_LENGTH.min(params.max_steps as f64)
             {
                 break;

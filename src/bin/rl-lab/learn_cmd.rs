@@ -30,9 +30,9 @@ use rl_lab::learn::{
     optimal_policy, schedule, Agent, Config, EpsilonSchedule, Exploration, ExplorationFunction, FixedPolicy,
     LearningRate, Method, QTable, Start, TraceKind, Traces, DEFAULT_STEP_CAP,
 };
-use std::path::PathBuf;
 use rl_lab::report::GridReport;
 use serde::Serialize;
+use std::path::PathBuf;
 
 /// Most episodes one run may ask for.
 const MAX_EPISODES: usize = 10_000_000;
@@ -188,8 +188,8 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
         LearnerArg::Dqn => unreachable!("handled by run_dqn above"),
     };
     let mut config = Config::new(method);
-    config.learning_rate = LearningRate::parse(args.alpha.as_deref().unwrap_or("0.1"))
-        .map_err(|e| Failure(format!("--alpha: {e}")))?;
+    config.learning_rate =
+        LearningRate::parse(args.alpha.as_deref().unwrap_or("0.1")).map_err(|e| Failure(format!("--alpha: {e}")))?;
     config.exploration = if args.r_plus.is_some() || args.n_e.is_some() {
         let d = schedule::DEFAULT_EXPLORATION_FUNCTION;
         Exploration::Function(ExplorationFunction {
@@ -332,9 +332,11 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
         ..DqnConfig::gridworld(task.discount())
     };
     if let Some(alpha) = &args.alpha {
-        config.learning_rate = alpha
-            .parse::<f64>()
-            .map_err(|_| Failure(format!("--alpha: `{alpha}` is not a number (dqn takes Adam's step size, e.g. 0.001)")))?;
+        config.learning_rate = alpha.parse::<f64>().map_err(|_| {
+            Failure(format!(
+                "--alpha: `{alpha}` is not a number (dqn takes Adam's step size, e.g. 0.001)"
+            ))
+        })?;
     }
     let mut dqn = Dqn::new(task, config)?;
     dqn.train_episodes(args.episodes);
@@ -381,7 +383,11 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
             );
             let returns = dqn.discounted_returns();
             let tail = &returns[returns.len() - (returns.len() / 10).max(1).min(returns.len())..];
-            let mean = if tail.is_empty() { 0.0 } else { tail.iter().sum::<f64>() / tail.len() as f64 };
+            let mean = if tail.is_empty() {
+                0.0
+            } else {
+                tail.iter().sum::<f64>() / tail.len() as f64
+            };
             println!(
                 "{} steps, {} gradient steps, {} target syncs; mean return of the last {} episodes {:.3}\n",
                 dqn.steps(),
