@@ -13,8 +13,8 @@ mod bench {
     use criterion::{black_box, BenchmarkId, Criterion, Throughput};
     use rl_lab::cartpole::Params;
     use rl_lab::deep::{CartPoleTask, Catch, Dqn, DqnConfig};
-    use rl_lab::learn::LabRng;
     use rl_lab::nn::{Activation, Gradients, Network};
+    use rl_lab::rng::LabRng;
 
     const SAMPLES: u64 = 1000;
 

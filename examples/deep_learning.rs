@@ -25,8 +25,8 @@ use rl_lab::cartpole::{Params, EVALUATION_SEED_SALT};
 use rl_lab::deep::dqn::DqnConfig;
 use rl_lab::deep::reinforce_nn::ReinforceNnConfig;
 use rl_lab::deep::{CartPoleTask, Catch, Dqn, Environment, ReinforceNn};
-use rl_lab::learn::LabRng;
 use rl_lab::nn::Loss;
+use rl_lab::rng::LabRng;
 use std::time::Instant;
 
 fn main() {

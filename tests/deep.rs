@@ -9,8 +9,9 @@ use rl_lab::deep::{
     CartPoleTask, Catch, Dqn, DqnConfig, Environment, Features, GridTask, ReinforceNn, ReinforceNnConfig,
 };
 use rl_lab::gridworld::{presets, Gridworld};
-use rl_lab::learn::{LabRng, QTable, Start};
+use rl_lab::learn::{QTable, Start};
 use rl_lab::nn::{Activation, Gradients, Loss, Network};
+use rl_lab::rng::LabRng;
 use rl_lab::solve::{backup::arg_max, value_iteration, Stopping, SweepMode};
 use std::process::Command;
 

@@ -30,7 +30,7 @@ use rl_lab::cartpole::{
     physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
 use rl_lab::deep::{CartPoleTask, Dqn, DqnConfig, ReinforceNn, ReinforceNnConfig};
-use rl_lab::learn::LabRng;
+use rl_lab::rng::LabRng;
 use serde::Serialize;
 use std::path::PathBuf;
 

@@ -14,7 +14,7 @@ use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
 use rl_lab::cartpole::EVALUATION_SEED_SALT;
 use rl_lab::deep::{catch, Catch, Dqn, DqnConfig, ReinforceNn, ReinforceNnConfig};
-use rl_lab::learn::LabRng;
+use rl_lab::rng::LabRng;
 use serde::Serialize;
 use std::path::PathBuf;
 
