@@ -20,6 +20,12 @@
 //! eps_steps=10000 clip=10 huber=1 (0: squared error) double=1 max=200000`
 //! (steps), `check=1000` (steps between evaluations), and for REINFORCE
 //! `lr=… baseline=0|1 standardise=0|1 batch=…` (episodes per update).
+//! `zoo=1` sets RL Baselines3 Zoo's CartPole-v1 DQN hyper-parameters as
+//! the issue describes them (two hidden layers of 256, Adam α = 2.3·10⁻³,
+//! B = 64, N = 100 000, learning from 1000, γ = 0.99, 128 gradient steps
+//! every 256 environment steps, C = 10 gradient steps, ε from 1 to 0.04
+//! over the first 16 % of 5·10⁴ steps, Huber loss, ‖∇‖ ≤ 10, no double DQN)
+//! before the other overrides.
 
 use rl_lab::cartpole::{Params, EVALUATION_SEED_SALT};
 use rl_lab::deep::dqn::DqnConfig;
@@ -102,6 +108,22 @@ fn main() {
                 DqnConfig::catch()
             };
             c.seed = seed;
+            if num("zoo") == Some(1.0) {
+                c.network.hidden = vec![256, 256];
+                c.learning_rate = 2.3e-3;
+                c.batch_size = 64;
+                c.replay_capacity = 100_000;
+                c.learning_starts = 1000;
+                c.discount = 0.99;
+                c.train_every = 256;
+                c.gradient_steps = 128;
+                c.target_sync = 10;
+                c.epsilon.end = 0.04;
+                c.epsilon.steps = 8000;
+                c.loss = Loss::Huber { delta: 1.0 };
+                c.gradient_clip = Some(10.0);
+                c.double = false;
+            }
             if let Some(h) = &hidden {
                 c.network.hidden = h.clone();
             }

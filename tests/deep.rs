@@ -474,10 +474,11 @@ fn the_same_seed_prints_the_same_json() {
         let seeded = |seed: &str| {
             let mut a = args.clone();
             a.extend(["--seed", seed]);
-            rl_lab(&a).stdout
+            let out = rl_lab(&a);
+            assert!(out.status.success(), "{a:?}: {}", String::from_utf8_lossy(&out.stderr));
+            out.stdout
         };
         let (a, b, c) = (seeded("7"), seeded("7"), seeded("8"));
-        assert!(!a.is_empty());
         assert_eq!(a, b, "{args:?}");
         assert_ne!(a, c, "{args:?}: another seed, another run");
     }
