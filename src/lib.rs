@@ -5,10 +5,13 @@
 
 pub mod ball_in_cup;
 pub mod cartpole;
+pub mod deep;
 pub mod gridworld;
 pub mod lab;
 pub mod learn;
+pub mod math;
 pub mod mdp;
+pub mod nn;
 pub mod notice;
 pub mod number;
 pub mod palette;

@@ -25,10 +25,12 @@ enum Command {
     Solve(SolveArgs),
     /// Simulate the cart-pole, or train a cart-pole learner.
     Cartpole(crate::cartpole_cmd::CartpoleArgs),
-    /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q) and print what was learned.
+    /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q, DQN) and print what was learned.
     Learn(crate::learn_cmd::LearnArgs),
     /// Simulate ball-in-a-cup, or learn it by policy search (finite differences, PoWER, REINFORCE).
     BallInCup(crate::ball_in_cup_cmd::BallInCupArgs),
+    /// Learn the Catch game from its pixels (DQN, REINFORCE with a network).
+    Catch(crate::catch_cmd::CatchArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -142,6 +144,7 @@ pub fn main() -> i32 {
         Command::Cartpole(args) => crate::cartpole_cmd::run(args),
         Command::Learn(args) => crate::learn_cmd::run(args),
         Command::BallInCup(args) => crate::ball_in_cup_cmd::run(args),
+        Command::Catch(args) => crate::catch_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

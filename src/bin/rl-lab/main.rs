@@ -8,6 +8,8 @@ mod ball_in_cup_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod cartpole_cmd;
 #[cfg(not(target_arch = "wasm32"))]
+mod catch_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod learn_cmd;
