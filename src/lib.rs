@@ -6,6 +6,7 @@
 pub mod cartpole;
 pub mod demos;
 pub mod gridworld;
+pub mod irl;
 pub mod learn;
 pub mod mdp;
 pub mod palette;

@@ -31,6 +31,7 @@ pub const PRESETS: &[Preset] = presets![
     "cs188-maze",
     "sutton-barto-4x4",
     "cliff-walking",
+    "irl-goal-pit",
 ];
 
 /// The layout the app opens with.

@@ -1,0 +1,182 @@
+//! What `rl-lab irl` prints, and what a view shows side by side: the
+//! inferred reward (raw, and normalised for display), value iteration's
+//! utilities and policy for it, behaviour cloning's policy on the same
+//! demonstrations, where the demonstrations passed, and how the inferred
+//! policy does under the true reward. Rows are top first; `None` (JSON
+//! `null`) on walls, on terminals for policies, and for `bc_policy` where no
+//! demonstration took an action.
+
+use super::plan::{compare, plan, Comparison};
+use super::{normalise, IrlError, IrlRun, Progress};
+use crate::demos::{BehaviourClone, Demonstrations};
+use crate::gridworld::{Action, Cell, Gridworld};
+use serde::Serialize;
+use std::fmt::Write;
+
+/// The result of an inverse-RL run on a layout.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IrlSummary {
+    pub rows: usize,
+    pub cols: usize,
+    /// R̂(s), the inferred reward (under the layout's γ and noise).
+    pub reward: Vec<Vec<Option<f64>>>,
+    /// R̂ mapped to [0, 1] by (R̂ − min) / (max − min), for display.
+    pub reward_normalised: Vec<Vec<Option<f64>>>,
+    /// U under R̂ (value iteration).
+    pub utilities: Vec<Vec<Option<f64>>>,
+    /// π̂: value iteration's greedy policy for R̂.
+    pub policy: Vec<Vec<Option<Action>>>,
+    /// π_BC: the most frequent demonstrated action.
+    pub bc_policy: Vec<Vec<Option<Action>>>,
+    /// Σ_a N(s, a): demonstrated steps taken in each cell.
+    pub demonstrated_states: Vec<Vec<Option<u32>>>,
+    pub iterations: usize,
+    pub method: &'static str,
+    pub features: &'static str,
+    pub horizon: usize,
+    pub converged: bool,
+    /// How the run stands: converged, stalled or iteration_cap (running
+    /// when it was stopped early).
+    pub progress: Progress,
+    /// The last iteration's objective (see [`super::Method::objective_name`]).
+    pub objective: Option<f64>,
+    pub demonstrations: usize,
+    /// U^π̂(start) under the true reward beside U*(start).
+    pub value_at_start: Comparison,
+    /// `Some(H)` when π̂ is the H-step policy (γ = 1 without convergence).
+    pub finite_horizon_plan: Option<usize>,
+    /// Tied greedy actions of π̂ (not in the JSON; used by the table).
+    #[serde(skip)]
+    pub ties: Vec<Vec<Vec<Action>>>,
+}
+
+fn by_rows<T>(grid: &Gridworld, mut f: impl FnMut(usize) -> T) -> Vec<Vec<T>> {
+    (0..grid.rows())
+        .map(|r| (0..grid.cols()).map(|c| f(grid.index(r, c))).collect())
+        .collect()
+}
+
+/// The cell U^π̂ is compared at: `start` if given, else the layout's start
+/// cell, else the cell most demonstrations start in (the first of equals).
+pub fn comparison_start(
+    grid: &Gridworld,
+    demonstrations: &Demonstrations,
+    start: Option<(usize, usize)>,
+) -> Option<(usize, usize)> {
+    start.or_else(|| grid.start()).or_else(|| {
+        let mut counts = std::collections::BTreeMap::new();
+        for t in &demonstrations.trajectories {
+            if let Some(s) = t.steps.first() {
+                *counts.entry(s.cell()).or_insert(0usize) += 1;
+            }
+        }
+        let most = counts.values().copied().max()?;
+        counts.into_iter().find(|&(_, n)| n == most).map(|(cell, _)| cell)
+    })
+}
+
+impl IrlSummary {
+    /// Plans for the run's reward and compares at [`comparison_start`].
+    pub fn new(
+        grid: &Gridworld,
+        demonstrations: &Demonstrations,
+        run: &IrlRun,
+        start: Option<(usize, usize)>,
+    ) -> Result<Self, IrlError> {
+        let reward = run.reward();
+        let planned = plan(grid, &reward, run.horizon())?;
+        let start = comparison_start(grid, demonstrations, start)
+            .ok_or_else(|| IrlError::Start("no start cell to compare the policies at".into()))?;
+        let value_at_start = compare(grid, &planned.policy, start)?;
+        let clone = BehaviourClone::fit(grid, demonstrations)?;
+        let counts = demonstrations.counts(grid);
+        let cells = grid.cells();
+        let wall = |s: usize| cells[s].is_wall();
+        let shown = normalise(grid, &reward);
+        Ok(IrlSummary {
+            rows: grid.rows(),
+            cols: grid.cols(),
+            reward: by_rows(grid, |s| (!wall(s)).then(|| reward[s])),
+            reward_normalised: by_rows(grid, |s| shown[s]),
+            utilities: by_rows(grid, |s| (!wall(s)).then(|| planned.utility[s])),
+            policy: by_rows(grid, |s| planned.policy[s]),
+            bc_policy: by_rows(grid, |s| clone.action(s)),
+            demonstrated_states: by_rows(grid, |s| (!wall(s)).then(|| counts.steps_in(s))),
+            iterations: run.iterations(),
+            method: run.method().name(),
+            features: run.features().set().name(),
+            horizon: run.horizon(),
+            converged: run.progress() == Progress::Converged,
+            progress: run.progress(),
+            objective: run.history().last().map(|i| i.objective),
+            demonstrations: demonstrations.len(),
+            value_at_start,
+            finite_horizon_plan: planned.finite_horizon,
+            ties: by_rows(grid, |s| if cells[s].is_open() { planned.ties[s].clone() } else { Vec::new() }),
+        })
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("a summary of numbers and strings always serialises")
+    }
+
+    /// Three grids as a person reads them: R̂ (normalised to 0–1, with
+    /// terminals in brackets), π̂'s arrows and π_BC's arrows (`·` where no
+    /// demonstration passed), `#` for walls, `S` after the start cell.
+    pub fn to_table(&self, grid: &Gridworld, decimals: usize) -> String {
+        let mut out = String::new();
+        let grids: [(&str, Box<dyn Fn(usize, usize) -> String>); 3] = [
+            (
+                "inferred reward R̂, normalised to [0, 1] (shift and scale are not identifiable)",
+                Box::new(|r, c| match grid.cell(r, c) {
+                    Cell::Wall => "#".into(),
+                    Cell::Terminal(_) => format!("[{:.*}]", decimals, self.reward_normalised[r][c].unwrap_or(0.0)),
+                    _ => format!("{:.*}", decimals, self.reward_normalised[r][c].unwrap_or(0.0)),
+                }),
+            ),
+            (
+                "π̂: value iteration on R̂",
+                Box::new(|r, c| match grid.cell(r, c) {
+                    Cell::Wall => "#".into(),
+                    Cell::Terminal(_) => "T".into(),
+                    _ => self.ties[r][c].iter().map(|a| a.arrow()).collect(),
+                }),
+            ),
+            (
+                "π_BC: behaviour cloning (· = no demonstration here)",
+                Box::new(|r, c| match grid.cell(r, c) {
+                    Cell::Wall => "#".into(),
+                    Cell::Terminal(_) => "T".into(),
+                    _ => self.bc_policy[r][c].map_or("·".into(), |a| a.arrow().to_string()),
+                }),
+            ),
+        ];
+        for (title, cell) in grids.iter() {
+            let _ = writeln!(out, "{title}");
+            let rows: Vec<Vec<String>> = (0..self.rows)
+                .map(|r| {
+                    (0..self.cols)
+                        .map(|c| {
+                            let text = cell(r, c);
+                            if grid.cell(r, c) == Cell::Start {
+                                format!("{text} S")
+                            } else {
+                                text
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            let width = rows.iter().flatten().map(|s| s.chars().count()).max().unwrap_or(1);
+            for row in rows {
+                let line: Vec<String> = row
+                    .iter()
+                    .map(|s| format!("{s}{}", " ".repeat(width - s.chars().count())))
+                    .collect();
+                let _ = writeln!(out, "  {}", line.join("  ").trim_end());
+            }
+            out.push('\n');
+        }
+        out
+    }
+}
