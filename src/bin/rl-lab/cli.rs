@@ -27,6 +27,10 @@ enum Command {
     Cartpole(crate::cartpole_cmd::CartpoleArgs),
     /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q) and print what was learned.
     Learn(crate::learn_cmd::LearnArgs),
+    /// Generate demonstrations on a layout from a policy and print the demonstration file.
+    Demos(crate::demos_cmd::DemosArgs),
+    /// Infer a reward from demonstrations (inverse RL), plan for it, and compare with behaviour cloning.
+    Irl(crate::irl_cmd::IrlArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -139,6 +143,8 @@ pub fn main() -> i32 {
         Command::Solve(args) => run_solve(args),
         Command::Cartpole(args) => crate::cartpole_cmd::run(args),
         Command::Learn(args) => crate::learn_cmd::run(args),
+        Command::Demos(args) => crate::demos_cmd::run(args),
+        Command::Irl(args) => crate::irl_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

@@ -8,6 +8,10 @@ mod cartpole_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
+mod demos_cmd;
+#[cfg(not(target_arch = "wasm32"))]
+mod irl_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod learn_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]

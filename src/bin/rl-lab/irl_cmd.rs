@@ -1,0 +1,152 @@
+//! `rl-lab irl`: infer a reward from demonstrations (MaxEnt IRL or the
+//! projection method), optimise a policy for it with value iteration, and
+//! print it beside behaviour cloning's policy.
+//!
+//! `--format json` prints one object `{"rows", "cols", "reward", "utilities",
+//! "policy", "bc_policy", "demonstrated_states", "iterations", …}` (see
+//! `rl_lab::irl::summary`): rows top first, `null` on walls (and on
+//! terminals for the policies, and in `bc_policy` where no demonstration
+//! took an action); `reward` is the inferred R(s) under the layout's own γ
+//! and noise, `policy` value iteration's greedy policy for it,
+//! `demonstrated_states` the number of demonstrated steps taken in each cell.
+//! The run is deterministic: the same files print the same output.
+
+use crate::cli::{load_layout, Failure, LayoutArgs};
+use crate::demos_cmd::parse_cell;
+use clap::ValueEnum;
+use rl_lab::demos::file;
+use rl_lab::irl::{FeatureSet, IrlConfig, IrlRun, IrlSummary, Method};
+use std::path::PathBuf;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum MethodArg {
+    /// Maximum-entropy IRL (Ziebart et al. 2008).
+    Maxent,
+    /// The projection method of apprenticeship learning (Abbeel & Ng 2004).
+    Projection,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum FeaturesArg {
+    /// One feature per cell.
+    OneHot,
+    /// At and distance to each terminal, next to a wall, constant.
+    HandMade,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum IrlFormat {
+    Table,
+    Json,
+}
+
+#[derive(clap::Args)]
+pub struct IrlArgs {
+    #[command(flatten)]
+    layout: LayoutArgs,
+    /// The demonstration file (JSON, as `rl-lab demos` prints).
+    #[arg(long)]
+    demos: PathBuf,
+    #[arg(long, value_enum, default_value = "maxent")]
+    method: MethodArg,
+    #[arg(long, value_enum, default_value = "one-hot")]
+    features: FeaturesArg,
+    /// Iteration cap (default: 5000 for maxent, 200 for projection).
+    #[arg(long)]
+    iterations: Option<usize>,
+    /// Horizon H (default: twice the longest demonstration).
+    #[arg(long)]
+    horizon: Option<usize>,
+    /// MaxEnt's L2 penalty λ.
+    #[arg(long, allow_negative_numbers = true)]
+    l2: Option<f64>,
+    /// Stopping threshold: maxent ‖∇ℓ‖∞, projection ‖f̃ − μ̄‖₂.
+    #[arg(long, allow_negative_numbers = true)]
+    tolerance: Option<f64>,
+    /// The cell where the policies' values are compared, ROW,COL (0-based;
+    /// default: the layout's start, else the most common demonstration start).
+    #[arg(long)]
+    start: Option<String>,
+    #[arg(long, value_enum, default_value = "table")]
+    format: IrlFormat,
+    /// Decimal places in the table.
+    #[arg(long, default_value_t = 2)]
+    decimals: usize,
+}
+
+pub fn run(args: IrlArgs) -> Result<(), Failure> {
+    let grid = load_layout(&args.layout)?;
+    let shown = args.demos.display();
+    let text = std::fs::read_to_string(&args.demos).map_err(|e| Failure(format!("cannot read {shown}: {e}")))?;
+    let demos = file::load(&text, &grid).map_err(|e| Failure(format!("{shown}: {e}")))?;
+    let method = match args.method {
+        MethodArg::Maxent => Method::MaxEnt,
+        MethodArg::Projection => Method::Projection,
+    };
+    let mut config = IrlConfig::new(method);
+    config.features = match args.features {
+        FeaturesArg::OneHot => FeatureSet::OneHot,
+        FeaturesArg::HandMade => FeatureSet::HandMade,
+    };
+    config.horizon = args.horizon;
+    if let Some(n) = args.iterations {
+        config.max_iterations = n;
+    }
+    if let Some(l2) = args.l2 {
+        config.l2 = l2;
+    }
+    if let Some(t) = args.tolerance {
+        config.tolerance = t;
+    }
+    let start = match &args.start {
+        Some(text) => Some(parse_cell(text).ok_or_else(|| {
+            Failure(format!(
+                "--start: cannot read `{text}`: expected ROW,COL such as 4,0 (0-based, row 0 at the top)"
+            ))
+        })?),
+        None => None,
+    };
+    let mut run = IrlRun::new(&grid, &demos, &config)?;
+    run.run_to_convergence();
+    let summary = IrlSummary::new(&grid, &demos, &run, start)?;
+    match args.format {
+        IrlFormat::Json => println!("{}", summary.to_json()),
+        IrlFormat::Table => {
+            let p = grid.params();
+            println!(
+                "{} — {} IRL with {} features from {} demonstrations; γ = {}, noise {} ({}), horizon H = {}",
+                grid.name(),
+                method.name(),
+                config.features.name(),
+                demos.len(),
+                p.discount,
+                p.noise,
+                p.noise_model.name(),
+                run.horizon()
+            );
+            let status = match run.progress() {
+                rl_lab::irl::Progress::Converged => "converged",
+                rl_lab::irl::Progress::Stalled => "stalled",
+                rl_lab::irl::Progress::IterationCap => "stopped at the iteration cap",
+                rl_lab::irl::Progress::Running => "stopped",
+            };
+            let objective = summary
+                .objective
+                .map_or(String::from("no iteration"), |o| format!("{} = {o:.6}", method.objective_name()));
+            println!("{status} after {} iterations; {objective}", summary.iterations);
+            let v = summary.value_at_start;
+            let value = v.value.map_or("undefined (it never reaches a terminal)".to_string(), |u| format!("{u:.4}"));
+            println!(
+                "under the true reward, from row {}, col {}: U^π̂ = {value}, U* = {:.4}{}\n",
+                v.start.0,
+                v.start.1,
+                v.optimal,
+                summary
+                    .finite_horizon_plan
+                    .map_or(String::new(), |h| format!(" (value iteration on R̂ did not converge: π̂ is the {h}-step policy)"))
+            );
+            print!("{}", summary.to_table(&grid, args.decimals));
+        }
+    }
+    Ok(())
+}
