@@ -31,14 +31,17 @@
 //! the expert's feature expectations (up to λθ). ℓ is concave (V_0 is convex
 //! in θ), strictly with λ > 0, so gradient ascent finds its maximum.
 //!
-//! **Steps**: θ ← θ + η ∇ℓ from θ = 0 (the uniform random policy), η chosen
-//! by backtracking (Armijo: accept when ℓ rises by at least c η ‖∇ℓ‖²,
-//! else halve η; after an accepted step try 2η next). The run has
+//! **Steps**: θ ← θ + η ∇ℓ from θ = 0 (the uniform random policy). Each step
+//! first tries the Barzilai–Borwein step η = s·s / s·y (s the last change of
+//! θ, y the last decrease of ∇ℓ; η = 1 at the start) and backtracks from it
+//! (Armijo: accept when ℓ rises by at least c η ‖∇ℓ‖², else halve η), so ℓ
+//! never decreases. The run has
 //! converged when ‖∇ℓ‖∞ < tolerance; it has stalled when no step along ∇ℓ
 //! raises ℓ any more (f64's precision).
 
 use super::features::{FeatureSet, Features};
 use super::problem::{Problem, MAX_POLICY_ENTRIES};
+use super::plan::reward_layout;
 use super::{exp, ln, IrlError, Iteration, Progress, MAX_ITERATIONS};
 use crate::demos::Demonstrations;
 use crate::gridworld::Gridworld;
@@ -57,14 +60,15 @@ const ARMIJO: f64 = 1e-4;
 const MAX_BACKTRACKS: usize = 60;
 /// The first step size η.
 const INITIAL_STEP: f64 = 1.0;
-/// η never grows beyond this.
+/// η stays within these bounds.
 const MAX_STEP: f64 = 1e6;
+const MIN_STEP: f64 = 1e-6;
 
 /// The settings of a MaxEnt run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MaxEntConfig {
     pub features: FeatureSet,
-    /// H; `None` takes twice the longest demonstration ([`super::problem::HORIZON_FACTOR`]).
+    /// H; `None` takes [`super::default_horizon`] (twice the longest demonstration).
     pub horizon: Option<usize>,
     /// λ ≥ 0.
     pub l2: f64,
@@ -171,45 +175,51 @@ impl MaxEnt {
         Ok(run)
     }
 
-    /// The backward pass for reward `reward` into `out`.
-    fn backward(problem: &Problem, reward: &[f64], out: &mut SoftSolution) {
+    /// The backward pass for reward `reward` into `out`, on the layout's
+    /// compiled model with R̂ as its rewards
+    /// ([`q_all`](crate::gridworld::GridModel::q_all) gives
+    /// R̂(s) + γ Σ P V(s') for all four actions at once). `false` when R̂
+    /// leaves the range a layout accepts (a trial step far too long).
+    fn backward(problem: &Problem, reward: &[f64], out: &mut SoftSolution) -> bool {
+        let Ok(layout) = reward_layout(&problem.grid, reward) else {
+            return false;
+        };
+        let model = layout.model();
         let n = problem.num_cells();
         let open = problem.open.len();
-        let gamma = problem.discount;
         let mut next = vec![0.0; n];
         for &t in &problem.terminals {
             next[t] = reward[t];
         }
         let mut current = next.clone();
         for t in (0..problem.horizon).rev() {
-            let base = t * open * 4;
-            for (i, &s) in problem.open.iter().enumerate() {
-                let r = reward[s];
-                let q = [
-                    r + gamma * problem.expected(i, 0, &next),
-                    r + gamma * problem.expected(i, 1, &next),
-                    r + gamma * problem.expected(i, 2, &next),
-                    r + gamma * problem.expected(i, 3, &next),
-                ];
+            let policy = &mut out.policy[t * open * 4..(t + 1) * open * 4];
+            for (&s, pi) in problem.open.iter().zip(policy.chunks_exact_mut(4)) {
+                let q = model.q_all(s, &next);
                 let m = q[0].max(q[1]).max(q[2].max(q[3]));
-                let e = [exp(q[0] - m), exp(q[1] - m), exp(q[2] - m), exp(q[3] - m)];
+                // exp(q_a − m) is 1 for the largest; skipping its exp keeps the bits.
+                let e = q.map(|x| if x == m { 1.0 } else { exp(x - m) });
                 let sum = e[0] + e[1] + e[2] + e[3];
                 current[s] = m + ln(sum);
-                let pi = &mut out.policy[base + i * 4..base + i * 4 + 4];
-                for a in 0..4 {
-                    pi[a] = e[a] / sum;
+                let inverse = 1.0 / sum;
+                for (p, e) in pi.iter_mut().zip(e) {
+                    *p = e * inverse;
                 }
             }
             std::mem::swap(&mut current, &mut next);
         }
         out.value.copy_from_slice(&next);
+        true
     }
 
-    /// ℓ(θ), leaving the soft solution in `self.soft` (`keep`) or `self.trial`.
+    /// ℓ(θ), leaving the soft solution in `self.soft` (`keep`) or
+    /// `self.trial`; −∞ when θ's reward is out of range.
     fn problem_objective(&mut self, theta: &[f64], keep: bool) -> f64 {
         let reward = self.problem.features.reward(theta);
         let out = if keep { &mut self.soft } else { &mut self.trial };
-        Self::backward(&self.problem, &reward, out);
+        if !Self::backward(&self.problem, &reward, out) {
+            return f64::NEG_INFINITY;
+        }
         let value = &out.value;
         let linear: f64 = theta.iter().zip(&self.problem.expert_features).map(|(a, b)| a * b).sum();
         let partition: f64 = self.problem.start.iter().map(|&(s, p)| p * value[s]).sum();
@@ -271,11 +281,23 @@ impl MaxEnt {
             self.progress = Progress::Stalled;
             return None;
         };
-        self.theta = theta;
+        let previous_theta = std::mem::replace(&mut self.theta, theta);
+        let previous_gradient = std::mem::take(&mut self.gradient);
         self.objective = value;
         std::mem::swap(&mut self.soft, &mut self.trial);
         self.refresh_gradient();
-        self.step_size = (eta * 2.0).min(MAX_STEP);
+        // Barzilai–Borwein: η = s·s / s·y with s = Δθ, y = −Δ∇ℓ (> 0 for a concave ℓ).
+        let (mut ss, mut sy) = (0.0, 0.0);
+        for ((t, t0), (g, g0)) in self.theta.iter().zip(&previous_theta).zip(self.gradient.iter().zip(&previous_gradient)) {
+            let (step, change) = (t - t0, g0 - g);
+            ss += step * step;
+            sy += step * change;
+        }
+        self.step_size = if sy > 0.0 && (ss / sy).is_finite() {
+            (ss / sy).clamp(MIN_STEP, MAX_STEP)
+        } else {
+            (eta * 2.0).min(MAX_STEP)
+        };
         let record = Iteration {
             iteration: self.history.len() + 1,
             objective: value,

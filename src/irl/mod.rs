@@ -55,7 +55,7 @@ pub mod summary;
 pub use features::{FeatureSet, Features};
 pub use maxent::{MaxEnt, MaxEntConfig};
 pub use plan::{compare, plan, reward_layout, Comparison, Plan};
-pub use problem::{HORIZON_FACTOR, MAX_HORIZON, MAX_POLICY_ENTRIES};
+pub use problem::{default_horizon, HORIZON_DISCOUNT_CUTOFF, HORIZON_FACTOR, MAX_HORIZON, MAX_POLICY_ENTRIES};
 pub use projection::{Projection, ProjectionConfig};
 pub use summary::IrlSummary;
 
@@ -181,7 +181,7 @@ pub struct Iteration {
 pub struct IrlConfig {
     pub method: Method,
     pub features: FeatureSet,
-    /// H; `None` takes twice the longest demonstration ([`HORIZON_FACTOR`]).
+    /// H; `None` takes [`default_horizon`] (twice the longest demonstration).
     pub horizon: Option<usize>,
     /// MaxEnt's L2 penalty λ (unused by the projection method).
     pub l2: f64,

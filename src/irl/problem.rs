@@ -36,11 +36,29 @@ use crate::mdp::Model;
 /// to the longest demonstration, γ = 1 layouts inferred rewards that are
 /// positive along the path, where value iteration then loops).
 pub const HORIZON_FACTOR: usize = 2;
+/// With γ < 1 the default horizon is no longer than needed for γ^H to fall
+/// below this (later steps change the discounted counts by less), and never
+/// shorter than the longest demonstration.
+pub const HORIZON_DISCOUNT_CUTOFF: f64 = 1e-6;
 /// Largest horizon accepted.
 pub const MAX_HORIZON: usize = 100_000;
 /// Largest H × (open cells) × 4 table of time-indexed policy entries (f64)
 /// a MaxEnt run may store (64 MB).
 pub const MAX_POLICY_ENTRIES: usize = 8_000_000;
+
+/// H = [`HORIZON_FACTOR`] × the longest demonstration's steps, for γ < 1 at
+/// most ⌈ln 10⁻⁶ / ln γ⌉ ([`HORIZON_DISCOUNT_CUTOFF`]) but at least the
+/// longest demonstration.
+pub fn default_horizon(longest: usize, discount: f64) -> usize {
+    let wanted = longest.saturating_mul(HORIZON_FACTOR);
+    if discount < 1.0 {
+        let cap = (super::ln(HORIZON_DISCOUNT_CUTOFF) / super::ln(discount)).ceil();
+        let cap = if cap.is_finite() && cap >= 0.0 { cap.min(MAX_HORIZON as f64) as usize } else { 0 };
+        wanted.min(cap).max(longest)
+    } else {
+        wanted
+    }
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Problem {
@@ -67,8 +85,7 @@ pub(crate) struct Problem {
 }
 
 impl Problem {
-    /// `horizon` `None` takes [`HORIZON_FACTOR`] × the longest demonstration's
-    /// number of steps.
+    /// `horizon` `None` takes [`default_horizon`].
     pub fn new(
         grid: &Gridworld,
         demonstrations: &Demonstrations,
@@ -80,7 +97,8 @@ impl Problem {
             return Err(IrlError::NoDemonstrations);
         }
         let longest = demonstrations.longest();
-        let horizon = horizon.unwrap_or(longest.saturating_mul(HORIZON_FACTOR));
+        let discount = grid.params().discount;
+        let horizon = horizon.unwrap_or_else(|| default_horizon(longest, discount));
         if !(1..=MAX_HORIZON).contains(&horizon) {
             return Err(IrlError::Horizon { horizon });
         }
@@ -113,7 +131,6 @@ impl Problem {
                 offsets.push(next.len() as u32);
             }
         }
-        let discount = grid.params().discount;
         let count = trajectories.len() as f64;
         let mut expert_visitation = vec![0.0; n];
         let mut start_mass = vec![0.0; n];
@@ -152,17 +169,6 @@ impl Problem {
 
     pub fn num_cells(&self) -> usize {
         self.is_terminal.len()
-    }
-
-    /// Σ_{s'} P(s'|s, a) v(s') for open cell number `i`.
-    #[inline(always)]
-    pub fn expected(&self, i: usize, a: usize, v: &[f64]) -> f64 {
-        let range = self.offsets[i * 4 + a] as usize..self.offsets[i * 4 + a + 1] as usize;
-        self.next[range.clone()]
-            .iter()
-            .zip(&self.probability[range])
-            .map(|(&s, &p)| p * v[s as usize])
-            .sum()
     }
 
     /// The forward pass: μ(s) under the policy `policy(t, i) = π_t(·|s)` of

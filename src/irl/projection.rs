@@ -40,7 +40,7 @@ pub const DEFAULT_MAX_ITERATIONS: usize = 200;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ProjectionConfig {
     pub features: FeatureSet,
-    /// H; `None` takes twice the longest demonstration ([`super::problem::HORIZON_FACTOR`]).
+    /// H; `None` takes [`super::default_horizon`] (twice the longest demonstration).
     pub horizon: Option<usize>,
     /// Threshold on ‖f̃ − μ̄‖₂, > 0.
     pub tolerance: f64,
