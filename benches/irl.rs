@@ -103,9 +103,17 @@ mod bench {
                 progress,
                 done.iterations()
             );
-            group.bench_with_input(BenchmarkId::from_parameter(format!("10x10 {}", method.name())), &method, |b, _| {
-                b.iter_batched(|| start.clone(), |mut r| black_box(r.run_to_convergence()), BatchSize::LargeInput)
-            });
+            group.bench_with_input(
+                BenchmarkId::from_parameter(format!("10x10 {}", method.name())),
+                &method,
+                |b, _| {
+                    b.iter_batched(
+                        || start.clone(),
+                        |mut r| black_box(r.run_to_convergence()),
+                        BatchSize::LargeInput,
+                    )
+                },
+            );
         }
         group.finish();
     }

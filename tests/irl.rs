@@ -52,7 +52,11 @@ fn left_half_demonstrations(g: &Gridworld) -> Demonstrations {
 
 /// Follows `policy` noise-free from `from` until a terminal (at most one
 /// move per cell of the grid); the terminal reached, if any.
-fn follow(g: &Gridworld, policy: impl Fn((usize, usize)) -> Option<Action>, from: (usize, usize)) -> Option<(usize, usize)> {
+fn follow(
+    g: &Gridworld,
+    policy: impl Fn((usize, usize)) -> Option<Action>,
+    from: (usize, usize),
+) -> Option<(usize, usize)> {
     let mut at = from;
     for _ in 0..g.cells().len() {
         if g.cell(at.0, at.1).is_terminal() {
@@ -121,7 +125,12 @@ fn maxent_gradient_matches_finite_differences_of_its_log_likelihood() {
 #[test]
 fn the_objective_is_the_demonstrations_log_likelihood_for_deterministic_moves() {
     let g = preset("aima-4x3");
-    let g = g.with_params(rl_lab::gridworld::Params { noise: 0.0, ..*g.params() }).unwrap();
+    let g = g
+        .with_params(rl_lab::gridworld::Params {
+            noise: 0.0,
+            ..*g.params()
+        })
+        .unwrap();
     let mut gen = Generation::optimal(vec![(2, 0), (2, 2), (0, 0)]);
     gen.episodes_per_start = 3;
     gen.epsilon = 0.3;
@@ -129,7 +138,15 @@ fn the_objective_is_the_demonstrations_log_likelihood_for_deterministic_moves() 
     let demos = generate(&g, &gen).unwrap();
     assert!(demos.trajectories.iter().all(|t| t.reached_terminal(&g)));
     let l2 = 0.05;
-    let mut run = MaxEnt::new(&g, &demos, &MaxEntConfig { l2, ..MaxEntConfig::default() }).unwrap();
+    let mut run = MaxEnt::new(
+        &g,
+        &demos,
+        &MaxEntConfig {
+            l2,
+            ..MaxEntConfig::default()
+        },
+    )
+    .unwrap();
     for _ in 0..5 {
         let penalty = 0.5 * l2 * run.theta().iter().map(|t| t * t).sum::<f64>();
         let likelihood = run.action_log_likelihood();
@@ -163,7 +180,11 @@ fn maxent_ascends_and_matches_feature_expectations_at_convergence() {
             continue;
         }
         let gap = expert[s] - learner[s] - config.l2 * reward[s];
-        assert!(gap.abs() < config.tolerance, "cell {:?}: μ̃ − μ − λθ = {gap}", g.position(s));
+        assert!(
+            gap.abs() < config.tolerance,
+            "cell {:?}: μ̃ − μ − λθ = {gap}",
+            g.position(s)
+        );
     }
 }
 
@@ -203,7 +224,13 @@ fn inverse_rl_finds_the_goal_where_cloning_was_never_shown() {
     let goal = g.index(GOAL.0, GOAL.1);
     for s in 0..g.cells().len() {
         if s != goal && !g.cells()[s].is_wall() {
-            assert!(reward[s] < reward[goal], "R̂{:?} = {} ≥ R̂(goal) = {}", g.position(s), reward[s], reward[goal]);
+            assert!(
+                reward[s] < reward[goal],
+                "R̂{:?} = {} ≥ R̂(goal) = {}",
+                g.position(s),
+                reward[s],
+                reward[goal]
+            );
         }
     }
     // And the plan is as good as the optimal policy from the start.
@@ -251,7 +278,9 @@ fn maxent_on_a_gamma_one_layout() {
     let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(Method::MaxEnt)).unwrap();
     assert_eq!(run.run_to_convergence(), Progress::Converged);
     let reward = run.reward();
-    let best = (0..12).filter(|&s| !g.cells()[s].is_wall()).max_by(|&a, &b| reward[a].total_cmp(&reward[b]));
+    let best = (0..12)
+        .filter(|&s| !g.cells()[s].is_wall())
+        .max_by(|&a, &b| reward[a].total_cmp(&reward[b]));
     assert_eq!(best, Some(g.index(0, 3)));
     let planned = plan(&g, &reward, run.horizon()).unwrap();
     assert_eq!(planned.finite_horizon, None);
@@ -365,7 +394,9 @@ fn bad_demonstration_files_give_located_errors() {
     let with = |second: &str| format!("{{\"demonstrations\": [{first}, {second}]}}");
     let err = |text: &str| file::load(text, &g).unwrap_err();
     assert_eq!(
-        err(&with(r#"[{"row": 2, "col": 0, "action": "up"}, {"row": 1, "col": 1, "action": "up"}]"#)),
+        err(&with(
+            r#"[{"row": 2, "col": 0, "action": "up"}, {"row": 1, "col": 1, "action": "up"}]"#
+        )),
         DemoError::Step {
             trajectory: 2,
             step: 2,
@@ -409,7 +440,7 @@ fn demonstrations_of_given_arrows_follow_them() {
         .cells()
         .iter()
         .enumerate()
-        .map(|(s, c)| c.is_open().then(|| if s < 4 { Action::Right } else { Action::Up }))
+        .map(|(s, c)| c.is_open().then_some(if s < 4 { Action::Right } else { Action::Up }))
         .collect();
     let mut gen = Generation::optimal(vec![(1, 0)]);
     gen.expert = Expert::Arrows(arrows);
@@ -446,11 +477,25 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
     let g = preset("irl-goal-pit");
     let starts: Vec<String> = left_half(&g).iter().map(|(r, c)| format!("{r},{c}")).collect();
     let starts = starts.join(";");
-    let args = ["demos", "--preset", "irl-goal-pit", "--starts", &starts, "--episodes", "5", "--seed", "1"];
+    let args = [
+        "demos",
+        "--preset",
+        "irl-goal-pit",
+        "--starts",
+        &starts,
+        "--episodes",
+        "5",
+        "--seed",
+        "1",
+    ];
     let (code, out, err) = rl_lab(&args);
     assert_eq!(code, 0, "{err}");
     let demos = file::load(&out, &g).unwrap();
-    assert_eq!(demos, left_half_demonstrations(&g), "the CLI generates what the core does");
+    assert_eq!(
+        demos,
+        left_half_demonstrations(&g),
+        "the CLI generates what the core does"
+    );
     assert_eq!(rl_lab(&args).1, out, "same seed, same file");
     let path = temp("left-half.json");
     std::fs::write(&path, &out).unwrap();
@@ -458,7 +503,16 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
     let (code, out, err) = rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path, "--format", "json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    for key in ["rows", "cols", "reward", "utilities", "policy", "bc_policy", "demonstrated_states", "iterations"] {
+    for key in [
+        "rows",
+        "cols",
+        "reward",
+        "utilities",
+        "policy",
+        "bc_policy",
+        "demonstrated_states",
+        "iterations",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!((v["rows"].as_u64(), v["cols"].as_u64()), (Some(5), Some(9)));
@@ -478,7 +532,10 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
         assert_eq!(reached, Some(GOAL));
     }
     for &(r, c) in &left_half(&g) {
-        assert!(action(&v["bc_policy"][r][c]).is_some(), "every left start was demonstrated");
+        assert!(
+            action(&v["bc_policy"][r][c]).is_some(),
+            "every left start was demonstrated"
+        );
     }
     let reward = |r: usize, c: usize| v["reward"][r][c].as_f64();
     let goal = reward(GOAL.0, GOAL.1).unwrap();
@@ -492,13 +549,28 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
     // The table says the same in arrows.
     let (code, table, _) = rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path]);
     assert_eq!(code, 0);
-    assert!(table.contains("π_BC: behaviour cloning (· = no demonstration here)"), "{table}");
+    assert!(
+        table.contains("π_BC: behaviour cloning (· = no demonstration here)"),
+        "{table}"
+    );
     assert!(table.contains("converged after"), "{table}");
     // Same input, same output; the projection method runs too.
-    assert_eq!(rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path, "--format", "json"]).1, out);
+    assert_eq!(
+        rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path, "--format", "json"]).1,
+        out
+    );
     let (code, _, err) = rl_lab(&[
-        "irl", "--preset", "irl-goal-pit", "--demos", path, "--method", "projection", "--features", "hand-made",
-        "--format", "json",
+        "irl",
+        "--preset",
+        "irl-goal-pit",
+        "--demos",
+        path,
+        "--method",
+        "projection",
+        "--features",
+        "hand-made",
+        "--format",
+        "json",
     ]);
     assert_eq!(code, 0, "{err}");
 }
@@ -541,12 +613,25 @@ fn cli_errors_are_one_line() {
 fn cli_random_policy_respects_the_step_cap() {
     let g = preset("aima-4x3");
     let (code, out, err) = rl_lab(&[
-        "demos", "--preset", "aima-4x3", "--policy", "random", "--episodes", "20", "--step-cap", "6", "--noise-free",
-        "--seed", "3",
+        "demos",
+        "--preset",
+        "aima-4x3",
+        "--policy",
+        "random",
+        "--episodes",
+        "20",
+        "--step-cap",
+        "6",
+        "--noise-free",
+        "--seed",
+        "3",
     ]);
     assert_eq!(code, 0, "{err}");
     let d = file::load(&out, &g).unwrap();
     assert_eq!(d.len(), 20);
     assert!(d.trajectories.iter().all(|t| t.steps.len() <= 6 && t.end.is_some()));
-    assert!(d.trajectories.iter().any(|t| t.steps.len() == 6 && !t.reached_terminal(&g)));
+    assert!(d
+        .trajectories
+        .iter()
+        .any(|t| t.steps.len() == 6 && !t.reached_terminal(&g)));
 }

@@ -20,7 +20,7 @@
 //! [`Demonstrations::validate`] the cells against a layout; [`load`] does
 //! both.
 
-use super::{Demonstrations, Step, Trajectory, MAX_TRAJECTORIES, MAX_TRAJECTORY_STEPS, MAX_TOTAL_STEPS};
+use super::{Demonstrations, Step, Trajectory, MAX_TOTAL_STEPS, MAX_TRAJECTORIES, MAX_TRAJECTORY_STEPS};
 use crate::gridworld::{Action, Gridworld};
 use serde_json::Value;
 use std::fmt::Write;
@@ -34,7 +34,11 @@ pub const MAX_FILE_BYTES: usize = 64 * 1024 * 1024;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum DemoError {
     #[error("not JSON: {message} (line {line}, column {column})")]
-    NotJson { line: usize, column: usize, message: String },
+    NotJson {
+        line: usize,
+        column: usize,
+        message: String,
+    },
     #[error("the file is {bytes} bytes; at most {max} are read", max = MAX_FILE_BYTES)]
     TooLarge { bytes: usize },
     #[error("the file must be a JSON object {{\"demonstrations\": [[…], …]}}: {0}")]
@@ -77,7 +81,12 @@ pub enum StepProblem {
     #[error("a step without an action ends the trajectory, so it must be the last")]
     EndNotLast,
     #[error("row {row}, col {col} is outside the {rows} × {cols} grid (rows 0–{}, cols 0–{}, row 0 at the top)", .rows - 1, .cols - 1)]
-    OutsideGrid { row: usize, col: usize, rows: usize, cols: usize },
+    OutsideGrid {
+        row: usize,
+        col: usize,
+        rows: usize,
+        cols: usize,
+    },
     #[error("row {row}, col {col} is a wall")]
     Wall { row: usize, col: usize },
     #[error("row {row}, col {col} is a terminal: it ends the trajectory and takes no action (leave `action` out)")]
@@ -128,7 +137,10 @@ pub fn parse(text: &str) -> Result<Demonstrations, DemoError> {
         return Err(DemoError::Shape("`demonstrations` is missing".into()));
     };
     let Value::Array(list) = list else {
-        return Err(DemoError::Shape(format!("`demonstrations` is {}, not an array", kind(list))));
+        return Err(DemoError::Shape(format!(
+            "`demonstrations` is {}, not an array",
+            kind(list)
+        )));
     };
     if list.len() > MAX_TRAJECTORIES {
         return Err(DemoError::TooManyTrajectories { count: list.len() });
@@ -277,13 +289,20 @@ mod tests {
             },
         ]);
         assert_eq!(parse(&to_json(&d)).unwrap(), d);
-        assert_eq!(parse(&to_json(&Demonstrations::default())).unwrap(), Demonstrations::default());
+        assert_eq!(
+            parse(&to_json(&Demonstrations::default())).unwrap(),
+            Demonstrations::default()
+        );
     }
 
     #[test]
     fn shape_errors_are_located() {
         let e = |text: &str| parse(text).unwrap_err().to_string();
-        assert!(e("{\"demonstrations\": [").starts_with("not JSON:"), "{}", e("{\"demonstrations\": ["));
+        assert!(
+            e("{\"demonstrations\": [").starts_with("not JSON:"),
+            "{}",
+            e("{\"demonstrations\": [")
+        );
         assert!(e("{\"demonstrations\": [\n[}").contains("line 2"));
         assert!(e("[]").contains("found an array"));
         assert!(e("{\"demos\": []}").contains("unknown key `demos`"));

@@ -102,11 +102,12 @@ impl Mover {
     pub fn next<R: RngCore + ?Sized>(&self, s: usize, action: Action, rng: &mut R) -> usize {
         match self.execution {
             Execution::NoiseFree => self.env.model().destination(s, action),
-            Execution::LayoutNoise => self
-                .env
-                .sample(s, action, rng)
-                .expect("the mover is only asked to move from open cells")
-                .next,
+            Execution::LayoutNoise => {
+                self.env
+                    .sample(s, action, rng)
+                    .expect("the mover is only asked to move from open cells")
+                    .next
+            }
         }
     }
 }

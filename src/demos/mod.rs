@@ -69,7 +69,8 @@ impl Trajectory {
     }
     /// Whether it ended in a terminal of `grid`.
     pub fn reached_terminal(&self, grid: &Gridworld) -> bool {
-        self.end.is_some_and(|(r, c)| r < grid.rows() && c < grid.cols() && grid.cell(r, c).is_terminal())
+        self.end
+            .is_some_and(|(r, c)| r < grid.rows() && c < grid.cols() && grid.cell(r, c).is_terminal())
     }
 }
 
@@ -194,7 +195,7 @@ impl Demonstrations {
         let mut action_counts = vec![[0u32; 4]; n];
         let mut visits = vec![0u32; n];
         let mut ends = vec![0u32; n];
-        let mut edges: std::collections::BTreeMap<((usize, usize), (usize, usize)), u32> = Default::default();
+        let mut edges: std::collections::BTreeMap<CellPair, u32> = Default::default();
         for t in &self.trajectories {
             for step in &t.steps {
                 if inside(step.cell()) {
@@ -228,6 +229,9 @@ impl Demonstrations {
         }
     }
 }
+
+/// A move from one cell to the next, as the key of the edge counts.
+type CellPair = ((usize, usize), (usize, usize));
 
 /// Whether `cell` may hold a step (`acting`) or end a trajectory.
 fn check_cell(grid: &Gridworld, (row, col): (usize, usize), acting: bool) -> Result<(), StepProblem> {
@@ -346,15 +350,49 @@ mod tests {
             }
         );
         let e = bad(vec![step(2, 0, Action::Up), step(3, 0, Action::Up)], None);
-        assert!(matches!(e, DemoError::Step { trajectory: 2, step: 2, problem: StepProblem::OutsideGrid { .. } }));
+        assert!(matches!(
+            e,
+            DemoError::Step {
+                trajectory: 2,
+                step: 2,
+                problem: StepProblem::OutsideGrid { .. }
+            }
+        ));
         let e = bad(vec![step(2, 0, Action::Up), step(2, 2, Action::Up)], None);
-        assert!(matches!(e, DemoError::Step { trajectory: 2, step: 2, problem: StepProblem::Unreachable { .. } }), "{e}");
+        assert!(
+            matches!(
+                e,
+                DemoError::Step {
+                    trajectory: 2,
+                    step: 2,
+                    problem: StepProblem::Unreachable { .. }
+                }
+            ),
+            "{e}"
+        );
         let e = bad(vec![step(0, 3, Action::Up)], None);
-        assert!(matches!(e, DemoError::Step { step: 1, problem: StepProblem::TerminalAction { .. }, .. }));
+        assert!(matches!(
+            e,
+            DemoError::Step {
+                step: 1,
+                problem: StepProblem::TerminalAction { .. },
+                ..
+            }
+        ));
         let e = bad(vec![], None);
         assert_eq!(e, DemoError::EmptyTrajectory { trajectory: 2 });
         // The end cell is step T + 1.
         let e = bad(vec![step(2, 0, Action::Up)], Some((0, 0)));
-        assert!(matches!(e, DemoError::Step { step: 2, problem: StepProblem::Unreachable { .. }, .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                DemoError::Step {
+                    step: 2,
+                    problem: StepProblem::Unreachable { .. },
+                    ..
+                }
+            ),
+            "{e}"
+        );
     }
 }

@@ -40,8 +40,8 @@
 //! raises ℓ any more (f64's precision).
 
 use super::features::{FeatureSet, Features};
-use super::problem::{Problem, MAX_POLICY_ENTRIES};
 use super::plan::reward_layout;
+use super::problem::{Problem, MAX_POLICY_ENTRIES};
 use super::{exp, ln, IrlError, Iteration, Progress, MAX_ITERATIONS};
 use crate::demos::Demonstrations;
 use crate::gridworld::Gridworld;
@@ -221,7 +221,11 @@ impl MaxEnt {
             return f64::NEG_INFINITY;
         }
         let value = &out.value;
-        let linear: f64 = theta.iter().zip(&self.problem.expert_features).map(|(a, b)| a * b).sum();
+        let linear: f64 = theta
+            .iter()
+            .zip(&self.problem.expert_features)
+            .map(|(a, b)| a * b)
+            .sum();
         let partition: f64 = self.problem.start.iter().map(|&(s, p)| p * value[s]).sum();
         let penalty = 0.5 * self.config.l2 * theta.iter().map(|x| x * x).sum::<f64>();
         linear - partition - penalty
@@ -269,7 +273,12 @@ impl MaxEnt {
         let mut eta = self.step_size;
         let mut accepted = None;
         for _ in 0..MAX_BACKTRACKS {
-            let candidate: Vec<f64> = self.theta.iter().zip(&self.gradient).map(|(t, g)| t + eta * g).collect();
+            let candidate: Vec<f64> = self
+                .theta
+                .iter()
+                .zip(&self.gradient)
+                .map(|(t, g)| t + eta * g)
+                .collect();
             let value = self.problem_objective(&candidate, false);
             if value.is_finite() && value >= self.objective + ARMIJO * eta * g2 {
                 accepted = Some((candidate, value));
@@ -288,7 +297,12 @@ impl MaxEnt {
         self.refresh_gradient();
         // Barzilai–Borwein: η = s·s / s·y with s = Δθ, y = −Δ∇ℓ (> 0 for a concave ℓ).
         let (mut ss, mut sy) = (0.0, 0.0);
-        for ((t, t0), (g, g0)) in self.theta.iter().zip(&previous_theta).zip(self.gradient.iter().zip(&previous_gradient)) {
+        for ((t, t0), (g, g0)) in self
+            .theta
+            .iter()
+            .zip(&previous_theta)
+            .zip(self.gradient.iter().zip(&previous_gradient))
+        {
             let (step, change) = (t - t0, g0 - g);
             ss += step * step;
             sy += step * change;

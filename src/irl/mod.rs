@@ -348,19 +348,13 @@ pub fn normalise(grid: &Gridworld, values: &[f64]) -> Vec<Option<f64>> {
         .iter()
         .zip(values)
         .filter(|(c, _)| !c.is_wall())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, &v)| (lo.min(v), hi.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, &v)| {
+            (lo.min(v), hi.max(v))
+        });
     cells
         .iter()
         .zip(values)
-        .map(|(c, &v)| {
-            (!c.is_wall()).then(|| {
-                if hi - lo > 0.0 {
-                    (v - lo) / (hi - lo)
-                } else {
-                    0.5
-                }
-            })
-        })
+        .map(|(c, &v)| (!c.is_wall()).then(|| if hi - lo > 0.0 { (v - lo) / (hi - lo) } else { 0.5 }))
         .collect()
 }
 
@@ -379,4 +373,41 @@ pub fn true_reward(grid: &Gridworld) -> Vec<f64> {
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::presets;
+
+    #[test]
+    fn normalise_maps_the_range_to_zero_one() {
+        let g = presets::find("aima-4x3").unwrap().layout();
+        let r = true_reward(&g);
+        assert_eq!(r[g.index(0, 3)], 1.0);
+        assert_eq!(r[g.index(1, 3)], -1.0);
+        assert_eq!(r[g.index(0, 0)], -0.04);
+        let shown = normalise(&g, &r);
+        assert_eq!(shown[g.index(0, 3)], Some(1.0));
+        assert_eq!(shown[g.index(1, 3)], Some(0.0));
+        assert_eq!(shown[g.index(1, 1)], None);
+        assert!((shown[g.index(0, 0)].unwrap() - 0.48).abs() < 1e-12);
+        // Shift and scale do not change it.
+        let moved: Vec<f64> = r.iter().map(|x| 3.0 * x - 7.0).collect();
+        let again = normalise(&g, &moved);
+        for (a, b) in shown.iter().zip(&again) {
+            assert!(a.zip(*b).is_none_or(|(a, b)| (a - b).abs() < 1e-12));
+        }
+        assert!(normalise(&g, &[2.0; 12]).iter().flatten().all(|&x| x == 0.5));
+    }
+
+    #[test]
+    fn default_horizon() {
+        assert_eq!(super::default_horizon(10, 1.0), 20);
+        // γ = 0.9: ⌈ln 1e-6 / ln 0.9⌉ = 132.
+        assert_eq!(super::default_horizon(10, 0.9), 20);
+        assert_eq!(super::default_horizon(83, 0.9), 132);
+        assert_eq!(super::default_horizon(200, 0.9), 200);
+        assert_eq!(super::default_horizon(7, 0.0), 7);
+    }
 }

@@ -58,7 +58,8 @@ pub fn reward_layout(grid: &Gridworld, reward: &[f64]) -> Result<Gridworld, IrlE
     params.living_reward = 0.0;
     let mut cells = Vec::with_capacity(reward.len());
     for (s, (&cell, &r)) in grid.cells().iter().zip(reward).enumerate() {
-        if !cell.is_wall() && !(r.is_finite() && r.abs() <= MAX_ABS_REWARD) {
+        let in_range = r.is_finite() && r.abs() <= MAX_ABS_REWARD;
+        if !cell.is_wall() && !in_range {
             return Err(IrlError::RewardRange {
                 at: grid.position(s),
                 value: r,
@@ -74,7 +75,13 @@ pub fn reward_layout(grid: &Gridworld, reward: &[f64]) -> Result<Gridworld, IrlE
             Cell::Open | Cell::Reward(_) => Cell::Reward(r),
         });
     }
-    Ok(Gridworld::new(format!("{} (inferred reward)", grid.name()), grid.rows(), grid.cols(), cells, params)?)
+    Ok(Gridworld::new(
+        format!("{} (inferred reward)", grid.name()),
+        grid.rows(),
+        grid.cols(),
+        cells,
+        params,
+    )?)
 }
 
 /// Value iteration on R̂ (see the module docs); `horizon` is the H used

@@ -53,7 +53,11 @@ pub fn default_horizon(longest: usize, discount: f64) -> usize {
     let wanted = longest.saturating_mul(HORIZON_FACTOR);
     if discount < 1.0 {
         let cap = (super::ln(HORIZON_DISCOUNT_CUTOFF) / super::ln(discount)).ceil();
-        let cap = if cap.is_finite() && cap >= 0.0 { cap.min(MAX_HORIZON as f64) as usize } else { 0 };
+        let cap = if cap.is_finite() && cap >= 0.0 {
+            cap.min(MAX_HORIZON as f64) as usize
+        } else {
+            0
+        };
         wanted.min(cap).max(longest)
     } else {
         wanted
@@ -145,7 +149,10 @@ impl Problem {
                 expert_visitation[end] += g / count;
             }
         }
-        let start = (0..n).filter(|&s| start_mass[s] > 0.0).map(|s| (s, start_mass[s])).collect();
+        let start = (0..n)
+            .filter(|&s| start_mass[s] > 0.0)
+            .map(|s| (s, start_mass[s]))
+            .collect();
         let features = Features::new(grid, set);
         let expert_features = features.expectations(&expert_visitation);
         Ok(Problem {

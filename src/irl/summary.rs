@@ -50,6 +50,9 @@ pub struct IrlSummary {
     pub ties: Vec<Vec<Vec<Action>>>,
 }
 
+/// What one grid of the table writes in cell (row, col).
+type CellText<'a> = Box<dyn Fn(usize, usize) -> String + 'a>;
+
 fn by_rows<T>(grid: &Gridworld, mut f: impl FnMut(usize) -> T) -> Vec<Vec<T>> {
     (0..grid.rows())
         .map(|r| (0..grid.cols()).map(|c| f(grid.index(r, c))).collect())
@@ -112,7 +115,13 @@ impl IrlSummary {
             demonstrations: demonstrations.len(),
             value_at_start,
             finite_horizon_plan: planned.finite_horizon,
-            ties: by_rows(grid, |s| if cells[s].is_open() { planned.ties[s].clone() } else { Vec::new() }),
+            ties: by_rows(grid, |s| {
+                if cells[s].is_open() {
+                    planned.ties[s].clone()
+                } else {
+                    Vec::new()
+                }
+            }),
         })
     }
 
@@ -125,7 +134,7 @@ impl IrlSummary {
     /// demonstration passed), `#` for walls, `S` after the start cell.
     pub fn to_table(&self, grid: &Gridworld, decimals: usize) -> String {
         let mut out = String::new();
-        let grids: [(&str, Box<dyn Fn(usize, usize) -> String>); 3] = [
+        let grids: [(&str, CellText); 3] = [
             (
                 "inferred reward R̂, normalised to [0, 1] (shift and scale are not identifiable)",
                 Box::new(|r, c| match grid.cell(r, c) {

@@ -130,20 +130,24 @@ pub fn run(args: IrlArgs) -> Result<(), Failure> {
                 rl_lab::irl::Progress::IterationCap => "stopped at the iteration cap",
                 rl_lab::irl::Progress::Running => "stopped",
             };
-            let objective = summary
-                .objective
-                .map_or(String::from("no iteration"), |o| format!("{} = {o:.6}", method.objective_name()));
+            let objective = summary.objective.map_or(String::from("no iteration"), |o| {
+                format!("{} = {o:.6}", method.objective_name())
+            });
             println!("{status} after {} iterations; {objective}", summary.iterations);
             let v = summary.value_at_start;
-            let value = v.value.map_or("undefined (it never reaches a terminal)".to_string(), |u| format!("{u:.4}"));
+            let value = v
+                .value
+                .map_or("undefined (it never reaches a terminal)".to_string(), |u| {
+                    format!("{u:.4}")
+                });
             println!(
                 "under the true reward, from row {}, col {}: U^π̂ = {value}, U* = {:.4}{}\n",
                 v.start.0,
                 v.start.1,
                 v.optimal,
-                summary
-                    .finite_horizon_plan
-                    .map_or(String::new(), |h| format!(" (value iteration on R̂ did not converge: π̂ is the {h}-step policy)"))
+                summary.finite_horizon_plan.map_or(String::new(), |h| format!(
+                    " (value iteration on R̂ did not converge: π̂ is the {h}-step policy)"
+                ))
             );
             print!("{}", summary.to_table(&grid, args.decimals));
         }
