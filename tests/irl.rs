@@ -188,6 +188,31 @@ fn maxent_ascends_and_matches_feature_expectations_at_convergence() {
     }
 }
 
+/// A UI runs chunks: `run(n)` stops at the iteration cap (and says so);
+/// one more `step` still goes on; chunks add up to one long run.
+#[test]
+fn chunks_stop_at_the_cap_and_add_up() {
+    let g = preset("irl-goal-pit");
+    let demos = left_half_demonstrations(&g);
+    for method in Method::ALL {
+        let mut config = IrlConfig::new(method);
+        config.max_iterations = 3;
+        let mut run = IrlRun::new(&g, &demos, &config).unwrap();
+        assert_eq!(run.run(100), 3);
+        assert_eq!(run.progress(), Progress::IterationCap);
+        assert!(run.step().is_some(), "{method:?}: a step past the cap");
+        config.max_iterations = 1000;
+        let mut whole = IrlRun::new(&g, &demos, &config).unwrap();
+        whole.run_to_convergence();
+        let mut chunked = IrlRun::new(&g, &demos, &config).unwrap();
+        while chunked.progress() == Progress::Running {
+            chunked.run(4);
+        }
+        assert_eq!(chunked.history(), whole.history());
+        assert_eq!(chunked.reward(), whole.reward());
+    }
+}
+
 // ----------------------------------------- the goal-and-pit demonstration
 
 /// Demonstrations of the optimal policy that start only in the left half:

@@ -267,7 +267,8 @@ impl IrlRun {
             IrlRun::Projection(p) => p.step(),
         }
     }
-    /// Up to `n` iterations (a UI's chunk per frame); the number done.
+    /// Up to `n` iterations (a UI's chunk per frame), stopping at
+    /// convergence, a stall or the config's iteration cap; the number done.
     pub fn run(&mut self, n: usize) -> usize {
         match self {
             IrlRun::MaxEnt(m) => m.run(n),

@@ -199,11 +199,16 @@ impl Projection {
         Some(record)
     }
 
-    /// Up to `n` iterations; the number done.
+    /// Up to `n` iterations (a UI's chunk per frame), stopping early when
+    /// the run converges, stalls or reaches its iteration cap; the number
+    /// done. [`Self::step`] alone goes on past the cap.
     pub fn run(&mut self, n: usize) -> usize {
         let mut done = 0;
         while done < n && self.step().is_some() {
             done += 1;
+            if self.progress != Progress::Running {
+                break;
+            }
         }
         done
     }
