@@ -12,7 +12,7 @@ mod bench {
     use criterion::{black_box, BatchSize, BenchmarkId, Criterion};
     use rl_lab::demos::{generate, Demonstrations, Generation};
     use rl_lab::gridworld::{Cell, Gridworld, Params};
-    use rl_lab::irl::{IrlConfig, IrlRun, Method};
+    use rl_lab::irl::{IrlConfig, IrlMethod, IrlRun};
 
     /// The sweep benchmark's n × n grid: open cells, a wall every 7th cell,
     /// +1 in the top-right corner and -1 below it, CS188's defaults with a
@@ -62,7 +62,7 @@ mod bench {
         generate(g, &config).unwrap()
     }
 
-    fn run(g: &Gridworld, d: &Demonstrations, method: Method) -> IrlRun {
+    fn run(g: &Gridworld, d: &Demonstrations, method: IrlMethod) -> IrlRun {
         IrlRun::new(g, d, &IrlConfig::new(method)).unwrap()
     }
 
@@ -70,7 +70,7 @@ mod bench {
         let mut group = c.benchmark_group("maxent_iteration");
         let g = grid(30);
         let d = demonstrations(&g);
-        let fresh = run(&g, &d, Method::MaxEnt);
+        let fresh = run(&g, &d, IrlMethod::MaxEnt);
         let mut midway = fresh.clone();
         midway.run(20);
         eprintln!(
@@ -91,7 +91,7 @@ mod bench {
         let mut group = c.benchmark_group("irl_to_convergence");
         let g = grid(10);
         let d = demonstrations(&g);
-        for method in [Method::MaxEnt, Method::Projection] {
+        for method in [IrlMethod::MaxEnt, IrlMethod::Projection] {
             let start = run(&g, &d, method);
             let mut done = start.clone();
             let progress = done.run_to_convergence();

@@ -9,7 +9,7 @@ use rl_lab::demos::{
 };
 use rl_lab::gridworld::{layout, presets, Action, Cell, Gridworld};
 use rl_lab::irl::{
-    compare, plan, FeatureSet, IrlConfig, IrlRun, IrlSummary, MaxEnt, MaxEntConfig, Method, Progress, Projection,
+    compare, plan, FeatureSet, IrlConfig, IrlMethod, IrlRun, IrlSummary, MaxEnt, MaxEntConfig, Progress, Projection,
     ProjectionConfig,
 };
 use rl_lab::rng::{uniform, LabRng};
@@ -194,7 +194,7 @@ fn maxent_ascends_and_matches_feature_expectations_at_convergence() {
 fn chunks_stop_at_the_cap_and_add_up() {
     let g = preset("irl-goal-pit");
     let demos = left_half_demonstrations(&g);
-    for method in Method::ALL {
+    for method in IrlMethod::ALL {
         let mut config = IrlConfig::new(method);
         config.max_iterations = 3;
         let mut run = IrlRun::new(&g, &demos, &config).unwrap();
@@ -227,7 +227,7 @@ fn inverse_rl_finds_the_goal_where_cloning_was_never_shown() {
     assert_eq!(g.cell(PIT.0, PIT.1), Cell::Terminal(-1.0));
     let demos = left_half_demonstrations(&g);
     assert_eq!(demos.len(), 5 * left_half(&g).len());
-    let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(Method::MaxEnt)).unwrap();
+    let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(IrlMethod::MaxEnt)).unwrap();
     assert_eq!(run.run_to_convergence(), Progress::Converged);
     let summary = IrlSummary::new(&g, &demos, &run, None).unwrap();
     let right = right_half(&g);
@@ -278,7 +278,7 @@ fn more_demonstrations_bring_the_induced_policy_to_u_star() {
             gen.episodes_per_start = n;
             gen.seed = seed;
             let demos = generate(&g, &gen).unwrap();
-            let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(Method::MaxEnt)).unwrap();
+            let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(IrlMethod::MaxEnt)).unwrap();
             assert_eq!(run.run_to_convergence(), Progress::Converged);
             let planned = plan(&g, &run.reward(), run.horizon()).unwrap();
             let regret = compare(&g, &planned.policy, g.start().unwrap()).unwrap().regret();
@@ -300,7 +300,7 @@ fn maxent_on_a_gamma_one_layout() {
     let mut gen = Generation::optimal(vec![g.start().unwrap()]);
     gen.episodes_per_start = 50;
     let demos = generate(&g, &gen).unwrap();
-    let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(Method::MaxEnt)).unwrap();
+    let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(IrlMethod::MaxEnt)).unwrap();
     assert_eq!(run.run_to_convergence(), Progress::Converged);
     let reward = run.reward();
     let best = (0..12)
@@ -395,7 +395,7 @@ fn runs_replay_exactly() {
     assert_eq!(a, generate(&g, &gen).unwrap());
     gen.seed = 12;
     assert_ne!(a, generate(&g, &gen).unwrap());
-    for method in Method::ALL {
+    for method in IrlMethod::ALL {
         let run = |d: &Demonstrations| {
             let mut r = IrlRun::new(&g, d, &IrlConfig::new(method)).unwrap();
             r.run_to_convergence();
@@ -449,10 +449,10 @@ fn bad_demonstration_files_give_located_errors() {
     assert!(matches!(err("{\"demonstrations\": {}}"), DemoError::Shape(_)));
     // Inverse RL refuses an empty set.
     let empty = Demonstrations::default();
-    assert!(IrlRun::new(&g, &empty, &IrlConfig::new(Method::MaxEnt)).is_err());
+    assert!(IrlRun::new(&g, &empty, &IrlConfig::new(IrlMethod::MaxEnt)).is_err());
     // And a horizon shorter than a demonstration.
     let d = file::load(&format!("{{\"demonstrations\": [{first}]}}"), &g).unwrap();
-    let mut c = IrlConfig::new(Method::MaxEnt);
+    let mut c = IrlConfig::new(IrlMethod::MaxEnt);
     c.horizon = Some(0);
     assert!(IrlRun::new(&g, &d, &c).unwrap_err().to_string().contains("horizon"));
 }

@@ -119,18 +119,18 @@ pub enum IrlError {
 /// The inverse-RL method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
-pub enum Method {
+pub enum IrlMethod {
     #[default]
     MaxEnt,
     Projection,
 }
 
-impl Method {
-    pub const ALL: [Method; 2] = [Method::MaxEnt, Method::Projection];
+impl IrlMethod {
+    pub const ALL: [IrlMethod; 2] = [IrlMethod::MaxEnt, IrlMethod::Projection];
     pub fn name(self) -> &'static str {
         match self {
-            Method::MaxEnt => "maxent",
-            Method::Projection => "projection",
+            IrlMethod::MaxEnt => "maxent",
+            IrlMethod::Projection => "projection",
         }
     }
     pub fn parse(s: &str) -> Option<Self> {
@@ -139,8 +139,8 @@ impl Method {
     /// What [`Iteration::objective`] is for this method.
     pub fn objective_name(self) -> &'static str {
         match self {
-            Method::MaxEnt => "log-likelihood per demonstration ℓ(θ) (higher is better)",
-            Method::Projection => "feature-expectation distance ‖f̃ − μ̄‖₂ (lower is better)",
+            IrlMethod::MaxEnt => "log-likelihood per demonstration ℓ(θ) (higher is better)",
+            IrlMethod::Projection => "feature-expectation distance ‖f̃ − μ̄‖₂ (lower is better)",
         }
     }
 }
@@ -179,7 +179,7 @@ pub struct Iteration {
 /// Everything that defines a run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IrlConfig {
-    pub method: Method,
+    pub method: IrlMethod,
     pub features: FeatureSet,
     /// H; `None` takes [`default_horizon`] (twice the longest demonstration).
     pub horizon: Option<usize>,
@@ -193,9 +193,9 @@ pub struct IrlConfig {
 impl IrlConfig {
     /// The method's defaults (see [`MaxEntConfig::default`] and
     /// [`ProjectionConfig::default`]).
-    pub fn new(method: Method) -> Self {
+    pub fn new(method: IrlMethod) -> Self {
         match method {
-            Method::MaxEnt => {
+            IrlMethod::MaxEnt => {
                 let d = MaxEntConfig::default();
                 IrlConfig {
                     method,
@@ -206,7 +206,7 @@ impl IrlConfig {
                     max_iterations: d.max_iterations,
                 }
             }
-            Method::Projection => {
+            IrlMethod::Projection => {
                 let d = ProjectionConfig::default();
                 IrlConfig {
                     method,
@@ -231,7 +231,7 @@ pub enum IrlRun {
 impl IrlRun {
     pub fn new(grid: &Gridworld, demonstrations: &Demonstrations, config: &IrlConfig) -> Result<Self, IrlError> {
         Ok(match config.method {
-            Method::MaxEnt => IrlRun::MaxEnt(MaxEnt::new(
+            IrlMethod::MaxEnt => IrlRun::MaxEnt(MaxEnt::new(
                 grid,
                 demonstrations,
                 &MaxEntConfig {
@@ -242,7 +242,7 @@ impl IrlRun {
                     max_iterations: config.max_iterations,
                 },
             )?),
-            Method::Projection => IrlRun::Projection(Projection::new(
+            IrlMethod::Projection => IrlRun::Projection(Projection::new(
                 grid,
                 demonstrations,
                 &ProjectionConfig {
@@ -254,10 +254,10 @@ impl IrlRun {
             )?),
         })
     }
-    pub fn method(&self) -> Method {
+    pub fn method(&self) -> IrlMethod {
         match self {
-            IrlRun::MaxEnt(_) => Method::MaxEnt,
-            IrlRun::Projection(_) => Method::Projection,
+            IrlRun::MaxEnt(_) => IrlMethod::MaxEnt,
+            IrlRun::Projection(_) => IrlMethod::Projection,
         }
     }
     /// One iteration; `None` once converged or stalled.

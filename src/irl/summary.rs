@@ -38,7 +38,7 @@ pub struct IrlSummary {
     /// How the run stands: converged, stalled or iteration_cap (running
     /// when it was stopped early).
     pub progress: Progress,
-    /// The last iteration's objective (see [`super::Method::objective_name`]).
+    /// The last iteration's objective (see [`super::IrlMethod::objective_name`]).
     pub objective: Option<f64>,
     pub demonstrations: usize,
     /// U^π̂(start) under the true reward beside U*(start).

@@ -15,7 +15,7 @@ use crate::cli::{load_layout, Failure, LayoutArgs};
 use crate::demos_cmd::parse_cell;
 use clap::ValueEnum;
 use rl_lab::demos::file;
-use rl_lab::irl::{FeatureSet, IrlConfig, IrlRun, IrlSummary, Method};
+use rl_lab::irl::{FeatureSet, IrlConfig, IrlMethod, IrlRun, IrlSummary};
 use std::path::PathBuf;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -80,8 +80,8 @@ pub fn run(args: IrlArgs) -> Result<(), Failure> {
     let text = std::fs::read_to_string(&args.demos).map_err(|e| Failure(format!("cannot read {shown}: {e}")))?;
     let demos = file::load(&text, &grid).map_err(|e| Failure(format!("{shown}: {e}")))?;
     let method = match args.method {
-        MethodArg::Maxent => Method::MaxEnt,
-        MethodArg::Projection => Method::Projection,
+        MethodArg::Maxent => IrlMethod::MaxEnt,
+        MethodArg::Projection => IrlMethod::Projection,
     };
     let mut config = IrlConfig::new(method);
     config.features = match args.features {
