@@ -5,8 +5,8 @@
 //! A demonstration is a trajectory s_0, a_0, s_1, a_1, …, s_{T−1}, a_{T−1}
 //! of T ≥ 1 steps, each a cell and the action taken there, that ended in a
 //! cell s_T: a terminal, or wherever it was when the step cap cut it off.
-//! [`Demonstrations`] is a list of them; [`file`] reads and writes the JSON
-//! file format with located errors, [`generate`] makes them from a policy,
+//! [`Demonstrations`] is a list of them; [`file`](mod@file) reads and writes the JSON
+//! file format with located errors, [`generate`](mod@generate) makes them from a policy,
 //! [`record`] lets a UI record them one move at a time, [`cloning`] is
 //! behaviour cloning on them, and [`counts`](Demonstrations::counts) gives
 //! the numbers a view draws the paths with.

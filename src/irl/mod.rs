@@ -11,7 +11,7 @@
 //! - [`maxent`]: maximum-entropy IRL (Ziebart et al. 2008, in its
 //!   maximum-causal-entropy form, Ziebart 2010): gradient ascent on the
 //!   log-likelihood, whose gradient is the expert's feature expectations
-//!   minus those of the soft-optimal policy, ∇ℓ = f̃ − E_πθ[f], computed by a
+//!   minus those of the soft-optimal policy, ∇ℓ = f̃ − E_πθ\[f\], computed by a
 //!   backward soft value iteration and a forward state-visitation pass.
 //! - [`projection`]: the projection method of apprenticeship learning
 //!   (Abbeel & Ng 2004), the contrasting method. Chosen over the linear
@@ -26,7 +26,7 @@
 //! Both are steppers for a UI ([`IrlRun::step`] does one iteration and
 //! returns its [`Iteration`] record; [`IrlRun::run`] does up to n), exposing
 //! the expert's and the learner's state-visitation frequencies and their
-//! difference. [`plan`] then optimises a policy for the inferred reward
+//! difference. [`plan`](mod@plan) then optimises a policy for the inferred reward
 //! with value iteration ([`crate::solve`]) and compares its value under the
 //! true reward with U*; [`summary`] assembles what `rl-lab irl` prints.
 //!
@@ -40,7 +40,7 @@
 //! [0, 1] for display, (R − min) / (max − min), which removes shift and scale.
 //!
 //! Nothing here reads a clock or does I/O; all arithmetic is deterministic
-//! (no random draws). `exp` and `ln` go through the local [`exp`] / [`ln`]
+//! (no random draws). `exp` and `ln` go through the local `exp` / `ln`
 //! helpers (std's today), so they can be swapped for the portable
 //! `crate::math` versions when those land, for bit-identical replays across
 //! platforms.
@@ -48,7 +48,7 @@
 pub mod features;
 pub mod maxent;
 pub mod plan;
-pub(crate) mod problem;
+pub mod problem;
 pub mod projection;
 pub mod summary;
 
