@@ -6,7 +6,9 @@
 pub mod ball_in_cup;
 pub mod cartpole;
 pub mod deep;
+pub mod demos;
 pub mod gridworld;
+pub mod irl;
 pub mod lab;
 pub mod learn;
 pub mod math;

@@ -31,6 +31,10 @@ enum Command {
     BallInCup(crate::ball_in_cup_cmd::BallInCupArgs),
     /// Learn the Catch game from its pixels (DQN, REINFORCE with a network).
     Catch(crate::catch_cmd::CatchArgs),
+    /// Generate demonstrations on a layout from a policy and print the demonstration file.
+    Demos(crate::demos_cmd::DemosArgs),
+    /// Infer a reward from demonstrations (inverse RL), plan for it, and compare with behaviour cloning.
+    Irl(crate::irl_cmd::IrlArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -145,6 +149,8 @@ pub fn main() -> i32 {
         Command::Learn(args) => crate::learn_cmd::run(args),
         Command::BallInCup(args) => crate::ball_in_cup_cmd::run(args),
         Command::Catch(args) => crate::catch_cmd::run(args),
+        Command::Demos(args) => crate::demos_cmd::run(args),
+        Command::Irl(args) => crate::irl_cmd::run(args),
     };
     match result {
         Ok(()) => 0,
