@@ -4,6 +4,7 @@
 //! dependency; the web UI lives in [`ui`], compiled only for wasm32.
 
 pub mod cartpole;
+pub mod exercise;
 pub mod gridworld;
 pub mod learn;
 pub mod mdp;

@@ -1,0 +1,520 @@
+//! Exercise sheets: a layout's questions with their answers, as Markdown or
+//! as a LaTeX document, in a student version (blanks) and a solutions
+//! version (the answers, each update worked out, the value tables).
+//!
+//! A sheet asks, for each chosen cell s (default: every non-terminal open
+//! cell when there are at most [`MAX_DEFAULT_CELLS`], else the start):
+//! 1. U₁(s), …, U_K(s) of synchronous value iteration from U₀ = 0;
+//! 2. U*(s), the solution of the Bellman equation (solved as the notes do:
+//!    the equation of π*(s), e.g. U*(3,1) = 0.8·[100 + 0.9·U*(3,2)] + 0.2·[0 +
+//!    0.9·U*(3,1)] for the robot world);
+//! 3. π*(s), the optimal action.
+//!
+//! Every answer is an [`Exercise`]'s expected value, so a sheet and the
+//! checker agree. Cells are written as AIMA and the robot-world notes do:
+//! (column, row), 1-based from the bottom left (the notes' s31 is (3,1)).
+
+use super::check::{Exercise, Expected};
+use super::question::{Ask, Question, Solver, Stage};
+use super::worked::{aima_label, short, Combine, WorkedUpdate};
+use super::ExerciseError;
+use crate::gridworld::{Cell, Gridworld, NoiseModel, RewardConvention};
+use crate::report::fmt_value;
+use crate::solve;
+use serde::Serialize;
+use std::fmt::Write;
+
+/// Default cells: every non-terminal open cell up to this many, else the start.
+pub const MAX_DEFAULT_CELLS: usize = 12;
+/// Most cells one sheet asks about.
+pub const MAX_SHEET_CELLS: usize = 200;
+/// Most sweeps a sheet asks about.
+pub const MAX_SHEET_SWEEPS: usize = 20;
+
+/// What a sheet contains.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SheetOptions {
+    /// U₁ … U_K are asked (0: no value-iteration questions).
+    pub sweeps: usize,
+    /// (row, col), 0-based from the top; `None`: the default cells.
+    pub cells: Option<Vec<(usize, usize)>>,
+    /// Decimals of the answers.
+    pub decimals: u8,
+}
+
+impl Default for SheetOptions {
+    fn default() -> Self {
+        SheetOptions {
+            sweeps: 2,
+            cells: None,
+            decimals: 4,
+        }
+    }
+}
+
+/// One part of a sheet: an instruction and its questions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Part {
+    pub title: &'static str,
+    pub exercises: Vec<Exercise>,
+}
+
+/// A sheet, built; render it with [`Sheet::to_markdown`] or [`Sheet::to_latex`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sheet {
+    grid: Gridworld,
+    options: SheetOptions,
+    cells: Vec<(usize, usize)>,
+    parts: Vec<Part>,
+}
+
+/// One answer of a sheet, as the solutions print it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SheetAnswer {
+    /// "U₂(1,1)", "U*(3,1)", "π*(3,1)".
+    pub quantity: String,
+    pub row: usize,
+    pub col: usize,
+    pub expected: Expected,
+}
+
+impl Sheet {
+    /// Builds the questions and their answers.
+    pub fn new(grid: Gridworld, options: SheetOptions) -> Result<Self, ExerciseError> {
+        if options.sweeps > MAX_SHEET_SWEEPS {
+            return Err(ExerciseError::SweepTooLarge { sweep: options.sweeps });
+        }
+        let cells = match &options.cells {
+            Some(c) => c.clone(),
+            None => default_cells(&grid),
+        };
+        if cells.len() > MAX_SHEET_CELLS {
+            return Err(ExerciseError::BadCode(format!(
+                "{} cells is too many for one sheet (at most {MAX_SHEET_CELLS})",
+                cells.len()
+            )));
+        }
+        let question = |row, col, ask, stage| Question {
+            row,
+            col,
+            ask,
+            solver: Solver::ValueIteration,
+            stage,
+            decimals: options.decimals,
+            tolerance: None,
+        };
+        let mut sweeps = Vec::new();
+        let mut fixed = Vec::new();
+        let mut arrows = Vec::new();
+        for &(row, col) in &cells {
+            for k in 1..=options.sweeps {
+                sweeps.push(Exercise::new(grid.clone(), question(row, col, Ask::Utility, Stage::Sweep(k)))?);
+            }
+            fixed.push(Exercise::new(grid.clone(), question(row, col, Ask::Utility, Stage::FixedPoint))?);
+            if !grid.cell(row, col).is_terminal() {
+                arrows.push(Exercise::new(
+                    grid.clone(),
+                    question(row, col, Ask::GreedyAction, Stage::FixedPoint),
+                )?);
+            }
+        }
+        let mut parts = Vec::new();
+        if !sweeps.is_empty() {
+            parts.push(Part {
+                title: "Value iteration by hand",
+                exercises: sweeps,
+            });
+        }
+        parts.push(Part {
+            title: "The utilities of the optimal policy",
+            exercises: fixed,
+        });
+        if !arrows.is_empty() {
+            parts.push(Part {
+                title: "The optimal policy",
+                exercises: arrows,
+            });
+        }
+        Ok(Sheet {
+            grid,
+            options,
+            cells,
+            parts,
+        })
+    }
+
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+
+    /// Every answer, in the order of the sheet.
+    pub fn answers(&self) -> Vec<SheetAnswer> {
+        let label = aima_label(&self.grid);
+        self.parts
+            .iter()
+            .flat_map(|p| p.exercises.iter())
+            .map(|e| SheetAnswer {
+                quantity: sheet_quantity(e, &label),
+                row: e.question().row,
+                col: e.question().col,
+                expected: e.expected().clone(),
+            })
+            .collect()
+    }
+
+    fn decimals(&self) -> usize {
+        usize::from(self.options.decimals)
+    }
+
+    /// The sheet as Markdown.
+    pub fn to_markdown(&self, solutions: bool) -> String {
+        let g = &self.grid;
+        let label = aima_label(g);
+        let d = self.decimals();
+        let mut out = String::new();
+        let kind = if solutions { "solutions" } else { "exercises" };
+        let _ = writeln!(out, "# {} — {kind}\n", g.name());
+        out.push_str(&setting_text(g));
+        out.push_str("\n\n");
+        out.push_str(&markdown_layout(g));
+        out.push('\n');
+        let mut n = 0;
+        for (i, part) in self.parts.iter().enumerate() {
+            let _ = writeln!(out, "## {}. {}\n", i + 1, part.title);
+            out.push_str(&self.instruction(part, false));
+            out.push_str("\n\n");
+            for e in &part.exercises {
+                n += 1;
+                let q = sheet_quantity(e, &label);
+                if solutions {
+                    let _ = writeln!(out, "{n}. Answer: **{q} = {}**\n", e.expected().show(d));
+                    let _ = writeln!(out, "   ```text");
+                    for line in self.worked(e).to_text(&label, d).lines() {
+                        let _ = writeln!(out, "   {line}");
+                    }
+                    let _ = writeln!(out, "   ```\n");
+                } else {
+                    let _ = writeln!(out, "{n}. {q} = ______\n");
+                }
+            }
+        }
+        if solutions {
+            let _ = writeln!(out, "## Tables\n");
+            for (title, utility) in self.tables() {
+                let _ = writeln!(out, "{title}:\n");
+                out.push_str(&markdown_values(g, &utility, d));
+                out.push('\n');
+            }
+        }
+        out
+    }
+
+    /// The sheet as a LaTeX document (article class, amsmath).
+    pub fn to_latex(&self, solutions: bool) -> String {
+        let g = &self.grid;
+        let label = aima_label(g);
+        let d = self.decimals();
+        let mut out = String::new();
+        let kind = if solutions { "Solutions" } else { "Exercises" };
+        out.push_str("\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n");
+        let _ = writeln!(out, "\\title{{{} --- {kind}}}", latex_escape(g.name()));
+        out.push_str("\\date{}\n\\begin{document}\n\\maketitle\n\n");
+        out.push_str(&latex_escape(&setting_text(g)));
+        out.push_str("\n\n");
+        out.push_str(&latex_layout(g));
+        out.push('\n');
+        for part in &self.parts {
+            let _ = writeln!(out, "\\section{{{}}}", latex_escape(part.title));
+            out.push_str(&self.instruction(part, true));
+            out.push_str("\n\\begin{enumerate}\n");
+            for e in &part.exercises {
+                let q = latex_quantity(e, &label);
+                if solutions {
+                    let answer = match e.expected() {
+                        Expected::Number(x) => fmt_value(*x, d),
+                        Expected::Actions(a) => format!(
+                            "\\text{{{}}}",
+                            a.iter().map(|a| a.name()).collect::<Vec<_>>().join(" or ")
+                        ),
+                    };
+                    let _ = writeln!(out, "\\item ${q} = {answer}$");
+                    out.push_str(&self.worked(e).to_latex(&label, d));
+                } else {
+                    let _ = writeln!(out, "\\item ${q} = \\underline{{\\hspace{{6em}}}}$");
+                }
+            }
+            out.push_str("\\end{enumerate}\n\n");
+        }
+        if solutions {
+            out.push_str("\\section{Tables}\n");
+            for (title, utility) in self.tables() {
+                let _ = writeln!(out, "{}:\n", latex_escape(&title));
+                out.push_str(&latex_values(g, &utility, d));
+                out.push('\n');
+            }
+        }
+        out.push_str("\\end{document}\n");
+        out
+    }
+
+    /// What a part asks, in words.
+    fn instruction(&self, part: &Part, latex: bool) -> String {
+        let text = match part.exercises.first().map(|e| (e.question().ask, e.question().stage)) {
+            Some((Ask::Utility, Stage::Sweep(_))) => format!(
+                "Value iteration starts from U₀ = 0 in every cell and computes each sweep's values from the previous sweep's only (synchronously). Give the utilities after sweeps 1 to {} to {} decimals.",
+                self.options.sweeps, self.options.decimals
+            ),
+            Some((Ask::Utility, Stage::FixedPoint)) => format!(
+                "Write the Bellman equation of each cell under the best action and solve them: what are the utilities U* of the states, to {} decimals?",
+                self.options.decimals
+            ),
+            _ => "Which action does the optimal policy π* choose in each cell (up, right, down or left)?".to_string(),
+        };
+        if latex {
+            latex_escape(&text)
+        } else {
+            text
+        }
+    }
+
+    /// The update a solution shows: sweep k's update; at the fixed point the
+    /// equation of π*(s), as the notes solve it; for an arrow, the argmax.
+    fn worked(&self, e: &Exercise) -> WorkedUpdate {
+        let w = e.worked();
+        if e.question().ask == Ask::Utility && e.question().stage == Stage::FixedPoint && !w.terminal {
+            if let Some(&best) = w.best.first() {
+                let model = self.grid.model();
+                let record = solve::record(&model, e.state(), e.read_values());
+                return WorkedUpdate::new(&self.grid, &record, Combine::Policy(best), Stage::FixedPoint, false);
+            }
+        }
+        w.clone()
+    }
+
+    /// The value tables of the solutions: U₁ … U_K and U*.
+    fn tables(&self) -> Vec<(String, Vec<f64>)> {
+        let model = self.grid.model();
+        let mut out = Vec::new();
+        for k in 1..=self.options.sweeps {
+            out.push((
+                format!("U_{k} (after sweep {k})"),
+                solve::value_iteration::sweeps(&model, k).utility,
+            ));
+        }
+        if let Some(e) = self
+            .parts
+            .iter()
+            .flat_map(|p| p.exercises.iter())
+            .find(|e| e.question().stage == Stage::FixedPoint && e.question().ask == Ask::Utility)
+        {
+            out.push(("U* (the fixed point)".to_string(), e.read_values().to_vec()));
+        }
+        out
+    }
+
+    /// The cells the sheet asks about.
+    pub fn cells(&self) -> &[(usize, usize)] {
+        &self.cells
+    }
+}
+
+fn default_cells(grid: &Gridworld) -> Vec<(usize, usize)> {
+    let open: Vec<(usize, usize)> = (0..grid.cells().len())
+        .map(|i| grid.position(i))
+        .filter(|&(r, c)| grid.cell(r, c).is_open())
+        .collect();
+    if open.len() <= MAX_DEFAULT_CELLS {
+        open
+    } else {
+        vec![grid.start().unwrap_or(open[0])]
+    }
+}
+
+/// "U₂(1,1)", "U*(3,1)", "π*(3,1)".
+fn sheet_quantity(e: &Exercise, label: &dyn Fn(usize) -> String) -> String {
+    match (e.question().ask, e.question().stage) {
+        (Ask::GreedyAction, Stage::FixedPoint) => format!("π*{}", label(e.state())),
+        _ => e.quantity(label),
+    }
+}
+
+/// "U_{2}(1,1)", "U^{*}(3,1)", "\pi^{*}(3,1)".
+fn latex_quantity(e: &Exercise, label: &dyn Fn(usize) -> String) -> String {
+    let here = label(e.state());
+    match (e.question().ask, e.question().stage) {
+        (Ask::Utility, Stage::Sweep(k)) => format!("U_{{{k}}}{here}"),
+        (Ask::Utility, Stage::FixedPoint) => format!("U^{{*}}{here}"),
+        (Ask::GreedyAction, Stage::FixedPoint) => format!("\\pi^{{*}}{here}"),
+        (Ask::GreedyAction, Stage::Sweep(k)) => format!("\\pi_{{{k}}}{here}"),
+        (Ask::QValue(a), Stage::Sweep(k)) => format!("Q_{{{k}}}({here}, \\text{{{}}})", a.name()),
+        (Ask::QValue(a), Stage::FixedPoint) => format!("Q^{{*}}({here}, \\text{{{}}})", a.name()),
+    }
+}
+
+/// The layout's parameters in words.
+fn setting_text(g: &Gridworld) -> String {
+    let p = g.params();
+    let n = p.noise;
+    let moves = if n == 0.0 {
+        "every move goes where it is meant to".to_string()
+    } else {
+        match p.noise_model {
+            NoiseModel::Perpendicular => format!(
+                "a move goes where it is meant to with probability {}, and to each side (perpendicular) with {}",
+                short(1.0 - n),
+                short(n / 2.0)
+            ),
+            NoiseModel::Stay => format!(
+                "a move goes where it is meant to with probability {}; with {} the agent stays where it is",
+                short(1.0 - n),
+                short(n)
+            ),
+            NoiseModel::Adjacent => format!(
+                "a move lands in the current cell or any other adjacent open cell with probability {} each, and in the intended cell with the rest",
+                short(n)
+            ),
+        }
+    };
+    let terminals: Vec<String> = (0..g.cells().len())
+        .filter_map(|i| {
+            let (r, c) = g.position(i);
+            match g.cell(r, c) {
+                Cell::Terminal(v) => Some(format!("{} at {}", short(v), aima_label(g)(i))),
+                _ => None,
+            }
+        })
+        .collect();
+    let rewards = match p.convention {
+        RewardConvention::State => format!(
+            "Every non-terminal cell has the reward R(s) = {} (cells marked r… their own), collected when the agent is in it; a terminal t ends the episode with U(t) = R(t) (terminals: {}). The Bellman equation: U(s) = R(s) + γ max_a Σ_s' P(s'|s,a) U(s').",
+            short(p.living_reward),
+            terminals.join(", ")
+        ),
+        RewardConvention::Transition => format!(
+            "A move into a cell pays its reward r(s'): a terminal's reward (terminals: {}) ends the episode, and U(t) = 0; a move into any other cell pays {} (cells marked r… pay their own). The Bellman equation: U(s) = max_a Σ_s' P(s'|s,a) [r(s') + γ U(s')].",
+            terminals.join(", "),
+            short(p.living_reward)
+        ),
+    };
+    format!(
+        "The discount is γ = {}. {}; a move into a wall (#) or off the grid leaves the agent where it is. {} Cells are written (column, row), counted from 1 at the bottom left (the notes' s31 is (3,1)).",
+        short(p.discount),
+        capitalise(&moves),
+        rewards
+    )
+}
+
+fn capitalise(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
+        None => String::new(),
+    }
+}
+
+/// The token of a cell in the sheet's picture of the layout.
+fn cell_text(cell: Cell) -> String {
+    match cell {
+        Cell::Open => String::new(),
+        Cell::Wall => "#".into(),
+        Cell::Start => "S".into(),
+        Cell::Terminal(v) => {
+            if v > 0.0 {
+                format!("+{}", short(v))
+            } else {
+                short(v)
+            }
+        }
+        Cell::Reward(v) => format!("r{}", short(v)),
+    }
+}
+
+fn markdown_layout(g: &Gridworld) -> String {
+    markdown_table(g, |r, c| cell_text(g.cell(r, c)))
+}
+
+fn markdown_values(g: &Gridworld, u: &[f64], d: usize) -> String {
+    markdown_table(g, |r, c| match g.cell(r, c) {
+        Cell::Wall => "#".into(),
+        _ => fmt_value(u[g.index(r, c)], d),
+    })
+}
+
+/// A table with AIMA's coordinates: columns 1.. from the left, rows from the bottom.
+fn markdown_table(g: &Gridworld, text: impl Fn(usize, usize) -> String) -> String {
+    let mut out = String::from("| |");
+    for c in 0..g.cols() {
+        let _ = write!(out, " {} |", c + 1);
+    }
+    out.push_str("\n|---|");
+    out.push_str(&"---|".repeat(g.cols()));
+    out.push('\n');
+    for r in 0..g.rows() {
+        let _ = write!(out, "| **{}** |", g.rows() - r);
+        for c in 0..g.cols() {
+            let _ = write!(out, " {} |", text(r, c));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+fn latex_layout(g: &Gridworld) -> String {
+    latex_table(g, |r, c| latex_escape(&cell_text(g.cell(r, c))))
+}
+
+fn latex_values(g: &Gridworld, u: &[f64], d: usize) -> String {
+    latex_table(g, |r, c| match g.cell(r, c) {
+        Cell::Wall => "\\#".into(),
+        _ => fmt_value(u[g.index(r, c)], d),
+    })
+}
+
+fn latex_table(g: &Gridworld, text: impl Fn(usize, usize) -> String) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "\\begin{{center}}\n\\begin{{tabular}}{{r|{}}}", "c|".repeat(g.cols()));
+    let header: Vec<String> = (0..g.cols()).map(|c| (c + 1).to_string()).collect();
+    let _ = writeln!(out, " & {} \\\\ \\hline", header.join(" & "));
+    for r in 0..g.rows() {
+        let row: Vec<String> = (0..g.cols()).map(|c| text(r, c)).collect();
+        let _ = writeln!(out, "{} & {} \\\\ \\hline", g.rows() - r, row.join(" & "));
+    }
+    out.push_str("\\end{tabular}\n\\end{center}\n");
+    out
+}
+
+/// Text for LaTeX: the special characters escaped, the notes' Greek letters
+/// and symbols as math.
+pub fn latex_escape(s: &str) -> String {
+    let mut out = String::new();
+    for ch in s.chars() {
+        match ch {
+            '&' | '%' | '$' | '#' | '_' | '{' | '}' => {
+                out.push('\\');
+                out.push(ch)
+            }
+            '\\' => out.push_str("\\textbackslash{}"),
+            '~' => out.push_str("\\textasciitilde{}"),
+            '^' => out.push_str("\\textasciicircum{}"),
+            'γ' => out.push_str("$\\gamma$"),
+            'π' => out.push_str("$\\pi$"),
+            'Σ' => out.push_str("$\\Sigma$"),
+            '×' => out.push_str("$\\times$"),
+            '·' => out.push_str("$\\cdot$"),
+            '→' => out.push_str("$\\rightarrow$"),
+            '←' => out.push_str("$\\leftarrow$"),
+            '′' => out.push('\''),
+            '−' => out.push('-'),
+            '…' => out.push_str("\\ldots{}"),
+            '—' => out.push_str("---"),
+            '–' => out.push_str("--"),
+            '¼' => out.push_str("$\\frac14$"),
+            '₀'..='₉' => {
+                let _ = write!(out, "$_{}$", ch as u32 - '₀' as u32);
+            }
+            c if c.is_ascii() || c.is_alphabetic() => out.push(c),
+            _ => out.push('?'),
+        }
+    }
+    out
+}
