@@ -189,14 +189,13 @@ impl<'a> Context<'a> {
                 .utility),
             Some(policy) => match solve::evaluate_exact(&self.model, policy) {
                 Ok(u) => Ok(u),
-                Err(solve::SolveError::TooLarge { .. }) => Ok(solve::evaluate_iterative(
-                    &self.model,
-                    policy,
-                    vec![0.0; self.model.num_states()],
-                    &tight(),
-                )?
-                .into_result()?
-                .utility),
+                Err(solve::SolveError::TooLarge { .. }) => {
+                    Ok(
+                        solve::evaluate_iterative(&self.model, policy, vec![0.0; self.model.num_states()], &tight())?
+                            .into_result()?
+                            .utility,
+                    )
+                }
                 Err(e) => Err(e.into()),
             },
         }
@@ -293,7 +292,9 @@ impl Exercise {
             (Ask::GreedyAction, _) => Combine::Argmax,
             (Ask::Utility, None) => Combine::Max,
             (Ask::Utility, Some(Policy::UniformRandom)) => Combine::Average,
-            (Ask::Utility, Some(Policy::Deterministic(p))) => Combine::Policy(Action::from_index(p[state].unwrap_or(0))),
+            (Ask::Utility, Some(Policy::Deterministic(p))) => {
+                Combine::Policy(Action::from_index(p[state].unwrap_or(0)))
+            }
         };
         let worked = WorkedUpdate::new(&grid, &record, combine, question.stage, ctx.policy.is_some());
         let candidates = candidates(&ctx, &question, state, &read)?;
@@ -370,7 +371,9 @@ impl Exercise {
         let policy = match &q.solver {
             Solver::ValueIteration => None,
             Solver::Evaluation(PolicySpec::Optimal) => Some("the optimal policy π* (the greedy policy of U*)"),
-            Solver::Evaluation(PolicySpec::Random) => Some("the uniform random policy (each action with probability ¼)"),
+            Solver::Evaluation(PolicySpec::Random) => {
+                Some("the uniform random policy (each action with probability ¼)")
+            }
             Solver::Evaluation(PolicySpec::Arrows(_)) => Some("the policy π drawn on the grid"),
         };
         let setting = match (policy, q.stage) {
@@ -404,7 +407,11 @@ impl Exercise {
         let decimals = if q.ask == Ask::GreedyAction {
             String::new()
         } else {
-            format!(" Give {} decimal{}.", q.decimals, if q.decimals == 1 { "" } else { "s" })
+            format!(
+                " Give {} decimal{}.",
+                q.decimals,
+                if q.decimals == 1 { "" } else { "s" }
+            )
         };
         format!("{setting} {ask}{decimals}")
     }
@@ -416,7 +423,11 @@ impl Exercise {
     }
 
     /// Checks an answer, naming cells with `label`.
-    pub fn check_with_labels(&self, answer: &Answer, label: &dyn Fn(usize) -> String) -> Result<Verdict, ExerciseError> {
+    pub fn check_with_labels(
+        &self,
+        answer: &Answer,
+        label: &dyn Fn(usize) -> String,
+    ) -> Result<Verdict, ExerciseError> {
         let tol = self.question.tolerance();
         let close = |a: f64, b: f64| (a - b).abs() <= tol + TOLERANCE_SLACK * b.abs().max(1.0);
         let (correct, matched): (bool, Vec<&Candidate>) = match (answer, &self.expected) {
@@ -703,17 +714,30 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                     Ask::Utility if other == 0 => Some(Expected::Number(0.0)),
                     Ask::Utility => Some(Expected::Number(ctx.sweeps(other, SweepMode::Synchronous)[s])),
                     Ask::QValue(_) if other == 0 => None,
-                    Ask::QValue(_) => {
-                        Some(ctx.value(s, ask, &ctx.sweeps(other - 1, SweepMode::Synchronous), Alter::Correct, false))
-                    }
-                    Ask::GreedyAction => {
-                        Some(ctx.value(s, ask, &ctx.sweeps(other, SweepMode::Synchronous), Alter::Correct, false))
-                    }
+                    Ask::QValue(_) => Some(ctx.value(
+                        s,
+                        ask,
+                        &ctx.sweeps(other - 1, SweepMode::Synchronous),
+                        Alter::Correct,
+                        false,
+                    )),
+                    Ask::GreedyAction => Some(ctx.value(
+                        s,
+                        ask,
+                        &ctx.sweeps(other, SweepMode::Synchronous),
+                        Alter::Correct,
+                        false,
+                    )),
                 };
                 if let Some(value) = value {
                     let note = match ask {
                         Ask::Utility => format!("{}, the value after sweep {other}", u_name(other)),
-                        Ask::QValue(a) => format!("Q{}({}, {}), the value of sweep {other}", subscript(other), label(s), a.name()),
+                        Ask::QValue(a) => format!(
+                            "Q{}({}, {}), the value of sweep {other}",
+                            subscript(other),
+                            label(s),
+                            a.name()
+                        ),
                         Ask::GreedyAction => format!("the arrow after sweep {other}"),
                     };
                     out.push(Candidate {
@@ -740,7 +764,10 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
             // The same mistakes made throughout: the fixed point of the altered model.
             let p = *grid.params();
             let altered: [(Diagnosis, Option<Gridworld>); 3] = [
-                (Diagnosis::NoDiscount, grid.with_params(Params { discount: 1.0, ..p }).ok()),
+                (
+                    Diagnosis::NoDiscount,
+                    grid.with_params(Params { discount: 1.0, ..p }).ok(),
+                ),
                 (Diagnosis::NoNoise, grid.with_params(Params { noise: 0.0, ..p }).ok()),
                 (Diagnosis::NoReward, without_rewards(grid)),
             ];

@@ -23,7 +23,7 @@
 //! a proof; the argument for the bridge is in [`PUZZLES`].
 
 use super::worked::short;
-use crate::gridworld::{presets, Action, Gridworld, GridError, Params};
+use crate::gridworld::{presets, Action, GridError, Gridworld, Params};
 use crate::solve::{self, value_iteration, Stopping, SweepMode};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -116,10 +116,15 @@ const fn params(discount: f64, noise: f64, living_reward: f64) -> PuzzleParams {
 /// The puzzles. DiscountGrid (`cs188-discount`): the close exit +1 at 2,2,
 /// the distant exit +10 at 2,4, the cliff along the bottom row, the start
 /// at 3,0. BridgeGrid (`cs188-bridge`): the start at 1,1 on a bridge between
-/// two rows of −100 cells, +1 at 1,0 and +10 at 1,6. With noise 0.2 every
-/// action on the bridge falls with probability at least 0.2 a step, so the
-/// one-step exit to +1 (0.8 · 1 + 0.2 · (−100) before discounting) beats the
-/// five steps to +10 whatever γ and R are: the noisy crossing is not possible.
+/// two rows of −100 cells, +1 at 1,0 and +10 at 1,6. With the defaults
+/// (γ = 0.9, noise 0.2, R = 0) the greedy policy takes the +1 exit
+/// at 1,0 and the agent never crosses. With noise 0.2 and R = 0 every action on
+/// the bridge falls with probability at least 0.2, so U(1,2) ≤ γ (0.8 · 10 −
+/// 0.2 · 100) < 0, and left (the +1 exit, −19.2 γ) beats right (0.8 γ U(1,2) −
+/// 20 γ) for every γ > 0, while at γ = 0 all actions tie and the first, up,
+/// falls: "changing only the discount" is not possible. A positive living
+/// reward changes that: with a small γ, staying alive on the bridge is worth
+/// more than the +1 exit, and the agent walks on to the +10.
 pub const PUZZLES: &[Puzzle] = &[
     Puzzle {
         id: "close-risky",
@@ -200,6 +205,23 @@ pub const PUZZLES: &[Puzzle] = &[
         failing: params(0.9, 0.2, 0.0),
     },
     Puzzle {
+        id: "cross-bridge-discount-only",
+        preset: "cs188-bridge",
+        title: "Cross the bridge to the +10 exit with noise 0.2 and living reward 0, changing only the discount",
+        goal: Goal::Exit {
+            row: 1,
+            col: 6,
+            route: Route::Any,
+        },
+        fixed: Fixed {
+            discount: None,
+            noise: Some(0.2),
+            living_reward: Some(0.0),
+        },
+        solution: None,
+        failing: params(0.99, 0.2, 0.0),
+    },
+    Puzzle {
         id: "cross-bridge-noisy",
         preset: "cs188-bridge",
         title: "Cross the bridge to the +10 exit with noise 0.2 (any discount and living reward)",
@@ -213,7 +235,7 @@ pub const PUZZLES: &[Puzzle] = &[
             noise: Some(0.2),
             living_reward: None,
         },
-        solution: None,
+        solution: Some(params(0.1, 0.2, 5.0)),
         failing: params(0.9, 0.2, 0.0),
     },
 ];
@@ -246,11 +268,7 @@ pub enum PuzzleError {
     #[error("no puzzles on preset `{0}`; the presets with puzzles are: {1}")]
     NoPuzzles(String, String),
     #[error("this puzzle fixes {name} = {value}; you gave {given}")]
-    FixedParameter {
-        name: &'static str,
-        value: f64,
-        given: f64,
-    },
+    FixedParameter { name: &'static str, value: f64, given: f64 },
     #[error("bad parameter: {0}")]
     Param(#[from] GridError),
     #[error("the utilities do not converge with γ = {discount} and living reward {living_reward} (with γ = 1 a positive living reward grows without bound), so there is no greedy policy to follow: use γ < 1")]
@@ -263,7 +281,10 @@ pub enum PuzzleError {
 pub fn lookup(preset: &str, goal: &str) -> Result<&'static Puzzle, PuzzleError> {
     let on_preset: Vec<&str> = PUZZLES.iter().filter(|p| p.preset == preset).map(|p| p.id).collect();
     if on_preset.is_empty() {
-        return Err(PuzzleError::NoPuzzles(preset.to_string(), presets_with_puzzles().join(", ")));
+        return Err(PuzzleError::NoPuzzles(
+            preset.to_string(),
+            presets_with_puzzles().join(", "),
+        ));
     }
     find(preset, goal).ok_or_else(|| PuzzleError::UnknownGoal {
         preset: preset.to_string(),
@@ -304,6 +325,9 @@ pub struct Played {
     pub policy: Vec<Option<Action>>,
     pub utility: Vec<f64>,
     pub path: GreedyPath,
+    /// Cells of the path where tied actions lead to different cells, so the
+    /// tie-break (up, right, down, left) chose the way.
+    pub tied_at: Vec<[usize; 2]>,
 }
 
 impl Puzzle {
@@ -346,10 +370,23 @@ impl Puzzle {
         let greedy = solve::greedy(&model, &solution.utility);
         let policy: Vec<Option<Action>> = greedy.action.iter().map(|a| a.map(Action::from_index)).collect();
         let path = follow(&grid, &policy)?;
+        let tied_at = path
+            .cells
+            .iter()
+            .filter(|c| {
+                let ties = &greedy.ties[grid.index(c[0], c[1])];
+                ties.iter().any(|&a| {
+                    grid.destination(c[0], c[1], Action::from_index(a))
+                        != grid.destination(c[0], c[1], Action::from_index(ties[0]))
+                })
+            })
+            .copied()
+            .collect();
         Ok(Played {
             policy,
             utility: solution.utility,
             path,
+            tied_at,
         })
     }
 
@@ -393,9 +430,15 @@ impl Puzzle {
                             short(s.discount),
                             short(s.noise),
                             short(s.living_reward),
-                            describe(&grid, &played.path)
+                            self.describe(&grid, &played)
                         );
-                        (played.path.cells, played.path.ends_at, played.policy, played.utility, text)
+                        (
+                            played.path.cells,
+                            played.path.ends_at,
+                            played.policy,
+                            played.utility,
+                            text,
+                        )
                     }
                     None => (
                         Vec::new(),
@@ -429,7 +472,7 @@ impl Puzzle {
                 let played = self.play(p)?;
                 let achieved = self.meets(&grid, &played.path);
                 let head = if achieved { "Achieved" } else { "Not achieved" };
-                let mut explanation = format!("{head} ({}): {}", self.title, describe(&grid, &played.path));
+                let mut explanation = format!("{head} ({}): {}", self.title, self.describe(&grid, &played));
                 if !achieved && !self.possible() {
                     explanation.push_str(" No parameters achieve this goal: the answer is \"not possible\".");
                 }
@@ -443,6 +486,62 @@ impl Puzzle {
                 })
             }
         }
+    }
+
+    /// "the greedy path from 3,0 goes right, right, up and ends in the +1 exit at 2,2, next to the cliff".
+    fn describe(&self, grid: &Gridworld, played: &Played) -> String {
+        let path = &played.path;
+        let moves: Vec<&str> = path
+            .cells
+            .windows(2)
+            .map(|w| {
+                let (dr, dc) = (w[1][0] as isize - w[0][0] as isize, w[1][1] as isize - w[0][1] as isize);
+                Action::ALL
+                    .into_iter()
+                    .find(|a| a.delta() == (dr, dc))
+                    .map(|a| a.name())
+                    .unwrap_or("?")
+            })
+            .collect();
+        let start = path.cells[0];
+        let near = path.cells[1..]
+            .iter()
+            .filter(|c| !grid.cell(c[0], c[1]).is_terminal())
+            .any(|c| next_to_cliff(grid, c[0], c[1]));
+        let route = if moves.is_empty() {
+            "stays where it is".to_string()
+        } else {
+            format!("goes {}", moves.join(", "))
+        };
+        let end = match path.ends_at {
+            Some([r, c]) => {
+                let v = grid.cell_reward(r, c);
+                if v > 0.0 {
+                    format!("ends in the +{} exit at {r},{c}", short(v))
+                } else {
+                    format!("ends in a {} cell (the cliff) at {r},{c}", short(v))
+                }
+            }
+            None => "then comes back to a cell it visited: it never reaches an exit".to_string(),
+        };
+        let risk = match (self.goal, near) {
+            (Goal::Exit { route: Route::Any, .. }, _) => "",
+            (_, true) => ", passing next to the cliff",
+            (_, false) => ", never next to the cliff",
+        };
+        let ties = if played.tied_at.is_empty() {
+            String::new()
+        } else {
+            let cells: Vec<String> = played.tied_at.iter().map(|c| format!("{},{}", c[0], c[1])).collect();
+            format!(
+                " (At {} several actions tie for the best; the path takes the first of up, right, down, left.)",
+                cells.join(", ")
+            )
+        };
+        format!(
+            "following the greedy policy without noise from {},{} the path {route} and {end}{risk}.{ties}",
+            start[0], start[1]
+        )
     }
 
     /// The parameter sets of `grid` this puzzle allows (fixed ones held),
@@ -537,50 +636,4 @@ fn next_to_cliff(grid: &Gridworld, row: usize, col: usize) -> bool {
             && (c as usize) < grid.cols()
             && matches!(grid.cell(r as usize, c as usize), crate::gridworld::Cell::Terminal(v) if v < 0.0)
     })
-}
-
-/// "the greedy path from 3,0 goes right, right, up and ends in the +1 exit at 2,2, next to the cliff".
-fn describe(grid: &Gridworld, path: &GreedyPath) -> String {
-    let moves: Vec<&str> = path
-        .cells
-        .windows(2)
-        .map(|w| {
-            let (dr, dc) = (w[1][0] as isize - w[0][0] as isize, w[1][1] as isize - w[0][1] as isize);
-            Action::ALL
-                .into_iter()
-                .find(|a| a.delta() == (dr, dc))
-                .map(|a| a.name())
-                .unwrap_or("?")
-        })
-        .collect();
-    let start = path.cells[0];
-    let near = path.cells[1..]
-        .iter()
-        .filter(|c| !grid.cell(c[0], c[1]).is_terminal())
-        .any(|c| next_to_cliff(grid, c[0], c[1]));
-    let route = if moves.is_empty() {
-        "stays where it is".to_string()
-    } else {
-        format!("goes {}", moves.join(", "))
-    };
-    let end = match path.ends_at {
-        Some([r, c]) => {
-            let v = grid.cell_reward(r, c);
-            if v > 0.0 {
-                format!("ends in the +{} exit at {r},{c}", short(v))
-            } else {
-                format!("ends in a {} cell (the cliff) at {r},{c}", short(v))
-            }
-        }
-        None => "then comes back to a cell it visited: it never reaches an exit".to_string(),
-    };
-    let risk = if near {
-        ", passing next to the cliff"
-    } else {
-        ", never next to the cliff"
-    };
-    format!(
-        "following the greedy policy without noise from {},{} the path {route} and {end}{risk}.",
-        start[0], start[1]
-    )
 }

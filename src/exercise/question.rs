@@ -198,7 +198,11 @@ impl Question {
                         arrows.ok_or_else(|| bad("a policy's arrows are the letters u, r, d, l and `.`"))?,
                     ))
                 }
-                None => return Err(bad(&format!("unknown solver `{other}` (vi, pe-optimal, pe-random or pe-ARROWS)"))),
+                None => {
+                    return Err(bad(&format!(
+                        "unknown solver `{other}` (vi, pe-optimal, pe-random or pe-ARROWS)"
+                    )))
+                }
             },
         };
         let stage = match parts[3] {

@@ -108,9 +108,15 @@ impl Sheet {
         let mut arrows = Vec::new();
         for &(row, col) in &cells {
             for k in 1..=options.sweeps {
-                sweeps.push(Exercise::new(grid.clone(), question(row, col, Ask::Utility, Stage::Sweep(k)))?);
+                sweeps.push(Exercise::new(
+                    grid.clone(),
+                    question(row, col, Ask::Utility, Stage::Sweep(k)),
+                )?);
             }
-            fixed.push(Exercise::new(grid.clone(), question(row, col, Ask::Utility, Stage::FixedPoint))?);
+            fixed.push(Exercise::new(
+                grid.clone(),
+                question(row, col, Ask::Utility, Stage::FixedPoint),
+            )?);
             if !grid.cell(row, col).is_terminal() {
                 arrows.push(Exercise::new(
                     grid.clone(),
@@ -472,7 +478,11 @@ fn latex_values(g: &Gridworld, u: &[f64], d: usize) -> String {
 
 fn latex_table(g: &Gridworld, text: impl Fn(usize, usize) -> String) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "\\begin{{center}}\n\\begin{{tabular}}{{r|{}}}", "c|".repeat(g.cols()));
+    let _ = writeln!(
+        out,
+        "\\begin{{center}}\n\\begin{{tabular}}{{r|{}}}",
+        "c|".repeat(g.cols())
+    );
     let header: Vec<String> = (0..g.cols()).map(|c| (c + 1).to_string()).collect();
     let _ = writeln!(out, " & {} \\\\ \\hline", header.join(" & "));
     for r in 0..g.rows() {

@@ -115,7 +115,11 @@ impl WorkedUpdate {
                 stage,
                 evaluation,
                 terminal: true,
-                state_reward: if convention == RewardConvention::State { reward } else { 0.0 },
+                state_reward: if convention == RewardConvention::State {
+                    reward
+                } else {
+                    0.0
+                },
                 terminal_reward: reward,
                 lines: Vec::new(),
                 inner: 0.0,
@@ -129,7 +133,9 @@ impl WorkedUpdate {
         };
         let best: Vec<Action> = record.best.iter().map(|&a| Action::from_index(a)).collect();
         let shown: Vec<&ActionRecord> = match combine {
-            Combine::Policy(a) | Combine::Single(a) => record.actions.iter().filter(|x| x.action == a.index()).collect(),
+            Combine::Policy(a) | Combine::Single(a) => {
+                record.actions.iter().filter(|x| x.action == a.index()).collect()
+            }
             _ => record.actions.iter().collect(),
         };
         let lines: Vec<WorkedLine> = shown
@@ -237,7 +243,12 @@ impl WorkedUpdate {
                     if state {
                         format!("{p}{}{rhs_u}{next}", style.dot())
                     } else {
-                        format!("{p}{}[r{next} + {}{}{rhs_u}{next}]", style.dot(), style.gamma(), style.dot())
+                        format!(
+                            "{p}{}[r{next} + {}{}{rhs_u}{next}]",
+                            style.dot(),
+                            style.gamma(),
+                            style.dot()
+                        )
                     }
                 })
                 .collect::<Vec<_>>()
@@ -271,7 +282,12 @@ impl WorkedUpdate {
                 if state {
                     rows.push((
                         Row::Head,
-                        format!("{lhs} {eq} R{here} + {}{}[{}]", style.gamma(), style.dot(), symbolic(line)),
+                        format!(
+                            "{lhs} {eq} R{here} + {}{}[{}]",
+                            style.gamma(),
+                            style.dot(),
+                            symbolic(line)
+                        ),
                     ));
                     rows.push((
                         Row::Continue,
@@ -295,7 +311,12 @@ impl WorkedUpdate {
                     _ => style.average(),
                 };
                 let opening = if state && !argmax {
-                    format!("{eq} R{here} + {}{}{word}{}", style.gamma(), style.dot(), style.lbrace())
+                    format!(
+                        "{eq} R{here} + {}{}{word}{}",
+                        style.gamma(),
+                        style.dot(),
+                        style.lbrace()
+                    )
                 } else {
                     format!("{eq} {word}{}", style.lbrace())
                 };

@@ -27,6 +27,10 @@ enum Command {
     Cartpole(crate::cartpole_cmd::CartpoleArgs),
     /// Learn from experience on a layout (TD, Q-learning, SARSA, ADP, Dyna-Q) and print what was learned.
     Learn(crate::learn_cmd::LearnArgs),
+    /// Check a student's Bellman update and name the mistake, or print an exercise sheet.
+    Exercise(crate::exercise_cmd::ExerciseArgs),
+    /// CS188-style parameter puzzles: check γ, noise and living reward against a goal.
+    Puzzle(crate::puzzle_cmd::PuzzleArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -139,6 +143,8 @@ pub fn main() -> i32 {
         Command::Solve(args) => run_solve(args),
         Command::Cartpole(args) => crate::cartpole_cmd::run(args),
         Command::Learn(args) => crate::learn_cmd::run(args),
+        Command::Exercise(args) => crate::exercise_cmd::run(args),
+        Command::Puzzle(args) => crate::puzzle_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

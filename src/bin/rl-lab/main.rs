@@ -8,7 +8,11 @@ mod cartpole_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
+mod exercise_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod learn_cmd;
+#[cfg(not(target_arch = "wasm32"))]
+mod puzzle_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
