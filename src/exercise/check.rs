@@ -110,8 +110,11 @@ pub struct Verdict {
 struct Candidate {
     diagnosis: Diagnosis,
     value: Expected,
-    /// What the number is, e.g. "U₁(1,1), the value after sweep 1".
+    /// Where the mistake was made (" in this cell's equation") or what the
+    /// number is ("U₁(1,1)", "Q₂((1,1), right)").
     note: String,
+    /// The sweep a `wrong_sweep` number belongs to.
+    sweep: Option<usize>,
 }
 
 /// A layout and one question about it, with everything needed to check.
@@ -554,14 +557,22 @@ impl Exercise {
             Diagnosis::MeanNotMax => format!(
                 "Your number is the average over the four actions ({value}{where_}): value iteration takes the best action, max_a, not the mean."
             ),
-            Diagnosis::WrongSweep => format!(
-                "Your number is {} = {value}: the question asks about sweep {}.",
-                c.note,
-                match self.question.stage {
+            Diagnosis::WrongSweep => {
+                let asked = match self.question.stage {
                     Stage::Sweep(k) => k,
                     Stage::FixedPoint => 0,
+                };
+                let other = c.sweep.unwrap_or(0);
+                match self.question.ask {
+                    Ask::GreedyAction => format!(
+                        "Your arrow is the greedy action after sweep {other} ({value}): the question asks about the arrow after sweep {asked}."
+                    ),
+                    _ => format!(
+                        "Your number is {} = {value}, the value of sweep {other}: the question asks about sweep {asked}.",
+                        c.note
+                    ),
                 }
-            ),
+            }
             Diagnosis::InPlace => format!(
                 "Your number is what in-place updates give ({value}): each new value used at once, row by row from the top left. Synchronous value iteration computes every value of sweep k from the values of sweep k − 1 only."
             ),
@@ -682,6 +693,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                 diagnosis,
                 value: ctx.value(s, ask, read, alter, false),
                 note: " in this cell's equation".to_string(),
+                sweep: None,
             });
         }
         if vi_utility {
@@ -689,6 +701,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                 diagnosis: Diagnosis::MeanNotMax,
                 value: ctx.value(s, ask, read, Alter::Correct, true),
                 note: " in this cell's equation".to_string(),
+                sweep: None,
             });
         }
         if let Ask::QValue(a) = ask {
@@ -702,6 +715,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                         diagnosis: Diagnosis::WrongAction,
                         value: ctx.value(s, Ask::QValue(b), read, Alter::Correct, false),
                         note: format!("{stage}({}, {})", label(s), b.name()),
+                        sweep: None,
                     });
                 }
             }
@@ -731,19 +745,15 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                 };
                 if let Some(value) = value {
                     let note = match ask {
-                        Ask::Utility => format!("{}, the value after sweep {other}", u_name(other)),
-                        Ask::QValue(a) => format!(
-                            "Q{}({}, {}), the value of sweep {other}",
-                            subscript(other),
-                            label(s),
-                            a.name()
-                        ),
-                        Ask::GreedyAction => format!("the arrow after sweep {other}"),
+                        Ask::Utility => u_name(other),
+                        Ask::QValue(a) => format!("Q{}({}, {})", subscript(other), label(s), a.name()),
+                        Ask::GreedyAction => format!("π{}", label(s)),
                     };
                     out.push(Candidate {
                         diagnosis: Diagnosis::WrongSweep,
                         value,
                         note,
+                        sweep: Some(other),
                     });
                 }
             }
@@ -757,6 +767,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                     diagnosis: Diagnosis::InPlace,
                     value,
                     note: String::new(),
+                    sweep: None,
                 });
             }
         }
@@ -779,6 +790,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                         diagnosis,
                         value: other.value(s, ask, &u, Alter::Correct, false),
                         note: " throughout, at the fixed point of that model".to_string(),
+                        sweep: None,
                     });
                 }
             }
@@ -789,6 +801,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                         diagnosis: Diagnosis::MeanNotMax,
                         value: Expected::Number(u[s]),
                         note: " throughout: the utility of the uniform random policy".to_string(),
+                        sweep: None,
                     });
                 }
             }

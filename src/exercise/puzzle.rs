@@ -184,7 +184,7 @@ pub const PUZZLES: &[Puzzle] = &[
         title: "Avoid both exits and the cliff (so an episode never terminates)",
         goal: Goal::NeverExit,
         fixed: FREE,
-        solution: Some(params(0.9, 0.2, 1.0)),
+        solution: Some(params(0.9, 0.2, 2.0)),
         failing: params(0.9, 0.2, 0.0),
     },
     Puzzle {
@@ -328,7 +328,31 @@ pub struct Played {
     /// Cells of the path where tied actions lead to different cells, so the
     /// tie-break (up, right, down, left) chose the way.
     pub tied_at: Vec<[usize; 2]>,
+    /// The tied greedy actions of every cell (empty for walls and terminals).
+    pub ties: Vec<Vec<Action>>,
 }
+
+/// What the other tie-breaks would do: every path that follows some
+/// maximiser in every cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TieOutcomes {
+    /// Some tie-break meets the goal.
+    pub some_meet: bool,
+    /// Some tie-break misses it.
+    pub some_miss: bool,
+    /// All paths were followed (false: more than [`MAX_TIE_PATHS`] steps).
+    pub complete: bool,
+}
+
+impl TieOutcomes {
+    /// Whether the verdict would change with another tie-break (or could not be settled).
+    pub fn depends_on_ties(&self) -> bool {
+        (self.some_meet && self.some_miss) || !self.complete
+    }
+}
+
+/// Most path steps [`Puzzle::tie_outcomes`] explores.
+pub const MAX_TIE_PATHS: usize = 1_000_000;
 
 impl Puzzle {
     /// The preset's layout. The table's presets exist (checked by the tests).
@@ -387,6 +411,11 @@ impl Puzzle {
             utility: solution.utility,
             path,
             tied_at,
+            ties: greedy
+                .ties
+                .iter()
+                .map(|t| t.iter().map(|&a| Action::from_index(a)).collect())
+                .collect(),
         })
     }
 
@@ -407,6 +436,72 @@ impl Puzzle {
                     Route::RiskingCliff => near,
                     Route::AvoidingCliff => !near,
                 }
+            }
+        }
+    }
+
+    /// Follows every tie-break from the start (depth first, at most
+    /// [`MAX_TIE_PATHS`] steps) and says which meet the goal.
+    pub fn tie_outcomes(&self, grid: &Gridworld, played: &Played) -> TieOutcomes {
+        let mut out = TieOutcomes {
+            some_meet: false,
+            some_miss: false,
+            complete: true,
+        };
+        let Some((r, c)) = grid.start() else { return out };
+        let mut cells = vec![[r, c]];
+        let mut budget = MAX_TIE_PATHS;
+        self.explore(grid, played, &mut cells, &mut budget, &mut out);
+        out
+    }
+
+    fn explore(
+        &self,
+        grid: &Gridworld,
+        played: &Played,
+        cells: &mut Vec<[usize; 2]>,
+        budget: &mut usize,
+        out: &mut TieOutcomes,
+    ) {
+        if *budget == 0 {
+            out.complete = false;
+            return;
+        }
+        *budget -= 1;
+        let [r, c] = *cells.last().unwrap_or(&[0, 0]);
+        let done = |cells: &Vec<[usize; 2]>, ends_at, out: &mut TieOutcomes| {
+            let path = GreedyPath {
+                cells: cells.clone(),
+                ends_at,
+            };
+            if self.meets(grid, &path) {
+                out.some_meet = true;
+            } else {
+                out.some_miss = true;
+            }
+        };
+        if grid.cell(r, c).is_terminal() {
+            done(cells, Some([r, c]), out);
+            return;
+        }
+        let mut next: Vec<[usize; 2]> = played.ties[grid.index(r, c)]
+            .iter()
+            .map(|&a| {
+                let (nr, nc) = grid.destination(r, c, a);
+                [nr, nc]
+            })
+            .collect();
+        next.dedup();
+        for n in next {
+            if cells.contains(&n) {
+                done(cells, None, out);
+            } else {
+                cells.push(n);
+                self.explore(grid, played, cells, budget, out);
+                cells.pop();
+            }
+            if out.some_meet && out.some_miss {
+                return;
             }
         }
     }
@@ -533,8 +628,14 @@ impl Puzzle {
             String::new()
         } else {
             let cells: Vec<String> = played.tied_at.iter().map(|c| format!("{},{}", c[0], c[1])).collect();
+            let outcomes = self.tie_outcomes(grid, played);
+            let matters = if outcomes.depends_on_ties() {
+                " and another choice among them would change the verdict"
+            } else {
+                ", but every choice among them gives the same verdict"
+            };
             format!(
-                " (At {} several actions tie for the best; the path takes the first of up, right, down, left.)",
+                " (At {} several actions tie for the best; the path takes the first of up, right, down, left{matters}.)",
                 cells.join(", ")
             )
         };
