@@ -180,7 +180,7 @@ impl Sheet {
         let mut out = String::new();
         let kind = if solutions { "solutions" } else { "exercises" };
         let _ = writeln!(out, "# {} — {kind}\n", g.name());
-        out.push_str(&setting_text(g));
+        out.push_str(&setting_text(g, false));
         out.push_str("\n\n");
         out.push_str(&markdown_layout(g));
         out.push('\n');
@@ -194,11 +194,11 @@ impl Sheet {
                 let q = sheet_quantity(e, &label);
                 if solutions {
                     let _ = writeln!(out, "{n}. Answer: **{q} = {}**\n", e.expected().show(d));
-                    let _ = writeln!(out, "   ```text");
+                    let _ = writeln!(out, "    ```text");
                     for line in self.worked(e).to_text(&label, d).lines() {
-                        let _ = writeln!(out, "   {line}");
+                        let _ = writeln!(out, "    {line}");
                     }
-                    let _ = writeln!(out, "   ```\n");
+                    let _ = writeln!(out, "    ```\n");
                 } else {
                     let _ = writeln!(out, "{n}. {q} = ______\n");
                 }
@@ -206,7 +206,7 @@ impl Sheet {
         }
         if solutions {
             let _ = writeln!(out, "## Tables\n");
-            for (title, utility) in self.tables() {
+            for (title, utility) in self.tables(false) {
                 let _ = writeln!(out, "{title}:\n");
                 out.push_str(&markdown_values(g, &utility, d));
                 out.push('\n');
@@ -225,7 +225,7 @@ impl Sheet {
         out.push_str("\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n");
         let _ = writeln!(out, "\\title{{{} --- {kind}}}", latex_escape(g.name()));
         out.push_str("\\date{}\n\\begin{document}\n\\maketitle\n\n");
-        out.push_str(&latex_escape(&setting_text(g)));
+        out.push_str(&setting_text(g, true));
         out.push_str("\n\n");
         out.push_str(&latex_layout(g));
         out.push('\n');
@@ -253,8 +253,8 @@ impl Sheet {
         }
         if solutions {
             out.push_str("\\section{Tables}\n");
-            for (title, utility) in self.tables() {
-                let _ = writeln!(out, "{}:\n", latex_escape(&title));
+            for (title, utility) in self.tables(true) {
+                let _ = writeln!(out, "{title}:\n");
                 out.push_str(&latex_values(g, &utility, d));
                 out.push('\n');
             }
@@ -265,21 +265,27 @@ impl Sheet {
 
     /// What a part asks, in words.
     fn instruction(&self, part: &Part, latex: bool) -> String {
-        let text = match part.exercises.first().map(|e| (e.question().ask, e.question().stage)) {
+        let k = self.options.sweeps;
+        let d = self.options.decimals;
+        let m = |text: &str, tex: &str| if latex { format!("${tex}$") } else { text.to_string() };
+        let sweeps = if k == 1 {
+            "after sweep 1".to_string()
+        } else {
+            format!("after sweeps 1 to {k}")
+        };
+        match part.exercises.first().map(|e| (e.question().ask, e.question().stage)) {
             Some((Ask::Utility, Stage::Sweep(_))) => format!(
-                "Value iteration starts from U₀ = 0 in every cell and computes each sweep's values from the previous sweep's only (synchronously). Give the utilities after sweeps 1 to {} to {} decimals.",
-                self.options.sweeps, self.options.decimals
+                "Value iteration starts from {} in every cell and computes each sweep's values from the previous sweep's only (synchronously). Give the utilities {sweeps}, to {d} decimals.",
+                m("U₀ = 0", "U_0 = 0")
             ),
             Some((Ask::Utility, Stage::FixedPoint)) => format!(
-                "Write the Bellman equation of each cell under the best action and solve them: what are the utilities U* of the states, to {} decimals?",
-                self.options.decimals
+                "Write the Bellman equation of each cell under its best action and solve the equations: what are the utilities {} of the states, to {d} decimals?",
+                m("U*", "U^*")
             ),
-            _ => "Which action does the optimal policy π* choose in each cell (up, right, down or left)?".to_string(),
-        };
-        if latex {
-            latex_escape(&text)
-        } else {
-            text
+            _ => format!(
+                "Which action does the optimal policy {} choose in each cell (up, right, down or left)?",
+                m("π*", "\\pi^*")
+            ),
         }
     }
 
@@ -298,12 +304,17 @@ impl Sheet {
     }
 
     /// The value tables of the solutions: U₁ … U_K and U*.
-    fn tables(&self) -> Vec<(String, Vec<f64>)> {
+    fn tables(&self, latex: bool) -> Vec<(String, Vec<f64>)> {
         let model = self.grid.model();
         let mut out = Vec::new();
         for k in 1..=self.options.sweeps {
+            let name = if latex {
+                format!("$U_{{{k}}}$")
+            } else {
+                format!("U{}", super::worked::subscript(k))
+            };
             out.push((
-                format!("U_{k} (after sweep {k})"),
+                format!("{name} (after sweep {k})"),
                 solve::value_iteration::sweeps(&model, k).utility,
             ));
         }
@@ -313,7 +324,8 @@ impl Sheet {
             .flat_map(|p| p.exercises.iter())
             .find(|e| e.question().stage == Stage::FixedPoint && e.question().ask == Ask::Utility)
         {
-            out.push(("U* (the fixed point)".to_string(), e.read_values().to_vec()));
+            let name = if latex { "$U^*$" } else { "U*" };
+            out.push((format!("{name} (the fixed point)"), e.read_values().to_vec()));
         }
         out
     }
@@ -357,8 +369,8 @@ fn latex_quantity(e: &Exercise, label: &dyn Fn(usize) -> String) -> String {
     }
 }
 
-/// The layout's parameters in words.
-fn setting_text(g: &Gridworld) -> String {
+/// The layout's parameters in words (LaTeX: with its math).
+fn setting_text(g: &Gridworld, latex: bool) -> String {
     let p = g.params();
     let n = p.noise;
     let moves = if n == 0.0 {
@@ -381,32 +393,72 @@ fn setting_text(g: &Gridworld) -> String {
             ),
         }
     };
+    let label = aima_label(g);
     let terminals: Vec<String> = (0..g.cells().len())
-        .filter_map(|i| {
-            let (r, c) = g.position(i);
-            match g.cell(r, c) {
-                Cell::Terminal(v) => Some(format!("{} at {}", short(v), aima_label(g)(i))),
-                _ => None,
-            }
+        .filter_map(|i| match g.cells()[i] {
+            Cell::Terminal(v) => Some(format!("{} at {}", short(v), label(i))),
+            _ => None,
         })
         .collect();
+    let terminals = if terminals.is_empty() {
+        "none".to_string()
+    } else {
+        terminals.join(", ")
+    };
+    let own = g.cells().iter().any(|c| matches!(c, Cell::Reward(_)));
+    let m = |text: &str, tex: &str| if latex { format!("${tex}$") } else { text.to_string() };
+    let esc = |t: &str| if latex { latex_escape(t) } else { t.to_string() };
     let rewards = match p.convention {
         RewardConvention::State => format!(
-            "Every non-terminal cell has the reward R(s) = {} (cells marked r… their own), collected when the agent is in it; a terminal t ends the episode with U(t) = R(t) (terminals: {}). The Bellman equation: U(s) = R(s) + γ max_a Σ_s' P(s'|s,a) U(s').",
-            short(p.living_reward),
-            terminals.join(", ")
+            "{} {} a terminal t ends the episode with {} (terminals: {}). The Bellman equation: {}.",
+            esc(&format!(
+                "Every non-terminal cell s has the reward R(s) = {}{}, collected when the agent is in it;",
+                short(p.living_reward),
+                if own { " (the cells marked r… have their own)" } else { "" }
+            )),
+            "",
+            m("U(t) = R(t)", "U(t) = R(t)"),
+            esc(&terminals),
+            m(
+                "U(s) = R(s) + γ max_a Σ_s' P(s'|s,a) U(s')",
+                "U(s) = R(s) + \\gamma \\max_a \\sum_{s'} P(s' \\mid s,a)\\, U(s')"
+            )
         ),
         RewardConvention::Transition => format!(
-            "A move into a cell pays its reward r(s'): a terminal's reward (terminals: {}) ends the episode, and U(t) = 0; a move into any other cell pays {} (cells marked r… pay their own). The Bellman equation: U(s) = max_a Σ_s' P(s'|s,a) [r(s') + γ U(s')].",
-            terminals.join(", "),
-            short(p.living_reward)
+            "{} {} {}. The Bellman equation: {}.",
+            esc(&format!(
+                "A move into a cell s' pays its reward r(s'): a terminal's reward ends the episode (terminals: {}), and",
+                terminals
+            )),
+            m("U(t) = 0", "U(t) = 0"),
+            esc(&format!(
+                "; a move into any other cell pays the living reward {}{}",
+                short(p.living_reward),
+                if own { " (the cells marked r… pay their own)" } else { "" }
+            )),
+            m(
+                "U(s) = max_a Σ_s' P(s'|s,a) [r(s') + γ U(s')]",
+                "U(s) = \\max_a \\sum_{s'} P(s' \\mid s,a)\\,[r(s') + \\gamma U(s')]"
+            )
         ),
-    };
+    }
+    .replace("  ", " ")
+    .replace(" ;", ";");
     format!(
-        "The discount is γ = {}. {}; a move into a wall (#) or off the grid leaves the agent where it is. {} Cells are written (column, row), counted from 1 at the bottom left (the notes' s31 is (3,1)).",
-        short(p.discount),
-        capitalise(&moves),
-        rewards
+        "{} {} {} {}",
+        format!(
+            "The discount is {}.",
+            m(
+                &format!("γ = {}", short(p.discount)),
+                &format!("\\gamma = {}", short(p.discount))
+            )
+        ),
+        esc(&format!(
+            "{}; a move into a wall (#) or off the grid leaves the agent where it is.",
+            capitalise(&moves)
+        )),
+        rewards,
+        esc("Cells are written (column, row), counted from 1 at the bottom left (the notes' s31 is (3,1)).")
     )
 }
 

@@ -230,7 +230,7 @@ impl WorkedUpdate {
         let rhs_u = style.utility(self.evaluation, self.stage, !argmax);
         let lhs = match self.combine {
             Combine::Single(a) => format!("{}{}", style.q(self.stage), style.q_args(&here, a)),
-            Combine::Argmax => style.pi(&here),
+            Combine::Argmax => style.pi(&here, self.stage == Stage::FixedPoint && !self.evaluation),
             _ => format!("{lhs_u}{here}"),
         };
         let state = self.convention == RewardConvention::State;
@@ -436,7 +436,8 @@ trait Style {
     fn utility(&self, evaluation: bool, stage: Stage, read: bool) -> String;
     fn q(&self, stage: Stage) -> String;
     fn q_args(&self, here: &str, a: Action) -> String;
-    fn pi(&self, here: &str) -> String;
+    /// π(s), or π*(s) for the optimal policy.
+    fn pi(&self, here: &str, optimal: bool) -> String;
 }
 
 struct TextStyle;
@@ -507,8 +508,8 @@ impl Style for TextStyle {
     fn q_args(&self, here: &str, a: Action) -> String {
         format!("({here}, {})", a.name())
     }
-    fn pi(&self, here: &str) -> String {
-        format!("π{here}")
+    fn pi(&self, here: &str, optimal: bool) -> String {
+        format!("π{}{here}", if optimal { "*" } else { "" })
     }
 }
 
@@ -569,7 +570,7 @@ impl Style for LatexStyle {
     fn q_args(&self, here: &str, a: Action) -> String {
         format!("({here}, \\text{{{}}})", a.name())
     }
-    fn pi(&self, here: &str) -> String {
-        format!("\\pi{here}")
+    fn pi(&self, here: &str, optimal: bool) -> String {
+        format!("\\pi{}{here}", if optimal { "^{*}" } else { "" })
     }
 }
