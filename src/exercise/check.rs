@@ -43,6 +43,9 @@ pub const FRAGMENT_KEY: &str = "exercise";
 const FIXED_POINT_TOLERANCE: f64 = 1e-10;
 /// Sweep cap of the fixed-point solves.
 const FIXED_POINT_MAX_SWEEPS: usize = 1_000_000;
+/// Up to this many states a policy is evaluated exactly (a dense solve,
+/// cubic in the states); beyond, by sweeps to [`FIXED_POINT_TOLERANCE`].
+const EXACT_STATES: usize = 1000;
 /// Relative slack on the tolerance, for answers exactly half a unit away
 /// (0.705 given as 0.70 or 0.71 to 2 decimals) and rounding in f64.
 const TOLERANCE_SLACK: f64 = 1e-9;
@@ -190,7 +193,7 @@ impl<'a> Context<'a> {
             None => Ok(value_iteration::solve(&self.model, SweepMode::Synchronous, &tight())
                 .into_result()?
                 .utility),
-            Some(policy) => match solve::evaluate_exact(&self.model, policy) {
+            Some(policy) => match self.exact(policy) {
                 Ok(u) => Ok(u),
                 Err(solve::SolveError::TooLarge { .. }) => {
                     Ok(
@@ -202,6 +205,20 @@ impl<'a> Context<'a> {
                 Err(e) => Err(e.into()),
             },
         }
+    }
+
+    /// The exact U^π where the model is small enough.
+    fn exact(&self, policy: &Policy) -> Result<Vec<f64>, solve::SolveError> {
+        let states = (0..self.model.num_states())
+            .filter(|&s| !self.model.is_terminal(s))
+            .count();
+        if states > EXACT_STATES {
+            return Err(solve::SolveError::TooLarge {
+                states,
+                max: EXACT_STATES,
+            });
+        }
+        solve::evaluate_exact(&self.model, policy)
     }
 
     /// Q(s, a) read from `u`, correct or with one mistake.

@@ -151,3 +151,16 @@ pub enum ExerciseError {
     #[error(transparent)]
     Share(#[from] ShareError),
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diagnosis_names_round_trip() {
+        for d in Diagnosis::ALL {
+            assert_eq!(Diagnosis::parse(d.name()), Some(d));
+            assert_eq!(serde_json::to_string(&d).unwrap(), format!("\"{}\"", d.name()));
+        }
+    }
+}

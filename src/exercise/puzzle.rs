@@ -738,3 +738,47 @@ fn next_to_cliff(grid: &Gridworld, row: usize, col: usize) -> bool {
             && matches!(grid.cell(r as usize, c as usize), crate::gridworld::Cell::Terminal(v) if v < 0.0)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::layout;
+
+    #[test]
+    fn a_path_ends_in_a_terminal_or_when_it_loops() {
+        let g = layout::parse("S . +1\n. . -1\n").unwrap();
+        let right = vec![Some(Action::Right); 6];
+        let p = follow(&g, &right).unwrap();
+        assert_eq!(p.cells, vec![[0, 0], [0, 1], [0, 2]]);
+        assert_eq!(p.ends_at, Some([0, 2]));
+        // Down then right, right, up: a loop through (1,0) (1,1) (0,1)? Down, right, up, left.
+        let mut lp = vec![None; 6];
+        lp[0] = Some(Action::Down);
+        lp[3] = Some(Action::Right);
+        lp[4] = Some(Action::Up);
+        lp[1] = Some(Action::Left);
+        let p = follow(&g, &lp).unwrap();
+        assert_eq!(p.cells, vec![[0, 0], [1, 0], [1, 1], [0, 1]]);
+        assert_eq!(p.ends_at, None);
+        // Into a wall: the agent stays, which is a loop at once.
+        let up = vec![Some(Action::Up); 6];
+        assert_eq!(follow(&g, &up).unwrap().cells, vec![[0, 0]]);
+        let no_start = layout::parse(". +1\n").unwrap();
+        assert_eq!(follow(&no_start, &right), Err(PuzzleError::NoStart));
+    }
+
+    #[test]
+    fn cells_next_to_a_negative_terminal_are_next_to_the_cliff() {
+        let g = layout::parse(". . +1\n. . -1\n").unwrap();
+        assert!(next_to_cliff(&g, 0, 2) && next_to_cliff(&g, 1, 1));
+        assert!(!next_to_cliff(&g, 0, 0) && !next_to_cliff(&g, 0, 1));
+    }
+
+    #[test]
+    fn every_puzzle_names_a_preset_with_a_start() {
+        for p in PUZZLES {
+            assert!(p.layout().start().is_some(), "{}", p.id);
+            assert_eq!(find(p.preset, p.id), Some(p));
+        }
+    }
+}

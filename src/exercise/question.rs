@@ -287,3 +287,65 @@ impl Answer {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_tolerance_is_half_a_unit_of_the_last_decimal() {
+        assert_eq!(Question::utility(0, 0, 1).tolerance(), 0.005);
+        assert_eq!(Question::utility(0, 0, 1).with_decimals(0).tolerance(), 0.5);
+        let stated = Question {
+            tolerance: Some(0.1),
+            ..Question::utility(0, 0, 1)
+        };
+        assert_eq!(stated.tolerance(), 0.1);
+    }
+
+    #[test]
+    fn codes_round_trip_and_are_url_safe() {
+        let questions = [
+            Question::utility(2, 0, 2),
+            Question::optimal_utility(11, 7).with_decimals(10),
+            Question {
+                ask: Ask::QValue(Action::Left),
+                solver: Solver::Evaluation(PolicySpec::Arrows(vec![Some(Action::Up), None, Some(Action::Right)])),
+                tolerance: Some(1e-3),
+                ..Question::utility(0, 1, 999)
+            },
+            Question {
+                ask: Ask::GreedyAction,
+                solver: Solver::Evaluation(PolicySpec::Random),
+                ..Question::utility(3, 3, 1)
+            },
+        ];
+        for q in questions {
+            let code = q.to_code();
+            assert!(
+                code.bytes().all(|b| b.is_ascii_alphanumeric() || b"-._~".contains(&b)),
+                "{code}"
+            );
+            assert_eq!(Question::from_code(&code).unwrap(), q, "{code}");
+        }
+        assert_eq!(Question::utility(2, 0, 2).to_code(), "u~2_0~vi~k2~d2");
+    }
+
+    #[test]
+    fn codes_out_of_range_are_errors() {
+        assert_eq!(Question::from_code("u~2_0~vi~k0~d2"), Err(ExerciseError::SweepZero));
+        assert_eq!(
+            Question::from_code("u~2_0~vi~k1001~d2"),
+            Err(ExerciseError::SweepTooLarge { sweep: 1001 })
+        );
+        assert_eq!(Question::from_code("u~2_0~vi~k1~d11"), Err(ExerciseError::Decimals(11)));
+        assert!(matches!(
+            Question::from_code("u~2_0~vi~k1~d1~tinf"),
+            Err(ExerciseError::Tolerance(_))
+        ));
+        assert!(matches!(
+            Question::from_code("u~+2_0~vi~k1~d1"),
+            Err(ExerciseError::BadCode(_))
+        ));
+    }
+}

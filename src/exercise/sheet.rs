@@ -580,3 +580,18 @@ pub fn latex_escape(s: &str) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn latex_text_is_escaped() {
+        assert_eq!(latex_escape("80 % & #1_a {x}"), "80 \\% \\& \\#1\\_a \\{x\\}");
+        assert_eq!(latex_escape("γ = 0.9, U₀"), "$\\gamma$ = 0.9, U$_0$");
+        assert_eq!(
+            latex_escape("a~b^c\\"),
+            "a\\textasciitilde{}b\\textasciicircum{}c\\textbackslash{}"
+        );
+    }
+}

@@ -574,3 +574,58 @@ impl Style for LatexStyle {
         format!("\\pi{}{here}", if optimal { "^{*}" } else { "" })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::layout;
+    use crate::solve;
+
+    #[test]
+    fn numbers_are_written_short() {
+        assert_eq!(short(1.0 - 0.3), "0.7");
+        assert_eq!(short(100.0), "100");
+        assert_eq!(short(-0.04), "-0.04");
+        assert_eq!(short(-0.0), "0");
+        assert_eq!(subscript(12), "₁₂");
+        assert_eq!(factor(-0.5, 2), "(-0.50)");
+    }
+
+    #[test]
+    fn terminals_are_written_in_both_conventions() {
+        for (convention, want) in [
+            ("state", "U₂(2,1) = R(2,1) = 5.00"),
+            (
+                "transition",
+                "U₂(2,1) = 0 (a terminal: its reward 5 is paid on entering it)",
+            ),
+        ] {
+            let g = layout::parse(&format!("reward_convention: {convention}\n. 5\n")).unwrap();
+            let m = g.model();
+            let u = solve::value_iteration::sweeps(&m, 1).utility;
+            let rec = solve::record(&m, 1, &u);
+            let w = WorkedUpdate::new(&g, &rec, Combine::Max, Stage::Sweep(2), false);
+            assert_eq!(w.to_text(&aima_label(&g), 2), want);
+        }
+    }
+
+    #[test]
+    fn a_policy_update_is_one_line_and_the_average_four() {
+        let g = layout::parse("noise: 0\ngamma: 0.5\nliving_reward: -1\n. 10\n").unwrap();
+        let m = g.model();
+        let u = vec![2.0, 10.0];
+        let rec = solve::record(&m, 0, &u);
+        let w = WorkedUpdate::new(&g, &rec, Combine::Policy(Action::Right), Stage::FixedPoint, true);
+        assert_eq!(w.value, -1.0 + 0.5 * 10.0);
+        assert_eq!(
+            w.to_text(&aima_label(&g), 1),
+            "U^π(1,1) = R(1,1) + γ·[1·U^π(2,1)]\n  = -1 + 0.5·[1·10.0]\n  = -1 + 0.5·10.0 = 4.0"
+        );
+        let w = WorkedUpdate::new(&g, &rec, Combine::Average, Stage::Sweep(3), true);
+        assert_eq!(w.lines.len(), 4);
+        assert_eq!(w.value, -1.0 + 0.5 * (10.0 + 2.0 + 2.0 + 2.0) / 4.0);
+        assert!(w
+            .to_text(&aima_label(&g), 1)
+            .starts_with("U^π₃(1,1) = R(1,1) + γ·¼ Σ_a{"));
+    }
+}
