@@ -523,40 +523,47 @@ fn forgetting_the_discount_is_named_with_its_value() {
     assert!(v.worked.starts_with("U₂(3,1) = max{"), "{}", v.worked);
 }
 
+/// One published utility: the notes' s_xy as (x, y) — column from the left,
+/// row from the bottom, 1-based — and its value.
+type Published = ((usize, usize), f64);
+
+/// The robot-world exercises of the pole-cart notes with their answers.
+const ROBOT_WORLD: [(&str, &[Published]); 3] = [
+    (
+        "robot-world-deterministic",
+        &[
+            ((1, 2), 90.0),
+            ((2, 2), 100.0),
+            ((1, 1), 81.0),
+            ((2, 1), 90.0),
+            ((3, 1), 100.0),
+        ],
+    ),
+    (
+        "robot-world-stay",
+        &[
+            ((3, 1), 97.5609756097561),
+            ((2, 1), 85.66329565734684),
+            ((1, 1), 75.21655228449967),
+        ],
+    ),
+    (
+        "robot-world-adjacent",
+        &[
+            ((3, 1), 96.12605235204434),
+            ((2, 1), 83.05230711511501),
+            ((2, 2), 93.14703232706051),
+            ((1, 1), 73.72170648367864),
+            ((1, 2), 80.98990863627114),
+        ],
+    ),
+];
+
 #[test]
 fn published_values_as_fixed_point_questions() {
     // Robot world, the pole-cart notes: (column, row) from the bottom left → (row, col) from the top.
     let at = |g: &Gridworld, x: usize, y: usize| (g.rows() - y, x - 1);
-    let cases: [(&str, &[((usize, usize), f64)]); 3] = [
-        (
-            "robot-world-deterministic",
-            &[
-                ((1, 2), 90.0),
-                ((2, 2), 100.0),
-                ((1, 1), 81.0),
-                ((2, 1), 90.0),
-                ((3, 1), 100.0),
-            ],
-        ),
-        (
-            "robot-world-stay",
-            &[
-                ((3, 1), 97.5609756097561),
-                ((2, 1), 85.66329565734684),
-                ((1, 1), 75.21655228449967),
-            ],
-        ),
-        (
-            "robot-world-adjacent",
-            &[
-                ((3, 1), 96.12605235204434),
-                ((2, 1), 83.05230711511501),
-                ((2, 2), 93.14703232706051),
-                ((1, 1), 73.72170648367864),
-                ((1, 2), 80.98990863627114),
-            ],
-        ),
-    ];
+    let cases = ROBOT_WORLD;
     for (id, values) in cases {
         let g = preset(id);
         for &((x, y), published) in values {
@@ -1055,36 +1062,7 @@ fn markdown_answers(md: &str) -> Vec<(String, String)> {
 #[test]
 fn robot_world_sheets_carry_the_notes_answers() {
     let at = |x: usize, y: usize| format!("U*({x},{y})");
-    let cases: [(&str, &[((usize, usize), f64)]); 3] = [
-        (
-            "robot-world-deterministic",
-            &[
-                ((1, 2), 90.0),
-                ((2, 2), 100.0),
-                ((1, 1), 81.0),
-                ((2, 1), 90.0),
-                ((3, 1), 100.0),
-            ],
-        ),
-        (
-            "robot-world-stay",
-            &[
-                ((3, 1), 97.5609756097561),
-                ((2, 1), 85.66329565734684),
-                ((1, 1), 75.21655228449967),
-            ],
-        ),
-        (
-            "robot-world-adjacent",
-            &[
-                ((3, 1), 96.12605235204434),
-                ((2, 1), 83.05230711511501),
-                ((2, 2), 93.14703232706051),
-                ((1, 1), 73.72170648367864),
-                ((1, 2), 80.98990863627114),
-            ],
-        ),
-    ];
+    let cases = ROBOT_WORLD;
     for (id, published) in cases {
         let sheet = Sheet::new(preset(id), SheetOptions::default()).unwrap();
         let md = sheet.to_markdown(true);

@@ -543,6 +543,28 @@ impl Exercise {
         })
     }
 
+    /// Every mistake this question can diagnose, with the number (or arrow)
+    /// it gives and its explanation: the ones that differ from the correct
+    /// answer by more than the tolerance (for a lecturer's view, or to see
+    /// what a typical wrong answer looks like).
+    pub fn mistakes(&self) -> Vec<Finding> {
+        let label = aima_label(&self.grid);
+        let tol = self.question.tolerance();
+        self.candidates
+            .iter()
+            .filter(|c| match (&c.value, &self.expected) {
+                (Expected::Number(v), Expected::Number(e)) => (v - e).abs() > tol + TOLERANCE_SLACK * e.abs().max(1.0),
+                (Expected::Actions(v), Expected::Actions(e)) => v.len() < 4 && v.iter().any(|a| !e.contains(a)),
+                _ => false,
+            })
+            .map(|c| Finding {
+                diagnosis: c.diagnosis,
+                value: c.value.clone(),
+                explanation: self.explain(c, &label),
+            })
+            .collect()
+    }
+
     /// The sentence that explains one matched mistake.
     fn explain(&self, c: &Candidate, label: &dyn Fn(usize) -> String) -> String {
         let p = self.grid.params();
@@ -709,7 +731,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
             out.push(Candidate {
                 diagnosis,
                 value: ctx.value(s, ask, read, alter, false),
-                note: " in this cell's equation".to_string(),
+                note: ", with the mistake in this cell's equation only".to_string(),
                 sweep: None,
             });
         }
@@ -717,7 +739,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
             out.push(Candidate {
                 diagnosis: Diagnosis::MeanNotMax,
                 value: ctx.value(s, ask, read, Alter::Correct, true),
-                note: " in this cell's equation".to_string(),
+                note: ", with the mistake in this cell's equation only".to_string(),
                 sweep: None,
             });
         }
@@ -806,7 +828,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                     out.push(Candidate {
                         diagnosis,
                         value: other.value(s, ask, &u, Alter::Correct, false),
-                        note: " throughout, at the fixed point of that model".to_string(),
+                        note: ", with the mistake made throughout: the fixed point of that model".to_string(),
                         sweep: None,
                     });
                 }
@@ -817,7 +839,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                     out.push(Candidate {
                         diagnosis: Diagnosis::MeanNotMax,
                         value: Expected::Number(u[s]),
-                        note: " throughout: the utility of the uniform random policy".to_string(),
+                        note: ", averaging throughout: the utility of the uniform random policy".to_string(),
                         sweep: None,
                     });
                 }

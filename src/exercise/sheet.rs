@@ -444,15 +444,12 @@ fn setting_text(g: &Gridworld, latex: bool) -> String {
     }
     .replace("  ", " ")
     .replace(" ;", ";");
+    let discount = m(
+        &format!("γ = {}", short(p.discount)),
+        &format!("\\gamma = {}", short(p.discount)),
+    );
     format!(
-        "{} {} {} {}",
-        format!(
-            "The discount is {}.",
-            m(
-                &format!("γ = {}", short(p.discount)),
-                &format!("\\gamma = {}", short(p.discount))
-            )
-        ),
+        "The discount is {discount}. {} {} {}",
         esc(&format!(
             "{}; a move into a wall (#) or off the grid leaves the agent where it is.",
             capitalise(&moves)
