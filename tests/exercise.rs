@@ -126,6 +126,21 @@ fn in_place_sweeps(g: &Gridworld, k: usize, random: bool) -> Vec<f64> {
     u
 }
 
+/// What the in-place backup of cell `s` in sweep k reads: k − 1 in-place
+/// sweeps, then the cells before `s` of sweep k.
+fn in_place_read(g: &Gridworld, k: usize, s: usize) -> Vec<f64> {
+    let mut u = in_place_sweeps(g, k - 1, false);
+    for i in 0..s {
+        let (r, c) = g.position(i);
+        u[i] = match g.cell(r, c) {
+            Cell::Wall => 0.0,
+            Cell::Terminal(_) => terminal_value(g, r, c),
+            _ => max4(|a| q(g, &u, (r, c), a, ALL_TERMS)),
+        };
+    }
+    u
+}
+
 /// The fixed point by many synchronous sweeps.
 fn fixed_point(g: &Gridworld) -> Vec<f64> {
     let mut u = vec![0.0; g.cells().len()];
@@ -289,6 +304,10 @@ fn each_mistake_is_diagnosed_on_several_layouts_and_both_conventions() {
                         q(&g, &sync_sweeps(&g, k, false), (r, c), a, ALL_TERMS),
                         Diagnosis::WrongSweep,
                     );
+                    check(
+                        q(&g, &in_place_read(&g, k, s), (r, c), a, ALL_TERMS),
+                        Diagnosis::InPlace,
+                    );
                 }
             }
             // Evaluation of the random policy: the same mistakes, averaged.
@@ -365,6 +384,13 @@ fn q_of(g: &Gridworld, u: &[f64], cell: (usize, usize), a: Action) -> f64 {
 fn fixed_point_mistakes_are_diagnosed() {
     for g in layouts() {
         let star = fixed_point(&g);
+        let deterministic = g
+            .with_params(Params {
+                noise: 0.0,
+                ..*g.params()
+            })
+            .unwrap();
+        let deterministic_star = fixed_point(&deterministic);
         for i in 0..g.cells().len() {
             let (r, c) = g.position(i);
             if !g.cell(r, c).is_open() {
@@ -407,13 +433,7 @@ fn fixed_point_mistakes_are_diagnosed() {
                 Diagnosis::NoReward,
             );
             // Throughout: the fixed point of the noise-free model.
-            let deterministic = g
-                .with_params(Params {
-                    noise: 0.0,
-                    ..*g.params()
-                })
-                .unwrap();
-            assert_diagnosed(&g, &q_, expected, fixed_point(&deterministic)[i], Diagnosis::NoNoise);
+            assert_diagnosed(&g, &q_, expected, deterministic_star[i], Diagnosis::NoNoise);
         }
     }
 }
@@ -950,9 +970,14 @@ fn no_parameters_cross_the_noisy_bridge_by_the_discount_alone() {
     let s = p.search(&fine);
     assert!(s.solving.is_empty(), "{:?}", s.solving);
     assert_eq!(s.failing, 1001);
-    // The same search finds solutions for the puzzles that have them.
+    // A coarser search finds solutions for the puzzles that have them.
+    let coarse = SearchGrid {
+        discounts: (0..=10).map(|i| i as f64 / 10.0).collect(),
+        noises: (0..=10).map(|i| i as f64 / 10.0).collect(),
+        living_rewards: vec![-2.0, -1.0, -0.1, 0.0, 0.1, 1.0, 2.0, 5.0],
+    };
     for p in PUZZLES.iter().filter(|p| p.possible()) {
-        let s = p.search(&SearchGrid::standard());
+        let s = p.search(&coarse);
         assert!(!s.solving.is_empty(), "{}", p.id);
         assert!(s.failing > 0, "{}", p.id);
     }

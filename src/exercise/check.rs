@@ -43,6 +43,9 @@ pub const FRAGMENT_KEY: &str = "exercise";
 const FIXED_POINT_TOLERANCE: f64 = 1e-10;
 /// Sweep cap of the fixed-point solves.
 const FIXED_POINT_MAX_SWEEPS: usize = 1_000_000;
+/// Sweep cap of a mistake's fixed point (γ = 1 with a reward to collect
+/// forever never converges; such a mistake is then not tried).
+const VARIANT_MAX_SWEEPS: usize = 20_000;
 /// Up to this many states a policy is evaluated exactly (a dense solve,
 /// cubic in the states); beyond, by sweeps to [`FIXED_POINT_TOLERANCE`].
 const EXACT_STATES: usize = 1000;
@@ -138,6 +141,8 @@ struct Context<'a> {
     grid: &'a Gridworld,
     model: GridModel,
     policy: Option<Policy>,
+    /// Sweep cap of the fixed point.
+    max_sweeps: usize,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -148,10 +153,10 @@ enum Alter {
     NoReward,
 }
 
-fn tight() -> Stopping {
+fn tight(max_sweeps: usize) -> Stopping {
     Stopping {
         tolerance: FIXED_POINT_TOLERANCE,
-        max_sweeps: FIXED_POINT_MAX_SWEEPS,
+        max_sweeps,
     }
 }
 
@@ -161,6 +166,15 @@ impl<'a> Context<'a> {
             grid,
             model: grid.model(),
             policy,
+            max_sweeps: FIXED_POINT_MAX_SWEEPS,
+        }
+    }
+
+    /// The context of a mistake made throughout the model.
+    fn variant(grid: &'a Gridworld, policy: Option<Policy>) -> Self {
+        Context {
+            max_sweeps: VARIANT_MAX_SWEEPS,
+            ..Context::new(grid, policy)
         }
     }
 
@@ -190,18 +204,21 @@ impl<'a> Context<'a> {
     /// U* or U^π.
     fn fixed_point(&self) -> Result<Vec<f64>, ExerciseError> {
         match &self.policy {
-            None => Ok(value_iteration::solve(&self.model, SweepMode::Synchronous, &tight())
-                .into_result()?
-                .utility),
+            None => Ok(
+                value_iteration::solve(&self.model, SweepMode::Synchronous, &tight(self.max_sweeps))
+                    .into_result()?
+                    .utility,
+            ),
             Some(policy) => match self.exact(policy) {
                 Ok(u) => Ok(u),
-                Err(solve::SolveError::TooLarge { .. }) => {
-                    Ok(
-                        solve::evaluate_iterative(&self.model, policy, vec![0.0; self.model.num_states()], &tight())?
-                            .into_result()?
-                            .utility,
-                    )
-                }
+                Err(solve::SolveError::TooLarge { .. }) => Ok(solve::evaluate_iterative(
+                    &self.model,
+                    policy,
+                    vec![0.0; self.model.num_states()],
+                    &tight(self.max_sweeps),
+                )?
+                .into_result()?
+                .utility),
                 Err(e) => Err(e.into()),
             },
         }
@@ -680,7 +697,7 @@ fn resolve_policy(grid: &Gridworld, solver: &Solver) -> Result<Option<Policy>, E
         Solver::Evaluation(PolicySpec::Random) => Ok(Some(Policy::UniformRandom)),
         Solver::Evaluation(PolicySpec::Optimal) => {
             let model = grid.model();
-            let u = value_iteration::solve(&model, SweepMode::Synchronous, &tight())
+            let u = value_iteration::solve(&model, SweepMode::Synchronous, &tight(FIXED_POINT_MAX_SWEEPS))
                 .into_result()?
                 .utility;
             Ok(Some(Policy::Deterministic(solve::greedy(&model, &u).action)))
@@ -823,7 +840,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
             ];
             for (diagnosis, g) in altered {
                 let Some(g) = g else { continue };
-                let other = Context::new(&g, ctx.policy.clone());
+                let other = Context::variant(&g, ctx.policy.clone());
                 if let Ok(u) = other.fixed_point() {
                     out.push(Candidate {
                         diagnosis,
@@ -834,7 +851,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                 }
             }
             if vi_utility {
-                let random = Context::new(grid, Some(Policy::UniformRandom));
+                let random = Context::variant(grid, Some(Policy::UniformRandom));
                 if let Ok(u) = random.fixed_point() {
                     out.push(Candidate {
                         diagnosis: Diagnosis::MeanNotMax,
