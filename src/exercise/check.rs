@@ -47,8 +47,11 @@ const FIXED_POINT_MAX_SWEEPS: usize = 1_000_000;
 /// forever never converges; such a mistake is then not tried).
 const VARIANT_MAX_SWEEPS: usize = 20_000;
 /// Up to this many states a policy is evaluated exactly (a dense solve,
-/// cubic in the states); beyond, by sweeps to [`FIXED_POINT_TOLERANCE`].
-const EXACT_STATES: usize = 1000;
+/// cubic in the states); beyond, by sweeps to [`FIXED_POINT_TOLERANCE`],
+/// which converge geometrically for γ < 1.
+const EXACT_STATES: usize = 400;
+/// With γ = 1 sweeps can converge slowly: exactly up to this many states.
+const EXACT_STATES_UNDISCOUNTED: usize = 1000;
 /// Relative slack on the tolerance, for answers exactly half a unit away
 /// (0.705 given as 0.70 or 0.71 to 2 decimals) and rounding in f64.
 const TOLERANCE_SLACK: f64 = 1e-9;
@@ -229,11 +232,13 @@ impl<'a> Context<'a> {
         let states = (0..self.model.num_states())
             .filter(|&s| !self.model.is_terminal(s))
             .count();
-        if states > EXACT_STATES {
-            return Err(solve::SolveError::TooLarge {
-                states,
-                max: EXACT_STATES,
-            });
+        let max = if self.model.discount() < 1.0 {
+            EXACT_STATES
+        } else {
+            EXACT_STATES_UNDISCOUNTED
+        };
+        if states > max {
+            return Err(solve::SolveError::TooLarge { states, max });
         }
         solve::evaluate_exact(&self.model, policy)
     }
