@@ -1198,6 +1198,15 @@ fn sheets_take_cells_and_sweeps() {
     )
     .unwrap_err();
     assert_eq!(err.to_string(), "cell 1,1 is a wall: ask about an open cell");
+    let err = Sheet::new(
+        preset("aima-4x3"),
+        SheetOptions {
+            sweeps: 21,
+            ..SheetOptions::default()
+        },
+    )
+    .unwrap_err();
+    assert_eq!(err.to_string(), "a sheet asks about at most 20 sweeps; 21 asked");
 }
 
 // ---------- the command line ----------

@@ -144,6 +144,10 @@ pub enum ExerciseError {
     AnswerKind { expected: &'static str },
     #[error("cannot compute the answer: {0}")]
     Solve(#[from] SolveError),
+    #[error("a sheet asks about at most {max} sweeps; {0} asked", max = sheet::MAX_SHEET_SWEEPS)]
+    SheetSweeps(usize),
+    #[error("{0} cells is too many for one sheet (at most {max})", max = sheet::MAX_SHEET_CELLS)]
+    SheetCells(usize),
     #[error("the exercise code is damaged: {0}")]
     BadCode(String),
     #[error("the link carries no exercise (no `exercise=` part after the layout)")]

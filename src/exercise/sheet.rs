@@ -82,17 +82,14 @@ impl Sheet {
     /// Builds the questions and their answers.
     pub fn new(grid: Gridworld, options: SheetOptions) -> Result<Self, ExerciseError> {
         if options.sweeps > MAX_SHEET_SWEEPS {
-            return Err(ExerciseError::SweepTooLarge { sweep: options.sweeps });
+            return Err(ExerciseError::SheetSweeps(options.sweeps));
         }
         let cells = match &options.cells {
             Some(c) => c.clone(),
             None => default_cells(&grid),
         };
         if cells.len() > MAX_SHEET_CELLS {
-            return Err(ExerciseError::BadCode(format!(
-                "{} cells is too many for one sheet (at most {MAX_SHEET_CELLS})",
-                cells.len()
-            )));
+            return Err(ExerciseError::SheetCells(cells.len()));
         }
         let question = |row, col, ask, stage| Question {
             row,
