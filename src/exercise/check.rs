@@ -545,7 +545,7 @@ impl Exercise {
             } else {
                 let lines: Vec<&str> = findings.iter().map(|f| f.explanation.as_str()).collect();
                 let both = if findings.len() > 1 {
-                    " These mistakes give the same number:"
+                    " Several mistakes give this number."
                 } else {
                     ""
                 };
