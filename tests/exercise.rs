@@ -490,7 +490,11 @@ fn mistakes_that_give_the_same_number_are_all_reported() {
     let v = e.check(&Answer::Number(0.0)).unwrap();
     assert_eq!(v.diagnosis, vec![Diagnosis::NoReward, Diagnosis::WrongSweep]);
     assert_eq!(v.findings.len(), 2);
-    assert!(v.summary.contains("Several mistakes give this number."), "{}", v.summary);
+    assert!(
+        v.summary.contains("Several mistakes give this number."),
+        "{}",
+        v.summary
+    );
     // The notes' shortest-path robot world: γ = 1, −1 a move, 100 into the
     // goal (transition convention). U₁ = −1 away from the goal; 0 is both
     // no_reward and wrong_sweep there too.
