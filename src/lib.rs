@@ -7,6 +7,7 @@ pub mod ball_in_cup;
 pub mod cartpole;
 pub mod deep;
 pub mod demos;
+pub mod exercise;
 pub mod gridworld;
 pub mod irl;
 pub mod lab;

@@ -35,6 +35,10 @@ enum Command {
     Demos(crate::demos_cmd::DemosArgs),
     /// Infer a reward from demonstrations (inverse RL), plan for it, and compare with behaviour cloning.
     Irl(crate::irl_cmd::IrlArgs),
+    /// Check a student's Bellman update and name the mistake, or print an exercise sheet.
+    Exercise(crate::exercise_cmd::ExerciseArgs),
+    /// CS188-style parameter puzzles: check γ, noise and living reward against a goal.
+    Puzzle(crate::puzzle_cmd::PuzzleArgs),
 }
 
 /// Where the layout comes from and the parameters that override its header.
@@ -151,6 +155,8 @@ pub fn main() -> i32 {
         Command::Catch(args) => crate::catch_cmd::run(args),
         Command::Demos(args) => crate::demos_cmd::run(args),
         Command::Irl(args) => crate::irl_cmd::run(args),
+        Command::Exercise(args) => crate::exercise_cmd::run(args),
+        Command::Puzzle(args) => crate::puzzle_cmd::run(args),
     };
     match result {
         Ok(()) => 0,

@@ -14,9 +14,13 @@ mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod demos_cmd;
 #[cfg(not(target_arch = "wasm32"))]
+mod exercise_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod irl_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod learn_cmd;
+#[cfg(not(target_arch = "wasm32"))]
+mod puzzle_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
