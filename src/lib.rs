@@ -9,6 +9,7 @@ pub mod deep;
 pub mod demos;
 pub mod exercise;
 pub mod gridworld;
+pub mod i18n;
 pub mod irl;
 pub mod lab;
 pub mod learn;

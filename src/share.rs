@@ -81,6 +81,20 @@ pub fn decode_with(fragment: &str) -> Result<(Gridworld, Vec<(String, String)>),
     Ok((grid, extras))
 }
 
+/// The value of one `;key=value` setting of a fragment, read without
+/// parsing the layout (the language or the embed mode is wanted before the
+/// layout is); `None` when absent or damaged.
+pub fn extra(fragment: &str, key: &str) -> Option<String> {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    if fragment.len() > MAX_FRAGMENT_LEN {
+        return None;
+    }
+    fragment.split(';').skip(1).find_map(|part| {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        (unescape(k).ok()? == key).then(|| unescape(v).ok()).flatten()
+    })
+}
+
 fn unescape(body: &str) -> Result<String, ShareError> {
     let bytes = body.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
@@ -106,6 +120,16 @@ fn unescape(body: &str) -> Result<String, ShareError> {
 mod tests {
     use super::*;
     use crate::gridworld::presets::PRESETS;
+
+    #[test]
+    fn one_setting_is_read_without_the_layout() {
+        let f = encode_with(&PRESETS[0].layout(), &[("lang", "sl".into()), ("embed", "grid".into())]);
+        assert_eq!(extra(&f, "lang").as_deref(), Some("sl"));
+        assert_eq!(extra(&format!("#{f}"), "embed").as_deref(), Some("grid"));
+        assert_eq!(extra(&f, "mode"), None);
+        assert_eq!(extra("#v1:garbage;lang=de", "lang").as_deref(), Some("de"));
+        assert_eq!(extra("", "lang"), None);
+    }
 
     #[test]
     fn every_preset_round_trips() {

@@ -259,6 +259,16 @@ pub fn use_next_frame() -> NextFrame {
     NextFrame(slot)
 }
 
+/// The user's language, provided by the root component.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LangContext(pub crate::i18n::Lang);
+
+/// The user's language (English outside the app, e.g. in a test).
+#[hook]
+pub fn use_lang() -> crate::i18n::Lang {
+    use_context::<LangContext>().map(|c| c.0).unwrap_or_default()
+}
+
 /// What kind of control has the focus, for [`uses_key`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Focus {

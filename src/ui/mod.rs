@@ -26,8 +26,9 @@ pub use crate::palette;
 pub use hooks::now_ms;
 
 use crate::cartpole::lab::CartpoleLab;
+use crate::i18n::{tr, Lang};
 use crate::learn::lab::LearnLab;
-use hooks::use_lab;
+use hooks::{use_lab, LangContext};
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
 
@@ -44,11 +45,12 @@ pub enum Tab {
 
 impl Tab {
     pub const ALL: [Tab; 3] = [Tab::Plan, Tab::Learn, Tab::CartPole];
+    /// The tab's label in the catalogue.
     pub fn label(self) -> &'static str {
         match self {
-            Tab::Plan => "Plan: value & policy iteration",
-            Tab::Learn => "Learn: TD & Q-learning",
-            Tab::CartPole => "Cart-pole",
+            Tab::Plan => "tab-plan",
+            Tab::Learn => "tab-learn",
+            Tab::CartPole => "tab-cartpole",
         }
     }
     pub fn id(self) -> &'static str {
@@ -64,6 +66,27 @@ impl Tab {
 pub fn App() -> Html {
     let tab = use_state(|| Tab::Plan);
     let presenter = use_state(|| false);
+    let lang = use_state(start_lang);
+    // The page's language for the browser and screen readers.
+    use_effect_with(*lang, |lang| {
+        if let Some(root) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.document_element())
+        {
+            let _ = root.set_attribute("lang", lang.code());
+        }
+    });
+    let on_lang = {
+        let lang = lang.clone();
+        Callback::from(move |e: Event| {
+            let select: web_sys::HtmlSelectElement = e.target_unchecked_into();
+            if let Some(l) = Lang::parse(&select.value()) {
+                files::storage_set(LANG_KEY, l.code());
+                lang.set(l);
+            }
+        })
+    };
+    let l = *lang;
     let plan = use_lab(plan::start);
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
@@ -79,11 +102,11 @@ pub fn App() -> Html {
             <button type="button" role="tab" id={format!("tab-{}", t.id())} aria-selected={selected.to_string()}
                 aria-controls={selected.then(|| format!("panel-{}", t.id()))}
                 class={classes!("tab", selected.then_some("selected"))}
-                onclick={Callback::from(move |_| set.set(t))}>{t.label()}</button>
+                onclick={Callback::from(move |_| set.set(t))}>{tr(l, t.label())}</button>
         }
     });
     let subtitle = match *tab {
-        Tab::CartPole => "CartPole-v1 (Barto, Sutton & Anderson 1983)".to_string(),
+        Tab::CartPole => tr(l, "app-subtitle-cartpole"),
         _ => layout.name().to_string(),
     };
     let view = match *tab {
@@ -94,18 +117,51 @@ pub fn App() -> Html {
         Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
     };
     html! {
+        <ContextProvider<LangContext> context={LangContext(l)}>
         <div class={classes!("app", presenter.then_some("presenter"))}>
             <header class="top">
-                <h1>{"RL Lab"}</h1>
-                <nav class="tabs" role="tablist" aria-label="Views">{ for tabs }</nav>
+                <h1>{tr(l, "app-title")}</h1>
+                <nav class="tabs" role="tablist" aria-label={tr(l, "tabs-label")}>{ for tabs }</nav>
                 <p class="subtitle">{subtitle}</p>
+                <div class="param lang-picker">
+                    <label for="language">{tr(l, "language")}</label>
+                    <select id="language" onchange={on_lang}>
+                        { for Lang::ALL.iter().map(|&x| html! {
+                            <option value={x.code()} selected={x == l} lang={x.code()}>{x.name()}</option>
+                        }) }
+                    </select>
+                </div>
             </header>
             <main class="views" role="tabpanel" id={format!("panel-{}", tab.id())}
                 aria-labelledby={format!("tab-{}", tab.id())}>
                 {view}
             </main>
         </div>
+        </ContextProvider<LangContext>>
     }
+}
+
+/// The `localStorage` key of the chosen language.
+pub const LANG_KEY: &str = "rl-lab.lang";
+
+/// The language at start-up: a share link's `;lang=`, else the saved
+/// choice, else the browser's preferred languages, else English.
+fn start_lang() -> Lang {
+    let window = web_sys::window();
+    let hash = window
+        .as_ref()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default();
+    if let Some(l) = crate::share::extra(&hash, "lang").and_then(|v| Lang::parse(&v)) {
+        return l;
+    }
+    if let Some(l) = files::storage_get(LANG_KEY).and_then(|v| Lang::parse(&v)) {
+        return l;
+    }
+    let codes: Vec<String> = window
+        .map(|w| w.navigator().languages().iter().filter_map(|v| v.as_string()).collect())
+        .unwrap_or_default();
+    Lang::preferred(codes.iter().map(String::as_str))
 }
 
 /// Shows a banner with the error at the top of the page; the page never goes

@@ -1,0 +1,334 @@
+//! The user's language: every word RL Lab shows comes from a Project Fluent
+//! catalogue (`static/i18n/<lang>/*.ftl`, embedded at build time) in
+//! English, Slovenian or German, through [`tr`] or a [`Text`] (a message id
+//! with its arguments, rendered when shown, so a stored notice follows a
+//! language switch).
+//!
+//! - Numbers are written with the language's decimal separator and a real
+//!   minus sign ([`fmt_num`]: 0.75 in English, 0,75 in Slovenian and German);
+//!   machine-readable attributes (`data-*`) never go through here.
+//! - Plurals use Fluent's CLDR rules (Slovenian has one, two, few, other).
+//! - A message missing in a language falls back to English, and a message
+//!   missing everywhere shows its id — never a blank — while the tests make
+//!   sure neither happens (every id exists in every language, with the same
+//!   arguments).
+//! - The Slovenian terms are the notes' own: spodbujevano učenje
+//!   (reinforcement learning), koristnost (utility), strategija (policy),
+//!   nagrada (reward), znižana nagrada (discounted reward).
+//!
+//! Fluent is written here once (the crate `fluent-bundle`): a bundle per
+//! language, built on first use, Unicode isolation marks off (the text is
+//! not mixed-direction, and tests compare strings).
+
+use fluent_bundle::{FluentArgs, FluentBundle, FluentResource, FluentValue};
+use std::borrow::Cow;
+use std::cell::RefCell;
+
+/// The languages RL Lab speaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Lang {
+    #[default]
+    En,
+    Sl,
+    De,
+}
+
+impl Lang {
+    pub const ALL: [Lang; 3] = [Lang::En, Lang::Sl, Lang::De];
+
+    /// The BCP 47 code (`<html lang>`, `;lang=` in share links).
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::En => "en",
+            Lang::Sl => "sl",
+            Lang::De => "de",
+        }
+    }
+
+    /// The language's own name, for the picker.
+    pub fn name(self) -> &'static str {
+        match self {
+            Lang::En => "English",
+            Lang::Sl => "Slovenščina",
+            Lang::De => "Deutsch",
+        }
+    }
+
+    /// A code as the browser or a link gives it ("de-AT", "sl", "en_GB").
+    pub fn parse(code: &str) -> Option<Lang> {
+        let primary = code.trim().split(['-', '_']).next().unwrap_or("").to_ascii_lowercase();
+        Lang::ALL.into_iter().find(|l| l.code() == primary)
+    }
+
+    /// The first of the browser's preferred languages RL Lab speaks, else English.
+    pub fn preferred<'a>(codes: impl IntoIterator<Item = &'a str>) -> Lang {
+        codes.into_iter().find_map(Lang::parse).unwrap_or_default()
+    }
+
+    /// The decimal separator.
+    pub fn decimal_separator(self) -> char {
+        match self {
+            Lang::En => '.',
+            Lang::Sl | Lang::De => ',',
+        }
+    }
+
+    fn index(self) -> usize {
+        match self {
+            Lang::En => 0,
+            Lang::Sl => 1,
+            Lang::De => 2,
+        }
+    }
+}
+
+/// The catalogue files, per language, in the order they are loaded.
+pub const FILES: [&str; 1] = ["app.ftl"];
+
+/// The catalogue's text: (language, file, content).
+pub const RESOURCES: [(Lang, &str, &str); 3] = [
+    (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
+    (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
+    (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
+];
+
+/// An argument of a message.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Arg {
+    /// Shown as it is (a layout's name, a cell's coordinates, a formula).
+    Str(String),
+    /// A count: selects plural forms.
+    Int(i64),
+    /// A number with this many decimals, in the language's notation.
+    Num { value: f64, decimals: usize },
+    /// A number in the short form of messages ([`crate::number::short`]),
+    /// in the language's notation.
+    Short(f64),
+    /// Another message, rendered in the same language.
+    Text(Box<Text>),
+}
+
+impl From<&str> for Arg {
+    fn from(s: &str) -> Arg {
+        Arg::Str(s.to_string())
+    }
+}
+impl From<String> for Arg {
+    fn from(s: String) -> Arg {
+        Arg::Str(s)
+    }
+}
+impl From<usize> for Arg {
+    fn from(n: usize) -> Arg {
+        Arg::Int(n as i64)
+    }
+}
+impl From<u64> for Arg {
+    fn from(n: u64) -> Arg {
+        Arg::Int(n as i64)
+    }
+}
+impl From<i64> for Arg {
+    fn from(n: i64) -> Arg {
+        Arg::Int(n)
+    }
+}
+impl From<u32> for Arg {
+    fn from(n: u32) -> Arg {
+        Arg::Int(n as i64)
+    }
+}
+impl From<Text> for Arg {
+    fn from(t: Text) -> Arg {
+        Arg::Text(Box::new(t))
+    }
+}
+
+/// A message to show: its id in the catalogue and its arguments. Rendered
+/// in the user's language when shown ([`Text::render`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Text {
+    pub id: Cow<'static, str>,
+    pub args: Vec<(&'static str, Arg)>,
+    /// Shown as it is, not looked up (user data: a file name, a layout's name).
+    pub verbatim: bool,
+}
+
+impl Text {
+    /// The message `id`.
+    pub fn new(id: &'static str) -> Text {
+        Text {
+            id: Cow::Borrowed(id),
+            args: Vec::new(),
+            verbatim: false,
+        }
+    }
+
+    /// Text shown as it is, in every language.
+    pub fn verbatim(text: impl Into<String>) -> Text {
+        Text {
+            id: Cow::Owned(text.into()),
+            args: Vec::new(),
+            verbatim: true,
+        }
+    }
+
+    /// With the argument `name`.
+    pub fn arg(mut self, name: &'static str, value: impl Into<Arg>) -> Text {
+        self.args.push((name, value.into()));
+        self
+    }
+
+    /// With the number argument `name`, written with `decimals` decimals.
+    pub fn num(mut self, name: &'static str, value: f64, decimals: usize) -> Text {
+        self.args.push((name, Arg::Num { value, decimals }));
+        self
+    }
+
+    /// With the number argument `name` in the short form of messages.
+    pub fn short(mut self, name: &'static str, value: f64) -> Text {
+        self.args.push((name, Arg::Short(value)));
+        self
+    }
+
+    /// The message in `lang`.
+    pub fn render(&self, lang: Lang) -> String {
+        if self.verbatim {
+            return self.id.to_string();
+        }
+        format(lang, &self.id, &self.args)
+    }
+}
+
+impl From<&'static str> for Text {
+    fn from(id: &'static str) -> Text {
+        Text::new(id)
+    }
+}
+
+/// A number with `decimals` decimals in `lang`'s notation: "0.75", "0,75",
+/// "−0.04" (a real minus sign; no "−0.00").
+pub fn fmt_num(lang: Lang, value: f64, decimals: usize) -> String {
+    localise_number(lang, &crate::report::fmt_value(value, decimals))
+}
+
+/// A number in the short form of messages, in `lang`'s notation.
+pub fn fmt_short(lang: Lang, value: f64) -> String {
+    localise_number(lang, &crate::number::short(value))
+}
+
+/// Replaces the decimal point (and a leading hyphen-minus) of a formatted number.
+pub fn localise_number(lang: Lang, s: &str) -> String {
+    let s = match s.strip_prefix('-') {
+        Some(rest) => format!("−{rest}"),
+        None => s.to_string(),
+    };
+    let sep = lang.decimal_separator();
+    if sep == '.' {
+        s
+    } else {
+        s.replace('.', &sep.to_string())
+    }
+}
+
+type Bundle = FluentBundle<FluentResource>;
+
+thread_local! {
+    /// The three bundles, built on first use (a bundle is not `Sync`).
+    static BUNDLES: RefCell<Option<Vec<Bundle>>> = const { RefCell::new(None) };
+}
+
+fn build(lang: Lang) -> Bundle {
+    let id: unic_langid::LanguageIdentifier = lang.code().parse().expect("the three codes are valid language ids");
+    let mut bundle = FluentBundle::new(vec![id]);
+    bundle.set_use_isolating(false);
+    for (l, file, text) in RESOURCES {
+        if l == lang {
+            // A resource with a syntax error keeps the messages it could read;
+            // the catalogue tests fail on any such error.
+            let resource = FluentResource::try_new(text.to_string()).unwrap_or_else(|(partial, _)| partial);
+            let _ = (file, bundle.add_resource(resource));
+        }
+    }
+    bundle
+}
+
+fn with_bundle<R>(lang: Lang, f: impl FnOnce(&Bundle) -> R) -> R {
+    BUNDLES.with(|b| {
+        let mut b = b.borrow_mut();
+        let bundles = b.get_or_insert_with(|| Lang::ALL.iter().map(|&l| build(l)).collect());
+        f(&bundles[lang.index()])
+    })
+}
+
+/// The message `id` in `lang` (English when `lang` lacks it, the id when
+/// every language does).
+pub fn tr(lang: Lang, id: &str) -> String {
+    format(lang, id, &[])
+}
+
+/// The message `id` in `lang` with `args`.
+pub fn format(lang: Lang, id: &str, args: &[(&'static str, Arg)]) -> String {
+    let mut fluent_args = FluentArgs::new();
+    for (name, value) in args {
+        let v: FluentValue = match value {
+            Arg::Str(s) => FluentValue::from(s.clone()),
+            Arg::Int(n) => FluentValue::from(*n),
+            Arg::Num { value, decimals } => FluentValue::from(fmt_num(lang, *value, *decimals)),
+            Arg::Short(value) => FluentValue::from(fmt_short(lang, *value)),
+            Arg::Text(t) => FluentValue::from(t.render(lang)),
+        };
+        fluent_args.set(*name, v);
+    }
+    let found = with_bundle(lang, |b| format_in(b, id, &fluent_args));
+    match found {
+        Some(s) => s,
+        None if lang != Lang::En => {
+            with_bundle(Lang::En, |b| format_in(b, id, &fluent_args)).unwrap_or_else(|| id.to_string())
+        }
+        None => id.to_string(),
+    }
+}
+
+/// `id` (or `id.attribute`) formatted in `bundle`, if it has it.
+fn format_in(bundle: &Bundle, id: &str, args: &FluentArgs) -> Option<String> {
+    let (name, attribute) = match id.split_once('.') {
+        Some((n, a)) => (n, Some(a)),
+        None => (id, None),
+    };
+    let message = bundle.get_message(name)?;
+    let pattern = match attribute {
+        Some(a) => message.get_attribute(a)?.value(),
+        None => message.value()?,
+    };
+    let mut errors = Vec::new();
+    let text = bundle.format_pattern(pattern, Some(args), &mut errors);
+    Some(text.into_owned())
+}
+
+/// Every message id (with its attributes as `id.attribute`) of `lang`'s
+/// catalogue, for the tests and the catalogue checks.
+pub fn ids(lang: Lang) -> Vec<String> {
+    let mut out = Vec::new();
+    for (l, _, text) in RESOURCES {
+        if l != lang {
+            continue;
+        }
+        let resource = match FluentResource::try_new(text.to_string()) {
+            Ok(r) | Err((r, _)) => r,
+        };
+        for entry in resource.entries() {
+            if let fluent_syntax::ast::Entry::Message(m) = entry {
+                out.push(m.id.name.to_string());
+                for a in &m.attributes {
+                    out.push(format!("{}.{}", m.id.name, a.id.name));
+                }
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+#[cfg(test)]
+mod tests;

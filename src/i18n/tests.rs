@@ -1,0 +1,139 @@
+use super::*;
+use fluent_syntax::ast;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// Every message's variables (`$name`), by id, in `lang`.
+fn variables(lang: Lang) -> BTreeMap<String, BTreeSet<String>> {
+    fn walk_pattern(p: &ast::Pattern<&str>, out: &mut BTreeSet<String>) {
+        for el in &p.elements {
+            if let ast::PatternElement::Placeable { expression } = el {
+                walk_expr(expression, out);
+            }
+        }
+    }
+    fn walk_inline(e: &ast::InlineExpression<&str>, out: &mut BTreeSet<String>) {
+        match e {
+            ast::InlineExpression::VariableReference { id } => {
+                out.insert(id.name.to_string());
+            }
+            ast::InlineExpression::FunctionReference { arguments, .. } => {
+                for a in &arguments.positional {
+                    walk_inline(a, out);
+                }
+            }
+            ast::InlineExpression::Placeable { expression } => walk_expr(expression, out),
+            _ => {}
+        }
+    }
+    fn walk_expr(e: &ast::Expression<&str>, out: &mut BTreeSet<String>) {
+        match e {
+            ast::Expression::Select { selector, variants } => {
+                walk_inline(selector, out);
+                for v in variants {
+                    walk_pattern(&v.value, out);
+                }
+            }
+            ast::Expression::Inline(i) => walk_inline(i, out),
+        }
+    }
+    let mut out = BTreeMap::new();
+    for (l, _, text) in RESOURCES {
+        if l != lang {
+            continue;
+        }
+        let resource = fluent_syntax::parser::parse(text).expect("checked by every_file_parses");
+        for entry in resource.body {
+            if let ast::Entry::Message(m) = entry {
+                let mut vars = BTreeSet::new();
+                if let Some(v) = &m.value {
+                    walk_pattern(v, &mut vars);
+                }
+                out.insert(m.id.name.to_string(), vars);
+                for a in &m.attributes {
+                    let mut vars = BTreeSet::new();
+                    walk_pattern(&a.value, &mut vars);
+                    out.insert(format!("{}.{}", m.id.name, a.id.name), vars);
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_file_parses() {
+    for (lang, file, text) in RESOURCES {
+        if let Err((_, errors)) = fluent_syntax::parser::parse(text) {
+            panic!("{}/{file}: {errors:?}", lang.code());
+        }
+    }
+    // Every language has every file.
+    for lang in Lang::ALL {
+        for file in FILES {
+            assert!(
+                RESOURCES.iter().any(|(l, f, _)| *l == lang && *f == file),
+                "{}/{file} is missing",
+                lang.code()
+            );
+        }
+    }
+}
+
+#[test]
+fn every_message_is_in_every_language_with_the_same_arguments() {
+    let en = variables(Lang::En);
+    assert!(en.len() > 5);
+    for lang in [Lang::Sl, Lang::De] {
+        let other = variables(lang);
+        for (id, vars) in &en {
+            match other.get(id) {
+                None => panic!("{} lacks `{id}`", lang.code()),
+                Some(v) => assert_eq!(
+                    v,
+                    vars,
+                    "`{id}` in {} uses other arguments than in English",
+                    lang.code()
+                ),
+            }
+        }
+        for id in other.keys() {
+            assert!(en.contains_key(id), "{} has `{id}`, which English lacks", lang.code());
+        }
+    }
+    // No id is defined twice.
+    for lang in Lang::ALL {
+        let all = ids(lang);
+        let unique: BTreeSet<&String> = all.iter().collect();
+        assert_eq!(all.len(), unique.len(), "a duplicate id in {}", lang.code());
+    }
+}
+
+#[test]
+fn messages_render_with_their_arguments_and_fall_back() {
+    assert_eq!(tr(Lang::En, "tab-learn"), "Learn: TD & Q-learning");
+    assert_eq!(tr(Lang::Sl, "language"), "Jezik");
+    // An unknown id shows itself rather than nothing.
+    assert_eq!(tr(Lang::De, "no-such-message"), "no-such-message");
+    assert_eq!(Text::verbatim("AIMA 4x3").render(Lang::Sl), "AIMA 4x3");
+}
+
+#[test]
+fn numbers_use_the_language_s_decimal_separator_and_a_real_minus() {
+    assert_eq!(fmt_num(Lang::En, 0.75, 2), "0.75");
+    assert_eq!(fmt_num(Lang::Sl, 0.75, 2), "0,75");
+    assert_eq!(fmt_num(Lang::De, -0.04, 3), "−0,040");
+    assert_eq!(fmt_num(Lang::En, -0.0001, 2), "0.00");
+    assert_eq!(fmt_short(Lang::De, 12.5), "12,5");
+}
+
+#[test]
+fn languages_parse_from_browser_codes() {
+    assert_eq!(Lang::parse("de-AT"), Some(Lang::De));
+    assert_eq!(Lang::parse("sl_SI"), Some(Lang::Sl));
+    assert_eq!(Lang::parse("fr"), None);
+    assert_eq!(Lang::preferred(["fr-FR", "de-DE", "en"]), Lang::De);
+    assert_eq!(Lang::preferred(["fr"]), Lang::En);
+    for l in Lang::ALL {
+        assert_eq!(Lang::parse(l.code()), Some(l));
+    }
+}

@@ -1,0 +1,8 @@
+# RL Lab — the app's chrome: title, tabs, language, presenter mode.
+app-title = RL Lab
+app-subtitle-cartpole = CartPole-v1 (Barto, Sutton & Anderson 1983)
+tabs-label = Views
+tab-plan = Plan: value & policy iteration
+tab-learn = Learn: TD & Q-learning
+tab-cartpole = Cart-pole
+language = Language

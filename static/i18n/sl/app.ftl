@@ -1,0 +1,8 @@
+# RL Lab — okvir aplikacije: naslov, zavihki, jezik, način za predavatelja.
+app-title = RL Lab
+app-subtitle-cartpole = CartPole-v1 (Barto, Sutton in Anderson 1983)
+tabs-label = Pogledi
+tab-plan = Načrtovanje: iteracija koristnosti in strategije
+tab-learn = Učenje: TD in Q-učenje
+tab-cartpole = Voziček z drogom
+language = Jezik
