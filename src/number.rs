@@ -78,15 +78,31 @@ impl NumberSpec {
 /// Why a typed number was refused.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum NumberError {
-    #[error("an empty field is not a number")]
     Empty,
-    #[error("`{text}` is not {}", if *whole { "a whole number" } else { "a number" })]
     NotANumber { text: String, whole: bool },
-    #[error("{} is not a whole number", short(*value))]
     NotWhole { value: f64 },
-    #[error("{}{} is out of range: it must lie in {}", short(*value), spec.unit, spec.describe())]
     OutOfRange { value: f64, spec: NumberSpec },
 }
+
+impl crate::i18n::Localize for NumberError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            NumberError::Empty => Text::new("error-number-empty"),
+            NumberError::NotANumber { text, whole: false } => Text::new("error-number-nan").arg("text", text.as_str()),
+            NumberError::NotANumber { text, whole: true } => {
+                Text::new("error-number-not-whole-text").arg("text", text.as_str())
+            }
+            NumberError::NotWhole { value } => Text::new("error-number-not-whole").short("value", *value),
+            NumberError::OutOfRange { value, spec } => Text::new("error-number-range")
+                .short("value", *value)
+                .arg("unit", spec.unit)
+                .arg("range", spec.describe()),
+        }
+    }
+}
+
+crate::english_display!(NumberError);
 
 /// Reads `text` as a number `spec` admits.
 pub fn parse_number(text: &str, spec: &NumberSpec) -> Result<f64, NumberError> {

@@ -4,6 +4,7 @@
 //! from `rl-lab solve` agree.
 
 use crate::gridworld::{Action, Cell, GridModel, Gridworld};
+use crate::i18n::{fmt_num, localise_number, tr, Lang, Text};
 use crate::solve::{self, Solution};
 use serde::Serialize;
 use std::fmt::Write;
@@ -314,6 +315,44 @@ fn latex_escape(s: &str) -> String {
 }
 
 /// A value with `decimals` places; never prints `-0.00`.
+/// The spoken label of a cell (its accessible name on the page), in `lang`:
+/// "row 3, column 1, start: utility 0.705, best action up".
+pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize], lang: Lang) -> String {
+    let (row, col) = (r + 1, c + 1);
+    let u = fmt_num(lang, value, 3);
+    let signed = |v: f64| localise_number(lang, &format!("{v:+}"));
+    match g.cell(r, c) {
+        Cell::Wall => Text::new("cell-wall").arg("row", row).arg("col", col).render(lang),
+        Cell::Terminal(reward) => Text::new("cell-terminal")
+            .arg("row", row)
+            .arg("col", col)
+            .arg("reward", signed(reward))
+            .arg("u", u)
+            .render(lang),
+        cell => {
+            let own = match cell {
+                Cell::Reward(rw) => Text::new("cell-own-reward").arg("reward", signed(rw)),
+                Cell::Start => Text::new("cell-own-start"),
+                _ => Text::empty(),
+            };
+            let best = if ties.is_empty() {
+                Text::empty()
+            } else {
+                let or = format!(" {} ", tr(lang, "word-or"));
+                let names: Vec<String> = ties.iter().map(|&a| tr(lang, Action::from_index(a).label())).collect();
+                Text::new("cell-best").arg("actions", names.join(&or))
+            };
+            Text::new("cell-open")
+                .arg("row", row)
+                .arg("col", col)
+                .arg("own", own)
+                .arg("u", u)
+                .arg("best", best)
+                .render(lang)
+        }
+    }
+}
+
 pub fn fmt_value(v: f64, decimals: usize) -> String {
     let s = format!("{v:.decimals$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {

@@ -55,13 +55,34 @@ pub struct Saved {
 
 #[derive(Debug, Error)]
 pub enum StorageError {
-    #[error("the saved layout is not readable ({0})")]
     Corrupt(#[from] serde_json::Error),
-    #[error("the saved layout was written by another version of RL Lab (format {found}, this one reads {VERSION})")]
     Version { found: u32 },
-    #[error("the saved layout {which} is invalid: {error}")]
     Layout { which: String, error: JsonError },
 }
+
+impl crate::i18n::Localize for StorageError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            StorageError::Corrupt(e) => Text::new("error-saved-corrupt").arg("detail", e.to_string()),
+            StorageError::Version { found } => Text::new("error-saved-version")
+                .arg("found", *found)
+                .arg("reads", VERSION),
+            StorageError::Layout { which, error } => Text::new("error-saved-layout")
+                .arg(
+                    "which",
+                    if which.is_empty() {
+                        Text::new("error-saved-current")
+                    } else {
+                        Text::verbatim(which.clone())
+                    },
+                )
+                .arg("error", error.text()),
+        }
+    }
+}
+
+crate::english_display!(StorageError);
 
 /// The JSON text to store.
 pub fn encode(saved: &Saved) -> String {
@@ -95,7 +116,7 @@ pub fn decode(text: &str) -> Result<Saved, StorageError> {
     }
     let json: SavedJson = serde_json::from_str(text)?;
     let current = Gridworld::try_from(json.current).map_err(|error| StorageError::Layout {
-        which: "(current)".into(),
+        which: String::new(),
         error,
     })?;
     let mut layouts = Vec::new();

@@ -15,17 +15,29 @@ pub const MAX_FRAGMENT_LEN: usize = 200_000;
 
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ShareError {
-    #[error("the link is too long ({0} characters; at most {MAX_FRAGMENT_LEN})")]
     TooLong(usize),
-    #[error("the link is not an RL Lab layout link (it should start with #{PREFIX})")]
     UnknownFormat,
-    #[error("the link is damaged: bad percent-escape at character {0}")]
     BadEscape(usize),
-    #[error("the link is damaged: its text is not valid UTF-8")]
     NotUtf8,
-    #[error("the link's layout is invalid: {0}")]
     Layout(#[from] layout::ParseError),
 }
+
+impl crate::i18n::Localize for ShareError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            ShareError::TooLong(n) => Text::new("error-link-too-long")
+                .arg("length", *n)
+                .arg("max", MAX_FRAGMENT_LEN),
+            ShareError::UnknownFormat => Text::new("error-link-format").arg("prefix", PREFIX),
+            ShareError::BadEscape(at) => Text::new("error-link-escape").arg("at", *at),
+            ShareError::NotUtf8 => Text::new("error-link-utf8"),
+            ShareError::Layout(e) => Text::new("error-link-layout").arg("error", e.text()),
+        }
+    }
+}
+
+crate::english_display!(ShareError);
 
 /// Percent-encodes everything but RFC 3986's unreserved characters.
 fn escape(text: &str, out: &mut String) {

@@ -75,3 +75,166 @@ fn the_core_never_touches_the_browser() {
         }
     }
 }
+
+/// The string literals of a line outside comments.
+fn literals(line: &str) -> Vec<String> {
+    let code = match line.find("//") {
+        // A `//` inside a string (a URL) is rare here; lines with one are checked whole.
+        Some(i) if !line[..i].contains('"') => &line[..i],
+        _ => line,
+    };
+    let mut out = Vec::new();
+    let mut chars = code.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        if c != '"' {
+            continue;
+        }
+        let mut end = None;
+        let mut escaped = false;
+        for (j, d) in chars.by_ref() {
+            if escaped {
+                escaped = false;
+            } else if d == '\\' {
+                escaped = true;
+            } else if d == '"' {
+                end = Some(j);
+                break;
+            }
+        }
+        if let Some(j) = end {
+            out.push(code[i + 1..j].to_string());
+        }
+    }
+    out
+}
+
+/// Whether a literal reads as words a person would see (English prose),
+/// not an id, a class, a key name, a CSS value or a format pattern.
+fn reads_as_prose(s: &str) -> bool {
+    // Format placeholders are filled in from elsewhere.
+    let mut plain = String::new();
+    let mut depth = 0;
+    for c in s.chars() {
+        match c {
+            '{' => depth += 1,
+            '}' if depth > 0 => depth -= 1,
+            _ if depth == 0 => plain.push(c),
+            _ => {}
+        }
+    }
+    let s = plain.as_str();
+    // CSS.
+    if s.contains("px") || s.trim_end().ends_with(';') || s.contains("gradient(") || s.starts_with("--") {
+        return false;
+    }
+    const TECHNICAL: &[&str] = &[
+        "ArrowUp",
+        "ArrowDown",
+        "ArrowLeft",
+        "ArrowRight",
+        "Backspace",
+        "Enter",
+        "Escape",
+        "Home",
+        "End",
+        "PageUp",
+        "PageDown",
+        "Shift+Space .",
+        "Space",
+    ];
+    if TECHNICAL.contains(&s) || s.contains("sans-serif") || s.contains("system-ui") || s.starts_with('#') {
+        return false;
+    }
+    let words: Vec<&str> = s
+        .split(|c: char| !c.is_alphabetic())
+        .filter(|w| w.chars().count() >= 3)
+        .collect();
+    let capitalised = words.iter().any(|w| {
+        let mut cs = w.chars();
+        cs.next().is_some_and(|c| c.is_uppercase()) && cs.all(|c| c.is_lowercase())
+    });
+    (words.len() >= 2 && s.contains(' ')) || capitalised
+}
+
+#[test]
+fn the_ui_shows_no_english_that_bypasses_the_catalogue() {
+    let mut found = Vec::new();
+    for f in rust_files(&src("ui")) {
+        let text = fs::read_to_string(&f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let t = line.trim_start();
+            // Comments, developer messages (the console, draw errors), class lists and
+            // values marked machine-readable are not shown as words.
+            let skip = [
+                "console::",
+                "class=",
+                "classes!(",
+                "report(",
+                "#[error(",
+                "// machine-readable",
+            ];
+            if t.starts_with("//") || skip.iter().any(|k| line.contains(k)) {
+                continue;
+            }
+            for lit in literals(line) {
+                if reads_as_prose(&lit) {
+                    found.push(format!("{}:{}: \"{lit}\"", f.display(), n + 1));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "user-visible text outside the catalogue (use i18n::tr):\n{}",
+        found.join("\n")
+    );
+}
+
+/// Every message id the code names (`tr(lang, "id")`, `Text::new("id")`, a
+/// `label()` of the catalogue) exists in the English catalogue (the i18n
+/// tests then check it exists in every language).
+#[test]
+fn every_message_id_in_the_code_exists() {
+    let ids: std::collections::BTreeSet<String> = rl_lab::i18n::ids(rl_lab::i18n::Lang::En).into_iter().collect();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut missing = Vec::new();
+    for f in rust_files(&root) {
+        let text = fs::read_to_string(&f).unwrap();
+        for pattern in [
+            "Text::new(\"",
+            "tr(lang, \"",
+            "tr(l, \"",
+            "t(\"",
+            "tr(lang, if ",
+            "Text::new(if ",
+        ] {
+            let mut rest = text.as_str();
+            while let Some(i) = rest.find(pattern) {
+                // `t("` only as a call of its own, not the end of another name (`report("`).
+                let before = rest[..i].chars().next_back();
+                let own_call = before.is_none_or(|c| !(c.is_alphanumeric() || c == '_'));
+                rest = &rest[i + pattern.len()..];
+                if !own_call {
+                    continue;
+                }
+                // The literal right after the pattern (or the branches of an `if`).
+                let window: String = rest.chars().take(160).collect();
+                let candidates = if pattern.ends_with("if ") {
+                    literals(&window)
+                } else {
+                    literals(&format!("\"{window}")).into_iter().take(1).collect()
+                };
+                for id in candidates {
+                    if id.contains('-') && !id.contains(' ') && !ids.contains(&id) {
+                        missing.push(format!("{}: {id}", f.display()));
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "message ids missing from static/i18n/en:\n{}",
+        missing.join("\n")
+    );
+}

@@ -8,9 +8,15 @@
 
 use rl_lab::cartpole::{Action, State};
 use rl_lab::gridworld::presets;
+use rl_lab::i18n::Lang;
 use rl_lab::mdp::Model;
 use rl_lab::solve::{self, value_iteration, Stopping, SweepMode};
-use rl_lab::ui::draw::{cartpole, chart, grid, learning, DrawError};
+use rl_lab::ui::draw::{cartpole, chart, grid, learning, DrawError, Labels};
+
+const LABELS: Labels = Labels {
+    title: "A chart's title",
+    x: "episode",
+};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::HtmlCanvasElement;
@@ -70,6 +76,7 @@ fn the_grid_and_the_agent_layer_draw_at_any_size() {
                 changed: &[0],
                 q: with_q.then_some(q.as_slice()),
                 values: true,
+                lang: Lang::De,
             };
             each("draw_grid", |c| grid::draw_grid(c, &pic));
         }
@@ -99,20 +106,20 @@ fn the_charts_draw_at_any_size() {
             values,
             colour: learning::COLOURS[0],
         }];
-        each("draw_returns", |c| learning::draw_returns(c, &curves));
+        each("draw_returns", |c| learning::draw_returns(c, &curves, LABELS));
         let curves = [learning::Curve {
             label: "1: Q-learning",
             values: if values.is_empty() { values } else { &rms },
             colour: learning::COLOURS[1],
         }];
-        each("draw_rms", |c| learning::draw_rms(c, &curves, "U*"));
-        each("draw_convergence", |c| chart::draw_convergence(c, values, Some(1e-6)));
-        each("draw_series", |c| {
-            chart::draw_series(c, values, "U(1,1) over the sweeps")
+        each("draw_rms", |c| learning::draw_rms(c, &curves, LABELS));
+        each("draw_convergence", |c| {
+            chart::draw_convergence(c, values, Some(1e-6), LABELS)
         });
+        each("draw_series", |c| chart::draw_series(c, values, LABELS));
     }
     each("draw_convergence without a threshold", |c| {
-        chart::draw_convergence(c, &rms, None)
+        chart::draw_convergence(c, &rms, None, LABELS)
     });
 }
 
@@ -133,8 +140,10 @@ fn the_cart_pole_drawings_draw_at_any_size() {
         push: Some(Action::Right),
         steps: 42,
         time_s: 0.84,
-        caption: "You are pushing (← →)",
-        banner: Some("The pole fell (θ = 12.3°) after 42 steps"),
+        caption: "Sie schieben (← →)",
+        banner: Some("Der Stab ist gefallen (θ = 12,3°) nach 42 Schritten"),
+        step_word: "Schritt",
+        lang: Lang::De,
     };
     each("draw_cart", |c| cartpole::draw_cart(c, &frame));
     let points: Vec<(f64, f64)> = (0..2000)
@@ -142,6 +151,8 @@ fn the_cart_pole_drawings_draw_at_any_size() {
         .collect();
     let trace = cartpole::Trace {
         points: &points,
+        titles: ["x (m)", "θ (°)"],
+        time_axis: "t (s)",
         tau: 0.02,
         x_threshold: 2.4,
         theta_threshold: 0.21,
@@ -154,8 +165,12 @@ fn the_cart_pole_drawings_draw_at_any_size() {
         solved_at: Some(600),
         colour: 0,
     }];
-    each("draw_curves", |c| cartpole::draw_curves(c, &curves, 500));
-    each("draw_curves with none", |c| cartpole::draw_curves(c, &[], 500));
+    each("draw_curves", |c| {
+        cartpole::draw_curves(c, &curves, 500, LABELS, "steps")
+    });
+    each("draw_curves with none", |c| {
+        cartpole::draw_curves(c, &[], 500, LABELS, "steps")
+    });
     let q = vec![[0.5, -0.25]; 162];
     each("draw_boxes", |c| {
         cartpole::draw_boxes(
@@ -168,6 +183,7 @@ fn the_cart_pole_drawings_draw_at_any_size() {
     });
     let recorded = vec![state; 300];
     let picture = cartpole::ImitationPicture {
+        title: "A chart's title",
         recorded: &recorded,
         failure: &recorded[..20],
         theta_threshold: 0.21,

@@ -20,7 +20,7 @@ pub enum Field {
     StartRange,
 }
 
-/// How a field is shown: id, visible label, slider bounds and step.
+/// How a field is shown: id, visible label (its catalogue id), slider bounds and step.
 pub struct FieldSpec {
     pub field: Field,
     pub id: &'static str,
@@ -34,7 +34,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::Gravity,
         id: "cp-gravity",
-        label: "Gravity g (m/s²)",
+        label: "cp-field-gravity",
         min: 0.0,
         max: 30.0,
         step: 0.1,
@@ -42,7 +42,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::CartMass,
         id: "cp-cart-mass",
-        label: "Cart mass M (kg)",
+        label: "cp-field-cart-mass",
         min: 0.1,
         max: 10.0,
         step: 0.1,
@@ -50,7 +50,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::PoleMass,
         id: "cp-pole-mass",
-        label: "Pole mass m (kg)",
+        label: "cp-field-pole-mass",
         min: 0.01,
         max: 5.0,
         step: 0.01,
@@ -58,7 +58,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::HalfLength,
         id: "cp-half-length",
-        label: "Pole half-length ℓ (m)",
+        label: "cp-field-half-length",
         min: 0.05,
         max: 5.0,
         step: 0.05,
@@ -66,7 +66,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::Force,
         id: "cp-force",
-        label: "Push force |F| (N)",
+        label: "cp-field-force",
         min: 0.5,
         max: 50.0,
         step: 0.5,
@@ -74,7 +74,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::Tau,
         id: "cp-tau",
-        label: "Time step τ (s)",
+        label: "cp-field-tau",
         min: 0.002,
         max: 0.1,
         step: 0.002,
@@ -82,7 +82,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::ThetaThreshold,
         id: "cp-theta-threshold",
-        label: "Angle limit θ_max (°)",
+        label: "cp-field-theta-threshold",
         min: 1.0,
         max: 90.0,
         step: 1.0,
@@ -90,7 +90,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::XThreshold,
         id: "cp-x-threshold",
-        label: "Track limit x_max (m)",
+        label: "cp-field-x-threshold",
         min: 0.5,
         max: 10.0,
         step: 0.1,
@@ -98,7 +98,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::MaxSteps,
         id: "cp-max-steps",
-        label: "Step limit",
+        label: "cp-field-max-steps",
         min: 10.0,
         max: 5000.0,
         step: 10.0,
@@ -106,7 +106,7 @@ pub const FIELDS: [FieldSpec; 10] = [
     FieldSpec {
         field: Field::StartRange,
         id: "cp-start-range",
-        label: "Start range ± (each variable)",
+        label: "cp-field-start-range",
         min: 0.0,
         max: 0.2,
         step: 0.005,

@@ -36,13 +36,25 @@ use thiserror::Error;
 /// Why a clone could not be fitted.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ImitationError {
-    #[error("no demonstrations to learn from")]
     Empty,
-    #[error("demonstration {0} has a state that is not finite")]
     NotFinite(usize),
-    #[error("behaviour-cloning setting {name} = {value} is out of range")]
     Config { name: &'static str, value: f64 },
 }
+
+impl crate::i18n::Localize for ImitationError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            ImitationError::Empty => Text::new("error-imitation-empty"),
+            ImitationError::NotFinite(i) => Text::new("error-imitation-not-finite").arg("index", *i),
+            ImitationError::Config { name, value } => Text::new("error-imitation-config")
+                .arg("name", *name)
+                .val("value", *value),
+        }
+    }
+}
+
+crate::english_display!(ImitationError);
 
 /// Settings of the logistic-regression fit and of the recording.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

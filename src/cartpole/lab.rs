@@ -10,6 +10,7 @@
 use super::fields::Field;
 use super::training::{LabLearner, RunStatus, TrainingRun};
 use crate::cartpole::{physics, Action, AnyLearner, Integrator, LearnerKind, Params, RewardMode, State};
+use crate::i18n::{Localize, Text};
 use crate::lab::Lab;
 use crate::number::shown;
 use crate::rng::LabRng;
@@ -108,14 +109,14 @@ pub enum CartpoleMsg {
     NewEpisode,
     SetParam(Field, f64),
     /// A typed value that was refused: show why, change nothing.
-    Invalid(String),
+    Invalid(Text),
     SetIntegrator(Integrator),
     SetReward(RewardMode),
     ResetDefaults,
     SetLearner(usize, Option<LabLearner>),
     SetSeed(u64),
     SetLimit(usize),
-    BadSetting(String),
+    BadSetting(Text),
     Train,
     Stop,
     Watch(usize),
@@ -129,7 +130,7 @@ pub enum CartpoleMsg {
 pub struct CartpoleLab {
     pub params: Params,
     /// The last rejected edit, shown on the page.
-    pub error: Option<String>,
+    pub error: Option<Text>,
     pub sim: Sim,
     pub driver: Driver,
     /// The student's current push (None: waiting for the first key).
@@ -151,7 +152,7 @@ pub struct CartpoleLab {
     pub seed: u64,
     pub limit: usize,
     /// A training message (e.g. nothing recorded to imitate).
-    pub train_error: Option<String>,
+    pub train_error: Option<Text>,
     /// Bumped on every change that needs the page redrawn.
     pub version: u64,
     /// Bumped when a learning curve changes.
@@ -282,7 +283,7 @@ impl CartpoleLab {
                     self.limit = n;
                     self.train_error = None;
                 } else {
-                    self.train_error = Some(format!("Episode limit must lie in [1, 1000000], got {n}."));
+                    self.train_error = Some(Text::new("cp-limit-range").arg("value", n));
                 }
             }
             CartpoleMsg::BadSetting(text) => self.train_error = Some(text),
@@ -325,10 +326,12 @@ impl CartpoleLab {
     fn set_params(&mut self, field: Field, candidate: Params) {
         let spec = field.spec();
         if candidate.max_steps > MAX_UI_STEPS {
-            self.error = Some(format!(
-                "{}: at most {MAX_UI_STEPS} steps on this page (longer episodes would freeze it); {} is kept.",
-                spec.label, self.params.max_steps
-            ));
+            self.error = Some(
+                Text::new("cp-max-steps-page")
+                    .arg("label", Text::new(spec.label))
+                    .arg("max", MAX_UI_STEPS)
+                    .arg("kept", self.params.max_steps),
+            );
             return;
         }
         match candidate.validate() {
@@ -337,12 +340,13 @@ impl CartpoleLab {
                 self.params_changed();
             }
             Err(e) => {
-                self.error = Some(format!(
-                    "{} = {} rejected: {e}. The previous value {} is kept.",
-                    spec.label,
-                    shown(field.get(&candidate)),
-                    shown(field.get(&self.params))
-                ));
+                self.error = Some(
+                    Text::new("cp-rejected")
+                        .arg("label", Text::new(spec.label))
+                        .arg("value", shown(field.get(&candidate)))
+                        .arg("error", e.text())
+                        .arg("kept", shown(field.get(&self.params))),
+                );
             }
         }
     }
@@ -391,7 +395,7 @@ impl CartpoleLab {
         self.curve_version += 1;
     }
 
-    fn start_run(&self, kind: LabLearner, now_ms: f64) -> Result<TrainingRun, String> {
+    fn start_run(&self, kind: LabLearner, now_ms: f64) -> Result<TrainingRun, Text> {
         let core = match kind {
             LabLearner::Boxes => LearnerKind::Boxes,
             LabLearner::Reinforce => LearnerKind::Reinforce,
@@ -399,7 +403,7 @@ impl CartpoleLab {
             LabLearner::ImitationDemo => LearnerKind::Imitation,
             LabLearner::ImitationPlay => return TrainingRun::imitate(&self.play, self.params, self.seed, now_ms),
         };
-        let learner = AnyLearner::new(core, self.params).map_err(|e| e.to_string())?;
+        let learner = AnyLearner::new(core, self.params).map_err(|e| e.text())?;
         Ok(TrainingRun::new(learner, self.seed, self.limit, now_ms))
     }
 
@@ -579,7 +583,7 @@ mod tests {
     fn a_bad_parameter_is_refused_and_the_old_value_kept() {
         let mut lab = CartpoleLab::new();
         lab.apply(CartpoleMsg::SetParam(Field::Tau, 0.0), 0.0);
-        let e = lab.error.clone().unwrap();
+        let e = lab.error.clone().unwrap().to_string();
         assert!(e.contains("Time step τ (s) = 0 rejected"), "{e}");
         assert!(e.contains("The previous value 0.02 is kept"), "{e}");
         assert_eq!(lab.params.tau, 0.02);
@@ -624,7 +628,7 @@ mod tests {
         assert!(lab
             .train_error
             .as_ref()
-            .is_some_and(|e| e.contains("nothing recorded yet")));
+            .is_some_and(|e| e.to_string().contains("nothing recorded yet")));
         // A student who always pushes right: the clone does the same and fails.
         let p = Params::default();
         let mut s = p.sample_start(&mut LabRng::new(1));

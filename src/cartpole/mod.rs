@@ -54,11 +54,23 @@ pub const EVALUATION_SEED_SALT: u64 = 0x5eed_e7a1;
 /// Why a learner could not be built.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum LearnerError {
-    #[error("bad cart-pole parameter: {0}")]
     Params(#[from] ParamsError),
-    #[error("learner setting {name} = {value} is out of range")]
     Config { name: &'static str, value: f64 },
 }
+
+impl crate::i18n::Localize for LearnerError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            LearnerError::Params(e) => Text::new("error-cartpole-params").arg("error", e.text()),
+            LearnerError::Config { name, value } => Text::new("error-cartpole-config")
+                .arg("name", *name)
+                .val("value", *value),
+        }
+    }
+}
+
+crate::english_display!(LearnerError);
 
 /// The greedy policy's lengths on evaluation episodes from random starts.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -288,21 +288,46 @@ impl Default for Params {
 /// Why a parameter set was rejected.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ParamsError {
-    #[error("{name} must lie in {range}, got {value}")]
     OutOfRange {
         name: &'static str,
         range: &'static str,
         value: f64,
     },
-    #[error("max_steps must lie in [1, {max}], got {value}")]
-    MaxSteps { value: usize, max: usize },
-    #[error("start_range {start_range} must be ≥ 0 and below both thresholds (θ {theta_threshold}, x {x_threshold})")]
+    MaxSteps {
+        value: usize,
+        max: usize,
+    },
     StartRange {
         start_range: f64,
         theta_threshold: f64,
         x_threshold: f64,
     },
 }
+
+impl crate::i18n::Localize for ParamsError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            ParamsError::OutOfRange { name, range, value } => Text::new("error-cartpole-range")
+                .arg("name", *name)
+                .arg("range", *range)
+                .val("value", *value),
+            ParamsError::MaxSteps { value, max } => Text::new("error-cartpole-max-steps")
+                .arg("max", *max)
+                .arg("value", *value),
+            ParamsError::StartRange {
+                start_range,
+                theta_threshold,
+                x_threshold,
+            } => Text::new("error-cartpole-start-range")
+                .val("start", *start_range)
+                .val("theta", *theta_threshold)
+                .val("x", *x_threshold),
+        }
+    }
+}
+
+crate::english_display!(ParamsError);
 
 fn check(
     name: &'static str,

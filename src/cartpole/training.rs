@@ -11,6 +11,7 @@
 
 use crate::cartpole::imitation::{self, ClonedPolicy, CloningConfig};
 use crate::cartpole::{Action, AnyLearner, Evaluation, Learner, LearnerKind, Params, State, EVALUATION_SEED_SALT};
+use crate::i18n::{Localize, Text};
 use crate::rng::LabRng;
 
 /// Episodes per training chunk; the greedy policy is evaluated after each
@@ -49,13 +50,14 @@ impl LabLearner {
             LabLearner::ImitationDemo => "imitation-demo",
         }
     }
+    /// The catalogue id of its name.
     pub fn label(self) -> &'static str {
         match self {
-            LabLearner::Boxes => "BOXES + Q-learning",
-            LabLearner::Reinforce => "REINFORCE",
-            LabLearner::FiniteDifference => "Finite-difference policy search",
-            LabLearner::ImitationPlay => "Imitation: clone my play",
-            LabLearner::ImitationDemo => "Imitation: clone the built-in controller",
+            LabLearner::Boxes => "cp-learner-boxes",
+            LabLearner::Reinforce => "cp-learner-reinforce",
+            LabLearner::FiniteDifference => "cp-learner-finite-difference",
+            LabLearner::ImitationPlay => "cp-learner-imitation-play",
+            LabLearner::ImitationDemo => "cp-learner-imitation-demo",
         }
     }
     pub fn parse(id: &str) -> Option<LabLearner> {
@@ -209,17 +211,13 @@ impl TrainingRun {
 
     /// Behaviour cloning of the student's recorded play on `params`: one
     /// fit, the evaluation, and where the clone first fails.
-    pub fn imitate(
-        play: &[Vec<(State, Action)>],
-        params: Params,
-        seed: u64,
-        now_ms: f64,
-    ) -> Result<TrainingRun, String> {
+    pub fn imitate(play: &[Vec<(State, Action)>], params: Params, seed: u64, now_ms: f64) -> Result<TrainingRun, Text> {
         let pairs: Vec<(State, Action)> = play.iter().flatten().copied().collect();
         if pairs.is_empty() {
-            return Err("Imitation: nothing recorded yet. Play a few episodes with ← and → first.".into());
+            return Err(Text::new("cp-imitation-nothing"));
         }
-        let clone = imitation::fit(&pairs, &CloningConfig::default()).map_err(|e| format!("Imitation: {e}"))?;
+        let clone = imitation::fit(&pairs, &CloningConfig::default())
+            .map_err(|e| Text::new("cp-imitation-error").arg("error", e.text()))?;
         let lengths: Vec<usize> = play.iter().map(Vec::len).collect();
         let mut run = TrainingRun {
             kind: LabLearner::ImitationPlay,

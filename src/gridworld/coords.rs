@@ -22,11 +22,12 @@ impl CoordStyle {
             CoordStyle::RowCol => "rowcol",
         }
     }
+    /// The catalogue id of its description.
     pub fn label(self) -> &'static str {
         match self {
-            CoordStyle::AimaXy => "(column, row) from the bottom left, 1-based",
-            CoordStyle::ZeroXy => "(column, row) from the bottom left, 0-based",
-            CoordStyle::RowCol => "(row, column) from the top, 1-based",
+            CoordStyle::AimaXy => "coords-aima",
+            CoordStyle::ZeroXy => "coords-zero",
+            CoordStyle::RowCol => "coords-rowcol",
         }
     }
     pub fn parse(id: &str) -> Option<Self> {

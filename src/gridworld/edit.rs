@@ -29,6 +29,15 @@ impl Edge {
             Edge::Right => "right",
         }
     }
+    /// The catalogue id of its name.
+    pub fn label(self) -> &'static str {
+        match self {
+            Edge::Top => "edge-top",
+            Edge::Bottom => "edge-bottom",
+            Edge::Left => "edge-left",
+            Edge::Right => "edge-right",
+        }
+    }
 }
 
 /// Sets one cell. Placing a start moves it: the old start becomes open.

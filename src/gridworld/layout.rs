@@ -28,6 +28,7 @@
 //! "living_reward": …, "reward_convention": …, "grid": [[".", "#", "+1"], …]}`.
 
 use super::{Cell, GridError, Gridworld, NoiseModel, Params, RewardConvention, MAX_SIDE};
+use crate::i18n::{Localize, Text};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -43,7 +44,6 @@ pub const KEYS: [&str; 6] = [
 
 /// A parse error with its 1-based line and column.
 #[derive(Debug, Error, Clone, PartialEq)]
-#[error("line {line}, column {column}: {kind}")]
 pub struct ParseError {
     pub line: usize,
     pub column: usize,
@@ -52,31 +52,74 @@ pub struct ParseError {
 
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ParseErrorKind {
-    #[error("unknown cell `{0}`: expected `.` (open), `#` (wall), `S` (start), a number such as `+1` (terminal reward) or `r` and a number such as `r-1` (reward cell)")]
     UnknownToken(String),
-    #[error("bad number `{0}`: expected a finite number such as 1, -0.04 or +100")]
     BadNumber(String),
-    #[error("unknown key `{0}`: expected one of name, gamma, noise, noise_model, living_reward, reward_convention")]
     UnknownKey(String),
-    #[error("`{0}` is given twice")]
     DuplicateKey(String),
-    #[error("unknown {key} `{value}`: expected {expected}")]
     UnknownValue {
         key: &'static str,
         value: String,
         expected: &'static str,
     },
-    #[error("header line `{0}:` after the grid started: put header lines before the first grid row")]
     HeaderAfterGrid(String),
-    #[error("ragged rows: this row has {found} cells but the first row has {expected}")]
-    Ragged { found: usize, expected: usize },
-    #[error("no grid: expected one line of cells per row after the header")]
+    Ragged {
+        found: usize,
+        expected: usize,
+    },
     NoGrid,
-    #[error("too large: at most {max} rows and {max} columns", max = MAX_SIDE)]
     TooLarge,
-    #[error("{0}")]
     Grid(GridError),
 }
+
+impl Localize for ParseError {
+    fn text(&self) -> Text {
+        Text::new("error-at-line")
+            .arg("line", self.line)
+            .arg("column", self.column)
+            .arg("error", self.kind.text())
+    }
+}
+
+impl Localize for ParseErrorKind {
+    fn text(&self) -> Text {
+        match self {
+            ParseErrorKind::UnknownToken(t) => Text::new("error-unknown-token").arg("token", t.as_str()),
+            ParseErrorKind::BadNumber(t) => Text::new("error-bad-number").arg("text", t.as_str()),
+            ParseErrorKind::UnknownKey(k) => Text::new("error-unknown-key").arg("key", k.as_str()),
+            ParseErrorKind::DuplicateKey(k) => Text::new("error-duplicate-key").arg("key", k.as_str()),
+            ParseErrorKind::UnknownValue { key, value, expected } => Text::new("error-unknown-value")
+                .arg("key", *key)
+                .arg("value", value.as_str())
+                .arg("expected", *expected),
+            ParseErrorKind::HeaderAfterGrid(k) => Text::new("error-header-after-grid").arg("key", k.as_str()),
+            ParseErrorKind::Ragged { found, expected } => Text::new("error-ragged")
+                .arg("found", *found)
+                .arg("expected", *expected),
+            ParseErrorKind::NoGrid => Text::new("error-no-grid"),
+            ParseErrorKind::TooLarge => Text::new("error-too-large").arg("max", MAX_SIDE),
+            ParseErrorKind::Grid(e) => e.text(),
+        }
+    }
+}
+
+impl Localize for JsonError {
+    fn text(&self) -> Text {
+        match self {
+            JsonError::Syntax(e) => Text::new("error-json-syntax").arg("detail", e.to_string()),
+            JsonError::Cell { row, col, kind } => Text::new("error-json-cell")
+                .arg("row", *row)
+                .arg("col", *col)
+                .arg("error", kind.text()),
+            JsonError::Ragged { row, found, expected } => Text::new("error-json-ragged")
+                .arg("row", *row)
+                .arg("found", *found)
+                .arg("expected", *expected),
+            JsonError::Grid(e) => e.text(),
+        }
+    }
+}
+
+crate::english_display!(ParseError, ParseErrorKind, JsonError);
 
 impl ParseErrorKind {
     fn at(self, line: usize, column: usize) -> ParseError {
@@ -357,17 +400,17 @@ pub struct LayoutJson {
 /// Why a JSON layout could not be read.
 #[derive(Debug, Error)]
 pub enum JsonError {
-    #[error("not a layout in JSON form: {0}")]
     Syntax(#[from] serde_json::Error),
-    #[error("row {row}, column {col}: {kind}")]
     Cell {
         row: usize,
         col: usize,
         kind: ParseErrorKind,
     },
-    #[error("ragged rows: row {row} has {found} cells but row 1 has {expected}")]
-    Ragged { row: usize, found: usize, expected: usize },
-    #[error("{0}")]
+    Ragged {
+        row: usize,
+        found: usize,
+        expected: usize,
+    },
     Grid(#[from] GridError),
 }
 

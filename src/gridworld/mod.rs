@@ -78,6 +78,15 @@ impl Action {
     pub fn turn_right(self) -> Action {
         Action::from_index(self.index() + 1)
     }
+    /// The catalogue id of its name in the user's language.
+    pub fn label(self) -> &'static str {
+        match self {
+            Action::Up => "action-up",
+            Action::Right => "action-right",
+            Action::Down => "action-down",
+            Action::Left => "action-left",
+        }
+    }
     pub fn name(self) -> &'static str {
         match self {
             Action::Up => "up",
@@ -205,30 +214,27 @@ impl Default for Params {
 /// Why a gridworld is invalid. Positions are 0-based `(row, col)`.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GridError {
-    #[error("the grid is empty: it needs at least one row and one column")]
     Empty,
-    #[error("the grid is {rows} × {cols}; at most {max} × {max} is supported", max = MAX_SIDE)]
-    TooLarge { rows: usize, cols: usize },
-    #[error("expected {expected} cells for the grid's size, got {got}")]
-    WrongCellCount { expected: usize, got: usize },
-    #[error(
-        "no open cell: the grid needs at least one cell the agent can stand on (open `.`, start `S` or reward cell)"
-    )]
+    TooLarge {
+        rows: usize,
+        cols: usize,
+    },
+    WrongCellCount {
+        expected: usize,
+        got: usize,
+    },
     NoOpenCell,
-    #[error("more than one start cell: (row {}, column {}) and (row {}, column {})", .first.0 + 1, .first.1 + 1, .second.0 + 1, .second.1 + 1)]
     MultipleStarts {
         first: (usize, usize),
         second: (usize, usize),
     },
-    #[error("reward {value} at row {}, column {} is not a finite number within ±{}", .at.0 + 1, .at.1 + 1, MAX_ABS_REWARD)]
-    BadReward { at: (usize, usize), value: f64 },
-    #[error("discount γ = {0} is out of range: it must lie in [0, 1]")]
+    BadReward {
+        at: (usize, usize),
+        value: f64,
+    },
     Discount(f64),
-    #[error("noise = {0} is out of range: it must lie in [0, 1]")]
     Noise(f64),
-    #[error("living reward = {0} is out of range: it must be a finite number within ±{max}", max = MAX_ABS_REWARD)]
     LivingReward(f64),
-    #[error("noise {noise} is too large for the adjacent model: at row {}, column {} the {} unintended cells would take {} and leave the intended move a negative probability (at most {max} is allowed on this grid)", .at.0 + 1, .at.1 + 1, .count, *.noise * *.count as f64)]
     AdjacentNoise {
         noise: f64,
         at: (usize, usize),
@@ -236,6 +242,48 @@ pub enum GridError {
         max: f64,
     },
 }
+
+impl crate::i18n::Localize for GridError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        let max_reward = MAX_ABS_REWARD as i64;
+        match self {
+            GridError::Empty => Text::new("error-grid-empty"),
+            GridError::TooLarge { rows, cols } => Text::new("error-grid-too-large")
+                .arg("rows", *rows)
+                .arg("cols", *cols)
+                .arg("max", MAX_SIDE),
+            GridError::WrongCellCount { expected, got } => Text::new("error-grid-cell-count")
+                .arg("expected", *expected)
+                .arg("got", *got),
+            GridError::NoOpenCell => Text::new("error-grid-no-open"),
+            GridError::MultipleStarts { first, second } => Text::new("error-grid-two-starts")
+                .arg("r1", first.0 + 1)
+                .arg("c1", first.1 + 1)
+                .arg("r2", second.0 + 1)
+                .arg("c2", second.1 + 1),
+            GridError::BadReward { at, value } => Text::new("error-grid-bad-reward")
+                .val("value", *value)
+                .arg("row", at.0 + 1)
+                .arg("col", at.1 + 1)
+                .arg("max", max_reward),
+            GridError::Discount(v) => Text::new("error-grid-discount").val("value", *v),
+            GridError::Noise(v) => Text::new("error-grid-noise").val("value", *v),
+            GridError::LivingReward(v) => Text::new("error-grid-living-reward")
+                .val("value", *v)
+                .arg("max", max_reward),
+            GridError::AdjacentNoise { noise, at, count, max } => Text::new("error-grid-adjacent-noise")
+                .val("noise", *noise)
+                .arg("row", at.0 + 1)
+                .arg("col", at.1 + 1)
+                .arg("count", *count)
+                .val("taken", *noise * *count as f64)
+                .val("max", *max),
+        }
+    }
+}
+
+crate::english_display!(GridError);
 
 /// A gridworld layout with its parameters: what a layout file describes.
 #[derive(Debug, Clone, PartialEq)]

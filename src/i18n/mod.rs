@@ -83,13 +83,37 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 1] = ["app.ftl"];
+pub const FILES: [&str; 5] = ["app.ftl", "errors.ftl", "plan.ftl", "learn.ftl", "cartpole.ftl"];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 3] = [
+pub const RESOURCES: [(Lang, &str, &str); 15] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
+    (Lang::En, "errors.ftl", include_str!("../../static/i18n/en/errors.ftl")),
+    (Lang::Sl, "errors.ftl", include_str!("../../static/i18n/sl/errors.ftl")),
+    (Lang::De, "errors.ftl", include_str!("../../static/i18n/de/errors.ftl")),
+    (Lang::En, "plan.ftl", include_str!("../../static/i18n/en/plan.ftl")),
+    (Lang::Sl, "plan.ftl", include_str!("../../static/i18n/sl/plan.ftl")),
+    (Lang::De, "plan.ftl", include_str!("../../static/i18n/de/plan.ftl")),
+    (Lang::En, "learn.ftl", include_str!("../../static/i18n/en/learn.ftl")),
+    (Lang::Sl, "learn.ftl", include_str!("../../static/i18n/sl/learn.ftl")),
+    (Lang::De, "learn.ftl", include_str!("../../static/i18n/de/learn.ftl")),
+    (
+        Lang::En,
+        "cartpole.ftl",
+        include_str!("../../static/i18n/en/cartpole.ftl"),
+    ),
+    (
+        Lang::Sl,
+        "cartpole.ftl",
+        include_str!("../../static/i18n/sl/cartpole.ftl"),
+    ),
+    (
+        Lang::De,
+        "cartpole.ftl",
+        include_str!("../../static/i18n/de/cartpole.ftl"),
+    ),
 ];
 
 /// An argument of a message.
@@ -104,6 +128,10 @@ pub enum Arg {
     /// A number in the short form of messages ([`crate::number::short`]),
     /// in the language's notation.
     Short(f64),
+    /// A number as Rust prints it (every digit it needs), in the language's notation.
+    Val(f64),
+    /// A number in scientific notation with this many decimals ("4.8e-7").
+    Sci { value: f64, decimals: usize },
     /// Another message, rendered in the same language.
     Text(Box<Text>),
 }
@@ -191,6 +219,23 @@ impl Text {
         self
     }
 
+    /// With the number argument `name` as Rust prints it (every digit).
+    pub fn val(mut self, name: &'static str, value: f64) -> Text {
+        self.args.push((name, Arg::Val(value)));
+        self
+    }
+
+    /// With the number argument `name` in scientific notation.
+    pub fn sci(mut self, name: &'static str, value: f64, decimals: usize) -> Text {
+        self.args.push((name, Arg::Sci { value, decimals }));
+        self
+    }
+
+    /// Nothing (an optional part of a message that is absent).
+    pub fn empty() -> Text {
+        Text::verbatim("")
+    }
+
     /// The message in `lang`.
     pub fn render(&self, lang: Lang) -> String {
         if self.verbatim {
@@ -200,14 +245,42 @@ impl Text {
     }
 }
 
+/// The English text (the command line's, and the tests').
+impl std::fmt::Display for Text {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.render(Lang::En))
+    }
+}
+
 impl From<&'static str> for Text {
     fn from(id: &'static str) -> Text {
         Text::new(id)
     }
 }
 
+/// Something that says what it is to a person, in any language: errors and
+/// notices of the core. Their `Display` is the English text
+/// ([`english_display!`]), which the command line prints.
+pub trait Localize {
+    fn text(&self) -> Text;
+}
+
+/// `Display` as the English text of [`Localize::text`], so an error's
+/// English words live only in the catalogue.
+#[macro_export]
+macro_rules! english_display {
+    ($($t:ty),* $(,)?) => {$(
+        impl std::fmt::Display for $t {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(&$crate::i18n::Localize::text(self).render($crate::i18n::Lang::En))
+            }
+        }
+    )*};
+}
+
 /// A number with `decimals` decimals in `lang`'s notation: "0.75", "0,75",
-/// "−0.04" (a real minus sign; no "−0.00").
+/// "-0,040" (no "-0.00"; the sign as Rust writes it — texts that want the
+/// typographic minus use [`with_minus`]).
 pub fn fmt_num(lang: Lang, value: f64, decimals: usize) -> String {
     localise_number(lang, &crate::report::fmt_value(value, decimals))
 }
@@ -217,17 +290,21 @@ pub fn fmt_short(lang: Lang, value: f64) -> String {
     localise_number(lang, &crate::number::short(value))
 }
 
-/// Replaces the decimal point (and a leading hyphen-minus) of a formatted number.
+/// Replaces the decimal point of a formatted number by `lang`'s.
 pub fn localise_number(lang: Lang, s: &str) -> String {
-    let s = match s.strip_prefix('-') {
-        Some(rest) => format!("−{rest}"),
-        None => s.to_string(),
-    };
     let sep = lang.decimal_separator();
     if sep == '.' {
-        s
+        s.to_string()
     } else {
         s.replace('.', &sep.to_string())
+    }
+}
+
+/// A formatted number with a leading hyphen-minus made a real minus sign.
+pub fn with_minus(s: &str) -> String {
+    match s.strip_prefix('-') {
+        Some(rest) => format!("−{rest}"),
+        None => s.to_string(),
     }
 }
 
@@ -276,6 +353,8 @@ pub fn format(lang: Lang, id: &str, args: &[(&'static str, Arg)]) -> String {
             Arg::Int(n) => FluentValue::from(*n),
             Arg::Num { value, decimals } => FluentValue::from(fmt_num(lang, *value, *decimals)),
             Arg::Short(value) => FluentValue::from(fmt_short(lang, *value)),
+            Arg::Val(value) => FluentValue::from(localise_number(lang, &value.to_string())),
+            Arg::Sci { value, decimals } => FluentValue::from(localise_number(lang, &format!("{value:.decimals$e}"))),
             Arg::Text(t) => FluentValue::from(t.render(lang)),
         };
         fluent_args.set(*name, v);

@@ -121,7 +121,8 @@ fn messages_render_with_their_arguments_and_fall_back() {
 fn numbers_use_the_language_s_decimal_separator_and_a_real_minus() {
     assert_eq!(fmt_num(Lang::En, 0.75, 2), "0.75");
     assert_eq!(fmt_num(Lang::Sl, 0.75, 2), "0,75");
-    assert_eq!(fmt_num(Lang::De, -0.04, 3), "−0,040");
+    assert_eq!(fmt_num(Lang::De, -0.04, 3), "-0,040");
+    assert_eq!(with_minus(&fmt_num(Lang::Sl, -0.04, 3)), "−0,040");
     assert_eq!(fmt_num(Lang::En, -0.0001, 2), "0.00");
     assert_eq!(fmt_short(Lang::De, 12.5), "12,5");
 }

@@ -1,5 +1,5 @@
 //! "Explain this step": the last transition (s, a, r, s′) and its update
-//! written out with its numbers, e.g.
+//! written out with its numbers, in the user's language, e.g.
 //!
 //! ```text
 //! Q(1,1),up ← −0.120 + 0.500·(−0.040 + 1·0.660 − (−0.120)) = 0.250
@@ -7,35 +7,36 @@
 //!
 //! (the view shows, for the model-based learners, P̂(s′|s, a) beside the true P).
 
-use super::session::Session;
+use super::session::{ReferenceKind, Session};
 use super::settings::LearnerChoice;
 use super::{StepRecord, Update};
 use crate::gridworld::coords::CoordStyle;
-use crate::gridworld::Gridworld;
+use crate::gridworld::{Action, Gridworld};
+use crate::i18n::{fmt_num, localise_number, tr, with_minus, Lang, Text};
 use crate::report::fmt_value;
 
 /// Decimals of the explain texts.
 pub const DECIMALS: usize = 3;
 
-/// A number with a real minus sign.
-pub fn num(v: f64) -> String {
-    fmt_value(v, DECIMALS).replace('-', "−")
+/// A number with a real minus sign, in `lang`'s notation.
+pub fn num(lang: Lang, v: f64) -> String {
+    with_minus(&fmt_num(lang, v, DECIMALS))
 }
 
 /// A parameter without trailing zeros: 1, 0.9, 0.333.
-pub fn short(v: f64) -> String {
+pub fn short(lang: Lang, v: f64) -> String {
     let s = fmt_value(v, 3);
     let s = if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
         s
     };
-    s.replace('-', "−")
+    with_minus(&localise_number(lang, &s))
 }
 
 /// A number as a term of a sum: negatives in parentheses.
-fn term(v: f64) -> String {
-    let s = num(v);
+fn term(lang: Lang, v: f64) -> String {
+    let s = num(lang, v);
     if s.starts_with('−') {
         format!("({s})")
     } else {
@@ -47,6 +48,11 @@ fn term(v: f64) -> String {
 pub fn at(g: &Gridworld, s: usize) -> String {
     let (r, c) = g.position(s);
     CoordStyle::AimaXy.format(g, r, c)
+}
+
+/// An action's name in `lang` ("up", "gor", "hoch").
+pub fn action_name(lang: Lang, a: Action) -> String {
+    tr(lang, a.label())
 }
 
 /// The texts of one step's explanation.
@@ -62,39 +68,55 @@ pub struct Explained {
     pub notes: Vec<String>,
 }
 
-/// Explains `rec` made by a learner of kind `choice` on `g` (γ `discount`).
-pub fn explain(g: &Gridworld, choice: LearnerChoice, rec: &StepRecord, by_hand: bool, traces: bool) -> Explained {
-    let tr = &rec.transition;
+/// Explains `rec` made by a learner of kind `choice` on `g` (γ `discount`), in `lang`.
+pub fn explain(
+    g: &Gridworld,
+    choice: LearnerChoice,
+    rec: &StepRecord,
+    by_hand: bool,
+    traces: bool,
+    lang: Lang,
+) -> Explained {
+    let tr_ = &rec.transition;
     let gamma = g.params().discount;
-    let (s, s2) = (at(g, tr.state), at(g, tr.next));
-    let a = tr.action.name();
+    let (s, s2) = (at(g, tr_.state), at(g, tr_.next));
+    let a = action_name(lang, tr_.action);
     let how = if by_hand {
-        "by hand".to_string()
+        Text::new("why-by-hand")
     } else if choice.passive() {
         if choice.random_policy() {
-            "π: random".to_string()
+            Text::new("why-random-policy")
         } else {
-            "π(s)".to_string()
+            Text::new("why-policy")
         }
     } else if rec.epsilon > 0.0 {
-        if rec.explored {
-            format!("explored, ε = {}", fmt_value(rec.epsilon, 2))
+        Text::new(if rec.explored {
+            "why-explored"
         } else {
-            format!("greedy, ε = {}", fmt_value(rec.epsilon, 2))
-        }
+            "why-greedy-epsilon"
+        })
+        .num("epsilon", rec.epsilon, 2)
     } else if rec.explored {
-        "optimistic: N(s,a) < Nₑ".to_string()
+        Text::new("why-optimistic")
     } else {
-        "greedy".to_string()
+        Text::new("why-greedy")
     };
-    let mut transition = format!(
-        "Episode {}, step {}: s = {s}, a = {a} ({how}), r = {}, s′ = {s2}",
-        rec.episode + 1,
-        rec.t + 1,
-        num(tr.reward)
-    );
-    if tr.done {
-        transition.push_str(&format!(" — a terminal, U{s2} = {}", num(tr.terminal_reward)));
+    let mut transition = Text::new("explain-transition")
+        .arg("episode", rec.episode + 1)
+        .arg("step", rec.t + 1)
+        .arg("s", s.as_str())
+        .arg("a", a.as_str())
+        .arg("how", how)
+        .arg("r", num(lang, tr_.reward))
+        .arg("next", s2.as_str())
+        .render(lang);
+    if tr_.done {
+        transition.push_str(
+            &Text::new("explain-terminal")
+                .arg("next", s2.as_str())
+                .arg("value", num(lang, tr_.terminal_reward))
+                .render(lang),
+        );
     }
     let mut notes = Vec::new();
     let (rule, numbers) = match rec.update {
@@ -114,46 +136,50 @@ pub fn explain(g: &Gridworld, choice: LearnerChoice, rec: &StepRecord, by_hand: 
             } else {
                 (format!("U{s}"), "U(s)", "U(s′)")
             };
-            let next_sym = if tr.done { "U(t)" } else { next_sym };
-            let next_value = if tr.done {
-                tr.terminal_reward
+            let next_sym = if tr_.done { "U(t)" } else { next_sym };
+            let next_value = if tr_.done {
+                tr_.terminal_reward
             } else if gamma != 0.0 {
-                (target - tr.reward) / gamma
+                (target - tr_.reward) / gamma
             } else {
                 0.0
             };
-            notes.push(format!(
-                "target r + γ·{next_sym} = {}; α = {} at N = {count}",
-                num(target),
-                short(alpha)
-            ));
+            notes.push(
+                Text::new("explain-target")
+                    .arg("next", next_sym)
+                    .arg("target", num(lang, target))
+                    .arg("alpha", short(lang, alpha))
+                    .arg("count", count)
+                    .render(lang),
+            );
             if traces {
                 let delta = target - old;
-                let rule = format!(
-                    "δ = r + γ·{next_sym} − {entry_name}; every entry x moves by α·δ·e(x), e the eligibility trace"
-                );
+                let rule = Text::new("explain-traces-rule")
+                    .arg("next", next_sym)
+                    .arg("entry", entry_name)
+                    .render(lang);
                 let numbers = format!(
                     "δ = {} + {}·{} − {} = {}; {entry}: {} → {}",
-                    num(tr.reward),
-                    short(gamma),
-                    term(next_value),
-                    term(old),
-                    num(delta),
-                    num(old),
-                    num(new)
+                    num(lang, tr_.reward),
+                    short(lang, gamma),
+                    term(lang, next_value),
+                    term(lang, old),
+                    num(lang, delta),
+                    num(lang, old),
+                    num(lang, new)
                 );
                 (rule, numbers)
             } else {
                 let rule = format!("{entry_name} ← {entry_name} + α·(r + γ·{next_sym} − {entry_name})");
                 let numbers = format!(
                     "{entry} ← {} + {}·({} + {}·{} − {}) = {}",
-                    num(old),
-                    short(alpha),
-                    num(tr.reward),
-                    short(gamma),
-                    term(next_value),
-                    term(old),
-                    num(new)
+                    num(lang, old),
+                    short(lang, alpha),
+                    num(lang, tr_.reward),
+                    short(lang, gamma),
+                    term(lang, next_value),
+                    term(lang, old),
+                    num(lang, new)
                 );
                 (rule, numbers)
             }
@@ -163,32 +189,32 @@ pub fn explain(g: &Gridworld, choice: LearnerChoice, rec: &StepRecord, by_hand: 
             count_next,
             p_hat,
         } => (
-            "N(s,a) and N(s,a,s′) count the transition; P̂(s′|s,a) = N(s,a,s′)/N(s,a); U is solved from P̂ and r̂ after each episode"
-                .to_string(),
+            tr(lang, "explain-model-rule"),
             format!(
                 "N({s},{a}) = {count}, N({s},{a},{s2}) = {count_next}, P̂({s2}|{s},{a}) = {count_next}/{count} = {}",
-                fmt_value(p_hat, 3)
+                fmt_num(lang, p_hat, 3)
             ),
         ),
     };
     if rec.planning_updates > 0 {
-        notes.push(format!(
-            "then {} planning updates from the learned model",
-            rec.planning_updates
-        ));
+        notes.push(
+            Text::new("explain-planning")
+                .arg("n", rec.planning_updates)
+                .render(lang),
+        );
     }
     if let Some(end) = rec.end {
-        notes.push(format!(
-            "episode {} ended after {} steps ({}), return G = {}",
-            end.episode + 1,
-            end.steps,
-            if end.terminal {
-                "reached a terminal"
+        notes.push(
+            Text::new(if end.terminal {
+                "explain-end-terminal"
             } else {
-                "hit the step cap"
-            },
-            num(end.return_)
-        ));
+                "explain-end-cap"
+            })
+            .arg("episode", end.episode + 1)
+            .arg("steps", end.steps)
+            .arg("return", num(lang, end.return_))
+            .render(lang),
+        );
     }
     Explained {
         transition,
@@ -201,23 +227,25 @@ pub fn explain(g: &Gridworld, choice: LearnerChoice, rec: &StepRecord, by_hand: 
 /// The true value of the entry a step updated: U*(s), Q*(s,a) or U^π(s).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Truth {
+    /// Its name in symbols, e.g. "Q*(s,up)".
     pub name: String,
     pub value: f64,
 }
 
 /// The true value of the entry `rec` updated, with its name.
-pub fn truth(session: &Session, rec: &StepRecord) -> Option<Truth> {
+pub fn truth(session: &Session, rec: &StepRecord, lang: Lang) -> Option<Truth> {
     let r = session.reference.as_ref()?;
     let g_env = session.agent.env();
     let s = rec.transition.state;
-    if session.settings.learner.learns_q() && r.name == "U*" {
+    let optimal = r.kind == ReferenceKind::Optimal;
+    if session.settings.learner.learns_q() && optimal {
         let q = g_env.model().q_all(s, &r.utility)[rec.transition.action.index()];
         Some(Truth {
-            name: format!("Q*(s,{})", rec.transition.action.name()),
+            name: format!("Q*(s,{})", action_name(lang, rec.transition.action)),
             value: q,
         })
     } else {
-        let name = if r.name == "U*" { "U*(s)" } else { "U^π(s)" };
+        let name = if optimal { "U*(s)" } else { "U^π(s)" };
         Some(Truth {
             name: name.to_string(),
             value: r.utility[s],

@@ -14,9 +14,9 @@ use super::explain::{truth, Truth};
 use super::session::Session;
 use super::settings::{LearnerChoice, Settings, TraceChoice};
 use crate::gridworld::{Action, Gridworld};
+use crate::i18n::{fmt_num, tr, Lang, Localize, Text};
 use crate::lab::Lab;
 use crate::notice::Notice;
-use crate::report::fmt_value;
 use crate::series::tail_mean;
 use crate::solve::{self, Greedy, Stopping, SweepMode};
 use std::rc::Rc;
@@ -87,7 +87,7 @@ pub enum LearnMsg {
     Reset,
     SetSettings(Settings),
     /// A typed value that was refused: show why, change nothing.
-    Invalid(String),
+    Invalid(Text),
     SetSpeed(f64),
     SetRunEpisodes(usize),
     Toggle(LearnToggle, bool),
@@ -127,7 +127,7 @@ pub struct LearnLab {
     pub second: Option<LearnerChoice>,
     pub sessions: Vec<Session>,
     /// Why the learners could not be set up.
-    pub setup_error: Option<String>,
+    pub setup_error: Option<Text>,
     pub notice: Option<Notice>,
     pub activity: Activity,
     ended: Vec<bool>,
@@ -237,7 +237,11 @@ impl LearnLab {
             match Session::new(&grid, s, &self.true_utility, &self.true_policy) {
                 Ok(x) => sessions.push(x),
                 Err(e) => {
-                    self.setup_error = Some(format!("{}: {e}", self.settings.learner.short()));
+                    self.setup_error = Some(
+                        Text::new("learn-setup-error")
+                            .arg("learner", Text::new(self.settings.learner.short()))
+                            .arg("error", e.text()),
+                    );
                     self.sessions = Vec::new();
                     return;
                 }
@@ -262,7 +266,7 @@ impl LearnLab {
         let Some(s) = self.sessions.first_mut() else { return };
         match s.step_with(action) {
             Ok(_) => self.notice = None,
-            Err(e) => self.notice = Some(Notice::error(format!("Driving by hand: {e}"))),
+            Err(e) => self.notice = Some(Notice::error(Text::new("learn-drive-error").arg("error", e.text()))),
         }
     }
 
@@ -273,41 +277,46 @@ impl LearnLab {
         !(s.learner == LearnerChoice::Sarsa || (s.learner == LearnerChoice::QLearning && s.traces != TraceChoice::Off))
     }
 
-    /// The status line of learner `i`: episodes, steps, ε, the mean return
-    /// of the last 20 episodes and the RMS error against the true values.
-    pub fn status(&self, i: usize) -> String {
+    /// The status line of learner `i` in `lang`: episodes, steps, ε, the
+    /// mean return of the last 20 episodes and the RMS error against the
+    /// true values.
+    pub fn status(&self, i: usize, lang: Lang) -> String {
         let Some(s) = self.sessions.get(i) else {
             return String::new();
         };
         let agent = &s.agent;
-        let plural = |n: u64, word: &str| format!("{n} {word}{}", if n == 1 { "" } else { "s" });
-        let mut status = format!(
-            "{}, {}",
-            plural(agent.episodes() as u64, "episode"),
-            plural(agent.steps(), "step")
-        );
+        let mut status = Text::new("learn-status-counts")
+            .arg("episodes", agent.episodes())
+            .arg("steps", agent.steps())
+            .render(lang);
         if agent.episode_steps() > 0 {
-            status.push_str(&format!(
-                " (episode {}: step {})",
-                agent.episodes() + 1,
-                agent.episode_steps()
-            ));
+            status.push_str(
+                &Text::new("learn-status-in-episode")
+                    .arg("episode", agent.episodes() + 1)
+                    .arg("step", agent.episode_steps())
+                    .render(lang),
+            );
         }
         let eps = agent.epsilon();
         if !s.settings.learner.passive() && eps > 0.0 {
-            status.push_str(&format!(", ε = {}", fmt_value(eps, 3)));
+            status.push_str(&format!(", ε = {}", fmt_num(lang, eps, 3)));
         }
         let returns = agent.returns();
         let tail = returns.len().min(20);
         if let Some(m) = tail_mean(returns, 20) {
-            status.push_str(&format!(
-                ", mean return of the last {} = {}",
-                plural(tail as u64, "episode"),
-                fmt_value(m, 3)
-            ));
+            status.push_str(
+                &Text::new("learn-status-mean-return")
+                    .arg("n", tail)
+                    .num("mean", m, 3)
+                    .render(lang),
+            );
         }
         if let (Some(r), Some(reference)) = (s.rms.last(), &s.reference) {
-            status.push_str(&format!(", RMS(U − {}) = {}", reference.name, fmt_value(*r, 3)));
+            status.push_str(&format!(
+                ", RMS(U − {}) = {}",
+                tr(lang, reference.kind.name()),
+                fmt_num(lang, *r, 3)
+            ));
         }
         status
     }
@@ -329,19 +338,21 @@ impl LearnLab {
     }
 
     /// The true value of the entry learner `i`'s last step updated.
-    pub fn truth(&self, i: usize) -> Option<Truth> {
+    pub fn truth(&self, i: usize, lang: Lang) -> Option<Truth> {
         let s = self.sessions.get(i)?;
         let (rec, _) = s.last.as_ref()?;
-        truth(s, rec)
+        truth(s, rec, lang)
     }
 
-    /// The text of the run status: what the frame loop is doing or did.
-    pub fn run_text(&self) -> String {
+    /// The run status: what the frame loop is doing or did.
+    pub fn run_text(&self) -> Text {
         match (self.activity, self.last_run) {
-            (Activity::Run { done, target, .. }, _) => format!("Running: episode {done} of {target}"),
-            (Activity::Animate { .. }, _) => "Animating one episode…".to_string(),
-            (_, Some(r)) => format!("Ran {} episodes in {:.0} ms", r.episodes, r.ms),
-            _ => "Idle".to_string(),
+            (Activity::Run { done, target, .. }, _) => {
+                Text::new("learn-running").arg("done", done).arg("target", target)
+            }
+            (Activity::Animate { .. }, _) => Text::new("learn-animating"),
+            (_, Some(r)) => Text::new("learn-ran").arg("episodes", r.episodes).num("ms", r.ms, 0),
+            _ => Text::new("learn-idle"),
         }
     }
 }
@@ -669,10 +680,21 @@ mod tests {
     #[test]
     fn the_status_line_counts_in_words() {
         let mut lab = lab();
-        assert!(lab.status(0).starts_with("0 episodes, 0 steps"), "{}", lab.status(0));
+        let en = |lab: &LearnLab| lab.status(0, Lang::En);
+        assert!(en(&lab).starts_with("0 episodes, 0 steps"), "{}", en(&lab));
         lab.apply(LearnMsg::Step, 0.0);
-        assert!(lab.status(0).starts_with("0 episodes, 1 step (episode 1: step 1)"));
-        assert_eq!(lab.status(7), "");
+        assert!(
+            en(&lab).starts_with("0 episodes, 1 step (episode 1: step 1)"),
+            "{}",
+            en(&lab)
+        );
+        assert_eq!(lab.status(7, Lang::En), "");
+        // Slovenian counts have four plural forms.
+        assert!(
+            lab.status(0, Lang::Sl).contains("1 korak"),
+            "{}",
+            lab.status(0, Lang::Sl)
+        );
     }
 
     #[test]

@@ -162,49 +162,83 @@ impl Config {
 /// Why a run could not be set up, or a transition could not be used.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum LearnError {
-    #[error("learning rate α = {0} is out of range: it must lie in (0, 1]")]
     Alpha(f64),
-    #[error("learning-rate constant c = {0} is out of range: c/(c + N) needs a finite c > 0")]
     DecayConstant(f64),
-    #[error("cannot read learning rate `{0}`: expected a number in (0, 1] such as 0.1, `1/N`, or `C/(C+N)` such as `60/(60+N)`")]
     RateSyntax(String),
-    #[error("ε {which} = {value} is out of range: it must lie in [0, 1]")]
-    Epsilon { which: &'static str, value: f64 },
-    #[error("cannot read ε `{0}`: expected a number in [0, 1] such as 0.1, or START..END such as 1..0.05")]
+    Epsilon {
+        which: &'static str,
+        value: f64,
+    },
     EpsilonSyntax(String),
-    #[error("exploration reward R⁺ = {0} is not a finite number within ±1e6")]
     OptimisticReward(f64),
-    #[error("λ = {0} is out of range: it must lie in [0, 1]")]
     Lambda(f64),
-    #[error("the step cap must be at least 1")]
     StepCap,
-    #[error("initial value {0} is not a finite number within ±1e6")]
     InitialValue(f64),
-    #[error("Dyna-Q planning steps = {0}: at most {max} per real step are allowed", max = MAX_PLANNING_STEPS)]
     PlanningSteps(usize),
-    #[error("eligibility traces are not available with {0}; use td, q-learning or sarsa for traces")]
     Traces(&'static str),
-    #[error("the policy has {got} entries but the grid has {expected} cells")]
-    PolicyShape { got: usize, expected: usize },
-    #[error("the policy gives no action for the open cell at row {}, column {}", .0.0 + 1, .0.1 + 1)]
+    PolicyShape {
+        got: usize,
+        expected: usize,
+    },
     PolicyMissing((usize, usize)),
-    #[error("state {state} is out of range: the grid has {states} cells")]
-    StateOutOfRange { state: usize, states: usize },
-    #[error("the cell at row {}, column {} is not an open cell, so the agent cannot act there", .0.0 + 1, .0.1 + 1)]
+    StateOutOfRange {
+        state: usize,
+        states: usize,
+    },
     NotOpen((usize, usize)),
-    #[error("from row {}, column {}, moving {action} cannot reach row {}, column {} (P = 0)", .from.0 + 1, .from.1 + 1, .to.0 + 1, .to.1 + 1)]
     Impossible {
         from: (usize, usize),
         action: Action,
         to: (usize, usize),
     },
-    #[error("reward {0} is not a finite number")]
     Reward(f64),
-    #[error(
-        "{0} chooses its next action itself; drive TD, ADP, Q-learning (without traces) or Dyna-Q by hand instead"
-    )]
     NotByHand(&'static str),
 }
+
+impl crate::i18n::Localize for LearnError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            LearnError::Alpha(v) => Text::new("error-learn-alpha").val("value", *v),
+            LearnError::DecayConstant(v) => Text::new("error-learn-decay").val("value", *v),
+            LearnError::RateSyntax(t) => Text::new("error-learn-rate-syntax").arg("text", t.as_str()),
+            LearnError::Epsilon { which, value } => Text::new("error-learn-epsilon")
+                .arg("which", *which)
+                .val("value", *value),
+            LearnError::EpsilonSyntax(t) => Text::new("error-learn-epsilon-syntax").arg("text", t.as_str()),
+            LearnError::OptimisticReward(v) => Text::new("error-learn-optimistic").val("value", *v),
+            LearnError::Lambda(v) => Text::new("error-learn-lambda").val("value", *v),
+            LearnError::StepCap => Text::new("error-learn-step-cap"),
+            LearnError::InitialValue(v) => Text::new("error-learn-initial").val("value", *v),
+            LearnError::PlanningSteps(n) => Text::new("error-learn-planning")
+                .arg("value", *n)
+                .arg("max", MAX_PLANNING_STEPS),
+            LearnError::Traces(l) => Text::new("error-learn-traces").arg("learner", *l),
+            LearnError::PolicyShape { got, expected } => Text::new("error-learn-policy-shape")
+                .arg("got", *got)
+                .arg("expected", *expected),
+            LearnError::PolicyMissing(at) => Text::new("error-learn-policy-missing")
+                .arg("row", at.0 + 1)
+                .arg("col", at.1 + 1),
+            LearnError::StateOutOfRange { state, states } => Text::new("error-learn-state")
+                .arg("state", *state)
+                .arg("states", *states),
+            LearnError::NotOpen(at) => Text::new("error-learn-not-open")
+                .arg("row", at.0 + 1)
+                .arg("col", at.1 + 1),
+            LearnError::Impossible { from, action, to } => Text::new("error-learn-impossible")
+                .arg("row", from.0 + 1)
+                .arg("col", from.1 + 1)
+                .arg("action", action.to_string())
+                .arg("row2", to.0 + 1)
+                .arg("col2", to.1 + 1),
+            LearnError::Reward(v) => Text::new("error-learn-reward").val("value", *v),
+            LearnError::NotByHand(l) => Text::new("error-learn-not-by-hand").arg("learner", *l),
+        }
+    }
+}
+
+crate::english_display!(LearnError);
 
 /// Checks a config against a grid of `states` cells (policy shapes are
 /// checked by the agent, which knows which cells are open).

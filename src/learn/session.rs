@@ -8,11 +8,29 @@ use crate::gridworld::{Action, Gridworld};
 use crate::solve::{self, Greedy, Policy, Stopping};
 use std::rc::Rc;
 
+/// Which true values a learner is measured against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReferenceKind {
+    /// U*, value iteration's.
+    Optimal,
+    /// U^π of the uniform random policy.
+    RandomPolicy,
+}
+
+impl ReferenceKind {
+    /// The catalogue id of its name ("U*", "U^π of the random policy").
+    pub fn name(self) -> &'static str {
+        match self {
+            ReferenceKind::Optimal => "reference-optimal",
+            ReferenceKind::RandomPolicy => "reference-random",
+        }
+    }
+}
+
 /// The true values a learner is measured against.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reference {
-    /// "U*" or "U^π (random π)".
-    pub name: &'static str,
+    pub kind: ReferenceKind,
     pub utility: Rc<Vec<f64>>,
     pub greedy: Rc<Greedy>,
 }
@@ -29,7 +47,7 @@ impl Reference {
     ) -> Option<Reference> {
         if !choice.random_policy() {
             return Some(Reference {
-                name: "U*",
+                kind: ReferenceKind::Optimal,
                 utility: true_utility.clone(),
                 greedy: true_policy.clone(),
             });
@@ -45,7 +63,7 @@ impl Reference {
         .filter(|s| s.converged())?;
         let greedy = solve::greedy(&model, &solution.utility);
         Some(Reference {
-            name: "U^π of the random policy",
+            kind: ReferenceKind::RandomPolicy,
             utility: Rc::new(solution.utility),
             greedy: Rc::new(greedy),
         })

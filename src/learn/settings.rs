@@ -2,6 +2,7 @@
 //! how they become a core [`Config`].
 
 use crate::gridworld::Gridworld;
+use crate::i18n::{localise_number, tr, Lang, Text};
 use crate::learn::{
     optimal_policy, schedule, Config, EpsilonSchedule, Exploration, ExplorationFunction, FixedPolicy, LearningRate,
     Method, Start, TraceKind, Traces, DEFAULT_STEP_CAP,
@@ -43,29 +44,30 @@ impl LearnerChoice {
             LearnerChoice::AdpRandom => "adp-random",
         }
     }
+    /// The catalogue id of its name (`learner-<id>`).
     pub fn label(self) -> &'static str {
         match self {
-            LearnerChoice::TdOptimal => "Passive TD: the optimal policy",
-            LearnerChoice::TdRandom => "Passive TD: the random policy",
-            LearnerChoice::QLearning => "Q-learning",
-            LearnerChoice::Sarsa => "SARSA",
-            LearnerChoice::DynaQ => "Dyna-Q",
-            LearnerChoice::AdpActive => "ADP, active (exploration function)",
-            LearnerChoice::AdpOptimal => "ADP, passive: the optimal policy",
-            LearnerChoice::AdpRandom => "ADP, passive: the random policy",
+            LearnerChoice::TdOptimal => "learner-td-optimal",
+            LearnerChoice::TdRandom => "learner-td-random",
+            LearnerChoice::QLearning => "learner-q-learning",
+            LearnerChoice::Sarsa => "learner-sarsa",
+            LearnerChoice::DynaQ => "learner-dyna-q",
+            LearnerChoice::AdpActive => "learner-adp-active",
+            LearnerChoice::AdpOptimal => "learner-adp-optimal",
+            LearnerChoice::AdpRandom => "learner-adp-random",
         }
     }
-    /// A short name for headings and legends.
+    /// The catalogue id of a short name for headings and legends.
     pub fn short(self) -> &'static str {
         match self {
-            LearnerChoice::TdOptimal => "TD (optimal π)",
-            LearnerChoice::TdRandom => "TD (random π)",
-            LearnerChoice::QLearning => "Q-learning",
-            LearnerChoice::Sarsa => "SARSA",
-            LearnerChoice::DynaQ => "Dyna-Q",
-            LearnerChoice::AdpActive => "ADP (active)",
-            LearnerChoice::AdpOptimal => "ADP (optimal π)",
-            LearnerChoice::AdpRandom => "ADP (random π)",
+            LearnerChoice::TdOptimal => "learner-short-td-optimal",
+            LearnerChoice::TdRandom => "learner-short-td-random",
+            LearnerChoice::QLearning => "learner-short-q-learning",
+            LearnerChoice::Sarsa => "learner-short-sarsa",
+            LearnerChoice::DynaQ => "learner-short-dyna-q",
+            LearnerChoice::AdpActive => "learner-short-adp-active",
+            LearnerChoice::AdpOptimal => "learner-short-adp-optimal",
+            LearnerChoice::AdpRandom => "learner-short-adp-random",
         }
     }
     pub fn parse(id: &str) -> Option<Self> {
@@ -121,11 +123,12 @@ impl RateKind {
             RateKind::Decay => "decay",
         }
     }
+    /// The catalogue id of its name.
     pub fn label(self) -> &'static str {
         match self {
-            RateKind::Constant => "constant α",
-            RateKind::InverseCount => "α(N) = 1/N",
-            RateKind::Decay => "α(N) = C/(C + N)",
+            RateKind::Constant => "rate-constant",
+            RateKind::InverseCount => "rate-inverse",
+            RateKind::Decay => "rate-decay",
         }
     }
     pub fn parse(id: &str) -> Option<Self> {
@@ -155,11 +158,12 @@ impl TraceChoice {
             TraceChoice::Replacing => "replacing",
         }
     }
+    /// The catalogue id of its name.
     pub fn label(self) -> &'static str {
         match self {
-            TraceChoice::Off => "off (one-step)",
-            TraceChoice::Accumulating => "accumulating",
-            TraceChoice::Replacing => "replacing",
+            TraceChoice::Off => "traces-off",
+            TraceChoice::Accumulating => "traces-accumulating",
+            TraceChoice::Replacing => "traces-replacing",
         }
     }
     pub fn parse(id: &str) -> Option<Self> {
@@ -298,31 +302,37 @@ impl Settings {
         config
     }
 
-    /// The settings in the notes' notation, for the panel heading.
-    pub fn describe(&self) -> String {
+    /// The settings in the notes' notation, for the panel heading, in `lang`.
+    pub fn describe(&self, lang: Lang) -> String {
+        let v = |x: f64| localise_number(lang, &x.to_string());
         let mut parts = Vec::new();
         if self.learner.uses_alpha() {
-            parts.push(self.learning_rate().describe());
+            parts.push(localise_number(lang, &self.learning_rate().describe()));
         }
         if !self.learner.passive() {
             parts.push(match self.explore {
                 ExploreKind::EpsilonGreedy if self.eps_start == self.eps_end || self.eps_episodes == 0 => {
-                    format!("ε = {}", self.eps_end)
+                    format!("ε = {}", v(self.eps_end))
                 }
-                ExploreKind::EpsilonGreedy => format!(
-                    "ε {} → {} over {} episodes",
-                    self.eps_start, self.eps_end, self.eps_episodes
-                ),
-                ExploreKind::Function => format!("f(u, n): R⁺ = {}, Nₑ = {}", self.r_plus, self.n_e),
+                ExploreKind::EpsilonGreedy => Text::new("describe-epsilon-decay")
+                    .arg("start", v(self.eps_start))
+                    .arg("end", v(self.eps_end))
+                    .arg("n", self.eps_episodes)
+                    .render(lang),
+                ExploreKind::Function => format!("f(u, n): R⁺ = {}, Nₑ = {}", v(self.r_plus), self.n_e),
             });
         }
         if self.learner == LearnerChoice::DynaQ {
-            parts.push(format!("{} planning updates per step", self.planning));
+            parts.push(Text::new("describe-planning").arg("n", self.planning).render(lang));
         }
         if self.learner.supports_traces() && self.traces != TraceChoice::Off {
-            parts.push(format!("λ = {} ({})", self.lambda, self.traces.id()));
+            parts.push(format!("λ = {} ({})", v(self.lambda), tr(lang, self.traces.label())));
         }
-        parts.push(format!("seed {}", self.seed));
+        parts.push(
+            Text::new("describe-seed")
+                .arg("seed", self.seed.to_string())
+                .render(lang),
+        );
         parts.join(", ")
     }
 }

@@ -26,19 +26,20 @@ impl Tool {
         Tool::Reward,
         Tool::Eraser,
     ];
+    /// The catalogue id of its name.
     pub fn label(self) -> &'static str {
         match self {
-            Tool::Wall => "Wall",
-            Tool::Open => "Open",
-            Tool::Start => "Start",
-            Tool::Terminal => "Terminal",
-            Tool::Reward => "Reward cell",
-            Tool::Eraser => "Eraser",
+            Tool::Wall => "tool-wall",
+            Tool::Open => "tool-open",
+            Tool::Start => "tool-start",
+            Tool::Terminal => "tool-terminal",
+            Tool::Reward => "tool-reward-cell",
+            Tool::Eraser => "tool-eraser",
         }
     }
     /// The element id of the tool's radio button.
     pub fn id(self) -> String {
-        format!("tool-{}", self.label().to_lowercase().replace(' ', "-"))
+        self.label().to_string()
     }
 }
 
@@ -47,7 +48,7 @@ impl Tool {
 pub struct LayoutTextError {
     pub line: usize,
     pub column: usize,
-    pub message: String,
+    pub message: crate::i18n::Text,
 }
 
 /// The layout text box.

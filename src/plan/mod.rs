@@ -25,6 +25,7 @@ pub use stepping::{Mode, RunClock, StepChoice, StepKind, Stepping, MAX_SPEED, MI
 use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::edit::{self, Edge};
 use crate::gridworld::{layout, presets, Gridworld, NoiseModel, Params, RewardConvention};
+use crate::i18n::{Localize, Text};
 use crate::lab::Lab;
 use crate::mdp::Model;
 use crate::notice::Notice;
@@ -82,7 +83,7 @@ pub struct Explanation {
     pub record: BackupRecord,
     pub combine: Combine,
     /// Where the numbers come from ("at convergence", "its update in sweep 3, …").
-    pub context: String,
+    pub context: Text,
 }
 
 /// A value the UI must store for the user: the unreadable saved state,
@@ -104,7 +105,7 @@ pub enum PlanMsg {
     SetConvention(RewardConvention),
     SetDecimals(usize),
     /// A typed entry that was refused: show why, change nothing.
-    Invalid(String),
+    Invalid(Text),
     SetMode(Mode),
     Step(StepKind),
     Reset,
@@ -257,9 +258,7 @@ impl PlanLab {
             }
             Err(e) => {
                 let mut lab = Self::with_clock(clock);
-                lab.notice = Some(Notice::error(format!(
-                    "Could not open the link: {e}. Showing the default layout instead."
-                )));
+                lab.notice = Some(Notice::error(Text::new("notice-bad-link").arg("error", e.text())));
                 lab
             }
         }
@@ -276,9 +275,9 @@ impl PlanLab {
             Some(Ok(s)) => (Some(s), None, None),
             Some(Err(e)) => {
                 let key = format!("{}{}", crate::saved::BACKUP_PREFIX, now_ms.max(0.0) as u64);
-                let text = format!(
-                    "Could not restore your saved layout: {e}. Showing the default layout instead. It is kept under the key {key}."
-                );
+                let text = Text::new("notice-restore-failed")
+                    .arg("error", e.text())
+                    .arg("key", key.as_str());
                 let backup = stored.map(|v| Backup {
                     key,
                     value: v.to_string(),
@@ -391,7 +390,7 @@ impl PlanLab {
         let (record, context) = match self.step_choice() {
             None => (
                 solve::record(model, s, &self.problem.solved.utility),
-                "at convergence".to_string(),
+                Text::new("context-converged"),
             ),
             Some(_) => (lecture.explain(model, s), lecture.context(model, s)),
         };
@@ -422,7 +421,7 @@ impl PlanLab {
 
     /// The selected cell's utility at U₀ and after each recorded sweep, with
     /// the chart's title.
-    pub fn cell_series(&self) -> Option<(String, Vec<f64>)> {
+    pub fn cell_series(&self) -> Option<(Text, Vec<f64>)> {
         let g = &self.problem.grid;
         let s = self
             .selected
@@ -431,7 +430,7 @@ impl PlanLab {
         let mut values = vec![0.0];
         values.extend(self.stepping.lecture.log().iter().map(|e| e.utility[s]));
         Some((
-            format!("U{} over the sweeps", self.prefs.coords.format(g, r, c)),
+            Text::new("chart-cell-title").arg("cell", self.prefs.coords.format(g, r, c)),
             values,
         ))
     }
@@ -452,7 +451,7 @@ impl PlanLab {
                 }
                 self.stepping.lecture.unconverge();
             }
-            Err(e) => self.notice = Some(Notice::error(e.to_string())),
+            Err(e) => self.notice = Some(Notice::error(e.text())),
         }
     }
 
@@ -480,8 +479,10 @@ impl PlanLab {
         self.stepping.history_view = None;
     }
 
-    fn edit_error(&mut self, what: &str, e: impl std::fmt::Display) {
-        self.notice = Some(Notice::error(format!("{what}: {e}. The layout is unchanged.")));
+    fn edit_error(&mut self, what: Text, e: Text) {
+        self.notice = Some(Notice::error(
+            Text::new("notice-edit-refused").arg("what", what).arg("error", e),
+        ));
     }
 
     fn paint(&mut self, i: usize) {
@@ -492,7 +493,7 @@ impl PlanLab {
         }
         match edit::set_cell(&self.problem.grid, r, c, cell) {
             Ok(g) => self.set_grid(g),
-            Err(e) => self.edit_error("Cannot paint that cell", e),
+            Err(e) => self.edit_error(Text::new("edit-cannot-paint"), e.text()),
         }
     }
 
@@ -590,7 +591,7 @@ impl Lab for PlanLab {
                 self.stepping.mode = mode;
                 self.stepping.running = false;
                 self.stepping.history_view = None;
-                self.stepping.last_event.clear();
+                self.stepping.last_event = Text::empty();
                 self.notice = if mode == Mode::Live {
                     self.problem.convergence_notice()
                 } else {
@@ -614,7 +615,7 @@ impl Lab for PlanLab {
                 };
                 self.stepping.running = false;
                 self.stepping.history_view = None;
-                self.stepping.last_event = "Reset to U = 0.".into();
+                self.stepping.last_event = Text::new("event-reset");
             }
             PlanMsg::Step(kind) => {
                 if self.step_choice().is_some() {
@@ -709,15 +710,24 @@ impl Lab for PlanLab {
             }
             PlanMsg::AddLine(edge) => match edit::add_line(&self.problem.grid, edge) {
                 Ok(g) => self.replace_grid(g, true),
-                Err(e) => self.edit_error(&format!("Cannot add a line at the {}", edge.name()), e),
+                Err(e) => self.edit_error(
+                    Text::new("edit-cannot-add").arg("edge", Text::new(edge.label())),
+                    e.text(),
+                ),
             },
             PlanMsg::RemoveLine(edge) => match edit::remove_line(&self.problem.grid, edge) {
                 Ok(g) => self.replace_grid(g, true),
-                Err(e) => self.edit_error(&format!("Cannot remove the {} line", edge.name()), e),
+                Err(e) => self.edit_error(
+                    Text::new("edit-cannot-remove").arg("edge", Text::new(edge.label())),
+                    e.text(),
+                ),
             },
             PlanMsg::Resize(rows, cols) => match edit::resize(&self.problem.grid, rows, cols) {
                 Ok(g) => self.replace_grid(g, true),
-                Err(e) => self.edit_error(&format!("Cannot resize to {rows} × {cols}"), e),
+                Err(e) => self.edit_error(
+                    Text::new("edit-cannot-resize").arg("rows", rows).arg("cols", cols),
+                    e.text(),
+                ),
             },
             PlanMsg::EditText(text) => {
                 self.editor.text_box.dirty = text != layout::print(&self.problem.grid);
@@ -729,22 +739,22 @@ impl Lab for PlanLab {
                     self.editor.text_box.error = Some(LayoutTextError {
                         line: e.line,
                         column: e.column,
-                        message: e.kind.to_string(),
+                        message: e.kind.text(),
                     })
                 }
             },
             PlanMsg::ImportFile { name, text } => {
                 let parsed = if name.to_ascii_lowercase().ends_with(".json") {
-                    layout::from_json(&text).map_err(|e| e.to_string())
+                    layout::from_json(&text).map_err(|e| e.text())
                 } else {
-                    layout::parse(&text).map_err(|e| e.to_string())
+                    layout::parse(&text).map_err(|e| e.text())
                 };
                 match parsed {
                     Ok(g) => {
                         self.replace_grid(g, true);
-                        self.notice = Some(Notice::info(format!("Loaded {name}.")));
+                        self.notice = Some(Notice::info(Text::new("notice-loaded").arg("name", name.as_str())));
                     }
-                    Err(e) => self.edit_error(&format!("Could not load {name}"), e),
+                    Err(e) => self.edit_error(Text::new("edit-cannot-load").arg("name", name.as_str()), e),
                 }
             }
             PlanMsg::SaveLayout(name) => {
@@ -784,8 +794,8 @@ impl Lab for PlanLab {
             PlanMsg::MakeLink => self.share_link = Some(self.fragment()),
             PlanMsg::BackupFailed => {
                 if let Some(n) = &mut self.notice {
-                    if let Some(cut) = n.text.find(" It is kept under the key") {
-                        n.text.truncate(cut);
+                    if n.text.id == "notice-restore-failed" {
+                        n.text.id = "notice-restore-failed-lost".into();
                     }
                 }
             }
@@ -846,7 +856,11 @@ mod tests {
         // AIMA Figure 17.3: U(1,1) = 0.705.
         assert!((lab.display.utility[g.index(2, 0)] - 0.7053).abs() < 1e-3);
         assert!(lab.notice.is_none());
-        assert!(lab.problem.status().starts_with("Value iteration converged after"));
+        assert!(lab
+            .problem
+            .status()
+            .to_string()
+            .starts_with("Value iteration converged after"));
     }
 
     #[test]
@@ -864,11 +878,15 @@ mod tests {
         assert!(lab
             .stepping
             .status()
+            .to_string()
             .starts_with("Value iteration (synchronous) — sweep 2"));
         assert_eq!(lab.residuals().len(), 2);
         apply(&mut lab, [PlanMsg::ClickCell(8)]);
         let e = lab.explanation().unwrap();
-        assert_eq!(e.context, "its update in sweep 2, from the values of sweep 1");
+        assert_eq!(
+            e.context.to_string(),
+            "its update in sweep 2, from the values of sweep 1"
+        );
         // Run at 60 sweeps/s: frames every 16.7 ms do one sweep each.
         apply(&mut lab, [PlanMsg::SetSpeed(60.0), PlanMsg::ToggleRun]);
         assert!(lab.busy());
@@ -981,14 +999,14 @@ mod tests {
                 value: "{not json".into()
             })
         );
-        let text = &lab.notice.as_ref().unwrap().text;
+        let text = lab.notice.as_ref().unwrap().text.to_string();
         assert!(
             text.contains("kept under the key rl-lab.state.unreadable.1234"),
             "{text}"
         );
         let mut lab = lab;
         apply(&mut lab, [PlanMsg::BackupFailed]);
-        assert!(!lab.notice.as_ref().unwrap().text.contains("kept under"));
+        assert!(!lab.notice.as_ref().unwrap().text.to_string().contains("kept under"));
         // A good saved state comes back.
         let mut edited = PlanLab::new();
         apply(

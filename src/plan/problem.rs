@@ -6,6 +6,7 @@
 //! layout that does not converge (γ = 1 with a trap) stays responsive.
 
 use crate::gridworld::{GridModel, Gridworld};
+use crate::i18n::Text;
 use crate::mdp::Model;
 use crate::notice::Notice;
 use crate::solve::{self, Convergence, Greedy, Stopping, SweepMode, ValueIteration};
@@ -68,16 +69,14 @@ impl Problem {
     }
 
     /// The status line of the live view.
-    pub fn status(&self) -> String {
+    pub fn status(&self) -> Text {
         match self.solved.convergence {
-            Convergence::Converged => format!(
-                "Value iteration converged after {} sweeps (max |ΔU| = {:.1e})",
-                self.solved.sweeps, self.solved.residual
-            ),
-            _ => format!(
-                "Value iteration stopped after {} sweeps without converging",
-                self.solved.sweeps
-            ),
+            Convergence::Converged => {
+                Text::new("live-converged")
+                    .arg("sweeps", self.solved.sweeps)
+                    .sci("residual", self.solved.residual, 1)
+            }
+            _ => Text::new("live-not-converged").arg("sweeps", self.solved.sweeps),
         }
     }
 
@@ -116,12 +115,11 @@ pub fn solve_live(model: &GridModel, warm: Option<&[f64]>) -> Solved {
 pub fn convergence_notice(solved: &Solved) -> Option<Notice> {
     match solved.convergence {
         Convergence::Converged => None,
-        Convergence::SweepCap { cap } => Some(Notice::error(format!(
-            "Value iteration did not converge within {cap} sweeps (max |ΔU| = {:.2e} at the last sweep). With γ = 1 an agent that never reaches a terminal collects reward forever; lower γ or make every state reach a terminal.",
-            solved.residual
+        Convergence::SweepCap { cap } => Some(Notice::error(Text::new("notice-sweep-cap").arg("cap", cap).sci(
+            "residual",
+            solved.residual,
+            2,
         ))),
-        Convergence::Diverging => Some(Notice::error(
-            "The utilities grow without bound: with γ = 1 the agent can collect a positive reward forever without reaching a terminal. Lower γ or the living reward.",
-        )),
+        Convergence::Diverging => Some(Notice::error(Text::new("notice-diverging"))),
     }
 }

@@ -5,7 +5,7 @@
 use super::problem::Solved;
 use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::{GridModel, Gridworld, Params};
-use crate::report::fmt_value;
+use crate::i18n::Text;
 use crate::solve::lecture::{Algorithm, Lecture, Phase, StepEvent};
 use crate::solve::{Policy, SweepMode};
 
@@ -49,15 +49,16 @@ impl StepChoice {
             StepChoice::PrioritizedSweeping => "prioritized-sweeping",
         }
     }
+    /// The catalogue id of its name.
     pub fn label(self) -> &'static str {
         match self {
-            StepChoice::ValueIteration => "Value iteration (synchronous)",
-            StepChoice::ValueIterationInPlace => "Value iteration (in place)",
-            StepChoice::EvaluateOptimal => "Policy evaluation: the greedy policy of U*",
-            StepChoice::EvaluateRandom => "Policy evaluation: uniform random policy",
-            StepChoice::EvaluateCustom => "Policy evaluation: my arrows (click a cell)",
-            StepChoice::PolicyIteration => "Policy iteration",
-            StepChoice::PrioritizedSweeping => "Prioritized sweeping",
+            StepChoice::ValueIteration => "step-value-iteration",
+            StepChoice::ValueIterationInPlace => "step-value-iteration-in-place",
+            StepChoice::EvaluateOptimal => "step-evaluate-optimal",
+            StepChoice::EvaluateRandom => "step-evaluate-random",
+            StepChoice::EvaluateCustom => "step-evaluate-custom",
+            StepChoice::PolicyIteration => "step-policy-iteration",
+            StepChoice::PrioritizedSweeping => "step-prioritized-sweeping",
         }
     }
     pub fn parse(id: &str) -> Option<Self> {
@@ -146,8 +147,8 @@ pub struct Stepping {
     pub run_clock: Option<RunClock>,
     /// The history slider's position: `None` shows the live values.
     pub history_view: Option<usize>,
-    /// What the last step did, in words.
-    pub last_event: String,
+    /// What the last step did, in words (empty before the first).
+    pub last_event: Text,
 }
 
 impl Stepping {
@@ -159,7 +160,7 @@ impl Stepping {
             speed: 5.0,
             run_clock: None,
             history_view: None,
-            last_event: String::new(),
+            last_event: Text::empty(),
         }
     }
 
@@ -168,12 +169,11 @@ impl Stepping {
         let params = *grid.params();
         self.history_view = None;
         if kind == StepKind::Back {
-            self.last_event = if self.lecture.back() {
-                "Undid the last step."
+            self.last_event = Text::new(if self.lecture.back() {
+                "event-undone"
             } else {
-                "Back at the start (U = 0)."
-            }
-            .into();
+                "event-at-start"
+            });
             return;
         }
         let result = match kind {
@@ -185,7 +185,7 @@ impl Stepping {
         self.last_event = match result {
             Err(e) => {
                 self.running = false;
-                format!("Cannot step: {e}")
+                Text::new("event-cannot-step").arg("error", crate::i18n::Localize::text(&e))
             }
             Ok(StepEvent::State {
                 state,
@@ -194,26 +194,27 @@ impl Stepping {
                 sweep_done,
             }) => {
                 let (r, c) = grid.position(state);
-                format!(
-                    "Backed up U{}: {} → {}{}",
-                    coords.format(grid, r, c),
-                    fmt_value(old, 4),
-                    fmt_value(new, 4),
-                    if sweep_done { " (sweep complete)" } else { "" }
-                )
+                Text::new(if sweep_done {
+                    "event-state-sweep-done"
+                } else {
+                    "event-state"
+                })
+                .arg("cell", coords.format(grid, r, c))
+                .num("old", old, 4)
+                .num("new", new, 4)
             }
-            Ok(StepEvent::Sweep { residual }) => {
-                format!("Sweep {} done, max |ΔU| = {residual:.4}", self.lecture.sweeps())
-            }
-            Ok(StepEvent::Evaluated) => "Evaluated the policy: U = U^π (exact solve)".into(),
+            Ok(StepEvent::Sweep { residual }) => Text::new("event-sweep")
+                .arg("k", self.lecture.sweeps())
+                .num("residual", residual, 4),
+            Ok(StepEvent::Evaluated) => Text::new("event-evaluated"),
             Ok(StepEvent::Improved { changed }) => {
                 if changed.is_empty() {
-                    "Improved: no action changed — the policy is optimal.".into()
+                    Text::new("event-improved-optimal")
                 } else {
-                    format!("Improved: {} state(s) changed action (highlighted).", changed.len())
+                    Text::new("event-improved").arg("n", changed.len())
                 }
             }
-            Ok(StepEvent::Converged) => "Converged: nothing left to do.".into(),
+            Ok(StepEvent::Converged) => Text::new("event-converged"),
         };
     }
 
@@ -229,29 +230,37 @@ impl Stepping {
     }
 
     /// The status line, e.g. "Value iteration (synchronous) — sweep 7, max |ΔU| = 0.0132".
-    pub fn status(&self) -> String {
+    pub fn status(&self) -> Text {
         let lecture = &self.lecture;
-        let name = self.mode.choice().map(|c| c.label()).unwrap_or("Solve instantly");
+        let name = self.mode.choice().map(|c| c.label()).unwrap_or("plan-live");
         let residual = lecture.residual();
-        let mut s = format!("{name} — sweep {}", lecture.sweeps());
-        if residual.is_finite() {
-            s.push_str(&format!(", max |ΔU| = {residual:.4}"));
-        }
-        if lecture.mid_sweep() {
-            s.push_str(" (mid-sweep)");
-        }
-        if self.mode == Mode::Step(StepChoice::PolicyIteration) {
-            s.push_str(match lecture.phase() {
-                Phase::Evaluate => ", next: evaluate",
-                Phase::Improve => ", next: improve",
-            });
-        }
-        if lecture.is_converged() {
-            s.push_str(" — converged");
-        }
-        if let Some(i) = self.history_view {
-            s.push_str(&format!(" — showing recorded sweep {}", i + 1));
-        }
-        s
+        let part = |on: bool, t: Text| if on { t } else { Text::empty() };
+        let phase = match lecture.phase() {
+            Phase::Evaluate => "status-next-evaluate",
+            Phase::Improve => "status-next-improve",
+        };
+        Text::new("status-line")
+            .arg("name", Text::new(name))
+            .arg("k", lecture.sweeps())
+            .arg(
+                "residual",
+                part(
+                    residual.is_finite(),
+                    Text::new("status-residual").num("residual", residual, 4),
+                ),
+            )
+            .arg("mid", part(lecture.mid_sweep(), Text::new("status-mid-sweep")))
+            .arg(
+                "phase",
+                part(self.mode == Mode::Step(StepChoice::PolicyIteration), Text::new(phase)),
+            )
+            .arg("converged", part(lecture.is_converged(), Text::new("status-converged")))
+            .arg(
+                "history",
+                match self.history_view {
+                    Some(i) => Text::new("status-history").arg("k", i + 1),
+                    None => Text::empty(),
+                },
+            )
     }
 }

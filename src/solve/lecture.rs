@@ -21,6 +21,7 @@ use super::backup::{arg_max, record, BackupRecord};
 use super::policy_iteration::{evaluate_exact, evaluate_iterative, toward_terminals};
 use super::value_iteration::{backup_with, SweepMode, ValueIteration};
 use super::{Policy, SolveError, Stopping};
+use crate::i18n::Text;
 use crate::mdp::Model;
 
 /// Undo keeps at most this many steps.
@@ -227,25 +228,24 @@ impl<P: Clone> Lecture<P> {
     /// values of sweep k − 1" (mid-sweep, a state already backed up in this
     /// sweep counts as sweep k + 1), or "against the current values (sweep
     /// k)" for policy iteration and prioritized sweeping.
-    pub fn context(&self, model: &impl Model, state: usize) -> String {
+    pub fn context(&self, model: &impl Model, state: usize) -> Text {
         if self.sweeps() == 0 && !self.mid_sweep() {
-            return "before the first sweep: every U is 0".to_string();
+            return Text::new("context-before-first");
         }
         if matches!(
             self.algorithm,
             Algorithm::PolicyIteration | Algorithm::PrioritizedSweeping
         ) {
-            return format!("against the current values (sweep {})", self.sweeps());
+            return Text::new("context-current").arg("k", self.sweeps());
         }
         let k = if self.mid_sweep() && state < self.next_state(model).unwrap_or(0) {
             self.sweeps() + 1
         } else {
             self.sweeps()
         };
-        format!(
-            "its update in sweep {k}, from the values of sweep {}",
-            k.saturating_sub(1)
-        )
+        Text::new("context-sweep")
+            .arg("k", k)
+            .arg("previous", k.saturating_sub(1))
     }
 
     /// The next state `step_state` backs up.

@@ -106,14 +106,30 @@ impl Solution {
 /// Why solving failed.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SolveError {
-    #[error("did not converge: stopped at the cap of {sweeps} sweeps with max |ΔU| = {residual:.3e}")]
     NotConverged { sweeps: usize, residual: f64 },
-    #[error("the utilities grow without bound (after {sweeps} sweeps): with γ = 1 some policy never reaches a terminal while collecting reward")]
     Diverging { sweeps: usize },
-    #[error("the policy never reaches a terminal from state {state}, so with γ = 1 its utility is not defined")]
     Improper { state: usize },
-    #[error("the exact solve handles at most {max} states; this model has {states}")]
     TooLarge { states: usize, max: usize },
-    #[error("the policy has {got} entries but the model has {expected} states")]
     PolicyShape { got: usize, expected: usize },
 }
+
+impl crate::i18n::Localize for SolveError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            SolveError::NotConverged { sweeps, residual } => Text::new("error-solve-not-converged")
+                .arg("sweeps", *sweeps)
+                .sci("residual", *residual, 3),
+            SolveError::Diverging { sweeps } => Text::new("error-solve-diverging").arg("sweeps", *sweeps),
+            SolveError::Improper { state } => Text::new("error-solve-improper").arg("state", *state),
+            SolveError::TooLarge { states, max } => Text::new("error-solve-too-large")
+                .arg("states", *states)
+                .arg("max", *max),
+            SolveError::PolicyShape { got, expected } => Text::new("error-solve-policy-shape")
+                .arg("got", *got)
+                .arg("expected", *expected),
+        }
+    }
+}
+
+crate::english_display!(SolveError);

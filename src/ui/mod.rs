@@ -182,9 +182,11 @@ pub fn show_error_banner(message: &str) {
             el
         }
     };
-    banner.set_text_content(Some(&format!(
-        "RL Lab hit an internal error and stopped: {message} — reload the page to continue."
-    )));
+    banner.set_text_content(Some(
+        &crate::i18n::Text::new("app-crashed")
+            .arg("message", message)
+            .render(start_lang()),
+    ));
 }
 
 /// Installs the panic hook and mounts the app into `#app` (or the body).

@@ -9,17 +9,17 @@ import { openApp, OUT, useBrowser } from './lib.mjs';
 const env = useBrowser();
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
-test('a Learn run of 100 000 episodes keeps running while the Plan tab is shown, and is there on coming back', async () => {
+test('a Learn run of 1 000 000 episodes keeps running while the Plan tab is shown, and is there on coming back', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url);
   await page.getByRole('tab', { name: 'Learn: TD & Q-learning' }).click();
   const episodes = page.getByLabel('Episodes per Run', { exact: true });
-  await episodes.fill('100000');
+  await episodes.fill('1000000');
   await episodes.press('Tab');
   await page.getByRole('button', { name: 'Run', exact: true }).click();
   const progress = page.locator('progress#train-progress');
   await page.waitForFunction(() => Number(document.querySelector('progress#train-progress')?.dataset.done) > 0);
   const before = Number(await progress.getAttribute('data-done'));
-  assert.equal(await progress.getAttribute('data-target'), '100000');
+  assert.equal(await progress.getAttribute('data-target'), '1000000');
 
   // Over to Plan: its grid and controls work while the run goes on.
   await page.getByRole('tab', { name: 'Plan: value & policy iteration' }).click();
@@ -30,13 +30,13 @@ test('a Learn run of 100 000 episodes keeps running while the Plan tab is shown,
   await progress.waitFor();
   const after = Number(await progress.getAttribute('data-done'));
   assert.ok(after > before + 100, `the run went on while Plan was shown: ${before} → ${after} episodes`);
-  assert.equal(await progress.getAttribute('data-target'), '100000');
+  assert.equal(await progress.getAttribute('data-target'), '1000000');
   const panelEpisodes = Number(await page.locator('.learner-1').getAttribute('data-episodes'));
   assert.ok(panelEpisodes >= after, `the learner kept its ${panelEpisodes} episodes`);
-  // And it runs to its end (100 000 AIMA episodes take a few seconds here).
-  await page.locator('progress[data-finished="true"]').waitFor({ timeout: 60_000 });
-  assert.equal(await progress.getAttribute('data-done'), '100000');
-  assert.equal(await page.locator('.learner-1').getAttribute('data-episodes'), '100000');
+  // And it runs to its end (1 000 000 AIMA episodes take about 4 s here).
+  await page.locator('progress[data-finished="true"]').waitFor({ timeout: 120_000 });
+  assert.equal(await progress.getAttribute('data-done'), '1000000');
+  assert.equal(await page.locator('.learner-1').getAttribute('data-episodes'), '1000000');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -20,12 +20,13 @@ use crate::cartpole::boxes::box_index;
 use crate::cartpole::lab::{CartpoleLab, CartpoleMsg, Driver, End, SPEEDS};
 use crate::cartpole::training::{self, LabLearner, RunPolicy, RunStatus, TrainingRun};
 use crate::cartpole::{Action, State};
+use crate::i18n::{fmt_num, localise_number, tr, Lang, Text};
 use crate::ui::draw::cartpole::{
     draw_boxes, draw_cart, draw_curves, draw_imitation, draw_trace, BoxesPicture, CartFrame, Curve, ImitationPicture,
     Trace,
 };
-use crate::ui::draw::DrawError;
-use crate::ui::hooks::{now_ms, use_event_listener, use_size, uses_key, LabHandle, Target};
+use crate::ui::draw::{DrawError, Labels};
+use crate::ui::hooks::{now_ms, use_event_listener, use_lang, use_size, uses_key, LabHandle, Target};
 use crate::ui::widgets::WholeField;
 use gloo_timers::callback::Timeout;
 use params::ParamsPanel;
@@ -56,6 +57,7 @@ struct Drawn {
     curves_ms: f64,
     boxes: Option<(u64, Option<usize>)>,
     imitation: Option<u64>,
+    lang: Option<Lang>,
 }
 
 fn report(what: &str, r: Result<(), DrawError>) {
@@ -82,31 +84,39 @@ fn resized(c: &HtmlCanvasElement) -> bool {
         || c.height() != (rect.height().max(1.0) * dpr).round() as u32
 }
 
-fn caption(m: &CartpoleLab) -> String {
+fn caption(m: &CartpoleLab, lang: Lang) -> String {
     match m.driver {
-        Driver::Play => "You are pushing (← →)".into(),
+        Driver::Play => tr(lang, "cp-caption-play"),
         Driver::Watch(slot) => {
-            let name = m.runs[slot].as_ref().map_or("", |r| r.kind.label());
-            format!("Watching {}: {name}", slot_name(slot))
+            let name = m.runs[slot]
+                .as_ref()
+                .map_or(String::new(), |r| tr(lang, r.kind.label()));
+            Text::new("cp-caption-watch")
+                .arg("slot", slot_name(slot))
+                .arg("name", name)
+                .render(lang)
         }
     }
 }
 
-fn banner(m: &CartpoleLab) -> Option<String> {
+fn banner(m: &CartpoleLab, lang: Lang) -> Option<String> {
     let p = &m.params;
     match m.sim.end {
-        Some(End::Fell) => Some(format!(
-            "The pole fell (θ = {:.1}°) after {} steps",
-            m.sim.state.theta / DEG,
-            m.sim.steps
-        )),
-        Some(End::LeftTrack) => Some(format!(
-            "The cart left the track (x = {:.2} m) after {} steps",
-            m.sim.state.x, m.sim.steps
-        )),
-        Some(End::Limit) => Some(format!("Balanced for all {} steps!", p.max_steps)),
-        None if m.waiting() => Some("Press ← or → (or Push left / Push right) to start".into()),
-        None if m.paused => Some("Paused".into()),
+        Some(End::Fell) => Some(
+            Text::new("cp-banner-fell")
+                .num("theta", m.sim.state.theta / DEG, 1)
+                .arg("steps", m.sim.steps)
+                .render(lang),
+        ),
+        Some(End::LeftTrack) => Some(
+            Text::new("cp-banner-left-track")
+                .num("x", m.sim.state.x, 2)
+                .arg("steps", m.sim.steps)
+                .render(lang),
+        ),
+        Some(End::Limit) => Some(Text::new("cp-banner-limit").arg("steps", p.max_steps).render(lang)),
+        None if m.waiting() => Some(tr(lang, "cp-banner-start")),
+        None if m.paused => Some(tr(lang, "cp-banner-paused")),
         None => None,
     }
 }
@@ -121,13 +131,16 @@ fn slot_name(slot: usize) -> &'static str {
 
 /// Draws whatever changed since the last drawing; true when a chart was
 /// left for later to keep its redraw rate.
-fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
+fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64, lang: Lang) -> bool {
     let p = &m.params;
     let mut skipped = false;
+    // A new language redraws everything.
+    let relang = d.lang != Some(lang);
+    d.lang = Some(lang);
     if let Some(el) = canvas(&c.anim) {
-        if d.anim != Some(m.version) || resized(&el) {
-            let caption = caption(m);
-            let banner = banner(m);
+        if d.anim != Some(m.version) || relang || resized(&el) {
+            let caption = caption(m, lang);
+            let banner = banner(m, lang);
             let frame = CartFrame {
                 state: m.sim.state,
                 x_threshold: p.x_threshold,
@@ -139,6 +152,8 @@ fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
                 time_s: m.sim.steps as f64 * p.tau,
                 caption: &caption,
                 banner: banner.as_deref(),
+                step_word: &tr(lang, "cp-step-word"),
+                lang,
             };
             report("cart-pole", draw_cart(&el, &frame));
             d.anim = Some(m.version);
@@ -148,9 +163,16 @@ fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
         let key = (m.sim.trace.len(), m.sim.trace.as_ptr() as usize, m.version);
         let stale = d.trace.map(|(n, ptr, _)| (n, ptr)) != Some((key.0, key.1));
         skipped |= stale && now - d.trace_ms < CHART_PERIOD_MS;
-        if (stale && now - d.trace_ms >= CHART_PERIOD_MS) || d.trace.is_none() || resized(&el) {
+        if (stale && now - d.trace_ms >= CHART_PERIOD_MS) || d.trace.is_none() || relang || resized(&el) {
+            let (title_x, title_theta, time_axis) = (
+                tr(lang, "cp-trace-x"),
+                tr(lang, "cp-trace-theta"),
+                tr(lang, "cp-trace-time"),
+            );
             let t = Trace {
                 points: &m.sim.trace,
+                titles: [&title_x, &title_theta],
+                time_axis: &time_axis,
                 tau: p.tau,
                 x_threshold: p.x_threshold,
                 theta_threshold: p.theta_threshold,
@@ -164,6 +186,7 @@ fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
         skipped |= d.curves != Some(m.curve_version) && now - d.curves_ms < CHART_PERIOD_MS;
         if (d.curves != Some(m.curve_version) && now - d.curves_ms >= CHART_PERIOD_MS)
             || d.curves.is_none()
+            || relang
             || resized(&el)
         {
             let curves: Vec<Curve> = m
@@ -173,14 +196,20 @@ fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
                 .filter_map(|(i, r)| {
                     let r = r.as_ref()?;
                     Some(Curve {
-                        label: format!("{}: {}", slot_name(i), r.kind.label()),
+                        label: format!("{}: {}", slot_name(i), tr(lang, r.kind.label())),
                         lengths: &r.lengths,
                         solved_at: r.solved.map(|s| s.0),
                         colour: i,
                     })
                 })
                 .collect();
-            report("learning curves", draw_curves(&el, &curves, p.max_steps));
+            let (title, x, y) = (
+                tr(lang, "cp-curves-title"),
+                tr(lang, "cp-curves-x"),
+                tr(lang, "cp-curves-y"),
+            );
+            let drawn = draw_curves(&el, &curves, p.max_steps, Labels { title: &title, x: &x }, &y);
+            report("learning curves", drawn);
             d.curves = Some(m.curve_version);
             d.curves_ms = now;
         }
@@ -195,11 +224,13 @@ fn draw(m: &CartpoleLab, c: &Canvases, d: &mut Drawn, now: f64) -> bool {
         }
     }
     if let Some(el) = canvas(&c.imitation) {
-        if d.imitation != Some(m.curve_version) || resized(&el) {
+        if d.imitation != Some(m.curve_version) || relang || resized(&el) {
             if let Some((_, run)) = imitation_run(m) {
                 let recorded: Vec<State> = m.play.iter().flatten().map(|(s, _)| *s).collect();
                 let failure = run.failure.as_ref().map_or(&[][..], |f| &f.trajectory[..]);
+                let title = tr(lang, "cp-imitation-title");
                 let picture = ImitationPicture {
+                    title: &title,
                     recorded: &recorded,
                     failure,
                     theta_threshold: run.params.theta_threshold,
@@ -263,6 +294,7 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
     };
     let section = use_node_ref();
     let size = use_size(section.clone());
+    let lang = use_lang();
     // The keyboard, while this view is shown.
     {
         let on_msg = on_msg.clone();
@@ -279,45 +311,47 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
     let later = use_mut_ref(|| None::<Timeout>);
     {
         let (shared, canvases, drawn, later) = (handle.shared(), canvases.clone(), drawn.clone(), later.clone());
-        use_effect_with((handle.version, size), move |_| {
+        use_effect_with((handle.version, size, lang), move |&(_, _, lang)| {
             fn redraw(
                 shared: std::rc::Rc<std::cell::RefCell<CartpoleLab>>,
                 canvases: Canvases,
                 drawn: std::rc::Rc<std::cell::RefCell<Drawn>>,
                 later: std::rc::Rc<std::cell::RefCell<Option<Timeout>>>,
+                lang: Lang,
             ) {
                 let skipped = match shared.try_borrow() {
-                    Ok(lab) => draw(&lab, &canvases, &mut drawn.borrow_mut(), now_ms()),
+                    Ok(lab) => draw(&lab, &canvases, &mut drawn.borrow_mut(), now_ms(), lang),
                     Err(_) => false,
                 };
                 let next = skipped.then(|| {
                     let l = later.clone();
-                    Timeout::new(CHART_PERIOD_MS as u32, move || redraw(shared, canvases, drawn, l))
+                    Timeout::new(CHART_PERIOD_MS as u32, move || redraw(shared, canvases, drawn, l, lang))
                 });
                 *later.borrow_mut() = next;
             }
-            redraw(shared, canvases, drawn, later);
+            redraw(shared, canvases, drawn, later, lang);
         });
     }
 
     let m = handle.borrow();
     html! {
-        <section class="cartpole" aria-label="Cart-pole" ref={section}>
+        <section class="cartpole" aria-label={tr(lang, "cp-label")} ref={section}>
             <div class="cp-top">
-                { stage(&m, &canvases, &on_msg) }
+                { stage(&m, &canvases, &on_msg, lang) }
                 <aside class="cp-side">
                     <ParamsPanel params={m.params} error={m.error.clone()} on_msg={on_msg.clone()} />
                 </aside>
             </div>
-            { learners(&m, &canvases, &on_msg) }
+            { learners(&m, &canvases, &on_msg, lang) }
         </section>
     }
 }
 
 /// The animation, its controls and the student's record.
-fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Html {
+fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>, lang: Lang) -> Html {
     let s = m.sim.state;
     let p = &m.params;
+    let t = |id: &str| tr(lang, id);
     let push = |a: Action| on_msg.reform(move |_| CartpoleMsg::Push(a));
     let on_speed = on_msg.reform(|e: Event| {
         let select: HtmlSelectElement = e.target_unchecked_into();
@@ -335,29 +369,29 @@ fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Html 
         Some(End::LeftTrack) => "left-track",
         Some(End::Limit) => "limit",
     };
-    let label = format!(
-        "Cart-pole animation ({}): step {}, t = {:.2} s, x = {:.3} m, θ = {:.2}°{}{}",
-        caption(m),
-        m.sim.steps,
-        m.sim.steps as f64 * p.tau,
-        s.x,
-        s.theta / DEG,
-        match m.sim.push {
-            Some(Action::Left) => ", pushing left",
-            Some(Action::Right) => ", pushing right",
-            None => "",
-        },
-        banner(m).map(|b| format!(". {b}")).unwrap_or_default()
-    );
-    let play_line = if m.play.is_empty() {
-        "Your episodes are recorded (state, action) for the imitation learner.".to_string()
-    } else {
-        format!(
-            "Recorded {} episode{} ({} state–action pairs) for the imitation learner.",
-            m.play.len(),
-            if m.play.len() == 1 { "" } else { "s" },
-            m.play_pairs()
+    let label = Text::new("cp-anim-label")
+        .arg("caption", caption(m, lang))
+        .arg("step", m.sim.steps)
+        .num("t", m.sim.steps as f64 * p.tau, 2)
+        .num("x", s.x, 3)
+        .num("theta", s.theta / DEG, 2)
+        .arg(
+            "push",
+            match m.sim.push {
+                Some(Action::Left) => Text::new("cp-anim-pushing-left"),
+                Some(Action::Right) => Text::new("cp-anim-pushing-right"),
+                None => Text::empty(),
+            },
         )
+        .arg("banner", banner(m, lang).map(|b| format!(". {b}")).unwrap_or_default())
+        .render(lang);
+    let play_line = if m.play.is_empty() {
+        t("cp-play-none")
+    } else {
+        Text::new("cp-play-recorded")
+            .arg("episodes", m.play.len())
+            .arg("pairs", m.play_pairs())
+            .render(lang)
     };
     html! {
         <div class="cp-stage">
@@ -366,111 +400,115 @@ fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Html 
                 data-theta={format!("{:.6}", s.theta)} data-driver={driver} data-end={end}
                 data-paused={m.paused.to_string()}></canvas>
             <div class="buttons cp-buttons">
-                <button type="button" class="cp-push" onclick={push(Action::Left)}>{"← Push left"}</button>
-                <button type="button" class="cp-push" onclick={push(Action::Right)}>{"Push right →"}</button>
+                <button type="button" class="cp-push" onclick={push(Action::Left)}>{t("cp-push-left")}</button>
+                <button type="button" class="cp-push" onclick={push(Action::Right)}>{t("cp-push-right")}</button>
                 <button type="button" aria-pressed={m.paused.to_string()} onclick={on_msg.reform(|_| CartpoleMsg::TogglePause)}>
-                    { if m.paused { "Resume" } else { "Pause" } }</button>
-                <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::NewEpisode)}>{"New episode"}</button>
-                <label class="cp-inline" for="cp-speed">{"Speed"}</label>
+                    { t(if m.paused { "cp-resume" } else { "cp-pause" }) }</button>
+                <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::NewEpisode)}>{t("cp-new-episode")}</button>
+                <label class="cp-inline" for="cp-speed">{t("cp-speed")}</label>
                 <select id="cp-speed" onchange={on_speed}>
                     { for SPEEDS.iter().map(|&v| html! {
-                        <option value={v.to_string()} selected={v == m.speed}>{speed_text(v)}</option>
+                        <option value={v.to_string()} selected={v == m.speed}>{speed_text(v, lang)}</option>
                     }) }
                 </select>
             </div>
             <p class="cp-score" role="status">
-                <strong>{format!("Best so far: {} steps", m.best_play)}</strong>
+                <strong>{Text::new("cp-best").arg("steps", m.best_play).render(lang)}</strong>
                 {format!(" · {play_line}")}
                 if !m.play.is_empty() {
-                    {" "}<button type="button" class="link" onclick={on_msg.reform(|_| CartpoleMsg::ClearPlay)}>{"Forget my play"}</button>
+                    {" "}<button type="button" class="link" onclick={on_msg.reform(|_| CartpoleMsg::ClearPlay)}>{t("cp-forget-play")}</button>
                 }
             </p>
             <canvas ref={c.trace.clone()} class="cp-trace" role="img"
-                aria-label={format!("x and θ over the current episode, {} steps", m.sim.steps)}
+                aria-label={Text::new("cp-trace-label").arg("steps", m.sim.steps).render(lang)}
                 data-points={m.sim.trace.len().to_string()}></canvas>
         </div>
     }
 }
 
-fn speed_text(v: f64) -> String {
+fn speed_text(v: f64, lang: Lang) -> String {
+    let speed = localise_number(lang, &v.to_string());
     if v == 1.0 {
-        "real time (1×)".into()
+        tr(lang, "cp-speed-real")
     } else if v < 1.0 {
-        format!("slow motion {v}×")
+        Text::new("cp-speed-slow").arg("speed", speed).render(lang)
     } else {
-        format!("fast forward {v}×")
+        Text::new("cp-speed-fast").arg("speed", speed).render(lang)
     }
 }
 
 /// The learners: two slots, training controls, stats, the curves, BOXES and
 /// where the clone fails.
-fn learners(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>) -> Html {
+fn learners(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>, lang: Lang) -> Html {
+    let t = |id: &str| tr(lang, id);
     let bad = on_msg.reform(CartpoleMsg::BadSetting);
     let training = m.training();
     let boxes = boxes_run(m);
     let imitation = imitation_run(m);
     html! {
-        <section class="cp-learners" aria-label="Learners">
-            <h2>{"Learners"}</h2>
+        <section class="cp-learners" aria-label={t("cp-learners")}>
+            <h2>{t("cp-learners")}</h2>
             <div class="cp-train-controls">
-                { slot_picker(m, 0, on_msg) }
-                { slot_picker(m, 1, on_msg) }
-                <WholeField id="cp-seed" label="Seed" value={m.seed} min={0} max={u64::MAX}
+                { slot_picker(m, 0, on_msg, lang) }
+                { slot_picker(m, 1, on_msg, lang) }
+                <WholeField id="cp-seed" label={t("cp-seed")} value={m.seed} min={0} max={u64::MAX}
                     on_value={on_msg.reform(CartpoleMsg::SetSeed)} on_invalid={bad.clone()} />
-                <WholeField id="cp-limit" label="Episode limit" value={m.limit as u64} min={1} max={1_000_000}
+                <WholeField id="cp-limit" label={t("cp-limit")} value={m.limit as u64} min={1} max={1_000_000}
                     on_value={on_msg.reform(|n: u64| CartpoleMsg::SetLimit(n as usize))} on_invalid={bad} />
                 <div class="buttons">
                     <button type="button" class="primary" onclick={on_msg.reform(|_| CartpoleMsg::Train)} disabled={training}>
-                        {"Train"}</button>
-                    <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::Stop)} disabled={!training}>{"Stop"}</button>
+                        {t("cp-train")}</button>
+                    <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::Stop)} disabled={!training}>{t("cp-stop")}</button>
                 </div>
             </div>
-            <p class="hint">{format!(
-                "Training stops when the greedy policy reaches {} steps on {} of {} evaluation episodes from random \
-                 starts (checked every {} episodes), or at the episode limit. Both learners use the same seed.",
-                m.params.max_steps, training::EVAL_EPISODES, training::EVAL_EPISODES, training::CHUNK)}</p>
+            <p class="hint">{Text::new("cp-train-hint")
+                .arg("steps", m.params.max_steps)
+                .arg("episodes", training::EVAL_EPISODES)
+                .arg("chunk", training::CHUNK)
+                .render(lang)}</p>
             if let Some(e) = &m.train_error {
-                <div class="notice error" role="alert">{e.clone()}</div>
+                <div class="notice error" role="alert">{e.render(lang)}</div>
             }
             <div class="cp-runs">
-                { for (0..2).filter(|&i| m.learners[i].is_some()).map(|i| run_panel(m, i, on_msg)) }
+                { for (0..2).filter(|&i| m.learners[i].is_some()).map(|i| run_panel(m, i, on_msg, lang)) }
             </div>
             <canvas ref={c.curves.clone()} class="cp-curves" role="img"
-                aria-label={curves_label(m)}
+                aria-label={curves_label(m, lang)}
                 data-points={m.runs.iter().flatten().map(|r| r.lengths.len()).sum::<usize>().to_string()}></canvas>
             if let Some((slot, run)) = boxes {
-                { boxes_panel(m, slot, run, c) }
+                { boxes_panel(m, slot, run, c, lang) }
             }
             if let Some((slot, run)) = imitation {
-                { imitation_panel(m, slot, run, c, on_msg) }
+                { imitation_panel(slot, run, c, on_msg, lang) }
             }
         </section>
     }
 }
 
-fn curves_label(m: &CartpoleLab) -> String {
+fn curves_label(m: &CartpoleLab, lang: Lang) -> String {
     let parts: Vec<String> = m
         .runs
         .iter()
         .enumerate()
         .filter_map(|(i, r)| {
             let r = r.as_ref()?;
-            Some(format!(
-                "{} {} over {} episodes",
-                slot_name(i),
-                r.kind.label(),
-                r.lengths.len()
-            ))
+            Some(
+                Text::new("cp-curves-part")
+                    .arg("slot", slot_name(i))
+                    .arg("learner", Text::new(r.kind.label()))
+                    .arg("episodes", r.lengths.len())
+                    .render(lang),
+            )
         })
         .collect();
     if parts.is_empty() {
-        "Learning curves: no training yet".into()
+        tr(lang, "cp-curves-none")
     } else {
-        format!("Learning curves (episode length per episode): {}", parts.join("; "))
+        Text::new("cp-curves-label").arg("parts", parts.join("; ")).render(lang)
     }
 }
 
-fn slot_picker(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> Html {
+fn slot_picker(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>, lang: Lang) -> Html {
     let id = format!("cp-learner-{}", slot_name(slot).to_ascii_lowercase());
     let on_change = on_msg.reform(move |e: Event| {
         let select: HtmlSelectElement = e.target_unchecked_into();
@@ -479,59 +517,59 @@ fn slot_picker(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> 
     let current = m.learners[slot];
     html! {
         <div class="param">
-            <label for={id.clone()}>{ if slot == 0 { "Learner A" } else { "Learner B (side by side)" } }</label>
+            <label for={id.clone()}>{ tr(lang, if slot == 0 { "cp-learner-a" } else { "cp-learner-b" }) }</label>
             <select id={id} onchange={on_change}>
-                if slot == 1 { <option value="none" selected={current.is_none()}>{"none"}</option> }
+                if slot == 1 { <option value="none" selected={current.is_none()}>{tr(lang, "cp-learner-none")}</option> }
                 { for LabLearner::ALL.iter().map(|l| html! {
-                    <option value={l.id()} selected={Some(*l) == current}>{l.label()}</option>
+                    <option value={l.id()} selected={Some(*l) == current}>{tr(lang, l.label())}</option>
                 }) }
             </select>
         </div>
     }
 }
 
-fn run_panel(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> Html {
+fn run_panel(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>, lang: Lang) -> Html {
+    let t = |id: &str| tr(lang, id);
     let name = slot_name(slot);
     let kind = m.learners[slot];
     let run = m.runs[slot].as_ref();
-    let title = format!("{name}: {}", kind.map_or("", |k| k.label()));
+    let title = format!("{name}: {}", kind.map_or(String::new(), |k| t(k.label())));
     let Some(r) = run else {
         return html! {
             <section class={classes!("cp-run", format!("cp-run-{}", name.to_ascii_lowercase()))} aria-label={title.clone()}
                 data-status="idle" data-episodes="0">
                 <h3>{title}</h3>
-                <p class="hint">{"Not trained yet: press Train."}</p>
+                <p class="hint">{t("cp-not-trained")}</p>
             </section>
         };
     };
     let status = match r.status {
-        RunStatus::Training => format!("Training… {:.1} s", r.wall_ms / 1000.0),
-        RunStatus::Stopped => "Stopped (Train continues)".into(),
+        RunStatus::Training => Text::new("cp-status-training").num("s", r.wall_ms / 1000.0, 1),
+        RunStatus::Stopped => Text::new("cp-status-stopped"),
         RunStatus::Solved => match r.solved {
-            Some((n, ms)) if r.kind != LabLearner::ImitationPlay => format!(
-                "Reached {} steps on {}/{} evaluation episodes after {n} episodes in {:.2} s",
-                r.params.max_steps,
-                training::EVAL_EPISODES,
-                training::EVAL_EPISODES,
-                ms / 1000.0
-            ),
-            _ => format!(
-                "The clone reaches {} steps on all {} evaluation episodes",
-                r.params.max_steps,
-                training::EVAL_EPISODES
-            ),
+            Some((n, ms)) if r.kind != LabLearner::ImitationPlay => Text::new("cp-status-solved")
+                .arg("steps", r.params.max_steps)
+                .arg("evaluations", training::EVAL_EPISODES)
+                .arg("episodes", n)
+                .num("s", ms / 1000.0, 2),
+            _ => Text::new("cp-status-clone-solved")
+                .arg("steps", r.params.max_steps)
+                .arg("evaluations", training::EVAL_EPISODES),
         },
-        RunStatus::OutOfEpisodes if r.kind == LabLearner::ImitationPlay => "The clone does not always balance".into(),
-        RunStatus::OutOfEpisodes => format!("Not solved within {} episodes", r.limit),
-    };
+        RunStatus::OutOfEpisodes if r.kind == LabLearner::ImitationPlay => Text::new("cp-status-clone-fails"),
+        RunStatus::OutOfEpisodes => Text::new("cp-status-out").arg("episodes", r.limit),
+    }
+    .render(lang);
     let eval = r
         .evaluation
         .as_ref()
         .map(|e| {
-            format!(
-                "greedy policy: {}/{} evaluation episodes reach {} (mean {:.1} steps)",
-                e.successes, e.episodes, r.params.max_steps, e.mean_length
-            )
+            Text::new("cp-evaluation")
+                .arg("successes", e.successes)
+                .arg("episodes", e.episodes)
+                .arg("steps", r.params.max_steps)
+                .num("mean", e.mean_length, 1)
+                .render(lang)
         })
         .unwrap_or_default();
     let stale = r.params != m.params;
@@ -545,107 +583,109 @@ fn run_panel(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>) -> Ht
         _ => (1, 1),
     };
     let is_play = r.kind == LabLearner::ImitationPlay;
+    let progress_label = Text::new("cp-progress").arg("slot", name).render(lang);
     html! {
         <section class={classes!("cp-run", format!("cp-run-{}", name.to_ascii_lowercase()))} aria-label={title.clone()}
             data-status={r.status.id()} data-episodes={r.episodes().to_string()}
             data-solved-episodes={solved_episodes} data-solved-ms={solved_ms}
             data-compute-ms={format!("{:.1}", r.compute_ms)} data-seed={r.seed.to_string()}>
             <h3><span class={classes!("swatch", format!("swatch-{}", name.to_ascii_lowercase()))}></span>{title}</h3>
-            <label for={progress_id.clone()}>{format!("Training progress {name}")}</label>
+            <label for={progress_id.clone()}>{progress_label.clone()}</label>
             <progress id={progress_id} value={value.to_string()} max={max.to_string()}
-                aria-label={format!("Training progress {name}")}></progress>
+                aria-label={progress_label}></progress>
             <p class="cp-status">{status}</p>
             <p class="cp-stats">
-                { if is_play { format!("Your {} episodes ({} pairs)", r.episodes(), r.pairs) }
-                  else { format!("Episodes {}", r.episodes()) } }
-                {format!(" · best {} · average of the last 100: {:.1}", r.best, r.recent_mean())}
+                { if is_play {
+                    Text::new("cp-stats-play").arg("episodes", r.episodes()).arg("pairs", r.pairs).render(lang)
+                  } else {
+                    Text::new("cp-stats-episodes").arg("episodes", r.episodes()).render(lang)
+                  } }
+                {Text::new("cp-stats-best").arg("best", r.best).num("mean", r.recent_mean(), 1).render(lang)}
             </p>
             <p class="cp-stats">{eval}</p>
-            if stale { <p class="hint">{"Trained on earlier physics parameters; Watch runs it on the current ones."}</p> }
+            if stale { <p class="hint">{t("cp-stale")}</p> }
             <div class="buttons">
-                <button type="button" onclick={on_msg.reform(move |_| CartpoleMsg::Watch(slot))}>{format!("Watch {name}")}</button>
+                <button type="button" onclick={on_msg.reform(move |_| CartpoleMsg::Watch(slot))}>
+                    {Text::new("cp-watch").arg("slot", name).render(lang)}</button>
             </div>
         </section>
     }
 }
 
-fn boxes_panel(m: &CartpoleLab, slot: usize, run: &TrainingRun, c: &Canvases) -> Html {
+fn boxes_panel(m: &CartpoleLab, slot: usize, run: &TrainingRun, c: &Canvases, lang: Lang) -> Html {
     let current = box_index(&m.sim.state);
-    let preferred = match run.q_table().and_then(|q| q.get(current)) {
-        Some([l, r]) if r > l => "push right",
-        Some([l, r]) if l > r => "push left",
-        _ => "no preference yet",
+    let (preferred, preferred_id) = match run.q_table().and_then(|q| q.get(current)) {
+        Some([l, r]) if r > l => ("push right", "cp-boxes-right"), // machine-readable
+        Some([l, r]) if l > r => ("push left", "cp-boxes-left"),   // machine-readable
+        _ => ("no preference yet", "cp-boxes-none"),               // machine-readable
     };
-    let label = format!(
-        "BOXES of learner {}: 3 × 3 × 6 × 3 = 162 boxes; the cart-pole is in box {current}, which prefers to {preferred}",
-        slot_name(slot)
-    );
+    let label = Text::new("cp-boxes-label")
+        .arg("slot", slot_name(slot))
+        .arg("box", current)
+        .arg("preferred", Text::new(preferred_id))
+        .render(lang);
     html! {
-        <section class="cp-boxes" aria-label="BOXES">
-            <h3>{format!("The 162 BOXES ({}): each box's preferred push", slot_name(slot))}</h3>
+        <section class="cp-boxes" aria-label={tr(lang, "cp-boxes")}>
+            <h3>{Text::new("cp-boxes-heading").arg("slot", slot_name(slot)).render(lang)}</h3>
             <canvas ref={c.boxes.clone()} class="cp-boxes-canvas" role="img" aria-label={label}
                 data-box={current.to_string()} data-preferred={preferred}></canvas>
-            <p class="hint">{"Rows: θ̇ (3 groups) × θ (6 bins); columns: ẋ (3 groups) × x (3 bins). ← blue, → orange \
-                (stronger colour: larger Q difference), grey: not tried yet; the yellow box holds the cart-pole now."}</p>
+            <p class="hint">{tr(lang, "cp-boxes-hint")}</p>
         </section>
     }
 }
 
-fn imitation_panel(
-    m: &CartpoleLab,
-    slot: usize,
-    run: &TrainingRun,
-    c: &Canvases,
-    on_msg: &Callback<CartpoleMsg>,
-) -> Html {
+fn imitation_panel(slot: usize, run: &TrainingRun, c: &Canvases, on_msg: &Callback<CartpoleMsg>, lang: Lang) -> Html {
     let text = match (&run.failure, &run.evaluation) {
         (Some(f), Some(e)) => {
             let last = f.trajectory.last().copied().unwrap_or(f.start);
             let how = if last.x.abs() > run.params.x_threshold {
-                format!("the cart left the track at x = {:.2} m", last.x)
+                Text::new("cp-imitation-left-track").num("x", last.x, 2)
             } else {
-                format!(
-                    "the pole fell to the {} (θ = {:.1}°)",
-                    if last.theta > 0.0 { "right" } else { "left" },
-                    last.theta / DEG
-                )
+                Text::new(if last.theta > 0.0 {
+                    "cp-imitation-fell-right"
+                } else {
+                    "cp-imitation-fell-left"
+                })
+                .num("theta", last.theta / DEG, 1)
             };
-            format!(
-                "The clone balanced {}/{} evaluation episodes. In episode {} {how} after {} steps, in a state {:.1} \
-                 standard deviations from anything you recorded: it fails where your play never went.",
-                e.successes,
-                e.episodes,
-                f.episode + 1,
-                f.trajectory.len().saturating_sub(1),
-                f.novelty
-            )
+            Text::new("cp-imitation-fails")
+                .arg("successes", e.successes)
+                .arg("episodes", e.episodes)
+                .arg("episode", f.episode + 1)
+                .arg("how", how)
+                .arg("steps", f.trajectory.len().saturating_sub(1))
+                .num("novelty", f.novelty, 1)
+                .render(lang)
         }
-        (None, Some(e)) => format!(
-            "The clone balanced all {} evaluation episodes: your play covered the states it meets.",
-            e.episodes
-        ),
+        (None, Some(e)) => Text::new("cp-imitation-balanced")
+            .arg("episodes", e.episodes)
+            .render(lang),
         _ => String::new(),
     };
     let weights = match &run.policy {
-        RunPolicy::Clone(c) => format!(
-            "Clone: push right iff {:.2}·x + {:.2}·ẋ + {:.2}·θ + {:.2}·θ̇ + {:.2} > 0",
-            c.weights[0], c.weights[1], c.weights[2], c.weights[3], c.weights[4]
-        ),
+        RunPolicy::Clone(c) => {
+            let w = |k: usize| fmt_num(lang, c.weights[k], 2);
+            Text::new("cp-imitation-weights")
+                .arg(
+                    "formula",
+                    format!("{}·x + {}·ẋ + {}·θ + {}·θ̇ + {} > 0", w(0), w(1), w(2), w(3), w(4)),
+                )
+                .render(lang)
+        }
         RunPolicy::Learner(_) => String::new(),
     };
-    let _ = m;
     html! {
-        <section class="cp-imitation" aria-label="Where the clone fails">
-            <h3>{"Imitation: where the clone of your play fails"}</h3>
+        <section class="cp-imitation" aria-label={tr(lang, "cp-imitation-label")}>
+            <h3>{tr(lang, "cp-imitation-heading")}</h3>
             <p>{text}</p>
             <p class="hint">{weights}</p>
             if run.failure.is_some() {
                 <div class="buttons">
-                    <button type="button" onclick={on_msg.reform(move |_| CartpoleMsg::WatchFailure(slot))}>{"Watch it fail"}</button>
+                    <button type="button" onclick={on_msg.reform(move |_| CartpoleMsg::WatchFailure(slot))}>{tr(lang, "cp-watch-fail")}</button>
                 </div>
             }
             <canvas ref={c.imitation.clone()} class="cp-imitation-canvas" role="img"
-                aria-label="Your recorded states (θ, θ̇) and the clone's failing episode"></canvas>
+                aria-label={tr(lang, "cp-imitation-canvas")}></canvas>
         </section>
     }
 }

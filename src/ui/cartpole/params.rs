@@ -6,7 +6,9 @@
 use crate::cartpole::fields::FIELDS;
 use crate::cartpole::lab::CartpoleMsg;
 use crate::cartpole::{Integrator, Params, RewardMode};
+use crate::i18n::{tr, Text};
 use crate::number::NumberSpec;
+use crate::ui::hooks::use_lang;
 use crate::ui::widgets::NumberSlider;
 use web_sys::HtmlSelectElement;
 use yew::prelude::*;
@@ -14,7 +16,7 @@ use yew::prelude::*;
 #[derive(Properties, PartialEq)]
 pub struct ParamsPanelProps {
     pub params: Params,
-    pub error: Option<String>,
+    pub error: Option<Text>,
     pub on_msg: Callback<CartpoleMsg>,
 }
 
@@ -45,40 +47,42 @@ pub fn ParamsPanel(props: &ParamsPanelProps) -> Html {
         })
     };
     let reset = props.on_msg.reform(|_| CartpoleMsg::ResetDefaults);
+    let lang = use_lang();
+    let t = |id: &str| tr(lang, id);
     html! {
-        <section class="controls cp-params" aria-label="Physics parameters">
-            <h2>{"Physics"}</h2>
+        <section class="controls cp-params" aria-label={t("cp-params")}>
+            <h2>{t("cp-physics")}</h2>
             if let Some(e) = &props.error {
-                <div class="notice error" role="alert">{e.clone()}</div>
+                <div class="notice error" role="alert">{e.render(lang)}</div>
             }
             { for FIELDS.iter().map(|s| {
                 let field = s.field;
                 html! {
-                    <NumberSlider id={s.id} label={s.label} min={s.min} max={s.max} step={s.step}
+                    <NumberSlider id={s.id} label={t(s.label)} min={s.min} max={s.max} step={s.step}
                         value={field.get(&p)} spec={ANY}
                         on_value={props.on_msg.reform(move |v| CartpoleMsg::SetParam(field, v))}
                         on_invalid={props.on_msg.reform(CartpoleMsg::Invalid)} />
                 }
             }) }
             <div class="param">
-                <label for="cp-integrator">{"Integrator"}</label>
+                <label for="cp-integrator">{t("cp-integrator")}</label>
                 <select id="cp-integrator" onchange={on_integrator}>
-                    <option value="euler" selected={p.integrator == Integrator::Euler}>{"Euler (Gymnasium)"}</option>
+                    <option value="euler" selected={p.integrator == Integrator::Euler}>{t("cp-integrator-euler")}</option>
                     <option value="semi-implicit" selected={p.integrator == Integrator::SemiImplicitEuler}>
-                        {"semi-implicit Euler"}</option>
+                        {t("cp-integrator-semi-implicit")}</option>
                 </select>
             </div>
             <div class="param">
-                <label for="cp-reward">{"Reward"}</label>
+                <label for="cp-reward">{t("cp-reward")}</label>
                 <select id="cp-reward" onchange={on_reward}>
                     <option value="gymnasium" selected={p.reward == RewardMode::PlusOnePerStep}>
-                        {"+1 per step (Gymnasium)"}</option>
+                        {t("cp-reward-step")}</option>
                     <option value="boxes" selected={p.reward == RewardMode::MinusOneOnFailure}>
-                        {"−1 on failure (BOXES)"}</option>
+                        {t("cp-reward-failure")}</option>
                 </select>
             </div>
             <div class="buttons">
-                <button type="button" onclick={reset}>{"Reset to defaults"}</button>
+                <button type="button" onclick={reset}>{t("cp-reset-defaults")}</button>
             </div>
         </section>
     }

@@ -3,9 +3,10 @@
 //! and the imitation picture with plotters; the 3 × 3 × 6 × 3 BOXES.
 //! Each is a pure `draw_*(canvas, data) -> Result<(), DrawError>`.
 
-use super::{plot_error, prepare, size_for_plotters, DrawError};
+use super::{plot_error, prepare, size_for_plotters, DrawError, Labels};
 use crate::cartpole::boxes::{NUM_BOXES, THETA_EDGES};
 use crate::cartpole::{Action, State};
+use crate::i18n::{localise_number, Lang};
 use crate::series::downsample;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -37,6 +38,9 @@ pub struct CartFrame<'a> {
     pub caption: &'a str,
     /// Centre: how the episode ended, or a hint.
     pub banner: Option<&'a str>,
+    /// The word "step" in the user's language, and the numbers' notation.
+    pub step_word: &'a str,
+    pub lang: Lang,
 }
 
 fn font(ctx: &CanvasRenderingContext2d, px: f64, bold: bool) {
@@ -87,9 +91,13 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     ctx.set_fill_style_str(MUTED);
     ctx.set_text_align("center");
     ctx.set_text_baseline("top");
-    ctx.fill_text(&format!("−{xt} m"), to_px(-xt), track_y + 20.0)?;
+    ctx.fill_text(
+        &localise_number(f.lang, &format!("−{xt} m")),
+        to_px(-xt),
+        track_y + 20.0,
+    )?;
     ctx.fill_text("0", cx, track_y + 20.0)?;
-    ctx.fill_text(&format!("{xt} m"), to_px(xt), track_y + 20.0)?;
+    ctx.fill_text(&localise_number(f.lang, &format!("{xt} m")), to_px(xt), track_y + 20.0)?;
 
     // The cart (kept on the canvas even past the limit, at its edge).
     let s = f.state;
@@ -177,17 +185,22 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     ctx.set_text_align("left");
     ctx.set_fill_style_str(INK);
     font(&ctx, 22.0, true);
-    ctx.fill_text(&format!("t = {:.2} s   step {}", f.time_s, f.steps), 14.0, 12.0)?;
+    let n = |text: String| localise_number(f.lang, &text);
+    ctx.fill_text(
+        &n(format!("t = {:.2} s   {} {}", f.time_s, f.step_word, f.steps)),
+        14.0,
+        12.0,
+    )?;
     font(&ctx, 16.0, false);
     ctx.set_fill_style_str(MUTED);
     ctx.fill_text(
-        &format!(
+        &n(format!(
             "x = {:+.3} m   ẋ = {:+.3} m/s   θ = {:+.2}°   θ̇ = {:+.1}°/s",
             s.x,
             s.x_dot,
             s.theta / DEG,
             s.theta_dot / DEG
-        ),
+        )),
         14.0,
         42.0,
     )?;
@@ -215,6 +228,9 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
 pub struct Trace<'a> {
     /// (x, θ) at steps 0, 1, …
     pub points: &'a [(f64, f64)],
+    /// The two charts' titles (x, θ) and the time axis, in the user's language.
+    pub titles: [&'a str; 2],
+    pub time_axis: &'a str,
     pub tau: f64,
     pub x_threshold: f64,
     pub theta_threshold: f64,
@@ -233,8 +249,8 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
     let xs: Vec<f64> = t.points.iter().map(|p| p.0).collect();
     let ths: Vec<f64> = t.points.iter().map(|p| p.1 / DEG).collect();
     let series = [
-        ("cart position x (m)", xs, t.x_threshold, RGBColor(36, 86, 166)),
-        ("pole angle θ (°)", ths, t.theta_threshold / DEG, RGBColor(200, 120, 20)),
+        (t.titles[0], xs, t.x_threshold, RGBColor(36, 86, 166)),
+        (t.titles[1], ths, t.theta_threshold / DEG, RGBColor(200, 120, 20)),
     ];
     for (area, (title, values, limit, colour)) in areas.iter().zip(series) {
         let finite = values.iter().copied().filter(|v| v.is_finite());
@@ -250,7 +266,7 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
             .map_err(plot_error)?;
         chart
             .configure_mesh()
-            .x_desc("t (s)")
+            .x_desc(t.time_axis)
             .label_style(font(11.0))
             .x_labels(8)
             .y_labels(3)
@@ -291,7 +307,14 @@ pub struct Curve<'a> {
 }
 
 /// Episode length per training episode for one or two runs on one chart.
-pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usize) -> Result<(), DrawError> {
+/// `labels`: the title, the x axis (training episodes) and `y_axis` (steps).
+pub fn draw_curves(
+    canvas: &HtmlCanvasElement,
+    curves: &[Curve],
+    max_steps: usize,
+    labels: Labels,
+    y_axis: &str,
+) -> Result<(), DrawError> {
     let Some(dpr) = size_for_plotters(canvas) else {
         return Ok(());
     };
@@ -309,7 +332,7 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
         .max(1) as f64
         * 1.05;
     let mut chart = ChartBuilder::on(&root)
-        .caption("Episode length per training episode", font(14.0))
+        .caption(labels.title, font(14.0))
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((50.0 * dpr) as u32)
@@ -317,8 +340,8 @@ pub fn draw_curves(canvas: &HtmlCanvasElement, curves: &[Curve], max_steps: usiz
         .map_err(plot_error)?;
     chart
         .configure_mesh()
-        .x_desc("training episode")
-        .y_desc("steps")
+        .x_desc(labels.x)
+        .y_desc(y_axis)
         .label_style(font(11.0))
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0}"))
@@ -467,6 +490,8 @@ pub fn draw_boxes(canvas: &HtmlCanvasElement, b: &BoxesPicture) -> Result<(), Dr
 /// Where the clone of the student's play fails: the recorded (θ, θ̇) in grey,
 /// the clone's failing episode in red.
 pub struct ImitationPicture<'a> {
+    /// The chart's title, in the user's language.
+    pub title: &'a str,
     pub recorded: &'a [State],
     pub failure: &'a [State],
     pub theta_threshold: f64,
@@ -494,7 +519,7 @@ pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Resul
     }
     let (tx, ty) = (tx * 1.1, ty * 1.1);
     let mut chart = ChartBuilder::on(&root)
-        .caption("Your play (grey) and the clone's failing episode (red)", font(13.0))
+        .caption(p.title, font(13.0))
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((50.0 * dpr) as u32)

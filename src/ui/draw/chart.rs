@@ -2,7 +2,7 @@
 //! sweep on a log scale with the stopping threshold ε(1 − γ)/γ, and one
 //! cell's utility over the sweeps.
 
-use super::{plot_error, size_for_plotters, DrawError};
+use super::{plot_error, size_for_plotters, DrawError, Labels};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
@@ -12,6 +12,7 @@ pub fn draw_convergence(
     canvas: &HtmlCanvasElement,
     residuals: &[f64],
     threshold: Option<f64>,
+    labels: Labels,
 ) -> Result<(), DrawError> {
     let Some(dpr) = size_for_plotters(canvas) else {
         return Ok(());
@@ -39,7 +40,7 @@ pub fn draw_convergence(
     let (lo, hi) = (lo / 2.0, hi * 2.0);
     let n = points.len().max(2);
     let mut chart = ChartBuilder::on(&root)
-        .caption("max |ΔU| per sweep", font(14.0))
+        .caption(labels.title, font(14.0))
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((56.0 * dpr) as u32)
@@ -47,7 +48,7 @@ pub fn draw_convergence(
         .map_err(plot_error)?;
     chart
         .configure_mesh()
-        .x_desc("sweep")
+        .x_desc(labels.x)
         .label_style(font(11.0))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
@@ -89,7 +90,7 @@ pub fn draw_convergence(
 }
 
 /// One cell's utility over the sweeps.
-pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> Result<(), DrawError> {
+pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], labels: Labels) -> Result<(), DrawError> {
     let Some(dpr) = size_for_plotters(canvas) else {
         return Ok(());
     };
@@ -107,7 +108,7 @@ pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> R
     let pad = (hi - lo) * 0.08;
     let n = values.len().max(2);
     let mut chart = ChartBuilder::on(&root)
-        .caption(title, font(14.0))
+        .caption(labels.title, font(14.0))
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((56.0 * dpr) as u32)
@@ -115,7 +116,7 @@ pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], title: &str) -> R
         .map_err(plot_error)?;
     chart
         .configure_mesh()
-        .x_desc("sweep")
+        .x_desc(labels.x)
         .label_style(font(11.0))
         .draw()
         .map_err(plot_error)?;

@@ -5,7 +5,7 @@
 
 use super::{prepare, DrawError};
 use crate::gridworld::{Action, Cell, Gridworld};
-use crate::report::fmt_value;
+use crate::i18n::{fmt_num, localise_number, Lang};
 use crate::ui::{batch, palette};
 use std::cell::RefCell;
 use wasm_bindgen::JsValue;
@@ -57,6 +57,8 @@ pub struct GridPicture<'a> {
     pub q: Option<&'a [Option<[f64; 4]>]>,
     /// Print the values (off for an export "without values").
     pub values: bool,
+    /// The numbers' notation (decimal comma in Slovenian and German).
+    pub lang: Lang,
 }
 
 /// The rectangle of cell (row, col) in CSS pixels: (x, y, size), the size
@@ -184,7 +186,7 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
                         &mut texts,
                         x + s0 / 2.0,
                         y + s0 / 2.0,
-                        &fmt_value(pic.utility[i], pic.decimals),
+                        &fmt_num(pic.lang, pic.utility[i], pic.decimals),
                     );
                 }
             }
@@ -202,11 +204,19 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
                 }
                 Cell::Reward(rw) => {
                     ctx.set_text_align("right");
-                    ctx.fill_text(&format!("r {rw:+}"), x + s0 * 0.93, y + s0 * 0.13)?;
+                    ctx.fill_text(
+                        &localise_number(pic.lang, &format!("r {rw:+}")),
+                        x + s0 * 0.93,
+                        y + s0 * 0.13,
+                    )?;
                 }
                 Cell::Terminal(rw) => {
                     ctx.set_text_align("center");
-                    ctx.fill_text(&format!("{rw:+}"), x + s0 / 2.0, y + s0 * 0.78)?;
+                    ctx.fill_text(
+                        &localise_number(pic.lang, &format!("{rw:+}")),
+                        x + s0 / 2.0,
+                        y + s0 * 0.78,
+                    )?;
                 }
                 _ => {}
             }
@@ -292,7 +302,7 @@ fn draw_q_triangles(
                 } else {
                     "#1d1d1f"
                 });
-                ctx.fill_text(&fmt_value(v, pic.decimals), x + s / 2.0, y + s / 2.0)?;
+                ctx.fill_text(&fmt_num(pic.lang, v, pic.decimals), x + s / 2.0, y + s / 2.0)?;
             }
             continue;
         };
@@ -341,7 +351,7 @@ fn draw_q_triangles(
                 } else {
                     "#1d1d1f"
                 });
-                ctx.fill_text(&fmt_value(qa, pic.decimals), tx, ty)?;
+                ctx.fill_text(&fmt_num(pic.lang, qa, pic.decimals), tx, ty)?;
             }
         }
     }

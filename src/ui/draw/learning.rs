@@ -5,7 +5,7 @@
 //! heat map.
 
 use super::grid::cell_rect;
-use super::{plot_error, prepare, size_for_plotters, DrawError};
+use super::{plot_error, prepare, size_for_plotters, DrawError, Labels};
 use crate::gridworld::{Cell, Gridworld};
 use crate::series::{moving_average, padded_range as bounds, thinned, window_for};
 use plotters::prelude::*;
@@ -24,7 +24,8 @@ pub struct Curve<'a> {
 
 /// The return of every episode (thin, faint) and its moving average (bold),
 /// one colour per learner.
-pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), DrawError> {
+/// `labels.title` names the moving average's window ([`window_for`] of the longest curve).
+pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels) -> Result<(), DrawError> {
     let Some(dpr) = size_for_plotters(canvas) else {
         return Ok(());
     };
@@ -47,7 +48,7 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
         }
     }
     let mut chart = ChartBuilder::on(&root)
-        .caption(format!("Return per episode (moving average of {window})"), font(14.0))
+        .caption(labels.title, font(14.0))
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((52.0 * dpr) as u32)
@@ -55,7 +56,7 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
         .map_err(plot_error)?;
     chart
         .configure_mesh()
-        .x_desc("episode")
+        .x_desc(labels.x)
         .label_style(font(11.0))
         .draw()
         .map_err(plot_error)?;
@@ -97,9 +98,9 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve]) -> Result<(), 
     Ok(())
 }
 
-/// The RMS error of the learned values against `reference_name` (e.g. U*)
+/// The RMS error of the learned values against the true ones (e.g. U*)
 /// after each episode, one colour per learner.
-pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &str) -> Result<(), DrawError> {
+pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels) -> Result<(), DrawError> {
     let Some(dpr) = size_for_plotters(canvas) else {
         return Ok(());
     };
@@ -110,10 +111,7 @@ pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &s
     let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
     let (_, hi) = bounds(curves.iter().map(|c| c.values), true);
     let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("RMS error of the learned U against {reference_name}"),
-            font(14.0),
-        )
+        .caption(labels.title, font(14.0))
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((52.0 * dpr) as u32)
@@ -121,7 +119,7 @@ pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], reference_name: &s
         .map_err(plot_error)?;
     chart
         .configure_mesh()
-        .x_desc("episode")
+        .x_desc(labels.x)
         .label_style(font(11.0))
         .draw()
         .map_err(plot_error)?;

@@ -14,6 +14,13 @@ use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
+/// The words of a chart (in the user's language).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Labels<'a> {
+    pub title: &'a str,
+    pub x: &'a str,
+}
+
 #[derive(Debug, Error)]
 pub enum DrawError {
     #[error("the canvas has no 2D context")]

@@ -3,8 +3,11 @@
 //! learner. Drawing waits for the next animation frame, so a run redraws
 //! them at most once per frame.
 
+use crate::i18n::{tr, Text};
+use crate::series::window_for;
 use crate::ui::draw::learning::{draw_returns, draw_rms, Curve, COLOURS};
-use crate::ui::hooks::{now_ms, use_next_frame, use_size};
+use crate::ui::draw::Labels;
+use crate::ui::hooks::{now_ms, use_lang, use_next_frame, use_size};
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -30,14 +33,23 @@ pub fn LearnCharts(props: &LearnChartsProps) -> Html {
     let returns = use_node_ref();
     let rms = use_node_ref();
     let next_frame = use_next_frame();
+    let lang = use_lang();
     let size_tick = use_size(section.clone());
     {
         let (section, returns, rms) = (section.clone(), returns.clone(), rms.clone());
         use_effect_with(
-            (props.series.clone(), props.reference.clone(), size_tick),
-            move |(series, reference, _)| {
-                let (series, reference) = (series.clone(), reference.clone());
+            (props.series.clone(), props.reference.clone(), size_tick, lang),
+            move |(series, reference, _, lang)| {
+                let (series, reference, lang) = (series.clone(), reference.clone(), *lang);
                 next_frame.schedule(move || {
+                    let longest = series.iter().map(|s| s.returns.len()).max().unwrap_or(0);
+                    let returns_title = Text::new("chart-returns-title")
+                        .arg("window", window_for(longest))
+                        .render(lang);
+                    let rms_title = Text::new("chart-rms-title")
+                        .arg("reference", reference.as_str())
+                        .render(lang);
+                    let x = tr(lang, "chart-episode");
                     let t0 = now_ms();
                     let curves = |pick: fn(&LearnerSeries) -> &[f64]| -> Vec<Curve> {
                         series
@@ -51,12 +63,26 @@ pub fn LearnCharts(props: &LearnChartsProps) -> Html {
                             .collect()
                     };
                     if let Some(el) = returns.cast::<HtmlCanvasElement>() {
-                        if let Err(e) = draw_returns(&el, &curves(|s| s.returns.as_slice())) {
+                        if let Err(e) = draw_returns(
+                            &el,
+                            &curves(|s| s.returns.as_slice()),
+                            Labels {
+                                title: &returns_title,
+                                x: &x,
+                            },
+                        ) {
                             web_sys::console::error_1(&format!("drawing the return chart failed: {e}").into());
                         }
                     }
                     if let Some(el) = rms.cast::<HtmlCanvasElement>() {
-                        if let Err(e) = draw_rms(&el, &curves(|s| s.rms.as_slice()), &reference) {
+                        if let Err(e) = draw_rms(
+                            &el,
+                            &curves(|s| s.rms.as_slice()),
+                            Labels {
+                                title: &rms_title,
+                                x: &x,
+                            },
+                        ) {
                             web_sys::console::error_1(&format!("drawing the RMS chart failed: {e}").into());
                         }
                     }
@@ -71,11 +97,11 @@ pub fn LearnCharts(props: &LearnChartsProps) -> Html {
     }
     let n = props.series.first().map(|s| s.returns.len()).unwrap_or(0);
     html! {
-        <section class="charts learn-charts" aria-label="Learning curves" ref={section}>
+        <section class="charts learn-charts" aria-label={tr(lang, "chart-learning-curves")} ref={section}>
             <canvas ref={returns} class="chart" id="returns-chart" role="img" data-points={n.to_string()}
-                aria-label={format!("Return per episode over {n} episodes, with its moving average")}></canvas>
+                aria-label={Text::new("chart-returns-label").arg("n", n).render(lang)}></canvas>
             <canvas ref={rms} class="chart" id="rms-chart" role="img" data-points={n.to_string()}
-                aria-label={format!("RMS error of the learned values against {} over {n} episodes", props.reference)}></canvas>
+                aria-label={Text::new("chart-rms-label").arg("reference", props.reference.as_str()).arg("n", n).render(lang)}></canvas>
         </section>
     }
 }

@@ -14,10 +14,11 @@ pub mod explain;
 pub mod settings_panel;
 
 use crate::gridworld::{Action, Gridworld};
+use crate::i18n::{tr, Text};
 use crate::learn::lab::{greedy_of, Heat, LearnLab, LearnMsg, LearnToggle, MAX_RUN_EPISODES, MAX_SPEED, MIN_SPEED};
 use crate::learn::settings::LearnerChoice;
 use crate::solve::Greedy;
-use crate::ui::hooks::{use_event_listener, uses_key, LabHandle, Target};
+use crate::ui::hooks::{use_event_listener, use_lang, uses_key, LabHandle, Target};
 use crate::ui::widgets::{GridView, NoticeView, NumberSlider, WholeField};
 use board::Board;
 use charts::{LearnCharts, LearnerSeries};
@@ -67,8 +68,10 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         });
     }
     let l = handle.borrow();
+    let lang = use_lang();
+    let t = |id: &str| tr(lang, id);
     let Some(g) = l.grid().cloned() else {
-        return html! { <section class="learn" aria-label="Learning from experience"><p class="hint">{"Loading the layout…"}</p></section> };
+        return html! { <section class="learn" aria-label={t("learn-label")}><p class="hint">{t("learn-loading")}</p></section> };
     };
     let show_true = l.show_true;
     let heat_shown = l.show_visits || l.show_traces;
@@ -81,6 +84,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     };
     let on_invalid = dispatch.reform(LearnMsg::Invalid);
     let toggle = |id: &'static str, label: &'static str, checked: bool, which: LearnToggle| {
+        let label = tr(lang, label);
         let cb = dispatch.reform(move |e: Event| {
             let input: HtmlInputElement = e.target_unchecked_into();
             LearnMsg::Toggle(which, input.checked())
@@ -102,7 +106,10 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     let decimals = 2;
     let panels = l.sessions.iter().enumerate().map(|(i, s)| {
         let agent = &s.agent;
-        let title = format!("Learner {}: {}", i + 1, s.settings.learner.short());
+        let title = Text::new("learn-panel-title")
+            .arg("n", i + 1)
+            .arg("learner", Text::new(s.settings.learner.short()))
+            .render(lang);
         let utility = Rc::new(agent.utility());
         let greedy = Rc::new(greedy_of(agent.greedy_ties()));
         let q = l.show_q.then(|| Rc::new(agent.q_values()));
@@ -122,16 +129,16 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                 data-steps={agent.steps().to_string()} data-rms={rms.map(|r| r.to_string()).unwrap_or_default()}
                 data-mean-return={mean100}>
                 <h2 class="panel-title"><span class="swatch" style={format!("background: {}", AGENT_COLOURS[i % 2])}></span>
-                    {title.clone()}<span class="panel-settings">{format!(" — {}", s.settings.describe())}</span></h2>
+                    {title.clone()}<span class="panel-settings">{format!(" — {}", s.settings.describe(lang))}</span></h2>
                 <Board grid={g.clone()} utility={utility} greedy={greedy} decimals={decimals} q={q}
                     selected={if i == 0 { l.selected } else { None }} on_select={select}
                     agent={s.position} previous={s.previous} heat={heat} heat_decimals={heat_decimals}
                     heat_kind={heat_kind} colour={AGENT_COLOURS[i % 2]}
-                    label={AttrValue::from(format!("{title}: learned values on {}", g.name()))}
+                    label={AttrValue::from(Text::new("learn-grid-label").arg("title", title.as_str()).arg("name", g.name()).render(lang))}
                     layout={layout_key.clone()} />
-                <p class="status learner-status" role="status">{l.status(i)}</p>
+                <p class="status learner-status" role="status">{l.status(i, lang)}</p>
                 if heat_kind == "traces-off" {
-                    <p class="notice">{"This learner keeps no eligibility traces: choose traces with λ > 0 under Eligibility traces to see e(s,a)."}</p>
+                    <p class="notice">{t("learn-no-traces")}</p>
                 }
             </section>
         }
@@ -143,18 +150,18 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         .filter(|_| show_true)
         .map(|r| {
             html! {
-                <section class="learner-panel true-panel" aria-label="True values">
-                    <h2 class="panel-title">{format!("True values {} (solved with the model)", r.name)}</h2>
+                <section class="learner-panel true-panel" aria-label={t("learn-true-label")}>
+                    <h2 class="panel-title">{Text::new("learn-true-title").arg("reference", Text::new(r.kind.name())).render(lang)}</h2>
                     <TrueGrid grid={g.clone()} utility={r.utility.clone()} greedy={r.greedy.clone()} />
-                    <p class="status">{"What the learner should approach: value iteration or policy evaluation on the true P."}</p>
+                    <p class="status">{t("learn-true-hint")}</p>
                 </section>
             }
         });
     // --- explain panels, the learned model, charts
     let explains = l.sessions.iter().enumerate().map(|(i, s)| {
         html! {
-            <ExplainStep grid={g.clone()} title={format!("Learner {}", i + 1)} choice={s.settings.learner}
-                record={s.last} traces={s.agent.config().traces.is_some()} truth={l.truth(i)} />
+            <ExplainStep grid={g.clone()} title={Text::new("learn-learner-n").arg("n", i + 1).render(lang)} choice={s.settings.learner}
+                record={s.last} traces={s.agent.config().traces.is_some()} truth={l.truth(i, lang)} />
         }
     });
     let model_table = l.model_view().map(|m| {
@@ -168,7 +175,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         .iter()
         .enumerate()
         .map(|(i, s)| LearnerSeries {
-            label: format!("{}: {}", i + 1, s.settings.learner.short()).into(),
+            label: format!("{}: {}", i + 1, tr(lang, s.settings.learner.short())).into(),
             returns: Rc::new(s.agent.returns().to_vec()),
             rms: Rc::new(s.rms.clone()),
         })
@@ -177,24 +184,24 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         .sessions
         .first()
         .and_then(|s| s.reference.as_ref())
-        .map(|r| r.name)
-        .unwrap_or("U*");
+        .map(|r| tr(lang, r.kind.name()))
+        .unwrap_or_else(|| "U*".to_string());
     let (done, target) = (l.progress.done, l.progress.target);
     let run_ms = l.last_run.map(|r| format!("{:.1}", r.ms)).unwrap_or_default();
     let pending = l.pending_layout().map(|p| {
         html! {
             <div class="notice" role="status">
-                {format!("The layout changed in the Plan view (now {}); these learners keep learning on the one they started with. ", p.name())}
-                <button type="button" onclick={msg(LearnMsg::UseNewLayout)}>{"Start over on the new layout"}</button>
+                {Text::new("learn-layout-changed").arg("name", p.name()).render(lang)}{" "}
+                <button type="button" onclick={msg(LearnMsg::UseNewLayout)}>{t("learn-use-new-layout")}</button>
             </div>
         }
     });
     html! {
-        <section class="learn" aria-label="Learning from experience" data-running={(!idle).to_string()}>
+        <section class="learn" aria-label={t("learn-label")} data-running={(!idle).to_string()}>
             <div class="learn-layout">
                 <div class="learn-main">
                     if let Some(e) = &l.setup_error {
-                        <div class="notice error" role="alert">{e.clone()}</div>
+                        <div class="notice error" role="alert">{e.render(lang)}</div>
                     }
                     <NoticeView notice={l.notice.clone()} />
                     { for pending }
@@ -204,9 +211,9 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     </div>
                     <p class="hint drive-hint">{
                         if l.can_drive() {
-                            "Arrow keys: drive learner 1 yourself — the layout's noise still applies, and it learns from your moves."
+                            t("learn-drive-hint")
                         } else {
-                            "Arrow keys drive TD, ADP, Q-learning (without traces) and Dyna-Q; SARSA picks its next action itself."
+                            t("learn-drive-refused")
                         }
                     }</p>
                     <div class="below learn-below">
@@ -216,40 +223,40 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     </div>
                 </div>
                 <aside class="side learn-side">
-                    <section class="stepper learn-run" aria-label="Training">
+                    <section class="stepper learn-run" aria-label={t("learn-training")}>
                         <div class="buttons">
-                            <button type="button" onclick={msg(LearnMsg::Step)} disabled={!idle}>{"Step"}</button>
-                            <button type="button" onclick={msg(LearnMsg::Episode)} disabled={!idle}>{"Episode"}</button>
-                            <button type="button" onclick={msg(LearnMsg::Run)} disabled={!idle}>{"Run"}</button>
-                            <button type="button" onclick={msg(LearnMsg::Stop)} disabled={idle}>{"Stop"}</button>
-                            <button type="button" onclick={msg(LearnMsg::Reset)}>{"Reset"}</button>
+                            <button type="button" onclick={msg(LearnMsg::Step)} disabled={!idle}>{t("learn-step")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Episode)} disabled={!idle}>{t("learn-episode")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Run)} disabled={!idle}>{t("learn-run")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Stop)} disabled={idle}>{t("learn-stop")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Reset)}>{t("learn-reset")}</button>
                         </div>
-                        <WholeField id="run-episodes" label="Episodes per Run" value={l.run_episodes as u64} min={1}
+                        <WholeField id="run-episodes" label={t("learn-run-episodes")} value={l.run_episodes as u64} min={1}
                             max={MAX_RUN_EPISODES} on_value={dispatch.reform(|v: u64| LearnMsg::SetRunEpisodes(v as usize))}
                             on_invalid={on_invalid.clone()} />
                         <div class="param progress-param">
-                            <label for="train-progress">{"Training progress"}</label>
+                            <label for="train-progress">{t("learn-progress")}</label>
                             <progress id="train-progress" max={target.max(1).to_string()} value={done.to_string()}
                                 data-done={done.to_string()} data-target={target.to_string()} data-run-ms={run_ms}
                                 data-finished={(target > 0 && done >= target && !running).to_string()}></progress>
-                            <output class="run-status" for="train-progress">{l.run_text()}</output>
+                            <output class="run-status" for="train-progress">{l.run_text().render(lang)}</output>
                         </div>
-                        <NumberSlider id="learn-speed" label="Speed (steps per second)" min={MIN_SPEED} max={MAX_SPEED}
+                        <NumberSlider id="learn-speed" label={t("learn-speed")} min={MIN_SPEED} max={MAX_SPEED}
                             step={1.0} value={l.speed} on_value={dispatch.reform(LearnMsg::SetSpeed)} on_invalid={on_invalid.clone()} />
                         <div class="toggles">
-                            { toggle("show-q", "Show Q-values (triangles)", l.show_q, LearnToggle::QValues) }
-                            { toggle("show-true", "Show the true values", show_true, LearnToggle::TrueValues) }
-                            { toggle("show-visits", "Visit counts N(s,a) (heat map)", l.show_visits, LearnToggle::Visits) }
-                            { toggle("show-traces", "Eligibility traces e(s,a) (heat map; set λ)", l.show_traces, LearnToggle::Traces) }
+                            { toggle("show-q", "learn-show-q", l.show_q, LearnToggle::QValues) }
+                            { toggle("show-true", "learn-show-true", show_true, LearnToggle::TrueValues) }
+                            { toggle("show-visits", "learn-show-visits", l.show_visits, LearnToggle::Visits) }
+                            { toggle("show-traces", "learn-show-traces", l.show_traces, LearnToggle::Traces) }
                             <label class="toggle"><input type="checkbox" id="compare" checked={l.second.is_some()} onchange={on_compare} />
-                                {"Side by side: a second learner"}</label>
+                                {t("learn-compare")}</label>
                         </div>
                         if let Some(second) = l.second {
                             <div class="param">
-                                <label for="second-learner">{"Second learner"}</label>
+                                <label for="second-learner">{t("learn-second")}</label>
                                 <select id="second-learner" onchange={on_second}>
                                     { for LearnerChoice::ALL.iter().map(|&x| html! {
-                                        <option value={x.id()} selected={x == second}>{x.label()}</option>
+                                        <option value={x.id()} selected={x == second}>{t(x.label())}</option>
                                     }) }
                                 </select>
                             </div>
@@ -273,10 +280,11 @@ struct TrueProps {
 /// The true values beside the learned ones (no selection).
 #[component]
 fn TrueGrid(props: &TrueProps) -> Html {
+    let lang = use_lang();
     html! {
         <div class="learn-grid true-grid">
             <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()} decimals={2}
-                label={AttrValue::from(format!("{}: true values", props.grid.name()))} />
+                label={AttrValue::from(Text::new("learn-true-grid-label").arg("name", props.grid.name()).render(lang))} />
         </div>
     }
 }

@@ -3,7 +3,9 @@
 //! selects). A typed value that is not a number, or out of range, is
 //! reported through `on_invalid` and changes nothing.
 
+use crate::i18n::tr;
 use crate::learn::settings::{ExploreKind, LearnerChoice, RateKind, Settings, TraceChoice};
+use crate::ui::hooks::use_lang;
 use crate::ui::widgets::{NumberSlider, WholeField};
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
@@ -12,7 +14,7 @@ use yew::prelude::*;
 pub struct SettingsProps {
     pub settings: Settings,
     pub on_change: Callback<Settings>,
-    pub on_invalid: Callback<String>,
+    pub on_invalid: Callback<crate::i18n::Text>,
 }
 
 fn select_cb<T: 'static>(
@@ -74,81 +76,83 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
         })
     };
     let c = s.learner;
+    let lang = use_lang();
+    let t = |id: &str| tr(lang, id);
     html! {
-        <section class="controls learn-settings" aria-label="Learner settings">
+        <section class="controls learn-settings" aria-label={t("learn-settings")}>
             <div class="param">
-                <label for="learner">{"Learner"}</label>
+                <label for="learner">{t("learn-learner")}</label>
                 <select id="learner" onchange={on_learner}>
                     { for LearnerChoice::ALL.iter().map(|&x| html! {
-                        <option value={x.id()} selected={x == c}>{x.label()}</option>
+                        <option value={x.id()} selected={x == c}>{t(x.label())}</option>
                     }) }
                 </select>
             </div>
             if c.uses_alpha() {
                 <div class="param">
-                    <label for="alpha-schedule">{"Learning rate schedule"}</label>
+                    <label for="alpha-schedule">{t("learn-rate-schedule")}</label>
                     <select id="alpha-schedule" onchange={on_rate}>
                         { for RateKind::ALL.iter().map(|&r| html! {
-                            <option value={r.id()} selected={r == s.rate}>{r.label()}</option>
+                            <option value={r.id()} selected={r == s.rate}>{t(r.label())}</option>
                         }) }
                     </select>
                 </div>
                 if s.rate == RateKind::Constant {
-                    <NumberSlider id="alpha" label="Learning rate α" min={0.01} max={1.0} step={0.01} value={s.alpha}
+                    <NumberSlider id="alpha" label={t("learn-alpha")} min={0.01} max={1.0} step={0.01} value={s.alpha}
                         on_value={set_cb(s, ch, |s, v| s.alpha = v)} on_invalid={inv.clone()} />
                 }
                 if s.rate == RateKind::Decay {
-                    <NumberSlider id="alpha-c" label="Constant C of C/(C + N)" min={1.0} max={500.0} step={1.0} value={s.c}
+                    <NumberSlider id="alpha-c" label={t("learn-alpha-c")} min={1.0} max={500.0} step={1.0} value={s.c}
                         on_value={set_cb(s, ch, |s, v| s.c = v)} on_invalid={inv.clone()} />
                 }
             }
             if !c.passive() {
                 <div class="param">
-                    <label for="exploration">{"Exploration"}</label>
+                    <label for="exploration">{t("learn-exploration")}</label>
                     <select id="exploration" onchange={on_explore}>
-                        <option value="epsilon" selected={s.explore == ExploreKind::EpsilonGreedy}>{"ε-greedy, ε decaying"}</option>
-                        <option value="function" selected={s.explore == ExploreKind::Function}>{"exploration function f(u, n)"}</option>
+                        <option value="epsilon" selected={s.explore == ExploreKind::EpsilonGreedy}>{t("learn-epsilon-greedy")}</option>
+                        <option value="function" selected={s.explore == ExploreKind::Function}>{t("learn-exploration-function")}</option>
                     </select>
                 </div>
                 if s.explore == ExploreKind::EpsilonGreedy {
-                    <NumberSlider id="epsilon-start" label="ε at the start" min={0.0} max={1.0} step={0.01} value={s.eps_start}
+                    <NumberSlider id="epsilon-start" label={t("learn-eps-start")} min={0.0} max={1.0} step={0.01} value={s.eps_start}
                         on_value={set_cb(s, ch, |s, v| s.eps_start = v)} on_invalid={inv.clone()} />
-                    <NumberSlider id="epsilon-end" label="ε at the end" min={0.0} max={1.0} step={0.01} value={s.eps_end}
+                    <NumberSlider id="epsilon-end" label={t("learn-eps-end")} min={0.0} max={1.0} step={0.01} value={s.eps_end}
                         on_value={set_cb(s, ch, |s, v| s.eps_end = v)} on_invalid={inv.clone()} />
-                    <WholeField id="epsilon-decay" label="ε decays over (episodes)" value={s.eps_episodes as u64} min={0}
+                    <WholeField id="epsilon-decay" label={t("learn-eps-decay")} value={s.eps_episodes as u64} min={0}
                         max={1_000_000} on_value={set_cb(s, ch, |s, v: u64| s.eps_episodes = v as usize)} on_invalid={inv.clone()} />
                 } else {
-                    <NumberSlider id="r-plus" label="Optimistic reward R⁺" min={-10.0} max={10.0} step={0.1} value={s.r_plus}
+                    <NumberSlider id="r-plus" label={t("learn-r-plus")} min={-10.0} max={10.0} step={0.1} value={s.r_plus}
                         on_value={set_cb(s, ch, |s, v| s.r_plus = v)} on_invalid={inv.clone()} />
-                    <NumberSlider id="n-e" label="Tries per action Nₑ" min={0.0} max={50.0} step={1.0} value={s.n_e as f64}
+                    <NumberSlider id="n-e" label={t("learn-n-e")} min={0.0} max={50.0} step={1.0} value={s.n_e as f64}
                         on_value={set_cb(s, ch, |s, v: f64| s.n_e = v.round().max(0.0) as u64)} on_invalid={inv.clone()} />
                 }
             }
             if c.supports_traces() {
                 <div class="param">
-                    <label for="traces">{"Eligibility traces"}</label>
+                    <label for="traces">{t("learn-traces")}</label>
                     <select id="traces" onchange={on_traces}>
-                        { for TraceChoice::ALL.iter().map(|&t| html! {
-                            <option value={t.id()} selected={t == s.traces}>{t.label()}</option>
+                        { for TraceChoice::ALL.iter().map(|&x| html! {
+                            <option value={x.id()} selected={x == s.traces}>{t(x.label())}</option>
                         }) }
                     </select>
                 </div>
                 if s.traces != TraceChoice::Off {
-                    <NumberSlider id="lambda" label="Trace decay λ" min={0.0} max={1.0} step={0.01} value={s.lambda}
+                    <NumberSlider id="lambda" label={t("learn-lambda")} min={0.0} max={1.0} step={0.01} value={s.lambda}
                         on_value={set_cb(s, ch, |s, v| s.lambda = v)} on_invalid={inv.clone()} />
                 }
             }
             if c == LearnerChoice::DynaQ {
-                <NumberSlider id="planning" label="Planning updates per step" min={0.0} max={100.0} step={1.0}
+                <NumberSlider id="planning" label={t("learn-planning")} min={0.0} max={100.0} step={1.0}
                     value={s.planning as f64} on_value={set_cb(s, ch, |s, v: f64| s.planning = v.round().max(0.0) as usize)}
                     on_invalid={inv.clone()} />
             }
-            <WholeField id="step-cap" label="Step cap per episode" value={s.step_cap as u64} min={1} max={1_000_000}
+            <WholeField id="step-cap" label={t("learn-step-cap")} value={s.step_cap as u64} min={1} max={1_000_000}
                 on_value={set_cb(s, ch, |s, v: u64| s.step_cap = v as usize)} on_invalid={inv.clone()} />
-            <WholeField id="seed" label="Seed" value={s.seed} min={0} max={u64::MAX}
+            <WholeField id="seed" label={t("learn-seed")} value={s.seed} min={0} max={u64::MAX}
                 on_value={set_cb(s, ch, |s, v| s.seed = v)} on_invalid={inv.clone()} />
             <label class="toggle"><input type="checkbox" id="random-start" checked={s.random_start} onchange={on_random_start} />
-                {"Random start (any open cell)"}</label>
+                {t("learn-random-start")}</label>
         </section>
     }
 }

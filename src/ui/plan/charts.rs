@@ -3,8 +3,10 @@
 //! the next animation frame, so a burst of steps (Run at 60 sweeps/s) costs
 //! one chart drawing per frame, after the grid has been redrawn.
 
+use crate::i18n::{tr, Text};
 use crate::ui::draw::chart::{draw_convergence, draw_series};
-use crate::ui::hooks::{now_ms, use_next_frame, use_size};
+use crate::ui::draw::Labels;
+use crate::ui::hooks::{now_ms, use_lang, use_next_frame, use_size};
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -15,7 +17,7 @@ pub struct ChartProps {
     pub residuals: Rc<Vec<f64>>,
     /// The stopping threshold ε(1 − γ)/γ (None when γ = 0).
     pub threshold: Option<f64>,
-    /// The selected cell's utility at U_0 and after each recorded sweep.
+    /// The selected cell's utility at U_0 and after each recorded sweep, with its title.
     pub cell: Option<(AttrValue, Rc<Vec<f64>>)>,
 }
 
@@ -25,21 +27,29 @@ pub fn Charts(props: &ChartProps) -> Html {
     let convergence = use_node_ref();
     let cell = use_node_ref();
     let next_frame = use_next_frame();
+    let lang = use_lang();
     let size_tick = use_size(section.clone());
     {
         let (section, convergence, cell) = (section.clone(), convergence.clone(), cell.clone());
-        let deps = (props.residuals.clone(), props.threshold, props.cell.clone(), size_tick);
-        use_effect_with(deps, move |(residuals, threshold, series, _)| {
-            let (residuals, threshold, series) = (residuals.clone(), *threshold, series.clone());
+        let deps = (
+            props.residuals.clone(),
+            props.threshold,
+            props.cell.clone(),
+            size_tick,
+            lang,
+        );
+        use_effect_with(deps, move |(residuals, threshold, series, _, lang)| {
+            let (residuals, threshold, series, lang) = (residuals.clone(), *threshold, series.clone(), *lang);
             next_frame.schedule(move || {
+                let (title, x) = (tr(lang, "chart-convergence-title"), tr(lang, "chart-sweep"));
                 let t0 = now_ms();
                 if let Some(el) = convergence.cast::<HtmlCanvasElement>() {
-                    if let Err(e) = draw_convergence(&el, &residuals, threshold) {
+                    if let Err(e) = draw_convergence(&el, &residuals, threshold, Labels { title: &title, x: &x }) {
                         web_sys::console::error_1(&format!("drawing the convergence chart failed: {e}").into());
                     }
                 }
                 if let (Some(el), Some((title, values))) = (cell.cast::<HtmlCanvasElement>(), &series) {
-                    if let Err(e) = draw_series(&el, values, title) {
+                    if let Err(e) = draw_series(&el, values, Labels { title, x: &x }) {
                         web_sys::console::error_1(&format!("drawing the utility chart failed: {e}").into());
                     }
                 }
@@ -51,9 +61,9 @@ pub fn Charts(props: &ChartProps) -> Html {
         });
     }
     html! {
-        <section class="charts" aria-label="Convergence charts" ref={section}>
+        <section class="charts" aria-label={tr(lang, "chart-section")} ref={section}>
             <canvas ref={convergence} class="chart" role="img" data-points={props.residuals.len().to_string()}
-                aria-label={format!("Convergence: max |ΔU| over {} recorded sweeps, log scale", props.residuals.len())}></canvas>
+                aria-label={Text::new("chart-convergence-label").arg("n", props.residuals.len()).render(lang)}></canvas>
             if let Some((title, values)) = &props.cell {
                 <canvas ref={cell} class="chart" role="img" data-points={values.len().to_string()} aria-label={title.to_string()}></canvas>
             }

@@ -4,8 +4,10 @@
 //! exports for slides and handouts, and "My layouts".
 
 use crate::gridworld::edit::Edge;
+use crate::i18n::{tr, Text};
 use crate::number::NumberSpec;
 use crate::plan::{PlanMsg, TextBox, Tool};
+use crate::ui::hooks::use_lang;
 use crate::ui::widgets::NumberField;
 use web_sys::{HtmlInputElement, HtmlTextAreaElement};
 use yew::prelude::*;
@@ -50,13 +52,15 @@ const REWARD: NumberSpec = NumberSpec::range(-1e9, 1e9);
 pub fn Editor(props: &EditorProps) -> Html {
     let act = props.on_msg.clone();
     let invalid = act.reform(PlanMsg::Invalid);
+    let lang = use_lang();
+    let t = |id: &str| tr(lang, id);
     let btn = |label: String, action: PlanMsg, disabled: bool| {
         let act = act.clone();
         html! { <button type="button" {disabled} onclick={Callback::from(move |_| act.emit(action.clone()))}>{label}</button> }
     };
     let export = |label: &'static str, what: Export| {
         let on = props.on_export.clone();
-        html! { <button type="button" onclick={Callback::from(move |_| on.emit(what))}>{label}</button> }
+        html! { <button type="button" onclick={Callback::from(move |_| on.emit(what))}>{tr(lang, label)}</button> }
     };
     let rows_ref = use_node_ref();
     let cols_ref = use_node_ref();
@@ -69,7 +73,7 @@ pub fn Editor(props: &EditorProps) -> Html {
                 read(&cols_ref).trim().parse::<usize>(),
             ) {
                 (Ok(r), Ok(c)) => act.emit(PlanMsg::Resize(r, c)),
-                _ => act.emit(PlanMsg::Invalid("Rows and columns must be whole numbers".into())),
+                _ => act.emit(PlanMsg::Invalid(Text::new("editor-size-not-whole"))),
             }
         })
     };
@@ -108,20 +112,21 @@ pub fn Editor(props: &EditorProps) -> Html {
             <label class="tool" for={id.clone()}>
                 <input type="radio" name="tool" id={id} checked={props.tool == t}
                     onchange={Callback::from(move |_| act.emit(PlanMsg::SetTool(t)))} />
-                {t.label()}
+                {tr(lang, t.label())}
             </label>
         }
     });
     let lines = Edge::ALL.iter().map(|&edge| {
-        let kind = if matches!(edge, Edge::Top | Edge::Bottom) {
-            "row"
+        let (add, remove) = if matches!(edge, Edge::Top | Edge::Bottom) {
+            ("editor-add-row", "editor-remove-row")
         } else {
-            "column"
+            ("editor-add-column", "editor-remove-column")
         };
+        let at = Text::new(edge.label());
         html! {
             <div class="line-buttons">
-                {btn(format!("Add {kind} at {}", edge.name()), PlanMsg::AddLine(edge), false)}
-                {btn(format!("Remove {kind} at {}", edge.name()), PlanMsg::RemoveLine(edge), false)}
+                {btn(Text::new(add).arg("edge", at.clone()).render(lang), PlanMsg::AddLine(edge), false)}
+                {btn(Text::new(remove).arg("edge", at).render(lang), PlanMsg::RemoveLine(edge), false)}
             </div>
         }
     });
@@ -138,84 +143,85 @@ pub fn Editor(props: &EditorProps) -> Html {
         html! {
             <li class="saved-layout">
                 <span class="saved-name">{name.clone()}</span>
-                {btn("Load".into(), PlanMsg::LoadLayout(k), false)}
-                <input type="text" ref={rename_ref} aria-label={format!("New name for {name}")} placeholder="new name" />
-                <button type="button" onclick={on_rename}>{"Rename"}</button>
-                {btn("Delete".into(), PlanMsg::DeleteLayout(k), false)}
+                {btn(tr(lang, "editor-load"), PlanMsg::LoadLayout(k), false)}
+                <input type="text" ref={rename_ref} aria-label={Text::new("editor-new-name-for").arg("name", name.as_str()).render(lang)}
+                    placeholder={tr(lang, "editor-new-name")} />
+                <button type="button" onclick={on_rename}>{tr(lang, "editor-rename")}</button>
+                {btn(tr(lang, "editor-delete"), PlanMsg::DeleteLayout(k), false)}
             </li>
         }
     });
     let annotated = props.on_toggle_annotated.clone();
     html! {
-        <section class="editor" aria-label="Layout editor">
+        <section class="editor" aria-label={t("editor-label")}>
             <div class="buttons">
                 <button type="button" aria-pressed={props.editing.to_string()} aria-keyshortcuts="E"
                     onclick={let act = act.clone(); Callback::from(move |_| act.emit(PlanMsg::ToggleEdit))}>
-                    {if props.editing { "Stop editing (E)" } else { "Edit layout (E)" }}
+                    {t(if props.editing { "editor-stop" } else { "editor-start" })}
                 </button>
-                {btn("Undo".into(), PlanMsg::Undo, !props.can_undo)}
-                {btn("Redo".into(), PlanMsg::Redo, !props.can_redo)}
+                {btn(t("editor-undo"), PlanMsg::Undo, !props.can_undo)}
+                {btn(t("editor-redo"), PlanMsg::Redo, !props.can_redo)}
             </div>
             if props.editing {
                 <fieldset class="tools">
-                    <legend>{"Tool (click or drag on the grid)"}</legend>
+                    <legend>{t("editor-tool")}</legend>
                     { for tools }
                 </fieldset>
                 <div class="values">
-                    <NumberField id="terminal-value" label="Terminal reward" value={props.terminal_value} spec={REWARD}
+                    <NumberField id="terminal-value" label={t("editor-terminal-reward")} value={props.terminal_value} spec={REWARD}
                         on_value={act.reform(PlanMsg::SetTerminalValue)} on_invalid={invalid.clone()} />
-                    <NumberField id="reward-value" label="Reward of the cell" value={props.reward_value} spec={REWARD}
+                    <NumberField id="reward-value" label={t("editor-cell-reward")} value={props.reward_value} spec={REWARD}
                         on_value={act.reform(PlanMsg::SetRewardValue)} on_invalid={invalid.clone()} />
                 </div>
                 <div class="size">
-                    <label class="inline" for="rows">{"Rows"}<input type="number" id="rows" min="1" max="100" ref={rows_ref} value={props.rows.to_string()} /></label>
-                    <label class="inline" for="cols">{"Columns"}<input type="number" id="cols" min="1" max="100" ref={cols_ref} value={props.cols.to_string()} /></label>
-                    <button type="button" onclick={on_resize}>{"Resize"}</button>
+                    <label class="inline" for="rows">{t("editor-rows")}<input type="number" id="rows" min="1" max="100" ref={rows_ref} value={props.rows.to_string()} /></label>
+                    <label class="inline" for="cols">{t("editor-columns")}<input type="number" id="cols" min="1" max="100" ref={cols_ref} value={props.cols.to_string()} /></label>
+                    <button type="button" onclick={on_resize}>{t("editor-resize")}</button>
                 </div>
                 { for lines }
             }
             <div class="param">
-                <label for="layout-text">{"Layout text"}</label>
+                <label for="layout-text">{t("editor-layout-text")}</label>
                 <textarea id="layout-text" rows="9" spellcheck="false" value={props.text_box.text.clone()} oninput={on_text}
                     aria-invalid={props.text_box.error.is_some().to_string()} aria-describedby="layout-text-error" />
             </div>
             <div id="layout-text-error" class="text-error" role="alert">
                 if let Some(e) = &props.text_box.error {
-                    {format!("Line {}, column {}: {}", e.line, e.column, e.message)}
+                    {Text::new("editor-text-error").arg("line", e.line).arg("column", e.column).arg("error", e.message.clone()).render(lang)}
                 }
             </div>
             <div class="buttons">
-                {btn("Apply".into(), PlanMsg::ApplyText, false)}
-                {export("Download .txt", Export::Text)}
-                {export("Download .json", Export::Json)}
-                <label class="file-button" for="load-file">{"Load a layout file"}
+                {btn(t("editor-apply"), PlanMsg::ApplyText, false)}
+                {export("editor-download-txt", Export::Text)}
+                {export("editor-download-json", Export::Json)}
+                <label class="file-button" for="load-file">{t("editor-load-file")}
                     <input type="file" id="load-file" accept=".txt,.json,text/plain,application/json" onchange={on_file} />
                 </label>
             </div>
             <div class="buttons">
-                {btn("Copy link".into(), PlanMsg::MakeLink, false)}
+                {btn(t("editor-copy-link"), PlanMsg::MakeLink, false)}
                 if let Some(link) = &props.share_link {
-                    <label class="inline" for="share-link">{"Share link"}
+                    <label class="inline" for="share-link">{t("editor-share-link")}
                         <input type="text" id="share-link" readonly=true value={link.clone()} />
                     </label>
                 }
             </div>
             <fieldset class="exports">
-                <legend>{"Export for slides and handouts"}</legend>
+                <legend>{t("editor-exports")}</legend>
                 <label class="toggle"><input type="checkbox" checked={props.export_annotated}
-                    onchange={Callback::from(move |_| annotated.emit(()))} />{"with values and arrows"}</label>
+                    onchange={Callback::from(move |_| annotated.emit(()))} />{t("editor-annotated")}</label>
                 <div class="buttons">
-                    {export("Export PNG", Export::Png)}
-                    {export("Export SVG", Export::Svg)}
-                    {export("Export CSV", Export::Csv)}
-                    {export("Export LaTeX", Export::Latex)}
+                    {export("editor-export-png", Export::Png)}
+                    {export("editor-export-svg", Export::Svg)}
+                    {export("editor-export-csv", Export::Csv)}
+                    {export("editor-export-latex", Export::Latex)}
                 </div>
             </fieldset>
             <fieldset class="my-layouts">
-                <legend>{"My layouts"}</legend>
+                <legend>{t("editor-my-layouts")}</legend>
                 <div class="buttons">
-                    <input type="text" ref={save_name} aria-label="Layout name" placeholder="name" />
-                    <button type="button" onclick={on_save}>{"Save"}</button>
+                    <input type="text" ref={save_name} aria-label={t("editor-layout-name")} placeholder={t("editor-name")} />
+                    <button type="button" onclick={on_save}>{t("editor-save")}</button>
                 </div>
                 <ul class="saved-list">{ for saved }</ul>
             </fieldset>

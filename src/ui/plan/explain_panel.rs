@@ -11,15 +11,16 @@
 
 use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::{Action, Gridworld, RewardConvention};
+use crate::i18n::{fmt_num, tr, Lang, Text};
 use crate::plan::Combine;
-use crate::report::fmt_value;
 use crate::solve::BackupRecord;
+use crate::ui::hooks::use_lang;
 use std::rc::Rc;
 use yew::prelude::*;
 
 /// A value for a product term: negatives in parentheses, "0.1·(−0.08)".
-fn term_value(v: f64, d: usize) -> String {
-    let s = fmt_value(v, d);
+fn term_value(lang: Lang, v: f64, d: usize) -> String {
+    let s = fmt_num(lang, v, d);
     if s.starts_with('-') {
         format!("({s})")
     } else {
@@ -35,7 +36,7 @@ pub struct ExplainProps {
     pub coords: CoordStyle,
     pub show_equation: bool,
     /// Where the numbers come from ("sweep 3", "at convergence").
-    pub context: AttrValue,
+    pub context: Text,
     #[prop_or_default]
     pub on_hover: Callback<Option<usize>>,
 }
@@ -70,6 +71,7 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
     let g = &props.grid;
     let rec = &props.record;
     let d = 4;
+    let lang = use_lang();
     let at = |s: usize| {
         let (r, c) = g.position(s);
         props.coords.format(g, r, c)
@@ -81,11 +83,14 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
         let (r, c) = g.position(rec.state);
         let reward = g.cell_reward(r, c);
         return html! {
-            <section class="explain" aria-label="Explain this update">
-                <h2>{format!("U{here}: a terminal")}</h2>
+            <section class="explain" aria-label={tr(lang, "explain-label")}>
+                <h2>{Text::new("explain-terminal-heading").arg("cell", here.as_str()).render(lang)}</h2>
                 <p class="explain-result">{match convention {
-                    RewardConvention::State => format!("U{here} = R{here} = {}", fmt_value(reward, d)),
-                    RewardConvention::Transition => format!("U{here} = 0 (its reward {} is paid on entering it)", fmt_value(reward, d)),
+                    RewardConvention::State => format!("U{here} = R{here} = {}", fmt_num(lang, reward, d)),
+                    RewardConvention::Transition => Text::new("explain-terminal-transition")
+                        .arg("cell", here.as_str())
+                        .arg("reward", fmt_num(lang, reward, d))
+                        .render(lang),
                 }}</p>
             </section>
         };
@@ -131,8 +136,8 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
             .map(|(k, o)| {
                 let plus = if k > 0 { " + " } else { "" };
                 let text = match convention {
-                    RewardConvention::State => format!("{plus}{}·U{}", fmt_value(o.probability, 2), at(o.next)),
-                    RewardConvention::Transition => format!("{plus}{}·[r{} + γ·U{}]", fmt_value(o.probability, 2), at(o.next), at(o.next)),
+                    RewardConvention::State => format!("{plus}{}·U{}", fmt_num(lang, o.probability, 2), at(o.next)),
+                    RewardConvention::Transition => format!("{plus}{}·[r{} + γ·U{}]", fmt_num(lang, o.probability, 2), at(o.next), at(o.next)),
                 };
                 term(o.next, text)
             })
@@ -144,13 +149,13 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
             .map(|(k, o)| {
                 let plus = if k > 0 { " + " } else { "" };
                 let text = match convention {
-                    RewardConvention::State => format!("{plus}{}·{}", fmt_value(o.probability, 2), term_value(o.utility, d)),
+                    RewardConvention::State => format!("{plus}{}·{}", fmt_num(lang, o.probability, 2), term_value(lang, o.utility, d)),
                     RewardConvention::Transition => format!(
                         "{plus}{}·[{} + {}·{}]",
-                        fmt_value(o.probability, 2),
-                        fmt_value(o.reward, d),
-                        fmt_value(gamma, 2),
-                        term_value(o.utility, d)
+                        fmt_num(lang, o.probability, 2),
+                        fmt_num(lang, o.reward, d),
+                        fmt_num(lang, gamma, 2),
+                        term_value(lang, o.utility, d)
                     ),
                 };
                 term(o.next, text)
@@ -160,9 +165,9 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
         html! {
             <li class={classes!("explain-action", is_best.then_some("best"))} data-action={name}
                 data-total={total(x).to_string()} data-q={x.q.to_string()}>
-                <span class="action-name">{format!("{name}:")}</span>
+                <span class="action-name">{format!("{}:", tr(lang, Action::from_index(x.action).label()))}</span>
                 <span class="symbolic">{symbolic}</span>
-                <span class="numeric">{" = "}{numeric}{" = "}<strong>{fmt_value(total(x), d)}</strong></span>
+                <span class="numeric">{" = "}{numeric}{" = "}<strong>{fmt_num(lang, total(x), d)}</strong></span>
                 if is_best { <span class="best-mark">{match props.combine { Combine::Max => " ← max", _ => " ← π(s)" }}</span> }
             </li>
         }
@@ -176,12 +181,11 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
         RewardConvention::State => state_reward + gamma * inner,
         RewardConvention::Transition => inner,
     };
-    let (head, combine_word) = match props.combine {
-        Combine::Max => ("max", "max"),
-        Combine::Policy(a) => (Action::from_index(a).name(), "π(s)"),
-        Combine::Average => ("¼ Σ", "average"),
+    let combine_word = match props.combine {
+        Combine::Max => "max".to_string(),
+        Combine::Policy(_) => "π(s)".to_string(),
+        Combine::Average => tr(lang, "explain-average"),
     };
-    let _ = head;
     let opening = match convention {
         RewardConvention::State => format!("U{here} = R{here} + γ · {combine_word}{{"),
         RewardConvention::Transition => format!("U{here} = {combine_word}{{"),
@@ -189,17 +193,17 @@ pub fn ExplainPanel(props: &ExplainProps) -> Html {
     let result = match convention {
         RewardConvention::State => format!(
             "U{here} = {} + {} · {} = {}",
-            fmt_value(state_reward, d),
-            fmt_value(gamma, 2),
-            term_value(inner, d),
-            fmt_value(value, d)
+            fmt_num(lang, state_reward, d),
+            fmt_num(lang, gamma, 2),
+            term_value(lang, inner, d),
+            fmt_num(lang, value, d)
         ),
-        RewardConvention::Transition => format!("U{here} = {}", fmt_value(value, d)),
+        RewardConvention::Transition => format!("U{here} = {}", fmt_num(lang, value, d)),
     };
     html! {
-        <section class="explain" aria-label="Explain this update" data-value={value.to_string()}>
-            <h2>{format!("The update of U{here}")}<span class="explain-context">{format!(" — {}", props.context)}</span></h2>
-            if props.show_equation { <p class="equation" aria-label="Bellman equation">{equation(convention, props.combine)}</p> }
+        <section class="explain" aria-label={tr(lang, "explain-label")} data-value={value.to_string()}>
+            <h2>{Text::new("explain-heading").arg("cell", here.as_str()).render(lang)}<span class="explain-context">{format!(" — {}", props.context.render(lang))}</span></h2>
+            if props.show_equation { <p class="equation" aria-label={tr(lang, "explain-equation")}>{equation(convention, props.combine)}</p> }
             <p class="explain-open">{opening}</p>
             <ul class="explain-actions">{ for lines }</ul>
             <p class="explain-close">{"}"}</p>

@@ -31,7 +31,12 @@ fn stem(name: &str) -> String {
 }
 
 /// Offers the current layout or its results as a file.
-pub fn export(lab: &PlanLab, what: Export, annotated: bool) -> Result<(), wasm_bindgen::JsValue> {
+pub fn export(
+    lab: &PlanLab,
+    what: Export,
+    annotated: bool,
+    lang: crate::i18n::Lang,
+) -> Result<(), wasm_bindgen::JsValue> {
     let g = &lab.problem.grid;
     let stem = stem(g.name());
     let decimals = lab.prefs.decimals;
@@ -72,6 +77,7 @@ pub fn export(lab: &PlanLab, what: Export, annotated: bool) -> Result<(), wasm_b
                 changed: &[],
                 q: None,
                 values: annotated,
+                lang,
             };
             draw::grid::draw_grid_export(&canvas, &pic, 120.0)
                 .map_err(|e| wasm_bindgen::JsValue::from_str(&e.to_string()))?;

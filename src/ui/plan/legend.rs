@@ -1,6 +1,7 @@
 //! The colour legend: the diverging scale from −max|U| to +max|U|.
 
-use crate::report::fmt_value;
+use crate::i18n::{fmt_num, tr};
+use crate::ui::hooks::use_lang;
 use crate::ui::palette;
 use yew::prelude::*;
 
@@ -21,13 +22,14 @@ pub fn Legend(props: &LegendProps) -> Html {
         })
         .collect();
     let style = format!("background: linear-gradient(to right, {});", stops.join(", "));
+    let lang = use_lang();
     html! {
-        <figure class="legend" aria-label="Colour scale of the utilities">
+        <figure class="legend" aria-label={tr(lang, "legend-label")}>
             <div class="legend-bar" style={style}></div>
             <figcaption class="legend-labels">
-                <span>{fmt_value(-s, props.decimals)}</span>
+                <span>{fmt_num(lang, -s, props.decimals)}</span>
                 <span>{"U = 0"}</span>
-                <span>{format!("+{}", fmt_value(s, props.decimals))}</span>
+                <span>{format!("+{}", fmt_num(lang, s, props.decimals))}</span>
             </figcaption>
         </figure>
     }

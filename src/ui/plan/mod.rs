@@ -13,10 +13,11 @@ pub mod help;
 pub mod legend;
 pub mod stepper;
 
+use crate::i18n::{tr, Text};
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
 use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
 use crate::ui::files;
-use crate::ui::hooks::{now_ms, use_event_listener, uses_key, LabHandle, Target};
+use crate::ui::hooks::{now_ms, use_event_listener, use_lang, uses_key, LabHandle, Target};
 use crate::ui::palette;
 use crate::ui::widgets::{GridView, NoticeView};
 use charts::Charts;
@@ -78,6 +79,8 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
     let handle = &props.lab;
     let dispatch = handle.dispatch.clone();
     let lab = handle.borrow();
+    let lang = use_lang();
+    let t = |id: &str| tr(lang, id);
     // Keyboard shortcuts, while this view is shown.
     {
         let dispatch = dispatch.clone();
@@ -135,10 +138,10 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             .map(|i| display.utility[i]),
     );
     let stepping = lab.step_choice().is_some();
-    let status = lab.stepping.status();
+    let status = lab.stepping.status().render(lang);
     let cell_series = lab
         .cell_series()
-        .map(|(title, values)| (AttrValue::from(title), Rc::new(values)));
+        .map(|(title, values)| (AttrValue::from(title.render(lang)), Rc::new(values)));
     let on_select = dispatch.reform(PlanMsg::ClickCell);
     let on_hover = dispatch.reform(PlanMsg::Hover);
     let on_press = dispatch.reform(PlanMsg::PaintStart);
@@ -151,7 +154,11 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             let blob = gloo_file::Blob::from(file);
             let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
                 Ok(text) => dispatch.emit(PlanMsg::ImportFile { name, text }),
-                Err(e) => dispatch.emit(PlanMsg::Invalid(format!("Could not read {name}: {e}"))),
+                Err(e) => dispatch.emit(PlanMsg::Invalid(
+                    Text::new("notice-read-failed")
+                        .arg("name", name.as_str())
+                        .arg("error", e.to_string()),
+                )),
             });
             *reading.borrow_mut() = Some(reader);
         })
@@ -161,9 +168,11 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         let dispatch = dispatch.clone();
         let shared = handle.shared();
         Callback::from(move |what: Export| {
-            let result = export::export(&shared.borrow(), what, annotated);
+            let result = export::export(&shared.borrow(), what, annotated, lang);
             if let Err(e) = result {
-                dispatch.emit(PlanMsg::Invalid(format!("Export failed: {e:?}")));
+                dispatch.emit(PlanMsg::Invalid(
+                    Text::new("notice-export-failed").arg("error", format!("{e:?}")),
+                ));
             }
         })
     };
@@ -182,12 +191,12 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         <div class={classes!("plan", lab.editor.editing.then_some("editing"))} {ondragover} {ondrop}>
             if lab.editor.editing || stepping {
                 <div class="mode-lines">
-                    if lab.editor.editing { <p class="mode-line">{"Editing: click or drag to paint"}</p> }
+                    if lab.editor.editing { <p class="mode-line">{t("mode-editing")}</p> }
                     if stepping { <p class="mode-line">{status.clone()}</p> }
                 </div>
             }
             <div class="layout">
-                <section class="board" aria-label="Gridworld">
+                <section class="board" aria-label={t("plan-view")}>
                     <NoticeView notice={lab.notice.clone()} />
                     <GridView grid={g.clone()} utility={display.utility.clone()}
                         greedy={display.greedy.clone()} decimals={lab.prefs.decimals}
@@ -197,7 +206,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         on_press={on_press} on_enter={on_enter} />
                     <Legend scale={scale} decimals={lab.prefs.decimals} />
                     if !stepping {
-                        <p class="status" role="status" data-solve-ms={format!("{:.2}", lab.problem.solve_ms)}>{lab.problem.status()}</p>
+                        <p class="status" role="status" data-solve-ms={format!("{:.2}", lab.problem.solve_ms)}>{lab.problem.status().render(lang)}</p>
                     }
                     <div class="below">
                         if let Some(e) = explain {
@@ -205,7 +214,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                                 coords={lab.prefs.coords} show_equation={lab.prefs.show_equation}
                                 context={e.context} on_hover={on_hover} />
                         } else {
-                            <p class="hint">{"Click a cell (or use the arrow keys) to see its update written out."}</p>
+                            <p class="hint">{t("explain-hint")}</p>
                         }
                         if stepping {
                             <Charts residuals={Rc::new(lab.residuals())} threshold={lab.threshold()} cell={cell_series} />
@@ -215,7 +224,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                 <aside class="side">
                     <Controls preset={lab.problem.preset.clone()} params={*g.params()} max_noise={g.max_noise()}
                         decimals={lab.prefs.decimals} on_msg={dispatch.clone()} />
-                    <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.clone()}
+                    <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
                         running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                         history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
                         show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}

@@ -4,7 +4,9 @@
 //! shortcut, listed in the help overlay (`?`).
 
 use crate::gridworld::coords::CoordStyle;
+use crate::i18n::{tr, Text};
 use crate::plan::{Mode, PlanMsg, StepChoice, StepKind, MAX_SPEED, MIN_SPEED};
+use crate::ui::hooks::use_lang;
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
 
@@ -64,11 +66,13 @@ pub fn Stepper(props: &StepperProps) -> Html {
             }
         })
     };
+    let lang = use_lang();
+    let t = |id: &str| tr(lang, id);
     let button = |label: &'static str, key: &'static str, action: PlanMsg, disabled: bool| {
         let act = act.clone();
         html! {
             <button type="button" onclick={Callback::from(move |_| act.emit(action.clone()))} {disabled}
-                aria-keyshortcuts={key}>{label}</button>
+                aria-keyshortcuts={key}>{tr(lang, label)}</button>
         }
     };
     let stepping = matches!(props.mode, Mode::Step(_));
@@ -77,68 +81,69 @@ pub fn Stepper(props: &StepperProps) -> Html {
     let toggle = |label: &'static str, checked: bool, action: PlanMsg| {
         let act = act.clone();
         html! {
-            <label class="toggle"><input type="checkbox" {checked} onchange={Callback::from(move |_| act.emit(action.clone()))} />{label}</label>
+            <label class="toggle"><input type="checkbox" {checked} onchange={Callback::from(move |_| act.emit(action.clone()))} />{tr(lang, label)}</label>
         }
     };
     let history_value = props.history_view.unwrap_or(props.history_len.saturating_sub(1));
     html! {
-        <section class="stepper" aria-label="Stepping">
+        <section class="stepper" aria-label={t("plan-stepping")}>
             <div class="param">
-                <label for="algorithm">{"Algorithm"}</label>
+                <label for="algorithm">{t("plan-algorithm")}</label>
                 <select id="algorithm" onchange={on_mode}>
-                    <option value="live" selected={current == "live"}>{"Solve instantly (live)"}</option>
+                    <option value="live" selected={current == "live"}>{t("plan-live")}</option>
                     { for StepChoice::ALL.iter().map(|c| html! {
-                        <option value={c.id()} selected={current == c.id()}>{c.label()}</option>
+                        <option value={c.id()} selected={current == c.id()}>{t(c.label())}</option>
                     }) }
                 </select>
             </div>
             if stepping {
                 <p class="step-status" role="status" aria-live="polite">{props.status.clone()}</p>
                 <div class="buttons">
-                    {button("Step", "Space", PlanMsg::Step(StepKind::Sweep), false)}
-                    {button("Step state", "Shift+Space .", PlanMsg::Step(StepKind::State), false)}
-                    {button("Back", "Backspace", PlanMsg::Step(StepKind::Back), false)}
-                    {button(if props.running { "Pause" } else { "Run" }, "Enter", PlanMsg::ToggleRun, false)}
-                    {button("Reset", "R", PlanMsg::Reset, false)}
+                    {button("plan-step", "Space", PlanMsg::Step(StepKind::Sweep), false)}
+                    {button("plan-step-state", "Shift+Space .", PlanMsg::Step(StepKind::State), false)}
+                    {button("plan-back", "Backspace", PlanMsg::Step(StepKind::Back), false)}
+                    {button(if props.running { "plan-pause" } else { "plan-run" }, "Enter", PlanMsg::ToggleRun, false)}
+                    {button("plan-reset", "R", PlanMsg::Reset, false)}
                     if is_pi {
-                        {button("Evaluate", "V", PlanMsg::Step(StepKind::Evaluate), false)}
-                        {button("Improve", "I", PlanMsg::Step(StepKind::Improve), false)}
+                        {button("plan-evaluate", "V", PlanMsg::Step(StepKind::Evaluate), false)}
+                        {button("plan-improve", "I", PlanMsg::Step(StepKind::Improve), false)}
                     }
                 </div>
                 <p class="last-event">{props.last_event.clone()}</p>
                 <div class="param">
-                    <label for="speed">{"Speed (sweeps per second)"}</label>
+                    <label for="speed">{t("plan-speed")}</label>
                     <input type="range" id="speed" min={MIN_SPEED.to_string()} max={MAX_SPEED.to_string()} step="1"
-                        value={props.speed.to_string()} oninput={on_speed} />
+                        value={props.speed.to_string()} oninput={on_speed}
+                        aria-valuetext={Text::new("plan-speed-value").arg("n", props.speed as i64).render(lang)} />
                     <output for="speed">{format!("{}", props.speed)}</output>
                 </div>
                 if props.history_len > 1 {
                     <div class="param">
-                        <label for="history">{"History"}</label>
+                        <label for="history">{t("plan-history")}</label>
                         <input type="range" id="history" min="0" max={(props.history_len - 1).to_string()} step="1"
                             value={history_value.to_string()} oninput={on_history}
-                            aria-valuetext={format!("sweep {} of {}", history_value + 1, props.history_len)} />
+                            aria-valuetext={Text::new("plan-history-value").arg("k", history_value + 1).arg("n", props.history_len).render(lang)} />
                         <output for="history">{format!("{} / {}", history_value + 1, props.history_len)}</output>
                     </div>
                 }
             }
             <div class="toggles">
-                {toggle("Q-values", props.show_q, PlanMsg::ToggleQ)}
-                {toggle("Show the equation", props.show_equation, PlanMsg::ToggleEquation)}
+                {toggle("plan-q-values", props.show_q, PlanMsg::ToggleQ)}
+                {toggle("plan-show-equation", props.show_equation, PlanMsg::ToggleEquation)}
                 <label class="toggle"><input type="checkbox" checked={props.presenter}
                     onchange={let on = props.on_presenter.clone(); let now = props.presenter; Callback::from(move |_| on.emit(!now))} />
-                    {"Presenter mode"}</label>
+                    {t("presenter-mode")}</label>
             </div>
             <div class="param">
-                <label for="coords">{"Coordinates"}</label>
+                <label for="coords">{t("plan-coordinates")}</label>
                 <select id="coords" onchange={on_coords}>
                     { for CoordStyle::ALL.iter().map(|c| html! {
-                        <option value={c.id()} selected={*c == props.coords}>{c.label()}</option>
+                        <option value={c.id()} selected={*c == props.coords}>{t(c.label())}</option>
                     }) }
                 </select>
             </div>
             <button type="button" class="help-button" aria-keyshortcuts="?"
-                onclick={let act = act.clone(); Callback::from(move |_| act.emit(PlanMsg::ToggleHelp))}>{"Keyboard shortcuts (?)"}</button>
+                onclick={let act = act.clone(); Callback::from(move |_| act.emit(PlanMsg::ToggleHelp))}>{t("plan-shortcuts")}</button>
         </section>
     }
 }

@@ -9,10 +9,11 @@
 //! `aria-label` a screen reader can speak.
 
 use crate::gridworld::{Action, Cell, Gridworld};
-use crate::report::fmt_value;
+use crate::i18n::{Lang, Text};
+use crate::report::cell_label;
 use crate::solve::Greedy;
 use crate::ui::draw::grid::{draw_grid, GridPicture};
-use crate::ui::hooks::now_ms;
+use crate::ui::hooks::{now_ms, use_lang};
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -84,32 +85,10 @@ impl Shape {
     }
 }
 
-/// The spoken label of a cell.
-pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize]) -> String {
-    let place = format!("row {}, column {}", r + 1, c + 1);
-    match g.cell(r, c) {
-        Cell::Wall => format!("{place}: wall"),
-        Cell::Terminal(reward) => format!("{place}: terminal, reward {reward:+}, utility {}", fmt_value(value, 3)),
-        cell => {
-            let own = match cell {
-                Cell::Reward(rw) => format!(", reward {rw:+}"),
-                Cell::Start => ", start".to_string(),
-                _ => String::new(),
-            };
-            let best = if ties.is_empty() {
-                String::new()
-            } else {
-                let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
-                format!(", best action {}", names.join(" or "))
-            };
-            format!("{place}{own}: utility {}{best}", fmt_value(value, 3))
-        }
-    }
-}
-
 #[component]
 pub fn GridView(props: &GridViewProps) -> Html {
     let canvas = use_node_ref();
+    let lang = use_lang();
     // Redraw at the canvas's size whenever it changes.
     let size_tick = crate::ui::hooks::use_size(canvas.clone());
     let overlay = use_node_ref();
@@ -133,10 +112,11 @@ pub fn GridView(props: &GridViewProps) -> Html {
             props.changed.clone(),
             props.q.clone(),
             size_tick,
+            lang,
         );
         use_effect_with(
             deps,
-            move |(grid, utility, greedy, decimals, current, successors, selected, hover, changed, q, _)| {
+            move |(grid, utility, greedy, decimals, current, successors, selected, hover, changed, q, _, lang)| {
                 let t0 = now_ms();
                 if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
                     let pic = GridPicture {
@@ -151,6 +131,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                         changed,
                         q: q.as_ref().map(|q| q.as_slice()),
                         values: true,
+                        lang: *lang,
                     };
                     if let Err(e) = draw_grid(&el, &pic) {
                         web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
@@ -163,7 +144,15 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     if cache.0.as_ref() != Some(&shape) {
                         *cache = (Some(shape), vec![Default::default(); grid.cells().len()]);
                     }
-                    write_cell_data(&root, grid, utility, greedy, *current, changed, &mut cache.1);
+                    let data = CellData {
+                        grid,
+                        utility,
+                        greedy,
+                        current: *current,
+                        changed,
+                        lang: *lang,
+                    };
+                    write_cell_data(&root, &data, &mut cache.1);
                     // When the redraw (canvas and overlay) finished, for the speed budgets.
                     let _ = root.set_attribute("data-drawn-at", &format!("{:.3}", now_ms()));
                 }
@@ -180,9 +169,11 @@ pub fn GridView(props: &GridViewProps) -> Html {
         let on_select = props.on_select.clone();
         let on_press = props.on_press.clone();
         let on_enter = props.on_enter.clone();
-        use_memo((Shape::of(&props.grid), props.selected), move |(shape, selected)| {
-            let g = shape;
-            let rows = (0..g.rows()).map(|r| {
+        use_memo(
+            (Shape::of(&props.grid), props.selected, lang),
+            move |(shape, selected, lang)| {
+                let g = shape;
+                let rows = (0..g.rows()).map(|r| {
                 let cells = (0..g.cols()).map(|c| {
                     let i = g.index(r, c);
                     let onmousedown = {
@@ -199,7 +190,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                     if g.cell(r, c).is_wall() {
                         return html! {
                             <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
-                                aria-label={format!("row {}, column {}: wall", r + 1, c + 1)} {onmousedown} {onmouseenter}></div>
+                                aria-label={Text::new("cell-wall").arg("row", r + 1).arg("col", c + 1).render(*lang)} {onmousedown} {onmouseenter}></div>
                         };
                     }
                     let onclick = {
@@ -215,39 +206,50 @@ pub fn GridView(props: &GridViewProps) -> Html {
                 });
                 html! { <div role="row" class="grid-row">{ for cells }</div> }
             });
-            html! { <>{ for rows }</> }
-        })
+                html! { <>{ for rows }</> }
+            },
+        )
     };
     html! {
         <div class="grid-box" style={style}>
             <canvas ref={canvas} class="grid-canvas" aria-hidden="true"></canvas>
-            <div class="grid" role="grid" ref={overlay} aria-label={props.label.clone().unwrap_or_else(|| format!("{}: utilities and best actions", g.name()).into())}>
+            <div class="grid" role="grid" ref={overlay} aria-label={props.label.clone().unwrap_or_else(|| Text::new("grid-label").arg("name", g.name()).render(lang).into())}>
                 { (*cells).clone() }
             </div>
         </div>
     }
 }
 
+/// What the overlay's cells say.
+struct CellData<'a> {
+    grid: &'a Gridworld,
+    utility: &'a [f64],
+    greedy: &'a Greedy,
+    current: Option<usize>,
+    changed: &'a [usize],
+    lang: Lang,
+}
+
 /// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`,
 /// `data-changed` and the `aria-label` of every non-wall cell of the
 /// overlay, in one batch of the cells that changed since the last write.
-fn write_cell_data(
-    root: &web_sys::Element,
-    g: &Gridworld,
-    u: &[f64],
-    greedy: &Greedy,
-    current: Option<usize>,
-    changed: &[usize],
-    written: &mut [[String; 7]],
-) {
+fn write_cell_data(root: &web_sys::Element, data: &CellData, written: &mut [[String; 7]]) {
     use crate::ui::batch::{write_cells, FIELD, RECORD, SAME};
+    let CellData {
+        grid: g,
+        utility: u,
+        greedy,
+        current,
+        changed,
+        lang,
+    } = *data;
     let mut payload = String::new();
     let flag = |on: bool| if on { "1" } else { "0" }.to_string();
     for i in 0..g.cells().len() {
         let (r, c) = g.position(i);
         let values: [String; 7] = if g.cells()[i].is_wall() {
             // A cell painted into a wall loses the attributes it had as an open cell.
-            let label = cell_label(g, r, c, 0.0, &[]);
+            let label = cell_label(g, r, c, 0.0, &[], lang);
             [
                 String::new(),
                 String::new(),
@@ -265,7 +267,7 @@ fn write_cell_data(
                 u[i].to_string(),
                 policy.to_string(),
                 names.join(" "),
-                cell_label(g, r, c, u[i], ties),
+                cell_label(g, r, c, u[i], ties, lang),
                 flag(current == Some(i)),
                 flag(changed.contains(&i)),
                 "o".into(),

@@ -2,6 +2,7 @@
 //! information is a polite status.
 
 use crate::notice::Notice;
+use crate::ui::hooks::use_lang;
 use yew::prelude::*;
 
 #[derive(Properties, PartialEq)]
@@ -11,9 +12,10 @@ pub struct NoticeProps {
 
 #[component]
 pub fn NoticeView(props: &NoticeProps) -> Html {
+    let lang = use_lang();
     match &props.notice {
-        Some(n) if n.is_error() => html! { <div class="notice error" role="alert">{n.text.clone()}</div> },
-        Some(n) => html! { <div class="notice" role="status">{n.text.clone()}</div> },
+        Some(n) if n.is_error() => html! { <div class="notice error" role="alert">{n.render(lang)}</div> },
+        Some(n) => html! { <div class="notice" role="status">{n.render(lang)}</div> },
         None => html! {},
     }
 }

@@ -2,6 +2,8 @@
 //! parser when committed: a refused value is reported through `on_invalid`
 //! with the reason, and the field shows the kept value again.
 
+use super::slider::refused;
+use crate::i18n::Text;
 use crate::number::{parse_number, parse_whole, shown, NumberSpec};
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
@@ -14,7 +16,7 @@ pub struct WholeProps {
     pub min: u64,
     pub max: u64,
     pub on_value: Callback<u64>,
-    pub on_invalid: Callback<String>,
+    pub on_invalid: Callback<Text>,
 }
 
 /// A field for a whole number (a seed, a count), read exactly.
@@ -29,7 +31,7 @@ pub fn WholeField(props: &WholeProps) -> Html {
             input.set_value(&kept.to_string());
             match parse_whole(&text, min, max) {
                 Ok(v) => on_value.emit(v),
-                Err(err) => on_invalid.emit(format!("{label}: {err}; it stays {kept}.")),
+                Err(err) => on_invalid.emit(refused(&label, err, &kept.to_string())),
             }
         })
     };
@@ -49,7 +51,7 @@ pub struct NumberProps {
     pub value: f64,
     pub spec: NumberSpec,
     pub on_value: Callback<f64>,
-    pub on_invalid: Callback<String>,
+    pub on_invalid: Callback<Text>,
     /// Also report every keystroke that reads as an admitted number (so the
     /// value in the box is the value used even before Enter).
     #[prop_or_default]
@@ -69,7 +71,7 @@ pub fn NumberField(props: &NumberProps) -> Html {
             input.set_value(&kept);
             match parse_number(&text, &spec) {
                 Ok(v) => on_value.emit(v),
-                Err(err) => on_invalid.emit(format!("{label}: {err}; it stays {kept}.")),
+                Err(err) => on_invalid.emit(refused(&label, err, &kept.to_string())),
             }
         })
     };

@@ -6,7 +6,9 @@
 //! refused is reported through `on_invalid` with the reason, and the field
 //! shows the kept value again.
 
-use crate::number::{parse_number, short, shown, NumberSpec};
+use crate::i18n::{fmt_short, Localize, Text};
+use crate::number::{parse_number, shown, NumberError, NumberSpec};
+use crate::ui::hooks::use_lang;
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
 
@@ -30,9 +32,17 @@ pub struct SliderProps {
     #[prop_or_default]
     pub unit: AttrValue,
     pub on_value: Callback<f64>,
-    pub on_invalid: Callback<String>,
+    pub on_invalid: Callback<Text>,
     #[prop_or_default]
     pub class: Classes,
+}
+
+/// "Discount γ: `abc` is not a number; it stays 0.9." — why a typed value was refused.
+pub fn refused(label: &str, err: NumberError, kept: &str) -> Text {
+    Text::new("number-refused")
+        .arg("label", label)
+        .arg("reason", err.text())
+        .arg("kept", kept)
 }
 
 /// How a slider's positions map to values.
@@ -79,6 +89,7 @@ pub fn NumberSlider(props: &SliderProps) -> Html {
         })
     };
     let value = shown(props.value);
+    let lang = use_lang();
     let on_change = {
         let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
         let label = props.label.clone();
@@ -91,10 +102,7 @@ pub fn NumberSlider(props: &SliderProps) -> Html {
             input.set_value(&kept);
             match parse_number(&text, &spec) {
                 Ok(v) => on_value.emit(v),
-                Err(err) => on_invalid.emit(format!(
-                    "{label}: {err}; it stays {}.",
-                    short(kept.parse().unwrap_or(0.0))
-                )),
+                Err(err) => on_invalid.emit(refused(&label, err, &fmt_short(lang, kept.parse().unwrap_or(0.0)))),
             }
         })
     };
@@ -110,7 +118,7 @@ pub fn NumberSlider(props: &SliderProps) -> Html {
                 step={props.step.to_string()} value={position.to_string()} aria-valuetext={spoken}
                 data-value={value.clone()} oninput={on_input} />
             <input type="text" inputmode="decimal" id={format!("{}-exact", props.id)} class="exact"
-                aria-label={format!("{}, exact value", props.label)} value={value} onchange={on_change} />
+                aria-label={Text::new("slider-exact").arg("label", props.label.as_str()).render(lang)} value={value} onchange={on_change} />
         </div>
     }
 }

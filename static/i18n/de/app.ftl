@@ -6,3 +6,7 @@ tab-plan = Planen: Wert- und Strategieiteration
 tab-learn = Lernen: TD und Q-Lernen
 tab-cartpole = Wagen mit Stab
 language = Sprache
+presenter-mode = Präsentationsmodus
+number-refused = { $label }: { $reason }; es bleibt { $kept }.
+slider-exact = { $label }, genauer Wert
+app-crashed = RL Lab ist auf einen internen Fehler gestoßen und hat angehalten: { $message } — laden Sie die Seite neu, um weiterzumachen.

@@ -6,3 +6,7 @@ tab-plan = Plan: value & policy iteration
 tab-learn = Learn: TD & Q-learning
 tab-cartpole = Cart-pole
 language = Language
+presenter-mode = Presenter mode
+number-refused = { $label }: { $reason }; it stays { $kept }.
+slider-exact = { $label }, exact value
+app-crashed = RL Lab hit an internal error and stopped: { $message } — reload the page to continue.

@@ -6,3 +6,7 @@ tab-plan = Načrtovanje: iteracija koristnosti in strategije
 tab-learn = Učenje: TD in Q-učenje
 tab-cartpole = Voziček z drogom
 language = Jezik
+presenter-mode = Način za predavatelja
+number-refused = { $label }: { $reason }; ostane { $kept }.
+slider-exact = { $label }, natančna vrednost
+app-crashed = RL Lab je naletel na notranjo napako in se ustavil: { $message } — znova naložite stran, da nadaljujete.

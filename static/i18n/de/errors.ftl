@@ -1,0 +1,83 @@
+# Fehler des Kerns, wie die Kommandozeile sie ausgibt und die App sie zeigt.
+
+## Gitterdateien (Zeile und Spalte zählen ab 1)
+error-at-line = Zeile { $line }, Spalte { $column }: { $error }
+error-unknown-token = unbekannte Zelle `{ $token }`: erwartet wird `.` (frei), `#` (Wand), `S` (Start), eine Zahl wie `+1` (Belohnung eines Endzustands) oder `r` und eine Zahl wie `r-1` (Zelle mit Belohnung)
+error-bad-number = falsche Zahl `{ $text }`: erwartet wird eine endliche Zahl wie 1, -0.04 oder +100
+error-unknown-key = unbekannter Schlüssel `{ $key }`: erwartet wird einer von name, gamma, noise, noise_model, living_reward, reward_convention
+error-duplicate-key = `{ $key }` ist zweimal angegeben
+error-unknown-value = unbekannter Wert für { $key }: `{ $value }`: erwartet wird { $expected }
+error-header-after-grid = Kopfzeile `{ $key }:` nach Beginn des Gitters: Kopfzeilen gehören vor die erste Gitterzeile
+error-ragged = ungleiche Zeilen: diese Zeile hat { $found } Zellen, die erste aber { $expected }
+error-no-grid = kein Gitter: nach dem Kopf wird eine Zeile mit Zellen je Gitterzeile erwartet
+error-too-large = zu groß: höchstens { $max } Zeilen und { $max } Spalten
+error-json-syntax = kein Gitter im JSON-Format: { $detail }
+error-json-cell = Zeile { $row }, Spalte { $col }: { $error }
+error-json-ragged = ungleiche Zeilen: Zeile { $row } hat { $found } Zellen, Zeile 1 aber { $expected }
+
+## Gitterwelten
+error-grid-empty = das Gitter ist leer: es braucht mindestens eine Zeile und eine Spalte
+error-grid-too-large = das Gitter ist { $rows } × { $cols } groß; unterstützt werden höchstens { $max } × { $max }
+error-grid-cell-count = für die Größe des Gitters werden { $expected } Zellen erwartet, es sind { $got }
+error-grid-no-open = keine freie Zelle: das Gitter braucht mindestens eine Zelle, auf der der Agent stehen kann (frei `.`, Start `S` oder Zelle mit Belohnung)
+error-grid-two-starts = mehr als eine Startzelle: (Zeile { $r1 }, Spalte { $c1 }) und (Zeile { $r2 }, Spalte { $c2 })
+error-grid-bad-reward = die Belohnung { $value } in Zeile { $row }, Spalte { $col } ist keine endliche Zahl innerhalb von ±{ $max }
+error-grid-discount = Diskontfaktor γ = { $value } liegt außerhalb des Bereichs: er muss in [0, 1] liegen
+error-grid-noise = Rauschen = { $value } liegt außerhalb des Bereichs: es muss in [0, 1] liegen
+error-grid-living-reward = Belohnung pro Schritt = { $value } liegt außerhalb des Bereichs: sie muss eine endliche Zahl innerhalb von ±{ $max } sein
+error-grid-adjacent-noise = das Rauschen { $noise } ist für das Nachbarmodell zu groß: in Zeile { $row }, Spalte { $col } würden die { $count } unbeabsichtigten Zellen { $taken } erhalten und der beabsichtigten Bewegung eine negative Wahrscheinlichkeit lassen (auf diesem Gitter sind höchstens { $max } erlaubt)
+
+## Links zum Teilen und der gespeicherte Zustand
+error-link-too-long = der Link ist zu lang ({ $length } Zeichen; höchstens { $max })
+error-link-format = das ist kein RL-Lab-Gitterlink (er sollte mit #{ $prefix } beginnen)
+error-link-escape = der Link ist beschädigt: falsch kodiertes Zeichen an Stelle { $at }
+error-link-utf8 = der Link ist beschädigt: sein Text ist kein gültiges UTF-8
+error-link-layout = das Gitter im Link ist ungültig: { $error }
+error-saved-corrupt = das gespeicherte Gitter ist nicht lesbar ({ $detail })
+error-saved-version = das gespeicherte Gitter stammt von einer anderen Version von RL Lab (Format { $found }, diese liest { $reads })
+error-saved-layout = das gespeicherte Gitter { $which } ist ungültig: { $error }
+error-saved-current = (aktuell)
+
+## Eingegebene Zahlen
+error-number-empty = ein leeres Feld ist keine Zahl
+error-number-nan = `{ $text }` ist keine Zahl
+error-number-not-whole-text = `{ $text }` ist keine ganze Zahl
+error-number-not-whole = { $value } ist keine ganze Zahl
+error-number-range = { $value }{ $unit } liegt außerhalb des Bereichs: erlaubt ist { $range }
+
+## Lösen
+error-solve-not-converged = nicht konvergiert: beim Limit von { $sweeps } Durchläufen angehalten, max |ΔU| = { $residual }
+error-solve-diverging = die Nutzenwerte wachsen unbegrenzt (nach { $sweeps } Durchläufen): bei γ = 1 erreicht eine Strategie nie einen Endzustand und sammelt dabei Belohnung
+error-solve-improper = die Strategie erreicht von Zustand { $state } aus nie einen Endzustand, deshalb ist ihr Nutzen bei γ = 1 nicht definiert
+error-solve-too-large = das exakte Lösen schafft höchstens { $max } Zustände; dieses Modell hat { $states }
+error-solve-policy-shape = die Strategie hat { $got } Einträge, das Modell aber { $expected } Zustände
+
+## Lernen auf dem Gitter
+error-learn-alpha = Lernrate α = { $value } liegt außerhalb des Bereichs: sie muss in (0, 1] liegen
+error-learn-decay = Lernratenkonstante c = { $value } liegt außerhalb des Bereichs: c/(c + N) braucht ein endliches c > 0
+error-learn-rate-syntax = die Lernrate `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in (0, 1] wie 0.1, `1/N` oder `C/(C+N)` wie `60/(60+N)`
+error-learn-epsilon = ε { $which } = { $value } liegt außerhalb des Bereichs: es muss in [0, 1] liegen
+error-learn-epsilon-syntax = ε `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in [0, 1] wie 0.1 oder START..ENDE wie 1..0.05
+error-learn-optimistic = die Erkundungsbelohnung R⁺ = { $value } ist keine endliche Zahl innerhalb von ±1e6
+error-learn-lambda = λ = { $value } liegt außerhalb des Bereichs: es muss in [0, 1] liegen
+error-learn-step-cap = das Schrittlimit muss mindestens 1 sein
+error-learn-initial = der Anfangswert { $value } ist keine endliche Zahl innerhalb von ±1e6
+error-learn-planning = Dyna-Q-Planungsschritte = { $value }: erlaubt sind höchstens { $max } je echtem Schritt
+error-learn-traces = Eligibility Traces gibt es nicht mit { $learner }; für Traces td, q-learning oder sarsa verwenden
+error-learn-policy-shape = die Strategie hat { $got } Einträge, das Gitter aber { $expected } Zellen
+error-learn-policy-missing = die Strategie gibt für die freie Zelle in Zeile { $row }, Spalte { $col } keine Aktion an
+error-learn-state = Zustand { $state } liegt außerhalb des Bereichs: das Gitter hat { $states } Zellen
+error-learn-not-open = die Zelle in Zeile { $row }, Spalte { $col } ist nicht frei, der Agent kann dort nicht handeln
+error-learn-impossible = von Zeile { $row }, Spalte { $col } erreicht die Bewegung { $action } Zeile { $row2 }, Spalte { $col2 } nicht (P = 0)
+error-learn-reward = die Belohnung { $value } ist keine endliche Zahl
+error-learn-not-by-hand = { $learner } wählt seine nächste Aktion selbst; von Hand steuern lassen sich TD, ADP, Q-Lernen (ohne Traces) oder Dyna-Q
+
+## Der Wagen mit Stab
+error-cartpole-range = { $name } muss in { $range } liegen, erhalten: { $value }
+error-cartpole-max-steps = max_steps muss in [1, { $max }] liegen, erhalten: { $value }
+error-cartpole-start-range = start_range { $start } muss ≥ 0 und unter beiden Grenzen liegen (θ { $theta }, x { $x })
+error-cartpole-params = falscher Wagen-Parameter: { $error }
+error-cartpole-config = die Lerner-Einstellung { $name } = { $value } liegt außerhalb des Bereichs
+error-imitation-empty = keine Demonstrationen zum Lernen
+error-imitation-not-finite = Demonstration { $index } enthält einen Zustand, der nicht endlich ist
+error-imitation-config = die Einstellung des Verhaltensklonens { $name } = { $value } liegt außerhalb des Bereichs

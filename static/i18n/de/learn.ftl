@@ -1,0 +1,138 @@
+# Die Ansicht Lernen: TD, Q-Lernen, SARSA und ADP aus Erfahrung.
+
+## Lerner
+learner-td-optimal = Passives TD: die optimale Strategie
+learner-td-random = Passives TD: die Zufallsstrategie
+learner-q-learning = Q-Lernen
+learner-sarsa = SARSA
+learner-dyna-q = Dyna-Q
+learner-adp-active = ADP, aktiv (Erkundungsfunktion)
+learner-adp-optimal = ADP, passiv: die optimale Strategie
+learner-adp-random = ADP, passiv: die Zufallsstrategie
+learner-short-td-optimal = TD (optimale π)
+learner-short-td-random = TD (zufällige π)
+learner-short-q-learning = Q-Lernen
+learner-short-sarsa = SARSA
+learner-short-dyna-q = Dyna-Q
+learner-short-adp-active = ADP (aktiv)
+learner-short-adp-optimal = ADP (optimale π)
+learner-short-adp-random = ADP (zufällige π)
+reference-optimal = U*
+reference-random = U^π der Zufallsstrategie
+rate-constant = konstantes α
+rate-inverse = α(N) = 1/N
+rate-decay = α(N) = C/(C + N)
+traces-off = aus (ein Schritt)
+traces-accumulating = akkumulierend
+traces-replacing = ersetzend
+describe-epsilon-decay = ε { $start } → { $end } über { $n ->
+        [one] { $n } Episode
+       *[other] { $n } Episoden
+    }
+describe-planning = { $n } Planungsschritte pro Schritt
+describe-seed = Startwert { $seed }
+
+## Status
+learn-status-counts = { $episodes ->
+        [one] { $episodes } Episode
+       *[other] { $episodes } Episoden
+    }, { $steps ->
+        [one] { $steps } Schritt
+       *[other] { $steps } Schritte
+    }
+learn-status-in-episode = {" "}(Episode { $episode }: Schritt { $step })
+learn-status-mean-return = , mittlerer Ertrag der letzten { $n ->
+        [one] Episode
+       *[other] { $n } Episoden
+    } = { $mean }
+learn-running = Läuft: Episode { $done } von { $target }
+learn-animating = Eine Episode wird animiert …
+learn-ran = { $episodes } Episoden in { $ms } ms
+learn-idle = Bereit
+learn-setup-error = { $learner }: { $error }
+learn-drive-error = Von Hand steuern: { $error }
+
+## Der letzte Schritt, erklärt
+learn-explain-label = Letzter Schritt von { $title }
+learn-explain-none = { $title }: noch kein Schritt
+learn-explain-heading = { $title }: der letzte Schritt
+learn-explain-hint = Schritt drücken (oder den Agenten mit den Pfeiltasten steuern), um einen Übergang und seine Aktualisierung zu sehen.
+learn-truth = wahres { $name } = { $value }
+why-by-hand = von Hand
+why-random-policy = π: zufällig
+why-policy = π(s)
+why-explored = erkundet, ε = { $epsilon }
+why-greedy-epsilon = gierig, ε = { $epsilon }
+why-optimistic = optimistisch: N(s,a) < Nₑ
+why-greedy = gierig
+explain-transition = Episode { $episode }, Schritt { $step }: s = { $s }, a = { $a } ({ $how }), r = { $r }, s′ = { $next }
+explain-terminal = {" "}— ein Endzustand, U{ $next } = { $value }
+explain-target = Ziel r + γ·{ $next } = { $target }; α = { $alpha } bei N = { $count }
+explain-traces-rule = δ = r + γ·{ $next } − { $entry }; jeder Eintrag x ändert sich um α·δ·e(x), e die Eligibility Trace
+explain-model-rule = N(s,a) und N(s,a,s′) zählen den Übergang; P̂(s′|s,a) = N(s,a,s′)/N(s,a); U wird nach jeder Episode aus P̂ und r̂ gelöst
+explain-planning = dann { $n } Planungsschritte mit dem gelernten Modell
+explain-end-terminal = Episode { $episode } endete nach { $steps } Schritten (Endzustand erreicht), Ertrag G = { $return }
+explain-end-cap = Episode { $episode } endete nach { $steps } Schritten (Schrittlimit erreicht), Ertrag G = { $return }
+learn-model-label = Gelerntes Modell
+learn-model-heading = Das gelernte Modell P̂(s′ | { $cell }, a)
+learn-model-action = Aktion a
+
+## Die Ansicht
+learn-label = Lernen aus Erfahrung
+learn-loading = Das Gitter wird geladen …
+learn-panel-title = Lerner { $n }: { $learner }
+learn-learner-n = Lerner { $n }
+learn-grid-label = { $title }: gelernte Werte auf { $name }
+learn-true-grid-label = { $name }: wahre Werte
+learn-no-traces = Dieser Lerner hat keine Eligibility Traces: unter Eligibility Traces Traces mit λ > 0 wählen, um e(s,a) zu sehen.
+learn-true-label = Wahre Werte
+learn-true-title = Wahre Werte { $reference } (mit dem Modell gelöst)
+learn-true-hint = Dem soll sich der Lerner nähern: Wertiteration oder Strategiebewertung mit dem wahren P.
+learn-layout-changed = Das Gitter hat sich in der Ansicht Planen geändert (jetzt { $name }); diese Lerner lernen weiter auf dem, mit dem sie begonnen haben.
+learn-use-new-layout = Auf dem neuen Gitter neu beginnen
+learn-drive-hint = Pfeiltasten: Lerner 1 selbst steuern — das Rauschen des Gitters wirkt weiter, und er lernt aus Ihren Zügen.
+learn-drive-refused = Die Pfeiltasten steuern TD, ADP, Q-Lernen (ohne Traces) und Dyna-Q; SARSA wählt die nächste Aktion selbst.
+learn-training = Training
+learn-step = Schritt
+learn-episode = Episode
+learn-run = Starten
+learn-stop = Stopp
+learn-reset = Zurücksetzen
+learn-run-episodes = Episoden pro Start
+learn-progress = Trainingsfortschritt
+learn-speed = Geschwindigkeit (Schritte pro Sekunde)
+learn-show-q = Q-Werte zeigen (Dreiecke)
+learn-show-true = Wahre Werte zeigen
+learn-show-visits = Besuchszahlen N(s,a) (Heatmap)
+learn-show-traces = Eligibility Traces e(s,a) (Heatmap; λ setzen)
+learn-compare = Nebeneinander: ein zweiter Lerner
+learn-second = Zweiter Lerner
+
+## Einstellungen des Lerners
+learn-settings = Einstellungen des Lerners
+learn-learner = Lerner
+learn-rate-schedule = Verlauf der Lernrate
+learn-alpha = Lernrate α
+learn-alpha-c = Konstante C in C/(C + N)
+learn-exploration = Erkundung
+learn-epsilon-greedy = ε-gierig, ε fallend
+learn-exploration-function = Erkundungsfunktion f(u, n)
+learn-eps-start = ε am Anfang
+learn-eps-end = ε am Ende
+learn-eps-decay = ε fällt über (Episoden)
+learn-r-plus = Optimistische Belohnung R⁺
+learn-n-e = Versuche pro Aktion Nₑ
+learn-traces = Eligibility Traces
+learn-lambda = Abklingen der Traces λ
+learn-planning = Planungsschritte pro Schritt
+learn-step-cap = Schrittlimit pro Episode
+learn-seed = Startwert
+learn-random-start = Zufälliger Start (jede freie Zelle)
+
+## Diagramme
+chart-learning-curves = Lernkurven
+chart-returns-title = Ertrag pro Episode (gleitender Mittelwert über { $window })
+chart-returns-label = Ertrag pro Episode über { $n } Episoden, mit gleitendem Mittelwert
+chart-rms-title = RMS-Fehler des gelernten U gegenüber { $reference }
+chart-rms-label = RMS-Fehler der gelernten Werte gegenüber { $reference } über { $n } Episoden
+chart-episode = Episode

@@ -1,0 +1,138 @@
+# The Learn view: TD, Q-learning, SARSA and ADP from experience.
+
+## Learners
+learner-td-optimal = Passive TD: the optimal policy
+learner-td-random = Passive TD: the random policy
+learner-q-learning = Q-learning
+learner-sarsa = SARSA
+learner-dyna-q = Dyna-Q
+learner-adp-active = ADP, active (exploration function)
+learner-adp-optimal = ADP, passive: the optimal policy
+learner-adp-random = ADP, passive: the random policy
+learner-short-td-optimal = TD (optimal π)
+learner-short-td-random = TD (random π)
+learner-short-q-learning = Q-learning
+learner-short-sarsa = SARSA
+learner-short-dyna-q = Dyna-Q
+learner-short-adp-active = ADP (active)
+learner-short-adp-optimal = ADP (optimal π)
+learner-short-adp-random = ADP (random π)
+reference-optimal = U*
+reference-random = U^π of the random policy
+rate-constant = constant α
+rate-inverse = α(N) = 1/N
+rate-decay = α(N) = C/(C + N)
+traces-off = off (one-step)
+traces-accumulating = accumulating
+traces-replacing = replacing
+describe-epsilon-decay = ε { $start } → { $end } over { $n ->
+        [one] { $n } episode
+       *[other] { $n } episodes
+    }
+describe-planning = { $n } planning updates per step
+describe-seed = seed { $seed }
+
+## Status
+learn-status-counts = { $episodes ->
+        [one] { $episodes } episode
+       *[other] { $episodes } episodes
+    }, { $steps ->
+        [one] { $steps } step
+       *[other] { $steps } steps
+    }
+learn-status-in-episode = {" "}(episode { $episode }: step { $step })
+learn-status-mean-return = , mean return of the last { $n ->
+        [one] { $n } episode
+       *[other] { $n } episodes
+    } = { $mean }
+learn-running = Running: episode { $done } of { $target }
+learn-animating = Animating one episode…
+learn-ran = Ran { $episodes } episodes in { $ms } ms
+learn-idle = Idle
+learn-setup-error = { $learner }: { $error }
+learn-drive-error = Driving by hand: { $error }
+
+## The last step, explained
+learn-explain-label = Last step of { $title }
+learn-explain-none = { $title }: no step yet
+learn-explain-heading = { $title }: the last step
+learn-explain-hint = Press Step (or drive the agent with the arrow keys) to see one transition and its update.
+learn-truth = true { $name } = { $value }
+why-by-hand = by hand
+why-random-policy = π: random
+why-policy = π(s)
+why-explored = explored, ε = { $epsilon }
+why-greedy-epsilon = greedy, ε = { $epsilon }
+why-optimistic = optimistic: N(s,a) < Nₑ
+why-greedy = greedy
+explain-transition = Episode { $episode }, step { $step }: s = { $s }, a = { $a } ({ $how }), r = { $r }, s′ = { $next }
+explain-terminal = {" "}— a terminal, U{ $next } = { $value }
+explain-target = target r + γ·{ $next } = { $target }; α = { $alpha } at N = { $count }
+explain-traces-rule = δ = r + γ·{ $next } − { $entry }; every entry x moves by α·δ·e(x), e the eligibility trace
+explain-model-rule = N(s,a) and N(s,a,s′) count the transition; P̂(s′|s,a) = N(s,a,s′)/N(s,a); U is solved from P̂ and r̂ after each episode
+explain-planning = then { $n } planning updates from the learned model
+explain-end-terminal = episode { $episode } ended after { $steps } steps (reached a terminal), return G = { $return }
+explain-end-cap = episode { $episode } ended after { $steps } steps (hit the step cap), return G = { $return }
+learn-model-label = Learned model
+learn-model-heading = The learned model P̂(s′ | { $cell }, a)
+learn-model-action = Action a
+
+## The view
+learn-label = Learning from experience
+learn-loading = Loading the layout…
+learn-panel-title = Learner { $n }: { $learner }
+learn-learner-n = Learner { $n }
+learn-grid-label = { $title }: learned values on { $name }
+learn-true-grid-label = { $name }: true values
+learn-no-traces = This learner keeps no eligibility traces: choose traces with λ > 0 under Eligibility traces to see e(s,a).
+learn-true-label = True values
+learn-true-title = True values { $reference } (solved with the model)
+learn-true-hint = What the learner should approach: value iteration or policy evaluation on the true P.
+learn-layout-changed = The layout changed in the Plan view (now { $name }); these learners keep learning on the one they started with.
+learn-use-new-layout = Start over on the new layout
+learn-drive-hint = Arrow keys: drive learner 1 yourself — the layout's noise still applies, and it learns from your moves.
+learn-drive-refused = Arrow keys drive TD, ADP, Q-learning (without traces) and Dyna-Q; SARSA picks its next action itself.
+learn-training = Training
+learn-step = Step
+learn-episode = Episode
+learn-run = Run
+learn-stop = Stop
+learn-reset = Reset
+learn-run-episodes = Episodes per Run
+learn-progress = Training progress
+learn-speed = Speed (steps per second)
+learn-show-q = Show Q-values (triangles)
+learn-show-true = Show the true values
+learn-show-visits = Visit counts N(s,a) (heat map)
+learn-show-traces = Eligibility traces e(s,a) (heat map; set λ)
+learn-compare = Side by side: a second learner
+learn-second = Second learner
+
+## Learner settings
+learn-settings = Learner settings
+learn-learner = Learner
+learn-rate-schedule = Learning rate schedule
+learn-alpha = Learning rate α
+learn-alpha-c = Constant C of C/(C + N)
+learn-exploration = Exploration
+learn-epsilon-greedy = ε-greedy, ε decaying
+learn-exploration-function = exploration function f(u, n)
+learn-eps-start = ε at the start
+learn-eps-end = ε at the end
+learn-eps-decay = ε decays over (episodes)
+learn-r-plus = Optimistic reward R⁺
+learn-n-e = Tries per action Nₑ
+learn-traces = Eligibility traces
+learn-lambda = Trace decay λ
+learn-planning = Planning updates per step
+learn-step-cap = Step cap per episode
+learn-seed = Seed
+learn-random-start = Random start (any open cell)
+
+## Charts
+chart-learning-curves = Learning curves
+chart-returns-title = Return per episode (moving average of { $window })
+chart-returns-label = Return per episode over { $n } episodes, with its moving average
+chart-rms-title = RMS error of the learned U against { $reference }
+chart-rms-label = RMS error of the learned values against { $reference } over { $n } episodes
+chart-episode = episode

@@ -1,0 +1,140 @@
+# Pogled Učenje: TD, Q-učenje, SARSA in ADP iz izkušenj.
+
+## Učenci
+learner-td-optimal = Pasivni TD: optimalna strategija
+learner-td-random = Pasivni TD: naključna strategija
+learner-q-learning = Q-učenje
+learner-sarsa = SARSA
+learner-dyna-q = Dyna-Q
+learner-adp-active = ADP, aktivno (raziskovalna funkcija)
+learner-adp-optimal = ADP, pasivno: optimalna strategija
+learner-adp-random = ADP, pasivno: naključna strategija
+learner-short-td-optimal = TD (optimalna π)
+learner-short-td-random = TD (naključna π)
+learner-short-q-learning = Q-učenje
+learner-short-sarsa = SARSA
+learner-short-dyna-q = Dyna-Q
+learner-short-adp-active = ADP (aktivno)
+learner-short-adp-optimal = ADP (optimalna π)
+learner-short-adp-random = ADP (naključna π)
+reference-optimal = U*
+reference-random = U^π naključne strategije
+rate-constant = stalna α
+rate-inverse = α(N) = 1/N
+rate-decay = α(N) = C/(C + N)
+traces-off = izklopljene (en korak)
+traces-accumulating = seštevajoče
+traces-replacing = nadomeščajoče
+describe-epsilon-decay = ε { $start } → { $end } v { $n ->
+        [one] { $n } epizodi
+        [two] { $n } epizodah
+       *[other] { $n } epizodah
+    }
+describe-planning = { $n } posodobitev načrtovanja na korak
+describe-seed = seme { $seed }
+
+## Stanje
+learn-status-counts = { $episodes ->
+        [one] { $episodes } epizoda
+        [two] { $episodes } epizodi
+        [few] { $episodes } epizode
+       *[other] { $episodes } epizod
+    }, { $steps ->
+        [one] { $steps } korak
+        [two] { $steps } koraka
+        [few] { $steps } koraki
+       *[other] { $steps } korakov
+    }
+learn-status-in-episode = {" "}(epizoda { $episode }: korak { $step })
+learn-status-mean-return = , povprečni izkupiček zadnjih { $n } epizod = { $mean }
+learn-running = Teče: epizoda { $done } od { $target }
+learn-animating = Animacija ene epizode …
+learn-ran = { $episodes } epizod v { $ms } ms
+learn-idle = Miruje
+learn-setup-error = { $learner }: { $error }
+learn-drive-error = Ročna vožnja: { $error }
+
+## Zadnji korak, razložen
+learn-explain-label = Zadnji korak: { $title }
+learn-explain-none = { $title }: še ni koraka
+learn-explain-heading = { $title }: zadnji korak
+learn-explain-hint = Pritisnite Korak (ali vodite agenta s puščicami), da vidite en prehod in njegovo posodobitev.
+learn-truth = prava { $name } = { $value }
+why-by-hand = ročno
+why-random-policy = π: naključna
+why-policy = π(s)
+why-explored = raziskovanje, ε = { $epsilon }
+why-greedy-epsilon = požrešno, ε = { $epsilon }
+why-optimistic = optimistično: N(s,a) < Nₑ
+why-greedy = požrešno
+explain-transition = Epizoda { $episode }, korak { $step }: s = { $s }, a = { $a } ({ $how }), r = { $r }, s′ = { $next }
+explain-terminal = {" "}— končno stanje, U{ $next } = { $value }
+explain-target = cilj r + γ·{ $next } = { $target }; α = { $alpha } pri N = { $count }
+explain-traces-rule = δ = r + γ·{ $next } − { $entry }; vsak vnos x se premakne za α·δ·e(x), e je sled upravičenosti
+explain-model-rule = N(s,a) in N(s,a,s′) štejeta prehod; P̂(s′|s,a) = N(s,a,s′)/N(s,a); U se izračuna iz P̂ in r̂ po vsaki epizodi
+explain-planning = nato { $n } posodobitev načrtovanja iz naučenega modela
+explain-end-terminal = epizoda { $episode } se je končala po { $steps } korakih (doseženo končno stanje), izkupiček G = { $return }
+explain-end-cap = epizoda { $episode } se je končala po { $steps } korakih (omejitev korakov), izkupiček G = { $return }
+learn-model-label = Naučeni model
+learn-model-heading = Naučeni model P̂(s′ | { $cell }, a)
+learn-model-action = Dejanje a
+
+## Pogled
+learn-label = Učenje iz izkušenj
+learn-loading = Nalagam mrežo …
+learn-panel-title = Učenec { $n }: { $learner }
+learn-learner-n = Učenec { $n }
+learn-grid-label = { $title }: naučene vrednosti na { $name }
+learn-true-grid-label = { $name }: prave vrednosti
+learn-no-traces = Ta učenec nima sledi upravičenosti: pod Sledi upravičenosti izberite sledi z λ > 0, da vidite e(s,a).
+learn-true-label = Prave vrednosti
+learn-true-title = Prave vrednosti { $reference } (izračunane z modelom)
+learn-true-hint = Čemur naj se učenec približa: iteracija koristnosti ali vrednotenje strategije na pravem P.
+learn-layout-changed = Mreža se je v pogledu Načrtovanje spremenila (zdaj { $name }); ti učenci se še naprej učijo na tisti, s katero so začeli.
+learn-use-new-layout = Začni znova na novi mreži
+learn-drive-hint = Puščice: sami vodite učenca 1 — šum mreže še vedno deluje in uči se iz vaših potez.
+learn-drive-refused = Puščice vodijo TD, ADP, Q-učenje (brez sledi) in Dyna-Q; SARSA sama izbira naslednje dejanje.
+learn-training = Učenje
+learn-step = Korak
+learn-episode = Epizoda
+learn-run = Zaženi
+learn-stop = Ustavi
+learn-reset = Ponastavi
+learn-run-episodes = Epizod na zagon
+learn-progress = Napredek učenja
+learn-speed = Hitrost (korakov na sekundo)
+learn-show-q = Pokaži Q-vrednosti (trikotniki)
+learn-show-true = Pokaži prave vrednosti
+learn-show-visits = Število obiskov N(s,a) (toplotna karta)
+learn-show-traces = Sledi upravičenosti e(s,a) (toplotna karta; nastavite λ)
+learn-compare = Drug ob drugem: drugi učenec
+learn-second = Drugi učenec
+
+## Nastavitve učenca
+learn-settings = Nastavitve učenca
+learn-learner = Učenec
+learn-rate-schedule = Potek stopnje učenja
+learn-alpha = Stopnja učenja α
+learn-alpha-c = Konstanta C v C/(C + N)
+learn-exploration = Raziskovanje
+learn-epsilon-greedy = ε-požrešno, ε pada
+learn-exploration-function = raziskovalna funkcija f(u, n)
+learn-eps-start = ε na začetku
+learn-eps-end = ε na koncu
+learn-eps-decay = ε pada skozi (epizod)
+learn-r-plus = Optimistična nagrada R⁺
+learn-n-e = Poskusov na dejanje Nₑ
+learn-traces = Sledi upravičenosti
+learn-lambda = Upadanje sledi λ
+learn-planning = Posodobitev načrtovanja na korak
+learn-step-cap = Omejitev korakov na epizodo
+learn-seed = Seme
+learn-random-start = Naključen začetek (katera koli prosta celica)
+
+## Grafi
+chart-learning-curves = Krivulje učenja
+chart-returns-title = Izkupiček na epizodo (drseče povprečje { $window })
+chart-returns-label = Izkupiček na epizodo v { $n } epizodah, z drsečim povprečjem
+chart-rms-title = RMS-napaka naučene U glede na { $reference }
+chart-rms-label = RMS-napaka naučenih vrednosti glede na { $reference } v { $n } epizodah
+chart-episode = epizoda
