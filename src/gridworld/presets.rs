@@ -40,6 +40,11 @@ pub const DEFAULT_PRESET: &str = "aima-4x3";
 impl Preset {
     /// The layout's `name:` header, read without parsing the grid (the
     /// layout picker lists it on every render).
+    /// The catalogue id of the preset's title in the layout list.
+    pub fn title_id(&self) -> String {
+        format!("preset-{}", self.id)
+    }
+
     pub fn name(&self) -> &'static str {
         self.text
             .lines()

@@ -138,3 +138,12 @@ fn languages_parse_from_browser_codes() {
         assert_eq!(Lang::parse(l.code()), Some(l));
     }
 }
+
+#[test]
+fn every_preset_has_a_title_and_the_english_one_is_its_file_s_name() {
+    let en: BTreeSet<String> = ids(Lang::En).into_iter().collect();
+    for p in crate::gridworld::presets::PRESETS {
+        assert!(en.contains(&p.title_id()), "no `{}`", p.title_id());
+        assert_eq!(tr(Lang::En, &p.title_id()), p.name());
+    }
+}

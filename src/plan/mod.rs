@@ -149,8 +149,13 @@ pub enum PlanMsg {
     LoadLayout(usize),
     RenameLayout(usize, String),
     DeleteLayout(usize),
+    /// Open a share link (its fragment) in place: the layout and settings it
+    /// carries; "My layouts" stay.
+    OpenLink(String),
     /// Make the share link.
     MakeLink,
+    /// Whether the browser put the share link on the clipboard.
+    LinkCopied(bool),
     /// The browser could not keep the [`Backup`] of an unreadable saved state.
     BackupFailed,
 }
@@ -170,6 +175,8 @@ pub struct PlanLab {
     pub saved: Vec<SavedLayout>,
     /// The fragment of the last share link made.
     pub share_link: Option<String>,
+    /// Whether that link is on the clipboard (`None` until the browser says).
+    pub link_copied: Option<bool>,
     pub display: Display,
     /// The page's clock (ms), to time solves; a constant natively.
     clock: fn() -> f64,
@@ -215,6 +222,7 @@ impl PlanLab {
             help_open: false,
             saved: Vec::new(),
             share_link: None,
+            link_copied: None,
             display: Display {
                 utility: Rc::new(Vec::new()),
                 greedy: Rc::new(Greedy {
@@ -791,7 +799,16 @@ impl Lab for PlanLab {
                     self.saved.remove(k);
                 }
             }
-            PlanMsg::MakeLink => self.share_link = Some(self.fragment()),
+            PlanMsg::OpenLink(fragment) => {
+                let saved = std::mem::take(&mut self.saved);
+                *self = Self::from_fragment(&fragment, self.clock);
+                self.saved = saved;
+            }
+            PlanMsg::MakeLink => {
+                self.share_link = Some(self.fragment());
+                self.link_copied = None;
+            }
+            PlanMsg::LinkCopied(ok) => self.link_copied = Some(ok),
             PlanMsg::BackupFailed => {
                 if let Some(n) = &mut self.notice {
                     if n.text.id == "notice-restore-failed" {
@@ -987,6 +1004,25 @@ mod tests {
         let again = PlanLab::from_fragment(&stepping.fragment(), no_clock);
         assert_eq!(again.stepping.mode, Mode::Step(StepChoice::PolicyIteration));
         assert_eq!(**again.grid(), **good.grid());
+    }
+
+    #[test]
+    fn a_link_opened_in_place_brings_its_layout_and_keeps_my_layouts() {
+        let mut source = PlanLab::new();
+        apply(&mut source, [PlanMsg::SelectPreset("cs188-bridge".into())]);
+        let fragment = source.fragment();
+        let mut lab = PlanLab::new();
+        apply(&mut lab, [PlanMsg::SaveLayout("mine".into())]);
+        apply(&mut lab, [PlanMsg::OpenLink(format!("#{fragment}"))]);
+        assert_eq!(**lab.grid(), **source.grid());
+        assert_eq!(lab.saved.len(), 1);
+        assert_eq!(lab.saved[0].name, "mine");
+        // The link made for the state copies; the browser's answer is kept.
+        apply(&mut lab, [PlanMsg::MakeLink, PlanMsg::LinkCopied(true)]);
+        assert_eq!(lab.share_link.as_deref(), Some(fragment.as_str()));
+        assert_eq!(lab.link_copied, Some(true));
+        apply(&mut lab, [PlanMsg::MakeLink]);
+        assert_eq!(lab.link_copied, None, "a new link is not known to be copied yet");
     }
 
     #[test]

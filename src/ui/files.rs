@@ -1,5 +1,5 @@
 //! Files in and out of the browser: downloads (text, JSON, SVG, CSV, LaTeX,
-//! PNG) and `localStorage`. (Reading a chosen or dropped file is gloo-file's
+//! PNG), `localStorage`, the clipboard and the address bar. (Reading a chosen or dropped file is gloo-file's
 //! `read_as_text`, in the Plan view.)
 
 use wasm_bindgen::{JsCast, JsValue};
@@ -42,9 +42,35 @@ pub fn storage_set(key: &str, value: &str) -> bool {
     storage().is_some_and(|s| s.set_item(key, value).is_ok())
 }
 
-/// Puts `text` on the clipboard if the browser lets the page (best effort).
-pub fn copy_to_clipboard(text: &str) {
-    if let Some(w) = web_sys::window() {
-        let _ = w.navigator().clipboard().write_text(text);
+/// Puts `text` on the clipboard with the asynchronous clipboard API and
+/// calls `done` with whether the browser allowed it (if not, the page
+/// offers the text selected for Ctrl+C).
+pub fn copy_to_clipboard(text: String, done: impl FnOnce(bool) + 'static) {
+    let Some(window) = web_sys::window() else {
+        return done(false);
+    };
+    let promise = window.navigator().clipboard().write_text(&text);
+    yew::platform::spawn_local(async move {
+        done(wasm_bindgen_futures::JsFuture::from(promise).await.is_ok());
+    });
+}
+
+/// The page's address without its `#` part.
+pub fn page_address() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .map(|h| h.split('#').next().unwrap_or("").to_string())
+        .unwrap_or_default()
+}
+
+/// Shows `url` (same page) in the address bar, without a reload or a new
+/// history entry; nothing when it is there already.
+pub fn show_address(url: &str) {
+    let Some(window) = web_sys::window() else { return };
+    if window.location().href().ok().as_deref() == Some(url) {
+        return;
+    }
+    if let Ok(history) = window.history() {
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(url));
     }
 }

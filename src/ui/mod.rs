@@ -90,6 +90,25 @@ pub fn App() -> Html {
     let plan = use_lab(plan::start);
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
+    // A link pasted into the address bar of the open page is opened in place.
+    {
+        let (plan, tab, lang) = (plan.clone(), tab.clone(), lang.clone());
+        hooks::use_event_listener(hooks::Target::Window, "hashchange", true, move |_: web_sys::Event| {
+            let hash = web_sys::window()
+                .and_then(|w| w.location().hash().ok())
+                .unwrap_or_default();
+            if hash.trim_start_matches('#').is_empty() {
+                return;
+            }
+            if let Some(l) = crate::share::extra(&hash, "lang").and_then(|v| Lang::parse(&v)) {
+                files::storage_set(LANG_KEY, l.code());
+                lang.set(l);
+            }
+            tab.set(Tab::Plan);
+            plan.dispatch.emit(crate::plan::PlanMsg::OpenLink(hash));
+            files::show_address(&files::page_address());
+        });
+    }
     let layout = plan.borrow().grid().clone();
     let on_presenter = {
         let presenter = presenter.clone();
@@ -153,6 +172,8 @@ fn start_lang() -> Lang {
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
     if let Some(l) = crate::share::extra(&hash, "lang").and_then(|v| Lang::parse(&v)) {
+        // Kept: the link leaves the address bar once applied.
+        files::storage_set(LANG_KEY, l.code());
         return l;
     }
     if let Some(l) = files::storage_get(LANG_KEY).and_then(|v| Lang::parse(&v)) {

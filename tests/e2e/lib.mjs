@@ -50,8 +50,8 @@ export function launch() {
 }
 
 /** Opens the app in a fresh context; collects console errors and page errors. */
-export async function openApp(browser, url, { viewport = { width: 1280, height: 800 }, hash = '' } = {}) {
-  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+export async function openApp(browser, url, { viewport = { width: 1280, height: 800 }, hash = '', locale, permissions } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1, locale, permissions });
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });

@@ -73,7 +73,7 @@ pub fn Controls(props: &ControlsProps) -> Html {
                 <select id="layout" onchange={on_preset}>
                     if props.preset.is_empty() { <option value="" selected=true>{t("plan-layout-custom")}</option> }
                     { for presets::PRESETS.iter().map(|pr| {
-                        html! { <option value={pr.id} selected={pr.id == props.preset}>{pr.name()}</option> }
+                        html! { <option value={pr.id} selected={pr.id == props.preset}>{tr(lang, &pr.title_id())}</option> }
                     }) }
                 </select>
             </div>

@@ -36,6 +36,10 @@ pub struct EditorProps {
     pub text_box: TextBox,
     pub saved: Vec<String>,
     pub share_link: Option<String>,
+    /// Whether the link is on the clipboard (`None`: not known yet).
+    pub link_copied: Option<bool>,
+    /// "Copy link": make the link, copy it, show it in the address bar.
+    pub on_copy_link: Callback<()>,
     /// Exports include values and arrows.
     pub export_annotated: bool,
     pub on_msg: Callback<PlanMsg>,
@@ -94,6 +98,19 @@ pub fn Editor(props: &EditorProps) -> Html {
             input.set_value("");
         })
     };
+    // When the browser refused the clipboard, the link is selected for Ctrl+C.
+    let link_ref = use_node_ref();
+    {
+        let link_ref = link_ref.clone();
+        use_effect_with(props.link_copied, move |copied| {
+            if *copied == Some(false) {
+                if let Some(input) = link_ref.cast::<HtmlInputElement>() {
+                    let _ = input.focus();
+                    input.select();
+                }
+            }
+        });
+    }
     let save_name = use_node_ref();
     let on_save = {
         let (save_name, act) = (save_name.clone(), act.clone());
@@ -198,13 +215,24 @@ pub fn Editor(props: &EditorProps) -> Html {
                     <input type="file" id="load-file" accept=".txt,.json,text/plain,application/json" onchange={on_file} />
                 </label>
             </div>
-            <div class="buttons">
-                {btn(t("editor-copy-link"), PlanMsg::MakeLink, false)}
+            <div class="buttons share">
+                <button type="button" onclick={props.on_copy_link.reform(|_| ())}>{t("editor-copy-link")}</button>
                 if let Some(link) = &props.share_link {
                     <label class="inline" for="share-link">{t("editor-share-link")}
-                        <input type="text" id="share-link" readonly=true value={link.clone()} />
+                        <input type="text" id="share-link" ref={link_ref.clone()} readonly=true value={link.clone()}
+                            onfocus={Callback::from(|e: FocusEvent| {
+                                let input: HtmlInputElement = e.target_unchecked_into();
+                                input.select();
+                            })} />
                     </label>
                 }
+                <p class="link-copied" role="status">
+                    {match props.link_copied {
+                        Some(true) => t("editor-link-copied"),
+                        Some(false) => t("editor-link-select"),
+                        None => String::new(),
+                    }}
+                </p>
             </div>
             <fieldset class="exports">
                 <legend>{t("editor-exports")}</legend>

@@ -13,7 +13,7 @@ pub mod help;
 pub mod legend;
 pub mod stepper;
 
-use crate::i18n::{tr, Text};
+use crate::i18n::{tr, Lang, Text};
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
 use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
 use crate::ui::files;
@@ -116,14 +116,25 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             }
         });
     }
-    // Autosave the layout, its parameters and "My layouts" on every change.
+    // Autosave the layout, its parameters and "My layouts" on every change;
+    // a link in the address bar (opened, or made by Copy link) is replaced by
+    // the plain address once the state moves on from it, so a reload brings
+    // back the saved state with the user's own edits.
     {
-        let saved = (lab.problem.grid.clone(), lab.saved.clone(), lab.problem.preset.clone());
-        let to_save = crate::saved::encode(&lab.to_saved());
-        use_effect_with(saved, move |_| {
+        let deps = (
+            lab.problem.grid.clone(),
+            lab.saved.clone(),
+            lab.problem.preset.clone(),
+            lab.prefs,
+            lab.step_choice(),
+        );
+        let shared = handle.shared();
+        use_effect_with(deps, move |_| {
+            let to_save = crate::saved::encode(&shared.borrow().to_saved());
             if !files::storage_set(crate::saved::KEY, &to_save) {
                 web_sys::console::warn_1(&"RL Lab: could not save to localStorage".into());
             }
+            files::show_address(&files::page_address());
         });
     }
     let export_annotated = use_state(|| true);
@@ -174,6 +185,17 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                     Text::new("notice-export-failed").arg("error", format!("{e:?}")),
                 ));
             }
+        })
+    };
+    // Copy link: the link goes to the clipboard and the address bar.
+    let on_copy_link = {
+        let (dispatch, shared) = (dispatch.clone(), handle.shared());
+        Callback::from(move |()| {
+            let url = share_url(&shared.borrow().fragment(), lang);
+            dispatch.emit(PlanMsg::MakeLink);
+            files::show_address(&url);
+            let dispatch = dispatch.clone();
+            files::copy_to_clipboard(url, move |ok| dispatch.emit(PlanMsg::LinkCopied(ok)));
         })
     };
     let ondragover = Callback::from(|e: DragEvent| e.prevent_default());
@@ -234,7 +256,8 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         rows={g.rows()} cols={g.cols()}
                         can_undo={lab.editor.history.can_undo()} can_redo={lab.editor.history.can_redo()}
                         text_box={lab.editor.text_box.clone()} saved={lab.saved.iter().map(|l| l.name.clone()).collect::<Vec<_>>()}
-                        share_link={lab.share_link.as_ref().map(|f| share_url(f))} export_annotated={*export_annotated}
+                        share_link={lab.share_link.as_ref().map(|f| share_url(f, lang))} link_copied={lab.link_copied}
+                        on_copy_link={on_copy_link} export_annotated={*export_annotated}
                         on_msg={dispatch.clone()} on_export={on_export}
                         on_toggle_annotated={let a = export_annotated.clone(); Callback::from(move |_| a.set(!*a))}
                         on_file={on_file.clone()} />
@@ -248,11 +271,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
     }
 }
 
-/// The page's own address with `fragment` as its `#` part.
-fn share_url(fragment: &str) -> String {
-    let base = web_sys::window()
-        .and_then(|w| w.location().href().ok())
-        .map(|h| h.split('#').next().unwrap_or("").to_string())
-        .unwrap_or_default();
-    format!("{base}#{fragment}")
+/// The page's own address with `fragment` and the language as its `#` part.
+fn share_url(fragment: &str, lang: Lang) -> String {
+    format!("{}#{fragment};lang={}", files::page_address(), lang.code())
 }

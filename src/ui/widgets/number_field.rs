@@ -3,8 +3,9 @@
 //! with the reason, and the field shows the kept value again.
 
 use super::slider::refused;
-use crate::i18n::Text;
+use crate::i18n::{localise_number, Text};
 use crate::number::{parse_number, parse_whole, shown, NumberSpec};
+use crate::ui::hooks::use_lang;
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
 
@@ -61,10 +62,11 @@ pub struct NumberProps {
 /// A field for a real number, the label around it.
 #[component]
 pub fn NumberField(props: &NumberProps) -> Html {
+    let lang = use_lang();
     let on_change = {
         let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
         let (label, spec) = (props.label.clone(), props.spec);
-        let kept = shown(props.value);
+        let kept = localise_number(lang, &shown(props.value));
         Callback::from(move |e: Event| {
             let input: HtmlInputElement = e.target_unchecked_into();
             let text = input.value();
@@ -88,7 +90,7 @@ pub fn NumberField(props: &NumberProps) -> Html {
     };
     html! {
         <label class="inline" for={props.id.clone()}>{props.label.clone()}
-            <input type="text" inputmode="decimal" id={props.id.clone()} value={shown(props.value)}
+            <input type="text" inputmode="decimal" id={props.id.clone()} value={localise_number(lang, &shown(props.value))}
                 onchange={on_change} oninput={on_input} />
         </label>
     }

@@ -6,7 +6,7 @@
 //! refused is reported through `on_invalid` with the reason, and the field
 //! shows the kept value again.
 
-use crate::i18n::{fmt_short, Localize, Text};
+use crate::i18n::{fmt_short, localise_number, Localize, Text};
 use crate::number::{parse_number, shown, NumberError, NumberSpec};
 use crate::ui::hooks::use_lang;
 use web_sys::HtmlInputElement;
@@ -88,13 +88,15 @@ pub fn NumberSlider(props: &SliderProps) -> Html {
             }
         })
     };
-    let value = shown(props.value);
     let lang = use_lang();
+    // The page shows the locale's decimal separator; `data-value` stays machine-readable.
+    let machine = shown(props.value);
+    let value = localise_number(lang, &machine);
     let on_change = {
         let (on_value, on_invalid) = (props.on_value.clone(), props.on_invalid.clone());
         let label = props.label.clone();
         let spec = props.spec.unwrap_or(NumberSpec::range(props.min, props.max));
-        let kept = value.clone();
+        let (kept, kept_value) = (value.clone(), props.value);
         Callback::from(move |e: Event| {
             let input: HtmlInputElement = e.target_unchecked_into();
             let text = input.value();
@@ -102,7 +104,7 @@ pub fn NumberSlider(props: &SliderProps) -> Html {
             input.set_value(&kept);
             match parse_number(&text, &spec) {
                 Ok(v) => on_value.emit(v),
-                Err(err) => on_invalid.emit(refused(&label, err, &fmt_short(lang, kept.parse().unwrap_or(0.0)))),
+                Err(err) => on_invalid.emit(refused(&label, err, &fmt_short(lang, kept_value))),
             }
         })
     };
@@ -116,7 +118,7 @@ pub fn NumberSlider(props: &SliderProps) -> Html {
             <label for={props.id.clone()}>{props.label.clone()}</label>
             <input type="range" id={props.id.clone()} min={props.min.to_string()} max={props.max.to_string()}
                 step={props.step.to_string()} value={position.to_string()} aria-valuetext={spoken}
-                data-value={value.clone()} oninput={on_input} />
+                data-value={machine} oninput={on_input} />
             <input type="text" inputmode="decimal" id={format!("{}-exact", props.id)} class="exact"
                 aria-label={Text::new("slider-exact").arg("label", props.label.as_str()).render(lang)} value={value} onchange={on_change} />
         </div>

@@ -138,6 +138,8 @@ editor-download-json = .json herunterladen
 editor-load-file = Gitterdatei laden
 editor-copy-link = Link kopieren
 editor-share-link = Link zum Teilen
+editor-link-copied = In die Zwischenablage kopiert; die Adresszeile zeigt den Link ebenfalls.
+editor-link-select = Der Browser hat das Kopieren nicht erlaubt: Der Link ist markiert, drücken Sie Strg+C (⌘C).
 editor-exports = Export für Folien und Handouts
 editor-annotated = mit Werten und Pfeilen
 editor-export-png = PNG exportieren
@@ -204,3 +206,18 @@ action-up = hoch
 action-right = rechts
 action-down = runter
 action-left = links
+
+## Vorgegebene Layouts: ihre Titel in der Liste.
+preset-aima-4x3 = AIMA 4x3
+preset-cliff-walking = Klippenwanderung (Beispiel 6.6)
+preset-cs188-book = CS188 BookGrid
+preset-cs188-bridge = CS188 BridgeGrid
+preset-cs188-cliff = CS188 CliffGrid
+preset-cs188-discount = CS188 DiscountGrid
+preset-cs188-maze = CS188 MazeGrid
+preset-irl-goal-pit = Ziel und Grube (inverses RL)
+preset-robot-world-adjacent = Roboterwelt (0,1 in jede unbeabsichtigte Nachbarzelle)
+preset-robot-world-deterministic = Roboterwelt (deterministisch)
+preset-robot-world-stay = Roboterwelt (80 % Bewegung, 20 % bleibt)
+preset-sutton-barto-4x4 = Sutton & Barto 4x4 (Beispiel 4.1)
+preset-treasure-hunt = Schatzsuche

@@ -132,6 +132,8 @@ editor-download-json = Download .json
 editor-load-file = Load a layout file
 editor-copy-link = Copy link
 editor-share-link = Share link
+editor-link-copied = Copied to the clipboard; the address bar shows the link too.
+editor-link-select = The browser did not allow copying: the link is selected, press Ctrl+C (⌘C).
 editor-exports = Export for slides and handouts
 editor-annotated = with values and arrows
 editor-export-png = Export PNG
@@ -198,3 +200,18 @@ action-up = up
 action-right = right
 action-down = down
 action-left = left
+
+## Preset layouts: their titles in the layout list (English: the files' own names).
+preset-aima-4x3 = AIMA 4x3
+preset-cliff-walking = Cliff walking (Example 6.6)
+preset-cs188-book = CS188 BookGrid
+preset-cs188-bridge = CS188 BridgeGrid
+preset-cs188-cliff = CS188 CliffGrid
+preset-cs188-discount = CS188 DiscountGrid
+preset-cs188-maze = CS188 MazeGrid
+preset-irl-goal-pit = Goal and pit (inverse RL)
+preset-robot-world-adjacent = Robot world (0.1 to each unintended adjacent cell)
+preset-robot-world-deterministic = Robot world (deterministic)
+preset-robot-world-stay = Robot world (80 % move, 20 % stay)
+preset-sutton-barto-4x4 = Sutton & Barto 4x4 (Example 4.1)
+preset-treasure-hunt = Treasure hunt

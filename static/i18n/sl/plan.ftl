@@ -143,6 +143,8 @@ editor-download-json = Prenesi .json
 editor-load-file = Naloži datoteko z mrežo
 editor-copy-link = Kopiraj povezavo
 editor-share-link = Povezava za deljenje
+editor-link-copied = Kopirano v odložišče; povezava je tudi v naslovni vrstici.
+editor-link-select = Brskalnik ni dovolil kopiranja: povezava je izbrana, pritisnite Ctrl+C (⌘C).
 editor-exports = Izvoz za prosojnice in gradiva
 editor-annotated = z vrednostmi in puščicami
 editor-export-png = Izvozi PNG
@@ -209,3 +211,18 @@ action-up = gor
 action-right = desno
 action-down = dol
 action-left = levo
+
+## Vnaprej pripravljene mreže: naslovi v seznamu.
+preset-aima-4x3 = AIMA 4x3
+preset-cliff-walking = Hoja ob prepadu (primer 6.6)
+preset-cs188-book = CS188 BookGrid
+preset-cs188-bridge = CS188 BridgeGrid
+preset-cs188-cliff = CS188 CliffGrid
+preset-cs188-discount = CS188 DiscountGrid
+preset-cs188-maze = CS188 MazeGrid
+preset-irl-goal-pit = Cilj in jama (inverzno spodbujevano učenje)
+preset-robot-world-adjacent = Robotski svet (0,1 v vsako nenamerno sosednjo celico)
+preset-robot-world-deterministic = Robotski svet (deterministični)
+preset-robot-world-stay = Robotski svet (80 % premik, 20 % ostane)
+preset-sutton-barto-4x4 = Sutton & Barto 4x4 (primer 4.1)
+preset-treasure-hunt = Lov na zaklad

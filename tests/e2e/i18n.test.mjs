@@ -1,0 +1,114 @@
+// End-to-end: the app in the students' languages — the picker, the browser's
+// language as the default, the choice kept and carried in share links, the
+// seed's Slovenian terms in the Plan view, no English left in the controls,
+// and numbers with the locale's decimal separator (data-* stay machine-readable).
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { openApp, OUT, useBrowser } from './lib.mjs';
+
+const env = useBrowser();
+
+/** The visible words of every control, in document order. */
+function controlTexts(page) {
+  return page.$$eval('header label, main label, main button, main legend, main option, main summary, header button, main th, main h2, main h3',
+    (els) => els.map((el) => (el.getAttribute('aria-label') || el.textContent || '').replace(/\s+/g, ' ').trim()));
+}
+
+// Words that are the same in English and the other languages (names,
+// symbols, numbers), allowed to stay.
+const SAME = [
+  /^$/, /^[\d\s.,×x−+\-–()γεαλ=:/%|]+$/, /^RL Lab$/, /^(English|Slovenščina|Deutsch)$/,
+  /^(AIMA 4x3|CS188 \w+Grid)$/,
+  /^α\(N\) = [^a-z]*$/, /^([AB]: )?[A-Z][A-Z-]+$/, /^(Semi-implicit )?Euler \(Gymnasium\)$/, /^[A-Z]$/, /^(Dyna-Q|Q\(λ\)|SARSA\(λ\)|SARSA|ADP|TD\(λ\)|LaTeX|SVG|PNG|CSV|JSON|DQN|BOXES|REINFORCE|PoWER)$/,
+];
+
+// Words that are the same word in that language.
+const SAME_IN = { sl: ['Integrator'], de: ['Integrator', 'Pause', 'Episode', 'Start', 'Name', 'Reset', 'Status', 'Ziel'] };
+const same = (code) => (e) => SAME.some((re) => re.test(e)) || SAME_IN[code].includes(e);
+
+async function pick(page, code) {
+  await page.locator('#language').selectOption(code);
+  await page.waitForFunction((c) => document.documentElement.lang === c, code);
+}
+
+test('in Slovenian the Plan view says koristnost and strategija, and no control keeps its English label', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
+  assert.equal(await page.evaluate(() => document.documentElement.lang), 'en');
+  const english = await controlTexts(page);
+  await pick(page, 'sl');
+  const text = await page.locator('main').innerText();
+  assert.match(await page.getByRole('tab', { selected: true }).innerText(), /koristnosti in strategije/);
+  assert.match(text + await page.locator('select#algorithm, select').allInnerTexts().then((t) => t.join(' ')), /koristnost/i);
+  assert.match(await page.locator('body').innerText(), /strategij/i);
+  const slovenian = await controlTexts(page);
+  assert.equal(slovenian.length, english.length, 'the same controls in both languages');
+  const left = english.filter((e, i) => e === slovenian[i] && !SAME.some((re) => re.test(e)));
+  assert.deepEqual(left, [], 'controls still in English');
+  await page.screenshot({ path: join(OUT, 'plan-sl.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('every tab is translated into German and Slovenian', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
+  const tabs = await page.getByRole('tab').count();
+  for (let t = 0; t < tabs; t++) {
+    await page.getByRole('tab').nth(t).click();
+    await page.waitForTimeout(100);
+    await pick(page, 'en');
+    const english = await controlTexts(page);
+    for (const code of ['sl', 'de']) {
+      await pick(page, code);
+      const other = await controlTexts(page);
+      assert.equal(other.length, english.length, `tab ${t}: the same controls in ${code}`);
+      const left = english.filter((e, i) => e === other[i] && !same(code)(e));
+      assert.deepEqual(left, [], `tab ${t} in ${code}: controls still in English`);
+      const id = await page.getByRole('tab', { selected: true }).getAttribute('id');
+      await page.screenshot({ path: join(OUT, `${id}-${code}.png`), fullPage: true });
+    }
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("the browser's language is the default, the choice is kept, and a link carries it", async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { locale: 'de-DE' });
+  assert.equal(await page.evaluate(() => document.documentElement.lang), 'de');
+  assert.equal(await page.locator('#language').inputValue(), 'de');
+  await pick(page, 'sl');
+  await page.reload();
+  await page.getByRole('grid').waitFor();
+  assert.equal(await page.evaluate(() => document.documentElement.lang), 'sl', 'the choice outlives a reload');
+  // A link made in Slovenian opens in Slovenian for someone whose browser is English.
+  await page.getByRole('button', { name: 'Kopiraj povezavo' }).click();
+  const link = await page.locator('#share-link').inputValue();
+  assert.match(link, /;lang=sl$/);
+  const other = await openApp(env.browser, link, { locale: 'en-US' });
+  assert.equal(await other.page.evaluate(() => document.documentElement.lang), 'sl');
+  assert.deepEqual(other.errors, []);
+  await other.context.close();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('numbers are shown with the decimal comma in Slovenian and German; data-* stay machine-readable', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
+  const start = page.locator('[role=gridcell][data-row="2"][data-col="0"]');
+  const utility = await start.getAttribute('data-utility');
+  assert.match(utility, /^0\.\d+$/);
+  await start.click();
+  const enLabel = await start.getAttribute('aria-label');
+  assert.match(enLabel, /0\.\d\d/);
+  for (const code of ['sl', 'de']) {
+    await pick(page, code);
+    assert.equal(await start.getAttribute('data-utility'), utility, 'the test attribute does not change');
+    const label = await start.getAttribute('aria-label');
+    assert.match(label, /0,\d\d/, `${code}: ${label}`);
+    assert.doesNotMatch(label, /\d\.\d/, `${code}: no decimal point in ${label}`);
+    assert.equal(await page.locator('#noise').getAttribute('aria-valuetext'), '0,2');
+    assert.equal(await page.locator('#noise-exact').inputValue(), '0,2');
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});

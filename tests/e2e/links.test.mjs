@@ -1,0 +1,87 @@
+// End-to-end: share links as a person uses them — Copy link copies, says so
+// and shows the link in the address bar; an opened link is applied once, so
+// a reload keeps the user's own edits.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { openApp, useBrowser, allUtilities } from './lib.mjs';
+
+const env = useBrowser();
+const cell = (page, r, c) => page.locator(`[role=gridcell][data-row="${r}"][data-col="${c}"]`);
+
+test('Copy link puts the link on the clipboard, says so, and shows it in the address bar', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url,
+    { permissions: ['clipboard-read', 'clipboard-write'] });
+  await page.getByLabel('Layout', { exact: true }).selectOption('cs188-bridge');
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await page.getByRole('status').filter({ hasText: 'Copied to the clipboard' }).waitFor();
+  const box = await page.getByLabel('Share link').inputValue();
+  assert.match(box, /#v1:.*;lang=en$/);
+  assert.equal(await page.evaluate(() => navigator.clipboard.readText()), box);
+  assert.equal(page.url(), box, 'the address bar shows the link');
+  // An edit moves the state on: the address bar drops the link again.
+  await page.getByLabel('Discount γ, exact value').fill('0.5');
+  await page.getByLabel('Discount γ, exact value').press('Enter');
+  await page.waitForFunction(() => location.hash === '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('when the browser refuses the clipboard, the link is selected for Ctrl+C', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await page.evaluate(() => {
+    navigator.clipboard.writeText = () => Promise.reject(new DOMException('denied', 'NotAllowedError'));
+  });
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await page.getByRole('status').filter({ hasText: 'press Ctrl+C' }).waitFor();
+  const selected = await page.getByLabel('Share link').evaluate((el) =>
+    document.activeElement === el && el.selectionStart === 0 && el.selectionEnd === el.value.length);
+  assert.ok(selected, 'the whole link is selected in the focused box');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an opened link is applied once: a reload keeps the wall painted after it, and the link still works', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url,
+    { permissions: ['clipboard-read', 'clipboard-write'] });
+  await page.getByLabel('Layout', { exact: true }).selectOption('cs188-discount');
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  const link = await page.getByLabel('Share link').inputValue();
+  const linked = await allUtilities(page);
+  const page2 = await context.newPage();
+  await page2.goto(link);
+  await page2.getByRole('grid').waitFor();
+  await page2.waitForFunction(() => location.hash === '');
+  assert.deepEqual(await allUtilities(page2), linked);
+  // Paint a wall, reload: the wall is still there.
+  await page2.getByRole('button', { name: 'Edit layout (E)' }).click();
+  await page2.getByRole('radio', { name: 'Wall' }).check();
+  await cell(page2, 0, 0).click();
+  assert.match(await cell(page2, 0, 0).getAttribute('aria-label'), /wall/);
+  await page2.reload();
+  await page2.getByRole('grid').waitFor();
+  assert.match(await cell(page2, 0, 0).getAttribute('aria-label'), /wall/, 'the edit survived the reload');
+  // The link opened again, in a new page or pasted into this one, gives the linked state.
+  const page3 = await context.newPage();
+  await page3.goto(link);
+  await page3.getByRole('grid').waitFor();
+  assert.doesNotMatch(await cell(page3, 0, 0).getAttribute('aria-label'), /wall/);
+  assert.deepEqual(await allUtilities(page3), linked);
+  await page2.goto(link);
+  await page2.waitForFunction(() => location.hash === '');
+  await page2.waitForFunction(() => !/wall/.test(document.querySelector('[role=gridcell][data-row="0"][data-col="0"]').getAttribute('aria-label')));
+  assert.deepEqual(await allUtilities(page2), linked);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a damaged link says what is wrong once; a reload does not bring the error back', async () => {
+  const { context, page } = await openApp(env.browser, env.server.url, { hash: '#v1:%zz' });
+  const alert = page.locator('.notice');
+  await alert.first().waitFor();
+  assert.match(await alert.first().innerText(), /link/i);
+  await page.waitForFunction(() => location.hash === '');
+  await page.reload();
+  await page.getByRole('grid').waitFor();
+  assert.equal(await page.locator('.notice').count(), 0);
+  await context.close();
+});
