@@ -4,7 +4,7 @@ SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 CHROMEDRIVER ?= /usr/bin/chromedriver
 
-.PHONY: serve test dist setup setup-test test-native test-wasm test-e2e bench cli
+.PHONY: serve test dist setup setup-test test-native test-wasm test-e2e bench bench-wasm cli
 
 ## Build and serve the app at http://127.0.0.1:8080 (rebuilds on change).
 serve: setup
@@ -30,6 +30,11 @@ test-e2e:
 ## The benchmarks quoted in the README.
 bench:
 	cargo bench
+
+## The same workloads natively and compiled to wasm32 (Node and headless
+## Chromium), side by side: scripts/bench-wasm.sh, `BENCH_ARGS="--filter 200x200"`.
+bench-wasm:
+	scripts/bench-wasm.sh $(BENCH_ARGS)
 
 ## The command line, built natively.
 cli:

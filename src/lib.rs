@@ -13,6 +13,7 @@ pub mod rng;
 pub mod saved;
 pub mod share;
 pub mod solve;
+pub mod workloads;
 
 #[cfg(target_arch = "wasm32")]
 pub mod ui;

@@ -1,0 +1,151 @@
+// The wasm benchmark: runs the workloads of src/workloads.rs natively, in
+// Node and in headless Chromium (both V8), compiled to wasm32 with the
+// release profile (opt-level 3, LTO) and with the page's wasm-release profile
+// (opt-level "s"), and prints one table with the wasm/native ratios.
+// Usage (scripts/bench-wasm.sh builds the inputs):
+//   node scripts/bench-wasm.mjs NATIVE_BIN release=A.wasm wasm-release=B.wasm [--filter TEXT] [--no-chromium]
+import { spawn, spawnSync } from "node:child_process";
+import { readFileSync, mkdtempSync, rmSync, existsSync } from "node:fs";
+import { createServer } from "node:http";
+import { tmpdir, loadavg, cpus } from "node:os";
+import { join } from "node:path";
+
+const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+  "--disable-component-update", "--disable-sync", "--no-first-run"];
+const CHROMIUM_TIMEOUT_MS = 600_000;
+
+const args = process.argv.slice(2);
+const filterAt = args.indexOf("--filter");
+const filter = filterAt >= 0 ? args.splice(filterAt, 2)[1] : "";
+const noChromium = args.includes("--no-chromium");
+const [nativeBin, ...rest] = args.filter((a) => a !== "--no-chromium");
+const variants = rest.map((a) => {
+  const [profile, path] = a.split("=");
+  return { profile, path };
+});
+const fail = (msg) => { console.error(`bench-wasm: ${msg}`); process.exit(1); };
+if (!nativeBin || variants.length === 0) fail("usage: bench-wasm.mjs NATIVE_BIN PROFILE=FILE.wasm…");
+
+const load = () => loadavg().map((x) => x.toFixed(2)).join(" ");
+const loadBefore = load();
+
+// 1. Native: one JSON object per line.
+process.stderr.write("native… ");
+const native = spawnSync(nativeBin, [filter], { encoding: "utf8", maxBuffer: 1 << 24 });
+if (native.status !== 0) fail(`the native run failed: ${native.stderr}`);
+const workloads = native.stdout.trim().split("\n").map((l) => JSON.parse(l));
+
+// The imports a module needs: the clock, and stubs for the wasm-bindgen
+// placeholders the crate's web dependencies leave in (never called).
+function imports(module, now) {
+  const out = {};
+  for (const imp of WebAssembly.Module.imports(module)) {
+    out[imp.module] ??= {};
+    if (imp.kind === "function") {
+      out[imp.module][imp.name] = () => { throw new Error(`unexpected call to ${imp.module}.${imp.name}`); };
+    }
+  }
+  out.bench = { now_ms: now };
+  return out;
+}
+
+// 2. Node.
+const results = {}; // key "engine profile" -> index -> median ns
+for (const v of variants) {
+  process.stderr.write(`node ${v.profile}… `);
+  const module = new WebAssembly.Module(readFileSync(v.path));
+  const { exports } = new WebAssembly.Instance(module, imports(module, () => performance.now()));
+  const key = `node ${v.profile}`;
+  results[key] = {};
+  for (const w of workloads) results[key][w.index] = exports.measure_workload(w.index);
+}
+
+// 3. Chromium: a page served from this process measures every variant and
+// posts its figures back.
+const PAGE = `<!DOCTYPE html><meta charset="utf-8"><title>bench-wasm</title><script type="module">
+const variants = ${JSON.stringify(variants.map((v) => v.profile))};
+const indices = ${JSON.stringify(workloads.map((w) => w.index))};
+const out = {};
+try {
+  for (const profile of variants) {
+    const module = await WebAssembly.compileStreaming(fetch("/" + profile + ".wasm"));
+    const imp = {};
+    for (const i of WebAssembly.Module.imports(module)) {
+      imp[i.module] ??= {};
+      if (i.kind === "function") imp[i.module][i.name] = () => { throw new Error("unexpected " + i.name); };
+    }
+    imp.bench = { now_ms: () => performance.now() };
+    const { exports } = await WebAssembly.instantiate(module, imp);
+    out[profile] = {};
+    for (const i of indices) out[profile][i] = exports.measure_workload(i);
+  }
+  await fetch("/result", { method: "POST", body: JSON.stringify({ ok: true, out, ua: navigator.userAgent }) });
+} catch (e) {
+  await fetch("/result", { method: "POST", body: JSON.stringify({ ok: false, error: String(e) }) });
+}
+</script>`;
+
+async function chromium() {
+  if (noChromium) return "skipped (--no-chromium)";
+  if (!existsSync(CHROMIUM)) return `skipped (${CHROMIUM} not found)`;
+  process.stderr.write("chromium… ");
+  let finish;
+  const done = new Promise((resolve) => { finish = resolve; });
+  const server = createServer((req, res) => {
+    const wasm = variants.find((v) => req.url === `/${v.profile}.wasm`);
+    if (req.url === "/") {
+      res.writeHead(200, { "content-type": "text/html" }).end(PAGE);
+    } else if (wasm) {
+      res.writeHead(200, { "content-type": "application/wasm" }).end(readFileSync(wasm.path));
+    } else if (req.url === "/result" && req.method === "POST") {
+      let body = "";
+      req.on("data", (c) => { body += c; });
+      req.on("end", () => { res.end("ok"); finish(JSON.parse(body)); });
+    } else {
+      res.writeHead(404).end();
+    }
+  });
+  await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
+  const profileDir = mkdtempSync(join(tmpdir(), "bench-wasm-chromium-"));
+  const browser = spawn(CHROMIUM, [...CHROMIUM_FLAGS, `--user-data-dir=${profileDir}`,
+    `http://127.0.0.1:${server.address().port}/`], { stdio: "ignore" });
+  const timer = setTimeout(() => finish({ ok: false, error: "timed out" }), CHROMIUM_TIMEOUT_MS);
+  browser.on("exit", (code) => finish({ ok: false, error: `chromium exited with ${code}` }));
+  const result = await done;
+  clearTimeout(timer);
+  browser.removeAllListeners("exit");
+  browser.kill();
+  server.close();
+  await new Promise((r) => setTimeout(r, 200));
+  rmSync(profileDir, { recursive: true, force: true });
+  if (!result.ok) return `failed: ${result.error}`;
+  for (const [profile, figures] of Object.entries(result.out)) results[`chromium ${profile}`] = figures;
+  return result.ua.match(/Chrome\/[\d.]+/)?.[0] ?? result.ua;
+}
+const chromiumStatus = await chromium();
+process.stderr.write("done\n");
+
+// 4. The table: time per iteration (sweeps) or throughput (the rest), and
+// wasm time / native time.
+const columns = Object.keys(results);
+const fmt = (w, ns) => {
+  if (!Number.isFinite(ns)) return "—";
+  if (w.unit === "cells") return `${(ns / 1e6).toPrecision(3)} ms`;
+  return `${((w.elements / ns) * 1e3).toPrecision(3)} M/s`;
+};
+const header = ["workload", "native", ...columns.flatMap((c) => [c, "×"])];
+const rows = workloads.map((w) => [
+  w.name + (w.unit === "cells" ? "" : ` (${w.unit})`),
+  fmt(w, w.median_ns),
+  ...columns.flatMap((c) => [fmt(w, results[c][w.index]), (results[c][w.index] / w.median_ns).toFixed(2)]),
+]);
+const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
+const line = (cells) => "| " + cells.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join(" | ") + " |";
+console.log(`CPU: ${cpus()[0].model} × ${cpus().length}; Node ${process.version}; Chromium: ${chromiumStatus}`);
+console.log("Median of 11 batches of ≥ 25 ms each; sweeps in ms per sweep, the rest in millions per second;");
+console.log("× = wasm time / native time. release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
+console.log(line(header));
+console.log("|" + widths.map((w, i) => (i === 0 ? "-".repeat(w + 2) : "-".repeat(w + 1) + ":")).join("|") + "|");
+for (const r of rows) console.log(line(r));
+console.log(`load average before: ${loadBefore}; after: ${load()}`);

@@ -1,0 +1,253 @@
+//! The benchmark workloads, one definition for every place that times them:
+//! the criterion benches in `benches/` (native) and `make bench-wasm`
+//! (`examples/bench_workloads.rs`, the same code natively and compiled to
+//! wasm32, run in Node and in headless Chromium).
+//!
+//! - **sweep**: one synchronous value-iteration sweep
+//!   U_{k+1}(s) = max_a Σ_{s'} P(s'|s, a) [r(s, a, s') + γ U_k(s')] on an
+//!   n × n grid ([`sweep_grid`]: a wall every 7th cell, +1 and −1 in the
+//!   right column, noise 0.2, living reward −0.04), from a fixed U_k;
+//! - **learn**: [`LEARN_CHUNK`] Q-learning transitions on the AIMA 4 × 3 grid
+//!   (ε-greedy, ε = 0.1, α = 0.1, seed 1), as the Learn view runs them per frame;
+//! - **cart-pole**: [`CARTPOLE_STEPS`] physics steps under a one-comparison
+//!   bang-bang controller that keeps the state bounded, so the loop times the
+//!   physics and not the policy.
+//!
+//! The timing itself ([`measure`]) takes the clock as an argument, so this
+//! module never reads one: natively it is `std::time::Instant`, in wasm the
+//! page's `performance.now()`.
+
+use crate::cartpole::{self, physics};
+use crate::gridworld::{presets, Cell, Gridworld, GridModel, NoiseModel, Params};
+use crate::learn::{Agent, Config, EpsilonSchedule, Exploration, LearningRate, Method};
+use crate::mdp::Model;
+use std::hint::black_box;
+
+/// Transitions per learn iteration.
+pub const LEARN_CHUNK: usize = 10_000;
+/// Physics steps per cart-pole iteration.
+pub const CARTPOLE_STEPS: usize = 10_000;
+/// The grid sides of the sweep workloads.
+pub const SWEEP_SIDES: [usize; 4] = [100, 200, 500, 1000];
+/// The noise of the sweep grids (CS188's default).
+pub const SWEEP_NOISE: f64 = 0.2;
+/// [`measure`] repeats a workload until one batch takes at least this long (ms).
+pub const BATCH_MS: f64 = 25.0;
+/// Batches [`measure`] times after calibrating (their median is reported).
+pub const BATCHES: usize = 11;
+
+/// An n × n grid: open cells, a wall every 7th cell (below the first two
+/// rows), +1 in the top-right corner and −1 below it, noise 0.2, living
+/// reward −0.04, γ = 0.9.
+pub fn sweep_grid(n: usize, noise_model: NoiseModel) -> Gridworld {
+    let cells = (0..n * n)
+        .map(|i| {
+            let (r, c) = (i / n, i % n);
+            if (r, c) == (0, n - 1) {
+                Cell::Terminal(1.0)
+            } else if (r, c) == (1, n - 1) {
+                Cell::Terminal(-1.0)
+            } else if i % 7 == 3 && r > 1 {
+                Cell::Wall
+            } else {
+                Cell::Open
+            }
+        })
+        .collect();
+    Gridworld::new(
+        format!("{n}x{n}"),
+        n,
+        n,
+        cells,
+        Params {
+            living_reward: -0.04,
+            noise: SWEEP_NOISE,
+            noise_model,
+            ..Params::default()
+        },
+    )
+    .expect("the sweep grid is valid: n ≥ 2 and noise 0.2 ≤ 1/4 for the adjacent model")
+}
+
+/// The U_k a sweep workload starts from: small values that differ between
+/// neighbours, so no action wins everywhere.
+pub fn sweep_utility(num_states: usize) -> Vec<f64> {
+    (0..num_states).map(|i| (i % 13) as f64 * 0.01).collect()
+}
+
+/// What a workload is, for tables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spec {
+    /// E.g. `sweep 200x200 perpendicular`, `q-learning 4x3`, `cartpole euler`.
+    pub name: String,
+    /// What one iteration processes: "cells", "transitions", "steps".
+    pub unit: &'static str,
+    /// How many of `unit` one iteration processes.
+    pub elements: u64,
+}
+
+/// Every workload of `make bench-wasm`, in table order.
+pub fn specs() -> Vec<Spec> {
+    let mut specs = Vec::new();
+    for n in SWEEP_SIDES {
+        for model in NoiseModel::ALL {
+            specs.push(Spec {
+                name: format!("sweep {n}x{n} {}", model.name()),
+                unit: "cells",
+                elements: (n * n) as u64,
+            });
+        }
+    }
+    specs.push(Spec {
+        name: "q-learning 4x3".into(),
+        unit: "transitions",
+        elements: LEARN_CHUNK as u64,
+    });
+    for integrator in [physics::Integrator::Euler, physics::Integrator::SemiImplicitEuler] {
+        specs.push(Spec {
+            name: format!("cartpole {}", integrator.name()),
+            unit: "steps",
+            elements: CARTPOLE_STEPS as u64,
+        });
+    }
+    specs
+}
+
+/// A workload ready to run: its data is built once, each [`Workload::run`]
+/// is one timed iteration.
+#[derive(Debug, Clone)]
+pub enum Workload {
+    Sweep {
+        model: GridModel,
+        utility: Vec<f64>,
+        next: Vec<f64>,
+    },
+    Learn(Box<Agent>),
+    CartPole(physics::Params),
+}
+
+/// The Q-learning agent of the learn workload.
+pub fn learn_agent() -> Agent {
+    let grid = presets::find("aima-4x3")
+        .expect("the aima-4x3 preset exists")
+        .layout();
+    let mut config = Config::new(Method::QLearning);
+    config.learning_rate = LearningRate::Constant { alpha: 0.1 };
+    config.exploration = Exploration::EpsilonGreedy(EpsilonSchedule::constant(0.1));
+    config.seed = 1;
+    Agent::new(&grid, config).expect("a valid config")
+}
+
+/// A one-comparison bang-bang controller that keeps the cart-pole bounded.
+#[inline]
+pub fn bang_bang(s: &cartpole::State) -> cartpole::Action {
+    if s.theta + 0.5 * s.theta_dot + 0.01 * s.x_dot > 0.0 {
+        cartpole::Action::Right
+    } else {
+        cartpole::Action::Left
+    }
+}
+
+/// [`CARTPOLE_STEPS`] physics steps from a fixed start; returns the last θ.
+pub fn cartpole_steps(params: &physics::Params) -> f64 {
+    let mut s = black_box(cartpole::State::new(0.01, 0.0, 0.02, 0.0));
+    for _ in 0..CARTPOLE_STEPS {
+        s = physics::step(params, s, bang_bang(&s));
+    }
+    s.theta
+}
+
+impl Workload {
+    /// The workload `specs()[index]` describes, or `None` past the end.
+    pub fn new(index: usize) -> Option<Workload> {
+        let sweeps = SWEEP_SIDES.len() * NoiseModel::ALL.len();
+        if index < sweeps {
+            let n = SWEEP_SIDES[index / NoiseModel::ALL.len()];
+            let model = sweep_grid(n, NoiseModel::ALL[index % NoiseModel::ALL.len()]).model();
+            let utility = sweep_utility(model.num_states());
+            let next = vec![0.0; utility.len()];
+            return Some(Workload::Sweep { model, utility, next });
+        }
+        match index - sweeps {
+            0 => Some(Workload::Learn(Box::new(learn_agent()))),
+            1 => Some(Workload::CartPole(physics::Params::default())),
+            2 => Some(Workload::CartPole(physics::Params {
+                integrator: physics::Integrator::SemiImplicitEuler,
+                ..physics::Params::default()
+            })),
+            _ => None,
+        }
+    }
+
+    /// One iteration; the returned number depends on all of its work (so the
+    /// compiler cannot drop it).
+    pub fn run(&mut self) -> f64 {
+        match self {
+            Workload::Sweep { model, utility, next } => model.sweep_into(black_box(utility), black_box(next)),
+            Workload::Learn(agent) => agent.run_steps(black_box(LEARN_CHUNK)) as f64,
+            Workload::CartPole(params) => cartpole_steps(black_box(params)),
+        }
+    }
+}
+
+/// How long one iteration took.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measurement {
+    /// The median over [`BATCHES`] batches of the time per iteration, ns.
+    pub median_ns: f64,
+    /// The fastest batch's time per iteration, ns.
+    pub min_ns: f64,
+    /// Iterations per batch.
+    pub iterations: u64,
+}
+
+/// Times `workload`: one warm-up batch that doubles the iteration count
+/// until a batch takes [`BATCH_MS`], then [`BATCHES`] batches of that many
+/// iterations. `now` returns milliseconds from any fixed origin.
+pub fn measure(workload: &mut Workload, now: &mut dyn FnMut() -> f64) -> Measurement {
+    let mut sink = 0.0;
+    let mut iterations: u64 = 1;
+    loop {
+        let start = now();
+        for _ in 0..iterations {
+            sink += workload.run();
+        }
+        if now() - start >= BATCH_MS {
+            break;
+        }
+        iterations *= 2;
+    }
+    let mut per_iteration: Vec<f64> = (0..BATCHES)
+        .map(|_| {
+            let start = now();
+            for _ in 0..iterations {
+                sink += workload.run();
+            }
+            (now() - start) * 1e6 / iterations as f64
+        })
+        .collect();
+    black_box(sink);
+    per_iteration.sort_by(f64::total_cmp);
+    Measurement {
+        median_ns: per_iteration[BATCHES / 2],
+        min_ns: per_iteration[0],
+        iterations,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_spec_has_a_workload() {
+        let specs = specs();
+        for (i, spec) in specs.iter().enumerate() {
+            if spec.elements <= 40_000 || spec.unit != "cells" {
+                let mut w = Workload::new(i).unwrap_or_else(|| panic!("no workload for {}", spec.name));
+                assert!(w.run().is_finite(), "{}", spec.name);
+            }
+        }
+        assert!(Workload::new(specs.len()).is_none());
+    }
+}
