@@ -33,7 +33,9 @@ pub const SWEEP_SIDES: [usize; 4] = [100, 200, 500, 1000];
 pub const SWEEP_NOISE: f64 = 0.2;
 /// [`measure`] repeats a workload until one batch takes at least this long (ms).
 pub const BATCH_MS: f64 = 25.0;
-/// Batches [`measure`] times after calibrating (their median is reported).
+/// [`measure`] keeps running batches until this long after it started (ms).
+pub const WARM_UP_MS: f64 = 250.0;
+/// Batches [`measure`] times after warming up (their median is reported).
 pub const BATCHES: usize = 11;
 
 /// An n × n grid: open cells, a wall every 7th cell (below the first two
@@ -201,29 +203,35 @@ pub struct Measurement {
     pub iterations: u64,
 }
 
-/// Times `workload`: one warm-up batch that doubles the iteration count
-/// until a batch takes [`BATCH_MS`], then [`BATCHES`] batches of that many
-/// iterations. `now` returns milliseconds from any fixed origin.
+/// Times `workload`: doubles the iteration count until one batch takes
+/// [`BATCH_MS`], keeps running such batches until [`WARM_UP_MS`] have
+/// passed, then times [`BATCHES`] of them. `now` returns milliseconds from
+/// any fixed origin.
+///
+/// Each batch is one call of a function that is never inlined: V8 first runs
+/// wasm code compiled by its baseline compiler (Liftoff) and swaps in the
+/// optimised code on a function's next call, never in the middle of one, so
+/// the warm-up batches are what lets the timed ones run optimised code.
 pub fn measure(workload: &mut Workload, now: &mut dyn FnMut() -> f64) -> Measurement {
     let mut sink = 0.0;
     let mut iterations: u64 = 1;
+    let start = now();
     loop {
-        let start = now();
-        for _ in 0..iterations {
-            sink += workload.run();
-        }
-        if now() - start >= BATCH_MS {
+        let batch_start = now();
+        sink += run_batch(workload, iterations);
+        if now() - batch_start >= BATCH_MS {
             break;
         }
         iterations *= 2;
     }
+    while now() - start < WARM_UP_MS {
+        sink += run_batch(workload, iterations);
+    }
     let mut per_iteration: Vec<f64> = (0..BATCHES)
         .map(|_| {
-            let start = now();
-            for _ in 0..iterations {
-                sink += workload.run();
-            }
-            (now() - start) * 1e6 / iterations as f64
+            let batch_start = now();
+            sink += run_batch(workload, iterations);
+            (now() - batch_start) * 1e6 / iterations as f64
         })
         .collect();
     black_box(sink);
@@ -233,6 +241,16 @@ pub fn measure(workload: &mut Workload, now: &mut dyn FnMut() -> f64) -> Measure
         min_ns: per_iteration[0],
         iterations,
     }
+}
+
+/// `iterations` runs of `workload`, as one call (see [`measure`]).
+#[inline(never)]
+fn run_batch(workload: &mut Workload, iterations: u64) -> f64 {
+    let mut sink = 0.0;
+    for _ in 0..iterations {
+        sink += workload.run();
+    }
+    sink
 }
 
 #[cfg(test)]
