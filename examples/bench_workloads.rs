@@ -3,7 +3,8 @@
 //! and prints them side by side.
 //!
 //! Natively: `cargo run --release --example bench_workloads [FILTER]` prints
-//! one JSON object per workload (`{"index", "name", "unit", "elements",
+//! one JSON object per workload whose name contains FILTER (or whose index
+//! is `#N`) (`{"index", "name", "unit", "elements",
 //! "median_ns", "min_ns", "iterations"}`), the median and fastest time per
 //! iteration over 11 batches of at least 25 ms.
 //!
@@ -20,10 +21,19 @@ use rl_lab::workloads::{measure, specs, Workload};
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     let filter = std::env::args().nth(1).unwrap_or_default();
+    if filter == "--list" {
+        for (index, spec) in specs().into_iter().enumerate() {
+            println!(
+                "{}",
+                serde_json::json!({"index": index, "name": spec.name, "unit": spec.unit, "elements": spec.elements})
+            );
+        }
+        return;
+    }
     let origin = std::time::Instant::now();
     let mut now = || origin.elapsed().as_secs_f64() * 1e3;
     for (index, spec) in specs().into_iter().enumerate() {
-        if !spec.name.contains(&filter) {
+        if !(spec.name.contains(&filter) || filter == format!("#{index}")) {
             continue;
         }
         let mut workload = Workload::new(index).expect("specs() and Workload::new agree");

@@ -30,11 +30,11 @@ if (!nativeBin || variants.length === 0) fail("usage: bench-wasm.mjs NATIVE_BIN 
 const load = () => loadavg().map((x) => x.toFixed(2)).join(" ");
 const loadBefore = load();
 
-// 1. Native: one JSON object per line.
-process.stderr.write("native… ");
-const native = spawnSync(nativeBin, [filter], { encoding: "utf8", maxBuffer: 1 << 24 });
-if (native.status !== 0) fail(`the native run failed: ${native.stderr}`);
-const workloads = native.stdout.trim().split("\n").map((l) => JSON.parse(l));
+// 1. The workloads (from the native binary, which has the same list).
+const list = spawnSync(nativeBin, ["--list"], { encoding: "utf8" });
+if (list.status !== 0) fail(`the native binary failed: ${list.stderr}`);
+const workloads = list.stdout.trim().split("\n").map((l) => JSON.parse(l))
+  .filter((w) => w.name.includes(filter));
 
 // The imports a module needs: the clock, and stubs for the wasm-bindgen
 // placeholders the crate's web dependencies leave in (never called).
@@ -50,15 +50,24 @@ function imports(module, now) {
   return out;
 }
 
-// 2. Node.
-const results = {}; // key "engine profile" -> index -> median ns
-for (const v of variants) {
-  process.stderr.write(`node ${v.profile}… `);
+// 2. Native and Node, one workload at a time (so that a burst of load on
+// the machine hits both columns of a row alike).
+const instances = variants.map((v) => {
   const module = new WebAssembly.Module(readFileSync(v.path));
-  const { exports } = new WebAssembly.Instance(module, imports(module, () => performance.now()));
-  const key = `node ${v.profile}`;
-  results[key] = {};
-  for (const w of workloads) results[key][w.index] = exports.measure_workload(w.index);
+  return { key: `node ${v.profile}`, exports: new WebAssembly.Instance(module, imports(module, () => performance.now())).exports };
+});
+const results = {}; // column -> index -> median ns
+for (const { key } of instances) results[key] = {};
+for (const w of workloads) {
+  process.stderr.write(`${w.name}… `);
+  const run = spawnSync(nativeBin, [`#${w.index}`], { encoding: "utf8" });
+  if (run.status !== 0) fail(`the native run failed: ${run.stderr}`);
+  w.ns = JSON.parse(run.stdout).min_ns;
+  for (const { key, exports } of instances) {
+    if (exports.workload_count() !== list.stdout.trim().split("\n").length) fail("native and wasm list different workloads");
+    exports.measure_workload(w.index);
+    results[key][w.index] = exports.last_min_ns();
+  }
 }
 
 // 3. Chromium: a page served from this process measures every variant and
@@ -78,7 +87,7 @@ try {
     imp.bench = { now_ms: () => performance.now() };
     const { exports } = await WebAssembly.instantiate(module, imp);
     out[profile] = {};
-    for (const i of indices) out[profile][i] = exports.measure_workload(i);
+    for (const i of indices) { exports.measure_workload(i); out[profile][i] = exports.last_min_ns(); }
   }
   await fetch("/result", { method: "POST", body: JSON.stringify({ ok: true, out, ua: navigator.userAgent }) });
 } catch (e) {
@@ -124,7 +133,7 @@ async function chromium() {
   return result.ua.match(/Chrome\/[\d.]+/)?.[0] ?? result.ua;
 }
 const chromiumStatus = await chromium();
-process.stderr.write("done\n");
+process.stderr.write("done\n\n");
 
 // 4. The table: time per iteration (sweeps) or throughput (the rest), and
 // wasm time / native time.
@@ -137,13 +146,14 @@ const fmt = (w, ns) => {
 const header = ["workload", "native", ...columns.flatMap((c) => [c, "×"])];
 const rows = workloads.map((w) => [
   w.name + (w.unit === "cells" ? "" : ` (${w.unit})`),
-  fmt(w, w.median_ns),
-  ...columns.flatMap((c) => [fmt(w, results[c][w.index]), (results[c][w.index] / w.median_ns).toFixed(2)]),
+  fmt(w, w.ns),
+  ...columns.flatMap((c) => [fmt(w, results[c][w.index]), (results[c][w.index] / w.ns).toFixed(2)]),
 ]);
 const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (cells) => "| " + cells.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join(" | ") + " |";
 console.log(`CPU: ${cpus()[0].model} × ${cpus().length}; Node ${process.version}; Chromium: ${chromiumStatus}`);
-console.log("Median of 11 batches of ≥ 25 ms each; sweeps in ms per sweep, the rest in millions per second;");
+console.log("The fastest of 11 batches of ≥ 25 ms each (after 250 ms of warm-up): the figure least disturbed by other");
+console.log("load on the machine. Sweeps in ms per sweep, the rest in millions per second;");
 console.log("× = wasm time / native time. release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
 console.log(line(header));
 console.log("|" + widths.map((w, i) => (i === 0 ? "-".repeat(w + 2) : "-".repeat(w + 1) + ":")).join("|") + "|");

@@ -189,10 +189,16 @@ impl GridModel {
     #[inline(always)]
     fn neighbourhood(&self, s: usize, u: &[f64]) -> Neighbourhood {
         let d = &self.destination[s];
+        let (s0, s1, s2, s3) = (d[0] as usize, d[1] as usize, d[2] as usize, d[3] as usize);
         Neighbourhood {
             here: self.entry_value(s, u),
-            v: d.map(|c| self.entry_value(c as usize, u)),
-            open: d.map(|c| c as usize != s),
+            v: [
+                self.entry_value(s0, u),
+                self.entry_value(s1, u),
+                self.entry_value(s2, u),
+                self.entry_value(s3, u),
+            ],
+            open: [s0 != s, s1 != s, s2 != s, s3 != s],
         }
     }
 
@@ -207,7 +213,7 @@ impl GridModel {
             NoiseModel::Stay => Stay::q(&p, &nb),
             NoiseModel::Adjacent => Adjacent::q(&p, &nb),
         };
-        q.map(|x| b + x)
+        [b + q[0], b + q[1], b + q[2], b + q[3]]
     }
 
     /// One synchronous sweep with the kernel and convention fixed (see the
@@ -276,12 +282,16 @@ fn sweep_row<K: Kernel>(
     let (kind, fixed) = (&kind[..cols], &fixed[..cols]);
     for c in 0..cols {
         let h = centre[c];
-        let raw = [up[c], right[c], down[c], left[c]];
         // A NaN w marks a wall or the edge: the move is blocked.
-        let open = raw.map(|x| x == x);
+        let open = [!up[c].is_nan(), !right[c].is_nan(), !down[c].is_nan(), !left[c].is_nan()];
         let nb = Neighbourhood {
             here: h,
-            v: [0, 1, 2, 3].map(|k| if open[k] { raw[k] } else { h }),
+            v: [
+                select_unpredictable(open[0], up[c], h),
+                select_unpredictable(open[1], right[c], h),
+                select_unpredictable(open[2], down[c], h),
+                select_unpredictable(open[3], left[c], h),
+            ],
             open,
         };
         let best = K::best(p, &nb);
@@ -379,8 +389,13 @@ impl Kernel for Perpendicular {
 impl Kernel for Stay {
     #[inline(always)]
     fn q(p: &NoiseParameters, nb: &Neighbourhood) -> [f64; 4] {
-        let stay = p.noise * nb.here;
-        nb.v.map(|v| p.intended * v + stay)
+        let (v, stay) = (nb.v, p.noise * nb.here);
+        [
+            p.intended * v[0] + stay,
+            p.intended * v[1] + stay,
+            p.intended * v[2] + stay,
+            p.intended * v[3] + stay,
+        ]
     }
     /// Non-decreasing in v_a, so the best action is the largest v_a.
     #[inline(always)]
@@ -394,13 +409,21 @@ impl Kernel for Adjacent {
     /// Not monotone in v_a (1 − n k may be below n), so all four are computed.
     #[inline(always)]
     fn q(p: &NoiseParameters, nb: &Neighbourhood) -> [f64; 4] {
-        let v = nb.v;
-        let o = nb.open;
-        let pick = |k: usize| if o[k] { v[k] } else { 0.0 };
-        let count = |k: usize| if o[k] { 1.0 } else { 0.0 };
-        let sum = nb.here + pick(0) + pick(1) + pick(2) + pick(3);
-        let rest = 1.0 - p.noise * (count(0) + count(1) + count(2) + count(3));
-        v.map(|v| p.noise * (sum - v) + rest * v)
+        let (v, o) = (nb.v, nb.open);
+        // Σ = w(s) + the open neighbours' w; k = how many are open.
+        let sum = nb.here
+            + select_unpredictable(o[0], v[0], 0.0)
+            + select_unpredictable(o[1], v[1], 0.0)
+            + select_unpredictable(o[2], v[2], 0.0)
+            + select_unpredictable(o[3], v[3], 0.0);
+        let k = o[0] as u8 + o[1] as u8 + o[2] as u8 + o[3] as u8;
+        let rest = 1.0 - p.noise * f64::from(k);
+        [
+            p.noise * (sum - v[0]) + rest * v[0],
+            p.noise * (sum - v[1]) + rest * v[1],
+            p.noise * (sum - v[2]) + rest * v[2],
+            p.noise * (sum - v[3]) + rest * v[3],
+        ]
     }
 }
 
