@@ -8,9 +8,12 @@
 //! "median_ns", "min_ns", "iterations"}`), the median and fastest time per
 //! iteration over 11 batches of at least 25 ms.
 //!
+//! `--list` prints the workloads with their fingerprints (a hash of the bits
+//! one iteration computes) instead of timing them.
+//!
 //! On wasm32 (`cargo build --release --example bench_workloads --target
-//! wasm32-unknown-unknown`) the module exports `workload_count()` and
-//! `measure(index)`, which returns the median ns per iteration (and leaves
+//! wasm32-unknown-unknown`) the module exports `workload_count()`,
+//! `fingerprint(index)`, `sweep_self_check()` and `measure_workload(index)`, which returns the median ns per iteration (and leaves
 //! the fastest in `last_min_ns()`), and imports the clock as
 //! `bench.now_ms() -> f64` (the page's or Node's `performance.now()`).
 //! No wasm-bindgen: the module has only numbers at its boundary, so the
@@ -25,7 +28,10 @@ fn main() {
         for (index, spec) in specs().into_iter().enumerate() {
             println!(
                 "{}",
-                serde_json::json!({"index": index, "name": spec.name, "unit": spec.unit, "elements": spec.elements})
+                serde_json::json!({
+                    "index": index, "name": spec.name, "unit": spec.unit, "elements": spec.elements,
+                    "fingerprint": Workload::fingerprint(index).map(|f| f.to_string()),
+                })
             );
         }
         return;
@@ -86,6 +92,19 @@ mod exports {
         let m = measure(&mut workload, &mut now);
         LAST_MIN_NS.with(|c| c.set(m.min_ns));
         m.median_ns
+    }
+
+    /// `Workload::fingerprint(index)` (as i64; 0 if there is no such workload).
+    #[no_mangle]
+    pub extern "C" fn fingerprint(index: u32) -> i64 {
+        Workload::fingerprint(index as usize).map_or(0, |f| f as i64)
+    }
+
+    /// `rl_lab::workloads::sweep_self_check()`: 0 when the sweep agrees with
+    /// the per-state backup in every bit.
+    #[no_mangle]
+    pub extern "C" fn sweep_self_check() -> u32 {
+        rl_lab::workloads::sweep_self_check() as u32
     }
 
     /// The fastest batch's ns per iteration of the last `measure_workload`.

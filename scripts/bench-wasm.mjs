@@ -58,6 +58,20 @@ const instances = variants.map((v) => {
 });
 const results = {}; // column -> index -> median ns
 for (const { key } of instances) results[key] = {};
+// The wasm builds must compute the same bits as the native one (the sweep's
+// SIMD pairs, the portable trigonometry, the seeded learner), and their
+// sweep the same bits as their per-state backup on random layouts.
+for (const { key, exports } of instances) {
+  const mismatches = exports.sweep_self_check();
+  if (mismatches !== 0) fail(`${key}: the sweep differs from the per-state backup in ${mismatches} states`);
+}
+for (const w of workloads) {
+  for (const { key, exports } of instances) {
+    const got = BigInt.asUintN(64, exports.fingerprint(w.index)).toString();
+    if (got !== w.fingerprint) fail(`${key} computes other bits than native for ${w.name} (${got} vs ${w.fingerprint})`);
+  }
+}
+process.stderr.write(`fingerprints agree (${workloads.length} workloads × ${instances.length} builds)… `);
 for (const w of workloads) {
   process.stderr.write(`${w.name}… `);
   const run = spawnSync(nativeBin, [`#${w.index}`], { encoding: "utf8" });
@@ -75,6 +89,7 @@ for (const w of workloads) {
 const PAGE = `<!DOCTYPE html><meta charset="utf-8"><title>bench-wasm</title><script type="module">
 const variants = ${JSON.stringify(variants.map((v) => v.profile))};
 const indices = ${JSON.stringify(workloads.map((w) => w.index))};
+const fingerprints = ${JSON.stringify(Object.fromEntries(workloads.map((w) => [w.index, w.fingerprint])))};
 const out = {};
 try {
   for (const profile of variants) {
@@ -87,6 +102,12 @@ try {
     imp.bench = { now_ms: () => performance.now() };
     const { exports } = await WebAssembly.instantiate(module, imp);
     out[profile] = {};
+    const mismatches = exports.sweep_self_check();
+    if (mismatches !== 0) throw new Error(profile + ": the sweep differs from the per-state backup in " + mismatches + " states");
+    for (const i of indices) {
+      const got = BigInt.asUintN(64, exports.fingerprint(i)).toString();
+      if (got !== fingerprints[i]) throw new Error(profile + " computes other bits than native for workload " + i);
+    }
     for (const i of indices) { exports.measure_workload(i); out[profile][i] = exports.last_min_ns(); }
   }
   await fetch("/result", { method: "POST", body: JSON.stringify({ ok: true, out, ua: navigator.userAgent }) });

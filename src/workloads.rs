@@ -192,6 +192,73 @@ impl Workload {
     }
 }
 
+impl Workload {
+    /// A hash of the bits one iteration of a fresh workload computes (the
+    /// sweep's U_{k+1} and residual, the learner's Q table, the cart-pole's
+    /// last θ): equal natively and in wasm when both compute the same bits.
+    pub fn fingerprint(index: usize) -> Option<u64> {
+        let mut w = Workload::new(index)?;
+        let result = w.run();
+        let mut bits = vec![result.to_bits()];
+        match &w {
+            Workload::Sweep { next, .. } => bits.extend(next.iter().map(|x| x.to_bits())),
+            Workload::Learn(agent) => bits.extend(agent.q_values().into_iter().flatten().flatten().map(f64::to_bits)),
+            Workload::CartPole(_) => {}
+        }
+        // FNV-1a over the 64-bit words.
+        Some(bits.into_iter().fold(0xcbf2_9ce4_8422_2325, |h: u64, x| {
+            (h ^ x).wrapping_mul(0x0000_0100_0000_01b3)
+        }))
+    }
+}
+
+/// Sweeps random layouts (every noise model and convention, odd and even
+/// widths, walls, terminals and reward cells) and counts the states whose
+/// swept U(s) differs in any bit from `backup(s, U)`, which reads the
+/// destination table one state at a time: 0 when the row-wise sweep (the
+/// SIMD pairs on wasm) computes exactly what the per-state backup does.
+/// `make bench-wasm` runs it in every wasm build; tests/fast_sweep.rs runs
+/// it natively, where it also checks the generic MDP.
+pub fn sweep_self_check() -> usize {
+    use crate::gridworld::RewardConvention;
+    use crate::rng::{below, unit, LabRng};
+    let mut rng = LabRng::new(99);
+    let mut mismatches = 0;
+    for noise_model in NoiseModel::ALL {
+        for convention in RewardConvention::ALL {
+            for case in 0..20 {
+                let (rows, cols) = (1 + case % 7, 1 + below(&mut rng, 9));
+                let cells = (0..rows * cols)
+                    .map(|_| match below(&mut rng, 8) {
+                        0 => Cell::Wall,
+                        1 => Cell::Terminal(unit(&mut rng) * 4.0 - 2.0),
+                        2 => Cell::Reward(unit(&mut rng) - 0.5),
+                        _ => Cell::Open,
+                    })
+                    .collect();
+                let params = Params {
+                    discount: [0.5, 0.9, 1.0][case % 3],
+                    noise: if noise_model == NoiseModel::Adjacent { 0.2 } else { 0.3 },
+                    noise_model,
+                    living_reward: -0.04,
+                    convention,
+                };
+                let Ok(grid) = Gridworld::new("check", rows, cols, cells, params) else {
+                    continue;
+                };
+                let model = grid.model();
+                let u: Vec<f64> = (0..rows * cols).map(|_| unit(&mut rng) * 10.0 - 5.0).collect();
+                let mut next = vec![0.0; u.len()];
+                model.sweep_into(&u, &mut next);
+                mismatches += (0..u.len())
+                    .filter(|&s| next[s].to_bits() != model.backup(s, &u).to_bits())
+                    .count();
+            }
+        }
+    }
+    mismatches
+}
+
 /// How long one iteration took.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Measurement {

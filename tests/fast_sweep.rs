@@ -181,3 +181,9 @@ fn the_benchmark_grid_sweeps_like_the_generic_mdp() {
         check_sweep(&g, &u, &format!("benchmark grid {noise_model:?}"));
     }
 }
+
+#[test]
+fn the_wasm_benchmark_self_check_passes_natively() {
+    // `make bench-wasm` runs the same check in every wasm build.
+    assert_eq!(rl_lab::workloads::sweep_self_check(), 0);
+}

@@ -47,6 +47,7 @@
 use super::{Action, Cell, Gridworld, NoiseModel, RewardConvention};
 use crate::mdp::{Model, Outcome};
 use std::hint::select_unpredictable;
+use std::ops::{Add, Mul, Sub};
 
 const KIND_OPEN: u8 = 0;
 const KIND_TERMINAL: u8 = 1;
@@ -166,7 +167,7 @@ impl GridModel {
         self.landing[s]
     }
 
-    fn noise_parameters(&self) -> NoiseParameters {
+    fn noise_parameters(&self) -> NoiseParameters<f64> {
         NoiseParameters {
             intended: 1.0 - self.noise,
             side: self.noise * 0.5,
@@ -187,7 +188,7 @@ impl GridModel {
 
     /// The kernels' inputs for cell s, gathered through the destination table.
     #[inline(always)]
-    fn neighbourhood(&self, s: usize, u: &[f64]) -> Neighbourhood {
+    fn neighbourhood(&self, s: usize, u: &[f64]) -> Neighbourhood<f64> {
         let d = &self.destination[s];
         let (s0, s1, s2, s3) = (d[0] as usize, d[1] as usize, d[2] as usize, d[3] as usize);
         Neighbourhood {
@@ -240,8 +241,8 @@ impl GridModel {
             let span = r * cols..(r + 1) * cols;
             let [above, here, below] = &buffers;
             let out = &mut next[span.clone()];
-            sweep_row::<K>(&p, above, here, below, &self.kind[span.clone()], &self.fixed[span.clone()], out);
-            residual_lanes(out, &u[span], &mut lanes);
+            let (kind, fixed) = (&self.kind[span.clone()], &self.fixed[span.clone()]);
+            sweep_row::<K>(&p, above, here, below, kind, fixed, &u[span], out, &mut lanes);
             // This row becomes the one above, the one below this one.
             buffers.rotate_left(1);
         }
@@ -255,7 +256,8 @@ impl GridModel {
         let g = self.discount;
         let out = &mut out[1..=self.cols];
         let (kind, u, landing) = (&self.kind[span.clone()], &u[span.clone()], &self.landing[span]);
-        for c in 0..out.len() {
+        let done = wide::entry_pairs::<TRANSITION>(g, kind, u, landing, out);
+        for c in done..out.len() {
             let w = if TRANSITION { landing[c] + g * u[c] } else { g * u[c] };
             out[c] = if kind[c] == KIND_WALL { f64::NAN } else { w };
         }
@@ -267,39 +269,70 @@ impl GridModel {
 /// own cells.
 #[inline(always)]
 fn sweep_row<K: Kernel>(
-    p: &NoiseParameters,
+    p: &NoiseParameters<f64>,
     above: &[f64],
     here: &[f64],
     below: &[f64],
     kind: &[u8],
     fixed: &[f64],
+    old: &[f64],
     out: &mut [f64],
+    lanes: &mut [f64; RESIDUAL_LANES],
 ) {
     let cols = out.len();
-    // Equal-length views, so the loop below needs no bounds checks.
-    let (up, down) = (&above[1..=cols], &below[1..=cols]);
-    let (left, centre, right) = (&here[..cols], &here[1..=cols], &here[2..cols + 2]);
-    let (kind, fixed) = (&kind[..cols], &fixed[..cols]);
-    for c in 0..cols {
-        let h = centre[c];
-        // A NaN w marks a wall or the edge: the move is blocked.
-        let open = [!up[c].is_nan(), !right[c].is_nan(), !down[c].is_nan(), !left[c].is_nan()];
-        let nb = Neighbourhood {
-            here: h,
-            v: [
-                select_unpredictable(open[0], up[c], h),
-                select_unpredictable(open[1], right[c], h),
-                select_unpredictable(open[2], down[c], h),
-                select_unpredictable(open[3], left[c], h),
-            ],
-            open,
-        };
-        let best = K::best(p, &nb);
+    // Equal-length views, so the loops below need no bounds checks.
+    let row = Row {
+        up: &above[1..=cols],
+        down: &below[1..=cols],
+        left: &here[..cols],
+        centre: &here[1..=cols],
+        right: &here[2..cols + 2],
+        kind: &kind[..cols],
+        fixed: &fixed[..cols],
+    };
+    // Two cells at a time with wasm's simd128 (0 cells elsewhere), the rest
+    // one at a time (which the compiler vectorises natively).
+    let (done, residual) = wide::sweep_pairs::<K>(p, &row, old, out);
+    lanes[0] = larger(lanes[0], residual);
+    for c in done..cols {
+        let best = best_lanes::<K, f64>(p, row.up[c], row.right[c], row.down[c], row.left[c], row.centre[c]);
         // A select, not a branch: walls and terminals keep their fixed value.
         // (As a branch the compiler moves the whole backup into it and can
         // no longer vectorise the loop.)
-        out[c] = select_unpredictable(kind[c] == KIND_OPEN, fixed[c] + best, fixed[c]);
+        out[c] = select_unpredictable(row.kind[c] == KIND_OPEN, row.fixed[c] + best, row.fixed[c]);
     }
+    residual_lanes(&out[done..], &old[done..cols], lanes);
+}
+
+/// The views of one row a sweep reads, all `cols` long: the w above, below,
+/// left of, at and right of each cell, and the cells' kinds and fixed values.
+struct Row<'a> {
+    up: &'a [f64],
+    down: &'a [f64],
+    left: &'a [f64],
+    centre: &'a [f64],
+    right: &'a [f64],
+    kind: &'a [u8],
+    fixed: &'a [f64],
+}
+
+/// max_a (Q(s, a) − R(s)) from the w of the four neighbours (NaN where the
+/// move is blocked) and of the cell itself, for one cell or a pair of them.
+#[inline(always)]
+fn best_lanes<K: Kernel, L: Lanes>(p: &NoiseParameters<L>, up: L, right: L, down: L, left: L, here: L) -> L {
+    // A NaN w marks a wall or the edge: the move is blocked.
+    let open = [up.entered(), right.entered(), down.entered(), left.entered()];
+    let nb = Neighbourhood {
+        here,
+        v: [
+            L::select(open[0], up, here),
+            L::select(open[1], right, here),
+            L::select(open[2], down, here),
+            L::select(open[3], left, here),
+        ],
+        open,
+    };
+    K::best(p, &nb)
 }
 
 /// Folds max |new − old| of one row into `lanes`.
@@ -319,8 +352,8 @@ fn residual_lanes(new: &[f64], old: &[f64], lanes: &mut [f64; RESIDUAL_LANES]) {
 
 /// max(a, b) as one comparison (b when either is NaN). `f64::max` returns
 /// the other operand when one is NaN, a rule that costs extra instructions
-/// in native code and a longer sequence in wasm; the values compared here
-/// are never NaN.
+/// natively and a call to `fmax` in wasm; the values compared here are
+/// never NaN.
 #[inline(always)]
 fn larger(a: f64, b: f64) -> f64 {
     if a > b {
@@ -330,30 +363,227 @@ fn larger(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The arithmetic of the kernels, on one cell (`f64`) or on a pair of
+/// neighbouring cells (wasm's simd128 `f64x2`). Every operation rounds each
+/// lane exactly as the `f64` operation does, so both give the same bits.
+trait Lanes: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+    /// Which lanes hold a number (a move that is not blocked).
+    type Mask: Copy;
+    fn splat(x: f64) -> Self;
+    /// a > b ? a : b in every lane (see [`larger`]).
+    fn larger(self, b: Self) -> Self;
+    /// The lanes that are not NaN.
+    fn entered(self) -> Self::Mask;
+    /// `a` where `mask` is set, else `b`.
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+}
+
+impl Lanes for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn larger(self, b: Self) -> Self {
+        larger(self, b)
+    }
+    #[inline(always)]
+    fn entered(self) -> bool {
+        !self.is_nan()
+    }
+    #[inline(always)]
+    fn select(mask: bool, a: Self, b: Self) -> Self {
+        select_unpredictable(mask, a, b)
+    }
+}
+
+/// The pair-of-cells sweep for wasm32 with simd128: at opt-level "s" (the
+/// page's profile) the compiler does not vectorise loops, so the pairs are
+/// written out with `core::arch::wasm32`'s safe `f64x2` operations.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod wide {
+    use super::{best_lanes, Kernel, Lanes, NoiseParameters, Row, KIND_OPEN, KIND_WALL};
+    use core::arch::wasm32::*;
+    use std::ops::{Add, Mul, Sub};
+
+    /// Two f64 lanes.
+    #[derive(Clone, Copy)]
+    pub(super) struct F64x2(v128);
+
+    impl Add for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, b: Self) -> Self {
+            F64x2(f64x2_add(self.0, b.0))
+        }
+    }
+    impl Sub for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, b: Self) -> Self {
+            F64x2(f64x2_sub(self.0, b.0))
+        }
+    }
+    impl Mul for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, b: Self) -> Self {
+            F64x2(f64x2_mul(self.0, b.0))
+        }
+    }
+    impl Lanes for F64x2 {
+        type Mask = v128;
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            F64x2(f64x2_splat(x))
+        }
+        /// `pmax(b, a)` is `b < a ? a : b`, which is `a > b ? a : b`.
+        #[inline(always)]
+        fn larger(self, b: Self) -> Self {
+            F64x2(f64x2_pmax(b.0, self.0))
+        }
+        /// x == x exactly when x is not NaN.
+        #[inline(always)]
+        fn entered(self) -> v128 {
+            f64x2_eq(self.0, self.0)
+        }
+        #[inline(always)]
+        fn select(mask: v128, a: Self, b: Self) -> Self {
+            F64x2(v128_bitselect(a.0, b.0, mask))
+        }
+    }
+
+    /// Cells c and c + 1 of `s`, in one 16-byte load.
+    #[inline(always)]
+    fn pair(s: &[f64], c: usize) -> F64x2 {
+        let two = &s[c..c + 2];
+        // SAFETY: `two` is a live slice of exactly two f64, so its pointer is
+        // valid for reading 16 bytes, and `v128_load` has no alignment
+        // requirement (it is a 1-aligned load).
+        F64x2(unsafe { v128_load(two.as_ptr().cast()) })
+    }
+
+    /// Stores `value` into cells c and c + 1 of `s`, in one 16-byte store.
+    #[inline(always)]
+    fn store_pair(s: &mut [f64], c: usize, value: F64x2) {
+        let two = &mut s[c..c + 2];
+        // SAFETY: `two` is a live, exclusive slice of exactly two f64, so its
+        // pointer is valid for writing 16 bytes, and `v128_store` has no
+        // alignment requirement.
+        unsafe { v128_store(two.as_mut_ptr().cast(), value.0) }
+    }
+
+    /// All ones in the lane of each of cells c and c + 1 whose kind is `kind`.
+    #[inline(always)]
+    fn kind_mask(kinds: &[u8], c: usize, kind: u8) -> v128 {
+        // Both bytes in every 16-bit lane, compared bytewise, then byte 0's
+        // answer spread over lane 0 and byte 1's over lane 1.
+        let bytes = u16x8_splat(u16::from_le_bytes([kinds[c], kinds[c + 1]]));
+        let equal = i8x16_eq(bytes, u8x16_splat(kind));
+        i8x16_shuffle::<0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1>(equal, equal)
+    }
+
+    /// Sweeps cells (0, 1), (2, 3), … of the row into `out`; returns how many
+    /// it did and max |out − old| over them.
+    #[inline(always)]
+    pub(super) fn sweep_pairs<K: Kernel>(
+        p: &NoiseParameters<f64>,
+        row: &Row,
+        old: &[f64],
+        out: &mut [f64],
+    ) -> (usize, f64) {
+        let p2 = NoiseParameters {
+            intended: F64x2::splat(p.intended),
+            side: F64x2::splat(p.side),
+            noise: F64x2::splat(p.noise),
+        };
+        let mut residual = F64x2::splat(0.0);
+        let pairs = out.len() / 2;
+        for k in 0..pairs {
+            let c = 2 * k;
+            let best = best_lanes::<K, F64x2>(
+                &p2,
+                pair(row.up, c),
+                pair(row.right, c),
+                pair(row.down, c),
+                pair(row.left, c),
+                pair(row.centre, c),
+            );
+            let fixed = pair(row.fixed, c);
+            let value = F64x2::select(kind_mask(row.kind, c, KIND_OPEN), fixed + best, fixed);
+            store_pair(out, c, value);
+            residual = residual.larger(F64x2(f64x2_abs((value - pair(old, c)).0)));
+        }
+        let residual = super::larger(f64x2_extract_lane::<0>(residual.0), f64x2_extract_lane::<1>(residual.0));
+        (2 * pairs, residual)
+    }
+
+    /// Row r's w into `out` for cells (0, 1), (2, 3), … (see
+    /// `GridModel::entry_row`); returns how many it did.
+    #[inline(always)]
+    pub(super) fn entry_pairs<const TRANSITION: bool>(
+        discount: f64,
+        kind: &[u8],
+        u: &[f64],
+        landing: &[f64],
+        out: &mut [f64],
+    ) -> usize {
+        let (g, nan) = (F64x2::splat(discount), F64x2::splat(f64::NAN));
+        let pairs = out.len() / 2;
+        for k in 0..pairs {
+            let c = 2 * k;
+            let w = if TRANSITION {
+                pair(landing, c) + g * pair(u, c)
+            } else {
+                g * pair(u, c)
+            };
+            store_pair(out, c, F64x2::select(kind_mask(kind, c, KIND_WALL), nan, w));
+        }
+        2 * pairs
+    }
+}
+
+/// Elsewhere the one-cell loop does every cell.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+mod wide {
+    use super::{Kernel, NoiseParameters, Row};
+
+    #[inline(always)]
+    pub(super) fn sweep_pairs<K: Kernel>(_: &NoiseParameters<f64>, _: &Row, _: &[f64], _: &mut [f64]) -> (usize, f64) {
+        (0, 0.0)
+    }
+
+    #[inline(always)]
+    pub(super) fn entry_pairs<const TRANSITION: bool>(_: f64, _: &[u8], _: &[f64], _: &[f64], _: &mut [f64]) -> usize {
+        0
+    }
+}
+
 /// 1 − n, n/2 and n.
-struct NoiseParameters {
-    intended: f64,
-    side: f64,
-    noise: f64,
+struct NoiseParameters<L> {
+    intended: L,
+    side: L,
+    noise: L,
 }
 
 /// What a backup of one open cell reads: w(s), the v_a of the four actions
 /// (`Up, Right, Down, Left`; w(s) when blocked) and which moves are open.
-struct Neighbourhood {
-    here: f64,
-    v: [f64; 4],
-    open: [bool; 4],
+struct Neighbourhood<L: Lanes> {
+    here: L,
+    v: [L; 4],
+    open: [L::Mask; 4],
 }
 
 /// A noise model's Q(s, a) − R(s) (the module docs' equations).
 trait Kernel {
-    fn q(p: &NoiseParameters, nb: &Neighbourhood) -> [f64; 4];
+    fn q<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> [L; 4];
     /// max_a of [`Kernel::q`], bit for bit (a model may take a shortcut
     /// that gives the same bits).
     #[inline(always)]
-    fn best(p: &NoiseParameters, nb: &Neighbourhood) -> f64 {
+    fn best<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> L {
         let q = Self::q(p, nb);
-        larger(larger(q[0], q[1]), larger(q[2], q[3]))
+        q[0].larger(q[1]).larger(q[2].larger(q[3]))
     }
 }
 
@@ -363,7 +593,7 @@ struct Adjacent;
 
 impl Kernel for Perpendicular {
     #[inline(always)]
-    fn q(p: &NoiseParameters, nb: &Neighbourhood) -> [f64; 4] {
+    fn q<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> [L; 4] {
         let v = nb.v;
         // Up and Down slip to Left or Right, Right and Left to Up or Down.
         let (sideways, vertical) = (v[3] + v[1], v[0] + v[2]);
@@ -377,18 +607,18 @@ impl Kernel for Perpendicular {
     /// x ↦ (1 − n) x + c is non-decreasing in floating point too, so
     /// max(q_Up, q_Down) = (1 − n) max(v_Up, v_Down) + n/2 (v_Left + v_Right).
     #[inline(always)]
-    fn best(p: &NoiseParameters, nb: &Neighbourhood) -> f64 {
+    fn best<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> L {
         let v = nb.v;
         let (sideways, vertical) = (v[3] + v[1], v[0] + v[2]);
-        let up_down = p.intended * larger(v[0], v[2]) + p.side * sideways;
-        let left_right = p.intended * larger(v[1], v[3]) + p.side * vertical;
-        larger(up_down, left_right)
+        let up_down = p.intended * v[0].larger(v[2]) + p.side * sideways;
+        let left_right = p.intended * v[1].larger(v[3]) + p.side * vertical;
+        up_down.larger(left_right)
     }
 }
 
 impl Kernel for Stay {
     #[inline(always)]
-    fn q(p: &NoiseParameters, nb: &Neighbourhood) -> [f64; 4] {
+    fn q<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> [L; 4] {
         let (v, stay) = (nb.v, p.noise * nb.here);
         [
             p.intended * v[0] + stay,
@@ -399,25 +629,29 @@ impl Kernel for Stay {
     }
     /// Non-decreasing in v_a, so the best action is the largest v_a.
     #[inline(always)]
-    fn best(p: &NoiseParameters, nb: &Neighbourhood) -> f64 {
+    fn best<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> L {
         let v = nb.v;
-        p.intended * larger(larger(v[0], v[1]), larger(v[2], v[3])) + p.noise * nb.here
+        p.intended * v[0].larger(v[1]).larger(v[2].larger(v[3])) + p.noise * nb.here
     }
 }
 
 impl Kernel for Adjacent {
     /// Not monotone in v_a (1 − n k may be below n), so all four are computed.
     #[inline(always)]
-    fn q(p: &NoiseParameters, nb: &Neighbourhood) -> [f64; 4] {
+    fn q<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> [L; 4] {
         let (v, o) = (nb.v, nb.open);
+        let (zero, one) = (L::splat(0.0), L::splat(1.0));
         // Σ = w(s) + the open neighbours' w; k = how many are open.
         let sum = nb.here
-            + select_unpredictable(o[0], v[0], 0.0)
-            + select_unpredictable(o[1], v[1], 0.0)
-            + select_unpredictable(o[2], v[2], 0.0)
-            + select_unpredictable(o[3], v[3], 0.0);
-        let k = o[0] as u8 + o[1] as u8 + o[2] as u8 + o[3] as u8;
-        let rest = 1.0 - p.noise * f64::from(k);
+            + L::select(o[0], v[0], zero)
+            + L::select(o[1], v[1], zero)
+            + L::select(o[2], v[2], zero)
+            + L::select(o[3], v[3], zero);
+        let k = L::select(o[0], one, zero)
+            + L::select(o[1], one, zero)
+            + L::select(o[2], one, zero)
+            + L::select(o[3], one, zero);
+        let rest = one - p.noise * k;
         [
             p.noise * (sum - v[0]) + rest * v[0],
             p.noise * (sum - v[1]) + rest * v[1],
