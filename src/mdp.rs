@@ -25,6 +25,21 @@ use thiserror::Error;
 /// Probabilities of one (s, a) must sum to 1 within this tolerance.
 pub const PROBABILITY_TOLERANCE: f64 = 1e-9;
 
+/// The larger of `a` and `b` by one comparison (`b` when either is NaN).
+///
+/// For values that are never NaN (utilities, Q values, residuals) in hot
+/// loops: `f64::max` returns the other operand when one is NaN, a rule that
+/// costs extra instructions natively and, in wasm (whose `f64.max`
+/// propagates NaN instead), a call to `fmax` for every use.
+#[inline(always)]
+pub fn larger(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
 /// One possible result of taking an action: s', P(s'|s, a), r(s, a, s').
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outcome {

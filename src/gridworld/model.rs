@@ -35,7 +35,7 @@
 //! instructions on x86 and a call-free but long sequence in wasm) in both the
 //! max over actions and the residual; the residual's `f64::max` chain
 //! through memory was the largest cost natively. Maxima here are plain
-//! comparisons ([`larger`]); the residual is reduced over a finished row in
+//! comparisons ([`crate::mdp::larger`]); the residual is reduced over a finished row in
 //! [`RESIDUAL_LANES`] independent lanes.
 //!
 //! [`GridModel::q_all`] and [`Model::backup`] use the same kernels on values
@@ -45,7 +45,7 @@
 //! stays the reference the tests compare against.
 
 use super::{Action, Cell, Gridworld, NoiseModel, RewardConvention};
-use crate::mdp::{Model, Outcome};
+use crate::mdp::{larger, Model, Outcome};
 use std::hint::select_unpredictable;
 use std::ops::{Add, Mul, Sub};
 
@@ -350,18 +350,6 @@ fn residual_lanes(new: &[f64], old: &[f64], lanes: &mut [f64; RESIDUAL_LANES]) {
     }
 }
 
-/// max(a, b) as one comparison (b when either is NaN). `f64::max` returns
-/// the other operand when one is NaN, a rule that costs extra instructions
-/// natively and a call to `fmax` in wasm; the values compared here are
-/// never NaN.
-#[inline(always)]
-fn larger(a: f64, b: f64) -> f64 {
-    if a > b {
-        a
-    } else {
-        b
-    }
-}
 
 /// The arithmetic of the kernels, on one cell (`f64`) or on a pair of
 /// neighbouring cells (wasm's simd128 `f64x2`). Every operation rounds each
@@ -370,7 +358,7 @@ trait Lanes: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self>
     /// Which lanes hold a number (a move that is not blocked).
     type Mask: Copy;
     fn splat(x: f64) -> Self;
-    /// a > b ? a : b in every lane (see [`larger`]).
+    /// a > b ? a : b in every lane (see [`crate::mdp::larger`]).
     fn larger(self, b: Self) -> Self;
     /// The lanes that are not NaN.
     fn entered(self) -> Self::Mask;
@@ -515,7 +503,7 @@ mod wide {
             store_pair(out, c, value);
             residual = residual.larger(F64x2(f64x2_abs((value - pair(old, c)).0)));
         }
-        let residual = super::larger(f64x2_extract_lane::<0>(residual.0), f64x2_extract_lane::<1>(residual.0));
+        let residual = crate::mdp::larger(f64x2_extract_lane::<0>(residual.0), f64x2_extract_lane::<1>(residual.0));
         (2 * pairs, residual)
     }
 

@@ -225,8 +225,8 @@ impl Model for Learned<'_> {
             (Some(FixedPolicy::UniformRandom), _) => (0..4).map(q).sum::<f64>() / 4.0,
             (None, Some(f)) => (0..4)
                 .map(|a| f.f(q(a), self.model.counts[s][a]))
-                .fold(f64::NEG_INFINITY, f64::max),
-            (None, None) => (0..4).map(q).fold(f64::NEG_INFINITY, f64::max),
+                .fold(f64::NEG_INFINITY, crate::mdp::larger),
+            (None, None) => (0..4).map(q).fold(f64::NEG_INFINITY, crate::mdp::larger),
         }
     }
 }

@@ -21,6 +21,7 @@
 //! order Up, Right, Down, Left.
 
 use super::adp::CountModel;
+use crate::mdp::larger;
 use super::agent::Update;
 use super::env::Transition;
 use super::rng::below;
@@ -48,9 +49,10 @@ pub fn first_max(q: &[f64; 4]) -> usize {
     best
 }
 
+/// max_a Q(s, a) (plain comparisons: Q values are never NaN).
 #[inline(always)]
 fn max4(q: &[f64; 4]) -> f64 {
-    q[0].max(q[1]).max(q[2].max(q[3]))
+    larger(larger(q[0], q[1]), larger(q[2], q[3]))
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -174,7 +176,7 @@ impl ControlLearner {
             None => {
                 let step = alpha * delta;
                 self.q[s][a] = old + step;
-                self.residual = self.residual.max(step.abs());
+                self.residual = larger(self.residual, step.abs());
             }
             Some(traces) => {
                 traces.visit(s * 4 + a);
@@ -184,7 +186,7 @@ impl ControlLearner {
                     let (xs, xa) = (x / 4, x % 4);
                     let step = rate.alpha(visits[xs][xa]) * delta * e;
                     q[xs][xa] += step;
-                    residual = residual.max(step.abs());
+                    residual = larger(residual, step.abs());
                 });
                 self.residual = residual;
                 if tr.done || (self.kind == ControlKind::QLearning && !next_greedy) {
@@ -224,7 +226,7 @@ impl ControlLearner {
             let target = tr.target(self.discount, max4(&self.q[tr.next]));
             let step = alpha * (target - self.q[s][a]);
             self.q[s][a] += step;
-            self.residual = self.residual.max(step.abs());
+            self.residual = larger(self.residual, step.abs());
         }
         n
     }

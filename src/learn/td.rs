@@ -15,6 +15,7 @@
 //! supplied from outside ([`TdLearner::observe`]).
 
 use super::agent::Update;
+use crate::mdp::larger;
 use super::env::Transition;
 use super::schedule::LearningRate;
 use super::traces::{TraceTable, Traces};
@@ -89,7 +90,7 @@ impl TdLearner {
         match &mut self.traces {
             None => {
                 self.utility[s] = old + alpha * delta;
-                self.residual = self.residual.max((alpha * delta).abs());
+                self.residual = larger(self.residual, (alpha * delta).abs());
             }
             Some(traces) => {
                 traces.visit(s);
@@ -98,7 +99,7 @@ impl TdLearner {
                 traces.for_each(|x, e| {
                     let step = rate.alpha(visits[x]) * delta * e;
                     utility[x] += step;
-                    residual = residual.max(step.abs());
+                    residual = larger(residual, step.abs());
                 });
                 self.residual = residual;
                 traces.decay();
