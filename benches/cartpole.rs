@@ -12,20 +12,12 @@ mod bench {
     use criterion::{black_box, BenchmarkId, Criterion, Throughput};
     use rand::rngs::SmallRng;
     use rand::SeedableRng;
-    use rl_lab::cartpole::{physics, Action, AnyLearner, CartPole, Integrator, Learner, LearnerKind, Params, State};
+    use rl_lab::cartpole::{physics, AnyLearner, CartPole, Integrator, Learner, LearnerKind, Params, State};
 
     const STEPS: u64 = 10_000;
 
-    /// A one-comparison bang-bang controller that keeps the state bounded, so
-    /// the timed loop is the physics and not the policy.
-    #[inline]
-    fn push(s: &State) -> Action {
-        if s.theta + 0.5 * s.theta_dot + 0.01 * s.x_dot > 0.0 {
-            Action::Right
-        } else {
-            Action::Left
-        }
-    }
+    // The bang-bang controller of `make bench-wasm`'s cart-pole workload.
+    use rl_lab::workloads::bang_bang as push;
 
     pub fn physics_steps(c: &mut Criterion) {
         let mut group = c.benchmark_group("cartpole_physics");

@@ -18,7 +18,7 @@
 //! page's `performance.now()`.
 
 use crate::cartpole::{self, physics};
-use crate::gridworld::{presets, Cell, Gridworld, GridModel, NoiseModel, Params};
+use crate::gridworld::{presets, Cell, GridModel, Gridworld, NoiseModel, Params};
 use crate::learn::{Agent, Config, EpsilonSchedule, Exploration, LearningRate, Method};
 use crate::mdp::Model;
 use std::hint::black_box;
@@ -130,9 +130,7 @@ pub enum Workload {
 
 /// The Q-learning agent of the learn workload.
 pub fn learn_agent() -> Agent {
-    let grid = presets::find("aima-4x3")
-        .expect("the aima-4x3 preset exists")
-        .layout();
+    let grid = presets::find("aima-4x3").expect("the aima-4x3 preset exists").layout();
     let mut config = Config::new(Method::QLearning);
     config.learning_rate = LearningRate::Constant { alpha: 0.1 };
     config.exploration = Exploration::EpsilonGreedy(EpsilonSchedule::constant(0.1));

@@ -53,8 +53,17 @@ fn check_sweep(g: &Gridworld, u: &[f64], what: &str) -> Vec<f64> {
     assert!(close(r_fast, r_generic), "{what}: residual {r_fast} vs {r_generic}");
     for s in 0..u.len() {
         assert!(!fast[s].is_nan(), "{what}: NaN at state {s}");
-        assert!(close(fast[s], generic[s]), "{what}: state {s}: {} vs {}", fast[s], generic[s]);
-        assert_eq!(fast[s].to_bits(), m.backup(s, u).to_bits(), "{what}: state {s} vs backup");
+        assert!(
+            close(fast[s], generic[s]),
+            "{what}: state {s}: {} vs {}",
+            fast[s],
+            generic[s]
+        );
+        assert_eq!(
+            fast[s].to_bits(),
+            m.backup(s, u).to_bits(),
+            "{what}: state {s} vs backup"
+        );
         if m.is_open(s) {
             let q = m.q_all(s, u);
             let best = q.into_iter().fold(f64::NEG_INFINITY, f64::max);

@@ -581,7 +581,7 @@ mod tests {
         // Robot world: s21 (bottom middle) up -> s22 with 0.7, s21, s11, s31 0.1 each.
         let g = grid("noise: 0.1\nnoise_model: adjacent\n. . 100\nS . .\n");
         let mut t = g.transition(1, 1, Action::Up);
-        t.sort_by(|a, b| a.0.cmp(&b.0));
+        t.sort_by_key(|a| a.0);
         let expect = [((0, 1), 0.7), ((1, 0), 0.1), ((1, 1), 0.1), ((1, 2), 0.1)];
         for (got, want) in t.iter().zip(expect) {
             assert_eq!(got.0, want.0);

@@ -240,9 +240,8 @@ impl GridModel {
             }
             let span = r * cols..(r + 1) * cols;
             let [above, here, below] = &buffers;
-            let out = &mut next[span.clone()];
-            let (kind, fixed) = (&self.kind[span.clone()], &self.fixed[span.clone()]);
-            sweep_row::<K>(&p, above, here, below, kind, fixed, &u[span], out, &mut lanes);
+            let row = Row::new(above, here, below, &self.kind[span.clone()], &self.fixed[span.clone()]);
+            sweep_row::<K>(&p, &row, &u[span.clone()], &mut next[span], &mut lanes);
             // This row becomes the one above, the one below this one.
             buffers.rotate_left(1);
         }
@@ -264,36 +263,24 @@ impl GridModel {
     }
 }
 
-/// One row of the sweep: `above`, `here` and `below` are the padded w of
-/// the rows around it (`cols + 2` long), `kind`, `fixed` and `out` the row's
-/// own cells.
+/// One row of the sweep: `out[c] = backup(c)` from `row`, with max
+/// |out − old| folded into `lanes`.
 #[inline(always)]
 fn sweep_row<K: Kernel>(
     p: &NoiseParameters<f64>,
-    above: &[f64],
-    here: &[f64],
-    below: &[f64],
-    kind: &[u8],
-    fixed: &[f64],
+    row: &Row,
     old: &[f64],
     out: &mut [f64],
     lanes: &mut [f64; RESIDUAL_LANES],
 ) {
-    let cols = out.len();
-    // Equal-length views, so the loops below need no bounds checks.
-    let row = Row {
-        up: &above[1..=cols],
-        down: &below[1..=cols],
-        left: &here[..cols],
-        centre: &here[1..=cols],
-        right: &here[2..cols + 2],
-        kind: &kind[..cols],
-        fixed: &fixed[..cols],
-    };
+    let cols = row.kind.len();
+    let out = &mut out[..cols];
     // Two cells at a time with wasm's simd128 (0 cells elsewhere), the rest
     // one at a time (which the compiler vectorises natively).
-    let (done, residual) = wide::sweep_pairs::<K>(p, &row, old, out);
+    let (done, residual) = wide::sweep_pairs::<K>(p, row, old, out);
     lanes[0] = larger(lanes[0], residual);
+    // Indexing seven equal-length views reads better than a seven-way zip.
+    #[allow(clippy::needless_range_loop)]
     for c in done..cols {
         let best = best_lanes::<K, f64>(p, row.up[c], row.right[c], row.down[c], row.left[c], row.centre[c]);
         // A select, not a branch: walls and terminals keep their fixed value.
@@ -314,6 +301,25 @@ struct Row<'a> {
     right: &'a [f64],
     kind: &'a [u8],
     fixed: &'a [f64],
+}
+
+impl<'a> Row<'a> {
+    /// `above`, `here` and `below` are the padded w of the row and of the
+    /// rows around it (`cols + 2` long), `kind` and `fixed` the row's cells.
+    /// Equal-length views, so the loops over them need no bounds checks.
+    #[inline(always)]
+    fn new(above: &'a [f64], here: &'a [f64], below: &'a [f64], kind: &'a [u8], fixed: &'a [f64]) -> Self {
+        let cols = kind.len();
+        Row {
+            up: &above[1..=cols],
+            down: &below[1..=cols],
+            left: &here[..cols],
+            centre: &here[1..=cols],
+            right: &here[2..cols + 2],
+            kind,
+            fixed: &fixed[..cols],
+        }
+    }
 }
 
 /// max_a (Q(s, a) − R(s)) from the w of the four neighbours (NaN where the
@@ -349,7 +355,6 @@ fn residual_lanes(new: &[f64], old: &[f64], lanes: &mut [f64; RESIDUAL_LANES]) {
         lanes[0] = larger(lanes[0], (n - o).abs());
     }
 }
-
 
 /// The arithmetic of the kernels, on one cell (`f64`) or on a pair of
 /// neighbouring cells (wasm's simd128 `f64x2`). Every operation rounds each
@@ -699,8 +704,8 @@ impl Model for GridModel {
                 if s != intended {
                     add(s, n);
                 }
-                for k in 0..4 {
-                    let c = d[k] as usize;
+                for c in d {
+                    let c = c as usize;
                     if c != s && c != intended {
                         add(c, n);
                     }

@@ -21,12 +21,12 @@
 //! order Up, Right, Down, Left.
 
 use super::adp::CountModel;
-use crate::mdp::larger;
 use super::agent::Update;
 use super::env::Transition;
 use super::rng::below;
 use super::schedule::{ExplorationFunction, LearningRate};
 use super::traces::{TraceTable, Traces};
+use crate::mdp::larger;
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
 

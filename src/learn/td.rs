@@ -15,10 +15,10 @@
 //! supplied from outside ([`TdLearner::observe`]).
 
 use super::agent::Update;
-use crate::mdp::larger;
 use super::env::Transition;
 use super::schedule::LearningRate;
 use super::traces::{TraceTable, Traces};
+use crate::mdp::larger;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct TdLearner {
