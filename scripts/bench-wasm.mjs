@@ -3,7 +3,7 @@
 // release profile (opt-level 3, LTO) and with the page's wasm-release profile
 // (opt-level "s"), and prints one table with the wasm/native ratios.
 // Usage (scripts/bench-wasm.sh builds the inputs):
-//   node scripts/bench-wasm.mjs NATIVE_BIN release=A.wasm wasm-release=B.wasm [--filter TEXT] [--no-chromium]
+//   node scripts/bench-wasm.mjs NATIVE_BIN release=A.wasm wasm-release=B.wasm [--filter TEXT] [--rounds N] [--no-chromium]
 import { spawn, spawnSync } from "node:child_process";
 import { readFileSync, mkdtempSync, rmSync, existsSync } from "node:fs";
 import { createServer } from "node:http";
@@ -19,6 +19,11 @@ const args = process.argv.slice(2);
 const filterAt = args.indexOf("--filter");
 const filter = filterAt >= 0 ? args.splice(filterAt, 2)[1] : "";
 const noChromium = args.includes("--no-chromium");
+const roundsAt = args.indexOf("--rounds");
+// Every figure is the fastest over this many rounds of every workload (the
+// rounds spread each column over time, so a burst of load elsewhere on the
+// machine does not decide a row).
+const ROUNDS = roundsAt >= 0 ? Number(args.splice(roundsAt, 2)[1]) : 3;
 const [nativeBin, ...rest] = args.filter((a) => a !== "--no-chromium");
 const variants = rest.map((a) => {
   const [profile, path] = a.split("=");
@@ -50,14 +55,12 @@ function imports(module, now) {
   return out;
 }
 
-// 2. Native and Node, one workload at a time (so that a burst of load on
-// the machine hits both columns of a row alike).
+// 2. Native and Node, one workload after the other in each round (so that a
+// burst of load on the machine hits the columns of a row alike).
 const instances = variants.map((v) => {
   const module = new WebAssembly.Module(readFileSync(v.path));
   return { key: `node ${v.profile}`, exports: new WebAssembly.Instance(module, imports(module, () => performance.now())).exports };
 });
-const results = {}; // column -> index -> median ns
-for (const { key } of instances) results[key] = {};
 // The wasm builds must compute the same bits as the native one (the sweep's
 // SIMD pairs, the portable trigonometry, the seeded learner), and their
 // sweep the same bits as their per-state backup on random layouts.
@@ -72,15 +75,21 @@ for (const w of workloads) {
   }
 }
 process.stderr.write(`fingerprints agree (${workloads.length} workloads × ${instances.length} builds)… `);
-for (const w of workloads) {
-  process.stderr.write(`${w.name}… `);
-  const run = spawnSync(nativeBin, [`#${w.index}`], { encoding: "utf8" });
-  if (run.status !== 0) fail(`the native run failed: ${run.stderr}`);
-  w.ns = JSON.parse(run.stdout).min_ns;
-  for (const { key, exports } of instances) {
-    if (exports.workload_count() !== list.stdout.trim().split("\n").length) fail("native and wasm list different workloads");
-    exports.measure_workload(w.index);
-    results[key][w.index] = exports.last_min_ns();
+const results = {}; // column -> index -> fastest ns per iteration
+for (const { key, exports } of instances) {
+  results[key] = {};
+  if (exports.workload_count() !== list.stdout.trim().split("\n").length) fail("native and wasm list different workloads");
+}
+for (let round = 1; round <= ROUNDS; round++) {
+  process.stderr.write(`\nround ${round}/${ROUNDS}: native and node… `);
+  for (const w of workloads) {
+    const run = spawnSync(nativeBin, [`#${w.index}`], { encoding: "utf8" });
+    if (run.status !== 0) fail(`the native run failed: ${run.stderr}`);
+    w.ns = Math.min(w.ns ?? Infinity, JSON.parse(run.stdout).min_ns);
+    for (const { key, exports } of instances) {
+      exports.measure_workload(w.index);
+      results[key][w.index] = Math.min(results[key][w.index] ?? Infinity, exports.last_min_ns());
+    }
   }
 }
 
@@ -108,7 +117,12 @@ try {
       const got = BigInt.asUintN(64, exports.fingerprint(i)).toString();
       if (got !== fingerprints[i]) throw new Error(profile + " computes other bits than native for workload " + i);
     }
-    for (const i of indices) { exports.measure_workload(i); out[profile][i] = exports.last_min_ns(); }
+    for (let round = 0; round < ${ROUNDS}; round++) {
+      for (const i of indices) {
+        exports.measure_workload(i);
+        out[profile][i] = Math.min(out[profile][i] ?? Infinity, exports.last_min_ns());
+      }
+    }
   }
   await fetch("/result", { method: "POST", body: JSON.stringify({ ok: true, out, ua: navigator.userAgent }) });
 } catch (e) {
@@ -119,7 +133,7 @@ try {
 async function chromium() {
   if (noChromium) return "skipped (--no-chromium)";
   if (!existsSync(CHROMIUM)) return `skipped (${CHROMIUM} not found)`;
-  process.stderr.write("chromium… ");
+  process.stderr.write("\nchromium… ");
   let finish;
   const done = new Promise((resolve) => { finish = resolve; });
   const server = createServer((req, res) => {
@@ -173,8 +187,8 @@ const rows = workloads.map((w) => [
 const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (cells) => "| " + cells.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join(" | ") + " |";
 console.log(`CPU: ${cpus()[0].model} × ${cpus().length}; Node ${process.version}; Chromium: ${chromiumStatus}`);
-console.log("The fastest of 11 batches of ≥ 25 ms each (after 250 ms of warm-up): the figure least disturbed by other");
-console.log("load on the machine. Sweeps in ms per sweep, the rest in millions per second;");
+console.log(`The fastest batch (≥ 25 ms, after 250 ms of warm-up) of 11 per round, over ${ROUNDS} rounds: the figure least`);
+console.log("disturbed by other load on the machine. Sweeps in ms per sweep, the rest in millions per second;");
 console.log("× = wasm time / native time. release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
 console.log(line(header));
 console.log("|" + widths.map((w, i) => (i === 0 ? "-".repeat(w + 2) : "-".repeat(w + 1) + ":")).join("|") + "|");

@@ -5,6 +5,7 @@
 # "s"), then times them natively, in Node and in headless Chromium and prints
 # one table (scripts/bench-wasm.mjs). Extra arguments go to the .mjs script:
 #   scripts/bench-wasm.sh --filter 200x200    only the workloads whose name contains it
+#   scripts/bench-wasm.sh --rounds 5          the fastest over 5 rounds (default 3)
 #   scripts/bench-wasm.sh --no-chromium       Node only
 set -euo pipefail
 cd "$(dirname "$0")/.."
