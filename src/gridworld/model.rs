@@ -25,18 +25,30 @@
 //! hold NaN: a move whose w is NaN is blocked and leaves the agent in s, so
 //! v_a = w(s). Every cell of a row then reads its four neighbours at fixed
 //! offsets in three buffers that stay in the L1 cache, with no index table,
-//! no bounds check and no branch, a loop the compiler vectorises (SSE2
-//! natively, `simd128` in wasm). The NaNs never reach U: walls and terminals
-//! take their fixed value, and an open cell always has its own finite w.
+//! no bounds check and no branch. Natively the compiler vectorises that loop
+//! (SSE2, two cells at a time); on wasm32 with `simd128` (enabled for every
+//! wasm32 build in `.cargo/config.toml`) the pairs are written out with
+//! `core::arch::wasm32`'s `f64x2`, because the page's profile (opt-level
+//! "s") turns the compiler's vectorisers off. Both run the same kernel code
+//! (generic over `Lanes`: `f64` or `f64x2`), lane by lane the same IEEE
+//! operations, so the browser computes the command line's bits. The NaNs
+//! never reach U: walls and terminals take their fixed value, and an open
+//! cell always has its own finite w.
 //!
-//! Why this shape (measured with `make bench-wasm` and `perf`; see the README's
-//! speed section): the former loop called `backup` for every cell through
-//! the destination table, with `f64::max` (whose NaN rule costs four
-//! instructions on x86 and a call-free but long sequence in wasm) in both the
-//! max over actions and the residual; the residual's `f64::max` chain
-//! through memory was the largest cost natively. Maxima here are plain
-//! comparisons ([`crate::mdp::larger`]); the residual is reduced over a finished row in
-//! [`RESIDUAL_LANES`] independent lanes.
+//! Why this shape (measured with `make bench-wasm`, `perf` natively and
+//! `node --perf-prof` for V8's code): the former loop called `backup` for
+//! every cell (not inlined) through the destination table, with `f64::max`
+//! in the max over actions and in the residual. Natively `f64::max`'s NaN
+//! rule is four instructions, and the residual's chain of them through a
+//! stack slot took most of the samples; in wasm `f64::max` is a call to
+//! `fmax` (wasm's `f64.max` propagates NaN, Rust's ignores it). At opt-level
+//! "s" `array::map` and closures were not inlined either (a call per cell)
+//! and nothing was vectorised: the page's sweep was 8–15× slower than native.
+//! Maxima here are plain comparisons ([`crate::mdp::larger`], `f64x2.pmax`),
+//! the residual is reduced in independent lanes, the kernels are written
+//! without `map`, and the wasm pairs use one 16-byte load per operand and a
+//! bytewise mask for the cell kinds (V8's code for two 8-byte loads and for
+//! a mask built from scalars was the hottest part of the loop).
 //!
 //! [`GridModel::q_all`] and [`Model::backup`] use the same kernels on values
 //! gathered through the destination table, so a sweep's U(s) equals
