@@ -14,7 +14,7 @@
 //! ```text
 //! perpendicular  Q(s, a) − R(s) = (1 − n) v_a + n/2 (v_{a−1} + v_{a+1})
 //! stay           Q(s, a) − R(s) = (1 − n) v_a + n w(s)
-//! adjacent       Q(s, a) − R(s) = n (Σ − v_a) + (1 − n k) v_a,
+//! adjacent       Q(s, a) − R(s) = n (Σ − v_a) + (1 − n k) v_a = n Σ + (1 − n k − n) v_a,
 //!                Σ = w(s) + Σ_{open neighbours s'} w(s'),  k = number of open neighbours
 //! ```
 //!
@@ -377,6 +377,10 @@ trait Lanes: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self>
     fn splat(x: f64) -> Self;
     /// a > b ? a : b in every lane (see [`crate::mdp::larger`]).
     fn larger(self, b: Self) -> Self;
+    /// a < b ? a : b in every lane.
+    fn smaller(self, b: Self) -> Self;
+    /// The lanes that are ≥ 0.
+    fn non_negative(self) -> Self::Mask;
     /// The lanes that are not NaN.
     fn entered(self) -> Self::Mask;
     /// `a` where `mask` is set, else `b`.
@@ -392,6 +396,18 @@ impl Lanes for f64 {
     #[inline(always)]
     fn larger(self, b: Self) -> Self {
         larger(self, b)
+    }
+    #[inline(always)]
+    fn smaller(self, b: Self) -> Self {
+        if self < b {
+            self
+        } else {
+            b
+        }
+    }
+    #[inline(always)]
+    fn non_negative(self) -> bool {
+        self >= 0.0
     }
     #[inline(always)]
     fn entered(self) -> bool {
@@ -447,6 +463,15 @@ mod wide {
         #[inline(always)]
         fn larger(self, b: Self) -> Self {
             F64x2(f64x2_pmax(b.0, self.0))
+        }
+        /// `pmin(b, a)` is `a < b ? a : b`.
+        #[inline(always)]
+        fn smaller(self, b: Self) -> Self {
+            F64x2(f64x2_pmin(b.0, self.0))
+        }
+        #[inline(always)]
+        fn non_negative(self) -> v128 {
+            f64x2_ge(self.0, f64x2_splat(0.0))
         }
         /// x == x exactly when x is not NaN.
         #[inline(always)]
@@ -641,12 +666,39 @@ impl Kernel for Stay {
 }
 
 impl Kernel for Adjacent {
-    /// Not monotone in v_a (1 − n k may be below n), so all four are computed.
+    /// Q(s, a) − R(s) = n Σ + (1 − n k − n) v_a: n(Σ − v_a) + (1 − n k) v_a
+    /// with the v_a terms gathered.
     #[inline(always)]
     fn q<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> [L; 4] {
+        let (base, slope) = Self::parts(p, nb);
+        let v = nb.v;
+        [
+            base + slope * v[0],
+            base + slope * v[1],
+            base + slope * v[2],
+            base + slope * v[3],
+        ]
+    }
+    /// Linear in v_a with one slope per cell, so the best action has the
+    /// largest v_a where the slope is ≥ 0 and the smallest where it is
+    /// negative (1 − n k < n): the same bits as the max of [`Kernel::q`].
+    #[inline(always)]
+    fn best<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> L {
+        let (base, slope) = Self::parts(p, nb);
+        let v = nb.v;
+        let largest = v[0].larger(v[1]).larger(v[2].larger(v[3]));
+        let smallest = v[0].smaller(v[1]).smaller(v[2].smaller(v[3]));
+        base + slope * L::select(slope.non_negative(), largest, smallest)
+    }
+}
+
+impl Adjacent {
+    /// n Σ and the slope 1 − n k − n, with Σ = w(s) + the open neighbours'
+    /// w and k how many neighbours are open.
+    #[inline(always)]
+    fn parts<L: Lanes>(p: &NoiseParameters<L>, nb: &Neighbourhood<L>) -> (L, L) {
         let (v, o) = (nb.v, nb.open);
         let (zero, one) = (L::splat(0.0), L::splat(1.0));
-        // Σ = w(s) + the open neighbours' w; k = how many are open.
         let sum = nb.here
             + L::select(o[0], v[0], zero)
             + L::select(o[1], v[1], zero)
@@ -656,13 +708,7 @@ impl Kernel for Adjacent {
             + L::select(o[1], one, zero)
             + L::select(o[2], one, zero)
             + L::select(o[3], one, zero);
-        let rest = one - p.noise * k;
-        [
-            p.noise * (sum - v[0]) + rest * v[0],
-            p.noise * (sum - v[1]) + rest * v[1],
-            p.noise * (sum - v[2]) + rest * v[2],
-            p.noise * (sum - v[3]) + rest * v[3],
-        ]
+        (p.noise * sum, one - p.noise * k - p.noise)
     }
 }
 
