@@ -16,7 +16,7 @@
 //! already backed up and the old values of the rest.
 
 use super::{Convergence, Policy, Solution, Stopping, DIVERGENCE_LIMIT};
-use crate::mdp::Model;
+use crate::mdp::{larger, Model};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum SweepMode {
@@ -176,7 +176,7 @@ impl ValueIteration {
         };
         let new = backup_with(model, policy, state, self.source());
         let old = self.current[state];
-        self.sweep_residual = self.sweep_residual.max((new - self.previous[state]).abs());
+        self.sweep_residual = larger(self.sweep_residual, (new - self.previous[state]).abs());
         self.current[state] = new;
         self.cursor = state + 1;
         let sweep_done = next_backed_up(model, self.cursor).is_none();
@@ -227,7 +227,7 @@ impl ValueIteration {
                 let mut r: f64 = 0.0;
                 for s in 0..model.num_states() {
                     let v = model.backup(s, &self.current);
-                    r = r.max((v - self.current[s]).abs());
+                    r = larger(r, (v - self.current[s]).abs());
                     self.current[s] = v;
                 }
                 self.last_start.copy_from_slice(&self.previous);
