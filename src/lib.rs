@@ -26,6 +26,7 @@ pub mod saved;
 pub mod series;
 pub mod share;
 pub mod solve;
+pub mod workloads;
 
 #[cfg(target_arch = "wasm32")]
 pub mod ui;
