@@ -4,9 +4,10 @@
 //! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web`
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
 use rl_lab::gridworld::{presets, Params};
 use rl_lab::solve::{value_iteration, Stopping, SweepMode};
-use rl_lab::ui::App;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlInputElement};
@@ -18,10 +19,7 @@ fn document() -> web_sys::Document {
 }
 
 async fn mount() -> Element {
-    let root = document().create_element("div").unwrap();
-    document().body().unwrap().append_child(&root).unwrap();
-    yew::Renderer::<App>::with_root(root.clone()).render();
-    yew::scheduler::flush().await;
+    let root = common::page::mount_fresh().await;
     root
 }
 
@@ -107,6 +105,8 @@ async fn a_bad_typed_value_gives_a_message_and_keeps_the_grid() {
     exact.set_value("1.5");
     fire(&exact, "change");
     yew::scheduler::flush().await;
+    // The live solve refines over frames until the sweep cap says it stops.
+    common::page::plan_settled(&root).await;
     let alert = root.query_selector("[role=alert]").unwrap().expect("an alert");
     assert!(alert
         .text_content()
@@ -129,6 +129,8 @@ async fn gamma_one_trap_says_it_did_not_converge() {
     exact.set_value("1");
     fire(&exact, "change");
     yew::scheduler::flush().await;
+    // The live solve refines over frames until the sweep cap says it stops.
+    common::page::plan_settled(&root).await;
     let alert = root.query_selector("[role=alert]").unwrap().expect("an alert");
     let text = alert.text_content().unwrap();
     assert!(

@@ -11,23 +11,15 @@ use common::golden::{BOXES_BLOCKS_SEED_0, EPISODES_TO_SOLVE, GOLDEN_LENGTHS, GOL
 use rl_lab::cartpole::training::TrainingRun;
 use rl_lab::cartpole::{AnyLearner, Learner, LearnerKind, Params};
 use rl_lab::rng::LabRng;
-use rl_lab::ui::App;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlInputElement, HtmlSelectElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn document() -> web_sys::Document {
-    web_sys::window().unwrap().document().unwrap()
-}
-
 /// Mounts the app and opens the Cart-pole tab.
 async fn mount_cartpole() -> Element {
-    let root = document().create_element("div").unwrap();
-    document().body().unwrap().append_child(&root).unwrap();
-    yew::Renderer::<App>::with_root(root.clone()).render();
-    yew::scheduler::flush().await;
+    let root = common::page::mount_fresh().await;
     let tabs = root.query_selector_all("[role=tab]").unwrap();
     let tab = (0..tabs.length())
         .filter_map(|i| tabs.item(i)?.dyn_into::<web_sys::HtmlElement>().ok())

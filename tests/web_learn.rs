@@ -5,20 +5,16 @@
 //! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web_learn`
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
 use rl_lab::gridworld::{presets, Action};
 use rl_lab::learn::settings::{LearnerChoice, Settings};
 use rl_lab::learn::{Agent, Update};
-use rl_lab::ui::App;
-use std::time::Duration;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlInputElement, HtmlSelectElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
-
-fn document() -> web_sys::Document {
-    web_sys::window().unwrap().document().unwrap()
-}
 
 fn fire(el: &Element, kind: &str) {
     let init = web_sys::EventInit::new();
@@ -45,10 +41,7 @@ fn button(root: &Element, label: &str) -> web_sys::HtmlElement {
 }
 
 async fn mount_learn() -> Element {
-    let root = document().create_element("div").unwrap();
-    document().body().unwrap().append_child(&root).unwrap();
-    yew::Renderer::<App>::with_root(root.clone()).render();
-    yew::scheduler::flush().await;
+    let root = common::page::mount_fresh().await;
     let tab: web_sys::HtmlElement = find(&root, "[role=tab]#tab-learn").dyn_into().unwrap();
     tab.click();
     yew::scheduler::flush().await;
@@ -78,17 +71,7 @@ async fn select(root: &Element, id: &str, value: &str) {
     yew::scheduler::flush().await;
 }
 
-/// Waits (animation frames run meanwhile) until `done` holds, at most ~5 s.
-async fn wait_until(done: impl Fn() -> bool) {
-    for _ in 0..500 {
-        if done() {
-            return;
-        }
-        yew::platform::time::sleep(Duration::from_millis(10)).await;
-        yew::scheduler::flush().await;
-    }
-    panic!("timed out");
-}
+use common::page::wait_until;
 
 /// The core's agent with the view's default settings on the AIMA grid.
 fn core_agent(choice: LearnerChoice) -> (rl_lab::gridworld::Gridworld, Agent) {

@@ -19,7 +19,7 @@ pub mod problem;
 pub mod stepping;
 
 pub use editor::{EditorState, LayoutTextError, TextBox, Tool};
-pub use problem::{solve_live, Problem, Solved, BACKUP_BUDGET};
+pub use problem::{solve_live, Problem, Refining, Solved, Start, MAX_SWEEPS};
 pub use stepping::{Mode, RunClock, StepChoice, StepKind, Stepping, MAX_SPEED, MIN_SPEED};
 
 use crate::gridworld::coords::CoordStyle;
@@ -209,8 +209,8 @@ impl PlanLab {
     }
 
     fn from_grid(preset: String, grid: Gridworld, clock: fn() -> f64) -> Self {
-        let problem = Problem::new(preset, grid, clock);
-        let lecture = StepChoice::ValueIteration.lecture(&problem.model, &problem.solved);
+        let mut problem = Problem::new(preset, grid, &clock);
+        let lecture = StepChoice::ValueIteration.lecture(&mut problem);
         let mut lab = PlanLab {
             notice: problem.convergence_notice(),
             editor: EditorState::new(&problem.grid),
@@ -255,7 +255,7 @@ impl PlanLab {
                         "mode" => {
                             if let Some(choice) = StepChoice::parse(&v) {
                                 lab.stepping.mode = Mode::Step(choice);
-                                lab.stepping.lecture = choice.lecture(&lab.problem.model, &lab.problem.solved);
+                                lab.stepping.lecture = choice.lecture(&mut lab.problem);
                             }
                         }
                         _ => {}
@@ -448,13 +448,15 @@ impl PlanLab {
     fn set_params(&mut self, params: Params) {
         match self.problem.grid.with_params(params) {
             Ok(grid) => {
-                self.problem = self.problem.reparametrised(grid, self.clock);
+                self.problem = self.problem.reparametrised(grid, &self.clock);
                 self.notice = if self.stepping.mode == Mode::Live {
                     self.problem.convergence_notice()
                 } else {
                     None
                 };
-                if !self.editor.text_box.dirty {
+                // The layout text follows when the solve has settled (a drag on
+                // a big grid would re-lay out its whole text on every move).
+                if !self.editor.text_box.dirty && self.problem.refining().is_none() {
                     self.editor.text_box = TextBox::of(&self.problem.grid);
                 }
                 self.stepping.lecture.unconverge();
@@ -478,11 +480,15 @@ impl PlanLab {
         if self.selected.is_some_and(|s| s >= grid.cells().len()) {
             self.selected = None;
         }
-        self.problem = Problem::new(String::new(), grid, self.clock);
+        self.problem = Problem::new(String::new(), grid, &self.clock);
         self.notice = self.problem.convergence_notice();
         let choice = self.step_choice().unwrap_or(StepChoice::ValueIteration);
-        self.stepping.lecture = choice.lecture(&self.problem.model, &self.problem.solved);
-        self.editor.text_box = TextBox::of(&self.problem.grid);
+        self.stepping.lecture = choice.lecture(&mut self.problem);
+        // During a stroke the text follows at its end: a stroke over a big
+        // grid would re-lay out the whole layout text on every cell.
+        if self.editor.stroke.is_none() {
+            self.editor.text_box = TextBox::of(&self.problem.grid);
+        }
         self.stepping.running = false;
         self.stepping.history_view = None;
     }
@@ -571,7 +577,7 @@ impl Lab for PlanLab {
                 }
                 if let Mode::Step(choice) = self.stepping.mode {
                     next.stepping.mode = self.stepping.mode;
-                    next.stepping.lecture = choice.lecture(&next.problem.model, &next.problem.solved);
+                    next.stepping.lecture = choice.lecture(&mut next.problem);
                 }
                 *self = next;
             }
@@ -606,7 +612,7 @@ impl Lab for PlanLab {
                     None
                 };
                 if let Mode::Step(choice) = mode {
-                    self.stepping.lecture = choice.lecture(&self.problem.model, &self.problem.solved);
+                    self.stepping.lecture = choice.lecture(&mut self.problem);
                 }
             }
             PlanMsg::Reset => {
@@ -619,7 +625,7 @@ impl Lab for PlanLab {
                         Algorithm::PolicyEvaluation(Policy::Deterministic(policy)),
                     )
                 } else {
-                    choice.lecture(&self.problem.model, &self.problem.solved)
+                    choice.lecture(&mut self.problem)
                 };
                 self.stepping.running = false;
                 self.stepping.history_view = None;
@@ -688,9 +694,8 @@ impl Lab for PlanLab {
             }
             PlanMsg::PaintStart(i) => {
                 if self.editor.editing && i < self.problem.grid.cells().len() {
-                    let before = self.problem.grid.clone();
+                    self.editor.stroke = Some(self.problem.grid.clone());
                     self.paint(i);
-                    self.editor.stroke = Some(before);
                 }
             }
             PlanMsg::PaintEnter(i) => {
@@ -702,6 +707,9 @@ impl Lab for PlanLab {
                 if let Some(before) = self.editor.stroke.take() {
                     if *before != *self.problem.grid {
                         self.editor.history.record(&before);
+                        if !self.editor.text_box.dirty {
+                            self.editor.text_box = TextBox::of(&self.problem.grid);
+                        }
                     }
                 }
             }
@@ -821,19 +829,45 @@ impl Lab for PlanLab {
     }
 
     fn busy(&self) -> bool {
-        self.stepping.running && self.step_choice().is_some()
+        (self.stepping.running && self.step_choice().is_some()) || self.problem.refining().is_some()
     }
 
-    /// While running: the sweeps due at the speed slider's rate since the
+    /// A live solve under way sweeps on for [`problem::FRAME_BUDGET_MS`];
+    /// while running: the sweeps due at the speed slider's rate since the
     /// run started (at most [`stepping::MAX_SWEEPS_PER_FRAME`] a frame, so
     /// the rate holds when a redraw takes longer than a frame).
-    fn frame(&mut self, now_ms: f64, _clock: &dyn Fn() -> f64) -> bool {
-        if !self.busy() {
-            return false;
+    fn frame(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
+        let mut changed = false;
+        if self.problem.refining().is_some() {
+            changed = self.problem.advance(clock, problem::FRAME_BUDGET_MS);
+            if self.problem.refining().is_none() && !self.editor.text_box.dirty {
+                let text = TextBox::of(&self.problem.grid);
+                if text.text != self.editor.text_box.text {
+                    self.editor.text_box = text;
+                }
+            }
+            if self.problem.refining().is_none() && self.stepping.mode == Mode::Live {
+                let shows_convergence = self
+                    .notice
+                    .as_ref()
+                    .is_none_or(|n| n.text.id.starts_with("notice-sweep-cap") || n.text.id == "notice-diverging");
+                if shows_convergence {
+                    self.notice = self.problem.convergence_notice();
+                }
+            }
+        }
+        if !(self.stepping.running && self.step_choice().is_some()) {
+            if changed {
+                self.refresh_display();
+            }
+            return changed;
         }
         let n = self.stepping.sweeps_due(now_ms);
         if n == 0 {
-            return false;
+            if changed {
+                self.refresh_display();
+            }
+            return changed;
         }
         for _ in 0..n {
             self.step(StepKind::Sweep);
@@ -964,16 +998,17 @@ mod tests {
     #[test]
     fn a_paint_stroke_is_one_undo_step() {
         let mut lab = PlanLab::new();
+        let text_before = lab.editor.text_box.text.clone();
         apply(
             &mut lab,
-            [
-                PlanMsg::SetTool(Tool::Wall),
-                PlanMsg::PaintStart(4),
-                PlanMsg::PaintEnter(8),
-                PlanMsg::PaintEnd,
-            ],
+            [PlanMsg::SetTool(Tool::Wall), PlanMsg::PaintStart(4), PlanMsg::PaintEnter(8)],
         );
+        // Mid-stroke the text waits (re-laying out a big layout's text per cell is slow).
+        assert_eq!(lab.editor.text_box.text, text_before);
+        apply(&mut lab, [PlanMsg::PaintEnd]);
         assert!(lab.grid().cells()[4].is_wall() && lab.grid().cells()[8].is_wall());
+        // The layout text follows at the stroke's end.
+        assert_eq!(lab.editor.text_box.text, crate::gridworld::layout::print(lab.grid()));
         apply(&mut lab, [PlanMsg::Undo]);
         assert!(!lab.grid().cells()[4].is_wall() && !lab.grid().cells()[8].is_wall());
         apply(&mut lab, [PlanMsg::Redo]);

@@ -1,9 +1,22 @@
 //! The layout being solved: the gridworld with its parameters, its compiled
 //! model, and value iteration's answer, re-solved on every change ("Solve
-//! instantly"): U_{k+1}(s) = max_a Σ_{s'} P(s'|s,a) [r + γ U_k(s')] from a
-//! warm start (the last converged U: value iteration converges from any
-//! start) until ‖U_{k+1} − U_k‖∞ < ε(1 − γ)/γ, within a backup budget so a
-//! layout that does not converge (γ = 1 with a trap) stays responsive.
+//! instantly"): U_{k+1}(s) = max_a Σ_{s'} P(s'|s,a) [r + γ U_k(s')] until
+//! ‖U_{k+1} − U_k‖∞ < ε(1 − γ)/γ.
+//!
+//! **Refining within a time budget.** A change sweeps for at most
+//! [`APPLY_BUDGET_MS`] at once and then [`FRAME_BUDGET_MS`] a frame (the
+//! status says "refining…" meanwhile), so a slider on a 100 × 100 grid stays
+//! live; without a clock (natively) a solve runs to its end at once. It goes
+//! in two phases: from a warm start (the values shown before the change:
+//! value iteration converges from any start), shown as it goes, and then —
+//! once that has converged — from U₀ = 0, the solve a fresh load of the same
+//! layout does. The cold answer replaces the warm one when it converges, so
+//! the values shown do not depend on the path the parameters took: a share
+//! link shows the same last digit as the page it was made on.
+//!
+//! **One cap.** Every solve stops at [`MAX_SWEEPS`] sweeps, whatever the
+//! grid's size (the time budget, not a backup budget, keeps big grids
+//! responsive).
 
 use crate::gridworld::{GridModel, Gridworld};
 use crate::i18n::Text;
@@ -12,10 +25,15 @@ use crate::notice::Notice;
 use crate::solve::{self, Convergence, Greedy, Stopping, SweepMode, ValueIteration};
 use std::rc::Rc;
 
-/// At most this many single-state backups per re-solve.
-pub const BACKUP_BUDGET: usize = 4_000_000;
+/// The sweep cap of every live solve.
+pub const MAX_SWEEPS: usize = solve::DEFAULT_MAX_SWEEPS;
+/// Milliseconds of solving in the message that changed the layout.
+pub const APPLY_BUDGET_MS: f64 = 6.0;
+/// Milliseconds of solving in each later animation frame.
+pub const FRAME_BUDGET_MS: f64 = 8.0;
 
-/// Value iteration's answer on the current layout.
+/// Value iteration's answer on the current layout (or, while refining, the
+/// values so far).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solved {
     pub utility: Rc<Vec<f64>>,
@@ -23,6 +41,33 @@ pub struct Solved {
     pub sweeps: usize,
     pub residual: f64,
     pub convergence: Convergence,
+}
+
+/// Where a refining solve started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    /// From the values shown before the change.
+    Warm,
+    /// From U₀ = 0, as a fresh load.
+    Cold,
+}
+
+/// A solve still under way.
+#[derive(Debug, Clone)]
+struct Refine {
+    start: Start,
+    vi: ValueIteration,
+    /// Its values are shown as it goes (a warm phase, or a cold one with
+    /// nothing better to show).
+    shown: bool,
+}
+
+/// What the status line says of a solve under way.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Refining {
+    pub start: Start,
+    pub sweeps: usize,
+    pub residual: f64,
 }
 
 /// The layout being solved.
@@ -33,43 +78,146 @@ pub struct Problem {
     pub grid: Rc<Gridworld>,
     pub model: Rc<GridModel>,
     pub solved: Solved,
-    /// Milliseconds the last solve took (for the speed budgets).
+    /// Milliseconds the last piece of solving took (for the speed budgets).
     pub solve_ms: f64,
+    refine: Option<Refine>,
 }
 
 impl Problem {
-    /// `grid` solved from U = 0 (`clock` times the solve).
-    pub fn new(preset: String, grid: Gridworld, clock: fn() -> f64) -> Problem {
-        let t0 = clock();
+    /// `grid` solved from U = 0, for [`APPLY_BUDGET_MS`] of `clock` (to the
+    /// end when the clock does not move).
+    pub fn new(preset: String, grid: Gridworld, clock: &dyn Fn() -> f64) -> Problem {
         let model = grid.model();
-        let solved = solve_live(&model, None);
-        Problem {
+        let n = model.num_states();
+        let mut problem = Problem {
             preset,
             grid: Rc::new(grid),
+            solved: partial(&model, &ValueIteration::new(n, SweepMode::Synchronous)),
             model: Rc::new(model),
-            solved,
-            solve_ms: clock() - t0,
-        }
+            solve_ms: 0.0,
+            refine: Some(Refine {
+                start: Start::Cold,
+                vi: ValueIteration::new(n, SweepMode::Synchronous),
+                shown: true,
+            }),
+        };
+        problem.advance(clock, APPLY_BUDGET_MS);
+        problem
     }
 
-    /// The same layout under new parameters, solved from the last converged
-    /// utilities.
-    pub fn reparametrised(&self, grid: Gridworld, clock: fn() -> f64) -> Problem {
-        let t0 = clock();
+    /// The same layout under new parameters, solved from the values shown
+    /// (when they are a converged answer or on the way to one).
+    pub fn reparametrised(&self, grid: Gridworld, clock: &dyn Fn() -> f64) -> Problem {
         let model = grid.model();
-        let warm = (self.solved.convergence == Convergence::Converged).then(|| self.solved.utility.as_slice());
-        let solved = solve_live(&model, warm);
-        Problem {
+        let n = model.num_states();
+        let warm_ok = self.solved.utility.len() == n
+            && (self.refine.is_some() || self.solved.convergence == Convergence::Converged)
+            && self.solved.utility.iter().all(|u| u.is_finite());
+        let (start, vi) = if warm_ok {
+            let vi = ValueIteration::from_utility(self.solved.utility.to_vec(), SweepMode::Synchronous);
+            (Start::Warm, vi)
+        } else {
+            (Start::Cold, ValueIteration::new(n, SweepMode::Synchronous))
+        };
+        let mut problem = Problem {
             preset: self.preset.clone(),
             grid: Rc::new(grid),
+            solved: Solved {
+                convergence: Convergence::SweepCap { cap: 0 },
+                ..partial(&model, &vi)
+            },
             model: Rc::new(model),
-            solved,
-            solve_ms: clock() - t0,
+            solve_ms: 0.0,
+            refine: Some(Refine { start, vi, shown: true }),
+        };
+        problem.advance(clock, APPLY_BUDGET_MS);
+        problem
+    }
+
+    /// The solve under way, if any.
+    pub fn refining(&self) -> Option<Refining> {
+        self.refine.as_ref().map(|r| Refining {
+            start: r.start,
+            sweeps: r.vi.sweeps(),
+            residual: r.vi.residual(),
+        })
+    }
+
+    /// Sweeps on for `budget_ms` of `clock` (to the end when the clock does
+    /// not move); true when the values shown changed.
+    pub fn advance(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> bool {
+        let t0 = clock();
+        let model = Rc::clone(&self.model);
+        let threshold = Stopping::default().threshold(model.discount());
+        let mut changed = false;
+        while let Some(refine) = &mut self.refine {
+            let end = loop {
+                if refine.vi.sweeps() >= MAX_SWEEPS {
+                    break Some(Convergence::SweepCap { cap: MAX_SWEEPS });
+                }
+                let r = refine.vi.sweep(&*model);
+                if r < threshold {
+                    break Some(Convergence::Converged);
+                }
+                if !r.is_finite() || refine.vi.utility().iter().any(|u| u.abs() > solve::DIVERGENCE_LIMIT) {
+                    break Some(Convergence::Diverging);
+                }
+                if clock() - t0 >= budget_ms {
+                    break None;
+                }
+            };
+            match end {
+                None => {
+                    if refine.shown {
+                        self.solved = Solved {
+                            convergence: Convergence::SweepCap {
+                                cap: refine.vi.sweeps(),
+                            },
+                            ..partial(&model, &refine.vi)
+                        };
+                        changed = true;
+                    }
+                    break;
+                }
+                Some(convergence) => {
+                    let start = refine.start;
+                    let done = std::mem::replace(&mut refine.vi, ValueIteration::new(0, SweepMode::Synchronous));
+                    self.solved = Solved {
+                        convergence,
+                        ..partial(&model, &done)
+                    };
+                    changed = true;
+                    // A converged warm answer is followed by the cold solve a
+                    // fresh load does; anything else is the answer.
+                    self.refine = (start == Start::Warm && convergence == Convergence::Converged).then(|| Refine {
+                        start: Start::Cold,
+                        vi: ValueIteration::new(model.num_states(), SweepMode::Synchronous),
+                        shown: false,
+                    });
+                    if clock() - t0 >= budget_ms {
+                        break;
+                    }
+                }
+            }
         }
+        self.solve_ms = clock() - t0;
+        changed
+    }
+
+    /// The answer, finishing a solve under way first (for what needs the
+    /// converged greedy policy: evaluating it step by step).
+    pub fn settled(&mut self) -> &Solved {
+        self.advance(&|| 0.0, f64::INFINITY);
+        &self.solved
     }
 
     /// The status line of the live view.
     pub fn status(&self) -> Text {
+        if let Some(r) = self.refining() {
+            return Text::new("live-refining")
+                .arg("sweeps", r.sweeps)
+                .sci("residual", r.residual, 1);
+        }
         match self.solved.convergence {
             Convergence::Converged => {
                 Text::new("live-converged")
@@ -80,46 +228,184 @@ impl Problem {
         }
     }
 
-    /// Why the values shown are not converged, if they are not.
+    /// Why the values shown are not converged, if they are not (nothing
+    /// while refining).
     pub fn convergence_notice(&self) -> Option<Notice> {
-        convergence_notice(&self.solved)
+        if self.refine.is_some() {
+            return None;
+        }
+        convergence_notice(&self.solved, self.grid.params().discount)
     }
 }
 
-/// Value iteration to convergence within [`BACKUP_BUDGET`], from `warm` when given.
-pub fn solve_live(model: &GridModel, warm: Option<&[f64]>) -> Solved {
-    let states = model.num_states().max(1);
-    let stopping = Stopping {
-        tolerance: solve::DEFAULT_TOLERANCE,
-        max_sweeps: (BACKUP_BUDGET / states).clamp(50, solve::DEFAULT_MAX_SWEEPS),
-    };
-    let mut vi = match warm {
-        Some(u) if u.len() == model.num_states() => ValueIteration::from_utility(u.to_vec(), SweepMode::Synchronous),
-        _ => ValueIteration::new(model.num_states(), SweepMode::Synchronous),
-    };
-    let convergence = vi.run(model, &stopping);
-    let sweeps = vi.sweeps();
-    let residual = vi.residual();
-    let utility = vi.into_utility();
+/// The values of `vi` so far, their greedy policy and counts (convergence
+/// to be filled in by the caller).
+fn partial(model: &GridModel, vi: &ValueIteration) -> Solved {
+    let utility = vi.utility().to_vec();
     let greedy = solve::greedy(model, &utility);
     Solved {
         utility: Rc::new(utility),
         greedy: Rc::new(greedy),
-        sweeps,
-        residual,
-        convergence,
+        sweeps: vi.sweeps(),
+        residual: vi.residual(),
+        convergence: Convergence::Converged,
     }
 }
 
-/// The notice for a solve that did not converge.
-pub fn convergence_notice(solved: &Solved) -> Option<Notice> {
+/// Value iteration from U = 0 to convergence or [`MAX_SWEEPS`], at once.
+pub fn solve_live(model: &GridModel) -> Solved {
+    let stopping = Stopping {
+        tolerance: solve::DEFAULT_TOLERANCE,
+        max_sweeps: MAX_SWEEPS,
+    };
+    let mut vi = ValueIteration::new(model.num_states(), SweepMode::Synchronous);
+    let convergence = vi.run(model, &stopping);
+    Solved {
+        convergence,
+        ..partial(model, &vi)
+    }
+}
+
+/// The notice for a solve that did not converge (with advice for γ = 1,
+/// where that is the likely cause, and for γ < 1, where it is slow mixing).
+pub fn convergence_notice(solved: &Solved, discount: f64) -> Option<Notice> {
+    let id = if discount >= 1.0 {
+        "notice-sweep-cap"
+    } else {
+        "notice-sweep-cap-discounted"
+    };
     match solved.convergence {
         Convergence::Converged => None,
-        Convergence::SweepCap { cap } => Some(Notice::error(Text::new("notice-sweep-cap").arg("cap", cap).sci(
+        Convergence::SweepCap { cap } => Some(Notice::error(Text::new(id).arg("cap", cap).sci(
             "residual",
             solved.residual,
             2,
         ))),
         Convergence::Diverging => Some(Notice::error(Text::new("notice-diverging"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::{NoiseModel, Params};
+    use std::cell::Cell;
+
+    fn still() -> f64 {
+        0.0
+    }
+
+    thread_local!(static NOW: Cell<f64> = const { Cell::new(0.0) });
+    /// A clock that moves 1 ms each time it is read.
+    fn ticking() -> f64 {
+        NOW.with(|t| {
+            t.set(t.get() + 1.0);
+            t.get()
+        })
+    }
+
+    fn grid(n: usize, discount: f64) -> Gridworld {
+        let g = crate::workloads::sweep_grid(n, NoiseModel::Perpendicular);
+        let p = Params {
+            discount,
+            ..*g.params()
+        };
+        g.with_params(p).unwrap()
+    }
+
+    fn bits(u: &[f64]) -> Vec<u64> {
+        u.iter().map(|v| v.to_bits()).collect()
+    }
+
+    #[test]
+    fn a_solve_within_a_budget_refines_over_frames_to_the_fresh_answer() {
+        let fresh = Problem::new(String::new(), grid(30, 0.99), &still);
+        assert!(fresh.refining().is_none());
+        assert_eq!(fresh.solved.convergence, Convergence::Converged);
+        let mut p = Problem::new(String::new(), grid(30, 0.99), &ticking);
+        let r = p
+            .refining()
+            .expect("a 30 × 30 solve at γ = 0.99 needs more than 6 sweeps");
+        assert_eq!(r.start, Start::Cold);
+        assert!(p.status().id == "live-refining");
+        assert!(p.convergence_notice().is_none(), "no 'did not converge' while refining");
+        let mut frames = 0;
+        while p.refining().is_some() {
+            p.advance(&ticking, FRAME_BUDGET_MS);
+            frames += 1;
+            assert!(frames < 10_000);
+        }
+        assert!(frames > 1);
+        assert_eq!(bits(&p.solved.utility), bits(&fresh.solved.utility));
+        assert_eq!(p.solved.sweeps, fresh.solved.sweeps);
+        assert_eq!(p.status(), fresh.status());
+    }
+
+    #[test]
+    fn the_values_do_not_depend_on_the_path_the_discount_took() {
+        let fresh = Problem::new(String::new(), grid(12, 0.99), &still);
+        let mut p = Problem::new(String::new(), grid(12, 0.9), &still);
+        for discount in [0.95, 0.97, 0.99] {
+            p = p.reparametrised(grid(12, discount), &still);
+        }
+        assert_eq!(bits(&p.solved.utility), bits(&fresh.solved.utility));
+        // And with a moving clock, interrupted mid-way at every step.
+        let mut q = Problem::new(String::new(), grid(12, 0.9), &ticking);
+        for discount in [0.95, 0.97, 0.99] {
+            q = q.reparametrised(grid(12, discount), &ticking);
+        }
+        while q.refining().is_some() {
+            q.advance(&ticking, FRAME_BUDGET_MS);
+        }
+        assert_eq!(bits(&q.solved.utility), bits(&fresh.solved.utility));
+    }
+
+    #[test]
+    fn the_warm_start_is_shown_while_the_cold_solve_runs() {
+        let mut p = Problem::new(String::new(), grid(20, 0.9), &still);
+        let before = p.solved.utility.clone();
+        // One sweep a budget: the warm phase shows values near the old ones.
+        p = p.reparametrised(grid(20, 0.91), &ticking);
+        let shown = p.solved.utility.clone();
+        let near = before.iter().zip(shown.iter()).all(|(a, b)| (a - b).abs() < 0.5);
+        assert!(near, "the values shown start from the old answer, not from 0");
+        assert_eq!(p.refining().map(|r| r.start), Some(Start::Warm));
+        while p.refining().is_some_and(|r| r.start == Start::Warm) {
+            p.advance(&ticking, FRAME_BUDGET_MS);
+        }
+        // Now the cold solve runs: the converged warm answer stays on show.
+        let warm = p.solved.clone();
+        assert_eq!(warm.convergence, Convergence::Converged);
+        if p.refining().is_some() {
+            p.advance(&ticking, 2.0);
+            if p.refining().is_some() {
+                assert_eq!(p.solved, warm);
+            }
+        }
+    }
+
+    #[test]
+    fn one_sweep_cap_for_every_size_and_the_advice_fits_the_discount() {
+        // γ = 1 with a living reward and no terminal: U grows by −0.04 a sweep, forever.
+        for row in ["S", "S . .", "S . . . . . . . . ."] {
+            let text = format!("gamma: 1\nliving_reward: -0.04\n{row}\n");
+            let g = crate::gridworld::layout::parse(&text).unwrap();
+            let n = g.cells().len();
+            let p = Problem::new(String::new(), g, &still);
+            assert_eq!(
+                p.solved.convergence,
+                Convergence::SweepCap { cap: MAX_SWEEPS },
+                "{n} cells"
+            );
+            assert_eq!(p.convergence_notice().unwrap().text.id, "notice-sweep-cap");
+        }
+        let solved = Solved {
+            convergence: Convergence::SweepCap { cap: MAX_SWEEPS },
+            ..solve_live(&grid(3, 0.9).model())
+        };
+        assert_eq!(
+            convergence_notice(&solved, 0.999).unwrap().text.id,
+            "notice-sweep-cap-discounted"
+        );
     }
 }

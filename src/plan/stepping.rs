@@ -2,7 +2,7 @@
 //! the [`Lecture`] that runs it one sweep or one state at a time, Run at a
 //! rate, the history slider, and the words for what a step did.
 
-use super::problem::Solved;
+use super::problem::Problem;
 use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::{GridModel, Gridworld, Params};
 use crate::i18n::Text;
@@ -75,20 +75,21 @@ impl StepChoice {
     pub fn shows_policy(self) -> bool {
         (self.is_evaluation() && self != StepChoice::EvaluateRandom) || self == StepChoice::PolicyIteration
     }
-    /// The lecture of this algorithm on `model` from U = 0 (`solved` gives
-    /// the greedy policy of U* to evaluate).
-    pub fn lecture(self, model: &GridModel, solved: &Solved) -> Lecture<Params> {
+    /// The lecture of this algorithm on the problem's model from U = 0 (the
+    /// evaluations start from the greedy policy of U*: a solve under way is
+    /// finished for them).
+    pub fn lecture(self, problem: &mut Problem) -> Lecture<Params> {
         let algorithm = match self {
             StepChoice::ValueIteration => Algorithm::ValueIteration(SweepMode::Synchronous),
             StepChoice::ValueIterationInPlace => Algorithm::ValueIteration(SweepMode::InPlace),
             StepChoice::EvaluateOptimal | StepChoice::EvaluateCustom => {
-                Algorithm::PolicyEvaluation(Policy::Deterministic(solved.greedy.action.clone()))
+                Algorithm::PolicyEvaluation(Policy::Deterministic(problem.settled().greedy.action.clone()))
             }
             StepChoice::EvaluateRandom => Algorithm::PolicyEvaluation(Policy::UniformRandom),
             StepChoice::PolicyIteration => Algorithm::PolicyIteration,
             StepChoice::PrioritizedSweeping => Algorithm::PrioritizedSweeping,
         };
-        Lecture::new(model, algorithm)
+        Lecture::new(&*problem.model, algorithm)
     }
 }
 

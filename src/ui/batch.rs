@@ -1,7 +1,8 @@
 //! Batched DOM and canvas writes. Crossing from wasm to JS costs a string
 //! decode per call; a 30 × 30 grid needs thousands of attribute writes and
 //! text draws per frame, so they travel as one string each and a few lines
-//! of JS apply them. Records are separated by U+001E, fields by U+001F.
+//! of JS apply them. Records are separated by U+001E, fields by U+001F;
+//! rectangles and polygons travel as one `f64` array (a view, not a copy).
 //! The Rust side sends only the cells that changed since its last write.
 
 use wasm_bindgen::prelude::*;
@@ -35,6 +36,16 @@ export function rl_lab_write_cells(root, payload) {
     if (!same(6)) { if (f[6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed'); }
   }
 }
+export function rl_lab_fill_rects(ctx, xywh) {
+  for (let i = 0; i + 3 < xywh.length; i += 4) ctx.fillRect(xywh[i], xywh[i + 1], xywh[i + 2], xywh[i + 3]);
+}
+export function rl_lab_path_polygons(ctx, points, corners) {
+  const step = 2 * corners;
+  for (let i = 0; i + step <= points.length; i += step) {
+    ctx.moveTo(points[i], points[i + 1]);
+    for (let k = 1; k < corners; k++) ctx.lineTo(points[i + 2 * k], points[i + 2 * k + 1]);
+  }
+}
 export function rl_lab_fill_texts(ctx, payload) {
   for (const rec of payload.split('\u001e')) {
     if (!rec) continue;
@@ -49,6 +60,25 @@ extern "C" {
     fn rl_lab_write_cells(root: &Element, payload: &str);
     /// Draws text records `x, y, text` with the context's current font and fill.
     fn rl_lab_fill_texts(ctx: &CanvasRenderingContext2d, payload: &str);
+    /// Fills rectangles `x, y, w, h, …` with the current fill.
+    fn rl_lab_fill_rects(ctx: &CanvasRenderingContext2d, xywh: &[f64]);
+    /// Adds polygons of `corners` points `x, y, …` to the current path.
+    fn rl_lab_path_polygons(ctx: &CanvasRenderingContext2d, points: &[f64], corners: usize);
+}
+
+/// Fills many rectangles (`x, y, w, h` each) in one call.
+pub fn fill_rects(ctx: &CanvasRenderingContext2d, xywh: &[f64]) {
+    if !xywh.is_empty() {
+        rl_lab_fill_rects(ctx, xywh);
+    }
+}
+
+/// Adds many polygons of `corners` points (`x, y` each) to the current path
+/// in one call.
+pub fn path_polygons(ctx: &CanvasRenderingContext2d, points: &[f64], corners: usize) {
+    if !points.is_empty() && corners > 0 {
+        rl_lab_path_polygons(ctx, points, corners);
+    }
 }
 
 /// Writes the overlay cells' records (see [`rl_lab_write_cells`]).

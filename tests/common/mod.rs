@@ -1,8 +1,9 @@
 //! Shared by the integration tests: the command-line runner and the golden
-//! tables (`golden`). Each test file that needs them says `mod common;`.
+//! tables (`golden`), and the browser tests' fresh page (`page`). Each test file that needs them says `mod common;`.
 #![allow(dead_code)]
 
 pub mod golden;
+pub mod page;
 
 use std::process::Command;
 

@@ -116,3 +116,77 @@ export function useBrowser() {
   });
   return env;
 }
+
+/** An n × n layout as a share-link fragment. */
+export function bigLayoutFragment(n = 30, gamma = 0.9) {
+  const rows = [];
+  for (let r = 0; r < n; r++) {
+    const row = [];
+    for (let c = 0; c < n; c++) {
+      if (r === 0 && c === n - 1) row.push('+1');
+      else if (r === 1 && c === n - 1) row.push('-1');
+      else if (r === n - 1 && c === 0) row.push('S');
+      else if ((r * n + c) % 7 === 3 && r > 1) row.push('#');
+      else row.push('.');
+    }
+    rows.push(row.join(' '));
+  }
+  const text = `name: Big ${n}x${n}\ngamma: ${gamma}\nnoise: 0.2\nliving_reward: -0.04\n${rows.join('\n')}\n`;
+  return '#v1:' + encodeURIComponent(text).replace(/[!'()*]/g, (ch) => '%' + ch.charCodeAt(0).toString(16).toUpperCase());
+}
+
+
+/** The median of a list of numbers. */
+export const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+/**
+ * Clicks the element (a button) as a person does, one click a frame, and
+ * resolves with the milliseconds to the grid's redraw and to the next task.
+ */
+export async function clickAndTime(locator) {
+  return locator.evaluate(async (el) => {
+    await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
+    const grid = document.querySelector('[role=grid]');
+    const t0 = performance.now();
+    el.click();
+    await new Promise((ok) => setTimeout(ok, 0));
+    const task = performance.now() - t0;
+    while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
+      await new Promise((ok) => setTimeout(ok, 1));
+    }
+    return { app: Number(grid.dataset.drawnAt) - t0, task };
+  });
+}
+
+/**
+ * A paint stroke with the pointer over `cells` ([row, col] pairs) of the
+ * grid, one cell a frame; resolves with the milliseconds from each pointer
+ * event to the grid's redraw.
+ */
+export async function strokeAndTime(page, cells) {
+  return page.getByRole('grid').evaluate(async (grid, cells) => {
+    const rows = Number(getComputedStyle(grid.parentElement).getPropertyValue('--rows'));
+    const cols = Number(getComputedStyle(grid.parentElement).getPropertyValue('--cols'));
+    const times = [];
+    for (let k = 0; k < cells.length; k++) {
+      await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
+      const rect = grid.getBoundingClientRect();
+      const [r, c] = cells[k];
+      const at = { clientX: rect.left + (c + 0.5) * rect.width / cols, clientY: rect.top + (r + 0.5) * rect.height / rows };
+      const t0 = performance.now();
+      grid.dispatchEvent(new PointerEvent(k === 0 ? 'pointerdown' : 'pointermove',
+        { bubbles: true, cancelable: true, button: 0, buttons: 1, pointerType: 'mouse', ...at }));
+      while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
+        await new Promise((ok) => setTimeout(ok, 1));
+      }
+      times.push(Number(grid.dataset.drawnAt) - t0);
+    }
+    window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true, button: 0, buttons: 0 }));
+    return times;
+  }, cells);
+}
+
+/** Waits until the live solve is no longer refining. */
+export async function settled(page) {
+  await page.locator('p.status[data-refining="false"]').waitFor({ timeout: 60_000 });
+}

@@ -19,7 +19,15 @@ thread_local! {
 
 /// Sets the fill to the colour of `value` on the scale.
 fn set_fill(ctx: &CanvasRenderingContext2d, value: f64, scale: f64) {
-    let index = (palette::level(value, scale) + palette::LEVELS) as usize;
+    set_fill_index(ctx, fill_index(value, scale));
+}
+
+/// The index of `value`'s colour among the cached fills.
+fn fill_index(value: f64, scale: f64) -> usize {
+    (palette::level(value, scale) + palette::LEVELS) as usize
+}
+
+fn set_fill_index(ctx: &CanvasRenderingContext2d, index: usize) {
     FILLS.with(|f| {
         let mut f = f.borrow_mut();
         if f.is_empty() {
@@ -76,7 +84,9 @@ pub fn cell_rect(rows: usize, cols: usize, width: f64, height: f64, row: usize, 
 }
 
 /// Adds the arrow of `a` in the cell at (x, y) of size s to the current path.
-fn arrow(ctx: &CanvasRenderingContext2d, a: Action, x: f64, y: f64, s: f64) {
+/// The arrow of `a` in the cell at (x, y) of side s: three corners appended
+/// to `out` as x, y pairs.
+fn arrow(out: &mut Vec<f64>, a: Action, x: f64, y: f64, s: f64) {
     // Points in a 100 × 100 cell, as CS188 draws them: a triangle at the edge.
     let pts: [(f64, f64); 3] = match a {
         Action::Up => [(50.0, 5.0), (39.0, 19.0), (61.0, 19.0)],
@@ -84,17 +94,22 @@ fn arrow(ctx: &CanvasRenderingContext2d, a: Action, x: f64, y: f64, s: f64) {
         Action::Down => [(50.0, 95.0), (39.0, 81.0), (61.0, 81.0)],
         Action::Left => [(5.0, 50.0), (19.0, 39.0), (19.0, 61.0)],
     };
-    ctx.move_to(x + pts[0].0 * s / 100.0, y + pts[0].1 * s / 100.0);
-    for p in &pts[1..] {
-        ctx.line_to(x + p.0 * s / 100.0, y + p.1 * s / 100.0);
+    for p in &pts {
+        out.push(x + p.0 * s / 100.0);
+        out.push(y + p.1 * s / 100.0);
     }
-    // No close_path: fill() closes every subpath, and Chromium's closePath
-    // costs time proportional to the path (3600 arrows on a 30 × 30 grid).
 }
 
 /// Draws the grid filling the canvas.
 pub fn draw_grid(canvas: &HtmlCanvasElement, pic: &GridPicture) -> Result<(), DrawError> {
     let (ctx, w, h) = prepare(canvas)?;
+    render(&ctx, w, h, pic)
+}
+
+/// Draws the grid filling the canvas whose CSS size is known (from a
+/// ResizeObserver), without asking the layout for it.
+pub fn draw_grid_sized(canvas: &HtmlCanvasElement, pic: &GridPicture, css: (f64, f64)) -> Result<(), DrawError> {
+    let (ctx, w, h) = super::prepare_sized(canvas, css)?;
     render(&ctx, w, h, pic)
 }
 
@@ -138,38 +153,51 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
     let light: Vec<bool> = (0..g.cells().len())
         .map(|i| palette::light_text(pic.utility[i], scale))
         .collect();
-    // Pass 1: fills and terminal frames.
+    // Pass 1: fills, one batch per colour, and terminal frames.
+    let mut by_colour: Vec<Vec<f64>> = vec![Vec::new(); 2 * palette::LEVELS as usize + 1];
     for &i in &cells {
         let (x, y) = place(i);
-        set_fill(&ctx, pic.utility[i], scale);
-        ctx.fill_rect(x, y, s0, s0);
-        if g.cells()[i].is_terminal() {
-            ctx.set_stroke_style_str(if light[i] {
-                "rgba(255,255,255,0.9)"
-            } else {
-                "rgba(0,0,0,0.35)"
-            });
-            ctx.set_line_width((s0 * 0.03).max(1.5));
-            ctx.stroke_rect(x + s0 * 0.08, y + s0 * 0.08, s0 * 0.84, s0 * 0.84);
+        if let Some(rects) = by_colour.get_mut(fill_index(pic.utility[i], scale)) {
+            rects.extend([x, y, s0, s0]);
         }
+    }
+    for (index, rects) in by_colour.iter().enumerate() {
+        if !rects.is_empty() {
+            set_fill_index(&ctx, index);
+            batch::fill_rects(&ctx, rects);
+        }
+    }
+    for &i in cells.iter().filter(|&&i| g.cells()[i].is_terminal()) {
+        let (x, y) = place(i);
+        ctx.set_stroke_style_str(if light[i] {
+            "rgba(255,255,255,0.9)"
+        } else {
+            "rgba(0,0,0,0.35)"
+        });
+        ctx.set_line_width((s0 * 0.03).max(1.5));
+        ctx.stroke_rect(x + s0 * 0.08, y + s0 * 0.08, s0 * 0.84, s0 * 0.84);
     }
     if let Some(q) = pic.q {
         draw_q_triangles(&ctx, pic, q, &cells, &place, s0, scale)?;
         return draw_highlights(&ctx, pic, x0, y0, full, s0);
     }
-    // Pass 2: arrows, one path per ink colour.
+    // Pass 2: arrows, one path per ink colour (fill() closes every subpath:
+    // no closePath, which Chromium charges by the path's length).
     ctx.set_global_alpha(0.85);
+    let mut points = Vec::new();
     for (ink, want_light) in [("#1d1d1f", false), ("#ffffff", true)] {
-        ctx.set_fill_style_str(ink);
-        ctx.begin_path();
+        points.clear();
         for &i in &cells {
             if light[i] == want_light {
                 let (x, y) = place(i);
                 for &a in &pic.ties[i] {
-                    arrow(&ctx, Action::from_index(a), x, y, s0);
+                    arrow(&mut points, Action::from_index(a), x, y, s0);
                 }
             }
         }
+        ctx.set_fill_style_str(ink);
+        ctx.begin_path();
+        batch::path_polygons(&ctx, &points, 3);
         ctx.fill();
     }
     ctx.set_global_alpha(1.0);
@@ -194,7 +222,7 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
         }
         // Pass 4: badges (start, own rewards, terminal rewards).
         ctx.set_font(&badge_font);
-        for &i in &cells {
+        for &i in cells.iter().filter(|&&i| !matches!(g.cells()[i], Cell::Open)) {
             let (x, y) = place(i);
             ctx.set_fill_style_str(if light[i] { "#ffffff" } else { "#1d1d1f" });
             match g.cells()[i] {

@@ -38,12 +38,21 @@ impl From<JsValue> for DrawError {
 /// Sizes the backing store to CSS size × device pixel ratio and returns the
 /// context scaled so that drawing is in CSS pixels, with the CSS size.
 pub fn prepare(canvas: &HtmlCanvasElement) -> Result<(CanvasRenderingContext2d, f64, f64), DrawError> {
+    let rect = canvas.get_bounding_client_rect();
+    prepare_sized(canvas, (rect.width(), rect.height()))
+}
+
+/// [`prepare`] for a canvas whose CSS size is known (no layout query, which
+/// would force the browser to lay out the page again in the middle of a frame).
+pub fn prepare_sized(
+    canvas: &HtmlCanvasElement,
+    (w, h): (f64, f64),
+) -> Result<(CanvasRenderingContext2d, f64, f64), DrawError> {
     let dpr = web_sys::window()
         .map(|w| w.device_pixel_ratio())
         .unwrap_or(1.0)
         .max(1.0);
-    let rect = canvas.get_bounding_client_rect();
-    let (w, h) = (rect.width().max(1.0), rect.height().max(1.0));
+    let (w, h) = (w.max(1.0), h.max(1.0));
     let (pw, ph) = ((w * dpr).round() as u32, (h * dpr).round() as u32);
     if canvas.width() != pw || canvas.height() != ph {
         canvas.set_width(pw);

@@ -19,7 +19,8 @@ use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
 use crate::ui::files;
 use crate::ui::hooks::{now_ms, use_event_listener, use_lang, uses_key, LabHandle, Target};
 use crate::ui::palette;
-use crate::ui::widgets::{GridView, NoticeView};
+use crate::ui::widgets::grid_view::FULL_OVERLAY_MAX_CELLS;
+use crate::ui::widgets::{GridView, NoticeView, ValuesTable};
 use charts::Charts;
 use controls::Controls;
 use editor::{Editor, Export};
@@ -127,9 +128,14 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             lab.problem.preset.clone(),
             lab.prefs,
             lab.step_choice(),
+            lab.problem.refining().is_some(),
         );
         let shared = handle.shared();
-        use_effect_with(deps, move |_| {
+        use_effect_with(deps, move |deps| {
+            // Saved once the solve has settled, not on every move of a drag.
+            if deps.5 {
+                return;
+            }
             let to_save = crate::saved::encode(&shared.borrow().to_saved());
             if !files::storage_set(crate::saved::KEY, &to_save) {
                 web_sys::console::warn_1(&"RL Lab: could not save to localStorage".into());
@@ -149,6 +155,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             .map(|i| display.utility[i]),
     );
     let stepping = lab.step_choice().is_some();
+    let refining = lab.problem.refining().is_some();
     let status = lab.stepping.status().render(lang);
     let cell_series = lab
         .cell_series()
@@ -228,7 +235,12 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         on_press={on_press} on_enter={on_enter} />
                     <Legend scale={scale} decimals={lab.prefs.decimals} />
                     if !stepping {
-                        <p class="status" role="status" data-solve-ms={format!("{:.2}", lab.problem.solve_ms)}>{lab.problem.status().render(lang)}</p>
+                        // aria-busy: a screen reader hears the answer, not every frame of refining.
+                        <p class="status" role="status" data-solve-ms={format!("{:.2}", lab.problem.solve_ms)}
+                            data-refining={refining.to_string()} aria-busy={refining.to_string()}>{lab.problem.status().render(lang)}</p>
+                    }
+                    if g.cells().len() > FULL_OVERLAY_MAX_CELLS {
+                        <ValuesTable grid={g.clone()} utility={display.utility.clone()} decimals={lab.prefs.decimals} />
                     }
                     <div class="below">
                         if let Some(e) = explain {

@@ -7,12 +7,26 @@
 //! `data-utility` (full precision) and `data-policy` (`up|right|down|left`,
 //! empty for terminals; `data-ties` lists every tied action), and an
 //! `aria-label` a screen reader can speak.
+//!
+//! **Big grids.** Up to [`FULL_OVERLAY_MAX_CELLS`] cells (32 × 32) every cell
+//! has its element. A bigger grid (up to 1000 × 1000) would need that many
+//! live elements rewritten on every slider move, so its overlay holds only a
+//! window: the selected cell and its neighbours (3 × 3, around the start
+//! cell until one is selected), placed over their cells with
+//! `aria-rowindex`/`aria-colindex` and `aria-rowcount`/`aria-colcount` for
+//! the whole grid (`data-windowed="true"`); the arrow keys move the
+//! selection and the window with it, and the whole grid's values are a
+//! table on demand (the view's "All values as a table").
+//!
+//! **Pointer.** Presses and drags are pointer events on the overlay, mapped
+//! to the cell under the pointer, so painting works with a finger too (in
+//! edit mode the overlay has `touch-action: none`).
 
 use crate::gridworld::{Action, Cell, Gridworld};
 use crate::i18n::{Lang, Text};
 use crate::report::cell_label;
 use crate::solve::Greedy;
-use crate::ui::draw::grid::{draw_grid, GridPicture};
+use crate::ui::draw::grid::{draw_grid, draw_grid_sized, GridPicture};
 use crate::ui::hooks::{now_ms, use_lang};
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
@@ -47,11 +61,77 @@ pub struct GridViewProps {
     /// The grid's accessible name (default: "<layout>: utilities and best actions").
     #[prop_or_default]
     pub label: Option<AttrValue>,
-    /// Mouse down on a cell (painting starts), and the mouse entering a cell.
+    /// A press on a cell (painting starts), and a pressed pointer moving
+    /// onto another cell (a mouse drag or a finger).
     #[prop_or_default]
     pub on_press: Callback<usize>,
     #[prop_or_default]
     pub on_enter: Callback<usize>,
+}
+
+/// Grids up to this many cells get one overlay element per cell.
+pub const FULL_OVERLAY_MAX_CELLS: usize = 1024;
+
+/// The cells that have overlay elements: all of a small grid, or the
+/// window around `focus` of a big one, as (rows, columns) ranges.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Window {
+    pub rows: (usize, usize),
+    pub cols: (usize, usize),
+    pub windowed: bool,
+}
+
+impl Window {
+    pub fn of(rows: usize, cols: usize, focus: Option<(usize, usize)>) -> Window {
+        if rows * cols <= FULL_OVERLAY_MAX_CELLS {
+            return Window {
+                rows: (0, rows),
+                cols: (0, cols),
+                windowed: false,
+            };
+        }
+        let (r, c) = focus.unwrap_or((0, 0));
+        let span = |x: usize, n: usize| {
+            let lo = x.saturating_sub(1).min(n.saturating_sub(3));
+            (lo, (lo + 3).min(n))
+        };
+        Window {
+            rows: span(r.min(rows - 1), rows),
+            cols: span(c.min(cols - 1), cols),
+            windowed: true,
+        }
+    }
+    /// The grid indices of the window's cells, row by row.
+    fn cells(&self, cols: usize) -> Vec<usize> {
+        (self.rows.0..self.rows.1)
+            .flat_map(|r| (self.cols.0..self.cols.1).map(move |c| r * cols + c))
+            .collect()
+    }
+}
+
+/// The cell under the pointer: the overlay cell at that point, else by
+/// the pointer's place in the overlay's box.
+fn cell_at(overlay: &web_sys::Element, rows: usize, cols: usize, x: f64, y: f64) -> Option<usize> {
+    let document = web_sys::window()?.document()?;
+    if let Some(el) = document.element_from_point(x as f32, y as f32) {
+        if overlay.contains(Some(&el)) {
+            let read = |k: &str| el.get_attribute(k).and_then(|v| v.parse::<usize>().ok());
+            if let (Some(r), Some(c)) = (read("data-row"), read("data-col")) {
+                return (r < rows && c < cols).then_some(r * cols + c);
+            }
+        }
+    }
+    let rect = overlay.get_bounding_client_rect();
+    if rect.width() <= 0.0 || rect.height() <= 0.0 {
+        return None;
+    }
+    let fx = (x - rect.left()) / rect.width();
+    let fy = (y - rect.top()) / rect.height();
+    if !(0.0..1.0).contains(&fx) || !(0.0..1.0).contains(&fy) {
+        return None;
+    }
+    let (r, c) = ((fy * rows as f64) as usize, (fx * cols as f64) as usize);
+    Some(r.min(rows - 1) * cols + c.min(cols - 1))
 }
 
 /// What the overlay's structure depends on: the size and the cells, not
@@ -71,12 +151,6 @@ impl Shape {
             cells: g.cells().to_vec(),
         }
     }
-    fn rows(&self) -> usize {
-        self.rows
-    }
-    fn cols(&self) -> usize {
-        self.cols
-    }
     fn index(&self, r: usize, c: usize) -> usize {
         r * self.cols + c
     }
@@ -95,7 +169,14 @@ pub fn GridView(props: &GridViewProps) -> Html {
     // What was last written into each overlay cell, to write only changes.
     // (The overlay's DOM is rebuilt only when the grid's shape changes, so
     // this cache too is kept across parameter changes.)
-    let written = use_mut_ref(|| (None::<Shape>, Vec::<[String; 7]>::new()));
+    let written = use_mut_ref(|| (None::<(Shape, Window)>, Vec::<[String; 7]>::new()));
+    let g = &props.grid;
+    let focus = props
+        .selected
+        .filter(|&s| s < g.cells().len())
+        .map(|s| g.position(s))
+        .or_else(|| g.start());
+    let window = Window::of(g.rows(), g.cols(), focus);
     {
         let written = written.clone();
         let canvas = canvas.clone();
@@ -112,11 +193,24 @@ pub fn GridView(props: &GridViewProps) -> Html {
             props.changed.clone(),
             props.q.clone(),
             size_tick,
-            lang,
+            (lang, window),
         );
         use_effect_with(
             deps,
-            move |(grid, utility, greedy, decimals, current, successors, selected, hover, changed, q, _, lang)| {
+            move |(
+                grid,
+                utility,
+                greedy,
+                decimals,
+                current,
+                successors,
+                selected,
+                hover,
+                changed,
+                q,
+                size_tick,
+                (lang, window),
+            )| {
                 let t0 = now_ms();
                 if let Some(el) = canvas.cast::<HtmlCanvasElement>() {
                     let pic = GridPicture {
@@ -133,16 +227,21 @@ pub fn GridView(props: &GridViewProps) -> Html {
                         values: true,
                         lang: *lang,
                     };
-                    if let Err(e) = draw_grid(&el, &pic) {
+                    let drawn = match size_tick {
+                        (w, h) if *w > 0 && *h > 0 => draw_grid_sized(&el, &pic, (*w as f64, *h as f64)),
+                        _ => draw_grid(&el, &pic),
+                    };
+                    if let Err(e) = drawn {
                         web_sys::console::error_1(&format!("drawing the grid failed: {e}").into());
                     }
                     let _ = el.set_attribute("data-draw-ms", &format!("{:.2}", now_ms() - t0));
                 }
                 if let Some(root) = overlay.cast::<web_sys::Element>() {
                     let mut cache = written.borrow_mut();
-                    let shape = Shape::of(grid);
-                    if cache.0.as_ref() != Some(&shape) {
-                        *cache = (Some(shape), vec![Default::default(); grid.cells().len()]);
+                    let key = (Shape::of(grid), *window);
+                    let cells = window.cells(grid.cols());
+                    if cache.0.as_ref() != Some(&key) {
+                        *cache = (Some(key), vec![Default::default(); cells.len()]);
                     }
                     let data = CellData {
                         grid,
@@ -152,68 +251,122 @@ pub fn GridView(props: &GridViewProps) -> Html {
                         changed,
                         lang: *lang,
                     };
-                    write_cell_data(&root, &data, &mut cache.1);
+                    write_cell_data(&root, &data, &cells, &mut cache.1);
                     // When the redraw (canvas and overlay) finished, for the speed budgets.
                     let _ = root.set_attribute("data-drawn-at", &format!("{:.3}", now_ms()));
                 }
             },
         );
     }
-    let g = &props.grid;
     let style = format!("--rows: {}; --cols: {};", g.rows(), g.cols());
-    // The overlay's structure depends only on the grid and the selection; the
-    // per-cell values are written straight into it after each render
-    // ([`write_cell_data`]), which keeps a slider move on a 30 × 30 grid
-    // inside one frame.
+    // The overlay's structure depends only on the grid, the window and the
+    // selection; the per-cell values are written straight into it after each
+    // render ([`write_cell_data`]), which keeps a slider move inside a frame.
     let cells = {
         let on_select = props.on_select.clone();
-        let on_press = props.on_press.clone();
-        let on_enter = props.on_enter.clone();
         use_memo(
-            (Shape::of(&props.grid), props.selected, lang),
-            move |(shape, selected, lang)| {
+            (Shape::of(&props.grid), window, props.selected, lang),
+            move |(shape, window, selected, lang)| {
                 let g = shape;
-                let rows = (0..g.rows()).map(|r| {
-                let cells = (0..g.cols()).map(|c| {
-                    let i = g.index(r, c);
-                    let onmousedown = {
-                        let on_press = on_press.clone();
-                        Callback::from(move |e: MouseEvent| {
-                            e.prevent_default();
-                            on_press.emit(i)
-                        })
-                    };
-                    let onmouseenter = {
-                        let on_enter = on_enter.clone();
-                        Callback::from(move |_: MouseEvent| on_enter.emit(i))
-                    };
-                    if g.cell(r, c).is_wall() {
-                        return html! {
-                            <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
-                                aria-label={Text::new("cell-wall").arg("row", r + 1).arg("col", c + 1).render(*lang)} {onmousedown} {onmouseenter}></div>
+                let place = |r: usize, c: usize| {
+                    window
+                        .windowed
+                        .then(|| format!("grid-row: {}; grid-column: {};", r + 1, c + 1))
+                };
+                let rows = (window.rows.0..window.rows.1).map(|r| {
+                    let cells = (window.cols.0..window.cols.1).map(|c| {
+                        let i = g.index(r, c);
+                        let colindex = window.windowed.then(|| (c + 1).to_string());
+                        if g.cell(r, c).is_wall() {
+                            return html! {
+                                <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
+                                    aria-colindex={colindex} style={place(r, c)}
+                                    aria-label={Text::new("cell-wall").arg("row", r + 1).arg("col", c + 1).render(*lang)}></div>
+                            };
+                        }
+                        let onclick = {
+                            let on_select = on_select.clone();
+                            Callback::from(move |_: MouseEvent| on_select.emit(i))
                         };
-                    }
-                    let onclick = {
-                        let on_select = on_select.clone();
-                        Callback::from(move |_: MouseEvent| on_select.emit(i))
-                    };
-                    let is_selected = *selected == Some(i);
-                    html! {
-                        <div role="gridcell" class={classes!("cell", is_selected.then_some("selected"))}
-                            data-row={r.to_string()} data-col={c.to_string()} aria-selected={is_selected.to_string()}
-                            {onclick} {onmousedown} {onmouseenter}></div>
-                    }
+                        let is_selected = *selected == Some(i);
+                        html! {
+                            <div role="gridcell" class={classes!("cell", is_selected.then_some("selected"))}
+                                data-row={r.to_string()} data-col={c.to_string()} aria-selected={is_selected.to_string()}
+                                aria-colindex={colindex} style={place(r, c)} {onclick}></div>
+                        }
+                    });
+                    let rowindex = window.windowed.then(|| (r + 1).to_string());
+                    html! { <div role="row" class="grid-row" aria-rowindex={rowindex}>{ for cells }</div> }
                 });
-                html! { <div role="row" class="grid-row">{ for cells }</div> }
-            });
                 html! { <>{ for rows }</> }
             },
         )
     };
+    // Presses and drags, mapped to the cell under the pointer.
+    let last = use_mut_ref(|| None::<usize>);
+    let (rows, cols) = (g.rows(), g.cols());
+    let onpointerdown = {
+        let (overlay, last, on_press) = (overlay.clone(), last.clone(), props.on_press.clone());
+        Callback::from(move |e: PointerEvent| {
+            if e.button() != 0 {
+                return;
+            }
+            let Some(root) = overlay.cast::<web_sys::Element>() else {
+                return;
+            };
+            if let Some(i) = cell_at(&root, rows, cols, e.client_x() as f64, e.client_y() as f64) {
+                e.prevent_default();
+                *last.borrow_mut() = Some(i);
+                on_press.emit(i);
+            }
+        })
+    };
+    let onpointermove = {
+        let (overlay, last, on_enter) = (overlay.clone(), last.clone(), props.on_enter.clone());
+        Callback::from(move |e: PointerEvent| {
+            if e.buttons() == 0 {
+                return;
+            }
+            let Some(root) = overlay.cast::<web_sys::Element>() else {
+                return;
+            };
+            let at = cell_at(&root, rows, cols, e.client_x() as f64, e.client_y() as f64);
+            if at.is_some() && at != *last.borrow() {
+                *last.borrow_mut() = at;
+                if let Some(i) = at {
+                    on_enter.emit(i);
+                }
+            }
+        })
+    };
+    // A big grid's overlay has elements only in its window: a click
+    // elsewhere selects by place.
+    let onclick = window.windowed.then(|| {
+        let (overlay, on_select) = (overlay.clone(), props.on_select.clone());
+        Callback::from(move |e: MouseEvent| {
+            let on_cell = e
+                .target()
+                .and_then(|t| wasm_bindgen::JsCast::dyn_into::<web_sys::Element>(t).ok())
+                .is_some_and(|el| el.get_attribute("role").as_deref() == Some("gridcell"));
+            if on_cell {
+                return;
+            }
+            let Some(root) = overlay.cast::<web_sys::Element>() else {
+                return;
+            };
+            if let Some(i) = cell_at(&root, rows, cols, e.client_x() as f64, e.client_y() as f64) {
+                on_select.emit(i);
+            }
+        })
+    });
     html! {
         <div class="grid-box" style={style}>
             <canvas ref={canvas} class="grid-canvas" aria-hidden="true"></canvas>
-            <div class="grid" role="grid" ref={overlay} aria-label={props.label.clone().unwrap_or_else(|| Text::new("grid-label").arg("name", g.name()).render(lang).into())}>
+            <div class={classes!("grid", window.windowed.then_some("windowed"))} role="grid" ref={overlay}
+                aria-rowcount={window.windowed.then(|| rows.to_string())} aria-colcount={window.windowed.then(|| cols.to_string())}
+                data-windowed={window.windowed.to_string()}
+                aria-label={props.label.clone().unwrap_or_else(|| Text::new("grid-label").arg("name", g.name()).render(lang).into())}
+                {onpointerdown} {onpointermove} {onclick}>
                 { (*cells).clone() }
             </div>
         </div>
@@ -231,9 +384,10 @@ struct CellData<'a> {
 }
 
 /// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`,
-/// `data-changed` and the `aria-label` of every non-wall cell of the
-/// overlay, in one batch of the cells that changed since the last write.
-fn write_cell_data(root: &web_sys::Element, data: &CellData, written: &mut [[String; 7]]) {
+/// `data-changed` and the `aria-label` of the overlay's `cells` (grid
+/// indices, in the overlay's order), in one batch of the cells that changed
+/// since the last write.
+fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], written: &mut [[String; 7]]) {
     use crate::ui::batch::{write_cells, FIELD, RECORD, SAME};
     let CellData {
         grid: g,
@@ -245,7 +399,7 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, written: &mut [[Str
     } = *data;
     let mut payload = String::new();
     let flag = |on: bool| if on { "1" } else { "0" }.to_string();
-    for i in 0..g.cells().len() {
+    for (k, &i) in cells.iter().enumerate() {
         let (r, c) = g.position(i);
         let values: [String; 7] = if g.cells()[i].is_wall() {
             // A cell painted into a wall loses the attributes it had as an open cell.
@@ -273,20 +427,20 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, written: &mut [[Str
                 "o".into(),
             ]
         };
-        if written[i] != values {
+        if written[k] != values {
             // Only the fields that changed; the kind (wall or open) always.
-            let kind_changed = written[i][6] != values[6];
-            payload.push_str(&i.to_string());
-            for (k, v) in values.iter().enumerate() {
+            let kind_changed = written[k][6] != values[6];
+            payload.push_str(&k.to_string());
+            for (f, v) in values.iter().enumerate() {
                 payload.push(FIELD);
-                if k < 6 && !kind_changed && written[i][k] == *v {
+                if f < 6 && !kind_changed && written[k][f] == *v {
                     payload.push(SAME);
                 } else {
                     payload.push_str(v);
                 }
             }
             payload.push(RECORD);
-            written[i] = values;
+            written[k] = values;
         }
     }
     write_cells(root, &payload);

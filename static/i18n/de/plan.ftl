@@ -63,6 +63,7 @@ live-converged = Wertiteration nach { $sweeps ->
        *[other] { $sweeps } Durchläufen
     } konvergiert (max |ΔU| = { $residual })
 live-not-converged = Wertiteration nach { $sweeps } Durchläufen ohne Konvergenz angehalten
+live-refining = Verfeinern … Durchlauf { $sweeps } (max |ΔU| = { $residual })
 
 ## Was ein Schritt getan hat
 event-undone = Letzten Schritt rückgängig gemacht.
@@ -88,6 +89,7 @@ context-converged = bei Konvergenz
 
 ## Hinweise
 notice-sweep-cap = Die Wertiteration ist in { $cap } Durchläufen nicht konvergiert (max |ΔU| = { $residual } im letzten Durchlauf). Bei γ = 1 sammelt ein Agent, der nie einen Endzustand erreicht, ewig Belohnung; γ senken oder jeden Zustand einen Endzustand erreichen lassen.
+notice-sweep-cap-discounted = Die Wertiteration ist in { $cap } Durchläufen nicht konvergiert (max |ΔU| = { $residual } im letzten Durchlauf): Bei γ so nahe an 1 konvergiert sie langsam; γ etwas senken, um die Lösung zu sehen.
 notice-diverging = Die Nutzenwerte wachsen unbegrenzt: bei γ = 1 kann der Agent ewig positive Belohnung sammeln, ohne einen Endzustand zu erreichen. γ oder die Belohnung pro Schritt senken.
 notice-bad-link = Der Link ließ sich nicht öffnen: { $error }. Stattdessen wird das Standardgitter gezeigt.
 notice-restore-failed = Das gespeicherte Gitter ließ sich nicht wiederherstellen: { $error }. Gezeigt wird das Standardgitter. Es ist unter dem Schlüssel { $key } aufbewahrt.
@@ -196,6 +198,9 @@ notice-export-failed = Export fehlgeschlagen: { $error }
 ## Die zugänglichen Namen des Gitters
 grid-label = { $name }: Nutzenwerte und beste Aktionen
 cell-wall = Zeile { $row }, Spalte { $col }: Wand
+values-table-open = Alle Werte als Tabelle (dieses Gitter ist zu groß, um es Zelle für Zelle zu zeigen)
+values-table-caption = { $name }: Nutzen, Zeile für Zeile (Zeile 1 oben)
+values-table-row-col = Zeile \ Spalte
 cell-terminal = Zeile { $row }, Spalte { $col }: Endzustand, Belohnung { $reward }, Nutzen { $u }
 cell-open = Zeile { $row }, Spalte { $col }{ $own }: Nutzen { $u }{ $best }
 cell-own-reward = , Belohnung { $reward }

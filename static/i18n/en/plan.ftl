@@ -57,6 +57,7 @@ status-converged = {" "}— converged
 status-history = {" "}— showing recorded sweep { $k }
 live-converged = Value iteration converged after { $sweeps } sweeps (max |ΔU| = { $residual })
 live-not-converged = Value iteration stopped after { $sweeps } sweeps without converging
+live-refining = Refining… sweep { $sweeps } (max |ΔU| = { $residual })
 
 ## What a step did
 event-undone = Undid the last step.
@@ -82,6 +83,7 @@ context-converged = at convergence
 
 ## Notices
 notice-sweep-cap = Value iteration did not converge within { $cap } sweeps (max |ΔU| = { $residual } at the last sweep). With γ = 1 an agent that never reaches a terminal collects reward forever; lower γ or make every state reach a terminal.
+notice-sweep-cap-discounted = Value iteration did not converge within { $cap } sweeps (max |ΔU| = { $residual } at the last sweep): with γ this close to 1 it converges slowly; lower γ a little to see the answer.
 notice-diverging = The utilities grow without bound: with γ = 1 the agent can collect a positive reward forever without reaching a terminal. Lower γ or the living reward.
 notice-bad-link = Could not open the link: { $error }. Showing the default layout instead.
 notice-restore-failed = Could not restore your saved layout: { $error }. Showing the default layout instead. It is kept under the key { $key }.
@@ -190,6 +192,9 @@ notice-export-failed = Export failed: { $error }
 ## The grid's accessible names
 grid-label = { $name }: utilities and best actions
 cell-wall = row { $row }, column { $col }: wall
+values-table-open = All values as a table (this grid is too big to expose cell by cell)
+values-table-caption = { $name }: utilities, row by row (row 1 at the top)
+values-table-row-col = row \ column
 cell-terminal = row { $row }, column { $col }: terminal, reward { $reward }, utility { $u }
 cell-open = row { $row }, column { $col }{ $own }: utility { $u }{ $best }
 cell-own-reward = , reward { $reward }

@@ -66,6 +66,7 @@ live-converged = Iteracija koristnosti je konvergirala po { $sweeps ->
        *[other] { $sweeps } prehodih
     } (max |ΔU| = { $residual })
 live-not-converged = Iteracija koristnosti se je ustavila po { $sweeps } prehodih, ne da bi konvergirala
+live-refining = Izboljševanje … prehod { $sweeps } (max |ΔU| = { $residual })
 
 ## Kaj je naredil korak
 event-undone = Zadnji korak je razveljavljen.
@@ -93,6 +94,7 @@ context-converged = ob konvergenci
 
 ## Obvestila
 notice-sweep-cap = Iteracija koristnosti ni konvergirala v { $cap } prehodih (max |ΔU| = { $residual } v zadnjem prehodu). Pri γ = 1 agent, ki nikoli ne doseže končnega stanja, zbira nagrado v neskončnost; znižajte γ ali poskrbite, da vsako stanje doseže končno stanje.
+notice-sweep-cap-discounted = Iteracija koristnosti ni konvergirala v { $cap } prehodih (max |ΔU| = { $residual } v zadnjem prehodu): pri γ tako blizu 1 konvergira počasi; malo znižajte γ, da vidite rešitev.
 notice-diverging = Koristnosti rastejo brez meje: pri γ = 1 lahko agent večno zbira pozitivno nagrado, ne da bi dosegel končno stanje. Znižajte γ ali nagrado za korak.
 notice-bad-link = Povezave ni bilo mogoče odpreti: { $error }. Namesto nje je prikazana privzeta mreža.
 notice-restore-failed = Shranjene mreže ni bilo mogoče obnoviti: { $error }. Prikazana je privzeta mreža. Shranjena je pod ključem { $key }.
@@ -201,6 +203,9 @@ notice-export-failed = Izvoz ni uspel: { $error }
 ## Dostopna imena mreže
 grid-label = { $name }: koristnosti in najboljša dejanja
 cell-wall = vrstica { $row }, stolpec { $col }: zid
+values-table-open = Vse vrednosti v tabeli (mreža je prevelika za celico po celico)
+values-table-caption = { $name }: koristnosti po vrsticah (vrstica 1 zgoraj)
+values-table-row-col = vrstica \ stolpec
 cell-terminal = vrstica { $row }, stolpec { $col }: končno stanje, nagrada { $reward }, koristnost { $u }
 cell-open = vrstica { $row }, stolpec { $col }{ $own }: koristnost { $u }{ $best }
 cell-own-reward = , nagrada { $reward }
