@@ -9,7 +9,10 @@
 //! file format with located errors, [`generate`](mod@generate) makes them from a policy,
 //! [`record`] lets a UI record them one move at a time, [`cloning`] is
 //! behaviour cloning on them, and [`counts`](Demonstrations::counts) gives
-//! the numbers a view draws the paths with.
+//! the numbers a view draws the paths with. [`lab`] is the browser view's
+//! state (recording, generating, cloning and inverse RL side by side),
+//! [`link`] carries demonstrations in a share link, [`words`] says every
+//! error in the user's language.
 //!
 //! Coordinates are `(row, col)`, row 0 at the top, as everywhere in the
 //! crate. A step is valid on a layout when its cell is an open cell (not a
@@ -21,7 +24,10 @@
 pub mod cloning;
 pub mod file;
 pub mod generate;
+pub mod lab;
+pub mod link;
 pub mod record;
+pub mod words;
 
 pub use cloning::{BehaviourClone, CloneEnd, CloneRun};
 pub use file::{DemoError, StepProblem};
