@@ -10,7 +10,7 @@ use rl_lab::cartpole::{Action, State};
 use rl_lab::gridworld::presets;
 use rl_lab::mdp::Model;
 use rl_lab::solve::{self, value_iteration, Stopping, SweepMode};
-use rl_lab::ui::draw::{cartpole, chart, grid, learning, DrawError};
+use rl_lab::ui::draw::{cartpole, chart, demos, grid, learning, DrawError};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::HtmlCanvasElement;
@@ -173,4 +173,58 @@ fn the_cart_pole_drawings_draw_at_any_size() {
         theta_threshold: 0.21,
     };
     each("draw_imitation", |c| cartpole::draw_imitation(c, &picture));
+}
+
+#[wasm_bindgen_test]
+fn the_demonstration_drawings_draw_at_any_size() {
+    use rl_lab::demos::{generate, Generation};
+    for id in ["irl-goal-pit", "aima-4x3", "cliff-walking"] {
+        let g = presets::find(id).unwrap().layout();
+        let start = g.start().unwrap_or((0, 0));
+        let mut config = Generation::optimal(vec![start]);
+        config.episodes_per_start = 4;
+        config.epsilon = 0.3;
+        let d = generate(&g, &config).unwrap();
+        let counts = d.counts(&g);
+        let path: Vec<(usize, usize)> = d.trajectories[0].cells().collect();
+        let unseen: Vec<bool> = (0..g.cells().len()).map(|s| g.cells()[s].is_open() && counts.steps_in(s) == 0).collect();
+        for (opaque, terminals) in [(true, true), (false, true), (false, false)] {
+            let layer = demos::DemoLayer {
+                grid: &g,
+                opaque,
+                terminals,
+                edges: &counts.edges,
+                current: &path,
+                walk: &path,
+                walk_colour: demos::CLONE_COLOUR,
+                agent: path.last().copied(),
+                start: Some(start),
+                unseen: &unseen,
+            };
+            each("draw_demo_layer", |c| demos::draw_demo_layer(c, &layer));
+        }
+        // Nothing at all to draw.
+        let empty = demos::DemoLayer {
+            grid: &g,
+            opaque: false,
+            terminals: false,
+            edges: &[],
+            current: &[],
+            walk: &[],
+            walk_colour: demos::PLANNED_COLOUR,
+            agent: None,
+            start: None,
+            unseen: &[],
+        };
+        each("draw_demo_layer (empty)", |c| demos::draw_demo_layer(c, &empty));
+    }
+    let rising: Vec<f64> = (0..500).map(|i| -9.0 + 9.0 * (1.0 - (-(i as f64) / 20.0).exp())).collect();
+    for values in [&rising[..], &[][..], &[0.5][..], &[f64::NAN, f64::INFINITY, 1.0][..]] {
+        let curve = demos::ObjectiveCurve {
+            values,
+            title: "Log-likelihood per demonstration ℓ(θ)",
+            x_label: "iteration",
+        };
+        each("draw_objective", |c| demos::draw_objective(c, &curve));
+    }
 }

@@ -518,7 +518,7 @@ impl DemosLab {
         Some(match run.end {
             CloneEnd::Terminal { at } => Text::new(id(prefix, "terminal"))
                 .arg("steps", run.steps.len())
-                .short("reward", g.cell_reward(at.0, at.1))
+                .arg("reward", words::signed(g.cell_reward(at.0, at.1)))
                 .arg("cell", cell_text(at)),
             CloneEnd::Unseen { at, steps } => Text::new(id(prefix, "lost"))
                 .arg("steps", steps)
@@ -607,7 +607,21 @@ impl DemosLab {
         self.true_utility = Rc::new(solution.utility);
         self.true_reward = Rc::new(true_reward(&grid));
         let is_open = |(r, c): (usize, usize)| r < grid.rows() && c < grid.cols() && grid.cell(r, c).is_open();
-        if !is_open(self.start) || self.grid.is_none() {
+        // The same grid with other parameters (or other rewards) keeps the
+        // chosen start cells; another grid starts from its own start.
+        let same_shape = self.grid.as_ref().is_some_and(|old| {
+            old.rows() == grid.rows()
+                && old.cols() == grid.cols()
+                && old
+                    .cells()
+                    .iter()
+                    .zip(grid.cells())
+                    .all(|(a, b)| a.is_wall() == b.is_wall() && a.is_terminal() == b.is_terminal())
+        });
+        if !same_shape {
+            self.generate.starts.clear();
+        }
+        if !same_shape || !is_open(self.start) {
             self.start = grid
                 .start()
                 .or_else(|| (0..grid.cells().len()).find(|&s| grid.cells()[s].is_open()).map(|s| grid.position(s)))

@@ -19,6 +19,13 @@ pub fn cell(cell: (usize, usize)) -> Text {
     Text::new("demos-cell").arg("row", cell.0).arg("col", cell.1)
 }
 
+/// A reward with its sign: "+1", "−1", "0" (in the language's notation).
+pub fn signed(value: f64) -> Text {
+    Text::new("demos-signed")
+        .arg("sign", if value > 0.0 { "+" } else { "" })
+        .short("value", value)
+}
+
 /// An action's name.
 pub fn action(a: Action) -> Text {
     Text::new(match a {

@@ -4,7 +4,7 @@
 //!   states — each a core [`crate::lab::Lab`] mounted with
 //!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
 //!   running work (a training run) keeps going while another tab is shown;
-//! - one folder per view — [`plan`], [`learn`], [`cartpole`] — whose
+//! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`demos`] — whose
 //!   component gets its lab's handle and renders it (only the shown view is
 //!   in the page);
 //! - [`hooks`]: the shared hooks (the lab, event listeners, animation
@@ -15,6 +15,7 @@
 
 pub mod batch;
 pub mod cartpole;
+pub mod demos;
 pub mod draw;
 pub mod files;
 pub mod hooks;
@@ -29,6 +30,7 @@ use crate::cartpole::lab::CartpoleLab;
 use crate::i18n::{tr, Lang};
 use crate::learn::lab::LearnLab;
 use hooks::{use_lab, LangContext};
+use std::rc::Rc;
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
 
@@ -41,16 +43,19 @@ pub enum Tab {
     Learn,
     /// The cart-pole.
     CartPole,
+    /// Learning from demonstrations: behaviour cloning and inverse RL.
+    Demos,
 }
 
 impl Tab {
-    pub const ALL: [Tab; 3] = [Tab::Plan, Tab::Learn, Tab::CartPole];
+    pub const ALL: [Tab; 4] = [Tab::Plan, Tab::Learn, Tab::CartPole, Tab::Demos];
     /// The tab's label in the catalogue.
     pub fn label(self) -> &'static str {
         match self {
             Tab::Plan => "tab-plan",
             Tab::Learn => "tab-learn",
             Tab::CartPole => "tab-cartpole",
+            Tab::Demos => "tab-demos",
         }
     }
     pub fn id(self) -> &'static str {
@@ -58,13 +63,18 @@ impl Tab {
             Tab::Plan => "plan",
             Tab::Learn => "learn",
             Tab::CartPole => "cartpole",
+            Tab::Demos => "demos",
         }
+    }
+    /// The tab a share link's `;tab=` names.
+    pub fn parse(id: &str) -> Option<Tab> {
+        Tab::ALL.into_iter().find(|t| t.id() == id)
     }
 }
 
 #[component]
 pub fn App() -> Html {
-    let tab = use_state(|| Tab::Plan);
+    let tab = use_state(start_tab);
     let presenter = use_state(|| false);
     let lang = use_state(start_lang);
     // The page's language for the browser and screen readers.
@@ -90,6 +100,7 @@ pub fn App() -> Html {
     let plan = use_lab(plan::start);
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
+    let demos = use_lab(demos::start);
     let layout = plan.borrow().grid().clone();
     let on_presenter = {
         let presenter = presenter.clone();
@@ -115,6 +126,18 @@ pub fn App() -> Html {
         },
         Tab::Learn => html! { <learn::LearnView lab={learn.clone()} layout={layout} /> },
         Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
+        Tab::Demos => {
+            let p = plan.borrow();
+            // The lecturer's arrows, while the Plan view evaluates them.
+            let arrows = (p.step_choice() == Some(crate::plan::StepChoice::EvaluateCustom)).then(|| {
+                Rc::new(p.stepping.lecture.policy().iter().map(|a| a.map(crate::gridworld::Action::from_index)).collect())
+            });
+            let on_preset = plan.dispatch.reform(crate::plan::PlanMsg::SelectPreset);
+            html! {
+                <demos::DemosView lab={demos.clone()} layout={layout} preset={AttrValue::from(p.problem.preset.clone())}
+                    arrows={arrows} on_preset={on_preset} />
+            }
+        }
     };
     html! {
         <ContextProvider<LangContext> context={LangContext(l)}>
@@ -139,6 +162,16 @@ pub fn App() -> Html {
         </div>
         </ContextProvider<LangContext>>
     }
+}
+
+/// The tab at start-up: a share link's `;tab=`, else Plan.
+fn start_tab() -> Tab {
+    let hash = web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default();
+    crate::share::extra(&hash, "tab")
+        .and_then(|id| Tab::parse(&id))
+        .unwrap_or(Tab::Plan)
 }
 
 /// The `localStorage` key of the chosen language.

@@ -437,3 +437,23 @@ fn every_text_the_lab_makes_is_in_the_catalogue() {
     let t = Trajectory::default();
     assert!(t.steps.is_empty());
 }
+
+#[test]
+fn another_grid_starts_from_its_own_start_the_same_grid_keeps_the_chosen_one() {
+    let aima = Rc::new(presets::find("aima-4x3").unwrap().layout());
+    let mut lab = lab_on(&aima);
+    assert_eq!(lab.start(), (2, 0));
+    // (2, 0) is open on the goal-and-pit grid too, but that grid's start is (4, 0).
+    lab.apply(DemosMsg::Layout(goal_pit()), 0.0);
+    assert_eq!(lab.start(), (4, 0));
+    assert_eq!(lab.generate.starts, vec![(4, 0)]);
+    lab.apply(DemosMsg::SetStart((0, 1)), 0.0);
+    lab.apply(DemosMsg::AddStart, 0.0);
+    // Only the noise changed: the chosen start cells stay.
+    let g = goal_pit();
+    let mut params = *g.params();
+    params.noise = 0.1;
+    lab.apply(DemosMsg::Layout(Rc::new(g.with_params(params).unwrap())), 0.0);
+    assert_eq!(lab.start(), (0, 1));
+    assert_eq!(lab.generate.starts, vec![(4, 0), (0, 1)]);
+}

@@ -4,6 +4,7 @@
 tab-demos = Demonstrationen
 demos-view-label = Lernen aus Demonstrationen
 demos-loading = Das Layout wird geladen …
+demos-signed = { $sign }{ $value }
 demos-cell = Zeile { $row }, Spalte { $col }
 demos-action-up = hoch
 demos-action-right = rechts

@@ -4,6 +4,7 @@
 tab-demos = Demonstrations
 demos-view-label = Learning from demonstrations
 demos-loading = Loading the layout…
+demos-signed = { $sign }{ $value }
 demos-cell = row { $row }, col { $col }
 demos-action-up = up
 demos-action-right = right

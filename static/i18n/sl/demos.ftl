@@ -5,6 +5,7 @@
 tab-demos = Demonstracije
 demos-view-label = Učenje iz demonstracij
 demos-loading = Nalagam mrežo …
+demos-signed = { $sign }{ $value }
 demos-cell = ({ $row }, { $col })
 demos-action-up = gor
 demos-action-right = desno

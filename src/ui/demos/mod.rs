@@ -1,0 +1,282 @@
+//! The Demonstrations view: learning from demonstrations on the Plan view's
+//! layout. Its state is the core's [`DemosLab`] (mounted in the root
+//! `App`); this component turns keys, clicks, files and links into
+//! [`DemosMsg`]s and the state into three parts —
+//!
+//! 1. the demonstrations: a grid with the demonstrated paths and their
+//!    counts (and the path being recorded), beside the panels to record,
+//!    generate, save, load and share them ([`panels`]);
+//! 2. behaviour cloning and inverse RL side by side on the same layout: the
+//!    clone's arrows with the unseen cells hatched, π̂ on the inferred
+//!    reward, and the truth (π* on the layout's reward), with "run the clone
+//!    and π̂" animated from the start cell ([`compare`]);
+//! 3. inside inverse RL: the expert's and the learner's state-visitation
+//!    frequencies and their difference, and the objective's learning curve
+//!    ([`inside`]).
+
+pub mod board;
+pub mod chart;
+pub mod compare;
+pub mod inside;
+pub mod panels;
+
+use crate::demos::lab::{DemosLab, DemosMsg};
+use crate::gridworld::{Action, Cell, Gridworld};
+use crate::i18n::{fmt_num, tr, Lang, Text};
+use crate::notice::Notice;
+use crate::solve::Greedy;
+use crate::ui::hooks::{use_event_listener, use_lang, uses_key, LabHandle, Target};
+use crate::ui::widgets::NoticeView;
+use board::{Board, Layer};
+use std::rc::Rc;
+use yew::prelude::*;
+
+/// The preset the view offers for inverse RL.
+pub const IRL_PRESET: &str = "irl-goal-pit";
+
+/// The start-up state: the page's URL fragment may carry demonstrations.
+pub fn start() -> DemosLab {
+    let hash = web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default();
+    DemosLab::from_fragment(&hash)
+}
+
+#[derive(Properties, PartialEq)]
+pub struct DemosViewProps {
+    pub lab: LabHandle<DemosLab>,
+    /// The Plan view's layout with its parameters.
+    pub layout: Rc<Gridworld>,
+    /// The Plan view's preset id (empty for an edited or linked layout).
+    pub preset: AttrValue,
+    /// The Plan view's own arrows ("Policy evaluation: my arrows"), when set.
+    pub arrows: Option<Rc<Vec<Option<Action>>>>,
+    /// Asks the Plan view for a preset.
+    pub on_preset: Callback<String>,
+}
+
+/// A lab notice as the shared notice widget shows it.
+pub fn notice_in(lang: Lang, n: &crate::demos::lab::LabNotice) -> Notice {
+    let text = n.text.render(lang);
+    if n.is_error() {
+        Notice::error(text)
+    } else {
+        Notice::info(text)
+    }
+}
+
+/// Greedy ties as the grid view draws them.
+pub fn greedy_from(ties: impl Iterator<Item = Vec<Action>>) -> Greedy {
+    let ties: Vec<Vec<usize>> = ties.map(|t| t.into_iter().map(Action::index).collect()).collect();
+    Greedy {
+        action: ties.iter().map(|t| t.first().copied()).collect(),
+        ties,
+    }
+}
+
+/// No arrows on any of `n` cells.
+pub fn no_arrows(n: usize) -> Greedy {
+    Greedy {
+        action: vec![None; n],
+        ties: vec![Vec::new(); n],
+    }
+}
+
+/// The spoken names of `actions`, "up / right".
+pub fn action_names(lang: Lang, actions: &[Action]) -> String {
+    actions
+        .iter()
+        .map(|&a| crate::demos::words::action(a).render(lang))
+        .collect::<Vec<_>>()
+        .join(" / ")
+}
+
+/// Every cell's spoken label: walls and terminals alike on every board,
+/// open cells as `open` says.
+pub fn cell_labels(lang: Lang, g: &Gridworld, mut open: impl FnMut(usize) -> String) -> Rc<Vec<String>> {
+    Rc::new(
+        (0..g.cells().len())
+            .map(|i| {
+                let cell = crate::demos::words::cell(g.position(i));
+                match g.cells()[i] {
+                    Cell::Wall => Text::new("demos-cell-wall").arg("cell", cell).render(lang),
+                    Cell::Terminal(r) => Text::new("demos-cell-terminal")
+                        .arg("cell", cell)
+                        .arg("reward", crate::demos::words::signed(r))
+                        .render(lang),
+                    _ => open(i),
+                }
+            })
+            .collect(),
+    )
+}
+
+/// A number for a spoken label.
+pub fn spoken(lang: Lang, v: f64) -> String {
+    fmt_num(lang, v, 3)
+}
+
+#[component]
+pub fn DemosView(props: &DemosViewProps) -> Html {
+    let handle = &props.lab;
+    let dispatch = handle.dispatch.clone();
+    let lang = use_lang();
+    // The Plan view's layout and arrows, whenever this view is shown or they change.
+    {
+        let dispatch = dispatch.clone();
+        use_effect_with(props.layout.clone(), move |layout| {
+            dispatch.emit(DemosMsg::Layout(layout.clone()))
+        });
+    }
+    {
+        let dispatch = dispatch.clone();
+        use_effect_with(props.arrows.clone(), move |arrows| {
+            dispatch.emit(DemosMsg::LecturerArrows(arrows.clone()))
+        });
+    }
+    // The keys record, while this view is shown.
+    {
+        let dispatch = dispatch.clone();
+        use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
+            if e.ctrl_key() || e.meta_key() || e.alt_key() || uses_key(&e) {
+                return;
+            }
+            let msg = match e.key().as_str() {
+                "ArrowUp" => DemosMsg::Key(Action::Up),
+                "ArrowRight" => DemosMsg::Key(Action::Right),
+                "ArrowDown" => DemosMsg::Key(Action::Down),
+                "ArrowLeft" => DemosMsg::Key(Action::Left),
+                "Enter" => DemosMsg::EndPath,
+                "Backspace" => DemosMsg::UndoMove,
+                "Escape" => DemosMsg::DiscardPath,
+                _ => return,
+            };
+            e.prevent_default();
+            dispatch.emit(msg);
+        });
+    }
+    // A file being read (the reader is cancelled when dropped).
+    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let on_file = {
+        let (dispatch, reading) = (dispatch.clone(), reading.clone());
+        Callback::from(move |file: web_sys::File| {
+            let name = file.name();
+            let dispatch = dispatch.clone();
+            let blob = gloo_file::Blob::from(file);
+            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
+                Ok(text) => dispatch.emit(DemosMsg::Load { name, text }),
+                Err(e) => dispatch.emit(DemosMsg::Invalid(
+                    Text::new("demos-read-failed")
+                        .arg("name", Text::verbatim(name))
+                        .arg("error", Text::verbatim(e.to_string()))
+                        .render(lang),
+                )),
+            });
+            *reading.borrow_mut() = Some(reader);
+        })
+    };
+    let ondragover = Callback::from(|e: DragEvent| e.prevent_default());
+    let ondrop = {
+        let on_file = on_file.clone();
+        Callback::from(move |e: DragEvent| {
+            e.prevent_default();
+            if let Some(file) = e.data_transfer().and_then(|d| d.files()).and_then(|f| f.get(0)) {
+                on_file.emit(file);
+            }
+        })
+    };
+    let lab = handle.borrow();
+    let Some(g) = lab.grid().cloned() else {
+        return html! {
+            <section class="demos" aria-label={tr(lang, "demos-view-label")}>
+                <NoticeView notice={lab.notice.as_ref().map(|n| notice_in(lang, n))} />
+                <p class="hint">{tr(lang, "demos-loading")}</p>
+            </section>
+        };
+    };
+    let n = g.cells().len();
+    let demos = lab.demonstrations();
+    let counts = lab.counts().clone();
+    // --- the demonstrations board
+    let current: Vec<(usize, usize)> = lab
+        .recording()
+        .map(|(t, at)| t.steps.iter().map(|s| s.cell()).chain([at]).collect())
+        .unwrap_or_default();
+    let paths_layer = Rc::new(Layer {
+        opaque: true,
+        terminals: true,
+        edges: Rc::new(counts.edges.clone()),
+        current,
+        walk: Vec::new(),
+        walk_colour: crate::ui::draw::demos::AGENT_COLOUR,
+        agent: Some(lab.agent()),
+        start: Some(lab.start()),
+        unseen: Rc::new(Vec::new()),
+    });
+    let visits: Rc<Vec<f64>> = Rc::new(counts.visits.iter().map(|&v| v as f64).collect());
+    let paths_labels = cell_labels(lang, &g, |i| {
+        Text::new("demos-cell-paths")
+            .arg("cell", crate::demos::words::cell(g.position(i)))
+            .arg("visits", counts.visits[i])
+            .arg("steps", counts.steps_in(i))
+            .render(lang)
+    });
+    let paths_data = Rc::new(vec![
+        ("data-visits", counts.visits.iter().map(|v| v.to_string()).collect()),
+        ("data-steps", (0..n).map(|i| counts.steps_in(i).to_string()).collect()),
+    ]);
+    let recording = lab.recording().is_some();
+    // Every recorded move adds one, a move taken back removes one (for the tests).
+    let moves = demos.total_steps() + lab.recording().map_or(0, |(t, _)| t.steps.len());
+    let agent = lab.agent();
+    let (seen, open) = lab.coverage();
+    let on_board_click = dispatch.reform(DemosMsg::ClickCell);
+    let pending = lab.pending_layout().map(|p| {
+        let d = dispatch.clone();
+        html! {
+            <div class="notice" role="status">
+                {Text::new("demos-pending-line").arg("name", Text::verbatim(p.name())).render(lang)}{" "}
+                <button type="button" onclick={Callback::from(move |_| d.emit(DemosMsg::UseNewLayout))}>
+                    {tr(lang, "demos-use-new-layout")}</button>
+            </div>
+        }
+    });
+    let goal_pit = (props.preset.as_str() != IRL_PRESET).then(|| {
+        let on_preset = props.on_preset.clone();
+        html! {
+            <button type="button" class="demos-preset" onclick={Callback::from(move |_| on_preset.emit(IRL_PRESET.to_string()))}>
+                {tr(lang, "demos-goal-pit")}</button>
+        }
+    });
+    let hint = match lab.input {
+        crate::demos::lab::InputMode::Keys => tr(lang, "demos-hint-keys"),
+        crate::demos::lab::InputMode::Click => tr(lang, "demos-hint-click"),
+    };
+    html! {
+        <section class="demos" aria-label={tr(lang, "demos-view-label")} {ondragover} {ondrop}
+            data-demonstrations={demos.len().to_string()} data-steps={demos.total_steps().to_string()}
+            data-recording={recording.to_string()} data-moves={moves.to_string()} data-agent={format!("{},{}", agent.0, agent.1)}
+            data-start={format!("{},{}", lab.start().0, lab.start().1)} data-seen={seen.to_string()}
+            data-open={open.to_string()} data-busy={(!lab.idle()).to_string()}>
+            <div class="demos-top">
+                <section class="demos-main" aria-labelledby="demos-board-title">
+                    <div class="demos-head">
+                        <h2 id="demos-board-title">{tr(lang, "demos-board-title")}</h2>
+                        { for goal_pit }
+                    </div>
+                    <NoticeView notice={lab.notice.as_ref().map(|n| notice_in(lang, n))} />
+                    { for pending }
+                    <p class="status demos-summary" role="status">{lab.summary().render(lang)}</p>
+                    <Board class={classes!("demos-paths")} grid={g.clone()} utility={visits} greedy={Rc::new(no_arrows(n))}
+                        decimals={0} label={AttrValue::from(Text::new("demos-board-label").arg("name", Text::verbatim(g.name())).render(lang))}
+                        cell_labels={paths_labels} cell_data={paths_data} layer={Some(paths_layer)} on_select={on_board_click} />
+                    <p class="status demos-record-status" role="status">{lab.record_status().render(lang)}</p>
+                    <p class="hint">{hint}</p>
+                </section>
+                <panels::SidePanels lab={handle.clone()} on_file={on_file} />
+            </div>
+            <compare::CompareSection lab={handle.clone()} />
+            <inside::InsideSection lab={handle.clone()} />
+        </section>
+    }
+}
