@@ -117,8 +117,18 @@ async fn the_tab_shows_the_layout_with_its_boards_and_labelled_controls() {
         assert_eq!(cells(&root, board).len(), 12, "{board}");
     }
     // Every control has a label; the canvases over the grids are hidden from readers.
-    for id in ["demos-start-row", "demos-step-cap", "demos-expert", "demos-starts", "demos-method", "demos-speed"] {
-        assert!(root.query_selector(&format!("label[for={id}]")).unwrap().is_some(), "{id}");
+    for id in [
+        "demos-start-row",
+        "demos-step-cap",
+        "demos-expert",
+        "demos-starts",
+        "demos-method",
+        "demos-speed",
+    ] {
+        assert!(
+            root.query_selector(&format!("label[for={id}]")).unwrap().is_some(),
+            "{id}"
+        );
     }
     for c in find_all(&root, "canvas.demos-layer") {
         assert_eq!(attr(&c, "aria-hidden"), "true");
@@ -130,7 +140,10 @@ async fn the_tab_shows_the_layout_with_its_boards_and_labelled_controls() {
     let start = &cells(&root, ".demos-bc")[8];
     assert_eq!(attr(start, "aria-label"), "row 2, col 0: no demonstration here");
     assert_eq!(attr(start, "data-seen"), "false");
-    assert!(find(&root, ".demos-value").text_content().unwrap().contains("U* = 0.705"));
+    assert!(find(&root, ".demos-value")
+        .text_content()
+        .unwrap()
+        .contains("U* = 0.705"));
     root.remove();
 }
 
@@ -213,10 +226,18 @@ async fn generate_clone_and_one_irl_step_match_the_core() {
     run.step();
     wait_until(|| root.query_selector(".demos-learner").unwrap().is_some()).await;
     for (i, cell) in cells(&root, ".demos-learner").iter().enumerate() {
-        assert_eq!(attr(cell, "data-value"), run.learner_visitation()[i].to_string(), "cell {i}");
+        assert_eq!(
+            attr(cell, "data-value"),
+            run.learner_visitation()[i].to_string(),
+            "cell {i}"
+        );
     }
     for (i, cell) in cells(&root, ".demos-difference").iter().enumerate() {
-        assert_eq!(attr(cell, "data-value"), run.visitation_difference()[i].to_string(), "cell {i}");
+        assert_eq!(
+            attr(cell, "data-value"),
+            run.visitation_difference()[i].to_string(),
+            "cell {i}"
+        );
     }
     let reward = run.reward();
     for (i, cell) in cells(&root, ".demos-plan").iter().enumerate() {
@@ -236,14 +257,25 @@ async fn the_view_speaks_slovenian_and_german() {
     let root = mount_demos(false).await;
     let lang: HtmlSelectElement = find(&root, "#language").dyn_into().unwrap();
     for (code, tab, heading) in [
-        ("sl", "Demonstracije", "Kloniranje vedenja in inverzno učenje drugo ob drugem"),
-        ("de", "Demonstrationen", "Verhaltensklonen und inverses RL nebeneinander"),
+        (
+            "sl",
+            "Demonstracije",
+            "Kloniranje vedenja in inverzno učenje drugo ob drugem",
+        ),
+        (
+            "de",
+            "Demonstrationen",
+            "Verhaltensklonen und inverses RL nebeneinander",
+        ),
     ] {
         lang.set_value(code);
         fire(&lang, "change");
         yew::scheduler::flush().await;
         assert_eq!(find(&root, "#tab-demos").text_content().as_deref(), Some(tab));
-        assert_eq!(find(&root, "#demos-compare-title").text_content().as_deref(), Some(heading));
+        assert_eq!(
+            find(&root, "#demos-compare-title").text_content().as_deref(),
+            Some(heading)
+        );
         let text = view(&root).text_content().unwrap();
         assert!(!text.contains("demos-"), "{code}: an id shows: {text}");
     }

@@ -187,7 +187,9 @@ fn the_demonstration_drawings_draw_at_any_size() {
         let d = generate(&g, &config).unwrap();
         let counts = d.counts(&g);
         let path: Vec<(usize, usize)> = d.trajectories[0].cells().collect();
-        let unseen: Vec<bool> = (0..g.cells().len()).map(|s| g.cells()[s].is_open() && counts.steps_in(s) == 0).collect();
+        let unseen: Vec<bool> = (0..g.cells().len())
+            .map(|s| g.cells()[s].is_open() && counts.steps_in(s) == 0)
+            .collect();
         for (opaque, terminals) in [(true, true), (false, true), (false, false)] {
             let layer = demos::DemoLayer {
                 grid: &g,
@@ -218,7 +220,9 @@ fn the_demonstration_drawings_draw_at_any_size() {
         };
         each("draw_demo_layer (empty)", |c| demos::draw_demo_layer(c, &empty));
     }
-    let rising: Vec<f64> = (0..500).map(|i| -9.0 + 9.0 * (1.0 - (-(i as f64) / 20.0).exp())).collect();
+    let rising: Vec<f64> = (0..500)
+        .map(|i| -9.0 + 9.0 * (1.0 - (-(i as f64) / 20.0).exp()))
+        .collect();
     for values in [&rising[..], &[][..], &[0.5][..], &[f64::NAN, f64::INFINITY, 1.0][..]] {
         let curve = demos::ObjectiveCurve {
             values,

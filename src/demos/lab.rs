@@ -45,6 +45,13 @@ pub const FRAME_BUDGET_MS: f64 = 10.0;
 /// Walk animation speeds, steps per second.
 pub const MIN_SPEED: f64 = 1.0;
 pub const MAX_SPEED: f64 = 30.0;
+/// Up to this many open cells U^π̂ is solved exactly (as
+/// [`compare`] does); above it iteratively to [`EVALUATION_TOLERANCE`], which
+/// keeps a Step on a 30 × 30 grid within a few frames (the dense solve of
+/// 800 states takes tens of milliseconds in the browser).
+pub const MAX_EXACT_COMPARISON: usize = 400;
+/// ε of the iterative evaluation of U^π̂.
+pub const EVALUATION_TOLERANCE: f64 = 1e-10;
 /// Largest step cap the view accepts (recording, generating, walking).
 pub const MAX_STEP_CAP: usize = 10_000;
 /// Most trajectories "Generate" makes from one start cell.
@@ -113,9 +120,13 @@ pub enum Activity {
     /// One inverse-RL iteration, timed, in the next frame.
     IrlStep,
     /// Inverse-RL iterations until the run stops, within the frame budget.
-    IrlRun { started: f64 },
+    IrlRun {
+        started: f64,
+    },
     /// The walks of the clone and of π̂, one step every 1/speed seconds.
-    Animate { anchor: f64 },
+    Animate {
+        anchor: f64,
+    },
 }
 
 /// A finished inverse-RL Run.
@@ -504,7 +515,11 @@ impl DemosLab {
     pub fn walk_status(&self, planned: bool) -> Option<Text> {
         let w = self.walks.as_ref()?;
         let run = if planned { w.planned.as_ref()? } else { &w.clone };
-        let prefix = if planned { "demos-walk-planned" } else { "demos-walk-clone" };
+        let prefix = if planned {
+            "demos-walk-planned"
+        } else {
+            "demos-walk-clone"
+        };
         let shown = w.shown.min(run.steps.len());
         if shown < run.steps.len() {
             let at = w.visible(run).last().copied().unwrap_or(w.start);
@@ -624,7 +639,11 @@ impl DemosLab {
         if !same_shape || !is_open(self.start) {
             self.start = grid
                 .start()
-                .or_else(|| (0..grid.cells().len()).find(|&s| grid.cells()[s].is_open()).map(|s| grid.position(s)))
+                .or_else(|| {
+                    (0..grid.cells().len())
+                        .find(|&s| grid.cells()[s].is_open())
+                        .map(|s| grid.position(s))
+                })
                 .unwrap_or((0, 0));
         }
         self.generate.starts.retain(|&c| is_open(c));
@@ -671,11 +690,7 @@ impl DemosLab {
     }
 
     fn layout(&mut self, grid: Rc<Gridworld>) {
-        if self
-            .grid
-            .as_ref()
-            .is_some_and(|g| Rc::ptr_eq(g, &grid) || **g == *grid)
-        {
+        if self.grid.as_ref().is_some_and(|g| Rc::ptr_eq(g, &grid) || **g == *grid) {
             self.pending = None;
             return;
         }
@@ -742,7 +757,10 @@ impl DemosLab {
                 super::record::Ending::StepCap => "demos-stored-cap",
             };
             self.notice = Some(LabNotice::info(
-                Text::new(id).arg("n", n).arg("steps", steps).arg("cell", cell_text(mv.to)),
+                Text::new(id)
+                    .arg("n", n)
+                    .arg("steps", steps)
+                    .arg("cell", cell_text(mv.to)),
             ));
             self.demos_changed();
         } else {
@@ -806,7 +824,9 @@ impl DemosLab {
 
     /// `Ok` when `cell` is an open cell of the layout, else why not.
     fn check_open(&self, cell: (usize, usize)) -> Result<(), Text> {
-        let Some(g) = &self.grid else { return Err(Text::new("demos-no-layout")) };
+        let Some(g) = &self.grid else {
+            return Err(Text::new("demos-no-layout"));
+        };
         let kind = if cell.0 >= g.rows() || cell.1 >= g.cols() {
             "demos-kind-outside"
         } else if g.cell(cell.0, cell.1).is_wall() {
@@ -970,7 +990,9 @@ impl DemosLab {
     fn refresh_plan(&mut self) {
         self.planned = None;
         self.comparison = None;
-        let (Some(g), Some(run)) = (self.grid.clone(), self.irl.as_ref()) else { return };
+        let (Some(g), Some(run)) = (self.grid.clone(), self.irl.as_ref()) else {
+            return;
+        };
         if run.iterations() == 0 {
             return;
         }
@@ -986,7 +1008,7 @@ impl DemosLab {
             self.comparison = None;
             return;
         };
-        self.comparison = compare(g, &p.policy, self.start).ok();
+        self.comparison = compare_at(g, &p.policy, self.start, &self.true_utility);
     }
 
     /// The inverse-RL run, made from the demonstrations when there is none.
@@ -1008,9 +1030,51 @@ impl DemosLab {
     }
 }
 
+/// U^π(start) under `grid`'s true reward beside U*(start) (`optimal` is
+/// U*): [`compare`] itself up to [`MAX_EXACT_COMPARISON`] open cells, else
+/// iterative policy evaluation from U = 0 to [`EVALUATION_TOLERANCE`]
+/// (`None` when it does not converge, as when π never reaches a terminal
+/// with γ = 1).
+pub fn compare_at(
+    grid: &Gridworld,
+    policy: &[Option<Action>],
+    start: (usize, usize),
+    optimal: &[f64],
+) -> Option<Comparison> {
+    let open = grid.cells().iter().filter(|c| c.is_open()).count();
+    if open <= MAX_EXACT_COMPARISON || optimal.len() != grid.cells().len() {
+        return compare(grid, policy, start).ok();
+    }
+    if start.0 >= grid.rows() || start.1 >= grid.cols() || !grid.cell(start.0, start.1).is_open() {
+        return None;
+    }
+    let model = grid.model();
+    let s = grid.index(start.0, start.1);
+    let deterministic = solve::Policy::Deterministic(policy.iter().map(|a| a.map(Action::index)).collect());
+    let run = solve::policy_iteration::evaluate_iterative(
+        &model,
+        &deterministic,
+        vec![0.0; grid.cells().len()],
+        &Stopping {
+            tolerance: EVALUATION_TOLERANCE,
+            ..Stopping::default()
+        },
+    )
+    .ok()?;
+    Some(Comparison {
+        start,
+        value: run.converged().then(|| run.utility[s]),
+        optimal: optimal[s],
+    })
+}
+
 /// The field text of start cells: "4,0; 2,1".
 pub fn starts_text(starts: &[(usize, usize)]) -> String {
-    starts.iter().map(|(r, c)| format!("{r},{c}")).collect::<Vec<_>>().join("; ")
+    starts
+        .iter()
+        .map(|(r, c)| format!("{r},{c}"))
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 /// Reads start cells typed as `ROW,COL; ROW,COL…` (0-based).
@@ -1019,7 +1083,9 @@ pub fn parse_starts(text: &str) -> Result<Vec<(usize, usize)>, Text> {
         .map(str::trim)
         .filter(|p| !p.is_empty())
         .map(|p| {
-            let (r, c) = p.split_once(',').ok_or_else(|| Text::new("demos-gen-bad-starts").arg("text", p))?;
+            let (r, c) = p
+                .split_once(',')
+                .ok_or_else(|| Text::new("demos-gen-bad-starts").arg("text", p))?;
             match (r.trim().parse(), c.trim().parse()) {
                 (Ok(r), Ok(c)) => Ok((r, c)),
                 _ => Err(Text::new("demos-gen-bad-starts").arg("text", p)),

@@ -111,7 +111,13 @@ pub fn encode(demos: &Demonstrations) -> Result<String, LinkError> {
             out.push('_');
         }
         out.push_str(&format!("{}.{}-", first.row, first.col));
-        let nexts = trajectory.steps.iter().skip(1).map(Step::cell).map(Some).chain([trajectory.end]);
+        let nexts = trajectory
+            .steps
+            .iter()
+            .skip(1)
+            .map(Step::cell)
+            .map(Some)
+            .chain([trajectory.end]);
         for (step, next) in trajectory.steps.iter().zip(nexts) {
             out.push(action_letter(step.action));
             let Some(next) = next else {
@@ -281,7 +287,12 @@ mod tests {
         let d = generate(&g, &config).unwrap();
         let text = encode(&d).unwrap();
         assert!(text.bytes().all(|b| b.is_ascii_alphanumeric() || b"-._~".contains(&b)));
-        assert!(text.len() < 3 * d.total_steps(), "{} characters for {} steps", text.len(), d.total_steps());
+        assert!(
+            text.len() < 3 * d.total_steps(),
+            "{} characters for {} steps",
+            text.len(),
+            d.total_steps()
+        );
         let back = decode(&text).unwrap();
         assert_eq!(back, d);
         back.validate(&g).unwrap();
@@ -294,7 +305,10 @@ mod tests {
     fn damaged_text_is_a_located_error() {
         let at = |text: &str| match decode(text) {
             Err(LinkError::Bad {
-                trajectory, at, problem, ..
+                trajectory,
+                at,
+                problem,
+                ..
             }) => (trajectory, at, problem),
             other => panic!("{text}: {other:?}"),
         };

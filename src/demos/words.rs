@@ -136,7 +136,11 @@ pub fn link_error(e: &LinkError) -> Text {
         LinkError::TooManyTrajectories { count } => Text::new("demos-err-too-many-trajectories")
             .arg("count", *count)
             .arg("max", super::MAX_TRAJECTORIES),
-        LinkError::Bad { trajectory, at, problem } => Text::new("demos-link-err-bad")
+        LinkError::Bad {
+            trajectory,
+            at,
+            problem,
+        } => Text::new("demos-link-err-bad")
             .arg("trajectory", *trajectory)
             .arg("at", *at)
             .arg(

@@ -130,7 +130,14 @@ pub fn App() -> Html {
             let p = plan.borrow();
             // The lecturer's arrows, while the Plan view evaluates them.
             let arrows = (p.step_choice() == Some(crate::plan::StepChoice::EvaluateCustom)).then(|| {
-                Rc::new(p.stepping.lecture.policy().iter().map(|a| a.map(crate::gridworld::Action::from_index)).collect())
+                Rc::new(
+                    p.stepping
+                        .lecture
+                        .policy()
+                        .iter()
+                        .map(|a| a.map(crate::gridworld::Action::from_index))
+                        .collect(),
+                )
             });
             let on_preset = plan.dispatch.reform(crate::plan::PlanMsg::SelectPreset);
             html! {

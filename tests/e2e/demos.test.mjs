@@ -65,14 +65,38 @@ async function press(page, key) {
   }, [before, demos]);
 }
 
-/** A student walks from the start to the goal door (2, 4): to row 2, then right, until it is stored. */
-async function demonstrate(page, start) {
+/** The direction of a shortest noise-free path from `from` to the goal (breadth-first over open cells). */
+function towardsGoal(grid, from) {
+  const key = (r, c) => `${r},${c}`;
+  const moves = [['ArrowUp', -1, 0], ['ArrowRight', 0, 1], ['ArrowDown', 1, 0], ['ArrowLeft', 0, -1]];
+  const first = new Map([[key(...from), null]]);
+  const queue = [from];
+  while (queue.length) {
+    const [r, c] = queue.shift();
+    if (key(r, c) === GOAL) {
+      let k = key(r, c);
+      while (first.get(k)?.from && first.get(k).from !== key(...from)) k = first.get(k).from;
+      return first.get(k).key;
+    }
+    if (/^[+-]?\d/.test(grid[r][c])) continue;
+    for (const [name, dr, dc] of moves) {
+      const [nr, nc] = [r + dr, c + dc];
+      if (nr < 0 || nc < 0 || nr >= grid.length || nc >= grid[0].length || grid[nr][nc] === '#' || first.has(key(nr, nc))) continue;
+      first.set(key(nr, nc), { from: key(r, c), key: name });
+      queue.push([nr, nc]);
+    }
+  }
+  return null;
+}
+
+/** A student walks from the start to the goal door (2, 4) the shortest way, under the noise, until it is stored. */
+async function demonstrate(page, grid, start) {
   await page.locator(`.demos-paths [role=gridcell][data-row="${start[0]}"][data-col="${start[1]}"]`).click();
   assert.equal(await data(page, 'start'), start.join(','));
   const before = Number(await data(page, 'demonstrations'));
   for (let k = 0; k < 100; k++) {
-    const [r] = (await data(page, 'agent')).split(',').map(Number);
-    await press(page, r > 2 ? 'ArrowUp' : r < 2 ? 'ArrowDown' : 'ArrowRight');
+    const at = (await data(page, 'agent')).split(',').map(Number);
+    await press(page, towardsGoal(grid, at));
     if (Number(await data(page, 'demonstrations')) > before) return;
   }
   assert.fail(`no demonstration stored from ${start}`);
@@ -87,7 +111,7 @@ test('a student demonstrates from the left room: the clone has no arrow in the r
   const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1920, height: 1080 } });
   await openGoalPit(page);
   const grid = await goalPit();
-  for (const start of [[4, 0], [0, 0], [0, 3]]) await demonstrate(page, start);
+  for (const start of [[4, 0], [0, 0], [0, 3]]) await demonstrate(page, grid, start);
   assert.equal(await data(page, 'demonstrations'), '3');
   assert.match(await page.locator('.demos-summary').innerText(), /^3 demonstrations, \d+ steps; \d+ of 37 open cells demonstrated\.$/);
   // Every path ends at the goal door, drawn with its counts.
@@ -215,7 +239,7 @@ test('the share link carries the demonstrations into a fresh browser', async () 
   await page.getByLabel('Start cells (row,col; row,col — 0-based, row 0 at the top)').fill('4,0; 0,0; 3,3');
   await page.getByLabel('Start cells (row,col; row,col — 0-based, row 0 at the top)').press('Enter');
   await page.getByRole('button', { name: 'Generate', exact: true }).click();
-  await demonstrate(page, [0, 1]);
+  await demonstrate(page, await goalPit(), [0, 1]);
   assert.equal(await data(page, 'demonstrations'), '16');
   const want = await boardCells(page, '.demos-paths');
   await page.getByRole('button', { name: 'Copy link' }).click();
@@ -243,7 +267,7 @@ test('the share link carries the demonstrations into a fresh browser', async () 
   await fresh.close();
 });
 
-/** The inverse-RL benchmark's n × n layout (benches/irl.rs) as a link fragment opening this tab. */
+/** The inverse-RL benchmark's n × n layout (benches/irl.rs) as a link fragment. */
 function benchFragment(n) {
   const rows = [];
   for (let r = 0; r < n; r++) {
@@ -258,7 +282,7 @@ function benchFragment(n) {
     rows.push(row.join(' '));
   }
   const text = `name: IRL ${n}x${n}\ngamma: 0.9\nnoise: 0.2\nliving_reward: -0.04\n${rows.join('\n')}\n`;
-  return '#v1:' + encodeURIComponent(text).replace(/[!'()*]/g, (ch) => '%' + ch.charCodeAt(0).toString(16).toUpperCase()) + ';tab=demos';
+  return '#v1:' + encodeURIComponent(text).replace(/[!'()*]/g, (ch) => '%' + ch.charCodeAt(0).toString(16).toUpperCase());
 }
 
 /** The benchmark's start cells: along the bottom row, then the left column, open ones, every second, ten. */
@@ -270,43 +294,58 @@ function benchStarts(n) {
   return cells.filter(([r, c]) => open(r, c)).filter((_, i) => i % 2 === 0).slice(0, 10).map(([r, c]) => `${r},${c}`).join('; ');
 }
 
+/** Generates the benchmark's demonstrations (two from each start cell); resolves to how many. */
 async function generateBench(page, n) {
+  const list = benchStarts(n);
   const starts = page.getByLabel('Start cells (row,col; row,col — 0-based, row 0 at the top)');
-  await starts.fill(benchStarts(n));
+  await starts.fill(list);
   await starts.press('Enter');
   const episodes = page.getByLabel('Demonstrations per start cell');
   await episodes.fill('2');
   await episodes.press('Enter');
   await page.getByRole('button', { name: 'Generate', exact: true }).click();
-  await page.locator('section.demos[data-demonstrations="20"]').waitFor();
+  const count = 2 * list.split(';').length;
+  await page.locator(`section.demos[data-demonstrations="${count}"]`).waitFor();
+  return count;
+}
+
+/** Clicks Step in the page and resolves to the milliseconds until the view shows iteration `k`. */
+async function timedStep(page, k) {
+  return page.locator('.demos-irl-controls button.primary').evaluate(async (button, want) => {
+    await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
+    const c = document.querySelector('.demos-irl-controls');
+    const t0 = performance.now();
+    button.click();
+    while ((c.dataset.iterations !== String(want) || c.dataset.running !== 'false') && performance.now() - t0 < 10000) {
+      await new Promise((ok) => setTimeout(ok, 1));
+    }
+    return performance.now() - t0;
+  }, k);
 }
 
 test('budgets: one MaxEnt iteration on 30 × 30, inverse RL to convergence on 10 × 10, in the browser', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1600, height: 1000 }, hash: benchFragment(30) });
-  await page.getByRole('region', { name: 'Learning from demonstrations' }).waitFor();
-  await generateBench(page, 30);
+  await openDemos(page);
+  const big = await generateBench(page, 30);
   const irl = page.locator('.demos-irl-controls');
   const step = [];
   const planMs = [];
   const wall = [];
   for (let k = 1; k <= 7; k++) {
-    const t0 = await page.evaluate(() => performance.now());
-    await page.getByRole('button', { name: 'Step', exact: true }).click();
-    await page.locator(`.demos-irl-controls[data-iterations="${k}"][data-running="false"]`).waitFor({ timeout: 20_000 });
-    wall.push(await page.evaluate((t) => performance.now() - t, t0));
+    wall.push(await timedStep(page, k));
     step.push(Number(await irl.getAttribute('data-iteration-ms')));
     planMs.push(Number(await irl.getAttribute('data-plan-ms')));
   }
-  console.log(`# budget: one MaxEnt iteration on 30 × 30 (20 demonstrations): ${median(step).toFixed(2)} ms `
-    + `(median of 7, range ${Math.min(...step).toFixed(2)}–${Math.max(...step).toFixed(2)}); value iteration for R̂ and U^π̂ after it `
-    + `${median(planMs).toFixed(1)} ms; click → page updated ${median(wall).toFixed(0)} ms`);
+  console.log(`# budget: one MaxEnt iteration on 30 × 30 (${big} demonstrations): ${median(step).toFixed(1)} ms `
+    + `(median of 7, range ${Math.min(...step).toFixed(1)}–${Math.max(...step).toFixed(1)}); value iteration for R̂ and U^π̂ after it `
+    + `${median(planMs).toFixed(1)} ms; click → the seven grids redrawn ${median(wall).toFixed(0)} ms`);
   assert.ok(median(step) < 16, `one iteration takes ${median(step)} ms`);
   await page.screenshot({ path: join(OUT, 'demos-30x30.png') });
   await context.close();
 
   const small = await openApp(env.browser, env.server.url, { viewport: { width: 1600, height: 1000 }, hash: benchFragment(10) });
-  await small.page.getByRole('region', { name: 'Learning from demonstrations' }).waitFor();
-  await generateBench(small.page, 10);
+  await openDemos(small.page);
+  const few = await generateBench(small.page, 10);
   const runs = [];
   for (const method of ['maxent', 'projection']) {
     await small.page.getByLabel('Inverse-RL method').selectOption(method);
@@ -322,7 +361,7 @@ test('budgets: one MaxEnt iteration on 30 × 30, inverse RL to convergence on 10
       work: Number(await c.getAttribute('data-run-work-ms')),
     };
     runs.push(r);
-    console.log(`# budget: inverse RL to convergence on 10 × 10 (${method}, 20 demonstrations): ${r.ms.toFixed(0)} ms in the page `
+    console.log(`# budget: inverse RL to convergence on 10 × 10 (${method}, ${few} demonstrations): ${r.ms.toFixed(0)} ms in the page `
       + `(${r.work.toFixed(0)} ms of iterations, ${r.iterations} iterations, ${r.progress})`);
     await small.page.getByRole('button', { name: 'Reset' }).click();
   }

@@ -77,7 +77,10 @@ fn recording_with_a_seed_replays() {
     let d = record(7);
     assert_eq!(d.len(), 3, "three demonstrations stored");
     d.validate(&g).unwrap();
-    assert!(d.trajectories.iter().all(|t| t.end == Some((2, 4))), "each reached the goal door");
+    assert!(
+        d.trajectories.iter().all(|t| t.end == Some((2, 4))),
+        "each reached the goal door"
+    );
     assert_eq!(d, record(7), "the same seed and keys give the same demonstrations");
     // The lab's recorder is the core's: the same keys on a Recorder with the seed.
     let mut r = Recorder::new(&g, Execution::LayoutNoise, DEFAULT_STEP_CAP, 7).unwrap();
@@ -107,7 +110,13 @@ fn noise_free_recording_and_clicking_a_path() {
     assert_eq!(d.len(), 1);
     let cells: Vec<(usize, usize)> = d.trajectories[0].cells().collect();
     assert_eq!(cells, vec![(4, 0), (3, 0), (2, 0), (2, 1), (2, 2), (2, 3), (2, 4)]);
-    assert!(lab.notice.as_ref().unwrap().text.render(Lang::En).contains("reached the terminal"));
+    assert!(lab
+        .notice
+        .as_ref()
+        .unwrap()
+        .text
+        .render(Lang::En)
+        .contains("reached the terminal"));
     // Click mode: a path cell by cell; a non-neighbour is refused with a message.
     lab.apply(DemosMsg::SetInput(InputMode::Click), 0.0);
     lab.apply(DemosMsg::ClickCell(g.index(0, 0)), 0.0);
@@ -146,17 +155,16 @@ fn generate_is_the_core_generator_with_the_same_settings() {
     lab.apply(DemosMsg::Generate, 0.0);
     assert_eq!(lab.demonstrations().len(), 12);
     config.seed = 12;
-    assert_eq!(lab.demonstrations().trajectories[6..], generate(&g, &config).unwrap().trajectories[..]);
+    assert_eq!(
+        lab.demonstrations().trajectories[6..],
+        generate(&g, &config).unwrap().trajectories[..]
+    );
     // The lecturer's arrows: refused until the Plan view has them, then followed.
     lab.apply(DemosMsg::SetExpert(ExpertChoice::Lecturer), 0.0);
     lab.apply(DemosMsg::Generate, 0.0);
     assert!(lab.notice.as_ref().unwrap().is_error());
     assert_eq!(lab.demonstrations().len(), 12);
-    let arrows: Vec<Option<Action>> = g
-        .cells()
-        .iter()
-        .map(|c| c.is_open().then_some(Action::Right))
-        .collect();
+    let arrows: Vec<Option<Action>> = g.cells().iter().map(|c| c.is_open().then_some(Action::Right)).collect();
     lab.apply(DemosMsg::LecturerArrows(Some(Rc::new(arrows))), 0.0);
     lab.apply(DemosMsg::SetEpsilon(0.0), 0.0);
     lab.apply(DemosMsg::SetExecution(Execution::NoiseFree), 0.0);
@@ -185,7 +193,11 @@ fn an_irl_run_in_frames_equals_run_to_convergence() {
         let run = lab.irl().unwrap();
         assert_eq!(run.progress(), progress, "{method:?}");
         assert_eq!(run.history(), direct.history(), "{method:?}: the same iterations");
-        assert_eq!(run.reward(), direct.reward(), "{method:?}: the same reward, bit for bit");
+        assert_eq!(
+            run.reward(),
+            direct.reward(),
+            "{method:?}: the same reward, bit for bit"
+        );
         if method == IrlMethod::MaxEnt {
             // The 1 ms clock and the 10 ms budget: several frames.
             assert!(frames > 1, "{frames} frames");
@@ -264,7 +276,10 @@ fn inverse_rl_finds_the_goal_where_the_clone_was_never_shown() {
     lab.frame(1000.0, &|| 0.0);
     let w = lab.walks.clone().unwrap();
     assert_eq!(w.clone.end, CloneEnd::Unseen { at: (3, 7), steps: 0 });
-    assert!(matches!(w.planned.as_ref().unwrap().end, CloneEnd::Terminal { at: (2, 4) }));
+    assert!(matches!(
+        w.planned.as_ref().unwrap().end,
+        CloneEnd::Terminal { at: (2, 4) }
+    ));
     assert_eq!(w.shown, 0, "the start first");
     let mut t = 1000.0;
     while lab.busy() {
@@ -348,7 +363,10 @@ fn bad_input_gives_a_message_and_loses_nothing() {
         0.0,
     );
     let text = error(&lab);
-    assert!(text.contains("bad.json") && text.contains("trajectory 2, step 3"), "{text}");
+    assert!(
+        text.contains("bad.json") && text.contains("trajectory 2, step 3"),
+        "{text}"
+    );
     assert_eq!(lab.demonstrations(), &before);
     lab.apply(
         DemosMsg::Load {
@@ -456,4 +474,51 @@ fn another_grid_starts_from_its_own_start_the_same_grid_keeps_the_chosen_one() {
     lab.apply(DemosMsg::Layout(Rc::new(g.with_params(params).unwrap())), 0.0);
     assert_eq!(lab.start(), (0, 1));
     assert_eq!(lab.generate.starts, vec![(4, 0), (0, 1)]);
+}
+
+#[test]
+fn the_fast_comparison_agrees_with_the_exact_one() {
+    // A 30 × 30 grid (the benchmark's): above MAX_EXACT_COMPARISON open cells.
+    let n = 30;
+    let cells = (0..n * n)
+        .map(|i| {
+            let (r, c) = (i / n, i % n);
+            if (r, c) == (0, n - 1) {
+                crate::gridworld::Cell::Terminal(1.0)
+            } else if (r, c) == (1, n - 1) {
+                crate::gridworld::Cell::Terminal(-1.0)
+            } else if i % 7 == 3 && r > 1 {
+                crate::gridworld::Cell::Wall
+            } else {
+                crate::gridworld::Cell::Open
+            }
+        })
+        .collect();
+    let params = crate::gridworld::Params {
+        living_reward: -0.04,
+        ..crate::gridworld::Params::default()
+    };
+    let g = Rc::new(Gridworld::new("30x30".to_string(), n, n, cells, params).unwrap());
+    let lab = lab_on(&g);
+    let policy: Vec<Option<Action>> = lab
+        .optimal()
+        .action
+        .iter()
+        .enumerate()
+        .map(|(s, a)| a.filter(|_| g.cells()[s].is_open()).map(Action::from_index))
+        .collect();
+    for start in [(29, 0), (5, 5), (2, 28)] {
+        let exact = compare(&g, &policy, start).unwrap();
+        let fast = compare_at(&g, &policy, start, lab.true_utility()).unwrap();
+        assert_eq!(fast.optimal, lab.true_utility()[g.index(start.0, start.1)]);
+        assert!((fast.optimal - exact.optimal).abs() < 1e-8, "{fast:?} {exact:?}");
+        assert!(
+            (fast.value.unwrap() - exact.value.unwrap()).abs() < 1e-8,
+            "{fast:?} {exact:?}"
+        );
+    }
+    // A policy that only goes left (into the walls and the edge): below U* (γ < 1: still a value).
+    let stuck: Vec<Option<Action>> = g.cells().iter().map(|c| c.is_open().then_some(Action::Left)).collect();
+    let fast = compare_at(&g, &stuck, (5, 5), lab.true_utility()).unwrap();
+    assert!(fast.value.unwrap() < fast.optimal);
 }

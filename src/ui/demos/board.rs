@@ -67,7 +67,8 @@ pub fn Board(props: &BoardProps) -> Html {
         let (wrap, canvas) = (wrap.clone(), canvas.clone());
         let deps = (props.grid.clone(), props.layer.clone(), size, props.layout.clone());
         use_effect_with(deps, move |(grid, layer, _, _)| {
-            let (Some(wrap), Some(canvas)) = (wrap.cast::<web_sys::Element>(), canvas.cast::<HtmlCanvasElement>()) else {
+            let (Some(wrap), Some(canvas)) = (wrap.cast::<web_sys::Element>(), canvas.cast::<HtmlCanvasElement>())
+            else {
                 return;
             };
             let Some(layer) = layer else { return };
@@ -120,15 +121,19 @@ pub fn Board(props: &BoardProps) -> Html {
         );
         let written = written.clone();
         use_effect_with(deps, move |(grid, _, _, labels, data)| {
-            let Some(root) = wrap.cast::<web_sys::Element>() else { return };
-            let Ok(cells) = root.query_selector_all("[role=gridcell]") else { return };
+            let Some(root) = wrap.cast::<web_sys::Element>() else {
+                return;
+            };
+            let Ok(cells) = root.query_selector_all("[role=gridcell]") else {
+                return;
+            };
             let mut written = written.borrow_mut();
             let n = grid.cells().len();
             if written.0.as_ref() != Some(grid) || written.1.first().is_some_and(|c| c.len() != data.len()) {
                 *written = (Some(grid.clone()), vec![vec![String::new(); data.len()]; n]);
             }
-            let cache = &mut written.1;
-            for i in 0..(cells.length() as usize).min(n) {
+            let shown = (cells.length() as usize).min(n);
+            for (i, cached) in written.1.iter_mut().enumerate().take(shown) {
                 let Some(el) = cells.item(i as u32).and_then(|c| c.dyn_into::<web_sys::Element>().ok()) else {
                     continue;
                 };
@@ -139,9 +144,9 @@ pub fn Board(props: &BoardProps) -> Html {
                 }
                 for (k, (name, values)) in data.iter().enumerate() {
                     if let Some(v) = values.get(i) {
-                        if cache[i][k] != *v {
+                        if cached[k] != *v {
                             let _ = el.set_attribute(name, v);
-                            cache[i][k] = v.clone();
+                            cached[k] = v.clone();
                         }
                     }
                 }

@@ -6,11 +6,9 @@
 //! the true reward.
 
 use super::board::{Board, Layer};
-use super::{action_names, cell_labels, greedy_from, no_arrows, spoken};
+use super::{action_names, cached, cell_labels, greedy_from, no_arrows, value_labels};
 use crate::demos::lab::{features_label, method_label, DemosLab, DemosMsg, MAX_SPEED, MIN_SPEED};
-use crate::demos::words::cell as cell_text;
-use crate::gridworld::Action;
-use crate::i18n::{tr, Lang, Text};
+use crate::i18n::{tr, Text};
 use crate::irl::{FeatureSet, IrlMethod, Progress};
 use crate::ui::draw::demos::{CLONE_COLOUR, PLANNED_COLOUR};
 use crate::ui::hooks::{use_lang, LabHandle};
@@ -32,29 +30,6 @@ pub fn progress_id(p: Progress) -> &'static str {
         Progress::IterationCap => "iteration_cap",
         Progress::Stalled => "stalled",
     }
-}
-
-/// A reward board's labels: "row 2, col 4: R̂ (normalised) 1.000, π goes right".
-fn value_labels(
-    lang: Lang,
-    g: &crate::gridworld::Gridworld,
-    what: &'static str,
-    values: &[f64],
-    ties: &[Vec<usize>],
-) -> Rc<Vec<String>> {
-    cell_labels(lang, g, |i| {
-        let cell = cell_text(g.position(i));
-        let actions: Vec<Action> = ties.get(i).map(|t| t.iter().map(|&a| Action::from_index(a)).collect()).unwrap_or_default();
-        let text = if actions.is_empty() {
-            Text::new("demos-cell-value")
-        } else {
-            Text::new("demos-cell-value-arrow").arg("action", action_names(lang, &actions))
-        };
-        text.arg("cell", cell)
-            .arg("what", Text::new(what))
-            .arg("value", spoken(lang, values.get(i).copied().unwrap_or(0.0)))
-            .render(lang)
-    })
 }
 
 #[component]
@@ -90,21 +65,27 @@ pub fn CompareSection(props: &CompareProps) -> Html {
         unseen: unseen.clone(),
         ..Layer::default()
     });
-    let bc_labels = cell_labels(lang, &g, |i| {
-        let cell = cell_text(g.position(i));
-        match bc.filter(|c| c.seen(i)) {
+    let version = lab.demos_version;
+    let bc_labels = cached("bc", lang, version, || {
+        cell_labels(lang, version, &g, |i, name| match bc.filter(|c| c.seen(i)) {
             Some(c) => Text::new("demos-cell-bc")
-                .arg("cell", cell)
+                .arg("cell", name)
                 .arg("steps", counts.steps_in(i))
                 .arg("action", action_names(lang, c.ties(i)))
                 .render(lang),
-            None => Text::new("demos-cell-unseen").arg("cell", cell).render(lang),
-        }
+            None => Text::new("demos-cell-unseen").arg("cell", name).render(lang),
+        })
     });
     let bc_data = Rc::new(vec![(
         "data-seen",
         (0..n)
-            .map(|i| if g.cells()[i].is_open() { seen(i).to_string() } else { String::new() })
+            .map(|i| {
+                if g.cells()[i].is_open() {
+                    seen(i).to_string()
+                } else {
+                    String::new()
+                }
+            })
             .collect::<Vec<String>>(),
     )]);
     // --- inverse RL's plan
@@ -132,9 +113,19 @@ pub fn CompareSection(props: &CompareProps) -> Html {
         start: Some(start),
         ..Layer::default()
     });
-    let plan_labels = value_labels(lang, &g, "demos-what-reward-inferred", &shown, &planned_greedy.ties);
+    let plan_labels = value_labels(
+        lang,
+        version,
+        &g,
+        "demos-what-reward-inferred",
+        &shown,
+        &planned_greedy.ties,
+    );
     let plan_data = Rc::new(vec![
-        ("data-reward-normalised", shown.iter().map(|v| v.to_string()).collect::<Vec<String>>()),
+        (
+            "data-reward-normalised",
+            shown.iter().map(|v| v.to_string()).collect::<Vec<String>>(),
+        ),
         (
             "data-reward",
             (0..n)
@@ -145,7 +136,9 @@ pub fn CompareSection(props: &CompareProps) -> Html {
     // --- the truth
     let truth: Vec<f64> = lab.true_reward_shown().into_iter().map(|x| x.unwrap_or(0.0)).collect();
     let optimal = lab.optimal().clone();
-    let truth_labels = value_labels(lang, &g, "demos-what-reward-true", &truth, &optimal.ties);
+    let truth_labels = cached("truth", lang, version, || {
+        value_labels(lang, version, &g, "demos-what-reward-true", &truth, &optimal.ties)
+    });
     let truth_layer = Rc::new(Layer {
         start: Some(start),
         ..Layer::default()

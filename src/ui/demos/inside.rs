@@ -6,9 +6,8 @@
 
 use super::board::Board;
 use super::chart::ObjectiveChart;
-use super::{cell_labels, no_arrows, spoken};
+use super::{no_arrows, value_labels};
 use crate::demos::lab::DemosLab;
-use crate::demos::words::cell as cell_text;
 use crate::i18n::{fmt_short, tr, Text};
 use crate::irl::IrlMethod;
 use crate::ui::hooks::{use_lang, LabHandle};
@@ -32,23 +31,36 @@ pub fn InsideSection(props: &InsideProps) -> Html {
         IrlMethod::Projection => "demos-irl-explain-projection",
     };
     let run = lab.irl();
+    let version = lab.demos_version;
     let boards = run.map(|run| {
         let maps: [(&'static str, &'static str, &'static str, Vec<f64>); 3] = [
-            ("demos-expert-visits", "demos-what-expert", "demos-expert", run.expert_visitation().to_vec()),
-            ("demos-learner-visits", "demos-what-learner", "demos-learner", run.learner_visitation().to_vec()),
-            ("demos-visits-difference", "demos-what-difference", "demos-difference", run.visitation_difference()),
+            (
+                "demos-expert-visits",
+                "demos-what-expert",
+                "demos-expert",
+                run.expert_visitation().to_vec(),
+            ),
+            (
+                "demos-learner-visits",
+                "demos-what-learner",
+                "demos-learner",
+                run.learner_visitation().to_vec(),
+            ),
+            (
+                "demos-visits-difference",
+                "demos-what-difference",
+                "demos-difference",
+                run.visitation_difference(),
+            ),
         ];
         let arrows = Rc::new(no_arrows(n));
         maps.into_iter()
             .map(|(title, what, class, values)| {
-                let labels = cell_labels(lang, &g, |i| {
-                    Text::new("demos-cell-value")
-                        .arg("cell", cell_text(g.position(i)))
-                        .arg("what", Text::new(what))
-                        .arg("value", spoken(lang, values[i]))
-                        .render(lang)
-                });
-                let data = Rc::new(vec![("data-value", values.iter().map(|v| v.to_string()).collect::<Vec<String>>())]);
+                let labels = value_labels(lang, version, &g, what, &values, &[]);
+                let data = Rc::new(vec![(
+                    "data-value",
+                    values.iter().map(|v| v.to_string()).collect::<Vec<String>>(),
+                )]);
                 let label = Text::new("demos-visits-label")
                     .arg("name", Text::verbatim(g.name()))
                     .arg("what", Text::new(title))
@@ -63,7 +75,9 @@ pub fn InsideSection(props: &InsideProps) -> Html {
             })
             .collect::<Html>()
     });
-    let history: Vec<f64> = run.map(|r| r.history().iter().map(|i| i.objective).collect()).unwrap_or_default();
+    let history: Vec<f64> = run
+        .map(|r| r.history().iter().map(|i| i.objective).collect())
+        .unwrap_or_default();
     let (title, x_label) = (
         tr(
             lang,
@@ -77,7 +91,13 @@ pub fn InsideSection(props: &InsideProps) -> Html {
     let chart_label = Text::new("demos-chart-label")
         .arg("title", title.as_str())
         .arg("n", history.len())
-        .arg("last", history.last().map(|&v| fmt_short(lang, v)).unwrap_or_else(|| "—".into()))
+        .arg(
+            "last",
+            history
+                .last()
+                .map(|&v| fmt_short(lang, v))
+                .unwrap_or_else(|| "—".into()),
+        )
         .render(lang);
     html! {
         <section class="demos-inside" aria-labelledby="demos-inside-title">

@@ -28,6 +28,7 @@ use crate::solve::Greedy;
 use crate::ui::hooks::{use_event_listener, use_lang, uses_key, LabHandle, Target};
 use crate::ui::widgets::NoticeView;
 use board::{Board, Layer};
+use std::cell::RefCell;
 use std::rc::Rc;
 use yew::prelude::*;
 
@@ -91,21 +92,128 @@ pub fn action_names(lang: Lang, actions: &[Action]) -> String {
         .join(" / ")
 }
 
+/// Labels made for a board in a language at a demonstrations version.
+type LabelCache = Vec<(&'static str, Lang, u64, Rc<Vec<String>>)>;
+
+thread_local! {
+    /// Labels already made, by board, language and demonstrations version
+    /// (which changes with every layout too): a 30 × 30 grid has 900 of them.
+    static LABELS: RefCell<LabelCache> = const { RefCell::new(Vec::new()) };
+}
+
+/// The labels `make` gives, made once per board, language and `version`.
+pub fn cached(
+    board: &'static str,
+    lang: Lang,
+    version: u64,
+    make: impl FnOnce() -> Rc<Vec<String>>,
+) -> Rc<Vec<String>> {
+    let hit = LABELS.with(|c| {
+        c.borrow()
+            .iter()
+            .find(|(b, l, v, _)| *b == board && *l == lang && *v == version)
+            .map(|(_, _, _, labels)| labels.clone())
+    });
+    if let Some(labels) = hit {
+        return labels;
+    }
+    let labels = make();
+    LABELS.with(|c| {
+        let mut c = c.borrow_mut();
+        c.retain(|(b, _, _, _)| *b != board);
+        c.push((board, lang, version, labels.clone()));
+    });
+    labels
+}
+
+/// Every cell's name ("row 2, col 0"), and the labels of walls and terminals.
+fn cell_words(lang: Lang, version: u64, g: &Gridworld) -> (Rc<Vec<String>>, Rc<Vec<String>>) {
+    let names = cached("names", lang, version, || {
+        Rc::new(
+            (0..g.cells().len())
+                .map(|i| crate::demos::words::cell(g.position(i)).render(lang))
+                .collect(),
+        )
+    });
+    let fixed = cached("fixed", lang, version, || {
+        Rc::new(
+            (0..g.cells().len())
+                .map(|i| {
+                    let cell = Text::verbatim(names[i].clone());
+                    match g.cells()[i] {
+                        Cell::Wall => Text::new("demos-cell-wall").arg("cell", cell).render(lang),
+                        Cell::Terminal(r) => Text::new("demos-cell-terminal")
+                            .arg("cell", cell)
+                            .arg("reward", crate::demos::words::signed(r))
+                            .render(lang),
+                        _ => String::new(),
+                    }
+                })
+                .collect(),
+        )
+    });
+    (names, fixed)
+}
+
 /// Every cell's spoken label: walls and terminals alike on every board,
-/// open cells as `open` says.
-pub fn cell_labels(lang: Lang, g: &Gridworld, mut open: impl FnMut(usize) -> String) -> Rc<Vec<String>> {
+/// open cells as `open` says (given the cell's index and name).
+pub fn cell_labels(
+    lang: Lang,
+    version: u64,
+    g: &Gridworld,
+    mut open: impl FnMut(usize, &str) -> String,
+) -> Rc<Vec<String>> {
+    let (names, fixed) = cell_words(lang, version, g);
     Rc::new(
         (0..g.cells().len())
             .map(|i| {
-                let cell = crate::demos::words::cell(g.position(i));
-                match g.cells()[i] {
-                    Cell::Wall => Text::new("demos-cell-wall").arg("cell", cell).render(lang),
-                    Cell::Terminal(r) => Text::new("demos-cell-terminal")
-                        .arg("cell", cell)
-                        .arg("reward", crate::demos::words::signed(r))
-                        .render(lang),
-                    _ => open(i),
+                if g.cells()[i].is_open() {
+                    open(i, &names[i])
+                } else {
+                    fixed[i].clone()
                 }
+            })
+            .collect(),
+    )
+}
+
+/// The labels of a board of values: "row 2, col 4: R̂ (normalised) 1.000,
+/// the policy goes right" — the message rendered once, filled in per cell.
+pub fn value_labels(
+    lang: Lang,
+    version: u64,
+    g: &Gridworld,
+    what: &'static str,
+    values: &[f64],
+    ties: &[Vec<usize>],
+) -> Rc<Vec<String>> {
+    let (names, fixed) = cell_words(lang, version, g);
+    let template = |id: &'static str| {
+        Text::new(id)
+            .arg("cell", "\u{1}")
+            .arg("what", Text::new(what))
+            .arg("value", "\u{2}")
+            .arg("action", "\u{3}")
+            .render(lang)
+    };
+    let (plain, arrow) = (template("demos-cell-value"), template("demos-cell-value-arrow"));
+    let actions = Action::ALL.map(|a| crate::demos::words::action(a).render(lang));
+    Rc::new(
+        (0..g.cells().len())
+            .map(|i| {
+                if g.cells()[i].is_wall() {
+                    return fixed[i].clone();
+                }
+                let value = spoken(lang, values.get(i).copied().unwrap_or(0.0));
+                let t = ties.get(i).filter(|t| !t.is_empty());
+                let filled = match t {
+                    Some(t) => {
+                        let names: Vec<&str> = t.iter().map(|&a| actions[a % 4].as_str()).collect();
+                        arrow.replace('\u{3}', &names.join(" / "))
+                    }
+                    None => plain.clone(),
+                };
+                filled.replace('\u{1}', &names[i]).replace('\u{2}', &value)
             })
             .collect(),
     )
@@ -214,12 +322,15 @@ pub fn DemosView(props: &DemosViewProps) -> Html {
         unseen: Rc::new(Vec::new()),
     });
     let visits: Rc<Vec<f64>> = Rc::new(counts.visits.iter().map(|&v| v as f64).collect());
-    let paths_labels = cell_labels(lang, &g, |i| {
-        Text::new("demos-cell-paths")
-            .arg("cell", crate::demos::words::cell(g.position(i)))
-            .arg("visits", counts.visits[i])
-            .arg("steps", counts.steps_in(i))
-            .render(lang)
+    let version = lab.demos_version;
+    let paths_labels = cached("paths", lang, version, || {
+        cell_labels(lang, version, &g, |i, name| {
+            Text::new("demos-cell-paths")
+                .arg("cell", name)
+                .arg("visits", counts.visits[i])
+                .arg("steps", counts.steps_in(i))
+                .render(lang)
+        })
     });
     let paths_data = Rc::new(vec![
         ("data-visits", counts.visits.iter().map(|v| v.to_string()).collect()),

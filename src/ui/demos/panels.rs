@@ -3,7 +3,9 @@
 //! generate (expert, ε, start cells, how many, seed) and file and link
 //! (save, load, share).
 
-use crate::demos::lab::{starts_text, DemosLab, DemosMsg, ExpertChoice, InputMode, MAX_EPISODES_PER_START, MAX_STEP_CAP};
+use crate::demos::lab::{
+    starts_text, DemosLab, DemosMsg, ExpertChoice, InputMode, MAX_EPISODES_PER_START, MAX_STEP_CAP,
+};
 use crate::demos::Execution;
 use crate::gridworld::NoiseModel;
 use crate::i18n::{fmt_num, tr, Text};

@@ -190,7 +190,13 @@ fn signed(v: f64) -> String {
 }
 
 /// A cell no demonstration passed: grey, hatched, with a "?".
-fn hatch(ctx: &CanvasRenderingContext2d, g: &Gridworld, w: f64, h: f64, (r, c): (usize, usize)) -> Result<(), DrawError> {
+fn hatch(
+    ctx: &CanvasRenderingContext2d,
+    g: &Gridworld,
+    w: f64,
+    h: f64,
+    (r, c): (usize, usize),
+) -> Result<(), DrawError> {
     let (x, y, s) = cell_rect(g.rows(), g.cols(), w, h, r, c);
     if s <= 0.0 {
         return Ok(());
@@ -215,7 +221,10 @@ fn hatch(ctx: &CanvasRenderingContext2d, g: &Gridworld, w: f64, h: f64, (r, c): 
     ctx.restore();
     if s >= 16.0 {
         ctx.set_fill_style_str("#4a4a4f");
-        ctx.set_font(&format!("800 {}px system-ui, sans-serif", (s * 0.42).clamp(8.0, 60.0).round()));
+        ctx.set_font(&format!(
+            "800 {}px system-ui, sans-serif",
+            (s * 0.42).clamp(8.0, 60.0).round()
+        ));
         ctx.fill_text("?", x + s / 2.0, y + s / 2.0)?;
     }
     Ok(())
@@ -262,13 +271,22 @@ fn draw_edges(
         ctx.move_to(x0 + ox, y0 + oy);
         ctx.line_to(x1 + ox, y1 + oy);
         ctx.stroke();
-        let (mx, my) = ((x0 + x1) / 2.0 + ox + ux * s * 0.08, (y0 + y1) / 2.0 + oy + uy * s * 0.08);
+        let (mx, my) = (
+            (x0 + x1) / 2.0 + ox + ux * s * 0.08,
+            (y0 + y1) / 2.0 + oy + uy * s * 0.08,
+        );
         let head = (s * 0.12).max(lw * 0.9);
         ctx.set_global_alpha(0.9);
         ctx.begin_path();
         ctx.move_to(mx + ux * head, my + uy * head);
-        ctx.line_to(mx - ux * head * 0.6 - uy * head * 0.8, my - uy * head * 0.6 + ux * head * 0.8);
-        ctx.line_to(mx - ux * head * 0.6 + uy * head * 0.8, my - uy * head * 0.6 - ux * head * 0.8);
+        ctx.line_to(
+            mx - ux * head * 0.6 - uy * head * 0.8,
+            my - uy * head * 0.6 + ux * head * 0.8,
+        );
+        ctx.line_to(
+            mx - ux * head * 0.6 + uy * head * 0.8,
+            my - uy * head * 0.6 - ux * head * 0.8,
+        );
         ctx.fill();
         labels.push((mx - ux * s * 0.36, my - uy * s * 0.36, e.count));
     }
@@ -325,7 +343,13 @@ fn polyline(
     for &cell in cells {
         let (x, y, _) = centre(g, w, h, cell);
         ctx.begin_path();
-        ctx.arc(x - s * offset, y - s * offset, (s * 0.05).max(1.5), 0.0, std::f64::consts::TAU)?;
+        ctx.arc(
+            x - s * offset,
+            y - s * offset,
+            (s * 0.05).max(1.5),
+            0.0,
+            std::f64::consts::TAU,
+        )?;
         ctx.fill();
     }
     ctx.set_line_cap("butt");
