@@ -267,6 +267,27 @@ test('the share link carries the demonstrations into a fresh browser', async () 
   await fresh.close();
 });
 
+test("the lecturer's arrows from the Plan view are demonstrated", async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  // Plan view, AIMA 4 × 3: evaluate my arrows; one click turns the start's arrow from up to right.
+  await page.getByLabel('Algorithm').selectOption('evaluate-custom');
+  await page.locator('[role=gridcell][data-row="2"][data-col="0"]').click();
+  assert.equal(await page.locator('[role=gridcell][data-row="2"][data-col="0"]').getAttribute('data-policy'), 'right');
+  await openDemos(page);
+  await page.getByLabel('Expert', { exact: true }).selectOption('lecturer');
+  await page.getByLabel(/^Moves follow the layout's noise/).uncheck();
+  const episodes = page.getByLabel('Demonstrations per start cell');
+  await episodes.fill('1');
+  await episodes.press('Enter');
+  await page.getByRole('button', { name: 'Generate', exact: true }).click();
+  await page.locator('section.demos[data-demonstrations="1"]').waitFor();
+  const bc = await boardCells(page, '.demos-bc');
+  assert.equal(bc['2,0'].policy, 'right', 'the demonstration follows the lecturer\'s arrow');
+  assert.equal(bc['2,1'].seen, 'true');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 /** The inverse-RL benchmark's n × n layout (benches/irl.rs) as a link fragment. */
 function benchFragment(n) {
   const rows = [];
