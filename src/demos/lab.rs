@@ -206,6 +206,9 @@ pub enum DemosMsg {
     Layout(Rc<Gridworld>),
     /// Drop the demonstrations that do not fit and move to the Plan view's layout.
     UseNewLayout,
+    /// A share link opened in the running page (its URL fragment): its
+    /// demonstrations come with the layout's next [`DemosMsg::Layout`].
+    OpenLink(String),
     /// The Plan view's custom arrows ("Policy evaluation: my arrows"), when set.
     LecturerArrows(Option<Rc<Vec<Option<Action>>>>),
     /// An arrow key: one recorded move (a new demonstration starts at the start cell).
@@ -294,6 +297,8 @@ pub struct DemosLab {
     pub share_link: Option<String>,
     /// Demonstrations from the page's link, waiting for its layout.
     link_demos: Option<Demonstrations>,
+    /// Why the link's demonstrations did not fit its layout.
+    link_error: Option<Text>,
     /// How long the last inverse-RL iteration took (ms, the frame's clock).
     pub iteration_ms: Option<f64>,
     /// How long the last plan and comparison for R̂ took (ms).
@@ -354,6 +359,7 @@ impl DemosLab {
             notice: None,
             share_link: None,
             link_demos: None,
+            link_error: None,
             iteration_ms: None,
             plan_ms: None,
             last_run: None,
@@ -366,16 +372,7 @@ impl DemosLab {
     /// gives a message (the view opens without demonstrations).
     pub fn from_fragment(fragment: &str) -> Self {
         let mut lab = Self::new();
-        if let Some(text) = crate::share::extra(fragment, link::KEY) {
-            match link::decode(&text) {
-                Ok(d) => lab.link_demos = Some(d),
-                Err(e) => {
-                    lab.notice = Some(LabNotice::error(
-                        Text::new("demos-link-bad").arg("error", words::link_error(&e)),
-                    ))
-                }
-            }
-        }
+        lab.open_link(fragment);
         lab
     }
 
@@ -690,44 +687,80 @@ impl DemosLab {
     }
 
     fn layout(&mut self, grid: Rc<Gridworld>) {
-        if self.grid.as_ref().is_some_and(|g| Rc::ptr_eq(g, &grid) || **g == *grid) {
-            self.pending = None;
-            return;
-        }
-        if self.grid.is_none() {
-            let from_link = self.link_demos.take();
-            self.build(grid.clone(), Demonstrations::default());
-            if let Some(d) = from_link {
-                match d.validate(&grid) {
-                    Ok(()) => {
-                        let count = d.len();
-                        self.replace_demos(d);
-                        self.notice = Some(LabNotice::info(Text::new("demos-link-loaded").arg("count", count)));
-                    }
-                    Err(e) => self.notice_error(Text::new("demos-link-bad").arg("error", words::demo_error(&e))),
+        let same = self.grid.as_ref().is_some_and(|g| Rc::ptr_eq(g, &grid) || **g == *grid);
+        // A link's demonstrations that fit its layout replace these; ones
+        // that do not are refused (below) and the layout change goes on as
+        // any other.
+        let link_fits = self.link_demos.as_ref().is_some_and(|d| d.validate(&grid).is_ok());
+        if !link_fits {
+            if let Some(d) = self.link_demos.take() {
+                if let Err(e) = d.validate(&grid) {
+                    self.link_error = Some(Text::new("demos-link-bad").arg("error", words::demo_error(&e)));
                 }
             }
-            return;
         }
-        if self.recorder.as_mut().is_some_and(|r| r.end()) {
-            self.demos_changed();
+        if same {
+            self.pending = None;
+        } else if self.grid.is_none() || link_fits {
+            self.build(grid, Demonstrations::default());
+        } else {
+            if self.recorder.as_mut().is_some_and(|r| r.end()) {
+                self.demos_changed();
+            }
+            let demos = self.demonstrations().clone();
+            match demos.validate(&grid) {
+                Ok(()) => {
+                    let kept = demos.len();
+                    self.build(grid, demos);
+                    self.notice =
+                        (kept > 0).then(|| LabNotice::info(Text::new("demos-layout-kept").arg("count", kept)));
+                }
+                Err(e) => {
+                    self.notice = Some(LabNotice::error(
+                        Text::new("demos-layout-pending")
+                            .arg("name", Text::verbatim(grid.name()))
+                            .arg("count", demos.len())
+                            .arg("error", words::demo_error(&e)),
+                    ));
+                    self.pending = Some(grid);
+                }
+            }
         }
-        let demos = self.demonstrations().clone();
-        match demos.validate(&grid) {
+        self.apply_link();
+        if let Some(text) = self.link_error.take() {
+            self.notice_error(text);
+        }
+    }
+
+    /// The demonstrations of an opened link, on the layout the view has
+    /// now: they replace the stored ones, or, when they do not fit, a message
+    /// says why and nothing changes.
+    fn apply_link(&mut self) {
+        let Some(grid) = self.grid.clone() else { return };
+        let Some(d) = self.link_demos.take() else { return };
+        match d.validate(&grid) {
             Ok(()) => {
-                let kept = demos.len();
-                self.build(grid, demos);
-                self.notice = (kept > 0).then(|| LabNotice::info(Text::new("demos-layout-kept").arg("count", kept)));
+                let count = d.len();
+                if let Some(r) = self.recorder.as_mut() {
+                    r.discard();
+                }
+                if self.replace_demos(d) {
+                    self.notice = Some(LabNotice::info(Text::new("demos-link-loaded").arg("count", count)));
+                }
             }
-            Err(e) => {
-                self.notice = Some(LabNotice::error(
-                    Text::new("demos-layout-pending")
-                        .arg("name", Text::verbatim(grid.name()))
-                        .arg("count", demos.len())
-                        .arg("error", words::demo_error(&e)),
-                ));
-                self.pending = Some(grid);
-            }
+            Err(e) => self.notice_error(Text::new("demos-link-bad").arg("error", words::demo_error(&e))),
+        }
+    }
+
+    /// A link opened in the running page (its fragment): its `;demos=` is
+    /// read now and applied with its layout (the next [`DemosMsg::Layout`]).
+    fn open_link(&mut self, fragment: &str) {
+        let Some(text) = crate::share::extra(fragment, link::KEY) else {
+            return;
+        };
+        match link::decode(&text) {
+            Ok(d) => self.link_demos = Some(d),
+            Err(e) => self.notice_error(Text::new("demos-link-bad").arg("error", words::link_error(&e))),
         }
     }
 
@@ -1174,6 +1207,7 @@ impl Lab for DemosLab {
                     self.build(g, Demonstrations::default());
                 }
             }
+            DemosMsg::OpenLink(fragment) => self.open_link(&fragment),
             DemosMsg::LecturerArrows(arrows) => self.lecturer = arrows,
             DemosMsg::Key(a) => self.key(a),
             DemosMsg::ClickCell(i) => self.click(i),

@@ -522,3 +522,46 @@ fn the_fast_comparison_agrees_with_the_exact_one() {
     let fast = compare_at(&g, &stuck, (5, 5), lab.true_utility()).unwrap();
     assert!(fast.value.unwrap() < fast.optimal);
 }
+
+#[test]
+fn a_link_opened_in_the_running_page_brings_its_demonstrations_with_its_layout() {
+    let g = goal_pit();
+    let mut source = lab_on(&g);
+    source.apply(DemosMsg::Generate, 0.0);
+    let fragment = source.fragment().unwrap();
+    // A page on AIMA's grid with demonstrations of its own.
+    let aima = Rc::new(presets::find("aima-4x3").unwrap().layout());
+    let mut lab = lab_on(&aima);
+    lab.apply(DemosMsg::Key(Action::Up), 0.0);
+    lab.apply(DemosMsg::EndPath, 0.0);
+    lab.apply(DemosMsg::OpenLink(format!("#{fragment}")), 0.0);
+    assert_eq!(
+        lab.demonstrations().len(),
+        1,
+        "nothing changes before the link's layout arrives"
+    );
+    lab.apply(DemosMsg::Layout(Rc::new(crate::share::decode(&fragment).unwrap())), 0.0);
+    assert_eq!(lab.demonstrations(), source.demonstrations());
+    assert!(lab.pending_layout().is_none());
+    assert!(!lab.notice.as_ref().unwrap().is_error());
+    // The same layout again with another link: applied at once with it.
+    let mut other = lab_on(&g);
+    other.apply(DemosMsg::SetGenerateSeed(4), 0.0);
+    other.apply(DemosMsg::Generate, 0.0);
+    lab.apply(DemosMsg::OpenLink(other.fragment().unwrap()), 0.0);
+    lab.apply(DemosMsg::Layout(g.clone()), 0.0);
+    assert_eq!(lab.demonstrations(), other.demonstrations());
+    // A damaged one says so and keeps what there is.
+    lab.apply(DemosMsg::OpenLink("#v1:x;demos=4.0-Q".into()), 0.0);
+    assert!(lab.notice.as_ref().unwrap().is_error());
+    lab.apply(DemosMsg::Layout(g.clone()), 0.0);
+    assert_eq!(lab.demonstrations(), other.demonstrations());
+    // So does one whose demonstrations do not fit its layout (AIMA's here):
+    // the layout change goes on as any other, nothing is lost.
+    lab.apply(DemosMsg::OpenLink(format!("#{fragment}")), 0.0);
+    lab.apply(DemosMsg::Layout(aima.clone()), 0.0);
+    let n = lab.notice.as_ref().unwrap();
+    assert!(n.is_error() && n.text.render(Lang::En).contains("link"), "{:?}", n);
+    assert_eq!(lab.demonstrations(), other.demonstrations());
+    assert_eq!(lab.pending_layout(), Some(&aima));
+}
