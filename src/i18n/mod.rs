@@ -83,10 +83,17 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 5] = ["app.ftl", "errors.ftl", "plan.ftl", "learn.ftl", "cartpole.ftl"];
+pub const FILES: [&str; 6] = [
+    "app.ftl",
+    "errors.ftl",
+    "plan.ftl",
+    "learn.ftl",
+    "cartpole.ftl",
+    "demos.ftl",
+];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 15] = [
+pub const RESOURCES: [(Lang, &str, &str); 18] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -114,6 +121,9 @@ pub const RESOURCES: [(Lang, &str, &str); 15] = [
         "cartpole.ftl",
         include_str!("../../static/i18n/de/cartpole.ftl"),
     ),
+    (Lang::En, "demos.ftl", include_str!("../../static/i18n/en/demos.ftl")),
+    (Lang::Sl, "demos.ftl", include_str!("../../static/i18n/sl/demos.ftl")),
+    (Lang::De, "demos.ftl", include_str!("../../static/i18n/de/demos.ftl")),
 ];
 
 /// An argument of a message.

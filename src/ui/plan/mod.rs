@@ -13,7 +13,7 @@ pub mod help;
 pub mod legend;
 pub mod stepper;
 
-use crate::i18n::{tr, Lang, Text};
+use crate::i18n::{tr, Text};
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
 use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
 use crate::ui::files;
@@ -198,7 +198,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
     let on_copy_link = {
         let (dispatch, shared) = (dispatch.clone(), handle.shared());
         Callback::from(move |()| {
-            let url = share_url(&shared.borrow().fragment(), lang);
+            let url = files::share_url(&shared.borrow().fragment(), lang);
             dispatch.emit(PlanMsg::MakeLink);
             files::show_address(&url);
             let dispatch = dispatch.clone();
@@ -268,7 +268,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         rows={g.rows()} cols={g.cols()}
                         can_undo={lab.editor.history.can_undo()} can_redo={lab.editor.history.can_redo()}
                         text_box={lab.editor.text_box.clone()} saved={lab.saved.iter().map(|l| l.name.clone()).collect::<Vec<_>>()}
-                        share_link={lab.share_link.as_ref().map(|f| share_url(f, lang))} link_copied={lab.link_copied}
+                        share_link={lab.share_link.as_ref().map(|f| files::share_url(f, lang))} link_copied={lab.link_copied}
                         on_copy_link={on_copy_link} export_annotated={*export_annotated}
                         on_msg={dispatch.clone()} on_export={on_export}
                         on_toggle_annotated={let a = export_annotated.clone(); Callback::from(move |_| a.set(!*a))}
@@ -281,9 +281,4 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             }
         </div>
     }
-}
-
-/// The page's own address with `fragment` and the language as its `#` part.
-fn share_url(fragment: &str, lang: Lang) -> String {
-    format!("{}#{fragment};lang={}", files::page_address(), lang.code())
 }
