@@ -342,13 +342,17 @@ pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize],
                 let names: Vec<String> = ties.iter().map(|&a| tr(lang, Action::from_index(a).label())).collect();
                 Text::new("cell-best").arg("actions", names.join(&or))
             };
-            Text::new("cell-open")
-                .arg("row", row)
-                .arg("col", col)
-                .arg("own", own)
-                .arg("u", u)
-                .arg("best", best)
-                .render(lang)
+            Text::new(if value.is_nan() {
+                "cell-open-hidden"
+            } else {
+                "cell-open"
+            })
+            .arg("row", row)
+            .arg("col", col)
+            .arg("own", own)
+            .arg("u", u)
+            .arg("best", best)
+            .render(lang)
         }
     }
 }

@@ -156,6 +156,33 @@ pub enum ExerciseError {
     Share(#[from] ShareError),
 }
 
+impl crate::i18n::Localize for ExerciseError {
+    /// The page's words (the command line prints `Display`, in ROW,COL).
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            ExerciseError::Outside { .. } => Text::new("error-exercise-outside"),
+            ExerciseError::Wall { .. } => Text::new("error-exercise-wall"),
+            ExerciseError::TerminalHasNoActions { .. } => Text::new("error-exercise-terminal"),
+            ExerciseError::SweepZero => Text::new("error-exercise-sweep-zero"),
+            ExerciseError::SweepTooLarge { sweep } => Text::new("error-exercise-sweep-large")
+                .arg("sweep", *sweep)
+                .arg("max", question::MAX_SWEEP),
+            ExerciseError::TooMuchWork { sweeps, cells } => Text::new("error-exercise-work")
+                .arg("sweeps", *sweeps)
+                .arg("cells", *cells),
+            ExerciseError::Decimals(d) => Text::new("error-exercise-decimals")
+                .arg("max", usize::from(question::MAX_DECIMALS))
+                .arg("n", usize::from(*d)),
+            ExerciseError::BadAnswer(text) => Text::new("error-exercise-answer").arg("text", text.as_str()),
+            ExerciseError::Solve(e) => Text::new("error-exercise-solve").arg("error", crate::i18n::Localize::text(e)),
+            ExerciseError::Share(e) => crate::i18n::Localize::text(e),
+            // Not made by the page's controls (a damaged link, a sheet or a policy of the command line).
+            other => Text::new("error-exercise-other").arg("error", other.to_string()),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -277,6 +277,23 @@ pub enum PuzzleError {
     NoStart,
 }
 
+impl crate::i18n::Localize for PuzzleError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            PuzzleError::NotConverged { .. } => Text::new("error-puzzle-not-converged"),
+            PuzzleError::NoStart => Text::new("error-puzzle-no-start"),
+            PuzzleError::FixedParameter { name, value, given } => Text::new("error-puzzle-fixed")
+                .arg("name", *name)
+                .short("value", *value)
+                .short("given", *given),
+            PuzzleError::Param(e) => crate::i18n::Localize::text(e),
+            // The page offers only the current preset's goals.
+            other => Text::new("error-exercise-other").arg("error", other.to_string()),
+        }
+    }
+}
+
 /// Looks a goal up, with errors that list what exists.
 pub fn lookup(preset: &str, goal: &str) -> Result<&'static Puzzle, PuzzleError> {
     let on_preset: Vec<&str> = PUZZLES.iter().filter(|p| p.preset == preset).map(|p| p.id).collect();

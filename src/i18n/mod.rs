@@ -93,7 +93,7 @@ pub const FILES: [&str; 6] = [
 ];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 18] = [
+pub const RESOURCES: [(Lang, &str, &str); 21] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -124,6 +124,21 @@ pub const RESOURCES: [(Lang, &str, &str); 18] = [
     (Lang::En, "demos.ftl", include_str!("../../static/i18n/en/demos.ftl")),
     (Lang::Sl, "demos.ftl", include_str!("../../static/i18n/sl/demos.ftl")),
     (Lang::De, "demos.ftl", include_str!("../../static/i18n/de/demos.ftl")),
+    (
+        Lang::En,
+        "exercise.ftl",
+        include_str!("../../static/i18n/en/exercise.ftl"),
+    ),
+    (
+        Lang::Sl,
+        "exercise.ftl",
+        include_str!("../../static/i18n/sl/exercise.ftl"),
+    ),
+    (
+        Lang::De,
+        "exercise.ftl",
+        include_str!("../../static/i18n/de/exercise.ftl"),
+    ),
 ];
 
 /// An argument of a message.

@@ -6,6 +6,7 @@
 //!   (a [`crate::solve::lecture::Lecture`]), Run at a rate, the history;
 //! - [`EditorState`]: edit mode, the painting tools, undo/redo, the layout text;
 //! - [`Prefs`]: how the values are shown (kept when another preset is picked);
+//! - [`ExerciseMode`]: a question about a cell, the student's answer checked;
 //! - the selection, the notice, "My layouts" and the share link.
 //!
 //! Every change is a [`PlanMsg`] applied by [`Lab::apply`]; Run advances in
@@ -14,11 +15,13 @@
 //! here touches the browser.
 
 pub mod editor;
+pub mod exercise_mode;
 pub mod keys;
 pub mod problem;
 pub mod stepping;
 
 pub use editor::{EditorState, LayoutTextError, TextBox, Tool};
+pub use exercise_mode::{ExerciseMode, ExerciseMsg, QuestionKind, Score};
 pub use problem::{solve_live, Problem, Refining, Solved, Start, MAX_SWEEPS};
 pub use stepping::{Mode, RunClock, StepChoice, StepKind, Stepping, MAX_SPEED, MIN_SPEED};
 
@@ -158,6 +161,8 @@ pub enum PlanMsg {
     LinkCopied(bool),
     /// The browser could not keep the [`Backup`] of an unreadable saved state.
     BackupFailed,
+    /// The exercise mode.
+    Exercise(ExerciseMsg),
 }
 
 /// The Plan view's state.
@@ -178,6 +183,7 @@ pub struct PlanLab {
     /// Whether that link is on the clipboard (`None` until the browser says).
     pub link_copied: Option<bool>,
     pub display: Display,
+    pub exercise: ExerciseMode,
     /// The page's clock (ms), to time solves; a constant natively.
     clock: fn() -> f64,
 }
@@ -223,6 +229,7 @@ impl PlanLab {
             saved: Vec::new(),
             share_link: None,
             link_copied: None,
+            exercise: ExerciseMode::default(),
             display: Display {
                 utility: Rc::new(Vec::new()),
                 greedy: Rc::new(Greedy {
@@ -258,6 +265,20 @@ impl PlanLab {
                                 lab.stepping.lecture = choice.lecture(&mut lab.problem);
                             }
                         }
+                        crate::exercise::check::FRAGMENT_KEY => match crate::exercise::Question::from_code(&v) {
+                            Ok(q) => {
+                                lab.stepping.mode = Mode::Live;
+                                lab.exercise.open = true;
+                                let grid = lab.problem.grid.clone();
+                                if q.row < grid.rows() && q.col < grid.cols() {
+                                    lab.selected = Some(grid.index(q.row, q.col));
+                                }
+                                lab.exercise.ask(&grid, q);
+                            }
+                            Err(e) => {
+                                lab.notice = Some(Notice::error(Text::new("notice-bad-link").arg("error", e.text())))
+                            }
+                        },
                         _ => {}
                     }
                 }
@@ -341,6 +362,7 @@ impl PlanLab {
             extras.push(("q", "1".into()));
         }
         extras.push(("coords", self.prefs.coords.id().to_string()));
+        extras.extend(self.exercise.link_extra());
         crate::share::encode_with(&self.problem.grid, &extras)
     }
 
@@ -460,6 +482,9 @@ impl PlanLab {
                     self.editor.text_box = TextBox::of(&self.problem.grid);
                 }
                 self.stepping.lecture.unconverge();
+                if self.exercise.open {
+                    self.exercise.rebuild(&self.problem.grid);
+                }
             }
             Err(e) => self.notice = Some(Notice::error(e.text())),
         }
@@ -491,6 +516,9 @@ impl PlanLab {
         }
         self.stepping.running = false;
         self.stepping.history_view = None;
+        if self.exercise.open {
+            self.exercise.rebuild(&self.problem.grid);
+        }
     }
 
     fn edit_error(&mut self, what: Text, e: Text) {
@@ -518,6 +546,20 @@ impl PlanLab {
 
     /// Recomputes what the grid shows.
     fn refresh_display(&mut self) {
+        if self.exercise.open {
+            // The values the asked update reads, the answer hidden, no arrows.
+            let g = &self.problem.grid;
+            let n = g.cells().len();
+            self.display = Display {
+                utility: Rc::new(self.exercise.shown_values(g)),
+                greedy: Rc::new(Greedy {
+                    action: vec![None; n],
+                    ties: vec![Vec::new(); n],
+                }),
+                q: Rc::new(Vec::new()),
+            };
+            return;
+        }
         let model = &*self.problem.model;
         let (utility, greedy): (Rc<Vec<f64>>, Rc<Greedy>) = match self.stepping.mode {
             Mode::Live => (self.problem.solved.utility.clone(), self.problem.solved.greedy.clone()),
@@ -662,6 +704,9 @@ impl Lab for PlanLab {
                     self.stepping.lecture.set_action(i, (current + 1) % 4);
                 }
                 self.selected = Some(i);
+                if self.exercise.open {
+                    self.exercise.pick(&self.problem.grid, i);
+                }
             }
             PlanMsg::MoveSelection(dr, dc) => {
                 let g = &self.problem.grid;
@@ -821,6 +866,33 @@ impl Lab for PlanLab {
                 if let Some(n) = &mut self.notice {
                     if n.text.id == "notice-restore-failed" {
                         n.text.id = "notice-restore-failed-lost".into();
+                    }
+                }
+            }
+            PlanMsg::Exercise(m) => {
+                if m == ExerciseMsg::Open {
+                    // An exercise asks about the solved model: no stepping, no editing.
+                    if self.stepping.mode != Mode::Live {
+                        self.apply(PlanMsg::SetMode(Mode::Live), now_ms);
+                    }
+                    self.editor.editing = false;
+                    self.editor.stroke = None;
+                }
+                let grid = self.problem.grid.clone();
+                let coords = self.prefs.coords;
+                let label = |s: usize| {
+                    let (r, c) = grid.position(s);
+                    coords.format(&grid, r, c)
+                };
+                let ctx = exercise_mode::Context {
+                    grid: &grid,
+                    preset: &self.problem.preset,
+                };
+                let first_open = m == ExerciseMsg::Open && self.exercise.question.is_none();
+                self.exercise.apply(m, &ctx, &label);
+                if first_open {
+                    if let Some(i) = self.selected {
+                        self.exercise.pick(&grid, i);
                     }
                 }
             }
@@ -992,6 +1064,52 @@ mod tests {
         assert!(!lab.display.q.is_empty());
         // The preset switch is an undo step.
         apply(&mut lab, [PlanMsg::Undo]);
+        assert_eq!(lab.grid().name(), "AIMA 4x3");
+    }
+
+    #[test]
+    fn an_exercise_hides_the_answer_checks_it_and_travels_in_a_link() {
+        let mut lab = PlanLab::new();
+        let start = lab.grid().index(2, 0);
+        apply(
+            &mut lab,
+            [PlanMsg::Exercise(ExerciseMsg::Open), PlanMsg::ClickCell(start)],
+        );
+        // The asked cell's number is hidden and no arrow is drawn.
+        assert!(lab.display.utility[start].is_nan());
+        assert!(lab.display.greedy.ties.iter().all(Vec::is_empty));
+        // AIMA's grid: U₂ of the start is −0.04 + 1·(−0.04) = −0.08.
+        apply(
+            &mut lab,
+            [
+                PlanMsg::Exercise(ExerciseMsg::EditAnswer("-0.08".into())),
+                PlanMsg::Exercise(ExerciseMsg::Check),
+            ],
+        );
+        assert!(lab.exercise.checked.as_ref().unwrap().verdict.correct);
+        // The link opens the same question, with the cell selected.
+        let opened = PlanLab::from_fragment(&lab.fragment(), no_clock);
+        assert!(opened.exercise.open);
+        assert_eq!(opened.exercise.question, lab.exercise.question);
+        assert_eq!(opened.selected, Some(start));
+        assert!(opened.display.utility[start].is_nan());
+        // Closing shows the solved values again.
+        apply(&mut lab, [PlanMsg::Exercise(ExerciseMsg::Close)]);
+        assert!((lab.display.utility[start] - 0.7053).abs() < 1e-3);
+        assert!(!lab.fragment().contains("exercise="));
+    }
+
+    #[test]
+    fn a_damaged_exercise_in_a_link_says_so_and_keeps_the_layout() {
+        let good = {
+            let mut lab = PlanLab::new();
+            apply(&mut lab, [PlanMsg::Exercise(ExerciseMsg::Open), PlanMsg::ClickCell(8)]);
+            lab.fragment()
+        };
+        let damaged = good.replace("exercise=u~", "exercise=zz~");
+        let lab = PlanLab::from_fragment(&damaged, no_clock);
+        assert!(lab.notice.as_ref().is_some_and(Notice::is_error));
+        assert!(!lab.exercise.open);
         assert_eq!(lab.grid().name(), "AIMA 4x3");
     }
 

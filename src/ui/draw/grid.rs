@@ -207,7 +207,8 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
         for (ink, want_light) in [("#1d1d1f", false), ("#ffffff", true)] {
             ctx.set_fill_style_str(ink);
             let mut texts = String::new();
-            for &i in &cells {
+            // NaN: a value not shown (the number an exercise asks for).
+            for &i in cells.iter().filter(|&&i| !pic.utility[i].is_nan()) {
                 if light[i] == want_light {
                     let (x, y) = place(i);
                     batch::push_text(

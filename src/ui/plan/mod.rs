@@ -7,6 +7,7 @@
 pub mod charts;
 pub mod controls;
 pub mod editor;
+pub mod exercise;
 pub mod explain_panel;
 pub mod export;
 pub mod help;
@@ -14,8 +15,9 @@ pub mod legend;
 pub mod stepper;
 
 use crate::i18n::{tr, Text};
+use crate::plan::exercise_mode::SCORE_KEY;
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
-use crate::plan::{Backup, PlanLab, PlanMsg, StepChoice, StepKind};
+use crate::plan::{Backup, ExerciseMsg, PlanLab, PlanMsg, Score, StepChoice, StepKind};
 use crate::ui::files;
 use crate::ui::hooks::{now_ms, use_event_listener, use_lang, uses_key, LabHandle, Target};
 use crate::ui::palette;
@@ -24,6 +26,7 @@ use crate::ui::widgets::{GridView, NoticeView, ValuesTable};
 use charts::Charts;
 use controls::Controls;
 use editor::{Editor, Export};
+use exercise::ExercisePanel;
 use explain_panel::ExplainPanel;
 use help::Help;
 use legend::Legend;
@@ -51,6 +54,7 @@ pub fn start() -> PlanLab {
             crate::lab::Lab::apply(&mut lab, PlanMsg::BackupFailed, now_ms());
         }
     }
+    lab.exercise.score = Score::decode(files::storage_get(SCORE_KEY).as_deref());
     lab
 }
 
@@ -143,6 +147,12 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             files::show_address(&files::page_address());
         });
     }
+    // The exercise score is kept between visits.
+    use_effect_with(lab.exercise.score, |score| {
+        if !files::storage_set(SCORE_KEY, &score.encode()) {
+            web_sys::console::warn_1(&"RL Lab: could not save the exercise score".into());
+        }
+    });
     let export_annotated = use_state(|| true);
     // A file being read (the reader is cancelled when dropped).
     let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
@@ -215,11 +225,14 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             }
         })
     };
-    let explain = lab.explanation();
+    let exercising = lab.exercise.open;
+    // The explain panel would give the answer away during an exercise.
+    let explain = if exercising { None } else { lab.explanation() };
     html! {
         <div class={classes!("plan", lab.editor.editing.then_some("editing"))} {ondragover} {ondrop}>
-            if lab.editor.editing || stepping {
+            if lab.editor.editing || stepping || exercising {
                 <div class="mode-lines">
+                    if exercising { <p class="mode-line">{t("exercise-mode-line")}</p> }
                     if lab.editor.editing { <p class="mode-line">{t("mode-editing")}</p> }
                     if stepping { <p class="mode-line">{status.clone()}</p> }
                 </div>
@@ -247,7 +260,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                             <ExplainPanel grid={g.clone()} record={Rc::new(e.record)} combine={e.combine}
                                 coords={lab.prefs.coords} show_equation={lab.prefs.show_equation}
                                 context={e.context} on_hover={on_hover} />
-                        } else {
+                        } else if !exercising {
                             <p class="hint">{t("explain-hint")}</p>
                         }
                         if stepping {
@@ -256,8 +269,18 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                     </div>
                 </section>
                 <aside class="side">
+                    if exercising {
+                        <ExercisePanel mode={Rc::new(lab.exercise.clone())} grid={g.clone()} preset={lab.problem.preset.clone()}
+                            coords={lab.prefs.coords} share_link={lab.share_link.as_ref().map(|f| files::share_url(f, lang))}
+                            link_copied={lab.link_copied} on_copy_link={on_copy_link.clone()} on_msg={dispatch.clone()} />
+                    } else {
+                        <div class="buttons exercise-open">
+                            <button type="button" onclick={dispatch.reform(|_| PlanMsg::Exercise(ExerciseMsg::Open))}>{t("exercise-open")}</button>
+                        </div>
+                    }
                     <Controls preset={lab.problem.preset.clone()} params={*g.params()} max_noise={g.max_noise()}
                         decimals={lab.prefs.decimals} on_msg={dispatch.clone()} />
+                    if !exercising {
                     <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
                         running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                         history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
@@ -273,6 +296,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         on_msg={dispatch.clone()} on_export={on_export}
                         on_toggle_annotated={let a = export_annotated.clone(); Callback::from(move |_| a.set(!*a))}
                         on_file={on_file.clone()} />
+                    }
                 </aside>
             </div>
             if lab.help_open {

@@ -418,7 +418,8 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
             let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
             let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
             [
-                u[i].to_string(),
+                // NaN: not shown (an exercise hides the number it asks for).
+                if u[i].is_nan() { String::new() } else { u[i].to_string() },
                 policy.to_string(),
                 names.join(" "),
                 cell_label(g, r, c, u[i], ties, lang),

@@ -35,7 +35,7 @@ pub fn ValuesTable(props: &ValuesTableProps) -> Html {
                 if g.cells()[i].is_wall() {
                     html! { <td class="wall">{"■"}</td> }
                 } else {
-                    html! { <td>{with_minus(&fmt_num(lang, props.utility[i], props.decimals))}</td> }
+                    html! { <td>{if props.utility[i].is_nan() { "?".to_string() } else { with_minus(&fmt_num(lang, props.utility[i], props.decimals)) }}</td> }
                 }
             });
             html! { <tr><th scope="row">{r + 1}</th>{ for cells }</tr> }

@@ -81,3 +81,17 @@ error-cartpole-config = die Lerner-Einstellung { $name } = { $value } liegt auß
 error-imitation-empty = keine Demonstrationen zum Lernen
 error-imitation-not-finite = Demonstration { $index } enthält einen Zustand, der nicht endlich ist
 error-imitation-config = die Einstellung des Verhaltensklonens { $name } = { $value } liegt außerhalb des Bereichs
+
+error-exercise-outside = Diese Zelle liegt außerhalb des Gitters.
+error-exercise-wall = Diese Zelle ist eine Wand: Wählen Sie eine freie Zelle.
+error-exercise-terminal = Ein Endzustand hat keine Aktionen: Fragen Sie stattdessen nach seinem Nutzen U.
+error-exercise-sweep-zero = Durchlauf 0 ist überall U₀ = 0: Fragen Sie nach Durchlauf 1 oder später oder nach dem Fixpunkt.
+error-exercise-sweep-large = Durchlauf { $sweep } ist zu weit: höchstens { $max }.
+error-exercise-work = { $sweeps } Durchläufe dieses Gitters mit { $cells } Zellen sind zu viel Arbeit für eine Frage.
+error-exercise-decimals = { $n } Nachkommastellen sind zu viele: höchstens { $max }.
+error-exercise-answer = „{ $text }“ ist keine Antwort: Geben Sie eine Zahl wie 0,75 ein.
+error-exercise-solve = Die Antwort lässt sich nicht berechnen: { $error }
+error-exercise-other = Diese Aufgabe lässt sich nicht stellen: { $error }
+error-puzzle-not-converged = Mit diesen Parametern konvergieren die Nutzen nicht (γ = 1 mit positiver Lebensbelohnung wächst unbeschränkt), also gibt es keinen gierigen Pfad: Nehmen Sie γ < 1.
+error-puzzle-no-start = Das Layout hat keine Startzelle, von der aus der Strategie gefolgt werden kann.
+error-puzzle-fixed = Dieses Rätsel hält { $name } = { $value } fest; der Schieberegler zeigt { $given }.

@@ -203,6 +203,7 @@ values-table-caption = { $name }: Nutzen, Zeile für Zeile (Zeile 1 oben)
 values-table-row-col = Zeile \ Spalte
 cell-terminal = Zeile { $row }, Spalte { $col }: Endzustand, Belohnung { $reward }, Nutzen { $u }
 cell-open = Zeile { $row }, Spalte { $col }{ $own }: Nutzen { $u }{ $best }
+cell-open-hidden = Zeile { $row }, Spalte { $col }{ $own }: Nutzen verborgen{ $best }
 cell-own-reward = , Belohnung { $reward }
 cell-own-start = , Start
 cell-best = , beste Aktion { $actions }

@@ -81,3 +81,17 @@ error-cartpole-config = learner setting { $name } = { $value } is out of range
 error-imitation-empty = no demonstrations to learn from
 error-imitation-not-finite = demonstration { $index } has a state that is not finite
 error-imitation-config = behaviour-cloning setting { $name } = { $value } is out of range
+
+error-exercise-outside = That cell is outside the grid.
+error-exercise-wall = That cell is a wall: pick an open cell.
+error-exercise-terminal = A terminal has no actions: ask for its utility U instead.
+error-exercise-sweep-zero = Sweep 0 is U₀ = 0 everywhere: ask about sweep 1 or later, or the fixed point.
+error-exercise-sweep-large = Sweep { $sweep } is too far: at most { $max }.
+error-exercise-work = { $sweeps } sweeps of this { $cells }-cell grid are too much work for one question.
+error-exercise-decimals = { $n } decimals are too many: at most { $max }.
+error-exercise-answer = “{ $text }” is not an answer: type a number such as 0.75.
+error-exercise-solve = The answer cannot be computed: { $error }
+error-exercise-other = This exercise cannot be asked: { $error }
+error-puzzle-not-converged = With these parameters the utilities do not converge (γ = 1 with a positive living reward grows without bound), so there is no greedy path to follow: use γ < 1.
+error-puzzle-no-start = The layout has no start cell to follow the policy from.
+error-puzzle-fixed = This puzzle keeps { $name } = { $value }; the slider says { $given }.

@@ -197,6 +197,7 @@ values-table-caption = { $name }: utilities, row by row (row 1 at the top)
 values-table-row-col = row \ column
 cell-terminal = row { $row }, column { $col }: terminal, reward { $reward }, utility { $u }
 cell-open = row { $row }, column { $col }{ $own }: utility { $u }{ $best }
+cell-open-hidden = row { $row }, column { $col }{ $own }: utility hidden{ $best }
 cell-own-reward = , reward { $reward }
 cell-own-start = , start
 cell-best = , best action { $actions }

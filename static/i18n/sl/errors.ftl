@@ -81,3 +81,17 @@ error-cartpole-config = nastavitev učenca { $name } = { $value } je zunaj obseg
 error-imitation-empty = ni demonstracij, iz katerih bi se učili
 error-imitation-not-finite = demonstracija { $index } ima stanje, ki ni končno
 error-imitation-config = nastavitev kloniranja vedenja { $name } = { $value } je zunaj obsega
+
+error-exercise-outside = Ta celica je zunaj mreže.
+error-exercise-wall = Ta celica je zid: izberite prosto celico.
+error-exercise-terminal = Končno stanje nima akcij: vprašajte raje po njegovi koristnosti U.
+error-exercise-sweep-zero = Prehod 0 je povsod U₀ = 0: vprašajte po prehodu 1 ali poznejšem ali po negibni točki.
+error-exercise-sweep-large = Prehod { $sweep } je predaleč: največ { $max }.
+error-exercise-work = { $sweeps } prehodov te mreže s { $cells } celicami je preveč dela za eno vprašanje.
+error-exercise-decimals = { $n } decimalk je preveč: največ { $max }.
+error-exercise-answer = »{ $text }« ni odgovor: vpišite število, na primer 0,75.
+error-exercise-solve = Odgovora ni mogoče izračunati: { $error }
+error-exercise-other = Te naloge ni mogoče zastaviti: { $error }
+error-puzzle-not-converged = S temi parametri koristnosti ne konvergirajo (γ = 1 s pozitivno nagrado za življenje raste čez vse meje), zato ni požrešne poti: uporabite γ < 1.
+error-puzzle-no-start = Postavitev nima začetne celice, od koder bi sledili strategiji.
+error-puzzle-fixed = Ta uganka ohranja { $name } = { $value }; drsnik kaže { $given }.

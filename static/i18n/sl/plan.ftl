@@ -208,6 +208,7 @@ values-table-caption = { $name }: koristnosti po vrsticah (vrstica 1 zgoraj)
 values-table-row-col = vrstica \ stolpec
 cell-terminal = vrstica { $row }, stolpec { $col }: končno stanje, nagrada { $reward }, koristnost { $u }
 cell-open = vrstica { $row }, stolpec { $col }{ $own }: koristnost { $u }{ $best }
+cell-open-hidden = vrstica { $row }, stolpec { $col }{ $own }: koristnost skrita{ $best }
 cell-own-reward = , nagrada { $reward }
 cell-own-start = , začetek
 cell-best = , najboljše dejanje { $actions }

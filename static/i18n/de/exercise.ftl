@@ -1,0 +1,65 @@
+# Der Übungsmodus der Planungsansicht.
+exercise-open = Übung
+exercise-close = Übung schließen
+exercise-title = Übung: selbst rechnen
+exercise-mode-line = Übung: Das Gitter zeigt die Werte, die die Aktualisierung liest; die gesuchte Zahl ist verborgen.
+exercise-kind-label = Frage
+exercise-kind-utility = U nach Durchlauf k
+exercise-kind-q = Q(s, a) in Durchlauf k
+exercise-kind-arrow = der gierige Pfeil nach Durchlauf k
+exercise-kind-fixed-point = U* (der Fixpunkt)
+exercise-sweep-label = Durchlauf k
+exercise-action-label = Aktion a
+exercise-decimals-label = Nachkommastellen
+exercise-pick = Klicken Sie auf eine Zelle des Gitters, um danach gefragt zu werden.
+exercise-setting-sweep = Die Wertiteration beginnt mit U₀ = 0 und berechnet den neuen Nutzen jeder Zelle aus den Werten des vorigen Durchlaufs (synchron).
+exercise-setting-fixed = Betrachten Sie die Nutzen U*, die die Bellman-Gleichung lösen.
+exercise-setting-evaluation = Strategiebewertung: die Werte einer festen Strategie π, ab U^π₀ = 0 (synchron).
+exercise-ask-utility = Wie groß ist { $what }, der Nutzen von { $cell } nach Durchlauf { $k }?
+exercise-ask-fixed = Wie groß ist { $what }, der Nutzen von { $cell }?
+exercise-ask-q = Wie groß ist { $what }, der Wert der Bewegung { $action } von { $cell } in Durchlauf { $k }?
+exercise-ask-q-fixed = Wie groß ist { $what }, der Wert der Bewegung { $action } von { $cell }?
+exercise-ask-arrow = Wohin zeigt der gierige Pfeil { $what } nach Durchlauf { $k }? Klicken Sie eine Richtung.
+exercise-ask-arrow-fixed = Wohin zeigt der gierige Pfeil { $what }? Klicken Sie eine Richtung.
+exercise-grid-shows = Das Gitter zeigt { $values }, die Werte, die diese Aktualisierung liest.
+exercise-decimals = Geben Sie { $n } Nachkommastellen an.
+exercise-answer-label = Ihre Antwort
+exercise-check = Prüfen
+exercise-correct = Richtig: { $what } = { $expected }.
+exercise-wrong = Nicht ganz: { $answer } ist nicht { $what }.
+exercise-why-correct = Richtig.
+exercise-why-no_discount = Ihre Zahl ergibt die Aktualisierung ohne Diskontierung ({ $value }): Multiplizieren Sie die Nutzen der Nachfolger mit γ = { $gamma }.
+exercise-why-no_noise = Ihre Zahl ergibt die Aktualisierung, wenn die beabsichtigte Bewegung immer gelänge ({ $value }): Sie gelingt nur mit Wahrscheinlichkeit { $success }.
+exercise-why-no_reward = Ihre Zahl lässt die Belohnung weg ({ $value }): Addieren Sie R(s) oder die Lebensbelohnung.
+exercise-why-mean_not_max = Ihre Zahl mittelt über die Aktionen ({ $value }): Die Wertiteration nimmt das Maximum.
+exercise-why-wrong_sweep = Ihre Zahl ist der Wert eines anderen Durchlaufs ({ $value }): Diese Aktualisierung liest die Werte von Durchlauf { $prev }.
+exercise-why-in_place = Ihre Zahl entsteht, wenn die Werte an Ort und Stelle, Zeile für Zeile, aktualisiert werden ({ $value }): Ein synchroner Durchlauf liest nur die Werte des vorigen.
+exercise-why-wrong_action = Ihre Zahl ist der Wert einer anderen Aktion ({ $value }): Gefragt ist { $action }.
+exercise-why-unknown = Sie passt zu keinem der üblichen Fehler: Prüfen Sie die Rechnung Term für Term.
+exercise-show-worked = Ausgerechnete Aktualisierung zeigen
+exercise-hide-worked = Ausgerechnete Aktualisierung verbergen
+exercise-worked-title = Die Aktualisierung, ausgerechnet
+exercise-score = Punktestand: { $correct } von { $answered } ersten Antworten richtig
+exercise-reset-score = Punktestand zurücksetzen
+exercise-puzzle-title = Rätsel: γ, Rauschen und Lebensbelohnung einstellen
+exercise-puzzle-label = Ziel
+exercise-puzzle-none = (kein Rätsel)
+exercise-puzzle-hint = Bewegen Sie die Schieberegler rechts und prüfen Sie dann, wohin der gierige Pfad vom Start führt.
+exercise-puzzle-check = Diese Parameter prüfen
+exercise-puzzle-not-possible = Es ist nicht möglich
+exercise-puzzle-achieved = Ja: Der gierige Pfad erfüllt das Ziel ({ $steps } Schritte).
+exercise-puzzle-missed = Nein: Der gierige Pfad erfüllt das Ziel nicht.
+exercise-puzzle-right-impossible = Richtig: Keine Parameter leisten das.
+exercise-puzzle-wrong-impossible = Es ist möglich: Versuchen Sie andere Parameter.
+exercise-puzzle-ends = Er endet in { $cell }.
+exercise-puzzle-loops = Er erreicht nie einen Ausgang.
+puzzle-close-risky = Den nahen Ausgang (+1) vorziehen, mit Risiko an der Klippe (−10)
+puzzle-close-safe = Den nahen Ausgang (+1) vorziehen, aber die Klippe (−10) meiden
+puzzle-distant-risky = Den fernen Ausgang (+10) vorziehen, mit Risiko an der Klippe (−10)
+puzzle-distant-safe = Den fernen Ausgang (+10) vorziehen und die Klippe (−10) meiden
+puzzle-avoid-exits = Beide Ausgänge und die Klippe meiden (eine Episode endet nie)
+puzzle-cross-bridge = Die Brücke zum Ausgang +10 überqueren (Lebensbelohnung 0)
+puzzle-cross-bridge-discount-only = Die Brücke mit Rauschen 0,2 und Lebensbelohnung 0 überqueren, nur γ ändern
+puzzle-cross-bridge-noisy = Die Brücke mit Rauschen 0,2 überqueren (beliebiges γ und Lebensbelohnung)
+exercise-copy-link = Link zu dieser Übung kopieren
+exercise-link-label = Link zur Übung

@@ -1,0 +1,65 @@
+# The Plan view's exercise mode.
+exercise-open = Exercise
+exercise-close = Close the exercise
+exercise-title = Exercise: compute it yourself
+exercise-mode-line = Exercise: the grid shows the values the update reads; the asked number is hidden.
+exercise-kind-label = Question
+exercise-kind-utility = U after sweep k
+exercise-kind-q = Q(s, a) in sweep k
+exercise-kind-arrow = the greedy arrow after sweep k
+exercise-kind-fixed-point = U* (the fixed point)
+exercise-sweep-label = Sweep k
+exercise-action-label = Action a
+exercise-decimals-label = Decimals
+exercise-pick = Click a cell on the grid to be asked about it.
+exercise-setting-sweep = Value iteration starts from U₀ = 0 and computes every cell's new utility from the previous sweep's values (synchronously).
+exercise-setting-fixed = Consider the utilities U* that solve the Bellman equation.
+exercise-setting-evaluation = Policy evaluation: the values of a fixed policy π, from U^π₀ = 0 (synchronously).
+exercise-ask-utility = What is { $what }, the utility of { $cell } after sweep { $k }?
+exercise-ask-fixed = What is { $what }, the utility of { $cell }?
+exercise-ask-q = What is { $what }, the value of moving { $action } from { $cell } in sweep { $k }?
+exercise-ask-q-fixed = What is { $what }, the value of moving { $action } from { $cell }?
+exercise-ask-arrow = Which way does the greedy arrow { $what } point after sweep { $k }? Click a direction.
+exercise-ask-arrow-fixed = Which way does the greedy arrow { $what } point? Click a direction.
+exercise-grid-shows = The grid shows { $values }, the values this update reads.
+exercise-decimals = Give { $n } decimal places.
+exercise-answer-label = Your answer
+exercise-check = Check
+exercise-correct = Correct: { $what } = { $expected }.
+exercise-wrong = Not quite: { $answer } is not { $what }.
+exercise-why-correct = Correct.
+exercise-why-no_discount = Your number is what the update gives without the discount ({ $value }): multiply the successors' utilities by γ = { $gamma }.
+exercise-why-no_noise = Your number is what the update gives if the intended move always happened ({ $value }): the move succeeds only with probability { $success }.
+exercise-why-no_reward = Your number leaves out the reward ({ $value }): add R(s) or the living reward.
+exercise-why-mean_not_max = Your number averages over the actions ({ $value }): value iteration takes the maximum.
+exercise-why-wrong_sweep = Your number is the value of another sweep ({ $value }): this update reads the values of sweep { $prev }.
+exercise-why-in_place = Your number comes from updating the values in place, row by row ({ $value }): a synchronous sweep reads only the previous sweep's values.
+exercise-why-wrong_action = Your number is the value of another action ({ $value }): the question asks about { $action }.
+exercise-why-unknown = It matches none of the usual mistakes: check the arithmetic term by term.
+exercise-show-worked = Show the worked update
+exercise-hide-worked = Hide the worked update
+exercise-worked-title = The update, worked out
+exercise-score = Score: { $correct } of { $answered } first answers right
+exercise-reset-score = Reset the score
+exercise-puzzle-title = Puzzle: set γ, the noise and the living reward
+exercise-puzzle-label = Goal
+exercise-puzzle-none = (no puzzle)
+exercise-puzzle-hint = Move the sliders on the right, then check where the greedy path from the start goes.
+exercise-puzzle-check = Check these parameters
+exercise-puzzle-not-possible = It is not possible
+exercise-puzzle-achieved = Yes: the greedy path meets the goal ({ $steps } steps).
+exercise-puzzle-missed = No: the greedy path does not meet the goal.
+exercise-puzzle-right-impossible = Right: no parameters do this.
+exercise-puzzle-wrong-impossible = It is possible: try other parameters.
+exercise-puzzle-ends = It ends at { $cell }.
+exercise-puzzle-loops = It never reaches an exit.
+puzzle-close-risky = Prefer the close exit (+1), risking the cliff (−10)
+puzzle-close-safe = Prefer the close exit (+1), but avoiding the cliff (−10)
+puzzle-distant-risky = Prefer the distant exit (+10), risking the cliff (−10)
+puzzle-distant-safe = Prefer the distant exit (+10), avoiding the cliff (−10)
+puzzle-avoid-exits = Avoid both exits and the cliff (an episode never ends)
+puzzle-cross-bridge = Cross the bridge to the +10 exit (living reward 0)
+puzzle-cross-bridge-discount-only = Cross the bridge with noise 0.2 and living reward 0, changing only γ
+puzzle-cross-bridge-noisy = Cross the bridge with noise 0.2 (any γ and living reward)
+exercise-copy-link = Copy a link to this exercise
+exercise-link-label = Link to the exercise

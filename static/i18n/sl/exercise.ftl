@@ -1,0 +1,65 @@
+# Način vaj v pogledu Načrtovanje.
+exercise-open = Vaja
+exercise-close = Zapri vajo
+exercise-title = Vaja: izračunajte sami
+exercise-mode-line = Vaja: mreža kaže vrednosti, ki jih posodobitev bere; iskano število je skrito.
+exercise-kind-label = Vprašanje
+exercise-kind-utility = U po prehodu k
+exercise-kind-q = Q(s, a) v prehodu k
+exercise-kind-arrow = požrešna puščica po prehodu k
+exercise-kind-fixed-point = U* (negibna točka)
+exercise-sweep-label = Prehod k
+exercise-action-label = Akcija a
+exercise-decimals-label = Decimalke
+exercise-pick = Kliknite celico na mreži, da dobite vprašanje o njej.
+exercise-setting-sweep = Iteracija koristnosti začne z U₀ = 0 in novo koristnost vsake celice izračuna iz vrednosti prejšnjega prehoda (sinhrono).
+exercise-setting-fixed = Vzemimo koristnosti U*, ki rešijo Bellmanovo enačbo.
+exercise-setting-evaluation = Vrednotenje strategije: vrednosti stalne strategije π, od U^π₀ = 0 (sinhrono).
+exercise-ask-utility = Koliko je { $what }, koristnost celice { $cell } po prehodu { $k }?
+exercise-ask-fixed = Koliko je { $what }, koristnost celice { $cell }?
+exercise-ask-q = Koliko je { $what }, vrednost premika { $action } iz { $cell } v prehodu { $k }?
+exercise-ask-q-fixed = Koliko je { $what }, vrednost premika { $action } iz { $cell }?
+exercise-ask-arrow = Kam kaže požrešna puščica { $what } po prehodu { $k }? Kliknite smer.
+exercise-ask-arrow-fixed = Kam kaže požrešna puščica { $what }? Kliknite smer.
+exercise-grid-shows = Mreža kaže { $values }, vrednosti, ki jih ta posodobitev bere.
+exercise-decimals = Navedite { $n } decimalna mesta.
+exercise-answer-label = Vaš odgovor
+exercise-check = Preveri
+exercise-correct = Pravilno: { $what } = { $expected }.
+exercise-wrong = Ni čisto prav: { $answer } ni { $what }.
+exercise-why-correct = Pravilno.
+exercise-why-no_discount = Vaše število da posodobitev brez diskontiranja ({ $value }): koristnosti naslednikov pomnožite z γ = { $gamma }.
+exercise-why-no_noise = Vaše število da posodobitev, če bi nameravani premik vedno uspel ({ $value }): premik uspe le z verjetnostjo { $success }.
+exercise-why-no_reward = Vaše število izpusti nagrado ({ $value }): prištejte R(s) ali nagrado za življenje.
+exercise-why-mean_not_max = Vaše število je povprečje po akcijah ({ $value }): iteracija koristnosti vzame največjo.
+exercise-why-wrong_sweep = Vaše število je vrednost drugega prehoda ({ $value }): ta posodobitev bere vrednosti prehoda { $prev }.
+exercise-why-in_place = Vaše število nastane s sprotnim posodabljanjem vrstico za vrstico ({ $value }): sinhroni prehod bere le vrednosti prejšnjega prehoda.
+exercise-why-wrong_action = Vaše število je vrednost druge akcije ({ $value }): vprašanje je o akciji { $action }.
+exercise-why-unknown = Ne ustreza nobeni od običajnih napak: preverite račun člen za členom.
+exercise-show-worked = Pokaži izračunano posodobitev
+exercise-hide-worked = Skrij izračunano posodobitev
+exercise-worked-title = Posodobitev, izračunana
+exercise-score = Rezultat: { $correct } od { $answered } prvih odgovorov pravilnih
+exercise-reset-score = Ponastavi rezultat
+exercise-puzzle-title = Uganka: nastavite γ, šum in nagrado za življenje
+exercise-puzzle-label = Cilj
+exercise-puzzle-none = (brez uganke)
+exercise-puzzle-hint = Premaknite drsnike na desni, nato preverite, kam vodi požrešna pot od začetka.
+exercise-puzzle-check = Preveri te parametre
+exercise-puzzle-not-possible = Ni mogoče
+exercise-puzzle-achieved = Da: požrešna pot doseže cilj ({ $steps } korakov).
+exercise-puzzle-missed = Ne: požrešna pot ne doseže cilja.
+exercise-puzzle-right-impossible = Prav: nobeni parametri tega ne dosežejo.
+exercise-puzzle-wrong-impossible = Mogoče je: poskusite druge parametre.
+exercise-puzzle-ends = Konča se v { $cell }.
+exercise-puzzle-loops = Nikoli ne doseže izhoda.
+puzzle-close-risky = Raje bližnji izhod (+1), s tveganjem prepada (−10)
+puzzle-close-safe = Raje bližnji izhod (+1), a mimo prepada (−10)
+puzzle-distant-risky = Raje oddaljeni izhod (+10), s tveganjem prepada (−10)
+puzzle-distant-safe = Raje oddaljeni izhod (+10), mimo prepada (−10)
+puzzle-avoid-exits = Izogni se obema izhodoma in prepadu (epizoda se nikoli ne konča)
+puzzle-cross-bridge = Prečkaj most do izhoda +10 (nagrada za življenje 0)
+puzzle-cross-bridge-discount-only = Prečkaj most s šumom 0,2 in nagrado za življenje 0, spreminjaj le γ
+puzzle-cross-bridge-noisy = Prečkaj most s šumom 0,2 (poljuben γ in nagrada za življenje)
+exercise-copy-link = Kopiraj povezavo do te vaje
+exercise-link-label = Povezava do vaje
