@@ -274,3 +274,40 @@ async fn transition_convention_shows_rewards_in_the_terms() {
 fn the_wasm_sweep_agrees_with_the_per_state_backup() {
     assert_eq!(rl_lab::workloads::sweep_self_check(), 0);
 }
+
+/// The exercise mode in the page: the asked number leaves the grid, and a
+/// number that leaves out γ is diagnosed as such (γ = 0.9 on AIMA's grid:
+/// U₂(3,3) = −0.04 + 0.9·0.792 = 0.6728; without γ, 0.752).
+#[wasm_bindgen_test]
+async fn an_exercise_hides_the_asked_number_and_diagnoses_the_missing_discount() {
+    let root = mount().await;
+    let exact: HtmlInputElement = root
+        .query_selector("#discount-exact")
+        .unwrap()
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    exact.set_value("0.9");
+    fire(&exact, "change");
+    yew::scheduler::flush().await;
+    click(&button(&root, "Exercise"));
+    yew::scheduler::flush().await;
+    click(&cell(&root, 0, 2));
+    yew::scheduler::flush().await;
+    assert_eq!(cell(&root, 0, 2).get_attribute("data-utility").as_deref(), Some(""));
+    let answer: HtmlInputElement = root
+        .query_selector("#exercise-answer")
+        .unwrap()
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    answer.set_value("0.75");
+    fire(&answer, "input");
+    yew::scheduler::flush().await;
+    click(&button(&root, "Check"));
+    yew::scheduler::flush().await;
+    let verdict = root.query_selector(".exercise-verdict").unwrap().expect("a verdict");
+    assert_eq!(verdict.get_attribute("data-correct").as_deref(), Some("false"));
+    assert!(verdict.get_attribute("data-diagnosis").unwrap().contains("no_discount"));
+    root.remove();
+}
