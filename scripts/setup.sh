@@ -53,7 +53,7 @@ if [ "$what" = test ]; then
     say "installing wasm-pack (about 4 minutes)"
     cargo install --locked wasm-pack
   fi
-  if [ ! -d tests/e2e/node_modules/playwright-core ]; then
+  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -d tests/e2e/node_modules/@axe-core/playwright ]; then
     say "installing the end-to-end test's npm packages"
     (cd tests/e2e && npm ci --no-audit --no-fund)
   fi

@@ -188,9 +188,11 @@ pub fn App() -> Html {
                     </select>
                 </div>
             </header>
-            <main class="views" role="tabpanel" id={format!("panel-{}", tab.id())}
-                aria-labelledby={format!("tab-{}", tab.id())}>
-                {view}
+            <main class="views">
+                <div class="tabpanel" role="tabpanel" id={format!("panel-{}", tab.id())}
+                    aria-labelledby={format!("tab-{}", tab.id())}>
+                    {view}
+                </div>
             </main>
         </div>
         </ContextProvider<LangContext>>
