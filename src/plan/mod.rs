@@ -15,6 +15,7 @@
 //! here touches the browser.
 
 pub mod editor;
+pub mod embed;
 pub mod exercise_mode;
 pub mod keys;
 pub mod problem;

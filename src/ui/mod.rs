@@ -75,6 +75,7 @@ impl Tab {
 #[component]
 pub fn App() -> Html {
     let tab = use_state(start_tab);
+    let embed = use_state(start_embed);
     let presenter = use_state(|| false);
     let lang = use_state(start_lang);
     // The page's language for the browser and screen readers.
@@ -101,6 +102,56 @@ pub fn App() -> Html {
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
     let demos = use_lab(demos::start);
+    // Embedded in a slide: the deck drives the Plan view with postMessage
+    // (`crate::plan::embed` lists the commands) and hears back.
+    {
+        let (plan, lang) = (plan.clone(), *lang);
+        hooks::use_event_listener(
+            hooks::Target::Window,
+            "message",
+            embed.is_some(),
+            move |e: web_sys::MessageEvent| {
+                let text = js_sys::JSON::stringify(&e.data())
+                    .ok()
+                    .and_then(|s| s.as_string())
+                    .unwrap_or_default();
+                let Ok(data) = serde_json::from_str::<serde_json::Value>(&text) else {
+                    return;
+                };
+                let parsed = crate::plan::embed::parse(&data, &plan.borrow());
+                let reply = match parsed {
+                    None => return,
+                    Some(Ok(command)) => {
+                        for m in command.msgs {
+                            plan.dispatch.emit(m);
+                        }
+                        crate::plan::embed::reply(&command.name, Ok(()), &plan.borrow(), lang)
+                    }
+                    Some(Err(err)) => {
+                        let name = data["type"].as_str().unwrap_or_default();
+                        crate::plan::embed::reply(name, Err(&err), &plan.borrow(), lang)
+                    }
+                };
+                if let (Some(source), Ok(value)) = (e.source(), js_sys::JSON::parse(&reply.to_string())) {
+                    // The reply says where the view is: nothing private, so to any origin.
+                    let window: web_sys::Window = source.unchecked_into();
+                    let _ = window.post_message(&value, "*");
+                }
+            },
+        );
+    }
+    // A click in the slide's frame gives it the keyboard (some browsers
+    // leave the focus with the deck when the click lands on no control).
+    hooks::use_event_listener(
+        hooks::Target::Window,
+        "pointerdown",
+        embed.is_some(),
+        |_: web_sys::Event| {
+            if let Some(w) = web_sys::window() {
+                let _ = w.focus();
+            }
+        },
+    );
     // A link pasted into the address bar of the open page is opened in place.
     {
         let (plan, demos, tab, lang) = (plan.clone(), demos.clone(), tab.clone(), lang.clone());
@@ -148,7 +199,7 @@ pub fn App() -> Html {
     };
     let view = match *tab {
         Tab::Plan => html! {
-            <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter} />
+            <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter.clone()} />
         },
         Tab::Learn => html! { <learn::LearnView lab={learn.clone()} layout={layout} /> },
         Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
@@ -172,6 +223,17 @@ pub fn App() -> Html {
             }
         }
     };
+    if let Some(embed) = *embed {
+        return html! {
+            <ContextProvider<LangContext> context={LangContext(l)}>
+            <div class={classes!("app", "embedded", presenter.then_some("presenter"))}>
+                <main class="views">
+                    <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter} embed={Some(embed)} />
+                </main>
+            </div>
+            </ContextProvider<LangContext>>
+        };
+    }
     html! {
         <ContextProvider<LangContext> context={LangContext(l)}>
         <div class={classes!("app", presenter.then_some("presenter"))}>
@@ -207,6 +269,14 @@ fn start_tab() -> Tab {
     crate::share::extra(&hash, "tab")
         .and_then(|id| Tab::parse(&id))
         .unwrap_or(Tab::Plan)
+}
+
+/// `;embed=grid|stepper` in the link the page was opened with.
+fn start_embed() -> Option<crate::plan::embed::Embed> {
+    let hash = web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default();
+    crate::share::extra(&hash, "embed").and_then(|v| crate::plan::embed::Embed::parse(&v))
 }
 
 /// The `localStorage` key of the chosen language.

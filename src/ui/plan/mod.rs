@@ -15,6 +15,7 @@ pub mod legend;
 pub mod stepper;
 
 use crate::i18n::{tr, Text};
+use crate::plan::embed::Embed;
 use crate::plan::exercise_mode::SCORE_KEY;
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
 use crate::plan::{Backup, ExerciseMsg, PlanLab, PlanMsg, Score, StepChoice, StepKind};
@@ -39,6 +40,10 @@ pub struct PlanViewProps {
     pub lab: LabHandle<PlanLab>,
     pub presenter: bool,
     pub on_presenter: Callback<bool>,
+    /// Embedded in a slide (`;embed=`): only the grid (and the stepper),
+    /// nothing saved, the address left as it is.
+    #[prop_or_default]
+    pub embed: Option<Embed>,
 }
 
 /// The start-up state: the URL fragment, else the saved state; an
@@ -135,9 +140,12 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             lab.problem.refining().is_some(),
         );
         let shared = handle.shared();
+        let embedded = props.embed.is_some();
         use_effect_with(deps, move |deps| {
-            // Saved once the solve has settled, not on every move of a drag.
-            if deps.5 {
+            // Saved once the solve has settled, not on every move of a drag;
+            // an embedded view saves nothing (it is the lecturer's slide, not
+            // their session) and keeps its link for a reload of the frame.
+            if deps.5 || embedded {
                 return;
             }
             let to_save = crate::saved::encode(&shared.borrow().to_saved());
@@ -148,7 +156,11 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         });
     }
     // The exercise score is kept between visits.
-    use_effect_with(lab.exercise.score, |score| {
+    let embedded = props.embed.is_some();
+    use_effect_with(lab.exercise.score, move |score| {
+        if embedded {
+            return;
+        }
         if !files::storage_set(SCORE_KEY, &score.encode()) {
             web_sys::console::warn_1(&"RL Lab: could not save the exercise score".into());
         }
@@ -228,6 +240,36 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
     let exercising = lab.exercise.open;
     // The explain panel would give the answer away during an exercise.
     let explain = if exercising { None } else { lab.explanation() };
+    let grid_view = html! {
+        <GridView grid={g.clone()} utility={display.utility.clone()}
+            greedy={display.greedy.clone()} decimals={lab.prefs.decimals}
+            current={lab.current()} successors={Rc::new(lab.successors())} selected={lab.selected}
+            hover={lab.hover} changed={Rc::new(lab.changed())}
+            q={lab.prefs.show_q.then(|| display.q.clone())} on_select={on_select.clone()}
+            on_press={on_press.clone()} on_enter={on_enter.clone()} />
+    };
+    if let Some(embed) = props.embed {
+        return html! {
+            <div class="plan embed-view">
+                <section class="board" aria-label={t("plan-view")}>
+                    <NoticeView notice={lab.notice.clone()} />
+                    {grid_view}
+                    <p class="status" role="status" aria-live="polite" data-refining={refining.to_string()}>
+                        { if stepping { status.clone() } else { lab.problem.status().render(lang) } }
+                    </p>
+                </section>
+                if embed == Embed::Stepper {
+                    <aside class="side">
+                        <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
+                            running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
+                            history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
+                            show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}
+                            presenter={props.presenter} on_presenter={props.on_presenter.clone()} on_msg={dispatch.clone()} />
+                    </aside>
+                }
+            </div>
+        };
+    }
     html! {
         <div class={classes!("plan", lab.editor.editing.then_some("editing"))} {ondragover} {ondrop}>
             if lab.editor.editing || stepping || exercising {
@@ -240,12 +282,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             <div class="layout">
                 <section class="board" aria-label={t("plan-view")}>
                     <NoticeView notice={lab.notice.clone()} />
-                    <GridView grid={g.clone()} utility={display.utility.clone()}
-                        greedy={display.greedy.clone()} decimals={lab.prefs.decimals}
-                        current={lab.current()} successors={Rc::new(lab.successors())} selected={lab.selected}
-                        hover={lab.hover} changed={Rc::new(lab.changed())}
-                        q={lab.prefs.show_q.then(|| display.q.clone())} on_select={on_select}
-                        on_press={on_press} on_enter={on_enter} />
+                    {grid_view}
                     <Legend scale={scale} decimals={lab.prefs.decimals} />
                     if !stepping {
                         // aria-busy: a screen reader hears the answer, not every frame of refining.
