@@ -5,31 +5,29 @@
 //!
 //! **Portability.** A learning run must replay bit for bit from its seed in
 //! the browser (wasm32) and on the command line. `+ − × ÷` and `sqrt` are
-//! correctly rounded everywhere; `exp`, `ln` and `cos` are not (glibc and
-//! wasm32's libm differ in the last bit for some arguments). `cos` comes from
-//! [`crate::cartpole::trig`] (FreeBSD's msun, bit-identical everywhere); `exp`
-//! and `ln` are, for now, the standard library's behind the two functions
-//! [`exp`] and [`ln`] below, the single place to switch them to
-//! `crate::math::{exp, ln}` when those land. Nothing else in this module calls
-//! a transcendental function.
+//! correctly rounded everywhere; the platforms' `exp`, `ln` and `cos` are not
+//! (glibc and wasm32's libm differ in the last bit for some arguments). So
+//! `cos` comes from [`crate::cartpole::trig`] and `exp` and `ln` from
+//! [`crate::math`] (FreeBSD's msun in plain f64 arithmetic, bit-identical
+//! everywhere), through the two functions [`exp`] and [`ln`] below, the
+//! module's only calls of a transcendental function.
 
 use crate::rng::unit;
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
 
-/// eˣ. The one call site of the exponential in this module (basis functions,
-/// phase, reward): swap to `crate::math::exp` for bit-identical runs across
-/// platforms.
+/// eˣ, portable ([`crate::math::exp`]): the module's one exponential (basis
+/// functions, phase, reward).
 #[inline]
 pub fn exp(x: f64) -> f64 {
-    x.exp()
+    crate::math::exp(x)
 }
 
-/// ln x. The one call site of the logarithm (the Gaussian draw): swap to
-/// `crate::math::ln` with [`exp`].
+/// ln x, portable ([`crate::math::ln`]): the module's one logarithm (the
+/// Gaussian draw).
 #[inline]
 pub fn ln(x: f64) -> f64 {
-    x.ln()
+    crate::math::ln(x)
 }
 
 /// A standard normal draw by Box–Muller from two [`unit`] draws (two

@@ -41,8 +41,9 @@
 //! in a few frames.
 //!
 //! Nothing here reads a clock or does I/O; every random draw comes from the
-//! seeded [`crate::rng::LabRng`]. The portable-maths caveat (`exp`, `ln`) is
-//! in [`maths`].
+//! seeded [`crate::rng::LabRng`], and every `exp`, `ln` and `cos` is the
+//! portable one ([`maths`]), so a seed replays bit for bit natively and in
+//! the browser.
 
 pub mod demonstration;
 pub mod finite_difference;
