@@ -23,6 +23,9 @@
 //! - [`search`]: a run of any of them ([`PolicySearch`]), advanced one
 //!   rollout or one update at a time, with the history a UI plots.
 //! - [`setup`]: the JSON parameter file of the command line.
+//! - [`lab`]: the Policy-search view's state ([`lab::PolicySearchLab`]):
+//!   the learners side by side in frames, the animation, the teach-in by
+//!   dragging the cup; [`fields`]: its editable settings.
 //!
 //! **For a UI.** Build the task with [`BallInCup::standard`] (or
 //! [`TaskSetup::build`], or [`BallInCup::new`] with edited [`CupParams`], a
@@ -46,7 +49,9 @@
 //! the browser.
 
 pub mod demonstration;
+pub mod fields;
 pub mod finite_difference;
+pub mod lab;
 pub mod maths;
 pub mod physics;
 pub mod power;
