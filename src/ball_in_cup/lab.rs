@@ -967,6 +967,26 @@ impl PolicySearchLab {
 
     // ------------------------------------------------------------ reading
 
+    /// The task the shown rollout ran on (a stale run's own).
+    pub fn shown_task(&self) -> &BallInCup {
+        match (self.animation.shown.rollout, self.animation.shown.shown.method()) {
+            (Some(_), Some(m)) => self.run(m).map_or(&self.task, |r| r.search.task()),
+            _ => &self.task,
+        }
+    }
+
+    /// The stage's viewport for a canvas of `width` × `height` CSS pixels:
+    /// the current task's string length and start, so that a drag maps as
+    /// it is drawn.
+    pub fn viewport(&self, width: f64, height: f64) -> Viewport {
+        Viewport::fit(
+            width,
+            height,
+            self.task.params().string_length,
+            self.task.initial_primitive().shape.start,
+        )
+    }
+
     /// The animation's one-line description, with its numbers (the canvas's aria-label).
     pub fn stage_label(&self) -> Text {
         let f = self.stage();

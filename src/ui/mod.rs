@@ -4,7 +4,8 @@
 //!   states — each a core [`crate::lab::Lab`] mounted with
 //!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
 //!   running work (a training run) keeps going while another tab is shown;
-//! - one folder per view — [`plan`], [`learn`], [`cartpole`] — whose
+//! - one folder per view — [`plan`], [`learn`], [`cartpole`],
+//!   [`policy_search`] — whose
 //!   component gets its lab's handle and renders it (only the shown view is
 //!   in the page);
 //! - [`hooks`]: the shared hooks (the lab, event listeners, animation
@@ -20,11 +21,13 @@ pub mod files;
 pub mod hooks;
 pub mod learn;
 pub mod plan;
+pub mod policy_search;
 pub mod widgets;
 
 pub use crate::palette;
 pub use hooks::now_ms;
 
+use crate::ball_in_cup::lab::PolicySearchLab;
 use crate::cartpole::lab::CartpoleLab;
 use crate::i18n::{tr, Lang};
 use crate::learn::lab::LearnLab;
@@ -41,16 +44,19 @@ pub enum Tab {
     Learn,
     /// The cart-pole.
     CartPole,
+    /// Policy search for robots: ball-in-a-cup.
+    PolicySearch,
 }
 
 impl Tab {
-    pub const ALL: [Tab; 3] = [Tab::Plan, Tab::Learn, Tab::CartPole];
+    pub const ALL: [Tab; 4] = [Tab::Plan, Tab::Learn, Tab::CartPole, Tab::PolicySearch];
     /// The tab's label in the catalogue.
     pub fn label(self) -> &'static str {
         match self {
             Tab::Plan => "tab-plan",
             Tab::Learn => "tab-learn",
             Tab::CartPole => "tab-cartpole",
+            Tab::PolicySearch => "tab-policy-search",
         }
     }
     pub fn id(self) -> &'static str {
@@ -58,6 +64,7 @@ impl Tab {
             Tab::Plan => "plan",
             Tab::Learn => "learn",
             Tab::CartPole => "cartpole",
+            Tab::PolicySearch => "policy-search",
         }
     }
 }
@@ -90,6 +97,7 @@ pub fn App() -> Html {
     let plan = use_lab(plan::start);
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
+    let policy_search = use_lab(PolicySearchLab::new);
     let layout = plan.borrow().grid().clone();
     let on_presenter = {
         let presenter = presenter.clone();
@@ -107,6 +115,7 @@ pub fn App() -> Html {
     });
     let subtitle = match *tab {
         Tab::CartPole => tr(l, "app-subtitle-cartpole"),
+        Tab::PolicySearch => tr(l, "app-subtitle-policy-search"),
         _ => layout.name().to_string(),
     };
     let view = match *tab {
@@ -115,6 +124,7 @@ pub fn App() -> Html {
         },
         Tab::Learn => html! { <learn::LearnView lab={learn.clone()} layout={layout} /> },
         Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
+        Tab::PolicySearch => html! { <policy_search::PolicySearchView lab={policy_search.clone()} /> },
     };
     html! {
         <ContextProvider<LangContext> context={LangContext(l)}>

@@ -9,6 +9,7 @@ pub mod cartpole;
 pub mod chart;
 pub mod grid;
 pub mod learning;
+pub mod policy_search;
 
 use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};

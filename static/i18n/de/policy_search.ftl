@@ -1,90 +1,172 @@
-# RL Lab — the Policy search view: ball-in-a-cup, motor primitives, PoWER and finite differences, teach-in.
-tab-policy-search = Policy search
-app-subtitle-policy-search = Ball-in-a-cup (Kober & Peters 2009)
-ps-view = Policy search: ball-in-a-cup
+# RL Lab — die Ansicht Strategiesuche: Ball im Becher, Bewegungsprimitive, PoWER und finite Differenzen, Vormachen.
+tab-policy-search = Strategiesuche
+app-subtitle-policy-search = Ball im Becher (Kober & Peters 2009)
+ps-view = Strategiesuche: Ball im Becher
 
 ## The learners
 ps-method-power = PoWER
-ps-method-fd = finite differences
+ps-method-fd = finite Differenzen
 ps-method-reinforce = REINFORCE
 
 ## Settings
-ps-field-budget = Rollout budget
-ps-field-sigma = Exploration σ of a weight (m)
-ps-field-power-best = PoWER: best rollouts σ
-ps-field-fd-step = Finite differences: step size α
-ps-field-fd-p = Finite differences: perturbations p per update
-ps-field-rf-step = REINFORCE: step size α
-ps-field-rf-batch = REINFORCE: rollouts m per update
-ps-field-basis = Basis functions K per axis
-ps-field-alpha = Reward width α (m⁻²)
-ps-field-shaping = Shaping weight β (0 = the notes' reward)
-ps-field-string = String length L (m)
-ps-field-cup = Cup opening r_in (m, half-width)
-ps-field-accel = Hand acceleration limit a_max (m/s²)
+ps-field-budget = Budget an Durchläufen
+ps-field-sigma = Exploration σ eines Gewichts (m)
+ps-field-power-best = PoWER: beste Durchläufe σ
+ps-field-fd-step = Finite Differenzen: Schrittweite α
+ps-field-fd-p = Finite Differenzen: Störungen p je Aktualisierung
+ps-field-rf-step = REINFORCE: Schrittweite α
+ps-field-rf-batch = REINFORCE: Durchläufe m je Aktualisierung
+ps-field-basis = Basisfunktionen K je Achse
+ps-field-alpha = Breite der Belohnung α (m⁻²)
+ps-field-shaping = Gewicht der Formung β (0 = die Belohnung der Vorlesung)
+ps-field-string = Schnurlänge L (m)
+ps-field-cup = Becheröffnung r_in (m, halbe Breite)
+ps-field-accel = Beschleunigungsgrenze der Hand a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
-ps-refused = { $label } = { $value }{ $unit } is refused: it must lie in { $range }. It stays { $kept }{ $unit }.
-ps-refused-string-short = { $label } = { $value }{ $unit } is refused: the string must be longer than the cup's depth plus the ball's diameter ({ $needed }{ $unit }), so that the ball hangs clear of the cup. It stays { $kept }{ $unit }.
-ps-refused-ball-big = { $label } = { $value }{ $unit } is refused: the opening must be wider than the ball (radius { $ball }{ $unit }). It stays { $kept }{ $unit }.
-ps-refused-perturbations = { $label } = { $value }{ $unit } is refused: finite differences need at least as many perturbations as parameters (n = { $n }) and at most 1000. It stays { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } is refused: the task cannot be built with it. It stays { $kept }{ $unit }.
-ps-p-follows-n = With the new K, p is the number of parameters again (p = n = { $n }).
-ps-need-a-learner = At least one learner must take part.
-ps-search-failed = The learners could not be set up with these settings.
-ps-budget-used = Every learner has used its budget of { $budget } rollouts: raise the budget to continue, or press Reset.
+ps-refused = { $label } = { $value }{ $unit } wird abgelehnt: der Wert muss in { $range } liegen. Er bleibt { $kept }{ $unit }.
+ps-refused-string-short = { $label } = { $value }{ $unit } wird abgelehnt: die Schnur muss länger sein als die Bechertiefe plus der Balldurchmesser ({ $needed }{ $unit }), damit der Ball frei unter dem Becher hängt. Sie bleibt { $kept }{ $unit }.
+ps-refused-ball-big = { $label } = { $value }{ $unit } wird abgelehnt: die Öffnung muss breiter sein als der Ball (Radius { $ball }{ $unit }). Sie bleibt { $kept }{ $unit }.
+ps-refused-perturbations = { $label } = { $value }{ $unit } wird abgelehnt: finite Differenzen brauchen mindestens so viele Störungen wie Parameter (n = { $n }) und höchstens 1000. Der Wert bleibt { $kept }{ $unit }.
+ps-refused-other = { $label } = { $value }{ $unit } wird abgelehnt: damit lässt sich die Aufgabe nicht bilden. Der Wert bleibt { $kept }{ $unit }.
+ps-p-follows-n = Mit dem neuen K ist p wieder die Zahl der Parameter (p = n = { $n }).
+ps-need-a-learner = Mindestens ein Lernverfahren muss teilnehmen.
+ps-search-failed = Mit diesen Einstellungen lassen sich die Lernverfahren nicht aufsetzen.
+ps-budget-used = Jedes Lernverfahren hat sein Budget von { $budget ->
+        [one] { $budget } Durchlauf
+       *[other] { $budget } Durchläufen
+    } verbraucht: erhöhen Sie das Budget, um weiterzumachen, oder drücken Sie Zurücksetzen.
 
 ## Teach-in
-ps-teach-click = To teach a swing, hold the mouse button (or a finger) on the stage and drag: the cup follows. Release to finish.
-ps-teach-cancelled = The drag was interrupted; the starting policy is as it was.
-ps-teach-too-short = The demonstration lasted { $tau } s; it must last at least 0.1 s. The starting policy is as it was.
-ps-teach-too-long = The demonstration lasted { $tau } s; it may last at most 10 s. The starting policy is as it was.
-ps-teach-failed = The demonstration could not be fitted; the starting policy is as it was.
-ps-taught = Your demonstration ({ $tau } s, { $samples } samples) is fitted with K = { $k } basis functions per axis and is now the starting policy θ₀. Press Train.
-ps-start-builtin = Starting policy θ₀: the built-in demonstration ({ $tau } s) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.
-ps-start-taught = Starting policy θ₀: your demonstration ({ $tau } s, { $samples } samples) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.
+ps-teach-click = Um einen Schwung vorzumachen, halten Sie die Maustaste (oder einen Finger) auf der Bühne und ziehen Sie: der Becher folgt. Zum Beenden loslassen.
+ps-teach-cancelled = Das Ziehen wurde unterbrochen; die Startstrategie bleibt, wie sie war.
+ps-teach-too-short = Die Vorführung dauerte { $tau } s; sie muss mindestens 0,1 s dauern. Die Startstrategie bleibt, wie sie war.
+ps-teach-too-long = Die Vorführung dauerte { $tau } s; sie darf höchstens 10 s dauern. Die Startstrategie bleibt, wie sie war.
+ps-teach-failed = Die Vorführung ließ sich nicht anpassen; die Startstrategie bleibt, wie sie war.
+ps-taught = Ihre Vorführung ({ $tau } s, { $samples } Abtastwerte) ist mit K = { $k } Basisfunktionen je Achse angepasst und nun die Startstrategie θ₀. Drücken Sie Trainieren.
+ps-start-builtin = Startstrategie θ₀: die eingebaute Vorführung ({ $tau } s), angepasst mit K = { $k } Basisfunktionen je Achse; ein Durchlauf dauert { $duration } s; J(θ₀) = { $j }.
+ps-start-taught = Startstrategie θ₀: Ihre Vorführung ({ $tau } s, { $samples } Abtastwerte), angepasst mit K = { $k } Basisfunktionen je Achse; ein Durchlauf dauert { $duration } s; J(θ₀) = { $j }.
 
 ## The stage
-ps-point = ({ $x }, { $y }) m
-ps-string-taut = string taut
-ps-string-slack = string slack
-ps-ball-inside = the ball is in the cup
-ps-ball-missed = the ball missed the cup
-ps-ball-flying = the ball has not come down through the rim line yet
-ps-outcome-caught = Caught at t_c = { $tc } s.
-ps-outcome-missed = Missed: at t_c = { $tc } s the ball passed the rim line { $cm } cm from its middle.
-ps-outcome-none = The ball never comes down through the rim line.
-ps-stage = Ball-in-a-cup animation of { $what }: t = { $t } s of { $duration } s; cup at { $cup }, ball at { $ball }; { $string }; { $state }. { $outcome }
-ps-stage-drag = Teaching: t = { $t } s; cup at { $cup }, ball at { $ball }; { $string }.
-ps-shown-builtin = the starting policy (the built-in demonstration, J = { $j })
-ps-shown-taught = the starting policy (your demonstration, J = { $j })
-ps-shown-none = the starting policy ({ $method } has no rollouts yet, J = { $j })
-ps-shown-best = { $method }'s best rollout (rollout { $k }, J = { $j })
-ps-shown-latest = { $method }'s latest rollout (rollout { $k }, J = { $j })
-ps-shown-rollout = { $method }'s rollout { $k } (J = { $j })
+ps-point = ({ $x }; { $y }) m
+ps-string-taut = Schnur gespannt
+ps-string-slack = Schnur locker
+ps-ball-inside = der Ball ist im Becher
+ps-ball-missed = der Ball hat den Becher verfehlt
+ps-ball-flying = der Ball ist noch nicht durch die Randebene gefallen
+ps-outcome-caught = Gefangen bei t_c = { $tc } s.
+ps-outcome-missed = Verfehlt: bei t_c = { $tc } s kreuzte der Ball die Randebene { $cm } cm neben ihrer Mitte.
+ps-outcome-none = Der Ball fällt nie durch die Randebene.
+ps-stage = Animation Ball im Becher, { $what }: t = { $t } s von { $duration } s; Becher bei { $cup }, Ball bei { $ball }; { $string }; { $state }. { $outcome }
+ps-stage-drag = Vormachen: t = { $t } s; Becher bei { $cup }, Ball bei { $ball }; { $string }.
+ps-shown-builtin = die Startstrategie (die eingebaute Vorführung, J = { $j })
+ps-shown-taught = die Startstrategie (Ihre Vorführung, J = { $j })
+ps-shown-none = die Startstrategie ({ $method } hat noch keine Durchläufe, J = { $j })
+ps-shown-best = der beste Durchlauf von { $method } (Durchlauf { $k }, J = { $j })
+ps-shown-latest = der letzte Durchlauf von { $method } (Durchlauf { $k }, J = { $j })
+ps-shown-rollout = Durchlauf { $k } von { $method } (J = { $j })
 
 ## Status
-ps-status-idle = Press Train: the learners improve the starting policy side by side, from the same θ₀ and seed { $seed }.
-ps-status-training = Training… { $n } of { $budget } rollouts each (seed { $seed }).
-ps-status-stopped = Stopped after { $n } of { $budget } rollouts each (seed { $seed }); Train continues.
-ps-status-done = Done: { $n } rollouts each (seed { $seed }).
-ps-run-catch = first catch at rollout { $k }
-ps-run-no-catch = no catch yet
-ps-run-line = { $n } of { $budget } rollouts, { $updates } updates; best return { $best }; { $catch }.
-ps-curves-empty = Return per rollout: no training yet.
-ps-curves = Return per rollout, { $count ->
-        [one] one learner
-       *[other] { $count } learners
+ps-status-idle = Drücken Sie Trainieren: die Lernverfahren verbessern die Startstrategie nebeneinander, vom selben θ₀ und Startwert { $seed } aus.
+ps-status-training = Training … { $n } von { $budget } Durchläufen je Verfahren (Startwert { $seed }).
+ps-status-stopped = Angehalten nach { $n } von { $budget } Durchläufen je Verfahren (Startwert { $seed }); Trainieren setzt fort.
+ps-status-done = Fertig: { $n ->
+        [one] { $n } Durchlauf
+       *[other] { $n } Durchläufe
+    } je Verfahren (Startwert { $seed }).
+ps-run-catch = erster Fang in Durchlauf { $k }
+ps-run-no-catch = noch kein Fang
+ps-run-line = { $n } von { $budget } Durchläufen, { $updates ->
+        [one] { $updates } Aktualisierung
+       *[other] { $updates } Aktualisierungen
+    }; bester Ertrag { $best }; { $catch }.
+ps-curves-empty = Ertrag je Durchlauf: noch kein Training.
+ps-curves = Ertrag je Durchlauf, { $count ->
+        [one] ein Lernverfahren
+       *[other] { $count } Lernverfahren
     }: { $a } { $b } { $c }
-ps-update-none = { $method } has made no update yet.
-ps-update-power = { $method }'s update { $update } weighted the { $count } best rollouts so far; { $caught } of them caught; returns { $lo } to { $hi }.
-ps-update-fd = { $method }'s update { $update } used { $count } rollouts (θᵢ and its perturbations); { $caught } of them caught; returns { $lo } to { $hi }.
-ps-update-reinforce = { $method }'s update { $update } used a batch of { $count } rollouts; { $caught } of them caught; returns { $lo } to { $hi }.
+ps-update-none = { $method } hat noch nicht aktualisiert.
+ps-update-power = Aktualisierung { $update } von { $method } gewichtete die { $count } bisher besten Durchläufe; davon gefangen: { $caught }; Erträge { $lo } bis { $hi }.
+ps-update-fd = Aktualisierung { $update } von { $method } nutzte { $count } Durchläufe (θᵢ und seine Störungen); davon gefangen: { $caught }; Erträge { $lo } bis { $hi }.
+ps-update-reinforce = Aktualisierung { $update } von { $method } nutzte einen Stapel von { $count } Durchläufen; davon gefangen: { $caught }; Erträge { $lo } bis { $hi }.
 
 ## The reward formula
 ps-formula = r(t_c = { $t } s) = exp(−{ $alpha }·({ $xc } − { $xb })² − { $alpha }·({ $yc } − { $yb })²) = { $r }
 ps-formula-negative = (−{ $v })
-ps-formula-none = r = 0: the ball never came down through the rim line.
-ps-formula-caught = Caught: the ball came down { $cm } cm from the rim's middle, inside the opening (|x_b − x_c| < r_in = { $rin } cm).
-ps-formula-missed = Missed: the ball came down { $cm } cm from the rim's middle, outside the opening (r_in = { $rin } cm).
-ps-formula-never = No crossing, no reward: the notes' r(t) is 0 unless the ball crosses the rim downward (the opening is ± { $rin } cm).
+ps-formula-none = r = 0: der Ball ist nie durch die Randebene gefallen.
+ps-formula-caught = Gefangen: der Ball fiel { $cm } cm neben der Randmitte, innerhalb der Öffnung (|x_b − x_c| < r_in = { $rin } cm).
+ps-formula-missed = Verfehlt: der Ball fiel { $cm } cm neben der Randmitte, außerhalb der Öffnung (r_in = { $rin } cm).
+ps-formula-never = Keine Kreuzung, keine Belohnung: r(t) der Vorlesung ist 0, außer wenn der Ball den Rand nach unten kreuzt (die Öffnung ist ± { $rin } cm).
+
+## The stage and its controls
+ps-teach-hint = Einen Schwung vormachen: ziehen Sie den Becher mit der Maus oder dem Finger über die Bühne — der Ball schwingt dabei an seiner Schnur — und lassen Sie los. Ihre Bewegung, angepasst mit K Basisfunktionen je Achse, wird die Startstrategie θ₀. Bei geringerer Geschwindigkeit machen Sie es in Zeitlupe vor.
+ps-canvas-time = t = { $t } s
+ps-canvas-teaching = Vormachen: Ihr Ziehen wird aufgezeichnet
+ps-canvas-cm = { $cm } cm
+ps-canvas-scale = 10 cm
+ps-banner-teaching = Schwingen Sie den Ball hoch und über den Becher, dann loslassen
+ps-banner-caught = Gefangen!
+ps-banner-missed = Um { $cm } cm verfehlt
+ps-banner-never = Keine Kreuzung: r = 0
+ps-banner-hint = Ziehen Sie den Becher, um einen Schwung vorzumachen, oder drücken Sie Abspielen
+ps-play = Abspielen
+ps-pause = Pause
+ps-restart = Von vorn
+ps-seek-crossing = Zu t_c
+ps-speed = Geschwindigkeit
+ps-speed-real = Echtzeit (1×)
+ps-speed-slow = Zeitlupe { $v }×
+ps-speed-fast = schnell { $v }×
+ps-show = Gezeigter Durchlauf
+ps-show-start = die Startstrategie θ₀
+ps-show-best = der beste Durchlauf
+ps-show-latest = der letzte Durchlauf
+ps-show-rollout = Durchlauf Nummer …
+ps-show-learner = des Lernverfahrens
+ps-show-index = Nummer des Durchlaufs (0 = θ₀)
+ps-time = Zeit t (s)
+ps-use-builtin = Eingebaute Vorführung verwenden
+ps-formula-heading = Die Belohnung bei t_c
+ps-formula-general = r(t_c) = exp(−α(x_c − x_b)² − α(y_c − y_b)²) im Moment t_c, in dem der Ball die Randebene nach unten kreuzt; sonst r = 0. (x_c, y_c) ist die Mitte des Randes, (x_b, y_b) der Ball.
+
+## Settings
+ps-settings = Einstellungen
+ps-settings-learners = Einstellungen der Lernverfahren
+ps-settings-task = Die Aufgabe
+ps-settings-hint = Eine neue Einstellung gilt für die nächsten Läufe: Trainieren beginnt sie neu (das Budget verlängert die Läufe nur).
+ps-default-settings = Standardeinstellungen
+
+## The learners
+ps-learners = Lernverfahren
+ps-learners-legend = Nebeneinander, gleiches θ₀ und gleicher Startwert
+ps-seed = Startwert
+ps-pace = Tempo
+ps-pace-fastest = so schnell wie möglich
+ps-pace-rate = { $n } Durchläufe/s je Verfahren
+ps-train = Trainieren
+ps-stop = Anhalten
+ps-step-rollout = Ein Durchlauf
+ps-step-update = Eine Aktualisierung
+ps-reset = Zurücksetzen
+ps-stale = Diese Läufe hatten andere Einstellungen, eine andere Startstrategie oder andere Lernverfahren; Trainieren beginnt neue.
+ps-progress = Durchläufe von { $method }
+ps-chart-title = Ertrag J je Durchlauf
+ps-chart-x = Durchlauf
+ps-chart-y = Ertrag J
+ps-chart-best = (bisher bester)
+ps-chart-catch = { $method }: erster Fang, Durchlauf { $k }
+ps-chart-hint = Jede Markierung ist der Ertrag eines Durchlaufs (PoWER ●, finite Differenzen ▲, REINFORCE ×); die Linie ist der bisher beste; eine gestrichelte senkrechte Linie markiert den ersten Fang eines Verfahrens. Finite Differenzen brauchen für jeden Gradienten 1 + p Durchläufe: θᵢ und seine p Störungen; PoWER aktualisiert θ nach jedem Durchlauf aus den σ bisher besten.
+ps-update-heading = Die Durchläufe einer Aktualisierung
+ps-update-learner = Lernverfahren
+ps-update-empty = Noch keine Aktualisierung: drücken Sie Eine Aktualisierung oder Trainieren.
+ps-update-hint = Der Weg des Balls in jedem Durchlauf bis t_c, blass, der beste kräftig; ein grüner Ring, wo der Ball in den Becher fiel, ein rotes Kreuz, wo er verfehlte, und der Becher in diesem Moment.
+ps-primitive-heading = Das Bewegungsprimitiv
+ps-primitive-basis = Die { $k } Basisfunktionen φᵢ(t) je Achse (τ = { $tau } s)
+ps-primitive-path = Der Weg der Hand: f = Σᵢ φᵢ wᵢ formt ihn
+ps-primitive-t = t (s)
+ps-primitive-x = x (m)
+ps-primitive-y = y (m)
+ps-primitive-start = θ₀ (gestrichelt)
+ps-primitive-demo = Vorführung
+ps-primitive-label = Das Bewegungsprimitiv: die { $k } Basisfunktionen je Achse über der Zeit und der Weg der Hand x(t), y(t) für { $what }, für θ₀ und für die Vorführung.
+ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) je Achse; die Phase x = exp(−α_x t/τ) läuft von 1 bis 0,01; die Gewichte wᵢ sind die Strategieparameter θ, so formt das Lernen den Weg um, während Start und Ziel bleiben.

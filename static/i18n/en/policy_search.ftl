@@ -88,3 +88,76 @@ ps-formula-none = r = 0: the ball never came down through the rim line.
 ps-formula-caught = Caught: the ball came down { $cm } cm from the rim's middle, inside the opening (|x_b − x_c| < r_in = { $rin } cm).
 ps-formula-missed = Missed: the ball came down { $cm } cm from the rim's middle, outside the opening (r_in = { $rin } cm).
 ps-formula-never = No crossing, no reward: the notes' r(t) is 0 unless the ball crosses the rim downward (the opening is ± { $rin } cm).
+
+## The stage and its controls
+ps-teach-hint = Teach a swing: drag the cup on the stage with the mouse or a finger — the ball swings on its string as you move — and release. Your motion, fitted with K basis functions per axis, becomes the starting policy θ₀. At a slower speed you demonstrate in slow motion.
+ps-canvas-time = t = { $t } s
+ps-canvas-teaching = Teaching: your drag is recorded
+ps-canvas-cm = { $cm } cm
+ps-canvas-scale = 10 cm
+ps-banner-teaching = Swing the ball up and over the cup, then release
+ps-banner-caught = Caught!
+ps-banner-missed = Missed by { $cm } cm
+ps-banner-never = No crossing: r = 0
+ps-banner-hint = Drag the cup to teach a swing, or press Play
+ps-play = Play
+ps-pause = Pause
+ps-restart = From the start
+ps-seek-crossing = Go to t_c
+ps-speed = Speed
+ps-speed-real = real time (1×)
+ps-speed-slow = slow motion { $v }×
+ps-speed-fast = fast { $v }×
+ps-show = Rollout shown
+ps-show-start = the starting policy θ₀
+ps-show-best = the best rollout
+ps-show-latest = the latest rollout
+ps-show-rollout = rollout number …
+ps-show-learner = of the learner
+ps-show-index = Rollout number (0 = θ₀)
+ps-time = Time t (s)
+ps-use-builtin = Use the built-in demonstration
+ps-formula-heading = The reward at t_c
+ps-formula-general = r(t_c) = exp(−α(x_c − x_b)² − α(y_c − y_b)²) at the moment t_c the ball crosses the rim line downward; r = 0 otherwise. (x_c, y_c) is the middle of the rim, (x_b, y_b) the ball.
+
+## Settings
+ps-settings = Settings
+ps-settings-learners = Learners' settings
+ps-settings-task = The task
+ps-settings-hint = A new setting applies to the next runs: Train starts them afresh (the rollout budget only extends the runs).
+ps-default-settings = Default settings
+
+## The learners
+ps-learners = Learners
+ps-learners-legend = Side by side, same θ₀ and seed
+ps-seed = Seed
+ps-pace = Pace
+ps-pace-fastest = as fast as possible
+ps-pace-rate = { $n } rollouts/s per learner
+ps-train = Train
+ps-stop = Stop
+ps-step-rollout = One rollout
+ps-step-update = One update
+ps-reset = Reset
+ps-stale = These runs used other settings, another starting policy or other learners; Train starts new runs.
+ps-progress = Rollouts of { $method }
+ps-chart-title = Return J per rollout
+ps-chart-x = rollout
+ps-chart-y = return J
+ps-chart-best = (best so far)
+ps-chart-catch = { $method }: first catch, rollout { $k }
+ps-chart-hint = Each marker is one rollout's return (PoWER ●, finite differences ▲, REINFORCE ×); the line is the best so far; a dashed vertical line marks a learner's first catch. Finite differences spend 1 + p rollouts on each gradient: θᵢ and its p perturbations; PoWER updates θ after every rollout, from the σ best so far.
+ps-update-heading = The rollouts of one update
+ps-update-learner = Learner
+ps-update-empty = No update yet: press One update or Train.
+ps-update-hint = The ball's path of each rollout up to t_c, faint, the best one bold; a green ring where the ball came down into the cup, a red cross where it missed, and the cup at that moment.
+ps-primitive-heading = The motor primitive
+ps-primitive-basis = The { $k } basis functions φᵢ(t) per axis (τ = { $tau } s)
+ps-primitive-path = The hand's path: f = Σᵢ φᵢ wᵢ shapes it
+ps-primitive-t = t (s)
+ps-primitive-x = x (m)
+ps-primitive-y = y (m)
+ps-primitive-start = θ₀ (dashed)
+ps-primitive-demo = demonstration
+ps-primitive-label = The motor primitive: the { $k } basis functions per axis over time, and the hand's path x(t), y(t) of { $what }, of θ₀ and of the demonstration.
+ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) per axis; the phase x = exp(−α_x t/τ) runs from 1 to 0.01; the weights wᵢ are the policy parameters θ, so learning reshapes the path while the start and the goal stay.

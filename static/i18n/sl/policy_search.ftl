@@ -1,90 +1,199 @@
-# RL Lab — the Policy search view: ball-in-a-cup, motor primitives, PoWER and finite differences, teach-in.
-tab-policy-search = Policy search
-app-subtitle-policy-search = Ball-in-a-cup (Kober & Peters 2009)
-ps-view = Policy search: ball-in-a-cup
+# RL Lab — pogled Iskanje strategije: žogica v lonček, gibalni primitivi, PoWER in končne razlike, učenje s kazanjem.
+tab-policy-search = Iskanje strategije
+app-subtitle-policy-search = Žogica v lonček (Kober in Peters 2009)
+ps-view = Iskanje strategije: žogica v lonček
 
 ## The learners
 ps-method-power = PoWER
-ps-method-fd = finite differences
+ps-method-fd = končne razlike
 ps-method-reinforce = REINFORCE
 
 ## Settings
-ps-field-budget = Rollout budget
-ps-field-sigma = Exploration σ of a weight (m)
-ps-field-power-best = PoWER: best rollouts σ
-ps-field-fd-step = Finite differences: step size α
-ps-field-fd-p = Finite differences: perturbations p per update
-ps-field-rf-step = REINFORCE: step size α
-ps-field-rf-batch = REINFORCE: rollouts m per update
-ps-field-basis = Basis functions K per axis
-ps-field-alpha = Reward width α (m⁻²)
-ps-field-shaping = Shaping weight β (0 = the notes' reward)
-ps-field-string = String length L (m)
-ps-field-cup = Cup opening r_in (m, half-width)
-ps-field-accel = Hand acceleration limit a_max (m/s²)
+ps-field-budget = Število poskusov
+ps-field-sigma = Raziskovanje: σ uteži (m)
+ps-field-power-best = PoWER: število najboljših poskusov σ
+ps-field-fd-step = Končne razlike: velikost koraka α
+ps-field-fd-p = Končne razlike: motenj p na posodobitev
+ps-field-rf-step = REINFORCE: velikost koraka α
+ps-field-rf-batch = REINFORCE: poskusov m na posodobitev
+ps-field-basis = Baznih funkcij K na os
+ps-field-alpha = Širina nagrade α (m⁻²)
+ps-field-shaping = Utež oblikovanja β (0 = nagrada iz zapiskov)
+ps-field-string = Dolžina vrvice L (m)
+ps-field-cup = Odprtina lončka r_in (m, polovična širina)
+ps-field-accel = Omejitev pospeška roke a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
-ps-refused = { $label } = { $value }{ $unit } is refused: it must lie in { $range }. It stays { $kept }{ $unit }.
-ps-refused-string-short = { $label } = { $value }{ $unit } is refused: the string must be longer than the cup's depth plus the ball's diameter ({ $needed }{ $unit }), so that the ball hangs clear of the cup. It stays { $kept }{ $unit }.
-ps-refused-ball-big = { $label } = { $value }{ $unit } is refused: the opening must be wider than the ball (radius { $ball }{ $unit }). It stays { $kept }{ $unit }.
-ps-refused-perturbations = { $label } = { $value }{ $unit } is refused: finite differences need at least as many perturbations as parameters (n = { $n }) and at most 1000. It stays { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } is refused: the task cannot be built with it. It stays { $kept }{ $unit }.
-ps-p-follows-n = With the new K, p is the number of parameters again (p = n = { $n }).
-ps-need-a-learner = At least one learner must take part.
-ps-search-failed = The learners could not be set up with these settings.
-ps-budget-used = Every learner has used its budget of { $budget } rollouts: raise the budget to continue, or press Reset.
+ps-refused = { $label } = { $value }{ $unit } ni sprejeto: vrednost mora biti v { $range }. Ostaja { $kept }{ $unit }.
+ps-refused-string-short = { $label } = { $value }{ $unit } ni sprejeto: vrvica mora biti daljša od globine lončka in premera žogice ({ $needed }{ $unit }), da žogica visi prosto pod lončkom. Ostaja { $kept }{ $unit }.
+ps-refused-ball-big = { $label } = { $value }{ $unit } ni sprejeto: odprtina mora biti širša od žogice (polmer { $ball }{ $unit }). Ostaja { $kept }{ $unit }.
+ps-refused-perturbations = { $label } = { $value }{ $unit } ni sprejeto: končne razlike potrebujejo vsaj toliko motenj, kot je parametrov (n = { $n }), in največ 1000. Ostaja { $kept }{ $unit }.
+ps-refused-other = { $label } = { $value }{ $unit } ni sprejeto: s to vrednostjo naloge ni mogoče sestaviti. Ostaja { $kept }{ $unit }.
+ps-p-follows-n = Z novim K je p spet enak številu parametrov (p = n = { $n }).
+ps-need-a-learner = Sodelovati mora vsaj en učenec.
+ps-search-failed = S temi nastavitvami učencev ni mogoče pripraviti.
+ps-budget-used = Vsi učenci so porabili svojih { $budget ->
+        [one] { $budget } poskus
+        [two] { $budget } poskusa
+        [few] { $budget } poskuse
+       *[other] { $budget } poskusov
+    }: povečajte število poskusov ali pritisnite Ponastavi.
 
 ## Teach-in
-ps-teach-click = To teach a swing, hold the mouse button (or a finger) on the stage and drag: the cup follows. Release to finish.
-ps-teach-cancelled = The drag was interrupted; the starting policy is as it was.
-ps-teach-too-short = The demonstration lasted { $tau } s; it must last at least 0.1 s. The starting policy is as it was.
-ps-teach-too-long = The demonstration lasted { $tau } s; it may last at most 10 s. The starting policy is as it was.
-ps-teach-failed = The demonstration could not be fitted; the starting policy is as it was.
-ps-taught = Your demonstration ({ $tau } s, { $samples } samples) is fitted with K = { $k } basis functions per axis and is now the starting policy θ₀. Press Train.
-ps-start-builtin = Starting policy θ₀: the built-in demonstration ({ $tau } s) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.
-ps-start-taught = Starting policy θ₀: your demonstration ({ $tau } s, { $samples } samples) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.
+ps-teach-click = Za učenje zamaha držite gumb miške (ali prst) na odru in vlecite: lonček sledi. Spustite, ko končate.
+ps-teach-cancelled = Vlečenje je bilo prekinjeno; začetna strategija ostaja, kakršna je bila.
+ps-teach-too-short = Prikaz je trajal { $tau } s; trajati mora vsaj 0,1 s. Začetna strategija ostaja, kakršna je bila.
+ps-teach-too-long = Prikaz je trajal { $tau } s; trajati sme največ 10 s. Začetna strategija ostaja, kakršna je bila.
+ps-teach-failed = Prikaza ni bilo mogoče prilagoditi; začetna strategija ostaja, kakršna je bila.
+ps-taught = Vaš prikaz ({ $tau } s, { $samples ->
+        [one] { $samples } vzorec
+        [two] { $samples } vzorca
+        [few] { $samples } vzorci
+       *[other] { $samples } vzorcev
+    }) je prilagojen s K = { $k } baznimi funkcijami na os in je zdaj začetna strategija θ₀. Pritisnite Uči.
+ps-start-builtin = Začetna strategija θ₀: vgrajeni prikaz ({ $tau } s), prilagojen s K = { $k } baznimi funkcijami na os; poskus traja { $duration } s; J(θ₀) = { $j }.
+ps-start-taught = Začetna strategija θ₀: vaš prikaz ({ $tau } s, { $samples ->
+        [one] { $samples } vzorec
+        [two] { $samples } vzorca
+        [few] { $samples } vzorci
+       *[other] { $samples } vzorcev
+    }), prilagojen s K = { $k } baznimi funkcijami na os; poskus traja { $duration } s; J(θ₀) = { $j }.
 
 ## The stage
-ps-point = ({ $x }, { $y }) m
-ps-string-taut = string taut
-ps-string-slack = string slack
-ps-ball-inside = the ball is in the cup
-ps-ball-missed = the ball missed the cup
-ps-ball-flying = the ball has not come down through the rim line yet
-ps-outcome-caught = Caught at t_c = { $tc } s.
-ps-outcome-missed = Missed: at t_c = { $tc } s the ball passed the rim line { $cm } cm from its middle.
-ps-outcome-none = The ball never comes down through the rim line.
-ps-stage = Ball-in-a-cup animation of { $what }: t = { $t } s of { $duration } s; cup at { $cup }, ball at { $ball }; { $string }; { $state }. { $outcome }
-ps-stage-drag = Teaching: t = { $t } s; cup at { $cup }, ball at { $ball }; { $string }.
-ps-shown-builtin = the starting policy (the built-in demonstration, J = { $j })
-ps-shown-taught = the starting policy (your demonstration, J = { $j })
-ps-shown-none = the starting policy ({ $method } has no rollouts yet, J = { $j })
-ps-shown-best = { $method }'s best rollout (rollout { $k }, J = { $j })
-ps-shown-latest = { $method }'s latest rollout (rollout { $k }, J = { $j })
-ps-shown-rollout = { $method }'s rollout { $k } (J = { $j })
+ps-point = ({ $x }; { $y }) m
+ps-string-taut = vrvica napeta
+ps-string-slack = vrvica ohlapna
+ps-ball-inside = žogica je v lončku
+ps-ball-missed = žogica je zgrešila lonček
+ps-ball-flying = žogica še ni padla skozi ravnino roba
+ps-outcome-caught = Ujeta ob t_c = { $tc } s.
+ps-outcome-missed = Zgrešena: ob t_c = { $tc } s je žogica prečkala ravnino roba { $cm } cm od njegove sredine.
+ps-outcome-none = Žogica nikoli ne pade skozi ravnino roba.
+ps-stage = Animacija žogice v lonček, { $what }: t = { $t } s od { $duration } s; lonček v { $cup }, žogica v { $ball }; { $string }; { $state }. { $outcome }
+ps-stage-drag = Učenje s kazanjem: t = { $t } s; lonček v { $cup }, žogica v { $ball }; { $string }.
+ps-shown-builtin = začetna strategija (vgrajeni prikaz, J = { $j })
+ps-shown-taught = začetna strategija (vaš prikaz, J = { $j })
+ps-shown-none = začetna strategija ({ $method } še nima poskusov, J = { $j })
+ps-shown-best = najboljši poskus učenca { $method } (poskus { $k }, J = { $j })
+ps-shown-latest = zadnji poskus učenca { $method } (poskus { $k }, J = { $j })
+ps-shown-rollout = poskus { $k } učenca { $method } (J = { $j })
 
 ## Status
-ps-status-idle = Press Train: the learners improve the starting policy side by side, from the same θ₀ and seed { $seed }.
-ps-status-training = Training… { $n } of { $budget } rollouts each (seed { $seed }).
-ps-status-stopped = Stopped after { $n } of { $budget } rollouts each (seed { $seed }); Train continues.
-ps-status-done = Done: { $n } rollouts each (seed { $seed }).
-ps-run-catch = first catch at rollout { $k }
-ps-run-no-catch = no catch yet
-ps-run-line = { $n } of { $budget } rollouts, { $updates } updates; best return { $best }; { $catch }.
-ps-curves-empty = Return per rollout: no training yet.
-ps-curves = Return per rollout, { $count ->
-        [one] one learner
-       *[other] { $count } learners
+ps-status-idle = Pritisnite Uči: učenci drug ob drugem izboljšujejo začetno strategijo, z istim θ₀ in semenom { $seed }.
+ps-status-training = Učenje … { $n } od { $budget ->
+        [one] { $budget } poskusa
+       *[other] { $budget } poskusov
+    } na učenca (seme { $seed }).
+ps-status-stopped = Ustavljeno: { $n } od { $budget ->
+        [one] { $budget } poskusa
+       *[other] { $budget } poskusov
+    } na učenca (seme { $seed }); Uči nadaljuje.
+ps-status-done = Končano: { $n ->
+        [one] { $n } poskus
+        [two] { $n } poskusa
+        [few] { $n } poskusi
+       *[other] { $n } poskusov
+    } na učenca (seme { $seed }).
+ps-run-catch = prvi ulov v poskusu { $k }
+ps-run-no-catch = še brez ulova
+ps-run-line = { $n } od { $budget ->
+        [one] { $budget } poskusa
+       *[other] { $budget } poskusov
+    }, posodobitev: { $updates }; najboljši donos { $best }; { $catch }.
+ps-curves-empty = Donos na poskus: učenja še ni bilo.
+ps-curves = Donos na poskus, { $count ->
+        [one] en učenec
+        [two] dva učenca
+        [few] { $count } učenci
+       *[other] { $count } učencev
     }: { $a } { $b } { $c }
-ps-update-none = { $method } has made no update yet.
-ps-update-power = { $method }'s update { $update } weighted the { $count } best rollouts so far; { $caught } of them caught; returns { $lo } to { $hi }.
-ps-update-fd = { $method }'s update { $update } used { $count } rollouts (θᵢ and its perturbations); { $caught } of them caught; returns { $lo } to { $hi }.
-ps-update-reinforce = { $method }'s update { $update } used a batch of { $count } rollouts; { $caught } of them caught; returns { $lo } to { $hi }.
+ps-update-none = { $method } še ni posodobil strategije.
+ps-update-power = Posodobitev { $update } učenca { $method } je utežila doslej najboljše poskuse (σ = { $count }); ujetih: { $caught }; donosi od { $lo } do { $hi }.
+ps-update-fd = Posodobitev { $update } učenca { $method } je uporabila { $count ->
+        [one] { $count } poskus
+        [two] { $count } poskusa
+        [few] { $count } poskuse
+       *[other] { $count } poskusov
+    } (θᵢ in njegove motnje); ujetih: { $caught }; donosi od { $lo } do { $hi }.
+ps-update-reinforce = Posodobitev { $update } učenca { $method } je uporabila paket (število poskusov: { $count }); ujetih: { $caught }; donosi od { $lo } do { $hi }.
 
 ## The reward formula
 ps-formula = r(t_c = { $t } s) = exp(−{ $alpha }·({ $xc } − { $xb })² − { $alpha }·({ $yc } − { $yb })²) = { $r }
 ps-formula-negative = (−{ $v })
-ps-formula-none = r = 0: the ball never came down through the rim line.
-ps-formula-caught = Caught: the ball came down { $cm } cm from the rim's middle, inside the opening (|x_b − x_c| < r_in = { $rin } cm).
-ps-formula-missed = Missed: the ball came down { $cm } cm from the rim's middle, outside the opening (r_in = { $rin } cm).
-ps-formula-never = No crossing, no reward: the notes' r(t) is 0 unless the ball crosses the rim downward (the opening is ± { $rin } cm).
+ps-formula-none = r = 0: žogica nikoli ni padla skozi ravnino roba.
+ps-formula-caught = Ujeta: žogica je padla { $cm } cm od sredine roba, znotraj odprtine (|x_b − x_c| < r_in = { $rin } cm).
+ps-formula-missed = Zgrešena: žogica je padla { $cm } cm od sredine roba, zunaj odprtine (r_in = { $rin } cm).
+ps-formula-never = Brez prečkanja ni nagrade: r(t) iz zapiskov je 0, razen ko žogica prečka rob navzdol (odprtina je ± { $rin } cm).
+
+## The stage and its controls
+ps-teach-hint = Naučite zamah: z miško ali prstom vlecite lonček po odru — žogica med gibanjem niha na vrvici — in spustite. Vaše gibanje, prilagojeno s K baznimi funkcijami na os, postane začetna strategija θ₀. Pri manjši hitrosti kažete v počasnem posnetku.
+ps-canvas-time = t = { $t } s
+ps-canvas-teaching = Učenje s kazanjem: vaše vlečenje se snema
+ps-canvas-cm = { $cm } cm
+ps-canvas-scale = 10 cm
+ps-banner-teaching = Zamahnite žogico gor in čez lonček, nato spustite
+ps-banner-caught = Ujeta!
+ps-banner-missed = Zgrešena za { $cm } cm
+ps-banner-never = Brez prečkanja: r = 0
+ps-banner-hint = Vlecite lonček, da naučite zamah, ali pritisnite Predvajaj
+ps-play = Predvajaj
+ps-pause = Premor
+ps-restart = Od začetka
+ps-seek-crossing = Na t_c
+ps-speed = Hitrost
+ps-speed-real = v realnem času (1×)
+ps-speed-slow = počasi { $v }×
+ps-speed-fast = hitro { $v }×
+ps-show = Prikazani poskus
+ps-show-start = začetna strategija θ₀
+ps-show-best = najboljši poskus
+ps-show-latest = zadnji poskus
+ps-show-rollout = poskus številka …
+ps-show-learner = učenca
+ps-show-index = Številka poskusa (0 = θ₀)
+ps-time = Čas t (s)
+ps-use-builtin = Uporabi vgrajeni prikaz
+ps-formula-heading = Nagrada ob t_c
+ps-formula-general = r(t_c) = exp(−α(x_c − x_b)² − α(y_c − y_b)²) v trenutku t_c, ko žogica navzdol prečka ravnino roba; sicer r = 0. (x_c, y_c) je sredina roba, (x_b, y_b) žogica.
+
+## Settings
+ps-settings = Nastavitve
+ps-settings-learners = Nastavitve učencev
+ps-settings-task = Naloga
+ps-settings-hint = Nova nastavitev velja za naslednje učenje: Uči ga začne znova (število poskusov učenje le podaljša).
+ps-default-settings = Privzete nastavitve
+
+## The learners
+ps-learners = Učenci
+ps-learners-legend = Drug ob drugem, isti θ₀ in seme
+ps-seed = Seme
+ps-pace = Tempo
+ps-pace-fastest = čim hitreje
+ps-pace-rate = { $n } poskusov/s na učenca
+ps-train = Uči
+ps-stop = Ustavi
+ps-step-rollout = En poskus
+ps-step-update = Ena posodobitev
+ps-reset = Ponastavi
+ps-stale = To učenje je potekalo z drugimi nastavitvami, drugo začetno strategijo ali drugimi učenci; Uči začne novo.
+ps-progress = Poskusi: { $method }
+ps-chart-title = Donos J na poskus
+ps-chart-x = poskus
+ps-chart-y = donos J
+ps-chart-best = (najboljši doslej)
+ps-chart-catch = { $method }: prvi ulov, poskus { $k }
+ps-chart-hint = Vsaka oznaka je donos enega poskusa (PoWER ●, končne razlike ▲, REINFORCE ×); črta je doslej najboljši; navpična črtkana črta označi prvi ulov učenca. Končne razlike za vsak gradient porabijo 1 + p poskusov: θᵢ in njegovih p motenj; PoWER posodobi θ po vsakem poskusu iz σ doslej najboljših.
+ps-update-heading = Poskusi ene posodobitve
+ps-update-learner = Učenec
+ps-update-empty = Posodobitve še ni: pritisnite Ena posodobitev ali Uči.
+ps-update-hint = Pot žogice vsakega poskusa do t_c, bledo, najboljša krepko; zelen krog, kjer je žogica padla v lonček, rdeč križ, kjer je zgrešila, in lonček v tistem trenutku.
+ps-primitive-heading = Gibalni primitiv
+ps-primitive-basis = { $k } baznih funkcij φᵢ(t) na os (τ = { $tau } s)
+ps-primitive-path = Pot roke: oblikuje jo f = Σᵢ φᵢ wᵢ
+ps-primitive-t = t (s)
+ps-primitive-x = x (m)
+ps-primitive-y = y (m)
+ps-primitive-start = θ₀ (črtkano)
+ps-primitive-demo = prikaz
+ps-primitive-label = Gibalni primitiv: { $k } baznih funkcij na os skozi čas in pot roke x(t), y(t) za { $what }, za θ₀ in za prikaz.
+ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) za vsako os; faza x = exp(−α_x t/τ) teče od 1 do 0,01; uteži wᵢ so parametri strategije θ, zato učenje preoblikuje pot, začetek in cilj pa ostaneta.
