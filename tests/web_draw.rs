@@ -10,7 +10,7 @@ use rl_lab::cartpole::{Action, State};
 use rl_lab::gridworld::presets;
 use rl_lab::mdp::Model;
 use rl_lab::solve::{self, value_iteration, Stopping, SweepMode};
-use rl_lab::ui::draw::{cartpole, chart, grid, learning, DrawError};
+use rl_lab::ui::draw::{cartpole, chart, grid, learning, policy_search, DrawError};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::HtmlCanvasElement;
@@ -173,4 +173,110 @@ fn the_cart_pole_drawings_draw_at_any_size() {
         theta_threshold: 0.21,
     };
     each("draw_imitation", |c| cartpole::draw_imitation(c, &picture));
+}
+
+#[wasm_bindgen_test]
+fn the_policy_search_drawings_draw_at_any_size() {
+    use rl_lab::ball_in_cup::lab::{PolicySearchLab, PolicySearchMsg};
+    use rl_lab::ball_in_cup::{SearchMethod, Vec2};
+    use rl_lab::lab::Lab;
+    // A lab with a few updates of each learner, paused at t_c of the shown rollout.
+    let mut lab = PolicySearchLab::new();
+    lab.apply(PolicySearchMsg::StepUpdate, 0.0);
+    lab.apply(PolicySearchMsg::StepUpdate, 0.0);
+    lab.apply(PolicySearchMsg::SeekCrossing, 0.0);
+    let a = &lab.animation;
+    let f = lab.stage();
+    let end = f.index + 1;
+    for (banner, dragging) in [(Some(("Missed by 17.3 cm", Some(false))), false), (None, true)] {
+        let picture = policy_search::StagePicture {
+            params: a.shown.params,
+            view_length: 0.4,
+            start: Vec2::ZERO,
+            frame: f,
+            trail: &a.shown.trace.ball[..end],
+            hand_path: &a.shown.trace.hand,
+            time_text: "t = 1.48 s",
+            caption: "the starting policy",
+            speed_text: "real time (1×)",
+            banner,
+            miss_text: Some("17.3 cm"),
+            scale_text: "10 cm",
+            dragging,
+        };
+        each("draw_stage", |c| policy_search::draw_stage(c, &picture));
+    }
+    for m in [SearchMethod::Power, SearchMethod::FiniteDifference] {
+        let rollouts = lab.update_rollouts(m);
+        assert!(!rollouts.is_empty());
+        let picture = policy_search::UpdatePicture {
+            params: *lab.task.params(),
+            start: Vec2::ZERO,
+            rollouts: &rollouts,
+            colour: 0,
+            title: "PoWER's update 2",
+            empty: "No update yet",
+        };
+        each("draw_update", |c| policy_search::draw_update(c, &picture));
+    }
+    let none = policy_search::UpdatePicture {
+        params: *lab.task.params(),
+        start: Vec2::ZERO,
+        rollouts: &[],
+        colour: 1,
+        title: "finite differences",
+        empty: "No update yet",
+    };
+    each("draw_update with none", |c| policy_search::draw_update(c, &none));
+    let returns: Vec<Vec<f64>> = lab.runs.iter().map(|r| r.search.returns()).collect();
+    let curves: Vec<policy_search::ReturnsCurve> = returns
+        .iter()
+        .enumerate()
+        .map(|(i, j)| policy_search::ReturnsCurve {
+            label: format!("learner {i}"),
+            returns: j,
+            first_catch: Some(j.len() / 2),
+            catch_label: "first catch".into(),
+            colour: i,
+        })
+        .collect();
+    let words = policy_search::ReturnsText {
+        title: "Return J per rollout",
+        x: "rollout",
+        y: "return J",
+        best: "(best so far)",
+    };
+    each("draw_returns", |c| policy_search::draw_returns(c, &curves, 200, &words));
+    each("draw_returns with none", |c| policy_search::draw_returns(c, &[], 200, &words));
+    let basis = lab.task.basis_curves(10);
+    let start = lab.task.hand_trajectory(&lab.task.initial_theta(), 10).unwrap();
+    let picture = policy_search::PrimitivePicture {
+        basis_times: &basis.times,
+        basis: &basis.curves,
+        times: &a.shown.trace.times,
+        hand: &a.shown.trace.hand,
+        start_times: &start.times,
+        start_hand: &start.positions,
+        demo_times: &lab.demonstration.times,
+        demo: &lab.demonstration.positions,
+        crossing: Some(1.48),
+        basis_title: "The 10 basis functions",
+        path_title: "The hand's path",
+        x_label: "t (s)",
+        legend: ["x (m)", "y (m)", "θ₀ (dashed)", "demonstration"],
+    };
+    each("draw_primitive", |c| policy_search::draw_primitive(c, &picture));
+    let empty = policy_search::PrimitivePicture {
+        basis_times: &[],
+        basis: &[],
+        times: &[],
+        hand: &[],
+        start_times: &[],
+        start_hand: &[],
+        demo_times: &[],
+        demo: &[],
+        crossing: None,
+        ..picture
+    };
+    each("draw_primitive with no data", |c| policy_search::draw_primitive(c, &empty));
 }

@@ -4,7 +4,7 @@
 //! the motor primitive (basis functions and the hand's path).
 
 use super::{colour_of, Canvases};
-use crate::ball_in_cup::fields::{BUDGET_FIELD, MAX_BUDGET};
+use crate::ball_in_cup::fields::BUDGET_FIELD;
 use crate::ball_in_cup::lab::{method_label, LearnerRun, PolicySearchLab, PolicySearchMsg, RunStatus, PACES};
 use crate::ball_in_cup::SearchMethod;
 use crate::i18n::{tr, Lang, Text};
@@ -71,8 +71,9 @@ pub fn Learners(props: &LearnersProps) -> Html {
                 </fieldset>
                 <WholeField id="ps-seed" label={tr(lang, "ps-seed")} value={m.settings.seed} min={0} max={u64::MAX}
                     on_value={on_msg.reform(PolicySearchMsg::SetSeed)} on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
+                // Any whole number reaches the lab, which refuses it in the user's words.
                 <WholeField id={BUDGET_FIELD.id} label={tr(lang, BUDGET_FIELD.label)} value={m.settings.budget as u64}
-                    min={1} max={MAX_BUDGET as u64}
+                    min={0} max={u64::MAX}
                     on_value={on_msg.reform(|n: u64| PolicySearchMsg::SetField(crate::ball_in_cup::fields::PsField::Budget, n as f64))}
                     on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
                 <div class="param">

@@ -16,7 +16,9 @@
 //! 1 m and of the origin) and an aria-label with the same numbers; each
 //! learner's section carries `data-status`, `data-rollouts`,
 //! `data-first-catch`, `data-best-return`, `data-catch-compute-ms`,
-//! `data-catch-wall-ms` and, when not training, `data-returns`.
+//! `data-catch-wall-ms` and, when not training, `data-returns`; the view's
+//! section `data-status`, `data-start`, `data-demo-samples`,
+//! `data-demo-duration` and `data-wall-ms` (wall-clock training time).
 
 pub mod learners;
 pub mod settings;
@@ -369,7 +371,8 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
         <section class="policy-search" aria-label={tr(lang, "ps-view")} ref={section}
             data-status={status} data-start={if m.taught { "taught" } else { "builtin" }}
             data-demo-samples={m.demonstration.times.len().to_string()}
-            data-demo-duration={m.demonstration.duration().to_string()}>
+            data-demo-duration={m.demonstration.duration().to_string()}
+            data-wall-ms={format!("{:.1}", m.wall_ms)}>
             <crate::ui::widgets::NoticeView notice={notice} />
             <div class="ps-top">
                 <stage::Stage lab={handle.clone()} canvas={canvases.stage.clone()} size={stage_size} />

@@ -144,7 +144,7 @@ pub fn Stage(props: &StageProps) -> Html {
     html! {
         <div class="ps-stage">
             <canvas ref={props.canvas.clone()} class={classes!("ps-stage-canvas", dragging.then_some("dragging"))}
-                role="img" aria-label={label}
+                role="img" aria-label={label} style="touch-action: none"
                 data-time={f.time.to_string()} data-cup-x={f.hand.x.to_string()} data-cup-y={f.hand.y.to_string()}
                 data-ball-x={f.ball.x.to_string()} data-ball-y={f.ball.y.to_string()}
                 data-inside={f.inside.to_string()} data-taut={f.taut.to_string()}

@@ -1,0 +1,239 @@
+// End-to-end: the Policy search tab in Debian's Chromium — teach a swing by
+// dragging the cup with the mouse, press Train, and watch PoWER and finite
+// differences improve it until the ball lands in the cup; the in-browser
+// PoWER runs replay the command line's runs number for number; a finger
+// drags too; screenshots at three sizes and a sequence of animation frames.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { openApp, OUT, ROOT, useBrowser } from './lib.mjs';
+
+const env = useBrowser();
+const CLI = process.env.RL_LAB_CLI || join(ROOT, 'target', 'release', 'rl-lab');
+
+/** Opens the app on the Policy search tab; resolves to { context, page, errors, stage }. */
+async function openPolicySearch(options) {
+  const opened = await openApp(env.browser, env.server.url, options);
+  await opened.page.getByRole('tab', { name: 'Policy search' }).click();
+  const stage = opened.page.getByRole('img', { name: /^Ball-in-a-cup animation/ });
+  await stage.waitFor({ state: 'visible' });
+  return { ...opened, stage };
+}
+
+const data = async (locator) => locator.evaluate((el) => ({ ...el.dataset }));
+const section = (page) => page.locator('section.policy-search');
+
+/** The built-in demonstration's swing (src/ball_in_cup/demonstration.rs), in metres. */
+function swing(t) {
+  const s = (u) => { const v = Math.min(Math.max(u, 0), 1); return v * v * v * (10 + v * (-15 + 6 * v)); };
+  const end = 1.5 * 2 * Math.PI / 6.2;
+  const sw = t < end ? 0.2 * Math.sin(6.2 * t) * Math.sin(Math.PI * t / end) : 0;
+  return { x: sw - 0.2 * s((t - 0.85) / 0.35), y: 0.35 * s((t - 0.8) / 0.22) };
+}
+
+/** The page pixel of a point (m) on the stage, from the canvas's viewport attributes. */
+async function pixelOf(stage, p) {
+  const box = await stage.boundingBox();
+  const d = await data(stage);
+  return { x: box.x + Number(d.originX) + Number(d.scale) * p.x, y: box.y + Number(d.originY) - Number(d.scale) * p.y };
+}
+
+/**
+ * Drags the cup along `path(t)` for `duration` s of demonstration time with
+ * the mouse, at `speed` × real time (the stage's speed), one move per event
+ * loop turn; resolves to the number of moves.
+ */
+async function dragWithMouse(page, stage, path, duration, speed) {
+  const start = await pixelOf(stage, { x: 0, y: 0 });
+  const scale = Number((await data(stage)).scale);
+  await page.mouse.move(start.x, start.y);
+  await page.mouse.down();
+  const t0 = Date.now();
+  let moves = 0;
+  for (;;) {
+    const t = Math.min(((Date.now() - t0) / 1000) * speed, duration);
+    const p = path(t);
+    await page.mouse.move(start.x + scale * p.x, start.y - scale * p.y);
+    moves++;
+    if (t >= duration) break;
+  }
+  await page.mouse.up();
+  return moves;
+}
+
+/** Resolves when the view has finished training (status done). */
+async function trained(page, timeout = 90_000) {
+  await page.waitForFunction(() => document.querySelector('section.policy-search')?.dataset.status === 'done',
+    null, { timeout, polling: 100 });
+}
+
+test('teach a swing by dragging the cup, Train, and PoWER and finite differences improve it until the ball lands in the cup', async () => {
+  const { context, page, errors, stage } = await openPolicySearch({ viewport: { width: 1920, height: 1080 } });
+  // The built-in demonstration swings the ball over the rim but misses the cup.
+  assert.equal((await data(stage)).caught, 'false');
+  assert.match(await page.locator('.ps-start-line').innerText(), /the built-in demonstration \(1\.60 s\)/);
+
+  // Demonstrate in slow motion (0.5×): 3.2 s of dragging for the 1.6 s swing.
+  await page.getByLabel('Speed').selectOption('0.5');
+  const moves = await dragWithMouse(page, stage, swing, 1.6, 0.5);
+  assert.ok(moves > 40, `${moves} mouse moves`);
+  const taught = await data(section(page));
+  assert.equal(taught.start, 'taught');
+  const tau = Number(taught.demoDuration);
+  assert.ok(Math.abs(tau - 1.6) < 0.1, `demonstration of ${tau} s`);
+  assert.match(await page.getByRole('status').first().innerText(), /^Your demonstration \(1\.[5-7]\d s, \d+ samples\)/);
+  const start = page.locator('.ps-start-line');
+  assert.match(await start.innerText(), /your demonstration/);
+  const j0 = Number((await start.innerText()).match(/J\(θ₀\) = ([\d.]+)/)[1]);
+  // The taught swing plays back at once (the robot reproducing it).
+  assert.equal((await data(stage)).source, 'start');
+  await page.getByLabel('Speed').selectOption('1');
+  await page.screenshot({ path: join(OUT, 'policy-search-taught-1920x1080.png') });
+
+  // Train: PoWER and finite differences side by side from the taught θ₀.
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  assert.match(await page.locator('.ps-status').innerText(), /^(Training…|Done)/);
+  await trained(page);
+  const power = await data(page.locator('.ps-run-power'));
+  const fd = await data(page.locator('.ps-run-finite-difference'));
+  assert.equal(power.rollouts, '200');
+  assert.equal(fd.rollouts, '200');
+  assert.notEqual(power.firstCatch, '', 'PoWER reports its first catch');
+  assert.ok(Number(power.bestReturn) > j0 && Number(fd.bestReturn) > j0,
+    `both improve on J(θ₀) = ${j0}: PoWER ${power.bestReturn}, finite differences ${fd.bestReturn}`);
+  console.log(`# from a mouse-dragged swing (τ = ${tau.toFixed(2)} s, J(θ₀) = ${j0}), seed 0: PoWER's first catch at rollout ${power.firstCatch} ` +
+    `(best J ${Number(power.bestReturn).toFixed(3)}), finite differences' ${fd.firstCatch || 'none in 200'} (best J ${Number(fd.bestReturn).toFixed(3)})`);
+  assert.match(await page.locator('.ps-run-power').innerText(), new RegExp(`first catch at rollout ${power.firstCatch}`));
+  const curves = page.getByRole('img', { name: /^Return per rollout, 2 learners/ });
+  assert.match(await curves.getAttribute('aria-label'), /200 of 200 rollouts.*first catch at rollout \d+/);
+
+  // The run is over: the stage plays PoWER's best rollout, which catches.
+  let d = await data(stage);
+  assert.equal(d.source, 'best');
+  assert.equal(d.learner, 'power');
+  assert.equal(d.caught, 'true');
+  await page.waitForFunction(() => document.querySelector('.ps-stage-canvas').dataset.playing === 'false', null, { timeout: 10_000 });
+  d = await data(stage);
+  assert.equal(d.inside, 'true', `at the end the ball lies in the cup: ${JSON.stringify(d)}`);
+  assert.match(await stage.getAttribute('aria-label'), /PoWER's best rollout \(rollout \d+, J = 0\.\d+\).*the ball is in the cup\. Caught at t_c = 1\.\d+ s\./);
+  assert.match(await page.locator('.ps-equation').innerText(), /^r\(t_c = 1\.\d{3} s\) = exp\(−100·/);
+  assert.match(await page.locator('.ps-formula-note').innerText(), /^Caught: the ball came down \d+\.\d cm from the rim's middle/);
+  await page.screenshot({ path: join(OUT, 'policy-search-trained-1920x1080.png'), fullPage: true });
+
+  // A sequence of frames of the best rollout in slow motion (0.25×), each
+  // taken when the animation has passed its time.
+  await page.getByLabel('Speed').selectOption('0.25');
+  const tc = Number((await stage.getAttribute('aria-label')).match(/Caught at t_c = ([\d.]+) s/)[1]);
+  await page.getByRole('button', { name: 'From the start' }).click();
+  const times = [0.3, 0.8, 1.05, tc - 0.12, tc + 0.01, 1.99];
+  const seen = [];
+  for (const [i, t] of times.entries()) {
+    await page.waitForFunction((t) => Number(document.querySelector('.ps-stage-canvas').dataset.time) >= t, t, { timeout: 20_000, polling: 'raf' });
+    await stage.screenshot({ path: join(OUT, `policy-search-frame-${i + 1}.png`) });
+    seen.push(await data(stage));
+  }
+  const shown = seen.map((f) => `t = ${Number(f.time).toFixed(2)} s: ball (${Number(f.ballX).toFixed(3)}, ${Number(f.ballY).toFixed(3)}), cup (${Number(f.cupX).toFixed(3)}, ${Number(f.cupY).toFixed(3)}), inside ${f.inside}`);
+  console.log(`# animation frames of PoWER's best rollout (target/e2e/policy-search-frame-1…6.png): ${shown.join('; ')}`);
+  assert.equal(seen[0].inside, 'false');
+  assert.equal(seen[4].crossed, 'true');
+  assert.equal(seen[5].inside, 'true');
+  // The ball rose above the cup on the way (it was thrown over the rim).
+  assert.ok(seen.some((f) => Number(f.ballY) > Number(f.cupY) + 0.1), 'the ball went up over the cup');
+
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('budget: in-browser PoWER runs to their first catch, and they replay the command line\'s runs', async () => {
+  const { context, page, errors } = await openPolicySearch();
+  await page.getByLabel('finite differences').uncheck();
+  const lines = [];
+  for (const seed of [0, 1, 2, 3, 4]) {
+    await page.getByLabel('Seed').fill(String(seed));
+    await page.getByLabel('Seed').press('Enter');
+    await page.getByRole('button', { name: 'Train', exact: true }).click();
+    await trained(page);
+    const run = await data(page.locator('.ps-run-power'));
+    const wall = Number((await data(section(page))).wallMs);
+    assert.equal(run.seed, String(seed));
+    assert.notEqual(run.firstCatch, '', `seed ${seed}: a catch`);
+    const rollouts = Number(run.firstCatch) + 1;
+    const catchS = Number(run.catchWallMs) / 1000;
+    lines.push(`seed ${seed}: ${catchS.toFixed(3)} s (${rollouts} rollouts; ${(Number(run.catchComputeMs) / 1000).toFixed(3)} s of compute; the whole 200-rollout run ${(wall / 1000).toFixed(2)} s)`);
+    console.log(`# budget: in-browser PoWER run to its first catch, seed ${seed}: ${catchS.toFixed(3)} s (${rollouts} rollouts)`);
+    assert.ok(catchS < 5, `seed ${seed}: ${catchS} s to the first catch`);
+    // The same run as `rl-lab ball-in-cup train --learner power --seed S`, number for number.
+    const cli = JSON.parse(execFileSync(CLI, ['ball-in-cup', 'train', '--learner', 'power', '--seed', String(seed), '--format', 'json'], { encoding: 'utf8' }));
+    const returns = run.returns.split(',').map(Number);
+    assert.equal(returns.length, cli.returns.length);
+    assert.deepEqual(returns, cli.returns, `seed ${seed}: the browser's returns are the command line's`);
+    assert.equal(Number(run.firstCatch), cli.first_catch);
+  }
+  console.log(`# budget: in-browser PoWER, wall clock from Train to the first catch: ${lines.join('; ')}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a refused setting, a click that teaches nothing, and the view in Slovenian at 1024 × 768 mid-training', async () => {
+  const { context, page, errors, stage } = await openPolicySearch({ viewport: { width: 1024, height: 768 } });
+  const exact = page.getByLabel('Cup opening r_in (m, half-width), exact value');
+  await exact.fill('0.01');
+  await exact.press('Enter');
+  const alert = page.getByRole('alert');
+  await alert.waitFor();
+  assert.match(await alert.innerText(), /= 0\.01 m is refused: the opening must be wider than the ball \(radius 0\.018 m\)\. It stays 0\.055 m\./);
+  assert.equal(await exact.inputValue(), '0.055');
+  // A click on the stage is not a demonstration: a hint, nothing changes.
+  const box = await stage.boundingBox();
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  assert.match(await page.getByRole('status').first().innerText(), /^To teach a swing, hold the mouse button/);
+  assert.equal((await data(section(page))).start, 'builtin');
+  // Slovenian, mid-training at a watchable pace.
+  await page.getByLabel('Language').selectOption('sl');
+  await page.getByLabel('Tempo').selectOption('30');
+  await page.getByRole('button', { name: 'Uči', exact: true }).click();
+  await page.waitForFunction(() => Number(document.querySelector('.ps-run-power')?.dataset.rollouts) >= 40, null, { timeout: 20_000 });
+  assert.match(await page.locator('.ps-status').innerText(), /^Učenje … \d+ od 200 poskusov na učenca \(seme 0\)\./);
+  assert.match(await page.locator('.ps-equation').innerText(), /^r\(t_c = 1,\d{3} s\) = exp\(−100·/);
+  assert.match(await page.getByRole('img', { name: /^Animacija žogice v lonček/ }).getAttribute('aria-label'), /lonček v \(−?\d,\d{3}; −?\d,\d{3}\) m/);
+  await page.screenshot({ path: join(OUT, 'policy-search-sl-1024x768.png') });
+  await page.screenshot({ path: join(OUT, 'policy-search-sl-1024x768-full.png'), fullPage: true });
+  await page.getByRole('button', { name: 'Ustavi' }).click();
+  assert.equal((await data(section(page))).status, 'stopped');
+  await page.getByLabel('Jezik').selectOption('en');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('on a phone (390 × 844) a finger drags the cup too; the view mid-training', async () => {
+  const { context, page, errors, stage } = await openPolicySearch({ viewport: { width: 390, height: 844 } });
+  await page.screenshot({ path: join(OUT, 'policy-search-390x844.png') });
+  // A finger: touch events through the DevTools protocol, which Chromium turns into pointer events.
+  const cdp = await context.newCDPSession(page);
+  const from = await pixelOf(stage, { x: 0, y: 0 });
+  const scale = Number((await data(stage)).scale);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y }] });
+  const t0 = Date.now();
+  for (;;) {
+    const t = Math.min((Date.now() - t0) / 1000, 0.6);
+    const dx = 0.12 * Math.sin(Math.PI * t / 0.6);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + scale * dx, y: from.y - scale * 0.05 * t }] });
+    if (t >= 0.6) break;
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await page.waitForFunction(() => document.querySelector('section.policy-search').dataset.start === 'taught');
+  const tau = Number((await data(section(page))).demoDuration);
+  assert.ok(tau > 0.4 && tau < 1.2, `a finger's demonstration of ${tau} s`);
+  // The page did not scroll while the finger dragged on the stage.
+  assert.equal(await page.evaluate(() => window.scrollY), 0);
+  await page.getByRole('button', { name: 'Use the built-in demonstration' }).click();
+  await page.getByLabel('Pace').selectOption('30');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await page.waitForFunction(() => Number(document.querySelector('.ps-run-power')?.dataset.rollouts) >= 40, null, { timeout: 20_000 });
+  await page.screenshot({ path: join(OUT, 'policy-search-390x844-training.png') });
+  await page.screenshot({ path: join(OUT, 'policy-search-390x844-full.png'), fullPage: true });
+  await page.getByRole('button', { name: 'Stop' }).click();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
