@@ -214,7 +214,6 @@ fn the_policy_search_drawings_draw_at_any_size() {
             start: Vec2::ZERO,
             rollouts: &rollouts,
             colour: 0,
-            title: "PoWER's update 2",
             empty: "No update yet",
         };
         each("draw_update", |c| policy_search::draw_update(c, &picture));
@@ -224,7 +223,6 @@ fn the_policy_search_drawings_draw_at_any_size() {
         start: Vec2::ZERO,
         rollouts: &[],
         colour: 1,
-        title: "finite differences",
         empty: "No update yet",
     };
     each("draw_update with none", |c| policy_search::draw_update(c, &none));
@@ -247,7 +245,9 @@ fn the_policy_search_drawings_draw_at_any_size() {
         best: "(best so far)",
     };
     each("draw_returns", |c| policy_search::draw_returns(c, &curves, 200, &words));
-    each("draw_returns with none", |c| policy_search::draw_returns(c, &[], 200, &words));
+    each("draw_returns with none", |c| {
+        policy_search::draw_returns(c, &[], 200, &words)
+    });
     let basis = lab.task.basis_curves(10);
     let start = lab.task.hand_trajectory(&lab.task.initial_theta(), 10).unwrap();
     let picture = policy_search::PrimitivePicture {
@@ -263,7 +263,6 @@ fn the_policy_search_drawings_draw_at_any_size() {
         basis_title: "The 10 basis functions",
         path_title: "The hand's path",
         x_label: "t (s)",
-        legend: ["x (m)", "y (m)", "θ₀ (dashed)", "demonstration"],
     };
     each("draw_primitive", |c| policy_search::draw_primitive(c, &picture));
     let empty = policy_search::PrimitivePicture {
@@ -278,5 +277,7 @@ fn the_policy_search_drawings_draw_at_any_size() {
         crossing: None,
         ..picture
     };
-    each("draw_primitive with no data", |c| policy_search::draw_primitive(c, &empty));
+    each("draw_primitive with no data", |c| {
+        policy_search::draw_primitive(c, &empty)
+    });
 }

@@ -119,17 +119,16 @@ async fn the_tab_shows_an_accessible_stage_and_every_setting() {
         label.starts_with("Ball-in-a-cup animation of the starting policy (the built-in demonstration"),
         "{label}"
     );
-    assert!(label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, −0.400) m"), "{label}");
+    assert!(
+        label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, −0.400) m"),
+        "{label}"
+    );
     assert_eq!(data(&canvas, "source"), "start");
     assert_eq!(data(&canvas, "inside"), "false");
     assert_eq!(data(&canvas, "caught"), "false");
     assert!(data(&canvas, "scale").parse::<f64>().unwrap() > 10.0);
     // The canvas takes touches as drags, not as scrolling.
-    let style = web_sys::window()
-        .unwrap()
-        .get_computed_style(&canvas)
-        .unwrap()
-        .unwrap();
+    let style = web_sys::window().unwrap().get_computed_style(&canvas).unwrap().unwrap();
     assert_eq!(style.get_property_value("touch-action").unwrap(), "none");
     for s in SEARCH_FIELDS.iter().chain(TASK_FIELDS.iter()) {
         let label = find(&root, &format!("label[for=\"{}\"]", s.id));
@@ -137,15 +136,34 @@ async fn the_tab_shows_an_accessible_stage_and_every_setting() {
         find(&root, &format!("#{}-exact", s.id));
     }
     assert_eq!(data(&find(&root, "#ps-string"), "value"), "0.4");
-    for id in ["ps-seed", "ps-budget", "ps-pace", "ps-speed", "ps-show", "ps-show-learner", "ps-time"] {
+    for id in [
+        "ps-seed",
+        "ps-budget",
+        "ps-pace",
+        "ps-speed",
+        "ps-show",
+        "ps-show-learner",
+        "ps-time",
+    ] {
         find(&root, &format!("label[for=\"{id}\"]"));
     }
-    for b in ["Train", "One rollout", "One update", "Reset", "Play", "Go to t_c", "Default settings"] {
+    for b in [
+        "Train",
+        "One rollout",
+        "One update",
+        "Reset",
+        "Play",
+        "Go to t_c",
+        "Default settings",
+    ] {
         button(&root, b);
     }
     // The reward formula with the demonstration's numbers.
     let formula = find(&root, ".ps-equation").text_content().unwrap();
-    assert!(formula.starts_with("r(t_c = 1.") && formula.contains("= 0.05"), "{formula}");
+    assert!(
+        formula.starts_with("r(t_c = 1.") && formula.contains("= 0.05"),
+        "{formula}"
+    );
     let status = find(&root, ".ps-status");
     assert_eq!(status.get_attribute("role").as_deref(), Some("status"));
     root.remove();
@@ -157,12 +175,18 @@ async fn a_bad_setting_shows_a_message_and_keeps_the_old_value() {
     type_into(&root, "#ps-string-exact", "0.1").await;
     let alert = find(&root, "[role=alert]");
     let text = alert.text_content().unwrap();
-    assert!(text.starts_with("String length L (m) = 0.1 m is refused: the string must be longer"), "{text}");
+    assert!(
+        text.starts_with("String length L (m) = 0.1 m is refused: the string must be longer"),
+        "{text}"
+    );
     assert!(text.ends_with("It stays 0.4 m."), "{text}");
     assert_eq!(data(&find(&root, "#ps-string"), "value"), "0.4");
     type_into(&root, "#ps-budget", "0").await;
     let text = find(&root, "[role=alert]").text_content().unwrap();
-    assert_eq!(text, "Rollout budget = 0 is refused: it must lie in [1, 10000]. It stays 200.");
+    assert_eq!(
+        text,
+        "Rollout budget = 0 is refused: it must lie in [1, 10000]. It stays 200."
+    );
     // A good value clears the message.
     type_into(&root, "#ps-budget", "30").await;
     assert!(root.query_selector("[role=alert]").unwrap().is_none());
@@ -199,7 +223,10 @@ async fn train_runs_both_learners_in_frames_as_the_core_does() {
     // The curves chart says what it shows; the animation now shows PoWER's best.
     let curves = find(&root, "canvas.ps-curves");
     let label = curves.get_attribute("aria-label").unwrap();
-    assert!(label.starts_with("Return per rollout, 2 learners: 40 of 40 rollouts"), "{label}");
+    assert!(
+        label.starts_with("Return per rollout, 2 learners: 40 of 40 rollouts"),
+        "{label}"
+    );
     let canvas = stage(&root);
     assert_eq!(data(&canvas, "source"), "best");
     assert_eq!(data(&canvas, "learner"), "power");
@@ -239,7 +266,10 @@ async fn dragging_the_cup_teaches_a_new_starting_policy() {
     let status = find(&root, ".notice[role=status]").text_content().unwrap();
     assert!(status.starts_with("Your demonstration ("), "{status}");
     assert_eq!(data(&stage(&root), "dragging"), "false");
-    assert!(find(&root, ".ps-start-line").text_content().unwrap().contains("your demonstration"));
+    assert!(find(&root, ".ps-start-line")
+        .text_content()
+        .unwrap()
+        .contains("your demonstration"));
     // Back to the built-in one.
     button(&root, "Use the built-in demonstration").click();
     yew::scheduler::flush().await;
@@ -251,7 +281,10 @@ async fn dragging_the_cup_teaches_a_new_starting_policy() {
 async fn the_view_speaks_slovenian_and_german() {
     let root = mount().await;
     let select: HtmlSelectElement = find(&root, "#language").dyn_into().unwrap();
-    for (code, tab, decimal) in [("sl", "Iskanje strategije", "r(t_c = 1,"), ("de", "Strategiesuche", "r(t_c = 1,")] {
+    for (code, tab, decimal) in [
+        ("sl", "Iskanje strategije", "r(t_c = 1,"),
+        ("de", "Strategiesuche", "r(t_c = 1,"),
+    ] {
         select.set_value(code);
         fire(&select, "change");
         yew::scheduler::flush().await;

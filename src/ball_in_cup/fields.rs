@@ -87,10 +87,14 @@ impl FieldSpec {
 
     /// The range as "[1, 10000]" or "(0 m, 5 m]", in the language of the message.
     pub fn range_text(&self) -> Text {
-        Text::new(if self.min_open { "ps-range-open" } else { "ps-range-closed" })
-            .short("min", self.min)
-            .short("max", self.max)
-            .arg("unit", self.unit)
+        Text::new(if self.min_open {
+            "ps-range-open"
+        } else {
+            "ps-range-closed"
+        })
+        .short("min", self.min)
+        .short("max", self.max)
+        .arg("unit", self.unit)
     }
 }
 
@@ -335,8 +339,7 @@ impl Settings {
         physics.duration = demo.duration() + TAIL;
         physics.validate().map_err(SettingsError::Physics)?;
         self.reward.validate().map_err(SettingsError::Physics)?;
-        let primitive =
-            teach_in(demo, self.basis_count, false, physics.time_step).map_err(SettingsError::Primitive)?;
+        let primitive = teach_in(demo, self.basis_count, false, physics.time_step).map_err(SettingsError::Primitive)?;
         let task = BallInCup::new(physics, self.reward, primitive).map_err(|e| match e {
             TaskError::Params(p) => SettingsError::Physics(p),
             TaskError::Primitive(p) => SettingsError::Primitive(p),

@@ -279,10 +279,18 @@ pub enum PolicySearchMsg {
     /// Which learner's last update is drawn.
     SetUpdateLearner(SearchMethod),
     /// The pointer went down on the stage at `at` (m) at the event's time stamp.
-    DragStart { at: Vec2, time_ms: f64 },
-    DragMove { at: Vec2, time_ms: f64 },
+    DragStart {
+        at: Vec2,
+        time_ms: f64,
+    },
+    DragMove {
+        at: Vec2,
+        time_ms: f64,
+    },
     /// The pointer went up: fit the demonstration.
-    DragEnd { time_ms: f64 },
+    DragEnd {
+        time_ms: f64,
+    },
     /// The pointer was taken away (pointercancel): forget the drag.
     DragCancel,
     /// The built-in demonstration as the starting policy again.
@@ -306,6 +314,8 @@ pub struct PolicySearchLab {
     pub taught: bool,
     /// The current task (from the settings and the demonstration).
     pub task: BallInCup,
+    /// J(θ_0) of the current task.
+    pub start_return: f64,
     /// The learners the next runs include, in the order PoWER, finite differences, REINFORCE.
     pub methods: Vec<SearchMethod>,
     pub runs: Vec<LearnerRun>,
@@ -349,6 +359,7 @@ impl PolicySearchLab {
             settings,
             demonstration,
             taught: false,
+            start_return: shown.trial().reward,
             task,
             methods: vec![SearchMethod::Power, SearchMethod::FiniteDifference],
             runs: Vec::new(),
@@ -562,6 +573,7 @@ impl PolicySearchLab {
     /// A new task (settings or start changed): training stops, the animation
     /// shows the new starting policy.
     fn set_task(&mut self, task: BallInCup) {
+        self.start_return = task.score(&task.initial_theta()).reward;
         self.task = task;
         self.task_version += 1;
         if self.training() {
@@ -740,6 +752,13 @@ impl PolicySearchLab {
             if !any || clock() - start >= TRAIN_BUDGET_MS {
                 break;
             }
+        }
+        // A learner's rollout shown before it had any: show it now.
+        let s = self.animation.shown.shown;
+        if self.animation.shown.rollout.is_none()
+            && s.method().and_then(|m| self.run(m)).is_some_and(|r| r.rollouts() > 0)
+        {
+            self.show(s, true);
         }
         let end = clock();
         self.wall_ms += end - tick;
@@ -956,7 +975,12 @@ impl PolicySearchLab {
                 }
             }
             Err(SettingsError::Primitive(PrimitiveError::DemonstrationLength(tau))) => self.error(
-                Text::new(if tau < 1.0 { "ps-teach-too-short" } else { "ps-teach-too-long" }).num("tau", tau, 2),
+                Text::new(if tau < 1.0 {
+                    "ps-teach-too-short"
+                } else {
+                    "ps-teach-too-long"
+                })
+                .num("tau", tau, 2),
             ),
             Err(SettingsError::Primitive(PrimitiveError::TooFewSamples(_))) => {
                 self.error(Text::new("ps-teach-too-short").num("tau", demo.duration().max(0.0), 2))
@@ -996,7 +1020,10 @@ impl PolicySearchLab {
                 .num("t", d.state.time, 2)
                 .arg("cup", position("ps-point", f.hand))
                 .arg("ball", position("ps-point", f.ball))
-                .arg("string", Text::new(if f.taut { "ps-string-taut" } else { "ps-string-slack" }));
+                .arg(
+                    "string",
+                    Text::new(if f.taut { "ps-string-taut" } else { "ps-string-slack" }),
+                );
         }
         let a = &self.animation;
         let what = self.shown_name(&a.shown);
@@ -1009,9 +1036,11 @@ impl PolicySearchLab {
         };
         let outcome = match a.shown.trial().crossing {
             Some(c) if c.caught => Text::new("ps-outcome-caught").num("tc", c.time, 3),
-            Some(c) => Text::new("ps-outcome-missed")
-                .num("tc", c.time, 3)
-                .num("cm", (c.ball.x - c.cup.x).abs() * 100.0, 1),
+            Some(c) => {
+                Text::new("ps-outcome-missed")
+                    .num("tc", c.time, 3)
+                    .num("cm", (c.ball.x - c.cup.x).abs() * 100.0, 1)
+            }
             None => Text::new("ps-outcome-none"),
         };
         Text::new("ps-stage")
@@ -1020,7 +1049,10 @@ impl PolicySearchLab {
             .num("duration", a.shown.duration(), 2)
             .arg("cup", position("ps-point", f.hand))
             .arg("ball", position("ps-point", f.ball))
-            .arg("string", Text::new(if f.taut { "ps-string-taut" } else { "ps-string-slack" }))
+            .arg(
+                "string",
+                Text::new(if f.taut { "ps-string-taut" } else { "ps-string-slack" }),
+            )
             .arg("state", Text::new(state))
             .arg("outcome", outcome)
     }
@@ -1029,17 +1061,27 @@ impl PolicySearchLab {
     pub fn shown_name(&self, s: &ShownRollout) -> Text {
         let reward = s.trial().reward;
         match (s.shown, s.rollout) {
-            (Shown::Start, _) => Text::new(if self.taught { "ps-shown-taught" } else { "ps-shown-builtin" })
-                .num("j", reward, 3),
+            (Shown::Start, _) => Text::new(if self.taught {
+                "ps-shown-taught"
+            } else {
+                "ps-shown-builtin"
+            })
+            .num("j", reward, 3),
             (shown, None) => Text::new("ps-shown-none")
-                .arg("method", Text::new(method_label(shown.method().unwrap_or(SearchMethod::Power))))
+                .arg(
+                    "method",
+                    Text::new(method_label(shown.method().unwrap_or(SearchMethod::Power))),
+                )
                 .num("j", reward, 3),
             (shown, Some(k)) => Text::new(match shown {
                 Shown::Best(_) => "ps-shown-best",
                 Shown::Latest(_) => "ps-shown-latest",
                 _ => "ps-shown-rollout",
             })
-            .arg("method", Text::new(method_label(shown.method().unwrap_or(SearchMethod::Power))))
+            .arg(
+                "method",
+                Text::new(method_label(shown.method().unwrap_or(SearchMethod::Power))),
+            )
             .arg("k", k)
             .num("j", reward, 3),
         }
@@ -1143,12 +1185,16 @@ impl PolicySearchLab {
     /// The starting policy's line.
     pub fn start_line(&self) -> Text {
         let d = &self.demonstration;
-        Text::new(if self.taught { "ps-start-taught" } else { "ps-start-builtin" })
-            .num("tau", d.duration(), 2)
-            .arg("samples", d.times.len())
-            .arg("k", self.settings.basis_count)
-            .num("duration", self.task.params().duration, 2)
-            .num("j", self.task.score(&self.task.initial_theta()).reward, 3)
+        Text::new(if self.taught {
+            "ps-start-taught"
+        } else {
+            "ps-start-builtin"
+        })
+        .num("tau", d.duration(), 2)
+        .arg("samples", d.times.len())
+        .arg("k", self.settings.basis_count)
+        .num("duration", self.task.params().duration, 2)
+        .num("j", self.start_return, 3)
     }
 
     /// The reward formula of the shown rollout, with its numbers.
@@ -1165,9 +1211,13 @@ impl PolicySearchLab {
         let s = &self.animation.shown;
         let r_in = s.params.cup_inner_radius * 100.0;
         match s.trial().crossing {
-            Some(c) => Text::new(if c.caught { "ps-formula-caught" } else { "ps-formula-missed" })
-                .num("cm", (c.ball.x - c.cup.x).abs() * 100.0, 1)
-                .num("rin", r_in, 1),
+            Some(c) => Text::new(if c.caught {
+                "ps-formula-caught"
+            } else {
+                "ps-formula-missed"
+            })
+            .num("cm", (c.ball.x - c.cup.x).abs() * 100.0, 1)
+            .num("rin", r_in, 1),
             None => Text::new("ps-formula-never").num("rin", r_in, 1),
         }
     }
@@ -1252,8 +1302,8 @@ pub fn formula_text(c: &Crossing) -> Text {
 }
 
 /// How the stage maps metres to canvas pixels: square metres, the box of
-/// the swing centred (x ± (L + 0.4) m around the start, y from L + 0.12 m
-/// below it to L + 0.55 m above), y up.
+/// the swing centred (x ± (L + 0.4) m around the start, y from L + 0.1 m
+/// below it to L + 0.42 m above), y up.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Viewport {
     /// Pixels per metre.
@@ -1272,10 +1322,24 @@ impl Viewport {
         } else {
             0.4
         };
-        let (x0, x1) = (start.x - l - 0.4, start.x + l + 0.4);
-        let (y0, y1) = (start.y - l - 0.12, start.y + l + 0.55);
+        Viewport::fit_box(
+            width,
+            height,
+            Vec2::new(start.x - l - 0.4, start.y - l - 0.1),
+            Vec2::new(start.x + l + 0.4, start.y + l + 0.42),
+        )
+    }
+
+    /// The viewport that shows the box from `lo` to `hi` (m) as large as the
+    /// canvas allows, centred (a box narrower than 1 cm counts as 1 cm).
+    pub fn fit_box(width: f64, height: f64, lo: Vec2, hi: Vec2) -> Viewport {
+        let ok = |v: f64, d: f64| if v.is_finite() { v } else { d };
+        let (x0, x1) = (ok(lo.x, -1.0), ok(hi.x, 1.0));
+        let (y0, y1) = (ok(lo.y, -1.0), ok(hi.y, 1.0));
         let (w, h) = (width.max(1.0), height.max(1.0));
-        let scale = (w / (x1 - x0)).min(h / (y1 - y0)).max(1e-3);
+        let scale = (w / (x1 - x0).abs().max(0.01))
+            .min(h / (y1 - y0).abs().max(0.01))
+            .max(1e-3);
         Viewport {
             scale,
             origin_x: w / 2.0 - scale * (x0 + x1) / 2.0,

@@ -90,9 +90,21 @@ pub const RESOURCES: [(Lang, &str, &str); 6] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
-    (Lang::En, "policy_search.ftl", include_str!("../../static/i18n/en/policy_search.ftl")),
-    (Lang::Sl, "policy_search.ftl", include_str!("../../static/i18n/sl/policy_search.ftl")),
-    (Lang::De, "policy_search.ftl", include_str!("../../static/i18n/de/policy_search.ftl")),
+    (
+        Lang::En,
+        "policy_search.ftl",
+        include_str!("../../static/i18n/en/policy_search.ftl"),
+    ),
+    (
+        Lang::Sl,
+        "policy_search.ftl",
+        include_str!("../../static/i18n/sl/policy_search.ftl"),
+    ),
+    (
+        Lang::De,
+        "policy_search.ftl",
+        include_str!("../../static/i18n/de/policy_search.ftl"),
+    ),
 ];
 
 /// An argument of a message.

@@ -22,7 +22,11 @@ fn assert_in_catalogue(text: &Text) {
         return;
     }
     let known = ids(Lang::En);
-    assert!(known.iter().any(|k| *k == text.id), "`{}` is not in the catalogue", text.id);
+    assert!(
+        known.iter().any(|k| *k == text.id),
+        "`{}` is not in the catalogue",
+        text.id
+    );
     for (_, a) in &text.args {
         if let Arg::Text(t) = a {
             assert_in_catalogue(t);
@@ -69,7 +73,10 @@ fn the_default_lab_is_the_core_s_standard_task() {
         label.starts_with("Ball-in-a-cup animation of the starting policy (the built-in demonstration, J = 0.0"),
         "{label}"
     );
-    assert!(label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, −0.400) m; string taut"), "{label}");
+    assert!(
+        label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, −0.400) m; string taut"),
+        "{label}"
+    );
     assert!(label.contains("Missed: at t_c = "), "{label}");
     assert!(en(&lab.status()).contains("seed 0"));
 }
@@ -106,7 +113,10 @@ fn a_run_in_frames_equals_the_core_s_own_run_for_the_same_seed() {
     let line = en(&lab.run_line(power));
     assert!(line.contains("first catch at rollout"), "{line}");
     let curves = en(&lab.curves_label());
-    assert!(curves.starts_with("Return per rollout, 3 learners: 120 of 120 rollouts"), "{curves}");
+    assert!(
+        curves.starts_with("Return per rollout, 3 learners: 120 of 120 rollouts"),
+        "{curves}"
+    );
 }
 
 #[test]
@@ -183,6 +193,9 @@ fn a_slower_pace_trains_that_many_rollouts_per_second() {
     for r in &lab.runs {
         assert!((29..=31).contains(&r.rollouts()), "{}", r.rollouts());
     }
+    // Train switched the animation to PoWER's latest rollout, which exists now.
+    assert_eq!(lab.animation.shown.shown, Shown::Latest(SearchMethod::Power));
+    assert!(lab.animation.shown.rollout.is_some());
 }
 
 /// Drags the built-in swing at 60 events a second, `speed` × real time,
@@ -191,13 +204,7 @@ fn drag_the_swing(lab: &mut PolicySearchLab, speed: f64, grab: Vec2) -> SwingDem
     let swing = SwingDemonstration::default();
     let t0 = 5_000.0;
     let clock = ticking(0.01);
-    lab.apply(
-        PolicySearchMsg::DragStart {
-            at: grab,
-            time_ms: t0,
-        },
-        t0,
-    );
+    lab.apply(PolicySearchMsg::DragStart { at: grab, time_ms: t0 }, t0);
     let mut k = 1;
     loop {
         let page_ms = k as f64 * 1000.0 / 60.0;
@@ -240,7 +247,12 @@ fn the_teach_in_from_a_synthetic_drag_reproduces_that_motion() {
     // θ_0 reproduces the motion as closely as the built-in fit does …
     let path = lab.task.hand_trajectory(&lab.task.initial_theta(), 1).unwrap();
     let (mut worst, mut sum, mut n) = (0.0f64, 0.0, 0);
-    for (t, p) in path.times.iter().zip(&path.positions).filter(|(t, _)| **t <= swing.duration) {
+    for (t, p) in path
+        .times
+        .iter()
+        .zip(&path.positions)
+        .filter(|(t, _)| **t <= swing.duration)
+    {
         let e = (*p - swing.position(*t)).norm();
         worst = worst.max(e);
         sum += e * e;
@@ -267,7 +279,10 @@ fn the_teach_in_from_a_synthetic_drag_reproduces_that_motion() {
     lab.apply(PolicySearchMsg::SetField(PsField::Budget, 100.0), 0.0);
     train_to_end(&mut lab);
     let power = lab.run(SearchMethod::Power).unwrap();
-    assert!(power.search.first_catch().is_some(), "PoWER catches from the taught swing");
+    assert!(
+        power.search.first_catch().is_some(),
+        "PoWER catches from the taught swing"
+    );
     // The built-in demonstration again.
     lab.apply(PolicySearchMsg::UseBuiltIn, 0.0);
     assert!(!lab.taught && lab.runs.is_empty());
@@ -302,7 +317,11 @@ fn the_ball_swings_under_the_dragged_cup_while_teaching() {
     assert!((d.state.time - 1.0).abs() < 0.02, "{}", d.state.time);
     let f = lab.stage();
     assert!((f.hand.x - 0.1).abs() < 0.005, "the cup followed: {:?}", f.hand);
-    assert!(f.ball.x.abs() > 0.002 || (f.ball.x - 0.1).abs() > 0.002, "the ball swings: {:?}", f.ball);
+    assert!(
+        f.ball.x.abs() > 0.002 || (f.ball.x - 0.1).abs() > 0.002,
+        "the ball swings: {:?}",
+        f.ball
+    );
     assert!(en(&lab.stage_label()).starts_with("Teaching: t = 1.00 s; cup at (0.100, 0.000) m"));
     // Cancelled: nothing changes.
     lab.apply(PolicySearchMsg::DragCancel, 2000.0);
@@ -482,7 +501,12 @@ fn the_best_rollout_after_a_catch_shows_the_ball_in_the_cup() {
 #[test]
 fn the_formula_is_the_core_s_with_the_language_s_numbers() {
     let lab = PolicySearchLab::new();
-    let c = lab.animation.shown.trial().crossing.expect("the demonstration crosses the rim line");
+    let c = lab
+        .animation
+        .shown
+        .trial()
+        .crossing
+        .expect("the demonstration crosses the rim line");
     let text = lab.formula();
     assert_eq!(en(&text), c.formula());
     let de = text.render(Lang::De);
@@ -506,8 +530,8 @@ fn the_formula_is_the_core_s_with_the_language_s_numbers() {
 #[test]
 fn the_viewport_maps_metres_to_pixels_and_back() {
     let v = Viewport::fit(800.0, 600.0, 0.4, Vec2::ZERO);
-    // 1.6 m across (0.8 m each side), 1.47 m high: the height decides.
-    assert!((v.scale - 600.0 / 1.47).abs() < 1e-9);
+    // 1.6 m across (0.8 m each side), 1.32 m high: the height decides.
+    assert!((v.scale - 600.0 / 1.32).abs() < 1e-9);
     let p = Vec2::new(-0.3, 0.25);
     let (x, y) = v.to_px(p);
     assert!((v.to_world(x, y) - p).norm() < 1e-12);
@@ -517,7 +541,12 @@ fn the_viewport_maps_metres_to_pixels_and_back() {
     let (left, _) = v.to_px(Vec2::new(-0.8, 0.0));
     let (right, _) = v.to_px(Vec2::new(0.8, 0.0));
     assert!(left >= -1e-9 && right <= 800.0 + 1e-9);
-    // A 0 × 0 canvas still maps (no division by zero, no NaN).
-    let z = Viewport::fit(0.0, 0.0, 0.4, Vec2::ZERO);
-    assert!(z.scale > 0.0 && z.origin_x.is_finite() && z.origin_y.is_finite());
+    // A 0 × 0 canvas, a point-sized box or a box of NaN still map (no division by zero, no NaN).
+    for z in [
+        Viewport::fit(0.0, 0.0, 0.4, Vec2::ZERO),
+        Viewport::fit_box(100.0, 100.0, Vec2::new(0.2, 0.2), Vec2::new(0.2, 0.2)),
+        Viewport::fit_box(100.0, 100.0, Vec2::new(f64::NAN, 0.0), Vec2::new(1.0, f64::INFINITY)),
+    ] {
+        assert!(z.scale > 0.0 && z.scale.is_finite() && z.origin_x.is_finite() && z.origin_y.is_finite());
+    }
 }

@@ -9,6 +9,7 @@
 use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::ball_in_cup::lab::{StageFrame, UpdateRollout, Viewport};
 use crate::ball_in_cup::{CupParams, Vec2};
+use crate::report::fmt_value;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -252,7 +253,9 @@ pub fn draw_stage(canvas: &HtmlCanvasElement, s: &StagePicture) -> Result<(), Dr
     ctx.set_fill_style_str(INK);
     font(&ctx, 24.0, true);
     ctx.fill_text(s.time_text, 14.0, 10.0)?;
-    font(&ctx, 16.0, false);
+    // The caption shrinks to fit a narrow canvas (no TextMetrics here: estimated).
+    let fits = (w - 28.0) / (s.caption.chars().count().max(1) as f64 * 0.55);
+    font(&ctx, fits.clamp(10.0, 16.0), false);
     ctx.set_fill_style_str(MUTED);
     ctx.fill_text(s.caption, 14.0, 42.0)?;
     ctx.set_text_align("right");
@@ -288,29 +291,41 @@ pub struct UpdatePicture<'a> {
     pub rollouts: &'a [UpdateRollout],
     /// 0 PoWER, 1 finite differences, 2 REINFORCE.
     pub colour: usize,
-    pub title: &'a str,
     /// Shown when there are no rollouts.
     pub empty: &'a str,
 }
 
+/// The samples of a rollout up to t_c (or the end): what the reward saw.
+fn until_crossing(r: &UpdateRollout) -> usize {
+    r.trial
+        .crossing
+        .map_or(r.ball.len(), |c| ((c.step / 10) + 1).min(r.ball.len()))
+}
+
 /// Every rollout of the update: the ball's path faint, where it crossed the
 /// rim line (green ring: caught, red cross: missed) and the cup there; the
-/// best of them bold.
+/// best of them bold; zoomed to the paths.
 pub fn draw_update(canvas: &HtmlCanvasElement, u: &UpdatePicture) -> Result<(), DrawError> {
     let (ctx, w, h) = prepare(canvas)?;
     ctx.set_fill_style_str("#ffffff");
     ctx.fill_rect(0.0, 0.0, w, h);
     let p = &u.params;
-    let v = Viewport::fit(w, (h - 30.0).max(1.0), p.string_length, u.start);
-    let v = Viewport {
-        origin_y: v.origin_y + 30.0,
-        ..v
-    };
-    font(&ctx, 16.0, true);
-    ctx.set_fill_style_str(INK);
-    ctx.set_text_align("left");
-    ctx.set_text_baseline("top");
-    ctx.fill_text(u.title, 10.0, 8.0)?;
+    // The box of everything drawn, with a margin of a cup's width.
+    let (mut lo, mut hi) = (u.start, u.start);
+    for r in u.rollouts {
+        let end = until_crossing(r);
+        for q in r.ball[..end].iter().chain(&r.hand[..end]).filter(|q| finite(**q)) {
+            lo = Vec2::new(lo.x.min(q.x), lo.y.min(q.y));
+            hi = Vec2::new(hi.x.max(q.x), hi.y.max(q.y));
+        }
+    }
+    let margin = p.cup_inner_radius + p.cup_wall + 0.05;
+    let v = Viewport::fit_box(
+        w,
+        h,
+        lo - Vec2::new(margin, margin),
+        hi + Vec2::new(margin, margin + p.cup_depth),
+    );
     if u.rollouts.is_empty() {
         font(&ctx, 16.0, false);
         ctx.set_fill_style_str(MUTED);
@@ -328,11 +343,7 @@ pub fn draw_update(canvas: &HtmlCanvasElement, u: &UpdatePicture) -> Result<(), 
         .map(|(i, _)| i);
     ctx.set_line_join("round");
     for (i, r) in u.rollouts.iter().enumerate() {
-        // Up to t_c (or the end): what the reward saw.
-        let end = r
-            .trial
-            .crossing
-            .map_or(r.ball.len(), |c| ((c.step / 10) + 1).min(r.ball.len()));
+        let end = until_crossing(r);
         let bold = Some(i) == best;
         ctx.set_stroke_style_str(&format!("rgba({rgb}, {})", if bold { 0.95 } else { 0.28 }));
         ctx.set_line_width(if bold { 3.0 } else { 1.5 });
@@ -416,21 +427,23 @@ pub fn draw_returns(
         .filter(|v| v.is_finite())
         .fold(1.0f64, f64::max)
         * 1.08;
+    let width = root.dim_in_pixel().0 as f64 / dpr;
     let mut chart = ChartBuilder::on(&root)
-        .caption(words.title, font(16.0))
+        .caption(words.title, font(17.0))
         .margin((10.0 * dpr) as u32)
-        .x_label_area_size((34.0 * dpr) as u32)
-        .y_label_area_size((46.0 * dpr) as u32)
+        .x_label_area_size((36.0 * dpr) as u32)
+        .y_label_area_size((48.0 * dpr) as u32)
         .build_cartesian_2d(0.0..n, 0.0..top)
         .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc(words.x)
         .y_desc(words.y)
-        .label_style(font(13.0))
-        .axis_desc_style(font(14.0))
+        .x_labels(((width / 70.0) as usize).clamp(3, 12))
+        .label_style(font(14.0))
+        .axis_desc_style(font(15.0))
         .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.1}"))
+        .y_label_formatter(&|v| fmt_value(*v, 1))
         .draw()
         .map_err(plot_error)?;
     let size = (3.0 * dpr) as i32;
@@ -493,18 +506,22 @@ pub fn draw_returns(
                     colour.stroke_width((3.0 * dpr) as u32),
                 )))
                 .map_err(plot_error)?;
-            // The label beside the line, lower for the second learner so that they do not overlap.
-            let y = top * (0.16 + 0.1 * c.colour as f64);
+            // The label beside the line, mid-height (clear of the legend), lower
+            // for the next learner so that the labels do not overlap.
+            let y = top * (0.62 - 0.09 * c.colour as f64);
             chart
                 .draw_series(std::iter::once(plotters::element::Text::new(
                     c.catch_label.clone(),
                     (k + n * 0.01, y),
-                    font(14.0).into_font().color(&colour),
+                    ("sans-serif", (15.0 * dpr) as u32, FontStyle::Bold)
+                        .into_font()
+                        .color(&colour),
                 )))
                 .map_err(plot_error)?;
         }
     }
-    if !curves.is_empty() {
+    // The legend where it fits (the hint below the chart says the same).
+    if !curves.is_empty() && width >= 520.0 {
         chart
             .configure_series_labels()
             .label_font(font(14.0))
@@ -517,6 +534,9 @@ pub fn draw_returns(
     root.present().map_err(plot_error)?;
     Ok(())
 }
+
+/// One coordinate of the hand's path: how to read it and its colour.
+type Axis = (fn(&Vec2) -> f64, RGBColor);
 
 /// The motor primitive: its basis functions and the hand's path.
 pub struct PrimitivePicture<'a> {
@@ -538,14 +558,13 @@ pub struct PrimitivePicture<'a> {
     pub basis_title: &'a str,
     pub path_title: &'a str,
     pub x_label: &'a str,
-    /// "x (m)", "y (m)", "θ₀", "demonstration".
-    pub legend: [&'a str; 4],
 }
 
 /// Above: the K basis functions φ_i(t) = (x/c_i) ψ_i / Σ_j ψ_j over the
 /// rollout's time. Below: the hand's x(t) (blue) and y(t) (orange) for the
 /// shown θ (solid), θ_0 (dashed) and the demonstration's samples (grey dots),
-/// with t_c marked.
+/// with t_c marked (the page says so below the chart: a legend inside would
+/// cover the curves on a phone).
 pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Result<(), DrawError> {
     let Some(dpr) = size_for_plotters(canvas) else {
         return Ok(());
@@ -562,7 +581,14 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .into_iter()
         .chain(p.basis_times.last().copied())
         .fold(0.1f64, f64::max);
-    let peak = p.basis.iter().flatten().copied().filter(|v| v.is_finite()).fold(0.1f64, f64::max) * 1.1;
+    let peak = p
+        .basis
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.1f64, f64::max)
+        * 1.1;
     let mut chart = ChartBuilder::on(&upper)
         .caption(p.basis_title, font(15.0))
         .margin((8.0 * dpr) as u32)
@@ -574,7 +600,7 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .configure_mesh()
         .label_style(font(12.0))
         .y_labels(3)
-        .y_label_formatter(&|v| format!("{v:.1}"))
+        .y_label_formatter(&|v| fmt_value(*v, 1))
         .draw()
         .map_err(plot_error)?;
     let k = p.basis.len().max(1);
@@ -604,7 +630,7 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
     let mut chart = ChartBuilder::on(&lower)
         .caption(p.path_title, font(15.0))
         .margin((8.0 * dpr) as u32)
-        .x_label_area_size((30.0 * dpr) as u32)
+        .x_label_area_size((38.0 * dpr) as u32)
         .y_label_area_size((42.0 * dpr) as u32)
         .build_cartesian_2d(0.0..end, (lo - pad)..(hi + pad))
         .map_err(plot_error)?;
@@ -613,14 +639,11 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .x_desc(p.x_label)
         .label_style(font(12.0))
         .axis_desc_style(font(13.0))
-        .y_label_formatter(&|v| format!("{v:.1}"))
+        .y_label_formatter(&|v| fmt_value(*v, 1))
         .draw()
         .map_err(plot_error)?;
-    let axes: [(fn(&Vec2) -> f64, RGBColor, &str); 2] = [
-        (|v| v.x, SERIES[0], p.legend[0]),
-        (|v| v.y, SERIES[1], p.legend[1]),
-    ];
-    for (pick, colour, name) in axes {
+    let axes: [Axis; 2] = [(|v| v.x, SERIES[0]), (|v| v.y, SERIES[1])];
+    for (pick, colour) in axes {
         let thin = |times: &'_ [f64], points: &'_ [Vec2]| -> Vec<(f64, f64)> {
             let step = (points.len() / 400).max(1);
             times
@@ -644,9 +667,7 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
                 thin(p.times, p.hand),
                 ShapeStyle::from(&colour).stroke_width((3.0 * dpr) as u32),
             ))
-            .map_err(plot_error)?
-            .label(name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(4)));
+            .map_err(plot_error)?;
         let step = (p.demo.len() / 120).max(1);
         chart
             .draw_series(
@@ -660,17 +681,6 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
             )
             .map_err(plot_error)?;
     }
-    // The legend's dashed θ₀ and the demonstration's dots.
-    chart
-        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-        .map_err(plot_error)?
-        .label(p.legend[2])
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 6, y)], BLACK.mix(0.5).stroke_width(3)));
-    chart
-        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-        .map_err(plot_error)?
-        .label(p.legend[3])
-        .legend(|(x, y)| Circle::new((x + 8, y), 3, RGBColor(120, 120, 125).filled()));
     if let Some(tc) = p.crossing.filter(|t| t.is_finite()) {
         chart
             .draw_series(DashedLineSeries::new(
@@ -681,14 +691,6 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
             ))
             .map_err(plot_error)?;
     }
-    chart
-        .configure_series_labels()
-        .label_font(font(12.0))
-        .position(SeriesLabelPosition::LowerLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.3))
-        .draw()
-        .map_err(plot_error)?;
     root.present().map_err(plot_error)?;
     Ok(())
 }

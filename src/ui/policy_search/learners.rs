@@ -4,7 +4,7 @@
 //! the motor primitive (basis functions and the hand's path).
 
 use super::{colour_of, Canvases};
-use crate::ball_in_cup::fields::BUDGET_FIELD;
+use crate::ball_in_cup::fields::{PsField, BUDGET_FIELD};
 use crate::ball_in_cup::lab::{method_label, LearnerRun, PolicySearchLab, PolicySearchMsg, RunStatus, PACES};
 use crate::ball_in_cup::SearchMethod;
 use crate::i18n::{tr, Lang, Text};
@@ -13,10 +13,49 @@ use crate::ui::widgets::WholeField;
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
 
-#[derive(Properties, PartialEq)]
+/// The lab, and the versions this part shows: it re-renders when a run,
+/// the task or the shown rollout changes, not on every animation frame.
+#[derive(Properties)]
 pub struct LearnersProps {
     pub lab: LabHandle<PolicySearchLab>,
     pub canvases: Canvases,
+    pub shows: LearnersShows,
+}
+
+/// What the learners' part shows, apart from the lab's version.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnersShows {
+    pub curve_version: u64,
+    pub task_version: u64,
+    pub shown: (crate::ball_in_cup::lab::Shown, Option<usize>),
+    pub update_learner: SearchMethod,
+    pub settings: crate::ball_in_cup::fields::Settings,
+    pub pace: f64,
+    pub methods: Vec<SearchMethod>,
+    pub lang: Lang,
+}
+
+impl LearnersShows {
+    pub fn of(m: &PolicySearchLab, lang: Lang) -> LearnersShows {
+        LearnersShows {
+            curve_version: m.curve_version,
+            task_version: m.task_version,
+            shown: (m.animation.shown.shown, m.animation.shown.rollout),
+            update_learner: m.update_learner,
+            settings: m.settings,
+            pace: m.pace,
+            methods: m.methods.clone(),
+            lang,
+        }
+    }
+}
+
+impl PartialEq for LearnersProps {
+    fn eq(&self, other: &Self) -> bool {
+        std::rc::Rc::ptr_eq(&self.lab.shared(), &other.lab.shared())
+            && self.canvases == other.canvases
+            && self.shows == other.shows
+    }
 }
 
 fn pace_text(lang: Lang, p: f64) -> String {
@@ -34,29 +73,10 @@ pub fn Learners(props: &LearnersProps) -> Html {
     let m = props.lab.borrow();
     let c = &props.canvases;
     let training = m.training();
-    let on_pace = on_msg.reform(|e: Event| {
-        let select: HtmlSelectElement = e.target_unchecked_into();
-        PolicySearchMsg::SetPace(select.value().parse().unwrap_or(0.0))
-    });
     let on_update_learner = on_msg.reform(|e: Event| {
         let select: HtmlSelectElement = e.target_unchecked_into();
         PolicySearchMsg::SetUpdateLearner(SearchMethod::from_name(&select.value()).unwrap_or(SearchMethod::Power))
     });
-    let checkbox = |method: SearchMethod| {
-        let id = format!("ps-use-{}", method.name());
-        let on = m.methods.contains(&method);
-        let on_change = on_msg.reform(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            PolicySearchMsg::SetLearner(method, input.checked())
-        });
-        html! {
-            <label class="toggle" for={id.clone()}>
-                <input type="checkbox" id={id} checked={on} onchange={on_change} />
-                <span class={classes!("swatch", format!("ps-swatch-{}", colour_of(method)))}></span>
-                {tr(lang, method_label(method))}
-            </label>
-        }
-    };
     let with_runs: Vec<SearchMethod> = SearchMethod::ALL
         .into_iter()
         .filter(|x| m.methods.contains(x) || m.run(*x).is_some())
@@ -64,27 +84,8 @@ pub fn Learners(props: &LearnersProps) -> Html {
     html! {
         <section class="ps-learners" aria-label={tr(lang, "ps-learners")}>
             <h2>{tr(lang, "ps-learners")}</h2>
-            <div class="ps-train-controls">
-                <fieldset class="ps-methods">
-                    <legend>{tr(lang, "ps-learners-legend")}</legend>
-                    { for SearchMethod::ALL.into_iter().map(checkbox) }
-                </fieldset>
-                <WholeField id="ps-seed" label={tr(lang, "ps-seed")} value={m.settings.seed} min={0} max={u64::MAX}
-                    on_value={on_msg.reform(PolicySearchMsg::SetSeed)} on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
-                // Any whole number reaches the lab, which refuses it in the user's words.
-                <WholeField id={BUDGET_FIELD.id} label={tr(lang, BUDGET_FIELD.label)} value={m.settings.budget as u64}
-                    min={0} max={u64::MAX}
-                    on_value={on_msg.reform(|n: u64| PolicySearchMsg::SetField(crate::ball_in_cup::fields::PsField::Budget, n as f64))}
-                    on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
-                <div class="param">
-                    <label for="ps-pace">{tr(lang, "ps-pace")}</label>
-                    <select id="ps-pace" onchange={on_pace}>
-                        { for PACES.iter().map(|&p| html! {
-                            <option value={p.to_string()} selected={p == m.pace}>{pace_text(lang, p)}</option>
-                        }) }
-                    </select>
-                </div>
-            </div>
+            <TrainFields seed={m.settings.seed} budget={m.settings.budget} pace={m.pace} methods={m.methods.clone()}
+                on_msg={on_msg.clone()} />
             <div class="buttons ps-train-buttons">
                 <button type="button" class="primary" disabled={training} onclick={on_msg.reform(|_| PolicySearchMsg::Train)}>
                     {tr(lang, "ps-train")}</button>
@@ -114,6 +115,7 @@ pub fn Learners(props: &LearnersProps) -> Html {
                             }) }
                         </select>
                     </div>
+                    <p class="ps-update-line">{m.update_label(m.update_learner).render(lang)}</p>
                     <canvas ref={c.update.clone()} class="ps-update-canvas" role="img"
                         aria-label={m.update_label(m.update_learner).render(lang)}></canvas>
                     <p class="hint">{tr(lang, "ps-update-hint")}</p>
@@ -125,6 +127,7 @@ pub fn Learners(props: &LearnersProps) -> Html {
                             .arg("k", m.shown_task().shape().basis_count)
                             .arg("what", m.shown_name(&m.animation.shown))
                             .render(lang)}></canvas>
+                    <p class="ps-legend">{tr(lang, "ps-primitive-legend")}</p>
                     <p class="hint">{tr(lang, "ps-primitive-hint")}</p>
                 </section>
             </div>
@@ -162,5 +165,65 @@ fn run_panel(m: &PolicySearchLab, r: &LearnerRun, lang: Lang) -> Html {
             <progress id={id} value={r.rollouts().to_string()} max={r.budget.max(1).to_string()}></progress>
             <p class="ps-run-line">{m.run_line(r).render(lang)}</p>
         </section>
+    }
+}
+
+#[derive(Properties, PartialEq)]
+pub struct TrainFieldsProps {
+    pub seed: u64,
+    pub budget: usize,
+    pub pace: f64,
+    pub methods: Vec<SearchMethod>,
+    pub on_msg: Callback<PolicySearchMsg>,
+}
+
+/// Which learners, the seed, the budget and the pace: a component of its
+/// own, re-rendered only when these change (a re-render puts the typed
+/// fields' values back, which would undo typing during training).
+#[component]
+pub fn TrainFields(props: &TrainFieldsProps) -> Html {
+    let lang = use_lang();
+    let on_msg = props.on_msg.clone();
+    let on_pace = on_msg.reform(|e: Event| {
+        let select: HtmlSelectElement = e.target_unchecked_into();
+        PolicySearchMsg::SetPace(select.value().parse().unwrap_or(0.0))
+    });
+    let checkbox = |method: SearchMethod| {
+        let id = format!("ps-use-{}", method.name());
+        let on = props.methods.contains(&method);
+        let on_change = on_msg.reform(move |e: Event| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            PolicySearchMsg::SetLearner(method, input.checked())
+        });
+        html! {
+            <label class="toggle" for={id.clone()}>
+                <input type="checkbox" id={id} checked={on} onchange={on_change} />
+                <span class={classes!("swatch", format!("ps-swatch-{}", colour_of(method)))}></span>
+                {tr(lang, method_label(method))}
+            </label>
+        }
+    };
+    html! {
+        <div class="ps-train-controls">
+            <fieldset class="ps-methods">
+                <legend>{tr(lang, "ps-learners-legend")}</legend>
+                { for SearchMethod::ALL.into_iter().map(checkbox) }
+            </fieldset>
+            <WholeField id="ps-seed" label={tr(lang, "ps-seed")} value={props.seed} min={0} max={u64::MAX}
+                on_value={on_msg.reform(PolicySearchMsg::SetSeed)} on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
+            // Any whole number reaches the lab, which refuses it in the user's words.
+            <WholeField id={BUDGET_FIELD.id} label={tr(lang, BUDGET_FIELD.label)} value={props.budget as u64}
+                min={0} max={u64::MAX}
+                on_value={on_msg.reform(|n: u64| PolicySearchMsg::SetField(PsField::Budget, n as f64))}
+                on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
+            <div class="param">
+                <label for="ps-pace">{tr(lang, "ps-pace")}</label>
+                <select id="ps-pace" onchange={on_pace}>
+                    { for PACES.iter().map(|&p| html! {
+                        <option value={p.to_string()} selected={p == props.pace}>{pace_text(lang, p)}</option>
+                    }) }
+                </select>
+            </div>
+        </div>
     }
 }

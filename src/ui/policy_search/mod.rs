@@ -28,8 +28,8 @@ use crate::ball_in_cup::lab::{method_label, PolicySearchLab, Shown, UpdateRollou
 use crate::ball_in_cup::SearchMethod;
 use crate::i18n::{tr, Lang, Text};
 use crate::ui::draw::policy_search::{
-    draw_primitive, draw_returns, draw_stage, draw_update, PrimitivePicture, ReturnsCurve, ReturnsText,
-    StagePicture, UpdatePicture,
+    draw_primitive, draw_returns, draw_stage, draw_update, PrimitivePicture, ReturnsCurve, ReturnsText, StagePicture,
+    UpdatePicture,
 };
 use crate::ui::draw::DrawError;
 use crate::ui::hooks::{now_ms, use_lang, use_size, LabHandle};
@@ -148,14 +148,12 @@ fn draw(m: &PolicySearchLab, c: &Canvases, d: &mut Drawn, lang: Lang, now: f64) 
             if stale {
                 d.update_rollouts = m.update_rollouts(method);
             }
-            let title = m.update_label(method).render(lang);
             let task = run.map_or(&m.task, |r| r.search.task());
             let picture = UpdatePicture {
                 params: *task.params(),
                 start: task.initial_primitive().shape.start,
                 rollouts: &d.update_rollouts,
                 colour: colour_of(method),
-                title: &title,
                 empty: &tr(lang, "ps-update-empty"),
             };
             report("update's rollouts", draw_update(&el, &picture));
@@ -270,9 +268,7 @@ fn draw_primitive_now(m: &PolicySearchLab, el: &HtmlCanvasElement, lang: Lang) {
     let task = m.shown_task();
     let basis = task.basis_curves(10);
     let s = &m.animation.shown;
-    let start = task
-        .hand_trajectory(&task.initial_theta(), 10)
-        .unwrap_or_default();
+    let start = task.hand_trajectory(&task.initial_theta(), 10).unwrap_or_default();
     let demo = &m.demonstration;
     let k = task.shape().basis_count;
     let basis_title = Text::new("ps-primitive-basis")
@@ -292,12 +288,6 @@ fn draw_primitive_now(m: &PolicySearchLab, el: &HtmlCanvasElement, lang: Lang) {
         basis_title: &basis_title,
         path_title: &tr(lang, "ps-primitive-path"),
         x_label: &tr(lang, "ps-primitive-t"),
-        legend: [
-            &tr(lang, "ps-primitive-x"),
-            &tr(lang, "ps-primitive-y"),
-            &tr(lang, "ps-primitive-start"),
-            &tr(lang, "ps-primitive-demo"),
-        ],
     };
     report("motor primitive", draw_primitive(el, &picture));
 }
@@ -354,7 +344,11 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
         "training"
     } else if m.runs.is_empty() {
         "idle"
-    } else if m.runs.iter().all(|r| r.status == crate::ball_in_cup::lab::RunStatus::Done) {
+    } else if m
+        .runs
+        .iter()
+        .all(|r| r.status == crate::ball_in_cup::lab::RunStatus::Done)
+    {
         "done"
     } else {
         "stopped"
@@ -377,10 +371,11 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
             <div class="ps-top">
                 <stage::Stage lab={handle.clone()} canvas={canvases.stage.clone()} size={stage_size} />
                 <aside class="ps-side">
-                    <settings::SettingsPanel lab={handle.clone()} />
+                    <settings::SettingsPanel settings={m.settings} on_msg={handle.dispatch.clone()} />
                 </aside>
             </div>
-            <learners::Learners lab={handle.clone()} canvases={canvases.clone()} />
+            <learners::Learners lab={handle.clone()} canvases={canvases.clone()}
+                shows={learners::LearnersShows::of(&m, lang)} />
         </section>
     }
 }

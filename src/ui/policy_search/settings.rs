@@ -4,17 +4,21 @@
 //! with its typed twin; the lab refuses a value out of range with a message
 //! and keeps the old one. "Default settings" restores them all.
 
-use crate::ball_in_cup::fields::{FieldSpec, SEARCH_FIELDS, TASK_FIELDS};
-use crate::ball_in_cup::lab::{PolicySearchLab, PolicySearchMsg};
+use crate::ball_in_cup::fields::{FieldSpec, Settings, SEARCH_FIELDS, TASK_FIELDS};
+use crate::ball_in_cup::lab::PolicySearchMsg;
 use crate::i18n::tr;
 use crate::number::NumberSpec;
-use crate::ui::hooks::{use_lang, LabHandle};
+use crate::ui::hooks::use_lang;
 use crate::ui::widgets::NumberSlider;
 use yew::prelude::*;
 
+/// The settings only (not the lab), so the panel re-renders only when they
+/// change: a re-render puts each field's value back, which would undo what
+/// a person is typing while the animation plays.
 #[derive(Properties, PartialEq)]
 pub struct SettingsProps {
-    pub lab: LabHandle<PolicySearchLab>,
+    pub settings: Settings,
+    pub on_msg: Callback<PolicySearchMsg>,
 }
 
 /// Any finite typed value goes to the lab, which says why it is refused.
@@ -23,13 +27,13 @@ const ANY: NumberSpec = NumberSpec::range(f64::MIN, f64::MAX);
 #[component]
 pub fn SettingsPanel(props: &SettingsProps) -> Html {
     let lang = use_lang();
-    let on_msg = props.lab.dispatch.clone();
-    let m = props.lab.borrow();
+    let on_msg = props.on_msg.clone();
+    let settings = props.settings;
     let slider = |s: &FieldSpec| {
         let field = s.field;
         html! {
             <NumberSlider id={s.id} label={tr(lang, s.label)} min={s.slider_min} max={s.slider_max} step={s.step}
-                value={m.settings.get(field)} spec={ANY} unit={s.unit}
+                value={settings.get(field)} spec={ANY} unit={s.unit}
                 on_value={on_msg.reform(move |v| PolicySearchMsg::SetField(field, v))}
                 on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
         }

@@ -100,7 +100,11 @@ pub fn Stage(props: &StageProps) -> Html {
     };
 
     // Which rollout is shown.
-    let method = a.shown.shown.method().unwrap_or_else(|| m.methods.first().copied().unwrap_or(SearchMethod::Power));
+    let method = a
+        .shown
+        .shown
+        .method()
+        .unwrap_or_else(|| m.methods.first().copied().unwrap_or(SearchMethod::Power));
     let index = match a.shown.shown {
         Shown::Rollout(_, k) => k,
         _ => a.shown.rollout.unwrap_or(0),
@@ -139,7 +143,10 @@ pub fn Stage(props: &StageProps) -> Html {
     let (width, height) = props.size;
     let v = m.viewport(width as f64, height as f64);
     let label = m.stage_label().render(lang);
-    let learners: Vec<SearchMethod> = SearchMethod::ALL.into_iter().filter(|x| m.methods.contains(x) || m.run(*x).is_some()).collect();
+    let learners: Vec<SearchMethod> = SearchMethod::ALL
+        .into_iter()
+        .filter(|x| m.methods.contains(x) || m.run(*x).is_some())
+        .collect();
     let max_index = m.run(method).map_or(0, |r| r.rollouts().saturating_sub(1)) as u64;
     html! {
         <div class="ps-stage">
@@ -189,13 +196,12 @@ pub fn Stage(props: &StageProps) -> Html {
                     </select>
                 </div>
                 if let Shown::Rollout(rm, _) = kind {
-                    <WholeField id="ps-show-index" label={tr(lang, "ps-show-index")} value={index as u64} min={0} max={max_index}
-                        on_value={on_msg.reform(move |k: u64| PolicySearchMsg::Show(Shown::Rollout(rm, k as usize)))}
-                        on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
+                    <RolloutField method={rm} index={index} max={max_index} on_msg={on_msg.clone()} />
                 }
             </div>
+            // A time past the end is the end (the lab clamps it).
             <NumberSlider id="ps-time" label={tr(lang, "ps-time")} min={0.0} max={duration} step={0.001}
-                value={a.time} spec={NumberSpec::range(0.0, duration)} unit=" s"
+                value={a.time} spec={NumberSpec::range(0.0, 1e6)} unit=" s"
                 on_value={on_msg.reform(PolicySearchMsg::Seek)} on_invalid={on_msg.reform(PolicySearchMsg::BadInput)} />
             { formula(&m, lang) }
             <p class="ps-start-line">
@@ -217,5 +223,26 @@ fn formula(m: &PolicySearchLab, lang: Lang) -> Html {
             <p class="equation ps-equation">{m.formula().render(lang)}</p>
             <p class="ps-formula-note">{m.formula_note().render(lang)}</p>
         </div>
+    }
+}
+
+#[derive(Properties, PartialEq)]
+pub struct RolloutFieldProps {
+    pub method: SearchMethod,
+    pub index: usize,
+    pub max: u64,
+    pub on_msg: Callback<PolicySearchMsg>,
+}
+
+/// The rollout number: a component of its own, re-rendered only when its
+/// numbers change (a re-render puts the typed value back).
+#[component]
+pub fn RolloutField(props: &RolloutFieldProps) -> Html {
+    let lang = use_lang();
+    let m = props.method;
+    html! {
+        <WholeField id="ps-show-index" label={tr(lang, "ps-show-index")} value={props.index as u64} min={0} max={props.max}
+            on_value={props.on_msg.reform(move |k: u64| PolicySearchMsg::Show(Shown::Rollout(m, k as usize)))}
+            on_invalid={props.on_msg.reform(PolicySearchMsg::BadInput)} />
     }
 }

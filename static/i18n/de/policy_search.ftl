@@ -164,9 +164,6 @@ ps-primitive-heading = Das Bewegungsprimitiv
 ps-primitive-basis = Die { $k } Basisfunktionen φᵢ(t) je Achse (τ = { $tau } s)
 ps-primitive-path = Der Weg der Hand: f = Σᵢ φᵢ wᵢ formt ihn
 ps-primitive-t = t (s)
-ps-primitive-x = x (m)
-ps-primitive-y = y (m)
-ps-primitive-start = θ₀ (gestrichelt)
-ps-primitive-demo = Vorführung
 ps-primitive-label = Das Bewegungsprimitiv: die { $k } Basisfunktionen je Achse über der Zeit und der Weg der Hand x(t), y(t) für { $what }, für θ₀ und für die Vorführung.
+ps-primitive-legend = Unten: x(t) der Hand blau und y(t) orange (m) für den gezeigten Durchlauf (durchgezogen) und für θ₀ (gestrichelt); die Abtastwerte der Vorführung als graue Punkte; t_c als grüne gepunktete Linie.
 ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) je Achse; die Phase x = exp(−α_x t/τ) läuft von 1 bis 0,01; die Gewichte wᵢ sind die Strategieparameter θ, so formt das Lernen den Weg um, während Start und Ziel bleiben.

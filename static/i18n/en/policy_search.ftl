@@ -155,9 +155,6 @@ ps-primitive-heading = The motor primitive
 ps-primitive-basis = The { $k } basis functions φᵢ(t) per axis (τ = { $tau } s)
 ps-primitive-path = The hand's path: f = Σᵢ φᵢ wᵢ shapes it
 ps-primitive-t = t (s)
-ps-primitive-x = x (m)
-ps-primitive-y = y (m)
-ps-primitive-start = θ₀ (dashed)
-ps-primitive-demo = demonstration
 ps-primitive-label = The motor primitive: the { $k } basis functions per axis over time, and the hand's path x(t), y(t) of { $what }, of θ₀ and of the demonstration.
+ps-primitive-legend = Below: the hand's x(t) in blue and y(t) in orange (m) for the rollout shown (solid) and for θ₀ (dashed); the demonstration's samples as grey dots; t_c as a green dotted line.
 ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) per axis; the phase x = exp(−α_x t/τ) runs from 1 to 0.01; the weights wᵢ are the policy parameters θ, so learning reshapes the path while the start and the goal stay.

@@ -191,9 +191,6 @@ ps-primitive-heading = Gibalni primitiv
 ps-primitive-basis = { $k } baznih funkcij φᵢ(t) na os (τ = { $tau } s)
 ps-primitive-path = Pot roke: oblikuje jo f = Σᵢ φᵢ wᵢ
 ps-primitive-t = t (s)
-ps-primitive-x = x (m)
-ps-primitive-y = y (m)
-ps-primitive-start = θ₀ (črtkano)
-ps-primitive-demo = prikaz
 ps-primitive-label = Gibalni primitiv: { $k } baznih funkcij na os skozi čas in pot roke x(t), y(t) za { $what }, za θ₀ in za prikaz.
+ps-primitive-legend = Spodaj: x(t) roke modro in y(t) oranžno (m) za prikazani poskus (polna črta) in za θ₀ (črtkano); vzorci prikaza kot sive pike; t_c kot zelena pikčasta črta.
 ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) za vsako os; faza x = exp(−α_x t/τ) teče od 1 do 0,01; uteži wᵢ so parametri strategije θ, zato učenje preoblikuje pot, začetek in cilj pa ostaneta.
