@@ -243,6 +243,7 @@ fn the_policy_search_drawings_draw_at_any_size() {
         x: "rollout",
         y: "return J",
         best: "(best so far)",
+        lang: rl_lab::i18n::Lang::Sl,
     };
     each("draw_returns", |c| policy_search::draw_returns(c, &curves, 200, &words));
     each("draw_returns with none", |c| {
@@ -263,6 +264,7 @@ fn the_policy_search_drawings_draw_at_any_size() {
         basis_title: "The 10 basis functions",
         path_title: "The hand's path",
         x_label: "t (s)",
+        lang: rl_lab::i18n::Lang::De,
     };
     each("draw_primitive", |c| policy_search::draw_primitive(c, &picture));
     let empty = policy_search::PrimitivePicture {

@@ -42,9 +42,10 @@ async function pixelOf(stage, p) {
 /**
  * Drags the cup along `path(t)` for `duration` s of demonstration time with
  * the mouse, at `speed` × real time (the stage's speed), one move per event
- * loop turn; resolves to the number of moves.
+ * loop turn; at demonstration time `shotAt` (where the hand is nearly still)
+ * it saves a screenshot of the stage to `shot`. Resolves to the number of moves.
  */
-async function dragWithMouse(page, stage, path, duration, speed) {
+async function dragWithMouse(page, stage, path, duration, speed, { shotAt = Infinity, shot = '' } = {}) {
   const start = await pixelOf(stage, { x: 0, y: 0 });
   const scale = Number((await data(stage)).scale);
   await page.mouse.move(start.x, start.y);
@@ -56,6 +57,14 @@ async function dragWithMouse(page, stage, path, duration, speed) {
     const p = path(t);
     await page.mouse.move(start.x + scale * p.x, start.y - scale * p.y);
     moves++;
+    if (t >= shotAt && shot) {
+      // (Its accessible name says "Teaching" now: found by its class.)
+      const canvas = page.locator('canvas.ps-stage-canvas');
+      assert.equal((await data(canvas)).dragging, 'true');
+      assert.match(await canvas.getAttribute('aria-label'), /^Teaching: t = 1\.\d\d s; cup at /);
+      await canvas.screenshot({ path: shot });
+      shotAt = Infinity;
+    }
     if (t >= duration) break;
   }
   await page.mouse.up();
@@ -79,7 +88,8 @@ test('teach a swing by dragging the cup, Train, and PoWER and finite differences
   // was sent; slowed down ten times that is 1–15 ms of the swing, a few
   // millimetres off its path (at real time it would be centimetres).
   await page.getByLabel('Speed').selectOption('0.1');
-  const moves = await dragWithMouse(page, stage, swing, 1.6, 0.1);
+  const moves = await dragWithMouse(page, stage, swing, 1.6, 0.1,
+    { shotAt: 1.35, shot: join(OUT, 'policy-search-teaching.png') });
   assert.ok(moves > 40, `${moves} mouse moves`);
   const taught = await data(section(page));
   assert.equal(taught.start, 'taught');

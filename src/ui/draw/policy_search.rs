@@ -9,7 +9,7 @@
 use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::ball_in_cup::lab::{StageFrame, UpdateRollout, Viewport};
 use crate::ball_in_cup::{CupParams, Vec2};
-use crate::report::fmt_value;
+use crate::i18n::{fmt_num, Lang};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -396,6 +396,8 @@ pub struct ReturnsText<'a> {
     pub y: &'a str,
     /// The legend's "best so far" suffix.
     pub best: &'a str,
+    /// The language of the tick labels' numbers.
+    pub lang: Lang,
 }
 
 /// Return per rollout for every learner on one chart: each rollout a small
@@ -443,7 +445,7 @@ pub fn draw_returns(
         .label_style(font(14.0))
         .axis_desc_style(font(15.0))
         .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| fmt_value(*v, 1))
+        .y_label_formatter(&|v| fmt_num(words.lang, *v, 1))
         .draw()
         .map_err(plot_error)?;
     let size = (3.0 * dpr) as i32;
@@ -558,6 +560,8 @@ pub struct PrimitivePicture<'a> {
     pub basis_title: &'a str,
     pub path_title: &'a str,
     pub x_label: &'a str,
+    /// The language of the tick labels' numbers.
+    pub lang: Lang,
 }
 
 /// Above: the K basis functions φ_i(t) = (x/c_i) ψ_i / Σ_j ψ_j over the
@@ -600,7 +604,8 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .configure_mesh()
         .label_style(font(12.0))
         .y_labels(3)
-        .y_label_formatter(&|v| fmt_value(*v, 1))
+        .x_label_formatter(&|v| fmt_num(p.lang, *v, 1))
+        .y_label_formatter(&|v| fmt_num(p.lang, *v, 1))
         .draw()
         .map_err(plot_error)?;
     let k = p.basis.len().max(1);
@@ -639,7 +644,8 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .x_desc(p.x_label)
         .label_style(font(12.0))
         .axis_desc_style(font(13.0))
-        .y_label_formatter(&|v| fmt_value(*v, 1))
+        .x_label_formatter(&|v| fmt_num(p.lang, *v, 1))
+        .y_label_formatter(&|v| fmt_num(p.lang, *v, 1))
         .draw()
         .map_err(plot_error)?;
     let axes: [Axis; 2] = [(|v| v.x, SERIES[0]), (|v| v.y, SERIES[1])];

@@ -260,6 +260,7 @@ fn draw_curves_now(m: &PolicySearchLab, el: &HtmlCanvasElement, lang: Lang) {
         x: &tr(lang, "ps-chart-x"),
         y: &tr(lang, "ps-chart-y"),
         best: &tr(lang, "ps-chart-best"),
+        lang,
     };
     report("learning curves", draw_returns(el, &curves, budget, &words));
 }
@@ -288,6 +289,7 @@ fn draw_primitive_now(m: &PolicySearchLab, el: &HtmlCanvasElement, lang: Lang) {
         basis_title: &basis_title,
         path_title: &tr(lang, "ps-primitive-path"),
         x_label: &tr(lang, "ps-primitive-t"),
+        lang,
     };
     report("motor primitive", draw_primitive(el, &picture));
 }
