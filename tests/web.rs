@@ -264,3 +264,11 @@ async fn transition_convention_shows_rewards_in_the_terms() {
     );
     root.remove();
 }
+
+/// The row-wise sweep (SIMD pairs with `+simd128`, as this test build and the
+/// app are compiled) computes bit for bit what the per-state backup does, on
+/// random layouts of every noise model and convention.
+#[wasm_bindgen_test]
+fn the_wasm_sweep_agrees_with_the_per_state_backup() {
+    assert_eq!(rl_lab::workloads::sweep_self_check(), 0);
+}

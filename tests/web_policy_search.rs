@@ -120,7 +120,7 @@ async fn the_tab_shows_an_accessible_stage_and_every_setting() {
         "{label}"
     );
     assert!(
-        label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, −0.400) m"),
+        label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, -0.400) m"),
         "{label}"
     );
     assert_eq!(data(&canvas, "source"), "start");

@@ -34,6 +34,7 @@ use super::search::{PolicySearch, RolloutRecord, SearchMethod};
 use super::task::{BallInCup, Trial, TrialTrace};
 use crate::i18n::Text;
 use crate::lab::Lab;
+use crate::notice::Notice;
 
 /// Milliseconds of training per animation frame.
 pub const TRAIN_BUDGET_MS: f64 = 10.0;
@@ -263,7 +264,7 @@ pub enum PolicySearchMsg {
     SetSeed(u64),
     SetField(PsField, f64),
     /// A typed value that could not be read: show why (the widget's words), change nothing.
-    BadInput(String),
+    BadInput(Text),
     /// Every setting back to its default (the demonstration stays).
     DefaultSettings,
     SetPace(f64),
@@ -297,13 +298,6 @@ pub enum PolicySearchMsg {
     UseBuiltIn,
 }
 
-/// A message above the view: an error (something refused, nothing changed) or information.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LabNotice {
-    pub text: Text,
-    pub error: bool,
-}
-
 /// The view's state.
 #[derive(Debug, Clone)]
 pub struct PolicySearchLab {
@@ -330,7 +324,7 @@ pub struct PolicySearchLab {
     pub animation: Animation,
     pub drag: Option<Drag>,
     pub update_learner: SearchMethod,
-    pub notice: Option<LabNotice>,
+    pub notice: Option<Notice>,
     /// Bumped on every change that needs the page redrawn.
     pub version: u64,
     /// Bumped when a learning curve or a run changes.
@@ -408,10 +402,10 @@ impl PolicySearchLab {
     }
 
     fn error(&mut self, text: Text) {
-        self.notice = Some(LabNotice { text, error: true });
+        self.notice = Some(Notice::error(text));
     }
     fn info(&mut self, text: Text) {
-        self.notice = Some(LabNotice { text, error: false });
+        self.notice = Some(Notice::info(text));
     }
 
     fn handle(&mut self, msg: PolicySearchMsg, now_ms: f64) {
@@ -448,7 +442,7 @@ impl PolicySearchLab {
                 self.settings_changed();
             }
             PolicySearchMsg::SetField(field, v) => self.set_field(field, v),
-            PolicySearchMsg::BadInput(text) => self.error(Text::verbatim(text)),
+            PolicySearchMsg::BadInput(text) => self.error(text),
             PolicySearchMsg::DefaultSettings => {
                 let candidate = Settings::default();
                 match candidate.build_task(&self.demonstration) {

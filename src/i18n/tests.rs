@@ -121,7 +121,8 @@ fn messages_render_with_their_arguments_and_fall_back() {
 fn numbers_use_the_language_s_decimal_separator_and_a_real_minus() {
     assert_eq!(fmt_num(Lang::En, 0.75, 2), "0.75");
     assert_eq!(fmt_num(Lang::Sl, 0.75, 2), "0,75");
-    assert_eq!(fmt_num(Lang::De, -0.04, 3), "−0,040");
+    assert_eq!(fmt_num(Lang::De, -0.04, 3), "-0,040");
+    assert_eq!(with_minus(&fmt_num(Lang::Sl, -0.04, 3)), "−0,040");
     assert_eq!(fmt_num(Lang::En, -0.0001, 2), "0.00");
     assert_eq!(fmt_short(Lang::De, 12.5), "12,5");
 }
@@ -135,5 +136,14 @@ fn languages_parse_from_browser_codes() {
     assert_eq!(Lang::preferred(["fr"]), Lang::En);
     for l in Lang::ALL {
         assert_eq!(Lang::parse(l.code()), Some(l));
+    }
+}
+
+#[test]
+fn every_preset_has_a_title_and_the_english_one_is_its_file_s_name() {
+    let en: BTreeSet<String> = ids(Lang::En).into_iter().collect();
+    for p in crate::gridworld::presets::PRESETS {
+        assert!(en.contains(&p.title_id()), "no `{}`", p.title_id());
+        assert_eq!(tr(Lang::En, &p.title_id()), p.name());
     }
 }

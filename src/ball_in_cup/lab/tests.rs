@@ -74,7 +74,7 @@ fn the_default_lab_is_the_core_s_standard_task() {
         "{label}"
     );
     assert!(
-        label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, −0.400) m; string taut"),
+        label.contains("t = 0.00 s of 2.00 s; cup at (0.000, 0.000) m, ball at (0.000, -0.400) m; string taut"),
         "{label}"
     );
     assert!(label.contains("Missed: at t_c = "), "{label}");
@@ -342,7 +342,7 @@ fn a_click_or_a_too_short_drag_keeps_the_starting_policy() {
     lab.apply(PolicySearchMsg::DragEnd { time_ms: 300.0 }, 300.0);
     assert!(!lab.taught);
     let n = lab.notice.clone().unwrap();
-    assert!(!n.error);
+    assert!(!n.is_error());
     assert!(en(&n.text).starts_with("To teach a swing, hold the mouse button"));
     // 50 ms of drag: too short for a primitive (at least 0.1 s).
     lab.apply(
@@ -361,7 +361,7 @@ fn a_click_or_a_too_short_drag_keeps_the_starting_policy() {
     );
     lab.apply(PolicySearchMsg::DragEnd { time_ms: 50.0 }, 50.0);
     let n = lab.notice.clone().unwrap();
-    assert!(n.error);
+    assert!(n.is_error());
     assert_eq!(
         en(&n.text),
         "The demonstration lasted 0.05 s; it must last at least 0.1 s. The starting policy is as it was."
@@ -377,7 +377,7 @@ fn bad_parameters_are_refused_with_a_reason_and_the_old_value_kept() {
     let refused = |lab: &mut PolicySearchLab, field: PsField, v: f64| -> String {
         lab.apply(PolicySearchMsg::SetField(field, v), 0.0);
         let n = lab.notice.clone().expect("a refusal");
-        assert!(n.error);
+        assert!(n.is_error());
         en(&n.text)
     };
     assert_eq!(

@@ -355,14 +355,7 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
     } else {
         "stopped"
     };
-    let notice = m.notice.as_ref().map(|n| {
-        let text = n.text.render(lang);
-        if n.error {
-            crate::notice::Notice::error(text)
-        } else {
-            crate::notice::Notice::info(text)
-        }
-    });
+    let notice = m.notice.clone();
     html! {
         <section class="policy-search" aria-label={tr(lang, "ps-view")} ref={section}
             data-status={status} data-start={if m.taught { "taught" } else { "builtin" }}
