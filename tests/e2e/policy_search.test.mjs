@@ -244,7 +244,7 @@ test('a refused setting, a click that teaches nothing, and the view in Slovenian
   await page.waitForFunction(() => Number(document.querySelector('.ps-run-power')?.dataset.rollouts) >= 40, null, { timeout: 20_000 });
   assert.match(await page.locator('.ps-status').innerText(), /^Učenje … \d+ od 200 poskusov na učenca \(seme 0\)\./);
   assert.match(await page.locator('.ps-equation').innerText(), /^r\(t_c = 1,\d{3} s\) = exp\(−100·/);
-  assert.match(await page.getByRole('img', { name: /^Animacija žogice v lonček/ }).getAttribute('aria-label'), /lonček v \(−?\d,\d{3}; −?\d,\d{3}\) m/);
+  assert.match(await page.getByRole('img', { name: /^Animacija žogice v lonček/ }).getAttribute('aria-label'), /lonček v \(-?\d,\d{3}; -?\d,\d{3}\) m/);
   await page.screenshot({ path: join(OUT, 'policy-search-sl-1024x768.png') });
   await page.screenshot({ path: join(OUT, 'policy-search-sl-1024x768-full.png'), fullPage: true });
   await page.getByRole('button', { name: 'Ustavi' }).click();
