@@ -281,6 +281,19 @@ test('on a phone (390 × 844) a finger drags the cup too; the view mid-training'
   await page.waitForFunction(() => Number(document.querySelector('.ps-run-power')?.dataset.rollouts) >= 40, null, { timeout: 20_000 });
   await page.screenshot({ path: join(OUT, 'policy-search-390x844-training.png') });
   await page.screenshot({ path: join(OUT, 'policy-search-390x844-full.png'), fullPage: true });
+  // Nothing is wider than the phone, in English or in Slovenian (the header
+  // with four tabs and the language picker wraps; the charts fit).
+  const overflow = () => page.evaluate(() => {
+    const w = document.documentElement.clientWidth;
+    return [...document.querySelectorAll('body *')]
+      .filter((e) => e.getBoundingClientRect().right > w + 0.5)
+      .map((e) => `${e.tagName.toLowerCase()}.${e.className}`);
+  });
+  assert.deepEqual(await overflow(), []);
+  await page.getByLabel('Language').selectOption('sl');
+  await page.getByRole('tab', { name: 'Iskanje strategije' }).waitFor();
+  assert.deepEqual(await overflow(), []);
+  await page.getByLabel('Jezik').selectOption('en');
   await page.getByRole('button', { name: 'Stop' }).click();
   assert.deepEqual(errors, []);
   await context.close();

@@ -509,17 +509,38 @@ pub fn draw_returns(
                 )))
                 .map_err(plot_error)?;
             // The label beside the line, mid-height (clear of the legend), lower
-            // for the next learner so that the labels do not overlap.
+            // for the next learner so that the labels do not overlap; on the
+            // line's left where the right side has no room (a narrow chart, a
+            // late catch), inside the plot either way, on a pale box so the
+            // curves do not strike it through.
             let y = top * (0.62 - 0.09 * c.colour as f64);
-            chart
-                .draw_series(std::iter::once(plotters::element::Text::new(
-                    c.catch_label.clone(),
-                    (k + n * 0.01, y),
-                    ("sans-serif", (15.0 * dpr) as u32, FontStyle::Bold)
-                        .into_font()
-                        .color(&colour),
-                )))
+            let label_font = ("sans-serif", (15.0 * dpr) as u32, FontStyle::Bold)
+                .into_font()
+                .color(&colour);
+            let (w, h) = root
+                .estimate_text_size(&c.catch_label, &label_font)
                 .map_err(plot_error)?;
+            let (w, h) = (w as i32, h as i32);
+            let (px, py) = chart.backend_coord(&(k, y));
+            let plot = chart.plotting_area().get_pixel_range().0;
+            let gap = (5.0 * dpr) as i32;
+            let x = if px + gap + w <= plot.end {
+                px + gap
+            } else {
+                (px - gap - w).max(plot.start).min(plot.end - w)
+            };
+            let pad = (2.0 * dpr) as i32;
+            root.draw(&Rectangle::new(
+                [(x - pad, py - pad), (x + w + pad, py + h + pad)],
+                WHITE.mix(0.8).filled(),
+            ))
+            .map_err(plot_error)?;
+            root.draw(&plotters::element::Text::new(
+                c.catch_label.clone(),
+                (x, py),
+                label_font,
+            ))
+            .map_err(plot_error)?;
         }
     }
     // The legend where it fits (the hint below the chart says the same).
