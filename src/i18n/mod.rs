@@ -83,17 +83,18 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 6] = [
+pub const FILES: [&str; 7] = [
     "app.ftl",
     "errors.ftl",
     "plan.ftl",
     "learn.ftl",
     "cartpole.ftl",
+    "demos.ftl",
     "policy_search.ftl",
 ];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 18] = [
+pub const RESOURCES: [(Lang, &str, &str); 21] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -121,6 +122,9 @@ pub const RESOURCES: [(Lang, &str, &str); 18] = [
         "cartpole.ftl",
         include_str!("../../static/i18n/de/cartpole.ftl"),
     ),
+    (Lang::En, "demos.ftl", include_str!("../../static/i18n/en/demos.ftl")),
+    (Lang::Sl, "demos.ftl", include_str!("../../static/i18n/sl/demos.ftl")),
+    (Lang::De, "demos.ftl", include_str!("../../static/i18n/de/demos.ftl")),
     (
         Lang::En,
         "policy_search.ftl",

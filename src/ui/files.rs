@@ -63,6 +63,11 @@ pub fn page_address() -> String {
         .unwrap_or_default()
 }
 
+/// The page's own address with `fragment` and the language as its `#` part.
+pub fn share_url(fragment: &str, lang: crate::i18n::Lang) -> String {
+    format!("{}#{fragment};lang={}", page_address(), lang.code())
+}
+
 /// Shows `url` (same page) in the address bar, without a reload or a new
 /// history entry; nothing when it is there already.
 pub fn show_address(url: &str) {
