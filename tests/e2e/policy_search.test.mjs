@@ -176,7 +176,10 @@ test('teach a swing by dragging the cup, Train, and PoWER and finite differences
   for (const [i, t] of times.entries()) {
     await timeField.fill(t.toFixed(3));
     await timeField.press('Enter');
-    await page.waitForFunction((t) => Math.abs(Number(document.querySelector('.ps-stage-canvas').dataset.time) - t) < 0.0015, t);
+    // The label gives the rollout's end to 0.01 s (2.01 for one that ends at
+    // 2.008 s), and a time past the end shows the end.
+    const within = i === times.length - 1 ? 0.0051 : 0.0015;
+    await page.waitForFunction(([t, within]) => Math.abs(Number(document.querySelector('.ps-stage-canvas').dataset.time) - t) < within, [t, within]);
     await stage.screenshot({ path: join(OUT, `policy-search-frame-${i + 1}.png`) });
     seen.push(await data(stage));
   }
