@@ -83,18 +83,19 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 7] = [
+pub const FILES: [&str; 8] = [
     "app.ftl",
     "errors.ftl",
     "plan.ftl",
     "learn.ftl",
     "cartpole.ftl",
     "demos.ftl",
+    "exercise.ftl",
     "policy_search.ftl",
 ];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 21] = [
+pub const RESOURCES: [(Lang, &str, &str); 24] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -125,6 +126,21 @@ pub const RESOURCES: [(Lang, &str, &str); 21] = [
     (Lang::En, "demos.ftl", include_str!("../../static/i18n/en/demos.ftl")),
     (Lang::Sl, "demos.ftl", include_str!("../../static/i18n/sl/demos.ftl")),
     (Lang::De, "demos.ftl", include_str!("../../static/i18n/de/demos.ftl")),
+    (
+        Lang::En,
+        "exercise.ftl",
+        include_str!("../../static/i18n/en/exercise.ftl"),
+    ),
+    (
+        Lang::Sl,
+        "exercise.ftl",
+        include_str!("../../static/i18n/sl/exercise.ftl"),
+    ),
+    (
+        Lang::De,
+        "exercise.ftl",
+        include_str!("../../static/i18n/de/exercise.ftl"),
+    ),
     (
         Lang::En,
         "policy_search.ftl",
