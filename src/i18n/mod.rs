@@ -83,17 +83,19 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 6] = [
+pub const FILES: [&str; 8] = [
     "app.ftl",
     "errors.ftl",
     "plan.ftl",
     "learn.ftl",
     "cartpole.ftl",
     "demos.ftl",
+    "exercise.ftl",
+    "policy_search.ftl",
 ];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 21] = [
+pub const RESOURCES: [(Lang, &str, &str); 24] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -138,6 +140,21 @@ pub const RESOURCES: [(Lang, &str, &str); 21] = [
         Lang::De,
         "exercise.ftl",
         include_str!("../../static/i18n/de/exercise.ftl"),
+    ),
+    (
+        Lang::En,
+        "policy_search.ftl",
+        include_str!("../../static/i18n/en/policy_search.ftl"),
+    ),
+    (
+        Lang::Sl,
+        "policy_search.ftl",
+        include_str!("../../static/i18n/sl/policy_search.ftl"),
+    ),
+    (
+        Lang::De,
+        "policy_search.ftl",
+        include_str!("../../static/i18n/de/policy_search.ftl"),
     ),
 ];
 

@@ -4,7 +4,8 @@
 //!   states — each a core [`crate::lab::Lab`] mounted with
 //!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
 //!   running work (a training run) keeps going while another tab is shown;
-//! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`demos`] — whose
+//! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`demos`],
+//!   [`policy_search`] — whose
 //!   component gets its lab's handle and renders it (only the shown view is
 //!   in the page);
 //! - [`hooks`]: the shared hooks (the lab, event listeners, animation
@@ -21,11 +22,13 @@ pub mod files;
 pub mod hooks;
 pub mod learn;
 pub mod plan;
+pub mod policy_search;
 pub mod widgets;
 
 pub use crate::palette;
 pub use hooks::now_ms;
 
+use crate::ball_in_cup::lab::PolicySearchLab;
 use crate::cartpole::lab::CartpoleLab;
 use crate::i18n::{tr, Lang};
 use crate::learn::lab::LearnLab;
@@ -45,10 +48,12 @@ pub enum Tab {
     CartPole,
     /// Learning from demonstrations: behaviour cloning and inverse RL.
     Demos,
+    /// Policy search for robots: ball-in-a-cup.
+    PolicySearch,
 }
 
 impl Tab {
-    pub const ALL: [Tab; 4] = [Tab::Plan, Tab::Learn, Tab::CartPole, Tab::Demos];
+    pub const ALL: [Tab; 5] = [Tab::Plan, Tab::Learn, Tab::CartPole, Tab::Demos, Tab::PolicySearch];
     /// The tab's label in the catalogue.
     pub fn label(self) -> &'static str {
         match self {
@@ -56,6 +61,7 @@ impl Tab {
             Tab::Learn => "tab-learn",
             Tab::CartPole => "tab-cartpole",
             Tab::Demos => "tab-demos",
+            Tab::PolicySearch => "tab-policy-search",
         }
     }
     pub fn id(self) -> &'static str {
@@ -64,6 +70,7 @@ impl Tab {
             Tab::Learn => "learn",
             Tab::CartPole => "cartpole",
             Tab::Demos => "demos",
+            Tab::PolicySearch => "policy-search",
         }
     }
     /// The tab a share link's `;tab=` names.
@@ -102,6 +109,7 @@ pub fn App() -> Html {
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
     let demos = use_lab(demos::start);
+    let policy_search = use_lab(PolicySearchLab::new);
     // Embedded in a slide: the deck drives the Plan view with postMessage
     // (`crate::plan::embed` lists the commands) and hears back.
     {
@@ -195,6 +203,7 @@ pub fn App() -> Html {
     });
     let subtitle = match *tab {
         Tab::CartPole => tr(l, "app-subtitle-cartpole"),
+        Tab::PolicySearch => tr(l, "app-subtitle-policy-search"),
         _ => layout.name().to_string(),
     };
     let view = match *tab {
@@ -222,6 +231,7 @@ pub fn App() -> Html {
                     arrows={arrows} on_preset={on_preset} />
             }
         }
+        Tab::PolicySearch => html! { <policy_search::PolicySearchView lab={policy_search.clone()} /> },
     };
     if let Some(embed) = *embed {
         return html! {

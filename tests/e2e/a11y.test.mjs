@@ -31,6 +31,7 @@ const STATES = [
   ['Learn', async (page) => { await page.getByRole('tab', { name: /^Learn/ }).click(); }],
   ['Cart-pole', async (page) => { await page.getByRole('tab', { name: 'Cart-pole' }).click(); }],
   ['Demonstrations', async (page) => { await page.getByRole('tab', { name: 'Demonstrations' }).click(); }],
+  ['Policy search', async (page) => { await page.locator('#tab-policy-search').click(); }],
 ];
 
 for (const [name, reach] of STATES) {
@@ -97,7 +98,7 @@ async function tabThrough(page) {
   }));
 }
 
-for (const [name, tab] of [['Plan', null], ['Learn', '#tab-learn'], ['Cart-pole', '#tab-cartpole'], ['Demonstrations', '#tab-demos']]) {
+for (const [name, tab] of [['Plan', null], ['Learn', '#tab-learn'], ['Cart-pole', '#tab-cartpole'], ['Demonstrations', '#tab-demos'], ['Policy search', '#tab-policy-search']]) {
   test(`keyboard alone reaches every control of ${name}, each with a visible focus ring`, async () => {
     const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 2400 } });
     if (tab) await page.locator(tab).click();

@@ -10,6 +10,7 @@ pub mod chart;
 pub mod demos;
 pub mod grid;
 pub mod learning;
+pub mod policy_search;
 
 use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};
