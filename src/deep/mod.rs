@@ -27,6 +27,8 @@
 
 pub mod catch;
 pub mod dqn;
+pub mod lab;
+pub mod pictures;
 pub mod reinforce_nn;
 pub mod replay;
 pub mod tasks;

@@ -83,13 +83,16 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 1] = ["app.ftl"];
+pub const FILES: [&str; 2] = ["app.ftl", "deep.ftl"];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 3] = [
+pub const RESOURCES: [(Lang, &str, &str); 6] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
+    (Lang::En, "deep.ftl", include_str!("../../static/i18n/en/deep.ftl")),
+    (Lang::Sl, "deep.ftl", include_str!("../../static/i18n/sl/deep.ftl")),
+    (Lang::De, "deep.ftl", include_str!("../../static/i18n/de/deep.ftl")),
 ];
 
 /// An argument of a message.

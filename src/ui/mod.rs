@@ -4,7 +4,7 @@
 //!   states — each a core [`crate::lab::Lab`] mounted with
 //!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
 //!   running work (a training run) keeps going while another tab is shown;
-//! - one folder per view — [`plan`], [`learn`], [`cartpole`] — whose
+//! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`deep`] — whose
 //!   component gets its lab's handle and renders it (only the shown view is
 //!   in the page);
 //! - [`hooks`]: the shared hooks (the lab, event listeners, animation
@@ -15,6 +15,7 @@
 
 pub mod batch;
 pub mod cartpole;
+pub mod deep;
 pub mod draw;
 pub mod files;
 pub mod hooks;
@@ -26,6 +27,7 @@ pub use crate::palette;
 pub use hooks::now_ms;
 
 use crate::cartpole::lab::CartpoleLab;
+use crate::deep::lab::DeepLab;
 use crate::i18n::{tr, Lang};
 use crate::learn::lab::LearnLab;
 use hooks::{use_lab, LangContext};
@@ -41,16 +43,19 @@ pub enum Tab {
     Learn,
     /// The cart-pole.
     CartPole,
+    /// Deep RL: DQN and REINFORCE with a network.
+    Deep,
 }
 
 impl Tab {
-    pub const ALL: [Tab; 3] = [Tab::Plan, Tab::Learn, Tab::CartPole];
+    pub const ALL: [Tab; 4] = [Tab::Plan, Tab::Learn, Tab::CartPole, Tab::Deep];
     /// The tab's label in the catalogue.
     pub fn label(self) -> &'static str {
         match self {
             Tab::Plan => "tab-plan",
             Tab::Learn => "tab-learn",
             Tab::CartPole => "tab-cartpole",
+            Tab::Deep => "tab-deep",
         }
     }
     pub fn id(self) -> &'static str {
@@ -58,6 +63,7 @@ impl Tab {
             Tab::Plan => "plan",
             Tab::Learn => "learn",
             Tab::CartPole => "cartpole",
+            Tab::Deep => "deep",
         }
     }
 }
@@ -90,6 +96,7 @@ pub fn App() -> Html {
     let plan = use_lab(plan::start);
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
+    let deep = use_lab(DeepLab::new);
     let layout = plan.borrow().grid().clone();
     let on_presenter = {
         let presenter = presenter.clone();
@@ -107,6 +114,7 @@ pub fn App() -> Html {
     });
     let subtitle = match *tab {
         Tab::CartPole => tr(l, "app-subtitle-cartpole"),
+        Tab::Deep => tr(l, "app-subtitle-deep"),
         _ => layout.name().to_string(),
     };
     let view = match *tab {
@@ -115,6 +123,7 @@ pub fn App() -> Html {
         },
         Tab::Learn => html! { <learn::LearnView lab={learn.clone()} layout={layout} /> },
         Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
+        Tab::Deep => html! { <deep::DeepView lab={deep.clone()} layout={layout} /> },
     };
     html! {
         <ContextProvider<LangContext> context={LangContext(l)}>

@@ -7,6 +7,7 @@
 
 pub mod cartpole;
 pub mod chart;
+pub mod deep;
 pub mod grid;
 pub mod learning;
 

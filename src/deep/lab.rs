@@ -1,0 +1,1745 @@
+//! The Deep RL view's state ([`DeepLab`]) and every change to it
+//! ([`DeepMsg`]): the chosen task (the cart-pole, the Plan view's gridworld
+//! with one-hot or coordinate features, Catch) and learner (DQN with its main
+//! hyper-parameters, or REINFORCE with a network and an optional learned
+//! baseline), one training run that advances between animation frames
+//! within a time budget, the greedy agent being watched, and the network
+//! and Q-table files coming in and going out.
+//!
+//! **The training protocol** is the command line's
+//! (`rl-lab cartpole train --learner dqn --until-solved`): after every
+//! [`CHECK_EVERY`] training episodes (and at the episode limit) the greedy
+//! policy plays the evaluation starts drawn from
+//! `LabRng::new(seed ^ EVALUATION_SEED_SALT)`; when the first
+//! [`QUICK_EVAL`] of them already fall short the check stops there,
+//! otherwise all [`EVAL_EPISODES`] decide. The cart-pole is *balanced* when
+//! the mean evaluation length reaches 475 (Gymnasium's CartPole-v1
+//! threshold), Catch is *solved* at a catch rate of 0.9; the gridworld runs
+//! to its episode limit. The learner's draws do not depend on the chunking,
+//! so a run in frames is exactly the core's run of the same seed
+//! ([`Dqn::train_steps`] one step at a time), whatever the frame rate; a
+//! check's episodes are played one per slice of a frame, so a frame never
+//! holds a whole 100-episode evaluation.
+//!
+//! **Time** comes in with each message and frame (`now_ms`), and the
+//! training budget is measured with the `clock` passed to [`Lab::frame`]:
+//! no clock is read here. The pictures (curves, replay memory, Q, weights)
+//! are recomputed at most every [`PICTURE_PERIOD_MS`] while training, in a
+//! [`Snapshot`] the view draws from.
+//!
+//! Texts for people are [`Text`] values (catalogue ids with arguments,
+//! `static/i18n/*/deep.ftl`), rendered by the view in the user's language.
+
+use super::catch::{self, Catch};
+use super::pictures::{Curves, GridValues, Histogram, ReplayHeat, ReplayScatter};
+use super::tasks::{CartPoleTask, GridTask, PhasePicture};
+use super::{Architecture, DeepError, Dqn, DqnConfig, Environment, EpisodeStats, Features, ReinforceNn, Task};
+use super::reinforce_nn::{BaselineConfig, ReinforceNnConfig};
+use crate::cartpole::training::RunStatus;
+use crate::cartpole::{Params, EVALUATION_SEED_SALT};
+use crate::gridworld::Gridworld;
+use crate::i18n::Text;
+use crate::lab::Lab;
+use crate::learn::{GridEnv, QTable, QTableError, Start};
+use crate::nn::{LayerMagnitudes, Loss, Network, NnError};
+use crate::number::NumberSpec;
+use crate::rng::LabRng;
+use crate::solve::{self, Stopping, SweepMode};
+use std::rc::Rc;
+
+/// Milliseconds of work per animation frame (training, checks, pictures).
+pub const TRAIN_BUDGET_MS: f64 = 12.0;
+/// Training episodes between checks of the greedy policy (the CLI's
+/// `--until-solved` chunk).
+pub const CHECK_EVERY: usize = 10;
+/// Evaluation episodes of a check, and the look at the first few.
+pub const EVAL_EPISODES: usize = 100;
+pub const QUICK_EVAL: usize = 10;
+/// Mean evaluation length at which the cart-pole counts as balanced
+/// (Gymnasium's CartPole-v1 threshold).
+pub const BALANCED_MEAN_LENGTH: f64 = 475.0;
+/// Catch rate at which Catch counts as solved (the goal).
+pub const CATCH_GOAL: f64 = 0.9;
+/// Steps after which a gridworld episode is cut off.
+pub const GRID_STEP_CAP: usize = 100;
+/// Most numbers the replay memory may hold per stored state side (N × n_0):
+/// with φ_t and φ_{t+1} in f64, 2 × 4·10⁶ × 8 bytes = 64 MB.
+pub const MAX_REPLAY_NUMBERS: usize = 4_000_000;
+/// The pictures are recomputed at most this often while training (ms).
+pub const PICTURE_PERIOD_MS: f64 = 200.0;
+/// Most stored states drawn in the replay scatter.
+pub const SCATTER_POINTS: usize = 3000;
+/// Bins of the TD-error histogram.
+pub const TD_BINS: usize = 21;
+/// The (θ, θ̇) grid of the cart-pole's Q picture, and its θ̇ range (rad/s).
+pub const PHASE_CELLS: usize = 41;
+pub const PHASE_THETA_DOT_LIMIT: f64 = 2.0;
+/// Training speeds offered, in environment steps per second (∞: as fast as
+/// the frame budget allows).
+pub const SPEEDS: [f64; 6] = [20.0, 100.0, 500.0, 2000.0, 10_000.0, f64::INFINITY];
+/// How long a finished watched episode stays on screen.
+const HOLD_MS: f64 = 1_200.0;
+/// Steps per second of a watched Catch game and gridworld episode (the
+/// cart-pole's is real time, 1/τ).
+const CATCH_WATCH_RATE: f64 = 5.0;
+const GRID_WATCH_RATE: f64 = 4.0;
+/// The watched episodes' own generator.
+const WATCH_SALT: u64 = 0x3a7c_4d0e;
+
+/// The task the network learns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TaskKind {
+    CartPole,
+    Gridworld,
+    Catch,
+}
+
+impl TaskKind {
+    pub const ALL: [TaskKind; 3] = [TaskKind::CartPole, TaskKind::Gridworld, TaskKind::Catch];
+    pub fn id(self) -> &'static str {
+        match self {
+            TaskKind::CartPole => "cartpole",
+            TaskKind::Gridworld => "gridworld",
+            TaskKind::Catch => "catch",
+        }
+    }
+    /// The catalogue id of its name.
+    pub fn label(self) -> &'static str {
+        match self {
+            TaskKind::CartPole => "deep-task-cartpole",
+            TaskKind::Gridworld => "deep-task-gridworld",
+            TaskKind::Catch => "deep-task-catch",
+        }
+    }
+    pub fn parse(id: &str) -> Option<TaskKind> {
+        TaskKind::ALL.into_iter().find(|t| t.id() == id)
+    }
+}
+
+/// The learning method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DeepMethod {
+    Dqn,
+    /// REINFORCE with a network policy (cart-pole and Catch).
+    Reinforce,
+}
+
+impl DeepMethod {
+    pub const ALL: [DeepMethod; 2] = [DeepMethod::Dqn, DeepMethod::Reinforce];
+    pub fn id(self) -> &'static str {
+        match self {
+            DeepMethod::Dqn => "dqn",
+            DeepMethod::Reinforce => "reinforce-nn",
+        }
+    }
+    pub fn label(self) -> &'static str {
+        match self {
+            DeepMethod::Dqn => "deep-method-dqn",
+            DeepMethod::Reinforce => "deep-method-reinforce",
+        }
+    }
+    pub fn parse(id: &str) -> Option<DeepMethod> {
+        DeepMethod::ALL.into_iter().find(|m| m.id() == id)
+    }
+    /// Whether it is offered on `task` (REINFORCE is for the cart-pole and Catch).
+    pub fn offered(self, task: TaskKind) -> bool {
+        !(self == DeepMethod::Reinforce && task == TaskKind::Gridworld)
+    }
+}
+
+/// Everything that defines a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeepSettings {
+    pub task: TaskKind,
+    pub method: DeepMethod,
+    /// The gridworld's input features.
+    pub features: Features,
+    /// Gridworld episodes start in a random open cell (else the layout's start).
+    pub random_start: bool,
+    /// DQN's hyper-parameters (its `seed` is `seed` below).
+    pub dqn: DqnConfig,
+    /// REINFORCE's (its `seed` is `seed` below).
+    pub reinforce: ReinforceNnConfig,
+    pub seed: u64,
+    /// Training episodes at most.
+    pub limit: usize,
+    /// Stop when the greedy policy balances the cart-pole or solves Catch.
+    pub stop_when_solved: bool,
+}
+
+impl DeepSettings {
+    /// The working defaults of `task` and `method` (a gridworld's γ is its layout's).
+    pub fn defaults(task: TaskKind, method: DeepMethod, grid: Option<&Gridworld>) -> DeepSettings {
+        let (mut dqn, reinforce) = match task {
+            TaskKind::CartPole => (DqnConfig::cartpole(), ReinforceNnConfig::cartpole()),
+            TaskKind::Catch => (DqnConfig::catch(), ReinforceNnConfig::catch()),
+            TaskKind::Gridworld => (
+                DqnConfig::gridworld(grid.map_or(1.0, |g| g.params().discount)),
+                ReinforceNnConfig::cartpole(),
+            ),
+        };
+        if let Some(g) = grid.filter(|_| task == TaskKind::Gridworld) {
+            // One-hot inputs on a large layout: keep the memory within bounds.
+            let inputs = g.cells().len().max(1);
+            dqn.replay_capacity = dqn.replay_capacity.min(MAX_REPLAY_NUMBERS / inputs).max(1);
+        }
+        let method = if method.offered(task) { method } else { DeepMethod::Dqn };
+        DeepSettings {
+            task,
+            method,
+            features: Features::OneHot,
+            random_start: true,
+            dqn,
+            reinforce,
+            seed: 0,
+            limit: default_limit(task, method),
+            stop_when_solved: true,
+        }
+    }
+
+    /// Whether `other` trains the same learner (the limit and the stopping
+    /// rule may differ: a stopped run continues under them).
+    pub fn same_learner(&self, other: &DeepSettings) -> bool {
+        DeepSettings {
+            limit: 0,
+            stop_when_solved: false,
+            ..self.clone()
+        } == DeepSettings {
+            limit: 0,
+            stop_when_solved: false,
+            ..other.clone()
+        }
+    }
+
+    /// The architecture the method's network has.
+    pub fn network(&self) -> &Architecture {
+        match self.method {
+            DeepMethod::Dqn => &self.dqn.network,
+            DeepMethod::Reinforce => &self.reinforce.network,
+        }
+    }
+    fn network_mut(&mut self) -> &mut Architecture {
+        match self.method {
+            DeepMethod::Dqn => &mut self.dqn.network,
+            DeepMethod::Reinforce => &mut self.reinforce.network,
+        }
+    }
+
+    /// The checks of the greedy policy apply (the cart-pole and Catch).
+    pub fn checks(&self) -> bool {
+        self.stop_when_solved && self.task != TaskKind::Gridworld
+    }
+}
+
+/// The default episode limit: the command line's default budgets.
+pub fn default_limit(task: TaskKind, method: DeepMethod) -> usize {
+    match (task, method) {
+        (TaskKind::CartPole, DeepMethod::Dqn) => 500,
+        (TaskKind::CartPole, DeepMethod::Reinforce) => 1000,
+        (TaskKind::Catch, DeepMethod::Dqn) => 500,
+        (TaskKind::Catch, DeepMethod::Reinforce) => 2000,
+        (TaskKind::Gridworld, _) => 1000,
+    }
+}
+
+/// A number setting of the learners.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DeepField {
+    HiddenLayers,
+    HiddenUnits,
+    LearningRate,
+    Discount,
+    BatchSize,
+    ReplayCapacity,
+    LearningStarts,
+    TargetSync,
+    EpsilonEnd,
+    EpsilonSteps,
+    EpisodesPerUpdate,
+    BaselineRate,
+}
+
+impl DeepField {
+    /// DQN's settings, in the order shown.
+    pub const DQN: [DeepField; 10] = [
+        DeepField::HiddenLayers,
+        DeepField::HiddenUnits,
+        DeepField::LearningRate,
+        DeepField::Discount,
+        DeepField::BatchSize,
+        DeepField::ReplayCapacity,
+        DeepField::LearningStarts,
+        DeepField::TargetSync,
+        DeepField::EpsilonEnd,
+        DeepField::EpsilonSteps,
+    ];
+    /// REINFORCE's.
+    pub const REINFORCE: [DeepField; 6] = [
+        DeepField::HiddenLayers,
+        DeepField::HiddenUnits,
+        DeepField::LearningRate,
+        DeepField::Discount,
+        DeepField::EpisodesPerUpdate,
+        DeepField::BaselineRate,
+    ];
+
+    /// The field's id (HTML ids: `deep-<id>`).
+    pub fn id(self) -> &'static str {
+        match self {
+            DeepField::HiddenLayers => "hidden-layers",
+            DeepField::HiddenUnits => "hidden-units",
+            DeepField::LearningRate => "learning-rate",
+            DeepField::Discount => "discount",
+            DeepField::BatchSize => "batch-size",
+            DeepField::ReplayCapacity => "replay-capacity",
+            DeepField::LearningStarts => "learning-starts",
+            DeepField::TargetSync => "target-sync",
+            DeepField::EpsilonEnd => "epsilon-end",
+            DeepField::EpsilonSteps => "epsilon-steps",
+            DeepField::EpisodesPerUpdate => "episodes-per-update",
+            DeepField::BaselineRate => "baseline-rate",
+        }
+    }
+
+    /// The catalogue id of its label.
+    pub fn label(self) -> &'static str {
+        match self {
+            DeepField::HiddenLayers => "deep-field-hidden-layers",
+            DeepField::HiddenUnits => "deep-field-hidden-units",
+            DeepField::LearningRate => "deep-field-learning-rate",
+            DeepField::Discount => "deep-field-discount",
+            DeepField::BatchSize => "deep-field-batch-size",
+            DeepField::ReplayCapacity => "deep-field-replay-capacity",
+            DeepField::LearningStarts => "deep-field-learning-starts",
+            DeepField::TargetSync => "deep-field-target-sync",
+            DeepField::EpsilonEnd => "deep-field-epsilon-end",
+            DeepField::EpsilonSteps => "deep-field-epsilon-steps",
+            DeepField::EpisodesPerUpdate => "deep-field-episodes-per-update",
+            DeepField::BaselineRate => "deep-field-baseline-rate",
+        }
+    }
+
+    /// What a typed value may be.
+    pub fn spec(self) -> NumberSpec {
+        match self {
+            DeepField::HiddenLayers => NumberSpec::whole(0.0, 3.0),
+            DeepField::HiddenUnits => NumberSpec::whole(1.0, 256.0),
+            DeepField::LearningRate | DeepField::BaselineRate => NumberSpec::range(0.0, 1.0).min_exclusive(),
+            DeepField::Discount | DeepField::EpsilonEnd => NumberSpec::range(0.0, 1.0),
+            DeepField::BatchSize => NumberSpec::whole(1.0, 512.0),
+            DeepField::ReplayCapacity => NumberSpec::whole(1.0, 200_000.0),
+            DeepField::LearningStarts => NumberSpec::whole(0.0, 100_000.0),
+            DeepField::TargetSync => NumberSpec::whole(1.0, 100_000.0),
+            DeepField::EpsilonSteps => NumberSpec::whole(0.0, 1_000_000.0),
+            DeepField::EpisodesPerUpdate => NumberSpec::whole(1.0, 100.0),
+        }
+    }
+
+    /// A whole-number field.
+    pub fn whole(self) -> bool {
+        self.spec().whole
+    }
+
+    pub fn get(self, s: &DeepSettings) -> f64 {
+        let net = s.network();
+        match self {
+            DeepField::HiddenLayers => net.hidden.len() as f64,
+            DeepField::HiddenUnits => net.hidden.first().copied().unwrap_or(0) as f64,
+            DeepField::LearningRate => match s.method {
+                DeepMethod::Dqn => s.dqn.learning_rate,
+                DeepMethod::Reinforce => s.reinforce.learning_rate,
+            },
+            DeepField::Discount => match s.method {
+                DeepMethod::Dqn => s.dqn.discount,
+                DeepMethod::Reinforce => s.reinforce.discount,
+            },
+            DeepField::BatchSize => s.dqn.batch_size as f64,
+            DeepField::ReplayCapacity => s.dqn.replay_capacity as f64,
+            DeepField::LearningStarts => s.dqn.learning_starts as f64,
+            DeepField::TargetSync => s.dqn.target_sync as f64,
+            DeepField::EpsilonEnd => s.dqn.epsilon.end,
+            DeepField::EpsilonSteps => s.dqn.epsilon.steps as f64,
+            DeepField::EpisodesPerUpdate => s.reinforce.episodes_per_update as f64,
+            DeepField::BaselineRate => s.reinforce.baseline.as_ref().map_or(0.0, |b| b.learning_rate),
+        }
+    }
+
+    /// `s` with the field set to `v` (admitted by [`DeepField::spec`]).
+    fn set(self, s: &mut DeepSettings, v: f64) {
+        let n = v.round().max(0.0) as usize;
+        match self {
+            DeepField::HiddenLayers => {
+                let units = s.network().hidden.first().copied().unwrap_or(32);
+                s.network_mut().hidden = vec![units; n];
+            }
+            DeepField::HiddenUnits => {
+                let layers = s.network().hidden.len().max(1);
+                s.network_mut().hidden = vec![n.max(1); layers];
+            }
+            DeepField::LearningRate => match s.method {
+                DeepMethod::Dqn => s.dqn.learning_rate = v,
+                DeepMethod::Reinforce => s.reinforce.learning_rate = v,
+            },
+            DeepField::Discount => match s.method {
+                DeepMethod::Dqn => s.dqn.discount = v,
+                DeepMethod::Reinforce => s.reinforce.discount = v,
+            },
+            DeepField::BatchSize => s.dqn.batch_size = n,
+            DeepField::ReplayCapacity => s.dqn.replay_capacity = n,
+            DeepField::LearningStarts => s.dqn.learning_starts = n,
+            DeepField::TargetSync => s.dqn.target_sync = n,
+            DeepField::EpsilonEnd => s.dqn.epsilon.end = v,
+            DeepField::EpsilonSteps => s.dqn.epsilon.steps = n as u64,
+            DeepField::EpisodesPerUpdate => s.reinforce.episodes_per_update = n,
+            DeepField::BaselineRate => {
+                if let Some(b) = s.reinforce.baseline.as_mut() {
+                    b.learning_rate = v;
+                }
+            }
+        }
+    }
+}
+
+/// An on/off setting.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DeepToggle {
+    /// Double DQN's target.
+    Double,
+    /// Huber loss (off: squared error).
+    Huber,
+    /// REINFORCE's learned baseline V(s).
+    Baseline,
+    /// REINFORCE: standardise the advantages of an update.
+    Standardise,
+    /// Stop at the goal (balanced / solved).
+    StopWhenSolved,
+    /// Gridworld episodes start in random open cells.
+    RandomStart,
+}
+
+impl DeepToggle {
+    pub fn get(self, s: &DeepSettings) -> bool {
+        match self {
+            DeepToggle::Double => s.dqn.double,
+            DeepToggle::Huber => matches!(s.dqn.loss, Loss::Huber { .. }),
+            DeepToggle::Baseline => s.reinforce.baseline.is_some(),
+            DeepToggle::Standardise => s.reinforce.standardise,
+            DeepToggle::StopWhenSolved => s.stop_when_solved,
+            DeepToggle::RandomStart => s.random_start,
+        }
+    }
+    fn set(self, s: &mut DeepSettings, on: bool) {
+        match self {
+            DeepToggle::Double => s.dqn.double = on,
+            DeepToggle::Huber => s.dqn.loss = if on { Loss::Huber { delta: 1.0 } } else { Loss::SquaredError },
+            DeepToggle::Baseline => {
+                s.reinforce.baseline = on.then(|| BaselineConfig {
+                    network: s.reinforce.network.clone(),
+                    learning_rate: s.reinforce.learning_rate,
+                })
+            }
+            DeepToggle::Standardise => s.reinforce.standardise = on,
+            DeepToggle::StopWhenSolved => s.stop_when_solved = on,
+            DeepToggle::RandomStart => s.random_start = on,
+        }
+    }
+}
+
+/// A trained (or training) learner on one of the tasks.
+#[derive(Debug, Clone)]
+pub enum DeepAgent {
+    Dqn(Box<Dqn<Task>>),
+    Reinforce(Box<ReinforceNn<Task>>),
+}
+
+impl DeepAgent {
+    /// A fresh learner for `settings` (the gridworld on `grid`).
+    pub fn new(settings: &DeepSettings, grid: Option<&Gridworld>) -> Result<DeepAgent, DeepError> {
+        let task = make_task(settings, grid)?;
+        Ok(match settings.method {
+            DeepMethod::Dqn => DeepAgent::Dqn(Box::new(Dqn::new(
+                task,
+                DqnConfig {
+                    seed: settings.seed,
+                    ..settings.dqn.clone()
+                },
+            )?)),
+            DeepMethod::Reinforce => DeepAgent::Reinforce(Box::new(ReinforceNn::new(
+                task,
+                ReinforceNnConfig {
+                    seed: settings.seed,
+                    ..settings.reinforce.clone()
+                },
+            )?)),
+        })
+    }
+
+    pub fn env(&self) -> &Task {
+        match self {
+            DeepAgent::Dqn(d) => d.env(),
+            DeepAgent::Reinforce(r) => r.env(),
+        }
+    }
+    /// Q(·; θ) or the policy network.
+    pub fn network(&self) -> &Network {
+        match self {
+            DeepAgent::Dqn(d) => d.network(),
+            DeepAgent::Reinforce(r) => r.network(),
+        }
+    }
+    pub fn episodes(&self) -> &[EpisodeStats] {
+        match self {
+            DeepAgent::Dqn(d) => d.episodes(),
+            DeepAgent::Reinforce(r) => r.episodes(),
+        }
+    }
+    /// Environment steps taken in training.
+    pub fn steps(&self) -> u64 {
+        match self {
+            DeepAgent::Dqn(d) => d.steps(),
+            DeepAgent::Reinforce(r) => r.steps(),
+        }
+    }
+    pub fn dqn(&self) -> Option<&Dqn<Task>> {
+        match self {
+            DeepAgent::Dqn(d) => Some(d),
+            DeepAgent::Reinforce(_) => None,
+        }
+    }
+    pub fn reinforce(&self) -> Option<&ReinforceNn<Task>> {
+        match self {
+            DeepAgent::Dqn(_) => None,
+            DeepAgent::Reinforce(r) => Some(r),
+        }
+    }
+    /// Q(φ, ·) of DQN, or π(·|φ) of REINFORCE.
+    pub fn outputs(&self, observation: &[f64]) -> Vec<f64> {
+        match self {
+            DeepAgent::Dqn(d) => d.q_values(observation),
+            DeepAgent::Reinforce(r) => r.probabilities(observation),
+        }
+    }
+    /// The greedy action at φ.
+    pub fn greedy(&self, observation: &[f64]) -> usize {
+        match self {
+            DeepAgent::Dqn(d) => d.greedy_action(observation),
+            DeepAgent::Reinforce(r) => r.greedy_action(observation),
+        }
+    }
+
+    /// One training unit: a DQN step or a REINFORCE episode; returns the
+    /// environment steps taken and whether an episode ended.
+    fn train_unit(&mut self) -> (u64, bool) {
+        match self {
+            DeepAgent::Dqn(d) => (1, d.step().end.is_some()),
+            DeepAgent::Reinforce(r) => {
+                let before = r.steps();
+                r.train_episodes(1);
+                (r.steps() - before, true)
+            }
+        }
+    }
+
+    /// One greedy evaluation episode from a start drawn from `rng`: (return, length).
+    fn evaluate_one(&self, rng: &mut LabRng, max_steps: usize) -> (f64, usize) {
+        match self {
+            DeepAgent::Dqn(d) => {
+                let e = d.evaluate(1, rng, max_steps);
+                e.first().map_or((0.0, 0), |e| (e.return_, e.length))
+            }
+            DeepAgent::Reinforce(r) => {
+                let roll = r.greedy_rollout(rng, max_steps);
+                (roll.total_reward(), roll.actions.len())
+            }
+        }
+    }
+
+    fn set_network(&mut self, network: Network) -> Result<(), DeepError> {
+        match self {
+            DeepAgent::Dqn(d) => d.set_network(network),
+            DeepAgent::Reinforce(r) => r.set_network(network),
+        }
+    }
+}
+
+/// The environment `settings` ask for.
+fn make_task(settings: &DeepSettings, grid: Option<&Gridworld>) -> Result<Task, DeepError> {
+    Ok(match settings.task {
+        TaskKind::CartPole => Task::CartPole(CartPoleTask::new(Params::default())?),
+        TaskKind::Catch => Task::Catch(Catch::new()),
+        TaskKind::Gridworld => {
+            // The view always passes the Plan view's layout; without one the
+            // smallest preset stands in (a native caller's default).
+            let fallback;
+            let g = match grid {
+                Some(g) => g,
+                None => {
+                    fallback = crate::gridworld::presets::find("aima-4x3")
+                        .map(|p| p.layout())
+                        .ok_or(DeepError::Setting {
+                            name: "layout",
+                            value: 0.0,
+                            expected: "a gridworld layout",
+                        })?;
+                    &fallback
+                }
+            };
+            let start = if settings.random_start {
+                Start::RandomOpen
+            } else {
+                Start::Layout
+            };
+            Task::Grid(Box::new(GridTask::new(g, settings.features, start, GRID_STEP_CAP)))
+        }
+    })
+}
+
+/// Steps of an evaluation episode at most.
+fn eval_steps(task: &Task) -> usize {
+    match task {
+        Task::CartPole(c) => c.params().max_steps,
+        Task::Catch(_) => catch::GAME_STEPS + 1,
+        Task::Grid(_) => GRID_STEP_CAP,
+    }
+}
+
+/// A check of the greedy policy in progress.
+#[derive(Debug, Clone)]
+struct Check {
+    rng: LabRng,
+    /// The score of each evaluation episode so far (length, or 1 for a catch).
+    scores: Vec<f64>,
+}
+
+/// What a check found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckResult {
+    /// Training episodes when it ran.
+    pub episode: usize,
+    /// Evaluation episodes played (10 when the quick look fell short, else 100).
+    pub evaluated: usize,
+    /// Mean length (cart-pole) or catch rate (Catch).
+    pub score: f64,
+    pub passed: bool,
+}
+
+/// When and how fast the goal was reached.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solved {
+    pub episodes: usize,
+    pub steps: u64,
+    /// Milliseconds from Train to the passing check (wall clock, the page's
+    /// idle time between frames included; stops not counted).
+    pub wall_ms: f64,
+    /// Of that, milliseconds of training and checking.
+    pub compute_ms: f64,
+}
+
+/// The training run.
+#[derive(Debug, Clone)]
+pub struct Run {
+    pub agent: DeepAgent,
+    /// The settings it was started with.
+    pub settings: DeepSettings,
+    /// The layout of a gridworld run.
+    pub grid: Option<Rc<Gridworld>>,
+    pub status: RunStatus,
+    check: Option<Check>,
+    pub last_check: Option<CheckResult>,
+    pub solved: Option<Solved>,
+    /// Milliseconds of training and checking so far.
+    pub compute_ms: f64,
+    /// Wall-clock milliseconds of training so far (stops not counted).
+    pub wall_ms: f64,
+    /// Page time at which the running stretch started, minus the wall time before it.
+    started_ms: f64,
+    /// The network was loaded from this file.
+    pub imported: Option<String>,
+}
+
+impl Run {
+    fn new(agent: DeepAgent, settings: DeepSettings, grid: Option<Rc<Gridworld>>, now_ms: f64) -> Run {
+        Run {
+            agent,
+            settings,
+            grid,
+            status: RunStatus::Training,
+            check: None,
+            last_check: None,
+            solved: None,
+            compute_ms: 0.0,
+            wall_ms: 0.0,
+            started_ms: now_ms,
+            imported: None,
+        }
+    }
+    pub fn episodes(&self) -> usize {
+        self.agent.episodes().len()
+    }
+    pub fn steps(&self) -> u64 {
+        self.agent.steps()
+    }
+    /// A check is being played.
+    pub fn checking(&self) -> Option<usize> {
+        self.check.as_ref().map(|c| c.scores.len())
+    }
+
+    /// The goal of a check: mean length ≥ 475 (cart-pole), catch rate ≥ 0.9.
+    fn goal(&self) -> f64 {
+        match self.agent.env() {
+            Task::CartPole(c) => BALANCED_MEAN_LENGTH.min(c.params().max_steps as f64),
+            _ => CATCH_GOAL,
+        }
+    }
+
+    /// After an episode ended: a check when one is due, else the limit.
+    fn episode_ended(&mut self) {
+        let n = self.episodes();
+        if self.settings.checks() && (n.is_multiple_of(CHECK_EVERY) || n >= self.settings.limit) {
+            self.check = Some(Check {
+                rng: LabRng::new(self.settings.seed ^ EVALUATION_SEED_SALT),
+                scores: Vec::with_capacity(EVAL_EPISODES),
+            });
+        } else if n >= self.settings.limit {
+            self.status = RunStatus::OutOfEpisodes;
+        }
+    }
+
+    /// Plays one evaluation episode of the running check; decides it when
+    /// the quick look falls short or all episodes are played.
+    fn check_one(&mut self, now_ms: f64, compute_ms: f64) {
+        let Some(check) = self.check.as_mut() else { return };
+        let max = eval_steps(self.agent.env());
+        let (ret, length) = self.agent.evaluate_one(&mut check.rng, max);
+        let score = match self.agent.env() {
+            Task::CartPole(_) => length as f64,
+            _ => f64::from(u8::from(ret > 0.0)),
+        };
+        check.scores.push(score);
+        let k = check.scores.len();
+        let mean = check.scores.iter().sum::<f64>() / k as f64;
+        let goal = self.goal();
+        let decided = (k == QUICK_EVAL && mean < goal) || k >= EVAL_EPISODES;
+        if !decided {
+            return;
+        }
+        let passed = k >= EVAL_EPISODES && mean >= goal;
+        self.check = None;
+        self.last_check = Some(CheckResult {
+            episode: self.episodes(),
+            evaluated: k,
+            score: mean,
+            passed,
+        });
+        if passed {
+            self.status = RunStatus::Solved;
+            self.solved = Some(Solved {
+                episodes: self.episodes(),
+                steps: self.steps(),
+                wall_ms: now_ms - self.started_ms,
+                compute_ms,
+            });
+        } else if self.episodes() >= self.settings.limit {
+            self.status = RunStatus::OutOfEpisodes;
+        }
+    }
+
+    /// Continues a stopped run (under the current limit).
+    fn resume(&mut self, settings: &DeepSettings, now_ms: f64) {
+        self.settings.limit = settings.limit;
+        self.settings.stop_when_solved = settings.stop_when_solved;
+        self.status = RunStatus::Training;
+        self.started_ms = now_ms - self.wall_ms;
+        if self.check.is_none() && self.episodes() >= self.settings.limit {
+            self.status = RunStatus::OutOfEpisodes;
+        }
+    }
+}
+
+/// How a watched episode ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WatchEnd {
+    /// A terminal state: the pole fell or the cart left the track, the ball
+    /// reached the bottom, a terminal cell.
+    Terminated,
+    /// Cut off at the step limit (the cart-pole: balanced to the end).
+    Truncated,
+}
+
+/// The greedy agent being watched, one step at a time, with the network as
+/// it is at each step (so it improves while training runs).
+#[derive(Debug, Clone)]
+pub struct Watch {
+    pub task: Task,
+    rng: LabRng,
+    observation: Vec<f64>,
+    pub steps: usize,
+    pub total_reward: f64,
+    /// The action taken on the last step.
+    pub action: Option<usize>,
+    /// The gridworld cell before the last step.
+    pub previous_cell: Option<usize>,
+    pub end: Option<WatchEnd>,
+    /// Episodes watched (the current one included).
+    pub episodes: usize,
+    held_ms: f64,
+    debt: f64,
+}
+
+impl Watch {
+    fn new(mut task: Task, mut rng: LabRng) -> Watch {
+        task.reset(&mut rng);
+        let mut observation = vec![0.0; task.observation_size()];
+        task.observe(&mut observation);
+        Watch {
+            task,
+            rng,
+            observation,
+            steps: 0,
+            total_reward: 0.0,
+            action: None,
+            previous_cell: None,
+            end: None,
+            episodes: 1,
+            held_ms: 0.0,
+            debt: 0.0,
+        }
+    }
+    /// φ of the watched state.
+    pub fn observation(&self) -> &[f64] {
+        &self.observation
+    }
+    fn rate(&self) -> f64 {
+        match &self.task {
+            Task::CartPole(c) => 1.0 / c.params().tau,
+            Task::Catch(_) => CATCH_WATCH_RATE,
+            Task::Grid(_) => GRID_WATCH_RATE,
+        }
+    }
+    fn next_episode(&mut self) {
+        self.task.reset(&mut self.rng);
+        self.task.observe(&mut self.observation);
+        self.steps = 0;
+        self.total_reward = 0.0;
+        self.action = None;
+        self.previous_cell = None;
+        self.end = None;
+        self.episodes += 1;
+        self.held_ms = 0.0;
+        self.debt = 0.0;
+    }
+    /// Advances real time `dt` ms under `agent`'s greedy policy; true when
+    /// something changed.
+    fn advance(&mut self, agent: &DeepAgent, dt: f64) -> bool {
+        if self.end.is_some() {
+            self.held_ms += dt;
+            if self.held_ms >= HOLD_MS {
+                self.next_episode();
+                return true;
+            }
+            return false;
+        }
+        self.debt += dt / 1000.0 * self.rate();
+        let n = (self.debt + 1e-9).floor().clamp(0.0, 100.0) as usize;
+        self.debt -= n as f64;
+        for _ in 0..n {
+            let a = agent.greedy(&self.observation);
+            if let Task::Grid(g) = &self.task {
+                self.previous_cell = Some(g.cell());
+            }
+            let out = self.task.step(a, &mut self.rng);
+            self.task.observe(&mut self.observation);
+            self.steps += 1;
+            self.total_reward += out.reward;
+            self.action = Some(a);
+            if out.done() {
+                self.end = Some(if out.terminated {
+                    WatchEnd::Terminated
+                } else {
+                    WatchEnd::Truncated
+                });
+                break;
+            }
+        }
+        n > 0
+    }
+}
+
+/// A message above the view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeepNotice {
+    pub text: Text,
+    pub error: bool,
+}
+
+impl DeepNotice {
+    fn info(text: Text) -> DeepNotice {
+        DeepNotice { text, error: false }
+    }
+    fn error(text: Text) -> DeepNotice {
+        DeepNotice { text, error: true }
+    }
+}
+
+/// A Q table loaded from a file, shown beside the network's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportedQ {
+    pub name: String,
+    pub values: Rc<GridValues>,
+}
+
+/// What the view draws, recomputed at most every [`PICTURE_PERIOD_MS`]
+/// while training (and at once after any other change).
+#[derive(Debug, Clone, Default)]
+pub struct Snapshot {
+    pub curves: Rc<Curves>,
+    /// The cart-pole's replay memory.
+    pub scatter: Option<Rc<ReplayScatter>>,
+    /// The gridworld's or Catch's replay memory.
+    pub heat: Option<Rc<ReplayHeat>>,
+    /// The last minibatch's TD errors.
+    pub td_errors: Option<Rc<Histogram>>,
+    /// Its loss and ‖∇‖, the gradient steps and the syncs so far.
+    pub batch_loss: Option<f64>,
+    pub gradient_norm: Option<f64>,
+    pub gradient_steps: u64,
+    /// The cart-pole's Q (or π) over (θ, θ̇) at x = ẋ = 0.
+    pub phase: Option<Rc<PhasePicture>>,
+    /// The network's Q per gridworld cell.
+    pub grid: Option<Rc<GridValues>>,
+    /// |W| per layer.
+    pub layers: Rc<Vec<LayerMagnitudes>>,
+    /// Page time it was taken.
+    pub at_ms: f64,
+}
+
+/// Everything the page can ask for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DeepMsg {
+    /// The Plan view's layout (whenever the view is shown or it changes).
+    Layout(Rc<Gridworld>),
+    /// Start over on the Plan view's newer layout.
+    UseNewLayout,
+    SetTask(TaskKind),
+    SetMethod(DeepMethod),
+    SetFeatures(Features),
+    Set(DeepField, f64),
+    Toggle(DeepToggle, bool),
+    SetSeed(u64),
+    SetLimit(usize),
+    /// Environment steps per second (∞: as fast as the budget allows).
+    SetSpeed(f64),
+    /// Back to the defaults of the task and method.
+    ResetSettings,
+    /// A typed value was refused (the widget's message).
+    Invalid(String),
+    Train,
+    Stop,
+    /// Forget the run.
+    Reset,
+    Watch,
+    StopWatching,
+    /// A network file was chosen.
+    ImportNetwork { name: String, text: String },
+    /// A Q-table file was chosen (gridworld).
+    ImportQTable { name: String, text: String },
+    /// Compare with value iteration again.
+    ClearImportedQ,
+    /// A file could not be read or written.
+    FileError { name: String, reason: String },
+}
+
+/// The view's state.
+#[derive(Debug, Clone)]
+pub struct DeepLab {
+    pub settings: DeepSettings,
+    grid: Option<Rc<Gridworld>>,
+    pending: Option<Rc<Gridworld>>,
+    /// Value iteration's Q on `grid`.
+    truth: Option<Rc<GridValues>>,
+    pub imported_q: Option<ImportedQ>,
+    pub run: Option<Run>,
+    pub watch: Option<Watch>,
+    pub notice: Option<DeepNotice>,
+    pub speed: f64,
+    debt: f64,
+    last_frame_ms: Option<f64>,
+    watch_rng: LabRng,
+    snapshot: Snapshot,
+    snapshot_due: bool,
+    /// Bumped on every change (the watched animation included).
+    pub version: u64,
+    /// Bumped when the snapshot is retaken.
+    pub picture_version: u64,
+}
+
+impl Default for DeepLab {
+    fn default() -> Self {
+        DeepLab::new()
+    }
+}
+
+impl DeepLab {
+    pub fn new() -> DeepLab {
+        DeepLab {
+            settings: DeepSettings::defaults(TaskKind::CartPole, DeepMethod::Dqn, None),
+            grid: None,
+            pending: None,
+            truth: None,
+            imported_q: None,
+            run: None,
+            watch: None,
+            notice: None,
+            speed: f64::INFINITY,
+            debt: 0.0,
+            last_frame_ms: None,
+            watch_rng: LabRng::new(WATCH_SALT),
+            snapshot: Snapshot::default(),
+            snapshot_due: true,
+            version: 0,
+            picture_version: 0,
+        }
+    }
+
+    /// The layout a gridworld run uses.
+    pub fn grid(&self) -> Option<&Rc<Gridworld>> {
+        self.grid.as_ref()
+    }
+    /// The Plan view's newer layout, while a gridworld run keeps an older one.
+    pub fn pending_layout(&self) -> Option<&Rc<Gridworld>> {
+        self.pending.as_ref()
+    }
+    /// Value iteration's Q on the layout (the tabular answer).
+    pub fn truth(&self) -> Option<&Rc<GridValues>> {
+        self.truth.as_ref()
+    }
+    /// What the view draws.
+    pub fn snapshot(&self) -> &Snapshot {
+        &self.snapshot
+    }
+
+    pub fn training(&self) -> bool {
+        self.run.as_ref().is_some_and(|r| r.status == RunStatus::Training)
+    }
+
+    /// The run belongs to other settings (Train starts a new one).
+    pub fn stale(&self) -> bool {
+        self.run
+            .as_ref()
+            .is_some_and(|r| !r.settings.same_learner(&self.settings))
+    }
+
+    /// The run's network as a file (`rl-lab-network` JSON).
+    pub fn network_json(&self) -> Option<String> {
+        self.run.as_ref().map(|r| r.agent.network().to_json())
+    }
+    /// The file name a download of it gets.
+    pub fn network_file_name(&self) -> String {
+        let s = self.run.as_ref().map_or(&self.settings, |r| &r.settings);
+        format!("rl-lab-{}-{}-network.json", s.method.id(), s.task.id())
+    }
+    /// The network's Q per gridworld cell as an `rl-lab-q-table` file.
+    pub fn q_table_json(&self) -> Option<String> {
+        let run = self.run.as_ref()?;
+        let Task::Grid(task) = run.agent.env() else { return None };
+        let dqn = run.agent.dqn()?;
+        let q = task.q_table(|obs| dqn.q_values(obs));
+        Some(QTable::from_cells(task.env().rows(), task.env().cols(), &q).to_json())
+    }
+    pub fn q_table_file_name(&self) -> String {
+        let name = self.grid.as_ref().map_or("gridworld".to_string(), |g| slug(g.name()));
+        format!("rl-lab-dqn-{name}-q-table.json")
+    }
+
+    /// The greedy agent's outputs (Q or π) at the watched state, or at
+    /// `observation` when nothing is watched.
+    pub fn outputs_at(&self, observation: &[f64]) -> Option<Vec<f64>> {
+        self.run.as_ref().map(|r| r.agent.outputs(observation))
+    }
+
+    /// The Catch screen to show: the watched game, else a ball at the top
+    /// of the middle column; with the network's outputs and its choice.
+    pub fn catch_frame(&self) -> Option<CatchFrame> {
+        if self.settings.task != TaskKind::Catch && self.run.as_ref().is_none_or(|r| r.settings.task != TaskKind::Catch)
+        {
+            return None;
+        }
+        let game = match self.watch.as_ref().map(|w| &w.task) {
+            Some(Task::Catch(c)) => *c,
+            _ => Catch::new(),
+        };
+        let screen = game.screen();
+        let outputs = self.outputs_at(&screen);
+        Some(CatchFrame {
+            ball_row: game.ball_row,
+            ball_col: game.ball_col,
+            paddle_col: game.paddle_col,
+            chosen: outputs.as_ref().map(|o| super::arg_max(o)),
+            outputs,
+            last_action: self.watch.as_ref().and_then(|w| w.action),
+        })
+    }
+
+    /// Catch: the greedy move (0 left, 1 stay, 2 right) with the ball in row
+    /// `ball_row`, for every paddle column (rows of the table) and ball
+    /// column (its columns); `None` without a Catch run.
+    pub fn catch_policy(&self, ball_row: usize) -> Option<Vec<Vec<usize>>> {
+        let run = self.run.as_ref().filter(|r| r.settings.task == TaskKind::Catch)?;
+        Some(
+            (0..catch::COLUMNS)
+                .map(|paddle| {
+                    (0..catch::COLUMNS)
+                        .map(|ball| run.agent.greedy(&Catch::screen_of(ball_row, ball, paddle)))
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
+    /// The status line of the run.
+    pub fn status(&self) -> Text {
+        let Some(r) = &self.run else {
+            return Text::new("deep-status-idle");
+        };
+        let seconds = r.wall_ms / 1000.0;
+        match r.status {
+            RunStatus::Training => match r.checking() {
+                Some(done) => Text::new("deep-status-checking")
+                    .arg("episodes", r.episodes())
+                    .arg("done", done)
+                    .arg("total", EVAL_EPISODES),
+                None => Text::new("deep-status-training")
+                    .arg("episodes", r.episodes())
+                    .arg("steps", r.steps())
+                    .num("seconds", seconds, 1),
+            },
+            RunStatus::Stopped => Text::new("deep-status-stopped")
+                .arg("episodes", r.episodes())
+                .arg("steps", r.steps()),
+            RunStatus::Solved => {
+                let s = r.solved.unwrap_or(Solved {
+                    episodes: r.episodes(),
+                    steps: r.steps(),
+                    wall_ms: r.wall_ms,
+                    compute_ms: r.compute_ms,
+                });
+                let id = match r.settings.task {
+                    TaskKind::CartPole => "deep-status-balanced",
+                    _ => "deep-status-solved",
+                };
+                Text::new(id)
+                    .arg("episodes", s.episodes)
+                    .arg("steps", s.steps)
+                    .num("seconds", s.wall_ms / 1000.0, 1)
+            }
+            RunStatus::OutOfEpisodes => match r.settings.task {
+                TaskKind::Gridworld => Text::new("deep-status-done")
+                    .arg("episodes", r.episodes())
+                    .arg("steps", r.steps()),
+                _ => Text::new("deep-status-limit").arg("episodes", r.episodes()),
+            },
+        }
+    }
+
+    /// The last check, in words.
+    pub fn check_text(&self) -> Option<Text> {
+        let r = self.run.as_ref()?;
+        let c = r.last_check?;
+        Some(match r.settings.task {
+            TaskKind::CartPole => Text::new("deep-check-cartpole")
+                .arg("episode", c.episode)
+                .arg("evaluated", c.evaluated)
+                .num("mean", c.score, 1),
+            _ => Text::new("deep-check-catch")
+                .arg("episode", c.episode)
+                .arg("evaluated", c.evaluated)
+                .num("rate", c.score * 100.0, 0),
+        })
+    }
+
+    fn set_notice(&mut self, n: DeepNotice) {
+        self.notice = Some(n);
+    }
+
+    /// Drops the run and what shows it.
+    fn drop_run(&mut self) {
+        self.run = None;
+        self.watch = None;
+        self.snapshot_due = true;
+    }
+
+    /// The settings of another task or method: the run belongs to the old ones.
+    fn switch(&mut self, task: TaskKind, method: DeepMethod) {
+        let seed = self.settings.seed;
+        let features = self.settings.features;
+        let random_start = self.settings.random_start;
+        self.settings = DeepSettings::defaults(task, method, self.grid.as_deref());
+        self.settings.seed = seed;
+        self.settings.features = features;
+        self.settings.random_start = random_start;
+        if self.run.as_ref().is_some_and(|r| r.settings.task != task || r.settings.method != self.settings.method) {
+            self.drop_run();
+        }
+        self.imported_q = None;
+    }
+
+    fn layout(&mut self, grid: Rc<Gridworld>) {
+        let same = self.grid.as_ref().is_some_and(|g| Rc::ptr_eq(g, &grid) || **g == *grid);
+        if same {
+            self.pending = None;
+            return;
+        }
+        let grid_run = self
+            .run
+            .as_ref()
+            .is_some_and(|r| r.settings.task == TaskKind::Gridworld && r.episodes() > 0);
+        if self.grid.is_some() && grid_run {
+            self.pending = Some(grid);
+        } else {
+            self.use_layout(grid);
+        }
+    }
+
+    fn use_layout(&mut self, grid: Rc<Gridworld>) {
+        let model = grid.model();
+        let solution = solve::value_iteration::solve(
+            &model,
+            SweepMode::Synchronous,
+            &Stopping {
+                tolerance: 1e-10,
+                ..Stopping::default()
+            },
+        );
+        let env = GridEnv::new(&grid);
+        let q = (0..grid.cells().len())
+            .map(|s| env.is_open(s).then(|| model.q_all(s, &solution.utility)))
+            .collect();
+        self.truth = Some(Rc::new(GridValues::of(&env, q)));
+        self.pending = None;
+        self.imported_q = None;
+        if self.settings.task == TaskKind::Gridworld {
+            // The layout's γ and size set the defaults.
+            let keep = self.settings.clone();
+            let d = DeepSettings::defaults(TaskKind::Gridworld, DeepMethod::Dqn, Some(&grid));
+            self.settings.dqn.discount = d.dqn.discount;
+            self.settings.dqn.replay_capacity = keep.dqn.replay_capacity.min(d.dqn.replay_capacity);
+            if self.run.as_ref().is_some_and(|r| r.settings.task == TaskKind::Gridworld) {
+                self.drop_run();
+            }
+        }
+        self.grid = Some(grid);
+        self.snapshot_due = true;
+    }
+
+    fn set_field(&mut self, field: DeepField, v: f64) {
+        let spec = field.spec();
+        if !spec.admits(v) {
+            self.set_notice(DeepNotice::error(
+                Text::new("deep-setting-out-of-range")
+                    .arg("name", Text::new(field.label()))
+                    .short("value", v)
+                    .arg("range", spec.describe()),
+            ));
+            return;
+        }
+        let mut s = self.settings.clone();
+        field.set(&mut s, v);
+        if let Err(e) = self.check_settings(&s) {
+            self.set_notice(DeepNotice::error(e));
+            return;
+        }
+        self.settings = s;
+        self.notice = None;
+    }
+
+    /// Settings the learner would refuse, in the user's words.
+    fn check_settings(&self, s: &DeepSettings) -> Result<(), Text> {
+        let valid = match s.method {
+            DeepMethod::Dqn => s.dqn.validate(),
+            DeepMethod::Reinforce => s.reinforce.validate(),
+        };
+        valid.map_err(|e| Text::new("deep-setting-refused").arg("reason", e.to_string()))?;
+        if s.method == DeepMethod::Dqn {
+            let inputs = match s.task {
+                TaskKind::CartPole => 4,
+                TaskKind::Catch => catch::PIXELS,
+                TaskKind::Gridworld => match s.features {
+                    Features::OneHot => self.grid.as_ref().map_or(12, |g| g.cells().len()),
+                    Features::Coordinates => 2,
+                },
+            };
+            if s.dqn.replay_capacity.saturating_mul(inputs) > MAX_REPLAY_NUMBERS {
+                return Err(Text::new("deep-replay-too-big")
+                    .arg("capacity", s.dqn.replay_capacity)
+                    .arg("inputs", inputs)
+                    .arg("max", MAX_REPLAY_NUMBERS / inputs));
+            }
+        }
+        Ok(())
+    }
+
+    fn train(&mut self, now_ms: f64) {
+        self.notice = None;
+        if let Some(r) = self.run.as_mut() {
+            let resumable = r.settings.same_learner(&self.settings)
+                && (r.status == RunStatus::Stopped
+                    || (r.status == RunStatus::OutOfEpisodes && r.episodes() < self.settings.limit));
+            if resumable {
+                r.resume(&self.settings, now_ms);
+                return;
+            }
+            if r.status == RunStatus::Training {
+                return;
+            }
+        }
+        match self.fresh_run(now_ms) {
+            Ok(run) => {
+                self.run = Some(run);
+                self.watch = None;
+                self.snapshot_due = true;
+            }
+            Err(e) => self.set_notice(DeepNotice::error(e)),
+        }
+    }
+
+    fn fresh_run(&self, now_ms: f64) -> Result<Run, Text> {
+        self.check_settings(&self.settings)?;
+        let grid = (self.settings.task == TaskKind::Gridworld).then(|| self.grid.clone()).flatten();
+        let agent = DeepAgent::new(&self.settings, grid.as_deref())
+            .map_err(|e| Text::new("deep-setting-refused").arg("reason", e.to_string()))?;
+        Ok(Run::new(agent, self.settings.clone(), grid, now_ms))
+    }
+
+    fn import_network(&mut self, name: String, text: &str, now_ms: f64) {
+        let network = match Network::from_json(text) {
+            Ok(n) => n,
+            Err(e) => {
+                self.set_notice(DeepNotice::error(network_error(&name, &e)));
+                return;
+            }
+        };
+        // Into the run of these settings, or a new (stopped) one.
+        let mut run = match self.run.take() {
+            Some(r) if r.settings.same_learner(&self.settings) => r,
+            other => match self.fresh_run(now_ms) {
+                Ok(r) => {
+                    self.watch = None;
+                    r
+                }
+                Err(e) => {
+                    self.run = other;
+                    self.set_notice(DeepNotice::error(e));
+                    return;
+                }
+            },
+        };
+        let sizes = network
+            .sizes()
+            .iter()
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>()
+            .join(" → ");
+        match run.agent.set_network(network) {
+            Ok(()) => {
+                if run.status == RunStatus::Training {
+                    run.status = RunStatus::Stopped;
+                }
+                run.check = None;
+                run.imported = Some(name.clone());
+                self.set_notice(DeepNotice::info(
+                    Text::new("deep-import-network-done")
+                        .arg("file", Text::verbatim(name))
+                        .arg("sizes", sizes),
+                ));
+            }
+            Err(DeepError::NetworkShape {
+                got_inputs,
+                got_outputs,
+                inputs,
+                outputs,
+            }) => self.set_notice(DeepNotice::error(
+                Text::new("deep-import-network-shape")
+                    .arg("file", Text::verbatim(name))
+                    .arg("got_inputs", got_inputs)
+                    .arg("got_outputs", got_outputs)
+                    .arg("inputs", inputs)
+                    .arg("outputs", outputs),
+            )),
+            Err(DeepError::Network(e)) => self.set_notice(DeepNotice::error(network_error(&name, &e))),
+            Err(e) => self.set_notice(DeepNotice::error(
+                Text::new("deep-import-failed")
+                    .arg("file", Text::verbatim(name))
+                    .arg("reason", e.to_string()),
+            )),
+        }
+        self.run = Some(run);
+        self.snapshot_due = true;
+    }
+
+    fn import_q_table(&mut self, name: String, text: &str) {
+        let Some(grid) = self.grid.clone() else { return };
+        let table = QTable::from_json(text).and_then(|t| t.check_layout(&grid).map(|()| t));
+        match table {
+            Ok(t) => {
+                let env = GridEnv::new(&grid);
+                self.imported_q = Some(ImportedQ {
+                    name: name.clone(),
+                    values: Rc::new(GridValues::of(&env, t.cells())),
+                });
+                self.set_notice(DeepNotice::info(
+                    Text::new("deep-import-q-done").arg("file", Text::verbatim(name)),
+                ));
+            }
+            Err(e) => self.set_notice(DeepNotice::error(q_table_error(&name, &e))),
+        }
+    }
+
+    fn handle(&mut self, msg: DeepMsg, now_ms: f64) {
+        self.version += 1;
+        match msg {
+            DeepMsg::Layout(g) => self.layout(g),
+            DeepMsg::UseNewLayout => {
+                if let Some(g) = self.pending.take() {
+                    self.drop_run();
+                    self.use_layout(g);
+                }
+            }
+            DeepMsg::SetTask(t) => {
+                if t != self.settings.task {
+                    self.switch(t, self.settings.method);
+                }
+            }
+            DeepMsg::SetMethod(m) => {
+                if !m.offered(self.settings.task) {
+                    self.set_notice(DeepNotice::error(Text::new("deep-method-not-offered")));
+                } else if m != self.settings.method {
+                    self.switch(self.settings.task, m);
+                }
+            }
+            DeepMsg::SetFeatures(f) => {
+                self.settings.features = f;
+                if let Err(e) = self.check_settings(&self.settings) {
+                    self.set_notice(DeepNotice::error(e));
+                }
+            }
+            DeepMsg::Set(field, v) => self.set_field(field, v),
+            DeepMsg::Toggle(t, on) => {
+                let mut s = self.settings.clone();
+                t.set(&mut s, on);
+                self.settings = s;
+                if let Some(r) = self.run.as_mut() {
+                    // The stopping rule applies to the running run at once.
+                    if t == DeepToggle::StopWhenSolved && r.settings.same_learner(&self.settings) {
+                        r.settings.stop_when_solved = on;
+                    }
+                }
+            }
+            DeepMsg::SetSeed(s) => self.settings.seed = s,
+            DeepMsg::SetLimit(n) => {
+                if n == 0 {
+                    self.set_notice(DeepNotice::error(Text::new("deep-limit-zero")));
+                } else {
+                    self.settings.limit = n;
+                    if let Some(r) = self.run.as_mut().filter(|r| r.status == RunStatus::Training) {
+                        r.settings.limit = n;
+                        if r.check.is_none() && r.episodes() >= n {
+                            r.status = RunStatus::OutOfEpisodes;
+                        }
+                    }
+                }
+            }
+            DeepMsg::SetSpeed(s) => {
+                if s > 0.0 && !s.is_nan() {
+                    self.speed = s;
+                    self.debt = 0.0;
+                }
+            }
+            DeepMsg::ResetSettings => {
+                let (task, method, seed) = (self.settings.task, self.settings.method, self.settings.seed);
+                self.settings = DeepSettings::defaults(task, method, self.grid.as_deref());
+                self.settings.seed = seed;
+                self.notice = None;
+            }
+            DeepMsg::Invalid(text) => self.set_notice(DeepNotice::error(Text::verbatim(text))),
+            DeepMsg::Train => self.train(now_ms),
+            DeepMsg::Stop => {
+                if let Some(r) = self.run.as_mut().filter(|r| r.status == RunStatus::Training) {
+                    r.status = RunStatus::Stopped;
+                    r.wall_ms = now_ms - r.started_ms;
+                }
+                self.snapshot_due = true;
+            }
+            DeepMsg::Reset => {
+                self.drop_run();
+                self.notice = None;
+            }
+            DeepMsg::Watch => {
+                if let Some(r) = &self.run {
+                    let seed = rand::RngCore::next_u64(&mut self.watch_rng);
+                    self.watch = Some(Watch::new(r.agent.env().clone(), LabRng::new(seed)));
+                }
+            }
+            DeepMsg::StopWatching => self.watch = None,
+            DeepMsg::ImportNetwork { name, text } => self.import_network(name, &text, now_ms),
+            DeepMsg::ImportQTable { name, text } => self.import_q_table(name, &text),
+            DeepMsg::ClearImportedQ => self.imported_q = None,
+            DeepMsg::FileError { name, reason } => self.set_notice(DeepNotice::error(
+                Text::new("deep-file-unreadable")
+                    .arg("file", Text::verbatim(name))
+                    .arg("reason", reason),
+            )),
+        }
+        self.snapshot_due = true;
+    }
+
+    /// Retakes the snapshot of what the view draws.
+    fn take_snapshot(&mut self, now_ms: f64) {
+        self.snapshot_due = false;
+        self.picture_version += 1;
+        let Some(r) = &self.run else {
+            self.snapshot = Snapshot {
+                at_ms: now_ms,
+                ..Snapshot::default()
+            };
+            return;
+        };
+        let agent = &r.agent;
+        let (syncs, batch) = match agent.dqn() {
+            Some(d) => (d.target_syncs(), d.last_batch()),
+            None => (&[][..], None),
+        };
+        let mut shot = Snapshot {
+            curves: Rc::new(Curves::of(agent.episodes(), syncs)),
+            layers: Rc::new(agent.network().magnitudes()),
+            at_ms: now_ms,
+            ..Snapshot::default()
+        };
+        if let Some(d) = agent.dqn() {
+            shot.td_errors = batch.map(|b| Rc::new(Histogram::symmetric(&b.td_errors, TD_BINS)));
+            shot.batch_loss = batch.map(|b| b.loss);
+            shot.gradient_norm = batch.map(|b| b.gradient_norm);
+            shot.gradient_steps = d.gradient_steps();
+            match d.env() {
+                Task::CartPole(c) => {
+                    shot.scatter = Some(Rc::new(ReplayScatter::of(
+                        d.replay(),
+                        batch,
+                        c.params().theta_threshold,
+                        SCATTER_POINTS,
+                    )))
+                }
+                Task::Catch(_) => {
+                    shot.heat = Some(Rc::new(ReplayHeat::of_screens(
+                        d.replay(),
+                        batch,
+                        catch::ROWS,
+                        catch::COLUMNS,
+                    )))
+                }
+                Task::Grid(g) => shot.heat = Some(Rc::new(ReplayHeat::of_cells(d.replay(), batch, g))),
+            }
+        }
+        match agent.env() {
+            Task::CartPole(c) => {
+                shot.phase = Some(Rc::new(c.phase_picture(
+                    PHASE_CELLS,
+                    PHASE_CELLS,
+                    PHASE_THETA_DOT_LIMIT,
+                    |phi| agent.outputs(phi),
+                )))
+            }
+            Task::Grid(g) => {
+                if let Some(d) = agent.dqn() {
+                    let q = g.q_table(|obs| d.q_values(obs));
+                    shot.grid = Some(Rc::new(GridValues::of(g.env(), q)));
+                }
+            }
+            Task::Catch(_) => {}
+        }
+        self.snapshot = shot;
+    }
+
+    /// One frame: the watched agent, the pictures when due, then training
+    /// for the rest of the budget.
+    fn advance(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
+        let dt = match self.last_frame_ms {
+            Some(t) => (now_ms - t).clamp(0.0, 100.0),
+            None => 0.0,
+        };
+        self.last_frame_ms = Some(now_ms);
+        let t0 = clock();
+        let mut changed = false;
+        if let (Some(w), Some(r)) = (self.watch.as_mut(), self.run.as_ref()) {
+            changed |= w.advance(&r.agent, dt);
+        }
+        let training = self.training();
+        if self.snapshot_due || (training && now_ms - self.snapshot.at_ms >= PICTURE_PERIOD_MS) {
+            self.take_snapshot(now_ms);
+            changed = true;
+        }
+        if training {
+            self.train_frame(now_ms, dt, t0, clock);
+            if !self.training() {
+                // The run ended: the final pictures at once.
+                self.take_snapshot(now_ms);
+            }
+            changed = true;
+        }
+        if changed {
+            self.version += 1;
+        }
+        changed
+    }
+
+    fn train_frame(&mut self, now_ms: f64, dt: f64, t0: f64, clock: &dyn Fn() -> f64) {
+        let finite = self.speed.is_finite();
+        if finite {
+            // At most a tenth of a second's worth owed (no burst after a pause).
+            self.debt = (self.debt + dt / 1000.0 * self.speed).min(self.speed * 0.1 + 1.0);
+        }
+        let Some(run) = self.run.as_mut() else { return };
+        let start = clock();
+        loop {
+            if run.status != RunStatus::Training {
+                break;
+            }
+            if run.check.is_some() {
+                let compute = run.compute_ms + (clock() - start);
+                run.check_one(now_ms + (clock() - t0), compute);
+            } else {
+                if finite && self.debt < 1.0 {
+                    break;
+                }
+                let (steps, ended) = run.agent.train_unit();
+                if finite {
+                    self.debt -= steps as f64;
+                }
+                if ended {
+                    run.episode_ended();
+                }
+            }
+            if clock() - t0 >= TRAIN_BUDGET_MS {
+                break;
+            }
+        }
+        run.compute_ms += clock() - start;
+        run.wall_ms = now_ms - run.started_ms;
+        if let Some(s) = run.solved.filter(|_| run.status == RunStatus::Solved) {
+            run.wall_ms = s.wall_ms;
+        }
+    }
+}
+
+impl Lab for DeepLab {
+    type Msg = DeepMsg;
+
+    fn apply(&mut self, msg: DeepMsg, now_ms: f64) {
+        let was_busy = self.busy();
+        self.handle(msg, now_ms);
+        if !was_busy {
+            // The frame loop starts again: real time counts from its first frame.
+            self.last_frame_ms = None;
+        }
+    }
+
+    /// Training, a watched agent, or pictures to retake.
+    fn busy(&self) -> bool {
+        self.training() || self.watch.is_some() || self.snapshot_due
+    }
+
+    fn frame(&mut self, now_ms: f64, clock: &dyn Fn() -> f64) -> bool {
+        self.advance(now_ms, clock)
+    }
+}
+
+/// The Catch screen the view shows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CatchFrame {
+    pub ball_row: usize,
+    pub ball_col: usize,
+    pub paddle_col: usize,
+    /// Q(s, ·) or π(·|s) of the screen (none before a run exists).
+    pub outputs: Option<Vec<f64>>,
+    /// argmax of the outputs.
+    pub chosen: Option<usize>,
+    /// The move made on the watched game's last step.
+    pub last_action: Option<usize>,
+}
+
+/// A network file's error in the user's words, with where it is.
+fn network_error(file: &str, e: &NnError) -> Text {
+    let f = || Text::verbatim(file.to_string());
+    match e {
+        NnError::Json(detail) => Text::new("deep-import-not-json")
+            .arg("file", f())
+            .arg("detail", detail.clone()),
+        NnError::Format(found) => Text::new("deep-import-not-network")
+            .arg("file", f())
+            .arg("found", found.clone()),
+        NnError::Version(v) => Text::new("deep-import-version")
+            .arg("file", f())
+            .arg("version", u64::from(*v)),
+        NnError::Layer { layer, what } => Text::new("deep-import-layer")
+            .arg("file", f())
+            .arg("layer", layer + 1)
+            .arg("detail", what.clone()),
+        other => Text::new("deep-import-failed")
+            .arg("file", f())
+            .arg("reason", other.to_string()),
+    }
+}
+
+/// A Q-table file's error in the user's words, with where it is.
+fn q_table_error(file: &str, e: &QTableError) -> Text {
+    let f = || Text::verbatim(file.to_string());
+    match e {
+        QTableError::Json(detail) => Text::new("deep-import-not-json")
+            .arg("file", f())
+            .arg("detail", detail.clone()),
+        QTableError::Format(found) => Text::new("deep-import-not-q-table")
+            .arg("file", f())
+            .arg("found", found.clone()),
+        QTableError::Version(v) => Text::new("deep-import-version").arg("file", f()).arg("version", *v),
+        QTableError::LayoutSize {
+            rows,
+            cols,
+            layout_rows,
+            layout_cols,
+        } => Text::new("deep-import-q-size")
+            .arg("file", f())
+            .arg("rows", *rows)
+            .arg("cols", *cols)
+            .arg("layout_rows", *layout_rows)
+            .arg("layout_cols", *layout_cols),
+        QTableError::Value { row, col, action } => Text::new("deep-import-q-value")
+            .arg("file", f())
+            .arg("row", row + 1)
+            .arg("col", col + 1)
+            .arg("action", *action),
+        QTableError::Cell { row, col, what } => Text::new("deep-import-q-cell")
+            .arg("file", f())
+            .arg("row", row + 1)
+            .arg("col", col + 1)
+            .arg("detail", *what),
+        other => Text::new("deep-import-failed")
+            .arg("file", f())
+            .arg("reason", other.to_string()),
+    }
+}
+
+/// A file-name-friendly form of a layout's name.
+fn slug(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' })
+        .collect();
+    let s = s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-");
+    if s.is_empty() {
+        "gridworld".into()
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests;
