@@ -28,7 +28,7 @@ test-native:
 	cargo test
 
 test-wasm:
-	wasm-pack test --headless --chrome --mode no-install --chromedriver $(CHROMEDRIVER) -- --test web --test web_learn --test web_cartpole --test web_draw
+	wasm-pack test --headless --chrome --mode no-install --chromedriver $(CHROMEDRIVER) -- --test web --test web_learn --test web_cartpole --test web_draw --test web_deep
 
 test-e2e:
 	cd tests/e2e && node --test --test-concurrency=1

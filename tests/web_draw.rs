@@ -174,3 +174,150 @@ fn the_cart_pole_drawings_draw_at_any_size() {
     };
     each("draw_imitation", |c| cartpole::draw_imitation(c, &picture));
 }
+
+#[wasm_bindgen_test]
+fn the_deep_rl_drawings_draw_at_any_size() {
+    use rl_lab::deep::lab::{DeepField, DeepLab, DeepMsg, TaskKind};
+    use rl_lab::deep::pictures::{Histogram, ReplayHeat, ReplayScatter};
+    use rl_lab::i18n::Lang;
+    use rl_lab::lab::Lab;
+    use rl_lab::ui::draw::deep;
+    // A short cart-pole run gives every picture real data.
+    let mut lab = DeepLab::new();
+    lab.apply(DeepMsg::Set(DeepField::HiddenUnits, 16.0), 0.0);
+    lab.apply(DeepMsg::Set(DeepField::LearningStarts, 50.0), 0.0);
+    lab.apply(DeepMsg::SetLimit(5), 0.0);
+    lab.apply(DeepMsg::Train, 0.0);
+    let mut t = 0.0;
+    while lab.training() {
+        t += 16.0;
+        lab.frame(t, &|| 0.0);
+    }
+    lab.frame(t + 16.0, &|| 0.0);
+    let shot = lab.snapshot().clone();
+    let empty: [f64; 0] = [];
+    let with_gaps = [f64::NAN, 1.0, f64::NAN, 2.0];
+    for values in [
+        &shot.curves.returns[..],
+        &shot.curves.loss[..],
+        &empty[..],
+        &with_gaps[..],
+    ] {
+        for (average, range) in [(true, None), (false, Some((0.0, 1.05)))] {
+            let chart = deep::SeriesChart {
+                title: "Return per episode",
+                x_label: "episode",
+                values,
+                average,
+                syncs: &[1, 3],
+                colour: deep::SERIES[0],
+                range,
+                lang: Lang::De,
+            };
+            each("draw_series_chart", |c| deep::draw_series_chart(c, &chart));
+        }
+    }
+    let default_scatter = ReplayScatter::default();
+    for scatter in [shot.scatter.as_deref().unwrap(), &default_scatter] {
+        let p = deep::ScatterPicture {
+            scatter,
+            theta_limit: 0.21,
+            theta_dot_limit: 3.0,
+            title: "Stored states",
+            x_label: "θ (°)",
+            y_label: "dθ/dt",
+            left_label: "left",
+            right_label: "right",
+            batch_label: "minibatch",
+            lang: Lang::Sl,
+        };
+        each("draw_replay_scatter", |c| deep::draw_replay_scatter(c, &p));
+    }
+    let flat = Histogram::symmetric(&[], 5);
+    for h in [shot.td_errors.as_deref().unwrap(), &flat] {
+        let p = deep::HistogramPicture {
+            histogram: h,
+            title: "TD errors",
+            x_label: "δ",
+            lang: Lang::En,
+        };
+        each("draw_histogram", |c| deep::draw_histogram(c, &p));
+    }
+    let heat = ReplayHeat {
+        rows: 3,
+        cols: 4,
+        counts: vec![5.0, 0.0, 1.0, 100.0, 2.0, 0.0, 3.0, 0.0, 1.0, 1.0, 1.0, 1.0],
+        batch: vec![1.0; 12],
+        len: 116,
+        capacity: 200,
+    };
+    let walls = vec![
+        false, false, false, false, false, true, false, false, false, false, false, false,
+    ];
+    for h in [&heat, &ReplayHeat::default()] {
+        let p = deep::HeatPicture {
+            heat: h,
+            walls: &walls,
+            title: "Stored states per cell",
+        };
+        each("draw_replay_heat", |c| deep::draw_replay_heat(c, &p));
+    }
+    let phase = shot.phase.as_deref().unwrap();
+    let greedy = phase.greedy();
+    let max = phase.max();
+    for (values, probability, current) in [(&max, false, Some((0.01, 0.2))), (&max, true, None)] {
+        let p = deep::PhaseDrawing {
+            thetas: &phase.thetas,
+            theta_dots: &phase.theta_dots,
+            greedy: &greedy,
+            values,
+            probability,
+            current,
+            greedy_title: "Greedy action",
+            value_title: "max Q",
+            x_label: "θ (°)",
+            y_label: "dθ/dt",
+            lang: Lang::En,
+        };
+        each("draw_phase", |c| deep::draw_phase(c, &p));
+    }
+    let empty_phase = deep::PhaseDrawing {
+        thetas: &[],
+        theta_dots: &[],
+        greedy: &[],
+        values: &[],
+        probability: false,
+        current: None,
+        greedy_title: "",
+        value_title: "",
+        x_label: "",
+        y_label: "",
+        lang: Lang::En,
+    };
+    each("draw_phase with nothing", |c| deep::draw_phase(c, &empty_phase));
+    let labels = vec!["4 inputs".to_string(), "16 relu".into(), "2 Q values".into()];
+    for layers in [&shot.layers[..], &[][..]] {
+        let p = deep::NetworkDrawing {
+            layers,
+            column_labels: &labels,
+        };
+        each("draw_network", |c| deep::draw_network(c, &p));
+    }
+    let actions = vec!["left".to_string(), "stay".into(), "right".into()];
+    let values = vec!["0.5".to_string(), "-0.2".into(), "0.1".into()];
+    for outputs in [Some(&[0.5, -0.2, 0.1][..]), Some(&[f64::NAN, 0.0, 0.0][..]), None] {
+        let p = deep::CatchDrawing {
+            rows: 10,
+            cols: 5,
+            ball: (3, 4),
+            paddle_col: 0,
+            outputs,
+            chosen: Some(0),
+            action_labels: &actions,
+            value_labels: &values,
+            outputs_title: "Q(s, a)",
+        };
+        each("draw_catch", |c| deep::draw_catch(c, &p));
+    }
+    let _ = TaskKind::CartPole;
+}

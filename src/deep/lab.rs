@@ -32,9 +32,9 @@
 
 use super::catch::{self, Catch};
 use super::pictures::{Curves, GridValues, Histogram, ReplayHeat, ReplayScatter};
+use super::reinforce_nn::{BaselineConfig, ReinforceNnConfig};
 use super::tasks::{CartPoleTask, GridTask, PhasePicture};
 use super::{Architecture, DeepError, Dqn, DqnConfig, Environment, EpisodeStats, Features, ReinforceNn, Task};
-use super::reinforce_nn::{BaselineConfig, ReinforceNnConfig};
 use crate::cartpole::training::RunStatus;
 use crate::cartpole::{Params, EVALUATION_SEED_SALT};
 use crate::gridworld::Gridworld;
@@ -66,7 +66,7 @@ pub const GRID_STEP_CAP: usize = 100;
 /// with φ_t and φ_{t+1} in f64, 2 × 4·10⁶ × 8 bytes = 64 MB.
 pub const MAX_REPLAY_NUMBERS: usize = 4_000_000;
 /// The pictures are recomputed at most this often while training (ms).
-pub const PICTURE_PERIOD_MS: f64 = 200.0;
+pub const PICTURE_PERIOD_MS: f64 = 500.0;
 /// Most stored states drawn in the replay scatter.
 pub const SCATTER_POINTS: usize = 3000;
 /// Bins of the TD-error histogram.
@@ -140,6 +140,13 @@ impl DeepMethod {
     }
     pub fn parse(id: &str) -> Option<DeepMethod> {
         DeepMethod::ALL.into_iter().find(|m| m.id() == id)
+    }
+    /// The method's short name (the same in every language).
+    pub fn short(self) -> &'static str {
+        match self {
+            DeepMethod::Dqn => "DQN",
+            DeepMethod::Reinforce => "REINFORCE",
+        }
     }
     /// Whether it is offered on `task` (REINFORCE is for the cart-pole and Catch).
     pub fn offered(self, task: TaskKind) -> bool {
@@ -431,7 +438,13 @@ impl DeepToggle {
     fn set(self, s: &mut DeepSettings, on: bool) {
         match self {
             DeepToggle::Double => s.dqn.double = on,
-            DeepToggle::Huber => s.dqn.loss = if on { Loss::Huber { delta: 1.0 } } else { Loss::SquaredError },
+            DeepToggle::Huber => {
+                s.dqn.loss = if on {
+                    Loss::Huber { delta: 1.0 }
+                } else {
+                    Loss::SquaredError
+                }
+            }
             DeepToggle::Baseline => {
                 s.reinforce.baseline = on.then(|| BaselineConfig {
                     network: s.reinforce.network.clone(),
@@ -574,13 +587,14 @@ fn make_task(settings: &DeepSettings, grid: Option<&Gridworld>) -> Result<Task, 
             let g = match grid {
                 Some(g) => g,
                 None => {
-                    fallback = crate::gridworld::presets::find("aima-4x3")
-                        .map(|p| p.layout())
-                        .ok_or(DeepError::Setting {
-                            name: "layout",
-                            value: 0.0,
-                            expected: "a gridworld layout",
-                        })?;
+                    fallback =
+                        crate::gridworld::presets::find("aima-4x3")
+                            .map(|p| p.layout())
+                            .ok_or(DeepError::Setting {
+                                name: "layout",
+                                value: 0.0,
+                                expected: "a gridworld layout",
+                            })?;
                     &fallback
                 }
             };
@@ -940,13 +954,22 @@ pub enum DeepMsg {
     Watch,
     StopWatching,
     /// A network file was chosen.
-    ImportNetwork { name: String, text: String },
+    ImportNetwork {
+        name: String,
+        text: String,
+    },
     /// A Q-table file was chosen (gridworld).
-    ImportQTable { name: String, text: String },
+    ImportQTable {
+        name: String,
+        text: String,
+    },
     /// Compare with value iteration again.
     ClearImportedQ,
     /// A file could not be read or written.
-    FileError { name: String, reason: String },
+    FileError {
+        name: String,
+        reason: String,
+    },
 }
 
 /// The view's state.
@@ -971,6 +994,8 @@ pub struct DeepLab {
     pub version: u64,
     /// Bumped when the snapshot is retaken.
     pub picture_version: u64,
+    /// Bumped when the watched agent moves, starts or stops.
+    pub watch_version: u64,
 }
 
 impl Default for DeepLab {
@@ -998,6 +1023,7 @@ impl DeepLab {
             snapshot_due: true,
             version: 0,
             picture_version: 0,
+            watch_version: 0,
         }
     }
 
@@ -1177,7 +1203,11 @@ impl DeepLab {
         self.settings.seed = seed;
         self.settings.features = features;
         self.settings.random_start = random_start;
-        if self.run.as_ref().is_some_and(|r| r.settings.task != task || r.settings.method != self.settings.method) {
+        if self
+            .run
+            .as_ref()
+            .is_some_and(|r| r.settings.task != task || r.settings.method != self.settings.method)
+        {
             self.drop_run();
         }
         self.imported_q = None;
@@ -1223,7 +1253,11 @@ impl DeepLab {
             let d = DeepSettings::defaults(TaskKind::Gridworld, DeepMethod::Dqn, Some(&grid));
             self.settings.dqn.discount = d.dqn.discount;
             self.settings.dqn.replay_capacity = keep.dqn.replay_capacity.min(d.dqn.replay_capacity);
-            if self.run.as_ref().is_some_and(|r| r.settings.task == TaskKind::Gridworld) {
+            if self
+                .run
+                .as_ref()
+                .is_some_and(|r| r.settings.task == TaskKind::Gridworld)
+            {
                 self.drop_run();
             }
         }
@@ -1304,7 +1338,9 @@ impl DeepLab {
 
     fn fresh_run(&self, now_ms: f64) -> Result<Run, Text> {
         self.check_settings(&self.settings)?;
-        let grid = (self.settings.task == TaskKind::Gridworld).then(|| self.grid.clone()).flatten();
+        let grid = (self.settings.task == TaskKind::Gridworld)
+            .then(|| self.grid.clone())
+            .flatten();
         let agent = DeepAgent::new(&self.settings, grid.as_deref())
             .map_err(|e| Text::new("deep-setting-refused").arg("reason", e.to_string()))?;
         Ok(Run::new(agent, self.settings.clone(), grid, now_ms))
@@ -1396,6 +1432,7 @@ impl DeepLab {
 
     fn handle(&mut self, msg: DeepMsg, now_ms: f64) {
         self.version += 1;
+        self.watch_version += 1;
         match msg {
             DeepMsg::Layout(g) => self.layout(g),
             DeepMsg::UseNewLayout => {
@@ -1570,7 +1607,10 @@ impl DeepLab {
         let t0 = clock();
         let mut changed = false;
         if let (Some(w), Some(r)) = (self.watch.as_mut(), self.run.as_ref()) {
-            changed |= w.advance(&r.agent, dt);
+            if w.advance(&r.agent, dt) {
+                self.watch_version += 1;
+                changed = true;
+            }
         }
         let training = self.training();
         if self.snapshot_due || (training && now_ms - self.snapshot.at_ms >= PICTURE_PERIOD_MS) {
@@ -1582,8 +1622,10 @@ impl DeepLab {
             if !self.training() {
                 // The run ended: the final pictures at once.
                 self.take_snapshot(now_ms);
+                changed = true;
             }
-            changed = true;
+            // Otherwise the page shows the run's progress with the next
+            // snapshot: no re-render (and no repaint) in every frame.
         }
         if changed {
             self.version += 1;
@@ -1731,7 +1773,13 @@ fn q_table_error(file: &str, e: &QTableError) -> Text {
 fn slug(name: &str) -> String {
     let s: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
         .collect();
     let s = s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-");
     if s.is_empty() {

@@ -9,7 +9,7 @@
 
 use super::dqn::{Minibatch, TargetSync};
 use super::replay::ReplayMemory;
-use super::tasks::{ANGULAR_VELOCITY_SCALE, GridTask};
+use super::tasks::{GridTask, ANGULAR_VELOCITY_SCALE};
 use super::EpisodeStats;
 use crate::learn::GridEnv;
 use crate::nn::LayerMagnitudes;
@@ -236,7 +236,9 @@ impl Histogram {
         let m = if m > 0.0 { m } else { 1.0 };
         let mut counts = vec![0; bins];
         for v in values.iter().filter(|v| v.is_finite()) {
-            let k = (((v + m) / (2.0 * m)) * bins as f64).floor().clamp(0.0, (bins - 1) as f64) as usize;
+            let k = (((v + m) / (2.0 * m)) * bins as f64)
+                .floor()
+                .clamp(0.0, (bins - 1) as f64) as usize;
             counts[k] += 1;
         }
         Histogram { lo: -m, hi: m, counts }

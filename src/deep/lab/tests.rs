@@ -274,8 +274,16 @@ fn an_exported_network_imports_with_the_same_outputs_and_bad_files_say_where() {
     // Bad files: a located, translated message, and nothing changes.
     let cases: [(&str, &str, &str); 4] = [
         ("[1, 2", "deep-import-not-json", "line 1"),
-        (r#"{"format": "rl-lab-q-table", "version": 1}"#, "deep-import-not-network", "rl-lab-q-table"),
-        (r#"{"format": "rl-lab-network", "version": 9, "layers": []}"#, "deep-import-version", "9"),
+        (
+            r#"{"format": "rl-lab-q-table", "version": 1}"#,
+            "deep-import-not-network",
+            "rl-lab-q-table",
+        ),
+        (
+            r#"{"format": "rl-lab-network", "version": 9, "layers": []}"#,
+            "deep-import-version",
+            "9",
+        ),
         (
             r#"{"format": "rl-lab-network", "version": 1, "layers": [{"inputs": 2, "outputs": 1, "activation": "relu", "weights": [1], "biases": [0]}]}"#,
             "deep-import-layer",
@@ -295,14 +303,22 @@ fn an_exported_network_imports_with_the_same_outputs_and_bad_files_say_where() {
         assert_eq!(n.text.id, id, "{text}");
         for lang in Lang::ALL {
             let shown = n.text.render(lang);
-            assert!(shown.contains("bad.json") && shown.contains(detail), "{lang:?}: {shown}");
+            assert!(
+                shown.contains("bad.json") && shown.contains(detail),
+                "{lang:?}: {shown}"
+            );
             assert!(!shown.contains('{'), "{shown}");
         }
         assert_eq!(other.network_json().unwrap(), json, "the network is kept");
     }
     // The cart-pole's network does not fit Catch.
-    let cart = Network::new(&[4, 8, 2], crate::nn::Activation::Relu, crate::nn::Activation::Identity, &mut LabRng::new(1))
-        .unwrap();
+    let cart = Network::new(
+        &[4, 8, 2],
+        crate::nn::Activation::Relu,
+        crate::nn::Activation::Identity,
+        &mut LabRng::new(1),
+    )
+    .unwrap();
     other.apply(
         DeepMsg::ImportNetwork {
             name: "cart.json".into(),
@@ -359,7 +375,10 @@ fn the_gridworld_q_table_goes_out_and_comes_back_and_checks_the_layout() {
     let n = lab.notice.clone().unwrap();
     assert_eq!(n.text.id, "deep-import-q-size");
     let en = n.text.render(Lang::En);
-    assert!(en.contains("cliff.json") && en.contains("3") && en.contains("4"), "{en}");
+    assert!(
+        en.contains("cliff.json") && en.contains("3") && en.contains("4"),
+        "{en}"
+    );
     assert_eq!(lab.imported_q, Some(imported), "the table shown is kept");
 }
 

@@ -21,7 +21,6 @@
 
 pub mod settings;
 
-use crate::cartpole::training::RunStatus;
 use crate::cartpole::{Action, Params, State};
 use crate::deep::catch;
 use crate::deep::lab::{DeepLab, DeepMethod, DeepMsg, TaskKind, WatchEnd, PHASE_THETA_DOT_LIMIT, SPEEDS};
@@ -37,7 +36,7 @@ use crate::ui::draw::deep::{
 };
 use crate::ui::draw::DrawError;
 use crate::ui::files;
-use crate::ui::hooks::{use_lang, use_size, LabHandle};
+use crate::ui::hooks::{now_ms, use_lang, use_size, LabHandle};
 use crate::ui::learn::board::Board;
 use crate::ui::widgets::{GridView, NoticeView};
 use settings::SettingsPanel;
@@ -66,7 +65,7 @@ struct Canvases {
 /// What was drawn last.
 #[derive(Default)]
 struct Drawn {
-    watch: Option<(u64, Lang)>,
+    watch: Option<(u64, u64, Lang)>,
     pictures: Option<(u64, Lang)>,
 }
 
@@ -119,12 +118,12 @@ fn action_labels(lang: Lang, task: TaskKind) -> Vec<String> {
     }
 }
 
-/// Draws what changed since the last drawing.
-fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) {
+/// Draws what changed since the last drawing; true when the pictures were redrawn.
+fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
     let task = lab.run.as_ref().map_or(lab.settings.task, |r| r.settings.task);
     let method = lab.run.as_ref().map_or(lab.settings.method, |r| r.settings.method);
     if let Some(el) = canvas(&c.watch) {
-        if d.watch != Some((lab.version, lang)) || resized(&el) {
+        if d.watch != Some((lab.watch_version, lab.picture_version, lang)) || resized(&el) {
             match task {
                 TaskKind::CartPole => {
                     let p = Params::default();
@@ -167,12 +166,7 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) {
                 TaskKind::Catch => {
                     if let Some(f) = lab.catch_frame() {
                         let labels = action_labels(lang, TaskKind::Catch);
-                        let values: Vec<String> = f
-                            .outputs
-                            .iter()
-                            .flatten()
-                            .map(|v| fmt_num(lang, *v, 3))
-                            .collect();
+                        let values: Vec<String> = f.outputs.iter().flatten().map(|v| fmt_num(lang, *v, 3)).collect();
                         let title = tr(
                             lang,
                             if method == DeepMethod::Dqn {
@@ -197,48 +191,39 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) {
                 }
                 TaskKind::Gridworld => {}
             }
-            d.watch = Some((lab.version, lang));
+            d.watch = Some((lab.watch_version, lab.picture_version, lang));
         }
     }
     let stale = d.pictures != Some((lab.picture_version, lang));
     let shot = lab.snapshot();
     let curves = &shot.curves;
-    let sync_label = Text::new("deep-chart-syncs").arg("count", curves.sync_count).render(lang);
     let episode = tr(lang, "deep-chart-episode");
-    let charts: [(&NodeRef, String, &[f64], bool, Option<(f64, f64)>, usize); 4] = [
+    let value_title = if method == DeepMethod::Dqn {
+        "deep-chart-value"
+    } else {
+        "deep-chart-value-baseline"
+    };
+    let return_title = Text::new("deep-chart-return")
+        .arg("window", window_for(curves.returns.len()))
+        .render(lang);
+    let charts = [
+        (&c.returns, return_title, &curves.returns, true, None, SERIES[0]),
         (
-            &c.returns,
-            Text::new("deep-chart-return")
-                .arg("window", window_for(curves.returns.len()))
-                .render(lang),
-            &curves.returns,
+            &c.loss,
+            tr(lang, "deep-chart-loss"),
+            &curves.loss,
             true,
             None,
-            0,
+            SERIES[1],
         ),
-        (&c.loss, tr(lang, "deep-chart-loss"), &curves.loss, true, None, 1),
-        (
-            &c.value,
-            tr(
-                lang,
-                if method == DeepMethod::Dqn {
-                    "deep-chart-value"
-                } else {
-                    "deep-chart-value-baseline"
-                },
-            ),
-            &curves.value,
-            false,
-            None,
-            2,
-        ),
+        (&c.value, tr(lang, value_title), &curves.value, false, None, SERIES[2]),
         (
             &c.epsilon,
             tr(lang, "deep-chart-epsilon"),
             &curves.epsilon,
             false,
             Some((0.0, 1.05)),
-            3,
+            SERIES[3],
         ),
     ];
     for (node, title, values, average, range, colour) in charts {
@@ -250,8 +235,7 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) {
                     values,
                     average,
                     syncs: &curves.syncs,
-                    sync_label: &sync_label,
-                    colour: SERIES[colour],
+                    colour,
                     range,
                     lang,
                 };
@@ -374,6 +358,7 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) {
         }
     }
     d.pictures = Some((lab.picture_version, lang));
+    stale
 }
 
 /// Under each column of units: the inputs, the hidden layers with their
@@ -417,7 +402,9 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
     let on_msg = handle.dispatch.clone();
     {
         let on_msg = on_msg.clone();
-        use_effect_with(props.layout.clone(), move |layout| on_msg.emit(DeepMsg::Layout(layout.clone())));
+        use_effect_with(props.layout.clone(), move |layout| {
+            on_msg.emit(DeepMsg::Layout(layout.clone()))
+        });
     }
     let canvases = Canvases {
         watch: use_node_ref(),
@@ -436,9 +423,15 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
     {
         let (shared, canvases, drawn) = (handle.shared(), canvases.clone(), drawn.clone());
         let task = handle.borrow().settings.task;
+        let section = section.clone();
         use_effect_with((handle.version, size, lang, task), move |_| {
             if let Ok(lab) = shared.try_borrow() {
-                draw(&lab, &canvases, &mut drawn.borrow_mut(), lang);
+                let t0 = now_ms();
+                let pictures = draw(&lab, &canvases, &mut drawn.borrow_mut(), lang);
+                // How long the last redraw of the pictures took (for the budgets).
+                if let (true, Some(el)) = (pictures, section.cast::<web_sys::Element>()) {
+                    let _ = el.set_attribute("data-draw-ms", &format!("{:.1}", now_ms() - t0));
+                }
             }
         });
     }
@@ -448,7 +441,9 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
         let (on_msg, reading) = (on_msg.clone(), reading.clone());
         Callback::from(move |e: Event| {
             let input: HtmlInputElement = e.target_unchecked_into();
-            let Some(file) = input.files().and_then(|f| f.get(0)) else { return };
+            let Some(file) = input.files().and_then(|f| f.get(0)) else {
+                return;
+            };
             // The same file may be chosen again.
             input.set_value("");
             let name = file.name();
@@ -579,7 +574,7 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
                     { stage(&lab, &canvases, &on_msg, lang) }
                     { charts(&lab, &canvases, lang) }
                     { replay(&lab, &canvases, lang) }
-                    { network(&lab, &canvases, lang, on_file(false), on_file(true), download(false), download(true), &on_msg) }
+                    { network(&lab, &canvases, lang, on_file(false), on_file(true), download(false), download(true)) }
                 </div>
                 <aside class="side deep-side">
                     { run_panel }
@@ -611,7 +606,12 @@ fn stage(lab: &DeepLab, c: &Canvases, on_msg: &Callback<DeepMsg>, lang: Lang) ->
     let shot = lab.snapshot();
     let agent_view = match task {
         TaskKind::CartPole => {
-            let (state, steps, _, _) = cart_state(lab);
+            let (state, steps, end, _) = cart_state(lab);
+            let end = match end {
+                Some(WatchEnd::Terminated) => "terminated",
+                Some(WatchEnd::Truncated) => "truncated",
+                None => "",
+            };
             let label = Text::new("deep-cart-label")
                 .arg("steps", steps)
                 .num("theta", state.theta / DEG, 2)
@@ -619,7 +619,8 @@ fn stage(lab: &DeepLab, c: &Canvases, on_msg: &Callback<DeepMsg>, lang: Lang) ->
                 .render(lang);
             html! {
                 <canvas ref={c.watch.clone()} class="deep-anim" role="img" aria-label={label}
-                    data-step={steps.to_string()} data-theta={format!("{:.6}", state.theta)}></canvas>
+                    data-step={steps.to_string()} data-theta={format!("{:.6}", state.theta)} data-end={end}
+                    data-episode={lab.watch.as_ref().map(|w| w.episodes.to_string()).unwrap_or_default()}></canvas>
             }
         }
         TaskKind::Catch => {
@@ -632,7 +633,9 @@ fn stage(lab: &DeepLab, c: &Canvases, on_msg: &Callback<DeepMsg>, lang: Lang) ->
                     .arg("paddle", f.paddle_col + 1)
                     .arg(
                         "action",
-                        f.chosen.and_then(|a| labels.get(a).cloned()).unwrap_or_else(|| "–".into()),
+                        f.chosen
+                            .and_then(|a| labels.get(a).cloned())
+                            .unwrap_or_else(|| "–".into()),
                     )
                     .arg(
                         "values",
@@ -673,8 +676,11 @@ fn stage(lab: &DeepLab, c: &Canvases, on_msg: &Callback<DeepMsg>, lang: Lang) ->
         TaskKind::CartPole => {
             let label = phase_label(lab, lang, method);
             html! {
-                <canvas ref={c.phase.clone()} class="deep-phase" role="img" aria-label={label}
-                    data-drawn={shot.phase.is_some().to_string()}></canvas>
+                <>
+                    <canvas ref={c.phase.clone()} class="deep-phase" role="img" aria-label={label}
+                        data-drawn={shot.phase.is_some().to_string()}></canvas>
+                    <p class="hint">{tr(lang, if method == DeepMethod::Dqn { "deep-phase-note" } else { "deep-phase-note-pi" })}</p>
+                </>
             }
         }
         TaskKind::Gridworld => grid_comparison(lab, on_msg, lang),
@@ -735,12 +741,18 @@ fn grid_comparison(lab: &DeepLab, on_msg: &Callback<DeepMsg>, lang: Lang) -> Htm
     let (values, label, note) = match &lab.imported_q {
         Some(q) => (
             q.values.clone(),
-            Text::new("deep-imported-label").arg("file", Text::verbatim(q.name.clone())).render(lang),
-            Text::new("deep-imported-heading").arg("file", Text::verbatim(q.name.clone())).render(lang),
+            Text::new("deep-imported-label")
+                .arg("file", Text::verbatim(q.name.clone()))
+                .render(lang),
+            Text::new("deep-imported-heading")
+                .arg("file", Text::verbatim(q.name.clone()))
+                .render(lang),
         ),
         None => (
             truth.clone(),
-            Text::new("deep-truth-label").arg("layout", Text::verbatim(g.name())).render(lang),
+            Text::new("deep-truth-label")
+                .arg("layout", Text::verbatim(g.name()))
+                .render(lang),
             tr(lang, "deep-truth-note"),
         ),
     };
@@ -891,7 +903,10 @@ fn replay(lab: &DeepLab, c: &Canvases, lang: Lang) -> Html {
         _ => Text::new("deep-replay-count-early")
             .arg("len", len)
             .arg("capacity", capacity)
-            .arg("starts", run.map_or(lab.settings.dqn.learning_starts, |r| r.settings.dqn.learning_starts)),
+            .arg(
+                "starts",
+                run.map_or(lab.settings.dqn.learning_starts, |r| r.settings.dqn.learning_starts),
+            ),
     };
     let replay_label = if let Some(s) = &shot.scatter {
         Text::new("deep-replay-scatter-label")
@@ -939,7 +954,6 @@ fn replay(lab: &DeepLab, c: &Canvases, lang: Lang) -> Html {
 }
 
 /// The network's layers, and the files.
-#[allow(clippy::too_many_arguments)]
 fn network(
     lab: &DeepLab,
     c: &Canvases,
@@ -948,9 +962,7 @@ fn network(
     on_q_file: Callback<Event>,
     download_network: Callback<MouseEvent>,
     download_q: Callback<MouseEvent>,
-    on_msg: &Callback<DeepMsg>,
 ) -> Html {
-    let _ = on_msg;
     let shot = lab.snapshot();
     let run = lab.run.as_ref();
     let method = run.map_or(lab.settings.method, |r| r.settings.method);

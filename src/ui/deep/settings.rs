@@ -118,7 +118,7 @@ pub fn SettingsPanel(props: &SettingsPanelProps) -> Html {
             if !grid {
                 { toggle("deep-stop-when-solved", if s.task == TaskKind::CartPole { "deep-stop-when-balanced" } else { "deep-stop-when-solved" }, DeepToggle::StopWhenSolved) }
             }
-            <h3 class="deep-subhead">{Text::new("deep-hyper").arg("method", Text::new(s.method.label())).render(lang)}</h3>
+            <h3 class="deep-subhead">{Text::new("deep-hyper").arg("method", s.method.short()).render(lang)}</h3>
             <p class="hint deep-architecture">{Text::new("deep-architecture")
                 .arg("layers", s.network().hidden.len())
                 .arg("units", s.network().hidden.first().copied().unwrap_or(0))

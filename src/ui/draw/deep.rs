@@ -13,7 +13,7 @@ use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::deep::pictures::{strongest_edges, Histogram, ReplayHeat, ReplayScatter};
 use crate::i18n::{fmt_short, Lang};
 use crate::nn::LayerMagnitudes;
-use crate::series::{moving_average, padded_range, thinned, window_for};
+use crate::series::{padded_range, thinned, window_for};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -55,10 +55,9 @@ pub struct SeriesChart<'a> {
     pub values: &'a [f64],
     /// Draw the raw values faint and their moving average bold.
     pub average: bool,
-    /// Episodes (1-based) with a target-network sync, drawn as thin
-    /// vertical dashes, and the legend's text for them.
+    /// Episodes (1-based) with a target-network sync, drawn as ticks along
+    /// the bottom.
     pub syncs: &'a [usize],
-    pub sync_label: &'a str,
     pub colour: RGBColor,
     /// A fixed y range (ε in [0, 1]).
     pub range: Option<(f64, f64)>,
@@ -78,7 +77,7 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
     let font = |v: f64| ("sans-serif", px(v));
     let n = c.values.len();
     let average = if c.average {
-        moving_average(c.values, window_for(n))
+        finite_moving_average(c.values, window_for(n))
     } else {
         Vec::new()
     };
@@ -102,7 +101,7 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
     let mut chart = ChartBuilder::on(&root)
         .caption(c.title, font(15.0))
         .margin(px(8.0))
-        .x_label_area_size(px(30.0))
+        .x_label_area_size(px(40.0))
         .y_label_area_size(px(54.0))
         .build_cartesian_2d(1.0..(n.max(2) as f64), lo..hi)
         .map_err(plot_error)?;
@@ -116,16 +115,15 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
         .draw()
         .map_err(plot_error)?;
     if !c.syncs.is_empty() {
-        let style = ShapeStyle::from(&SYNC.mix(0.35)).stroke_width(px(1.0));
+        // Ticks along the bottom (the hint under the charts says what they are).
+        let style = ShapeStyle::from(&SYNC.mix(0.5)).stroke_width(px(1.5));
         chart
             .draw_series(
                 c.syncs
                     .iter()
-                    .map(|&e| PathElement::new(vec![(e as f64, lo), (e as f64, lo + (hi - lo) * 0.08)], style)),
+                    .map(|&e| PathElement::new(vec![(e as f64, lo), (e as f64, lo + (hi - lo) * 0.07)], style)),
             )
-            .map_err(plot_error)?
-            .label(c.sync_label)
-            .legend(move |(x, y)| PathElement::new(vec![(x + 8, y - 6), (x + 8, y + 6)], SYNC.stroke_width(2)));
+            .map_err(plot_error)?;
     }
     let clamp = |v: f64| v.clamp(lo, hi);
     let idx = thinned(n);
@@ -154,23 +152,34 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
             .draw_series(LineSeries::new(
                 thinned(average.len())
                     .into_iter()
+                    .filter(|&i| average[i].is_finite())
                     .map(|i| ((i + 1) as f64, clamp(average[i]))),
                 ShapeStyle::from(&c.colour).stroke_width(px(3.0)),
             ))
             .map_err(plot_error)?;
     }
-    if !c.syncs.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .label_font(font(12.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .draw()
-            .map_err(plot_error)?;
-    }
     root.present().map_err(plot_error)?;
     Ok(())
+}
+
+/// The trailing moving average over the finite values of each window (NaN
+/// where a window has none: an episode without gradient steps has no loss).
+fn finite_moving_average(values: &[f64], window: usize) -> Vec<f64> {
+    let w = window.max(1);
+    let (mut sum, mut count) = (0.0, 0usize);
+    let mut out = Vec::with_capacity(values.len());
+    for (i, &v) in values.iter().enumerate() {
+        if v.is_finite() {
+            sum += v;
+            count += 1;
+        }
+        if i >= w && values[i - w].is_finite() {
+            sum -= values[i - w];
+            count -= 1;
+        }
+        out.push(if count > 0 { sum / count as f64 } else { f64::NAN });
+    }
+    out
 }
 
 /// The cart-pole's replay memory.
@@ -206,8 +215,8 @@ pub fn draw_replay_scatter(canvas: &HtmlCanvasElement, p: &ScatterPicture) -> Re
     let mut chart = ChartBuilder::on(&root)
         .caption(p.title, font(15.0))
         .margin(px(8.0))
-        .x_label_area_size(px(34.0))
-        .y_label_area_size(px(48.0))
+        .x_label_area_size(px(40.0))
+        .y_label_area_size(px(52.0))
         .build_cartesian_2d(-tl..tl, -dl..dl)
         .map_err(plot_error)?;
     chart
@@ -287,7 +296,7 @@ pub fn draw_histogram(canvas: &HtmlCanvasElement, p: &HistogramPicture) -> Resul
     let mut chart = ChartBuilder::on(&root)
         .caption(p.title, font(15.0))
         .margin(px(8.0))
-        .x_label_area_size(px(30.0))
+        .x_label_area_size(px(40.0))
         .y_label_area_size(px(40.0))
         .build_cartesian_2d(lo..hi, 0.0..top)
         .map_err(plot_error)?;
@@ -306,7 +315,10 @@ pub fn draw_histogram(canvas: &HtmlCanvasElement, p: &HistogramPicture) -> Resul
         .draw_series(h.counts.iter().enumerate().map(|(k, &n)| {
             let x0 = lo + k as f64 * width;
             let colour = if x0 + width / 2.0 < 0.0 { SERIES[1] } else { SERIES[0] };
-            Rectangle::new([(x0 + width * 0.06, 0.0), (x0 + width * 0.94, n as f64)], colour.mix(0.8).filled())
+            Rectangle::new(
+                [(x0 + width * 0.06, 0.0), (x0 + width * 0.94, n as f64)],
+                colour.mix(0.8).filled(),
+            )
         }))
         .map_err(plot_error)?;
     chart
@@ -341,7 +353,9 @@ pub fn draw_replay_heat(canvas: &HtmlCanvasElement, p: &HeatPicture) -> Result<(
     ctx.set_text_align("center");
     ctx.set_text_baseline("middle");
     ctx.fill_text(p.title, w / 2.0, title_h / 2.0)?;
-    let s = ((w - 16.0) / cols as f64).min((h - title_h - 8.0) / rows as f64).max(0.0);
+    let s = ((w - 16.0) / cols as f64)
+        .min((h - title_h - 8.0) / rows as f64)
+        .max(0.0);
     let (x0, y0) = ((w - s * cols as f64) / 2.0, title_h + 4.0);
     let max = heat.counts.iter().copied().fold(0.0, f64::max).max(1.0);
     for r in 0..rows {
@@ -354,7 +368,11 @@ pub fn draw_replay_heat(canvas: &HtmlCanvasElement, p: &HeatPicture) -> Result<(
                 continue;
             }
             let n = heat.counts.get(i).copied().unwrap_or(0.0);
-            let level = if n > 0.0 { (1.0 + n).ln() / (1.0 + max).ln() } else { 0.0 };
+            let level = if n > 0.0 {
+                (1.0 + n).ln() / (1.0 + max).ln()
+            } else {
+                0.0
+            };
             let mix = |a: f64, b: f64| (a + (b - a) * level).round();
             ctx.set_fill_style_str(&format!(
                 "rgb({}, {}, {})",
@@ -433,7 +451,11 @@ pub fn draw_phase(canvas: &HtmlCanvasElement, p: &PhaseDrawing) -> Result<(), Dr
         }
     };
     for panel in 0..2 {
-        let (ox, oy) = if stacked { (0.0, panel as f64 * ph) } else { (panel as f64 * pw, 0.0) };
+        let (ox, oy) = if stacked {
+            (0.0, panel as f64 * ph)
+        } else {
+            (panel as f64 * pw, 0.0)
+        };
         let (ml, mr, mt, mb) = (52.0, if panel == 1 { 54.0 } else { 12.0 }, 30.0, 40.0);
         let (gw, gh) = ((pw - ml - mr).max(0.0), (ph - mt - mb).max(0.0));
         let (cw, ch) = (gw / nx as f64, gh / ny as f64);
@@ -491,11 +513,19 @@ pub fn draw_phase(canvas: &HtmlCanvasElement, p: &PhaseDrawing) -> Result<(), Dr
         ctx.set_line_width(1.5);
         let x_of = |t: f64| {
             let (a, b) = (p.thetas[0], p.thetas[nx - 1]);
-            gx + if b > a { (t - a) / (b - a) * (gw - cw) + cw / 2.0 } else { gw / 2.0 }
+            gx + if b > a {
+                (t - a) / (b - a) * (gw - cw) + cw / 2.0
+            } else {
+                gw / 2.0
+            }
         };
         let y_of = |d: f64| {
             let (a, b) = (p.theta_dots[0], p.theta_dots[ny - 1]);
-            gy + if a > b { (a - d) / (a - b) * (gh - ch) + ch / 2.0 } else { gh / 2.0 }
+            gy + if a > b {
+                (a - d) / (a - b) * (gh - ch) + ch / 2.0
+            } else {
+                gh / 2.0
+            }
         };
         ctx.begin_path();
         ctx.move_to(x_of(0.0), gy);
@@ -618,7 +648,11 @@ pub fn draw_network(canvas: &HtmlCanvasElement, p: &NetworkDrawing) -> Result<()
     for (k, &n) in sizes.iter().enumerate() {
         let spacing = gh / n.max(1) as f64;
         let r = (spacing * 0.42).clamp(0.8, 6.0);
-        ctx.set_fill_style_str(if k == 0 || k == columns - 1 { "#c8892b" } else { "#2e3035" });
+        ctx.set_fill_style_str(if k == 0 || k == columns - 1 {
+            "#c8892b"
+        } else {
+            "#2e3035"
+        });
         ctx.begin_path();
         for j in 0..n {
             let (x, y) = (x_of(k), y_of(k, j));
@@ -697,7 +731,12 @@ pub fn draw_catch(canvas: &HtmlCanvasElement, p: &CatchDrawing) -> Result<(), Dr
     ctx.fill();
     ctx.set_fill_style_str("#e8eef9");
     let pad_y = y0 + (rows - 1) as f64 * s;
-    ctx.fill_rect(x0 + p.paddle_col.min(cols - 1) as f64 * s + s * 0.06, pad_y + s * 0.55, s * 0.88, s * 0.35);
+    ctx.fill_rect(
+        x0 + p.paddle_col.min(cols - 1) as f64 * s + s * 0.06,
+        pad_y + s * 0.55,
+        s * 0.88,
+        s * 0.35,
+    );
     if let Some(a) = p.chosen {
         let glyph = match a {
             0 => "←",
@@ -724,15 +763,18 @@ pub fn draw_catch(canvas: &HtmlCanvasElement, p: &CatchDrawing) -> Result<(), Dr
     ctx.set_text_align("left");
     ctx.set_text_baseline("middle");
     ctx.fill_text(p.outputs_title, bx, 18.0)?;
-    let m = outputs
-        .iter()
-        .filter(|v| v.is_finite())
-        .fold(0.0_f64, |m, v| m.max(v.abs()))
-        .max(1e-9);
+    // The bars span [min(0, lo), max(0, hi)], with room for the numbers.
+    let finite = outputs.iter().copied().filter(|v| v.is_finite());
+    let lo = finite.clone().fold(0.0_f64, f64::min);
+    let hi = finite.fold(0.0_f64, f64::max);
+    let span = (hi - lo).max(1e-9);
     let row_h = ((h - 48.0) / outputs.len() as f64).clamp(0.0, 60.0);
     let label_w = 64.0_f64.min(bw * 0.4);
-    let zero = bx + label_w + (bw - label_w) * 0.5;
-    let half = ((bw - label_w) * 0.5 - 6.0).max(0.0);
+    let room = 56.0_f64.min(bw * 0.25);
+    let plot_w = (bw - label_w - room * if lo < 0.0 { 2.0 } else { 1.0 }).max(0.0);
+    let left = bx + label_w + if lo < 0.0 { room } else { 0.0 };
+    let zero = left + (-lo) / span * plot_w;
+    let scale = plot_w / span;
     for (a, &v) in outputs.iter().enumerate() {
         let y = 40.0 + a as f64 * row_h;
         let chosen = p.chosen == Some(a);
@@ -741,7 +783,7 @@ pub fn draw_catch(canvas: &HtmlCanvasElement, p: &CatchDrawing) -> Result<(), Dr
         ctx.set_text_align("left");
         let label = p.action_labels.get(a).map_or("", String::as_str);
         ctx.fill_text(label, bx, y + row_h * 0.4)?;
-        let len = if v.is_finite() { v / m * half } else { 0.0 };
+        let len = if v.is_finite() { v * scale } else { 0.0 };
         let (x, wd) = if len >= 0.0 { (zero, len) } else { (zero + len, -len) };
         ctx.set_fill_style_str(if chosen { "#2456a6" } else { "#9aa3b5" });
         ctx.fill_rect(x, y + row_h * 0.15, wd, row_h * 0.5);

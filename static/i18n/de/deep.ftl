@@ -112,7 +112,7 @@ deep-phase-greedy-title = Gierige Aktion (← blau, → orange)
 deep-phase-max-title = max Q(s, a)
 deep-phase-pi-title = π(nach rechts | s)
 deep-axis-theta = Winkel des Stabs θ (°)
-deep-axis-theta-dot = θ̇ (rad/s)
+deep-axis-theta-dot = dθ/dt (rad/s)
 deep-phase-label-idle = Das gelernte Q über Winkel und Winkelgeschwindigkeit des Stabs: noch nicht trainiert
 deep-phase-label = Gierige Aktion und max Q über θ und θ̇ bei x = ẋ = 0: nach rechts in { $right } % der Zellen; max Q von { $lo } bis { $hi }
 deep-phase-label-pi = π(nach rechts) über θ und θ̇ bei x = ẋ = 0: über die Hälfte in { $right } % der Zellen
@@ -141,7 +141,6 @@ deep-chart-loss = Mittlerer Verlust je Episode
 deep-chart-value = Mittleres max Q(s, a) je Episode
 deep-chart-value-baseline = Mittleres V(s) der Baseline je Episode
 deep-chart-epsilon = ε je Episode
-deep-chart-syncs = Abgleiche des Zielnetzes θ⁻ ← θ ({ $count })
 deep-chart-aria = { $title }: { $episodes } Episoden, letzter Wert { $last }; { $syncs } Abgleiche des Zielnetzes markiert
 deep-syncs-note = Die violetten Striche am unteren Rand jedes Diagramms markieren die Episoden, in denen das Zielnetz abgeglichen wurde (θ⁻ ← θ).
 
@@ -197,3 +196,5 @@ deep-import-q-cell = { $file }, Zeile { $row }, Spalte { $col }: { $detail }
 deep-file-unreadable = { $file } konnte nicht gelesen werden: { $reason }
 deep-new-layout = Das Layout in der Ansicht Planen hat sich geändert (jetzt { $layout }); dieser Lauf behält sein ursprüngliches.
 deep-use-new-layout = Auf dem neuen Layout neu beginnen
+deep-phase-note = Jede Zelle fragt das Netz nach dem Zustand (x = 0, ẋ = 0, θ, θ̇): links die Aktion mit dem größeren Q, rechts dieses Q. Der Zustand des angesehenen Wagens ist umkreist.
+deep-phase-note-pi = Jede Zelle fragt das Strategienetz nach dem Zustand (x = 0, ẋ = 0, θ, θ̇): links der wahrscheinlichste Schub, rechts die Wahrscheinlichkeit, nach rechts zu schieben. Der Zustand des angesehenen Wagens ist umkreist.

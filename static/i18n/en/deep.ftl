@@ -112,7 +112,7 @@ deep-phase-greedy-title = Greedy action (← blue, → orange)
 deep-phase-max-title = max Q(s, a)
 deep-phase-pi-title = π(push right | s)
 deep-axis-theta = pole angle θ (°)
-deep-axis-theta-dot = θ̇ (rad/s)
+deep-axis-theta-dot = dθ/dt (rad/s)
 deep-phase-label-idle = The learned Q over the pole's angle and angular velocity: not trained yet
 deep-phase-label = Greedy action and max Q over θ and θ̇ at x = ẋ = 0: push right in { $right } % of the cells; max Q from { $lo } to { $hi }
 deep-phase-label-pi = π(push right) over θ and θ̇ at x = ẋ = 0: above one half in { $right } % of the cells
@@ -141,7 +141,6 @@ deep-chart-loss = Mean loss per episode
 deep-chart-value = Mean max Q(s, a) per episode
 deep-chart-value-baseline = Mean V(s) of the baseline per episode
 deep-chart-epsilon = ε per episode
-deep-chart-syncs = target syncs θ⁻ ← θ ({ $count })
 deep-chart-aria = { $title }: { $episodes } episodes, last value { $last }; { $syncs } target-network syncs marked
 deep-syncs-note = The purple ticks at the bottom of each chart mark the episodes in which the target network was synced (θ⁻ ← θ).
 
@@ -197,3 +196,5 @@ deep-import-q-cell = { $file }, row { $row }, column { $col }: { $detail }
 deep-file-unreadable = Could not read { $file }: { $reason }
 deep-new-layout = The layout changed in the Plan view (now { $layout }); this run keeps the one it started with.
 deep-use-new-layout = Start over on the new layout
+deep-phase-note = Each cell asks the network about the state (x = 0, ẋ = 0, θ, θ̇): left the action with the larger Q, right that Q. The watched cart-pole's state is ringed.
+deep-phase-note-pi = Each cell asks the policy network about the state (x = 0, ẋ = 0, θ, θ̇): left its most probable push, right the probability of pushing right. The watched cart-pole's state is ringed.

@@ -116,7 +116,7 @@ deep-phase-greedy-title = Požrešna akcija (← modra, → oranžna)
 deep-phase-max-title = max Q(s, a)
 deep-phase-pi-title = π(potisk desno | s)
 deep-axis-theta = kot droga θ (°)
-deep-axis-theta-dot = θ̇ (rad/s)
+deep-axis-theta-dot = dθ/dt (rad/s)
 deep-phase-label-idle = Naučeni Q po kotu in kotni hitrosti droga: še ni naučeno
 deep-phase-label = Požrešna akcija in max Q po θ in θ̇ pri x = ẋ = 0: potisk desno v { $right } % celic; max Q od { $lo } do { $hi }
 deep-phase-label-pi = π(potisk desno) po θ in θ̇ pri x = ẋ = 0: nad polovico v { $right } % celic
@@ -147,7 +147,6 @@ deep-chart-loss = Povprečna izguba na epizodo
 deep-chart-value = Povprečni max Q(s, a) na epizodo
 deep-chart-value-baseline = Povprečni V(s) osnovnice na epizodo
 deep-chart-epsilon = ε na epizodo
-deep-chart-syncs = osvežitve ciljne mreže θ⁻ ← θ ({ $count })
 deep-chart-aria = { $title }: { $episodes } epizod, zadnja vrednost { $last }; označenih { $syncs } osvežitev ciljne mreže
 deep-syncs-note = Vijolične črtice na dnu vsakega grafa označujejo epizode, v katerih se je ciljna mreža osvežila (θ⁻ ← θ).
 
@@ -203,3 +202,5 @@ deep-import-q-cell = { $file }, vrstica { $row }, stolpec { $col }: { $detail }
 deep-file-unreadable = Datoteke { $file } ni mogoče prebrati: { $reason }
 deep-new-layout = Postavitev v pogledu Načrtovanje se je spremenila (zdaj { $layout }); ta tek ostane na začetni.
 deep-use-new-layout = Začni znova na novi postavitvi
+deep-phase-note = Vsaka celica vpraša mrežo o stanju (x = 0, ẋ = 0, θ, θ̇): levo akcija z večjim Q, desno ta Q. Stanje opazovanega vozička je obkroženo.
+deep-phase-note-pi = Vsaka celica vpraša mrežo strategije o stanju (x = 0, ẋ = 0, θ, θ̇): levo najverjetnejši potisk, desno verjetnost potiska v desno. Stanje opazovanega vozička je obkroženo.
