@@ -470,15 +470,22 @@ fn pictures_are_retaken_while_training_at_most_every_period() {
     let mut lab = catch_lab(10_000);
     lab.apply(DeepMsg::Toggle(DeepToggle::StopWhenSolved, false), 0.0);
     lab.apply(DeepMsg::Train, 0.0);
-    let clock = ticking(0.01);
+    let clock = ticking(0.2);
     let mut versions = Vec::new();
-    for k in 1..=60 {
+    // Frames 10 ms apart for 2.4 periods: the first frame takes a snapshot,
+    // then one follows every PICTURE_PERIOD_MS.
+    let frames = (2.4 * PICTURE_PERIOD_MS / 10.0) as usize;
+    for k in 1..=frames {
         lab.frame(10.0 * k as f64, &clock);
         versions.push(lab.picture_version);
     }
-    // 600 ms of frames: a snapshot at the start and then one per 200 ms.
     let taken = versions.last().unwrap() - versions.first().unwrap();
-    assert!((2..=4).contains(&taken), "{taken} snapshots in 600 ms: {versions:?}");
+    assert_eq!(taken, 2, "{versions:?}");
+    // Between snapshots, training frames do not ask the page to re-render.
+    let v = lab.version;
+    let changed = lab.frame(10.0 * (frames + 1) as f64, &clock);
+    assert!(lab.training());
+    assert!(!changed && lab.version == v);
     let shot = lab.snapshot();
     assert!(!shot.curves.returns.is_empty());
     assert_eq!(shot.layers.len(), 2);
