@@ -215,3 +215,32 @@ test('Catch from pixels and the gridworld beside value iteration; the Q table go
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a Deep RL run keeps training while another tab is shown; the tab draws in a 320 × 480 window', async () => {
+  const { context, page, errors } = await openDeep({ viewport: { width: 320, height: 480 } });
+  await page.getByLabel('Task').selectOption('catch');
+  await page.getByRole('checkbox', { name: /^Stop once solved/ }).uncheck();
+  await setField(page, 'Episode limit', 100000);
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await page.waitForFunction(() => Number(document.querySelector('section.deep').dataset.episodes) > 0);
+  const before = Number((await deep(page)).episodes);
+  await page.getByRole('tab', { name: 'Plan: value & policy iteration' }).click();
+  await page.getByRole('grid').waitFor();
+  assert.equal(await page.locator('section.deep').count(), 0, 'only the shown view is in the page');
+  await page.waitForTimeout(1000);
+  await page.getByRole('tab', { name: 'Deep RL' }).click();
+  await page.locator('section.deep').waitFor();
+  const after = Number((await deep(page)).episodes);
+  assert.ok(after > before + 50, `the run went on while Plan was shown: ${before} → ${after} games`);
+  // The pictures are drawn again in the new canvases.
+  await page.waitForFunction(() => {
+    const c = document.querySelector('canvas.deep-returns');
+    return c && c.width > 0 && c.getContext('2d').getImageData(0, 0, c.width, c.height).data.some((v, i) => i % 4 === 0 && v < 200);
+  });
+  await page.getByRole('button', { name: 'Stop', exact: true }).click();
+  await page.screenshot({ path: join(OUT, 'narrow-deep.png'), fullPage: true });
+  const overflow = await page.evaluate(() => document.querySelector('section.deep').scrollWidth - document.querySelector('section.deep').clientWidth);
+  assert.ok(overflow <= 1, `the view fits the width (overflow ${overflow} px)`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

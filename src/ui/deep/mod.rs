@@ -149,6 +149,10 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                         )),
                         None => None,
                     };
+                    // A phone-wide canvas has room for the cart, not for the words.
+                    let narrow = el.get_bounding_client_rect().width() < 480.0;
+                    let caption = if narrow { String::new() } else { caption };
+                    let banner = banner.filter(|_| !narrow || end.is_some());
                     let frame = CartFrame {
                         state,
                         x_threshold: p.x_threshold,
@@ -546,7 +550,7 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
             <div class="param progress-param">
                 <label for="deep-progress">{tr(lang, "deep-progress")}</label>
                 <progress id="deep-progress" max={limit.max(1).to_string()} value={done.min(limit).to_string()}></progress>
-                <output class="run-status" for="deep-progress" role="status">{lab.status().render(lang)}</output>
+                <output class="run-status" for="deep-progress" role="status" aria-busy={training.to_string()}>{lab.status().render(lang)}</output>
             </div>
             if let Some(t) = lab.check_text() {
                 <p class="hint deep-check">{t.render(lang)}</p>

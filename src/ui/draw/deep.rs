@@ -35,6 +35,12 @@ pub const SERIES: [RGBColor; 4] = [
 /// Most edges drawn per layer.
 pub const MAX_EDGES: usize = 1500;
 
+/// An axis label: a value within a billionth of the axis's span of 0 is 0
+/// (no "5.55e−17" under the middle of a histogram).
+fn tick(lang: Lang, v: f64, span: f64) -> String {
+    fmt_short(lang, if v.abs() <= span.abs() * 1e-9 { 0.0 } else { v })
+}
+
 fn css(c: RGBColor, alpha: f64) -> String {
     format!("rgba({}, {}, {}, {alpha:.3})", c.0, c.1, c.2)
 }
@@ -99,7 +105,7 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
         }
     };
     let mut chart = ChartBuilder::on(&root)
-        .caption(c.title, font(15.0))
+        .caption(c.title, font(16.0))
         .margin(px(8.0))
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(54.0))
@@ -108,9 +114,9 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
     chart
         .configure_mesh()
         .x_desc(c.x_label)
-        .label_style(font(13.0))
+        .label_style(font(14.0))
         .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| fmt_short(c.lang, *v))
+        .y_label_formatter(&|v| tick(c.lang, *v, hi - lo))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(plot_error)?;
@@ -213,7 +219,7 @@ pub fn draw_replay_scatter(canvas: &HtmlCanvasElement, p: &ScatterPicture) -> Re
     let dl = p.theta_dot_limit.abs().max(1e-6);
     let s = p.scatter;
     let mut chart = ChartBuilder::on(&root)
-        .caption(p.title, font(15.0))
+        .caption(p.title, font(16.0))
         .margin(px(8.0))
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(52.0))
@@ -223,9 +229,9 @@ pub fn draw_replay_scatter(canvas: &HtmlCanvasElement, p: &ScatterPicture) -> Re
         .configure_mesh()
         .x_desc(p.x_label)
         .y_desc(p.y_label)
-        .label_style(font(13.0))
+        .label_style(font(14.0))
         .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| fmt_short(p.lang, *v))
+        .y_label_formatter(&|v| tick(p.lang, *v, 2.0 * dl))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(plot_error)?;
@@ -294,7 +300,7 @@ pub fn draw_histogram(canvas: &HtmlCanvasElement, p: &HistogramPicture) -> Resul
     let (lo, hi) = if h.hi > h.lo { (h.lo, h.hi) } else { (-1.0, 1.0) };
     let top = h.counts.iter().copied().max().unwrap_or(0).max(1) as f64 * 1.1;
     let mut chart = ChartBuilder::on(&root)
-        .caption(p.title, font(15.0))
+        .caption(p.title, font(16.0))
         .margin(px(8.0))
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(40.0))
@@ -303,8 +309,9 @@ pub fn draw_histogram(canvas: &HtmlCanvasElement, p: &HistogramPicture) -> Resul
     chart
         .configure_mesh()
         .x_desc(p.x_label)
-        .label_style(font(13.0))
-        .x_label_formatter(&|v| fmt_short(p.lang, *v))
+        .label_style(font(14.0))
+        .x_labels(7)
+        .x_label_formatter(&|v| tick(p.lang, *v, hi - lo))
         .y_label_formatter(&|v| format!("{v:.0}"))
         .light_line_style(WHITE.mix(0.0))
         .draw()
