@@ -307,6 +307,15 @@ async fn the_gridworld_shows_the_networks_q_beside_value_iteration() {
     assert!(ink(&find(&root, "canvas.deep-replay-canvas")) > 2000);
     // The Q table can be downloaded.
     assert!(!button(&root, "Download the Q table (JSON)").has_attribute("disabled"));
+    // The greedy agent walks on the network's grid.
+    button(&root, "Watch the greedy agent").click();
+    yew::scheduler::flush().await;
+    until(10.0, "the agent is drawn on the grid", || {
+        !data(&find(&root, ".deep-watch .learn-grid"), "agent").is_empty()
+    })
+    .await;
+    button(&root, "Stop watching").click();
+    yew::scheduler::flush().await;
     root.remove();
 }
 
