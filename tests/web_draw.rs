@@ -177,8 +177,9 @@ fn the_cart_pole_drawings_draw_at_any_size() {
 
 #[wasm_bindgen_test]
 fn the_deep_rl_drawings_draw_at_any_size() {
-    use rl_lab::deep::lab::{DeepField, DeepLab, DeepMsg, TaskKind};
+    use rl_lab::deep::lab::{DeepLab, DeepMsg};
     use rl_lab::deep::pictures::{Histogram, ReplayHeat, ReplayScatter};
+    use rl_lab::deep::settings::{DeepField, TaskKind};
     use rl_lab::i18n::Lang;
     use rl_lab::lab::Lab;
     use rl_lab::ui::draw::deep;

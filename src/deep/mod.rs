@@ -31,6 +31,7 @@ pub mod lab;
 pub mod pictures;
 pub mod reinforce_nn;
 pub mod replay;
+pub mod settings;
 pub mod tasks;
 
 pub use catch::Catch;

@@ -2,6 +2,9 @@
 //! at page times, frames with a fake clock.
 
 use super::*;
+use crate::deep::reinforce_nn::ReinforceNnConfig;
+use crate::deep::settings::{DeepField, DeepMethod, DeepToggle, TaskKind};
+use crate::deep::Architecture;
 use crate::deep::CartPoleTask;
 use crate::gridworld::presets;
 use crate::i18n::Lang;

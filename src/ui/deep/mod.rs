@@ -23,7 +23,8 @@ pub mod settings;
 
 use crate::cartpole::{Action, Params, State};
 use crate::deep::catch;
-use crate::deep::lab::{DeepLab, DeepMethod, DeepMsg, TaskKind, WatchEnd, PHASE_THETA_DOT_LIMIT, SPEEDS};
+use crate::deep::lab::{DeepLab, DeepMsg, WatchEnd, PHASE_THETA_DOT_LIMIT, SPEEDS};
+use crate::deep::settings::{DeepMethod, TaskKind};
 use crate::deep::Task;
 use crate::gridworld::Gridworld;
 use crate::i18n::{fmt_num, tr, Lang, Text};

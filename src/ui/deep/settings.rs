@@ -4,7 +4,8 @@
 //! `<label>` from the catalogue. A typed value that is refused is reported
 //! through the lab's notice and changes nothing.
 
-use crate::deep::lab::{DeepField, DeepMethod, DeepMsg, DeepSettings, DeepToggle, TaskKind};
+use crate::deep::lab::DeepMsg;
+use crate::deep::settings::{DeepField, DeepMethod, DeepSettings, DeepToggle, TaskKind};
 use crate::deep::Features;
 use crate::i18n::{tr, Text};
 use crate::ui::hooks::use_lang;
