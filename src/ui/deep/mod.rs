@@ -67,6 +67,9 @@ struct Canvases {
 #[derive(Default)]
 struct Drawn {
     watch: Option<(u64, u64, Lang)>,
+    /// The watched state ringed on the Q picture, and when it was drawn.
+    phase_watch: u64,
+    phase_ms: f64,
     pictures: Option<(u64, Lang)>,
 }
 
@@ -248,8 +251,12 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
             }
         }
     }
+    // The ring of the watched state follows it, ten times a second.
+    let ring_moved = lab.watch.is_some() && d.phase_watch != lab.watch_version && now_ms() - d.phase_ms >= 100.0;
     if let Some(el) = canvas(&c.phase) {
-        if stale || resized(&el) {
+        if stale || resized(&el) || ring_moved {
+            d.phase_watch = lab.watch_version;
+            d.phase_ms = now_ms();
             if let Some(phase) = &shot.phase {
                 let greedy = phase.greedy();
                 let probability = method == DeepMethod::Reinforce;
