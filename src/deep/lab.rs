@@ -42,6 +42,7 @@ use crate::cartpole::{Params, EVALUATION_SEED_SALT};
 use crate::gridworld::Gridworld;
 use crate::i18n::Text;
 use crate::lab::Lab;
+use crate::notice::Notice;
 use crate::learn::{GridEnv, QTable, QTableError, Start};
 use crate::nn::{LayerMagnitudes, Network, NnError};
 use crate::rng::LabRng;
@@ -505,22 +506,6 @@ impl Watch {
     }
 }
 
-/// A message above the view.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DeepNotice {
-    pub text: Text,
-    pub error: bool,
-}
-
-impl DeepNotice {
-    fn info(text: Text) -> DeepNotice {
-        DeepNotice { text, error: false }
-    }
-    fn error(text: Text) -> DeepNotice {
-        DeepNotice { text, error: true }
-    }
-}
-
 /// A Q table loaded from a file, shown beside the network's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ImportedQ {
@@ -572,7 +557,7 @@ pub enum DeepMsg {
     /// Back to the defaults of the task and method.
     ResetSettings,
     /// A typed value was refused (the widget's message).
-    Invalid(String),
+    Invalid(Text),
     Train,
     Stop,
     /// Forget the run.
@@ -609,7 +594,7 @@ pub struct DeepLab {
     pub imported_q: Option<ImportedQ>,
     pub run: Option<Run>,
     pub watch: Option<Watch>,
-    pub notice: Option<DeepNotice>,
+    pub notice: Option<Notice>,
     pub speed: f64,
     debt: f64,
     last_frame_ms: Option<f64>,
@@ -809,7 +794,7 @@ impl DeepLab {
         })
     }
 
-    fn set_notice(&mut self, n: DeepNotice) {
+    fn set_notice(&mut self, n: Notice) {
         self.notice = Some(n);
     }
 
@@ -894,7 +879,7 @@ impl DeepLab {
     fn set_field(&mut self, field: DeepField, v: f64) {
         let spec = field.spec();
         if !spec.admits(v) {
-            self.set_notice(DeepNotice::error(
+            self.set_notice(Notice::error(
                 Text::new("deep-setting-out-of-range")
                     .arg("name", Text::new(field.label()))
                     .short("value", v)
@@ -905,7 +890,7 @@ impl DeepLab {
         let mut s = self.settings.clone();
         field.set(&mut s, v);
         if let Err(e) = self.check_settings(&s) {
-            self.set_notice(DeepNotice::error(e));
+            self.set_notice(Notice::error(e));
             return;
         }
         self.settings = s;
@@ -958,7 +943,7 @@ impl DeepLab {
                 self.watch = None;
                 self.snapshot_due = true;
             }
-            Err(e) => self.set_notice(DeepNotice::error(e)),
+            Err(e) => self.set_notice(Notice::error(e)),
         }
     }
 
@@ -976,7 +961,7 @@ impl DeepLab {
         let network = match Network::from_json(text) {
             Ok(n) => n,
             Err(e) => {
-                self.set_notice(DeepNotice::error(network_error(&name, &e)));
+                self.set_notice(Notice::error(network_error(&name, &e)));
                 return;
             }
         };
@@ -990,7 +975,7 @@ impl DeepLab {
                 }
                 Err(e) => {
                     self.run = other;
-                    self.set_notice(DeepNotice::error(e));
+                    self.set_notice(Notice::error(e));
                     return;
                 }
             },
@@ -1008,7 +993,7 @@ impl DeepLab {
                 }
                 run.check = None;
                 run.imported = Some(name.clone());
-                self.set_notice(DeepNotice::info(
+                self.set_notice(Notice::info(
                     Text::new("deep-import-network-done")
                         .arg("file", Text::verbatim(name))
                         .arg("sizes", sizes),
@@ -1019,7 +1004,7 @@ impl DeepLab {
                 got_outputs,
                 inputs,
                 outputs,
-            }) => self.set_notice(DeepNotice::error(
+            }) => self.set_notice(Notice::error(
                 Text::new("deep-import-network-shape")
                     .arg("file", Text::verbatim(name))
                     .arg("got_inputs", got_inputs)
@@ -1027,8 +1012,8 @@ impl DeepLab {
                     .arg("inputs", inputs)
                     .arg("outputs", outputs),
             )),
-            Err(DeepError::Network(e)) => self.set_notice(DeepNotice::error(network_error(&name, &e))),
-            Err(e) => self.set_notice(DeepNotice::error(
+            Err(DeepError::Network(e)) => self.set_notice(Notice::error(network_error(&name, &e))),
+            Err(e) => self.set_notice(Notice::error(
                 Text::new("deep-import-failed")
                     .arg("file", Text::verbatim(name))
                     .arg("reason", e.to_string()),
@@ -1048,11 +1033,11 @@ impl DeepLab {
                     name: name.clone(),
                     values: Rc::new(GridValues::of(&env, t.cells())),
                 });
-                self.set_notice(DeepNotice::info(
+                self.set_notice(Notice::info(
                     Text::new("deep-import-q-done").arg("file", Text::verbatim(name)),
                 ));
             }
-            Err(e) => self.set_notice(DeepNotice::error(q_table_error(&name, &e))),
+            Err(e) => self.set_notice(Notice::error(q_table_error(&name, &e))),
         }
     }
 
@@ -1074,7 +1059,7 @@ impl DeepLab {
             }
             DeepMsg::SetMethod(m) => {
                 if !m.offered(self.settings.task) {
-                    self.set_notice(DeepNotice::error(Text::new("deep-method-not-offered")));
+                    self.set_notice(Notice::error(Text::new("deep-method-not-offered")));
                 } else if m != self.settings.method {
                     self.switch(self.settings.task, m);
                 }
@@ -1082,7 +1067,7 @@ impl DeepLab {
             DeepMsg::SetFeatures(f) => {
                 self.settings.features = f;
                 if let Err(e) = self.check_settings(&self.settings) {
-                    self.set_notice(DeepNotice::error(e));
+                    self.set_notice(Notice::error(e));
                 }
             }
             DeepMsg::Set(field, v) => self.set_field(field, v),
@@ -1100,7 +1085,7 @@ impl DeepLab {
             DeepMsg::SetSeed(s) => self.settings.seed = s,
             DeepMsg::SetLimit(n) => {
                 if n == 0 {
-                    self.set_notice(DeepNotice::error(Text::new("deep-limit-zero")));
+                    self.set_notice(Notice::error(Text::new("deep-limit-zero")));
                 } else {
                     self.settings.limit = n;
                     if let Some(r) = self.run.as_mut().filter(|r| r.status == RunStatus::Training) {
@@ -1123,7 +1108,7 @@ impl DeepLab {
                 self.settings.seed = seed;
                 self.notice = None;
             }
-            DeepMsg::Invalid(text) => self.set_notice(DeepNotice::error(Text::verbatim(text))),
+            DeepMsg::Invalid(text) => self.set_notice(Notice::error(text)),
             DeepMsg::Train => self.train(now_ms),
             DeepMsg::Stop => {
                 if let Some(r) = self.run.as_mut().filter(|r| r.status == RunStatus::Training) {
@@ -1146,7 +1131,7 @@ impl DeepLab {
             DeepMsg::ImportNetwork { name, text } => self.import_network(name, &text, now_ms),
             DeepMsg::ImportQTable { name, text } => self.import_q_table(name, &text),
             DeepMsg::ClearImportedQ => self.imported_q = None,
-            DeepMsg::FileError { name, reason } => self.set_notice(DeepNotice::error(
+            DeepMsg::FileError { name, reason } => self.set_notice(Notice::error(
                 Text::new("deep-file-unreadable")
                     .arg("file", Text::verbatim(name))
                     .arg("reason", reason),

@@ -29,9 +29,12 @@
 pub mod coords;
 pub mod edit;
 pub mod layout;
+mod model;
 pub mod presets;
 
-use crate::mdp::{Mdp, MdpError, Model, Outcome};
+pub use model::GridModel;
+
+use crate::mdp::{Mdp, MdpError, Model};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use thiserror::Error;
@@ -77,6 +80,15 @@ impl Action {
     /// The direction a quarter turn to the right of this one (clockwise).
     pub fn turn_right(self) -> Action {
         Action::from_index(self.index() + 1)
+    }
+    /// The catalogue id of its name in the user's language.
+    pub fn label(self) -> &'static str {
+        match self {
+            Action::Up => "action-up",
+            Action::Right => "action-right",
+            Action::Down => "action-down",
+            Action::Left => "action-left",
+        }
     }
     pub fn name(self) -> &'static str {
         match self {
@@ -205,30 +217,27 @@ impl Default for Params {
 /// Why a gridworld is invalid. Positions are 0-based `(row, col)`.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GridError {
-    #[error("the grid is empty: it needs at least one row and one column")]
     Empty,
-    #[error("the grid is {rows} × {cols}; at most {max} × {max} is supported", max = MAX_SIDE)]
-    TooLarge { rows: usize, cols: usize },
-    #[error("expected {expected} cells for the grid's size, got {got}")]
-    WrongCellCount { expected: usize, got: usize },
-    #[error(
-        "no open cell: the grid needs at least one cell the agent can stand on (open `.`, start `S` or reward cell)"
-    )]
+    TooLarge {
+        rows: usize,
+        cols: usize,
+    },
+    WrongCellCount {
+        expected: usize,
+        got: usize,
+    },
     NoOpenCell,
-    #[error("more than one start cell: (row {}, column {}) and (row {}, column {})", .first.0 + 1, .first.1 + 1, .second.0 + 1, .second.1 + 1)]
     MultipleStarts {
         first: (usize, usize),
         second: (usize, usize),
     },
-    #[error("reward {value} at row {}, column {} is not a finite number within ±{}", .at.0 + 1, .at.1 + 1, MAX_ABS_REWARD)]
-    BadReward { at: (usize, usize), value: f64 },
-    #[error("discount γ = {0} is out of range: it must lie in [0, 1]")]
+    BadReward {
+        at: (usize, usize),
+        value: f64,
+    },
     Discount(f64),
-    #[error("noise = {0} is out of range: it must lie in [0, 1]")]
     Noise(f64),
-    #[error("living reward = {0} is out of range: it must be a finite number within ±{max}", max = MAX_ABS_REWARD)]
     LivingReward(f64),
-    #[error("noise {noise} is too large for the adjacent model: at row {}, column {} the {} unintended cells would take {} and leave the intended move a negative probability (at most {max} is allowed on this grid)", .at.0 + 1, .at.1 + 1, .count, *.noise * *.count as f64)]
     AdjacentNoise {
         noise: f64,
         at: (usize, usize),
@@ -236,6 +245,48 @@ pub enum GridError {
         max: f64,
     },
 }
+
+impl crate::i18n::Localize for GridError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        let max_reward = MAX_ABS_REWARD as i64;
+        match self {
+            GridError::Empty => Text::new("error-grid-empty"),
+            GridError::TooLarge { rows, cols } => Text::new("error-grid-too-large")
+                .arg("rows", *rows)
+                .arg("cols", *cols)
+                .arg("max", MAX_SIDE),
+            GridError::WrongCellCount { expected, got } => Text::new("error-grid-cell-count")
+                .arg("expected", *expected)
+                .arg("got", *got),
+            GridError::NoOpenCell => Text::new("error-grid-no-open"),
+            GridError::MultipleStarts { first, second } => Text::new("error-grid-two-starts")
+                .arg("r1", first.0 + 1)
+                .arg("c1", first.1 + 1)
+                .arg("r2", second.0 + 1)
+                .arg("c2", second.1 + 1),
+            GridError::BadReward { at, value } => Text::new("error-grid-bad-reward")
+                .val("value", *value)
+                .arg("row", at.0 + 1)
+                .arg("col", at.1 + 1)
+                .arg("max", max_reward),
+            GridError::Discount(v) => Text::new("error-grid-discount").val("value", *v),
+            GridError::Noise(v) => Text::new("error-grid-noise").val("value", *v),
+            GridError::LivingReward(v) => Text::new("error-grid-living-reward")
+                .val("value", *v)
+                .arg("max", max_reward),
+            GridError::AdjacentNoise { noise, at, count, max } => Text::new("error-grid-adjacent-noise")
+                .val("noise", *noise)
+                .arg("row", at.0 + 1)
+                .arg("col", at.1 + 1)
+                .arg("count", *count)
+                .val("taken", *noise * *count as f64)
+                .val("max", *max),
+        }
+    }
+}
+
+crate::english_display!(GridError);
 
 /// A gridworld layout with its parameters: what a layout file describes.
 #[derive(Debug, Clone, PartialEq)]
@@ -525,247 +576,6 @@ pub fn validate_params(p: &Params) -> Result<(), GridError> {
 fn sanitise_name(name: &str) -> String {
     let cleaned: String = name.chars().map(|c| if c.is_control() { ' ' } else { c }).collect();
     cleaned.trim().chars().take(200).collect()
-}
-
-const KIND_OPEN: u8 = 0;
-const KIND_TERMINAL: u8 = 1;
-const KIND_WALL: u8 = 2;
-
-/// A gridworld compiled for fast solving: state = cell index, the four
-/// destinations of every cell precomputed, rewards split into the part paid
-/// in s (state convention) and the part paid on landing in s' (transition
-/// convention):
-///
-/// Q(s, a) = base(s) + Σ_{s'} P(s'|s, a) [landing(s') + γ U(s')].
-#[derive(Debug, Clone, PartialEq)]
-pub struct GridModel {
-    rows: usize,
-    cols: usize,
-    discount: f64,
-    noise: f64,
-    noise_model: NoiseModel,
-    kind: Vec<u8>,
-    /// Destination cell of each action (the cell itself when blocked).
-    destination: Vec<[u32; 4]>,
-    /// Number of open neighbours (for the adjacent model).
-    open_count: Vec<u8>,
-    base: Vec<f64>,
-    landing: Vec<f64>,
-    terminal: Vec<f64>,
-}
-
-impl GridModel {
-    pub fn new(grid: &Gridworld) -> Self {
-        let n = grid.cells.len();
-        let state = grid.params.convention == RewardConvention::State;
-        let mut model = GridModel {
-            rows: grid.rows,
-            cols: grid.cols,
-            discount: grid.params.discount,
-            noise: grid.params.noise,
-            noise_model: grid.params.noise_model,
-            kind: Vec::with_capacity(n),
-            destination: Vec::with_capacity(n),
-            open_count: Vec::with_capacity(n),
-            base: Vec::with_capacity(n),
-            landing: Vec::with_capacity(n),
-            terminal: Vec::with_capacity(n),
-        };
-        for i in 0..n {
-            let (row, col) = grid.position(i);
-            let cell = grid.cells[i];
-            model.kind.push(match cell {
-                Cell::Wall => KIND_WALL,
-                Cell::Terminal(_) => KIND_TERMINAL,
-                _ => KIND_OPEN,
-            });
-            let mut dest = [i as u32; 4];
-            for a in Action::ALL {
-                let (r, c) = grid.destination(row, col, a);
-                dest[a.index()] = grid.index(r, c) as u32;
-            }
-            model
-                .open_count
-                .push(dest.iter().filter(|&&d| d as usize != i).count() as u8);
-            model.destination.push(dest);
-            let reward = if cell.is_wall() {
-                0.0
-            } else {
-                grid.cell_reward(row, col)
-            };
-            let is_terminal = cell.is_terminal();
-            model.base.push(if state && !is_terminal && !cell.is_wall() {
-                reward
-            } else {
-                0.0
-            });
-            model.landing.push(if state || cell.is_wall() { 0.0 } else { reward });
-            model.terminal.push(if is_terminal && state { reward } else { 0.0 });
-        }
-        model
-    }
-
-    pub fn rows(&self) -> usize {
-        self.rows
-    }
-    pub fn cols(&self) -> usize {
-        self.cols
-    }
-    pub fn is_wall(&self, s: usize) -> bool {
-        self.kind[s] == KIND_WALL
-    }
-    /// Open cell: a state where the agent chooses actions.
-    pub fn is_open(&self, s: usize) -> bool {
-        self.kind[s] == KIND_OPEN
-    }
-    pub fn destination(&self, s: usize, action: Action) -> usize {
-        self.destination[s][action.index()] as usize
-    }
-    /// R(s) paid on leaving s in the state convention (0 in the transition one).
-    pub fn state_reward(&self, s: usize) -> f64 {
-        self.base[s]
-    }
-    /// r(s') paid on entering s' in the transition convention (0 in the state one).
-    pub fn landing_reward(&self, s: usize) -> f64 {
-        self.landing[s]
-    }
-
-    /// All four Q(s, a) of an open cell in one pass.
-    #[inline(always)]
-    pub fn q_all(&self, s: usize, u: &[f64]) -> [f64; 4] {
-        let g = self.discount;
-        let n = self.noise;
-        let d = &self.destination[s];
-        let v = |c: u32| {
-            let c = c as usize;
-            self.landing[c] + g * u[c]
-        };
-        let v4 = [v(d[0]), v(d[1]), v(d[2]), v(d[3])];
-        let b = self.base[s];
-        match self.noise_model {
-            NoiseModel::Perpendicular => {
-                let (p, h) = (1.0 - n, n * 0.5);
-                [
-                    b + p * v4[0] + h * (v4[3] + v4[1]),
-                    b + p * v4[1] + h * (v4[0] + v4[2]),
-                    b + p * v4[2] + h * (v4[1] + v4[3]),
-                    b + p * v4[3] + h * (v4[2] + v4[0]),
-                ]
-            }
-            NoiseModel::Stay => {
-                let here = v(s as u32);
-                let p = 1.0 - n;
-                [
-                    b + p * v4[0] + n * here,
-                    b + p * v4[1] + n * here,
-                    b + p * v4[2] + n * here,
-                    b + p * v4[3] + n * here,
-                ]
-            }
-            NoiseModel::Adjacent => {
-                let here = v(s as u32);
-                let mut sum = here;
-                for k in 0..4 {
-                    if d[k] as usize != s {
-                        sum += v4[k];
-                    }
-                }
-                let rest = 1.0 - n * self.open_count[s] as f64;
-                let mut q = [0.0; 4];
-                for k in 0..4 {
-                    q[k] = b + n * (sum - v4[k]) + rest * v4[k];
-                }
-                q
-            }
-        }
-    }
-}
-
-impl Model for GridModel {
-    fn num_states(&self) -> usize {
-        self.kind.len()
-    }
-    fn num_actions(&self) -> usize {
-        4
-    }
-    fn discount(&self) -> f64 {
-        self.discount
-    }
-    /// Terminals, and walls (unreachable, utility 0), are absorbing.
-    fn is_terminal(&self, s: usize) -> bool {
-        self.kind[s] != KIND_OPEN
-    }
-    fn terminal_utility(&self, s: usize) -> f64 {
-        self.terminal[s]
-    }
-    fn for_each_outcome(&self, s: usize, a: usize, f: &mut dyn FnMut(Outcome)) {
-        let n = self.noise;
-        let action = Action::from_index(a);
-        let d = self.destination[s];
-        let intended = d[a] as usize;
-        let mut list: [(usize, f64); 5] = [(usize::MAX, 0.0); 5];
-        let mut len = 0;
-        let mut add = |cell: usize, p: f64| {
-            if p <= 0.0 {
-                return;
-            }
-            if let Some(entry) = list[..len].iter_mut().find(|(c, _)| *c == cell) {
-                entry.1 += p;
-            } else {
-                list[len] = (cell, p);
-                len += 1;
-            }
-        };
-        match self.noise_model {
-            NoiseModel::Perpendicular => {
-                add(intended, 1.0 - n);
-                add(d[action.turn_left().index()] as usize, n / 2.0);
-                add(d[action.turn_right().index()] as usize, n / 2.0);
-            }
-            NoiseModel::Stay => {
-                add(intended, 1.0 - n);
-                add(s, n);
-            }
-            NoiseModel::Adjacent => {
-                add(intended, 1.0 - n * self.open_count[s] as f64);
-                if s != intended {
-                    add(s, n);
-                }
-                for &c in &d {
-                    let c = c as usize;
-                    if c != s && c != intended {
-                        add(c, n);
-                    }
-                }
-            }
-        }
-        for &(next, probability) in &list[..len] {
-            f(Outcome {
-                next,
-                probability,
-                reward: self.base[s] + self.landing[next],
-            });
-        }
-    }
-    fn q_value(&self, s: usize, a: usize, u: &[f64]) -> f64 {
-        self.q_all(s, u)[a]
-    }
-    fn backup(&self, s: usize, u: &[f64]) -> f64 {
-        if self.kind[s] != KIND_OPEN {
-            return self.terminal[s];
-        }
-        let q = self.q_all(s, u);
-        q[0].max(q[1]).max(q[2].max(q[3]))
-    }
-    fn sweep_into(&self, current: &[f64], next: &mut [f64]) -> f64 {
-        let mut residual: f64 = 0.0;
-        for s in 0..self.kind.len() {
-            let v = self.backup(s, current);
-            residual = residual.max((v - current[s]).abs());
-            next[s] = v;
-        }
-        residual
-    }
 }
 
 #[cfg(test)]

@@ -263,7 +263,7 @@ fn an_exported_network_imports_with_the_same_outputs_and_bad_files_say_where() {
         0.0,
     );
     let notice = other.notice.clone().unwrap();
-    assert!(!notice.error, "{}", notice.text.render(Lang::En));
+    assert!(!notice.is_error(), "{}", notice.text.render(Lang::En));
     assert!(notice.text.render(Lang::En).contains("net.json"));
     let run = other.run.as_ref().unwrap();
     assert_eq!(run.status, RunStatus::Stopped);
@@ -302,7 +302,7 @@ fn an_exported_network_imports_with_the_same_outputs_and_bad_files_say_where() {
             0.0,
         );
         let n = other.notice.clone().unwrap();
-        assert!(n.error);
+        assert!(n.is_error());
         assert_eq!(n.text.id, id, "{text}");
         for lang in Lang::ALL {
             let shown = n.text.render(lang);
@@ -410,7 +410,7 @@ fn refused_settings_keep_the_old_value_and_say_why_in_every_language() {
     let mut lab = DeepLab::new();
     lab.apply(DeepMsg::Set(DeepField::BatchSize, 0.0), 0.0);
     let n = lab.notice.clone().unwrap();
-    assert!(n.error);
+    assert!(n.is_error());
     assert_eq!(lab.settings.dqn.batch_size, 64);
     for lang in Lang::ALL {
         let text = n.text.render(lang);

@@ -28,7 +28,6 @@ use crate::deep::settings::{DeepMethod, TaskKind};
 use crate::deep::Task;
 use crate::gridworld::Gridworld;
 use crate::i18n::{fmt_num, tr, Lang, Text};
-use crate::notice::Notice;
 use crate::series::window_for;
 use crate::ui::draw::cartpole::{draw_cart, CartFrame};
 use crate::ui::draw::deep::{
@@ -168,6 +167,8 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                         time_s: steps as f64 * p.tau,
                         caption: &caption,
                         banner: banner.as_deref(),
+                        step_word: &tr(lang, "cp-step-word"),
+                        lang,
                     };
                     report("cart-pole", draw_cart(&el, &frame));
                 }
@@ -510,14 +511,7 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
         let d = on_msg.clone();
         Callback::from(move |_: MouseEvent| d.emit(m.clone()))
     };
-    let notice = lab.notice.as_ref().map(|n| {
-        let text = n.text.render(lang);
-        if n.error {
-            Notice::error(text)
-        } else {
-            Notice::info(text)
-        }
-    });
+    let notice = lab.notice.clone();
     let pending = lab.pending_layout().map(|p| {
         html! {
             <div class="notice" role="status">
