@@ -6,23 +6,19 @@
 //! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web_deep`
 #![cfg(target_arch = "wasm32")]
 
-use rl_lab::ui::App;
+mod common;
+
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlInputElement, HtmlSelectElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn document() -> web_sys::Document {
-    web_sys::window().unwrap().document().unwrap()
-}
-
-/// Mounts the app (in a wide container) and opens the Deep RL tab.
+/// Mounts the app as a first visit finds it (in a wide container) and
+/// opens the Deep RL tab.
 async fn mount_deep() -> Element {
-    let root = document().create_element("div").unwrap();
+    let root = common::page::mount_fresh().await;
     root.set_attribute("style", "width: 1600px").unwrap();
-    document().body().unwrap().append_child(&root).unwrap();
-    yew::Renderer::<App>::with_root(root.clone()).render();
     yew::scheduler::flush().await;
     let tabs = root.query_selector_all("[role=tab]").unwrap();
     let tab = (0..tabs.length())
