@@ -1001,7 +1001,11 @@ mod tests {
         let text_before = lab.editor.text_box.text.clone();
         apply(
             &mut lab,
-            [PlanMsg::SetTool(Tool::Wall), PlanMsg::PaintStart(4), PlanMsg::PaintEnter(8)],
+            [
+                PlanMsg::SetTool(Tool::Wall),
+                PlanMsg::PaintStart(4),
+                PlanMsg::PaintEnter(8),
+            ],
         );
         // Mid-stroke the text waits (re-laying out a big layout's text per cell is slow).
         assert_eq!(lab.editor.text_box.text, text_before);

@@ -193,17 +193,16 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     )?;
     font(&ctx, 16.0, false);
     ctx.set_fill_style_str(MUTED);
-    ctx.fill_text(
-        &n(format!(
-            "x = {:+.3} m   ẋ = {:+.3} m/s   θ = {:+.2}°   θ̇ = {:+.1}°/s",
-            s.x,
-            s.x_dot,
-            s.theta / DEG,
-            s.theta_dot / DEG
-        )),
-        14.0,
-        42.0,
-    )?;
+    // The state on one line, or on two when the canvas is narrower than it.
+    let position = n(format!("x = {:+.3} m   ẋ = {:+.3} m/s", s.x, s.x_dot));
+    let angle = n(format!("θ = {:+.2}°   θ̇ = {:+.1}°/s", s.theta / DEG, s.theta_dot / DEG));
+    let one = format!("{position}   {angle}");
+    if ctx.measure_text(&one)?.width() <= w - 28.0 {
+        ctx.fill_text(&one, 14.0, 42.0)?;
+    } else {
+        ctx.fill_text(&position, 14.0, 42.0)?;
+        ctx.fill_text(&angle, 14.0, 62.0)?;
+    }
     ctx.set_text_align("right");
     font(&ctx, 18.0, true);
     ctx.set_fill_style_str(INK);

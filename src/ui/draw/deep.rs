@@ -11,7 +11,7 @@
 
 use super::{plot_error, prepare, size_for_plotters, DrawError};
 use crate::deep::pictures::{strongest_edges, Histogram, ReplayHeat, ReplayScatter};
-use crate::i18n::{fmt_short, Lang};
+use crate::i18n::{fmt_short, with_minus, Lang};
 use crate::nn::LayerMagnitudes;
 use crate::series::{padded_range, thinned, window_for};
 use plotters::prelude::*;
@@ -230,7 +230,7 @@ pub fn draw_replay_scatter(canvas: &HtmlCanvasElement, p: &ScatterPicture) -> Re
         .x_desc(p.x_label)
         .y_desc(p.y_label)
         .label_style(font(14.0))
-        .x_label_formatter(&|v| format!("{v:.0}"))
+        .x_label_formatter(&|v| with_minus(&format!("{v:.0}")))
         .y_label_formatter(&|v| tick(p.lang, *v, 2.0 * dl))
         .light_line_style(WHITE.mix(0.0))
         .draw()
@@ -467,15 +467,17 @@ pub fn draw_phase(canvas: &HtmlCanvasElement, p: &PhaseDrawing) -> Result<(), Dr
         let (gw, gh) = ((pw - ml - mr).max(0.0), (ph - mt - mb).max(0.0));
         let (cw, ch) = (gw / nx as f64, gh / ny as f64);
         let (gx, gy) = (ox + ml, oy + mt);
+        // The title over its panel, smaller when a language's words are wider than it.
+        let title = if panel == 0 { p.greedy_title } else { p.value_title };
         font(&ctx, 15.0, true);
+        let wide = ctx.measure_text(title)?.width();
+        if wide > pw - 8.0 && wide > 0.0 {
+            font(&ctx, (15.0 * (pw - 8.0) / wide).max(10.0), true);
+        }
         ctx.set_fill_style_str(INK);
         ctx.set_text_align("center");
         ctx.set_text_baseline("middle");
-        ctx.fill_text(
-            if panel == 0 { p.greedy_title } else { p.value_title },
-            gx + gw / 2.0,
-            oy + 15.0,
-        )?;
+        ctx.fill_text(title, ox + pw / 2.0, oy + 15.0)?;
         for r in 0..ny {
             for c in 0..nx {
                 let i = r * nx + c;
@@ -544,7 +546,7 @@ pub fn draw_phase(canvas: &HtmlCanvasElement, p: &PhaseDrawing) -> Result<(), Dr
         ctx.set_fill_style_str(MUTED);
         let deg = 180.0 / std::f64::consts::PI;
         for t in [p.thetas[0], 0.0, p.thetas[nx - 1]] {
-            ctx.fill_text(&format!("{:.0}", t * deg), x_of(t), gy + gh + 12.0)?;
+            ctx.fill_text(&with_minus(&format!("{:.0}", t * deg)), x_of(t), gy + gh + 12.0)?;
         }
         ctx.fill_text(p.x_label, gx + gw / 2.0, gy + gh + 30.0)?;
         ctx.set_text_align("right");
