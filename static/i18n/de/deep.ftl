@@ -54,7 +54,7 @@ deep-setting-refused = Diese Einstellungen werden abgelehnt: { $reason }
 deep-replay-too-big = Ein Speicher für { $capacity } Zustände mit je { $inputs } Eingängen ist zu groß für die Seite: mit diesen Eingängen höchstens { $max } (oder Koordinaten verwenden).
 
 ## Training
-deep-run = Training
+deep-run = Training des Netzes
 deep-train = Trainieren
 deep-stop = Anhalten
 deep-reset = Zurücksetzen
