@@ -83,17 +83,18 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 6] = [
+pub const FILES: [&str; 7] = [
     "app.ftl",
     "errors.ftl",
     "plan.ftl",
     "learn.ftl",
     "cartpole.ftl",
+    "demos.ftl",
     "deep.ftl",
 ];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 18] = [
+pub const RESOURCES: [(Lang, &str, &str); 24] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -120,6 +121,24 @@ pub const RESOURCES: [(Lang, &str, &str); 18] = [
         Lang::De,
         "cartpole.ftl",
         include_str!("../../static/i18n/de/cartpole.ftl"),
+    ),
+    (Lang::En, "demos.ftl", include_str!("../../static/i18n/en/demos.ftl")),
+    (Lang::Sl, "demos.ftl", include_str!("../../static/i18n/sl/demos.ftl")),
+    (Lang::De, "demos.ftl", include_str!("../../static/i18n/de/demos.ftl")),
+    (
+        Lang::En,
+        "exercise.ftl",
+        include_str!("../../static/i18n/en/exercise.ftl"),
+    ),
+    (
+        Lang::Sl,
+        "exercise.ftl",
+        include_str!("../../static/i18n/sl/exercise.ftl"),
+    ),
+    (
+        Lang::De,
+        "exercise.ftl",
+        include_str!("../../static/i18n/de/exercise.ftl"),
     ),
     (Lang::En, "deep.ftl", include_str!("../../static/i18n/en/deep.ftl")),
     (Lang::Sl, "deep.ftl", include_str!("../../static/i18n/sl/deep.ftl")),

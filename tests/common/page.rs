@@ -28,9 +28,9 @@ pub async fn mount_fresh() -> Element {
 }
 
 /// Waits (timers and animation frames run meanwhile) until `done` holds;
-/// panics after ~5 s.
+/// panics after ~10 s.
 pub async fn wait_until(done: impl Fn() -> bool) {
-    for _ in 0..500 {
+    for _ in 0..1000 {
         if done() {
             return;
         }

@@ -9,7 +9,7 @@ for (const lang of ['en', 'sl']) {
   for (const [w, h] of [[390, 844], [1280, 800]]) {
     const { context, page, errors } = await openApp(browser, server.url, { viewport: { width: w, height: h }, locale: lang === 'en' ? 'en-GB' : 'sl-SI' });
     await page.locator('#language').selectOption(lang);
-    await page.locator('[role=tab]').nth(3).click();
+    await page.locator('#tab-deep').click();
     await page.locator('section.deep').waitFor();
     await page.locator('section.deep button.primary').click();
     await page.waitForFunction(() => +document.querySelector('section.deep').dataset.replay > 3000, null, { timeout: 60_000 });

@@ -8,6 +8,7 @@
 pub mod cartpole;
 pub mod chart;
 pub mod deep;
+pub mod demos;
 pub mod grid;
 pub mod learning;
 
