@@ -244,3 +244,28 @@ test('a Deep RL run keeps training while another tab is shown; the tab draws in 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a field typed into while training redraws the pictures keeps what is typed until Enter', async () => {
+  const { context, page, errors } = await openDeep({ viewport: { width: 1280, height: 800 } });
+  await page.getByLabel('Task').selectOption('catch');
+  await page.getByRole('checkbox', { name: /^Stop once solved/ }).uncheck();
+  await setField(page, 'Episode limit', 100000);
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await page.waitForFunction(() => Number(document.querySelector('section.deep').dataset.pictures) > 2);
+  const seed = page.getByLabel('Seed', { exact: true });
+  await seed.click();
+  await seed.press('Control+a');
+  // Typed a key at a time; the view re-renders with new pictures meanwhile.
+  const before = Number((await deep(page)).pictures);
+  await seed.pressSequentially('12345', { delay: 150 });
+  await page.waitForFunction((n) => Number(document.querySelector('section.deep').dataset.pictures) > n + 1, before);
+  assert.equal((await deep(page)).status, 'training');
+  assert.equal(await seed.inputValue(), '12345', 'the re-renders left the typed text alone');
+  await seed.press('Enter');
+  await page.getByRole('button', { name: 'Stop', exact: true }).click();
+  await page.waitForFunction(() => document.querySelector('section.deep').dataset.status !== 'training');
+  // The committed seed is the next run's.
+  assert.equal(await seed.inputValue(), '12345');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
