@@ -235,3 +235,30 @@ fn gamma_one_trap_warns_and_reports_not_converged() {
     assert!(err.contains("did not converge"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `rl-lab … | head`: a reader that closes the pipe early ends the program
+/// quietly (as it ends `cat`), with no panic message.
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
+        .args([
+            "exercise",
+            "sheet",
+            "--preset",
+            "aima-4x3",
+            "--solutions",
+            "--format",
+            "latex",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("rl-lab runs");
+    drop(child.stdout.take()); // the reader goes away before the first line
+    let out = child.wait_with_output().expect("rl-lab ends");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_ne!(out.status.code(), Some(101), "a panic's exit status");
+}

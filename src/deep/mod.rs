@@ -27,8 +27,11 @@
 
 pub mod catch;
 pub mod dqn;
+pub mod lab;
+pub mod pictures;
 pub mod reinforce_nn;
 pub mod replay;
+pub mod settings;
 pub mod tasks;
 
 pub use catch::Catch;

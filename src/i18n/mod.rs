@@ -83,7 +83,7 @@ impl Lang {
 }
 
 /// The catalogue files, per language, in the order they are loaded.
-pub const FILES: [&str; 8] = [
+pub const FILES: [&str; 9] = [
     "app.ftl",
     "errors.ftl",
     "plan.ftl",
@@ -92,10 +92,11 @@ pub const FILES: [&str; 8] = [
     "demos.ftl",
     "exercise.ftl",
     "policy_search.ftl",
+    "deep.ftl",
 ];
 
 /// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 24] = [
+pub const RESOURCES: [(Lang, &str, &str); 27] = [
     (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
     (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
     (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
@@ -156,6 +157,9 @@ pub const RESOURCES: [(Lang, &str, &str); 24] = [
         "policy_search.ftl",
         include_str!("../../static/i18n/de/policy_search.ftl"),
     ),
+    (Lang::En, "deep.ftl", include_str!("../../static/i18n/en/deep.ftl")),
+    (Lang::Sl, "deep.ftl", include_str!("../../static/i18n/sl/deep.ftl")),
+    (Lang::De, "deep.ftl", include_str!("../../static/i18n/de/deep.ftl")),
 ];
 
 /// An argument of a message.

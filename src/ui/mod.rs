@@ -4,7 +4,7 @@
 //!   states — each a core [`crate::lab::Lab`] mounted with
 //!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
 //!   running work (a training run) keeps going while another tab is shown;
-//! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`demos`],
+//! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`demos`], [`deep`],
 //!   [`policy_search`] — whose
 //!   component gets its lab's handle and renders it (only the shown view is
 //!   in the page);
@@ -16,6 +16,7 @@
 
 pub mod batch;
 pub mod cartpole;
+pub mod deep;
 pub mod demos;
 pub mod draw;
 pub mod files;
@@ -30,6 +31,7 @@ pub use hooks::now_ms;
 
 use crate::ball_in_cup::lab::PolicySearchLab;
 use crate::cartpole::lab::CartpoleLab;
+use crate::deep::lab::DeepLab;
 use crate::i18n::{tr, Lang};
 use crate::learn::lab::LearnLab;
 use hooks::{use_lab, LangContext};
@@ -48,12 +50,21 @@ pub enum Tab {
     CartPole,
     /// Learning from demonstrations: behaviour cloning and inverse RL.
     Demos,
+    /// Deep RL: DQN and REINFORCE with a network.
+    Deep,
     /// Policy search for robots: ball-in-a-cup.
     PolicySearch,
 }
 
 impl Tab {
-    pub const ALL: [Tab; 5] = [Tab::Plan, Tab::Learn, Tab::CartPole, Tab::Demos, Tab::PolicySearch];
+    pub const ALL: [Tab; 6] = [
+        Tab::Plan,
+        Tab::Learn,
+        Tab::CartPole,
+        Tab::Demos,
+        Tab::Deep,
+        Tab::PolicySearch,
+    ];
     /// The tab's label in the catalogue.
     pub fn label(self) -> &'static str {
         match self {
@@ -61,6 +72,7 @@ impl Tab {
             Tab::Learn => "tab-learn",
             Tab::CartPole => "tab-cartpole",
             Tab::Demos => "tab-demos",
+            Tab::Deep => "tab-deep",
             Tab::PolicySearch => "tab-policy-search",
         }
     }
@@ -70,6 +82,7 @@ impl Tab {
             Tab::Learn => "learn",
             Tab::CartPole => "cartpole",
             Tab::Demos => "demos",
+            Tab::Deep => "deep",
             Tab::PolicySearch => "policy-search",
         }
     }
@@ -109,6 +122,7 @@ pub fn App() -> Html {
     let learn = use_lab(LearnLab::new);
     let cartpole = use_lab(CartpoleLab::new);
     let demos = use_lab(demos::start);
+    let deep = use_lab(DeepLab::new);
     let policy_search = use_lab(PolicySearchLab::new);
     // Embedded in a slide: the deck drives the Plan view with postMessage
     // (`crate::plan::embed` lists the commands) and hears back.
@@ -203,6 +217,7 @@ pub fn App() -> Html {
     });
     let subtitle = match *tab {
         Tab::CartPole => tr(l, "app-subtitle-cartpole"),
+        Tab::Deep => tr(l, "app-subtitle-deep"),
         Tab::PolicySearch => tr(l, "app-subtitle-policy-search"),
         _ => layout.name().to_string(),
     };
@@ -231,6 +246,7 @@ pub fn App() -> Html {
                     arrows={arrows} on_preset={on_preset} />
             }
         }
+        Tab::Deep => html! { <deep::DeepView lab={deep.clone()} layout={layout} /> },
         Tab::PolicySearch => html! { <policy_search::PolicySearchView lab={policy_search.clone()} /> },
     };
     if let Some(embed) = *embed {

@@ -24,8 +24,28 @@ mod puzzle_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
+    restore_sigpipe();
     std::process::exit(cli::main());
 }
+
+/// A closed pipe (`rl-lab … | head`) ends the program quietly, as it ends
+/// `cat`: Rust ignores SIGPIPE, so `println!` would panic on the closed pipe.
+#[cfg(all(unix, not(target_arch = "wasm32")))]
+fn restore_sigpipe() {
+    extern "C" {
+        fn signal(signum: i32, handler: usize) -> usize;
+    }
+    const SIGPIPE: i32 = 13;
+    const SIG_DFL: usize = 0;
+    // SAFETY: signal(2) with SIG_DFL, before any thread exists; SIGPIPE is
+    // 13 and SIG_DFL is 0 on every Unix Rust supports.
+    unsafe {
+        signal(SIGPIPE, SIG_DFL);
+    }
+}
+
+#[cfg(all(not(unix), not(target_arch = "wasm32")))]
+fn restore_sigpipe() {}
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}

@@ -25,12 +25,12 @@ use crate::ui::draw::cartpole::{
     draw_boxes, draw_cart, draw_curves, draw_imitation, draw_trace, BoxesPicture, CartFrame, Curve, ImitationPicture,
     Trace,
 };
-use crate::ui::draw::{DrawError, Labels};
+use crate::ui::draw::{canvas, report, resized, Labels};
 use crate::ui::hooks::{now_ms, use_event_listener, use_lang, use_size, uses_key, LabHandle, Target};
 use crate::ui::widgets::WholeField;
 use gloo_timers::callback::Timeout;
 use params::ParamsPanel;
-use web_sys::{HtmlCanvasElement, HtmlSelectElement};
+use web_sys::HtmlSelectElement;
 use yew::prelude::*;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -58,30 +58,6 @@ struct Drawn {
     boxes: Option<(u64, Option<usize>)>,
     imitation: Option<u64>,
     lang: Option<Lang>,
-}
-
-fn report(what: &str, r: Result<(), DrawError>) {
-    if let Err(e) = r {
-        web_sys::console::error_1(&format!("drawing the {what} failed: {e}").into());
-    }
-}
-
-/// The canvas when it exists and is laid out.
-fn canvas(r: &NodeRef) -> Option<HtmlCanvasElement> {
-    r.cast::<HtmlCanvasElement>()
-        .filter(|c| c.get_bounding_client_rect().width() > 0.0)
-}
-
-/// A canvas whose backing store no longer matches its size (new or resized)
-/// must be drawn again even if its data did not change.
-fn resized(c: &HtmlCanvasElement) -> bool {
-    let dpr = web_sys::window()
-        .map(|w| w.device_pixel_ratio())
-        .unwrap_or(1.0)
-        .max(1.0);
-    let rect = c.get_bounding_client_rect();
-    c.width() != (rect.width().max(1.0) * dpr).round() as u32
-        || c.height() != (rect.height().max(1.0) * dpr).round() as u32
 }
 
 fn caption(m: &CartpoleLab, lang: Lang) -> String {

@@ -7,6 +7,7 @@
 
 pub mod cartpole;
 pub mod chart;
+pub mod deep;
 pub mod demos;
 pub mod grid;
 pub mod learning;
@@ -15,6 +16,7 @@ pub mod policy_search;
 use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use yew::NodeRef;
 
 /// The words of a chart (in the user's language).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,4 +111,32 @@ pub fn size_for_plotters(canvas: &HtmlCanvasElement) -> Option<f64> {
 /// A plotters error as a [`DrawError`].
 pub fn plot_error<E: std::fmt::Display>(e: E) -> DrawError {
     DrawError::Js(e.to_string())
+}
+
+// The views' canvases (cart-pole, deep RL, policy search): which one to
+// draw now, and how a failure is told.
+
+/// Tells the console that drawing `what` failed (the page goes on).
+pub fn report(what: &str, r: Result<(), DrawError>) {
+    if let Err(e) = r {
+        web_sys::console::error_1(&format!("drawing the {what} failed: {e}").into());
+    }
+}
+
+/// The canvas when it exists and is laid out.
+pub fn canvas(r: &NodeRef) -> Option<HtmlCanvasElement> {
+    r.cast::<HtmlCanvasElement>()
+        .filter(|c| c.get_bounding_client_rect().width() > 0.0)
+}
+
+/// A canvas whose backing store no longer matches its size (new or resized)
+/// must be drawn again even if its data did not change.
+pub fn resized(c: &HtmlCanvasElement) -> bool {
+    let dpr = web_sys::window()
+        .map(|w| w.device_pixel_ratio())
+        .unwrap_or(1.0)
+        .max(1.0);
+    let rect = c.get_bounding_client_rect();
+    c.width() != (rect.width().max(1.0) * dpr).round() as u32
+        || c.height() != (rect.height().max(1.0) * dpr).round() as u32
 }

@@ -31,7 +31,7 @@ use crate::ui::draw::policy_search::{
     draw_primitive, draw_returns, draw_stage, draw_update, PrimitivePicture, ReturnsCurve, ReturnsText, StagePicture,
     UpdatePicture,
 };
-use crate::ui::draw::DrawError;
+use crate::ui::draw::{canvas, report, resized};
 use crate::ui::hooks::{now_ms, use_lang, use_size, LabHandle};
 use gloo_timers::callback::Timeout;
 use std::cell::RefCell;
@@ -64,29 +64,6 @@ struct Drawn {
     update_ms: f64,
     /// (task version, shown, rollout) of the primitive chart.
     primitive: Option<(u64, Shown, Option<usize>)>,
-}
-
-fn report(what: &str, r: Result<(), DrawError>) {
-    if let Err(e) = r {
-        web_sys::console::error_1(&format!("drawing the {what} failed: {e}").into());
-    }
-}
-
-/// The canvas when it exists and is laid out.
-fn canvas(r: &NodeRef) -> Option<HtmlCanvasElement> {
-    r.cast::<HtmlCanvasElement>()
-        .filter(|c| c.get_bounding_client_rect().width() > 0.0)
-}
-
-/// A canvas whose backing store no longer matches its size must be drawn again.
-fn resized(c: &HtmlCanvasElement) -> bool {
-    let dpr = web_sys::window()
-        .map(|w| w.device_pixel_ratio())
-        .unwrap_or(1.0)
-        .max(1.0);
-    let rect = c.get_bounding_client_rect();
-    c.width() != (rect.width().max(1.0) * dpr).round() as u32
-        || c.height() != (rect.height().max(1.0) * dpr).round() as u32
 }
 
 /// 0, 1, 2: the learner's colour.
