@@ -238,3 +238,39 @@ fn every_message_id_in_the_code_exists() {
         missing.join("\n")
     );
 }
+
+/// The stylesheet's blocks are closed: an unclosed `@media {` (a merge that
+/// lost one `}`) silently puts every later rule inside the media query.
+#[test]
+fn the_stylesheet_closes_every_block() {
+    let css = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("static/style.css")).unwrap();
+    let mut depth = 0i32;
+    let mut in_comment = false;
+    let chars: Vec<char> = css.chars().collect();
+    let mut line = 1;
+    let mut i = 0;
+    while i < chars.len() {
+        let (c, next) = (chars[i], chars.get(i + 1).copied());
+        if c == '\n' {
+            line += 1;
+        }
+        if in_comment {
+            if c == '*' && next == Some('/') {
+                in_comment = false;
+                i += 1;
+            }
+        } else if c == '/' && next == Some('*') {
+            in_comment = true;
+            i += 1;
+        } else if c == '{' {
+            depth += 1;
+        } else if c == '}' {
+            depth -= 1;
+            assert!(depth >= 0, "static/style.css:{line}: a `}}` closes nothing");
+        } else if c == '@' && depth > 0 && css[css.char_indices().nth(i).unwrap().0..].starts_with("@media") {
+            panic!("static/style.css:{line}: an @media inside another block (one above is not closed)");
+        }
+        i += 1;
+    }
+    assert_eq!(depth, 0, "static/style.css: {depth} block(s) not closed");
+}
