@@ -83,7 +83,10 @@ impl Localize for ParseError {
 impl Localize for ParseErrorKind {
     fn text(&self) -> Text {
         match self {
-            ParseErrorKind::UnknownToken(t) => Text::new("error-unknown-token").arg("token", t.as_str()),
+            // Quoted, never echoed whole: a 100 000-character token would widen the page.
+            ParseErrorKind::UnknownToken(t) => {
+                Text::new("error-unknown-token").arg("token", crate::number::excerpt(t, 24))
+            }
             ParseErrorKind::BadNumber(t) => Text::new("error-bad-number").arg("text", t.as_str()),
             ParseErrorKind::UnknownKey(k) => Text::new("error-unknown-key").arg("key", k.as_str()),
             ParseErrorKind::DuplicateKey(k) => Text::new("error-duplicate-key").arg("key", k.as_str()),
@@ -477,6 +480,14 @@ pub fn from_json(text: &str) -> Result<Gridworld, JsonError> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn an_endless_unknown_token_is_quoted_short() {
+        let long = "q".repeat(100_000);
+        let text = crate::i18n::Localize::text(&ParseErrorKind::UnknownToken(long)).render(crate::i18n::Lang::En);
+        assert!(text.chars().count() < 200, "{} characters", text.chars().count());
+        assert!(text.contains("qqq…"), "{text}");
+    }
+
     use super::*;
 
     const AIMA: &str =

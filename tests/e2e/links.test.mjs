@@ -85,3 +85,15 @@ test('a damaged link says what is wrong once; a reload does not bring the error 
   assert.equal(await page.locator('.notice').count(), 0);
   await context.close();
 });
+
+test('a 100 000-character damaged link is quoted short and the page keeps its width', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url,
+    { hash: `#v1:${'q'.repeat(100000)}` });
+  const alert = page.getByRole('alert').first();
+  await alert.waitFor();
+  assert.ok((await alert.textContent()).length < 400, 'the message quotes an excerpt');
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 1280, `the page is ${width} px wide`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
