@@ -3,13 +3,12 @@
 //! and the imitation picture with plotters; the 3 × 3 × 6 × 3 BOXES.
 //! Each is a pure `draw_*(canvas, data) -> Result<(), DrawError>`.
 
-use super::{plot_error, prepare, size_for_plotters, DrawError, Labels};
+use super::{plot_area, plot_error, prepare, DrawError, Labels};
 use crate::cartpole::boxes::{NUM_BOXES, THETA_EDGES};
 use crate::cartpole::{Action, State};
 use crate::i18n::{localise_number, Lang};
 use crate::series::downsample;
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 const INK: &str = "#1d1d1f";
@@ -236,12 +235,9 @@ pub struct Trace<'a> {
 }
 
 pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let areas = root.split_evenly((2, 1));
     let end = ((t.points.len().max(2) - 1) as f64 * t.tau).max(t.tau);
@@ -314,12 +310,9 @@ pub fn draw_curves(
     labels: Labels,
     y_axis: &str,
 ) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.lengths.len()).max().unwrap_or(0).max(10) as f64;
     let top = curves
@@ -497,12 +490,9 @@ pub struct ImitationPicture<'a> {
 }
 
 pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let pt = |s: &State| (s.theta / DEG, s.theta_dot / DEG);
     let all = p

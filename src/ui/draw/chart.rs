@@ -2,9 +2,8 @@
 //! sweep on a log scale with the stopping threshold ε(1 − γ)/γ, and one
 //! cell's utility over the sweeps.
 
-use super::{plot_error, size_for_plotters, DrawError, Labels};
+use super::{plot_area, plot_error, DrawError, Labels};
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 /// max |ΔU| per sweep (log scale) and the threshold as a dashed line.
@@ -14,12 +13,9 @@ pub fn draw_convergence(
     threshold: Option<f64>,
     labels: Labels,
 ) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let points: Vec<(usize, f64)> = residuals
         .iter()
@@ -91,12 +87,9 @@ pub fn draw_convergence(
 
 /// One cell's utility over the sweeps.
 pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], labels: Labels) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
     let mut lo = finite.iter().copied().fold(f64::INFINITY, f64::min).min(0.0);

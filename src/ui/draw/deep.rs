@@ -9,13 +9,12 @@
 //! Every text on a canvas comes in with the picture (from the catalogue).
 //! Actions are told apart by shape or glyph as well as colour.
 
-use super::{plot_error, prepare, size_for_plotters, DrawError};
+use super::{plot_area, plot_error, prepare, DrawError};
 use crate::deep::pictures::{strongest_edges, Histogram, ReplayHeat, ReplayScatter};
 use crate::i18n::{fmt_short, with_minus, Lang};
 use crate::nn::LayerMagnitudes;
 use crate::series::{padded_range, thinned, window_for};
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 const INK: &str = "#1d1d1f";
@@ -73,12 +72,9 @@ pub struct SeriesChart<'a> {
 
 /// A value per episode, with its moving average and the syncs.
 pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let px = |v: f64| (v * dpr).round().max(1.0) as u32;
     let font = |v: f64| ("sans-serif", px(v));
     let n = c.values.len();
@@ -206,12 +202,9 @@ pub struct ScatterPicture<'a> {
 /// Stored (θ, θ̇) by action — left: circles, right: triangles — with the
 /// last minibatch ringed in black; θ in degrees.
 pub fn draw_replay_scatter(canvas: &HtmlCanvasElement, p: &ScatterPicture) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let px = |v: f64| (v * dpr).round().max(1.0) as u32;
     let font = |v: f64| ("sans-serif", px(v));
     let deg = 180.0 / std::f64::consts::PI;
@@ -288,12 +281,9 @@ pub struct HistogramPicture<'a> {
 
 /// Bars of counts over [lo, hi], and a line at 0.
 pub fn draw_histogram(canvas: &HtmlCanvasElement, p: &HistogramPicture) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let px = |v: f64| (v * dpr).round().max(1.0) as u32;
     let font = |v: f64| ("sans-serif", px(v));
     let h = p.histogram;

@@ -5,12 +5,11 @@
 //! curve of the inverse-RL objective (plotters).
 
 use super::grid::cell_rect;
-use super::{plot_error, prepare, size_for_plotters, DrawError};
+use super::{plot_area, plot_error, prepare, DrawError};
 use crate::demos::PathEdge;
 use crate::gridworld::{Cell, Gridworld};
 use crate::palette;
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 /// The colour of the demonstrated paths.
@@ -367,12 +366,9 @@ pub struct ObjectiveCurve<'a> {
 /// The objective per iteration (ℓ rising for MaxEnt, the distance falling
 /// for the projection method).
 pub fn draw_objective(canvas: &HtmlCanvasElement, curve: &ObjectiveCurve) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let finite: Vec<(usize, f64)> = curve
         .values

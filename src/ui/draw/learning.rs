@@ -5,11 +5,10 @@
 //! heat map.
 
 use super::grid::cell_rect;
-use super::{plot_error, prepare, size_for_plotters, DrawError, Labels};
+use super::{plot_area, plot_error, prepare, DrawError, Labels};
 use crate::gridworld::{Cell, Gridworld};
 use crate::series::{moving_average, padded_range as bounds, thinned, window_for};
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 /// The colours of learner 1 and learner 2.
@@ -26,12 +25,9 @@ pub struct Curve<'a> {
 /// one colour per learner.
 /// `labels.title` names the moving average's window ([`window_for`] of the longest curve).
 pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
     let window = window_for(n);
@@ -101,12 +97,9 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels
 /// The RMS error of the learned values against the true ones (e.g. U*)
 /// after each episode, one colour per learner.
 pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
     let (_, hi) = bounds(curves.iter().map(|c| c.values), true);

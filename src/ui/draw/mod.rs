@@ -13,6 +13,9 @@ pub mod grid;
 pub mod learning;
 pub mod policy_search;
 
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, IntoDrawingArea, WHITE};
+use plotters_canvas::CanvasBackend;
 use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -106,6 +109,22 @@ pub fn size_for_plotters(canvas: &HtmlCanvasElement) -> Option<f64> {
         return None;
     }
     Some(dpr)
+}
+
+/// The whole canvas as plotters draws on it.
+pub type PlotArea = DrawingArea<CanvasBackend, Shift>;
+
+/// A chart's drawing area, sized (see [`size_for_plotters`]) and filled
+/// white, with the device pixel ratio; `None` when the canvas is too small
+/// for a chart (it is only cleared).
+pub fn plot_area(canvas: &HtmlCanvasElement) -> Result<Option<(PlotArea, f64)>, DrawError> {
+    let Some(dpr) = size_for_plotters(canvas) else {
+        return Ok(None);
+    };
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(plot_error)?;
+    Ok(Some((root, dpr)))
 }
 
 /// A plotters error as a [`DrawError`].

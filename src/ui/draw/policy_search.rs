@@ -6,12 +6,11 @@
 //! path) with plotters. Each is a pure `draw_*(canvas, data) -> Result<(), DrawError>`
 //! that draws at any canvas size.
 
-use super::{plot_error, prepare, size_for_plotters, DrawError};
+use super::{plot_area, plot_error, prepare, DrawError};
 use crate::ball_in_cup::lab::{StageFrame, UpdateRollout, Viewport};
 use crate::ball_in_cup::{CupParams, Vec2};
 use crate::i18n::{fmt_num, Lang};
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 const INK: &str = "#1d1d1f";
@@ -409,12 +408,9 @@ pub fn draw_returns(
     budget: usize,
     words: &ReturnsText,
 ) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves
         .iter()
@@ -591,12 +587,9 @@ pub struct PrimitivePicture<'a> {
 /// with t_c marked (the page says so below the chart: a legend inside would
 /// cover the curves on a phone).
 pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Result<(), DrawError> {
-    let Some(dpr) = size_for_plotters(canvas) else {
+    let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());
     };
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or(DrawError::NoContext)?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let (upper, lower) = root.split_vertically(root.dim_in_pixel().1 * 2 / 5);
     let end = p
