@@ -28,6 +28,10 @@ struct SavedJson {
     current: LayoutJson,
     #[serde(default)]
     layouts: Vec<NamedJson>,
+    /// The algorithm the Plan view was stepping (`value-iteration`, …);
+    /// absent when it was solving live.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    mode: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,6 +55,9 @@ pub struct Saved {
     pub current: Gridworld,
     /// "My layouts".
     pub layouts: Vec<SavedLayout>,
+    /// The algorithm being stepped (a `StepChoice` id), `None` when live:
+    /// a reload comes back to it.
+    pub mode: Option<String>,
 }
 
 #[derive(Debug, Error)]
@@ -99,6 +106,7 @@ pub fn encode(saved: &Saved) -> String {
                 layout: LayoutJson::from(&l.grid),
             })
             .collect(),
+        mode: saved.mode.clone(),
     };
     serde_json::to_string(&json).expect("saved layouts of finite numbers always serialise")
 }
@@ -134,6 +142,7 @@ pub fn decode(text: &str) -> Result<Saved, StorageError> {
         preset: json.preset,
         current,
         layouts,
+        mode: json.mode,
     })
 }
 
@@ -156,6 +165,7 @@ mod tests {
                     grid: PRESETS[6].layout(),
                 },
             ],
+            mode: Some("policy-iteration".into()),
         }
     }
 

@@ -329,6 +329,11 @@ impl PlanLab {
                 lab.set_grid(s.current);
                 lab.problem.preset = preset;
                 lab.saved = s.layouts;
+                // Back to the algorithm the user was stepping, from its start.
+                if let Some(choice) = s.mode.as_deref().and_then(StepChoice::parse) {
+                    lab.stepping.mode = Mode::Step(choice);
+                    lab.stepping.lecture = choice.lecture(&mut lab.problem);
+                }
                 lab.refresh_display();
             }
             None => {
@@ -350,6 +355,7 @@ impl PlanLab {
             preset: self.problem.preset.clone(),
             current: (*self.problem.grid).clone(),
             layouts: self.saved.clone(),
+            mode: self.step_choice().map(|c| c.id().to_string()),
         }
     }
 
@@ -1212,5 +1218,12 @@ mod tests {
         assert!(backup.is_none());
         assert_eq!(restored.grid().params().discount, 0.5);
         assert_eq!(restored.saved.len(), 1);
+        assert_eq!(restored.step_choice(), None, "solving live stays live");
+        // A reload comes back to the algorithm being stepped (from its start).
+        apply(&mut edited, [PlanMsg::SetMode(Mode::Step(StepChoice::PolicyIteration))]);
+        let stored = crate::saved::encode(&edited.to_saved());
+        let (restored, _) = PlanLab::start("", Some(&stored), 0.0, no_clock);
+        assert_eq!(restored.step_choice(), Some(StepChoice::PolicyIteration));
+        assert_eq!(restored.history_len(), edited.history_len(), "from its start");
     }
 }

@@ -205,6 +205,34 @@ pub fn App() -> Html {
         let presenter = presenter.clone();
         Callback::from(move |on: bool| presenter.set(on))
     };
+    // F toggles presenter mode on every view (the Plan view's own shortcut
+    // table has it, with its overlay).
+    {
+        let (presenter, on) = (*presenter, on_presenter.clone());
+        hooks::use_event_listener(
+            hooks::Target::Document,
+            "keydown",
+            *tab != Tab::Plan && embed.is_none(),
+            move |e: web_sys::KeyboardEvent| {
+                if e.ctrl_key() || e.meta_key() || e.alt_key() || hooks::uses_key(&e) {
+                    return;
+                }
+                if matches!(e.key().as_str(), "f" | "F") {
+                    e.prevent_default();
+                    on.emit(!presenter);
+                }
+            },
+        );
+    }
+    // A reload comes back to the tab the user was on.
+    {
+        let embedded = embed.is_some();
+        use_effect_with(*tab, move |tab| {
+            if !embedded {
+                files::storage_set(TAB_KEY, tab.id());
+            }
+        });
+    }
     let tabs = Tab::ALL.iter().map(|&t| {
         let set = tab.clone();
         let selected = *tab == t;
@@ -267,6 +295,9 @@ pub fn App() -> Html {
                 <h1>{tr(l, "app-title")}</h1>
                 <nav class="tabs" role="tablist" aria-label={tr(l, "tabs-label")}>{ for tabs }</nav>
                 <p class="subtitle">{subtitle}</p>
+                <button type="button" class="presenter-toggle" aria-pressed={presenter.to_string()}
+                    onclick={let on = on_presenter.clone(); let now = *presenter; Callback::from(move |_| on.emit(!now))}>
+                    {tr(l, "presenter-button")}</button>
                 <div class="param lang-picker">
                     <label for="language">{tr(l, "language")}</label>
                     <select id="language" onchange={on_lang}>
@@ -287,12 +318,21 @@ pub fn App() -> Html {
     }
 }
 
-/// The tab at start-up: a share link's `;tab=`, else Plan.
+/// The `localStorage` key of the tab last shown.
+pub const TAB_KEY: &str = "rl-lab.tab";
+
+/// The tab at start-up: a share link's `;tab=` (the Plan view for a link
+/// without one), else the tab last shown, else Plan.
 fn start_tab() -> Tab {
     let hash = web_sys::window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
-    crate::share::extra(&hash, "tab")
+    if !hash.trim_start_matches('#').is_empty() {
+        return crate::share::extra(&hash, "tab")
+            .and_then(|id| Tab::parse(&id))
+            .unwrap_or(Tab::Plan);
+    }
+    files::storage_get(TAB_KEY)
         .and_then(|id| Tab::parse(&id))
         .unwrap_or(Tab::Plan)
 }

@@ -33,6 +33,7 @@ use help::Help;
 use legend::Legend;
 use std::rc::Rc;
 use stepper::Stepper;
+use wasm_bindgen::JsCast;
 use yew::prelude::*;
 
 #[derive(Properties, PartialEq)]
@@ -184,7 +185,23 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         .map(|(title, values)| (AttrValue::from(title.render(lang)), Rc::new(values)));
     let on_select = dispatch.reform(PlanMsg::ClickCell);
     let on_hover = dispatch.reform(PlanMsg::Hover);
-    let on_press = dispatch.reform(PlanMsg::PaintStart);
+    // A value typed into a field (the terminal's reward) and not yet
+    // committed with Enter or Tab is committed first: the value in the box
+    // is the value painted. Blurring the field fires its `change` now,
+    // before the press is applied (the lab applies messages at once).
+    let on_press = {
+        let dispatch = dispatch.clone();
+        Callback::from(move |at| {
+            if let Some(field) = web_sys::window()
+                .and_then(|w| w.document())
+                .and_then(|d| d.active_element())
+                .and_then(|el| el.dyn_into::<web_sys::HtmlInputElement>().ok())
+            {
+                let _ = field.blur();
+            }
+            dispatch.emit(PlanMsg::PaintStart(at))
+        })
+    };
     let on_enter = dispatch.reform(PlanMsg::PaintEnter);
     let on_file = {
         let (dispatch, reading) = (dispatch.clone(), reading.clone());
@@ -264,7 +281,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                             running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                             history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
                             show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}
-                            presenter={props.presenter} on_presenter={props.on_presenter.clone()} on_msg={dispatch.clone()} />
+                            on_msg={dispatch.clone()} />
                     </aside>
                 }
             </div>
@@ -322,7 +339,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                         history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
                         show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}
-                        presenter={props.presenter} on_presenter={props.on_presenter.clone()} on_msg={dispatch.clone()} />
+                        on_msg={dispatch.clone()} />
                     <Editor editing={lab.editor.editing} tool={lab.editor.tool}
                         terminal_value={lab.editor.terminal_value} reward_value={lab.editor.reward_value}
                         rows={g.rows()} cols={g.cols()}

@@ -22,8 +22,6 @@ pub struct StepperProps {
     pub show_q: bool,
     pub show_equation: bool,
     pub coords: CoordStyle,
-    pub presenter: bool,
-    pub on_presenter: Callback<bool>,
     pub on_msg: Callback<PlanMsg>,
 }
 
@@ -130,9 +128,6 @@ pub fn Stepper(props: &StepperProps) -> Html {
             <div class="toggles">
                 {toggle("plan-q-values", props.show_q, PlanMsg::ToggleQ)}
                 {toggle("plan-show-equation", props.show_equation, PlanMsg::ToggleEquation)}
-                <label class="toggle"><input type="checkbox" checked={props.presenter}
-                    onchange={let on = props.on_presenter.clone(); let now = props.presenter; Callback::from(move |_| on.emit(!now))} />
-                    {t("presenter-mode")}</label>
             </div>
             <div class="param">
                 <label for="coords">{t("plan-coordinates")}</label>

@@ -1,0 +1,141 @@
+// End-to-end: the lecture-hall defects a lecturer, a student and a phone user
+// ran into (issue 17), each as a person would meet it.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { openApp, allUtilities, OUT, useBrowser } from './lib.mjs';
+
+const env = useBrowser();
+const cell = (page, r, c) => page.locator(`[role=gridcell][data-row="${r}"][data-col="${c}"]`);
+const sweeps = async (page) => Number((await page.locator('.step-status').innerText()).match(/sweep (\d+)/)?.[1]);
+const presenter = async (page) => /presenter/.test(await page.locator('.app').getAttribute('class'));
+
+test('presenter mode shows the grid and its own way out on a phone, a tablet and a small window', async () => {
+  for (const viewport of [{ width: 390, height: 844 }, { width: 768, height: 1024 }, { width: 800, height: 700 }]) {
+    const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport });
+    const toggle = page.getByRole('button', { name: 'Presenter mode (F)' });
+    await toggle.click();
+    assert.ok(await presenter(page), `${viewport.width}: presenter mode on`);
+    assert.equal(await toggle.getAttribute('aria-pressed'), 'true');
+    const box = await page.getByRole('grid').boundingBox();
+    assert.ok(box.width >= Math.min(viewport.width - 40, 540), `${viewport.width}: grid ${box.width} px wide`);
+    assert.ok(box.y + box.height <= viewport.height, `${viewport.width}: the grid fits the first screen`);
+    assert.ok(await toggle.isVisible(), `${viewport.width}: the way out stays visible`);
+    const width = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(width <= viewport.width, `${viewport.width}: page ${width} px wide`);
+    await page.screenshot({ path: join(OUT, `presenter-${viewport.width}x${viewport.height}.png`) });
+    await toggle.click();
+    assert.ok(!(await presenter(page)), `${viewport.width}: left by the button`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
+test('presenter mode and F on every tab; a reload comes back to the tab and the algorithm', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1024, height: 768 } });
+  await page.getByLabel('Algorithm').selectOption('policy-iteration');
+  for (const name of [/^Learn/, /^Cart-pole/, /^Deep RL/]) {
+    await page.getByRole('tab', { name }).click();
+    await page.locator('body').press('f');
+    assert.ok(await presenter(page), `F on ${name}`);
+    await page.screenshot({ path: join(OUT, `presenter-${String(name).replace(/\W/g, '')}-1024x768.png`) });
+    await page.locator('body').press('f');
+    assert.ok(!(await presenter(page)), `F again on ${name}`);
+  }
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  await page.reload();
+  await page.getByRole('tab', { name: /^Learn/, selected: true }).waitFor();
+  await page.getByRole('tab', { name: /^Plan/ }).click();
+  assert.equal(await page.getByLabel('Algorithm').inputValue(), 'policy-iteration');
+  await page.reload();
+  await page.getByRole('tab', { name: /^Plan/, selected: true }).waitFor();
+  assert.equal(await page.getByLabel('Algorithm').inputValue(), 'policy-iteration');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a shortcut does not fire when the focused control uses its key', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await page.getByLabel('Algorithm').selectOption('value-iteration');
+  const step = page.getByRole('button', { name: 'Step', exact: true });
+  for (let i = 0; i < 4; i++) await step.click();
+  assert.equal(await sweeps(page), 4);
+  // Space on a focused button presses that button, and only it.
+  await page.getByRole('button', { name: 'Back' }).focus();
+  await page.keyboard.press('Space');
+  assert.equal(await sweeps(page), 3, 'Space on Back goes back');
+  await page.getByRole('button', { name: 'Reset' }).focus();
+  await page.keyboard.press('Space');
+  assert.equal(await sweeps(page), 0, 'Space on Reset resets');
+  await step.click();
+  // Space on a checkbox ticks it.
+  const q = page.getByLabel('Q-values');
+  const before = await q.isChecked();
+  await q.focus();
+  await page.keyboard.press('Space');
+  assert.equal(await q.isChecked(), !before);
+  assert.equal(await sweeps(page), 1, 'Space on the checkbox does not step');
+  // Enter on the help button opens the help.
+  await page.getByRole('button', { name: 'Keyboard shortcuts (?)' }).focus();
+  await page.keyboard.press('Enter');
+  await page.getByRole('dialog', { name: 'Keyboard shortcuts' }).waitFor();
+  await page.keyboard.press('Escape');
+  // A letter typed on a list picks from it; it does not reset (no algorithm starts with R).
+  await step.click();
+  await page.getByLabel('Algorithm').focus();
+  await page.keyboard.press('r');
+  assert.equal(await page.getByLabel('Algorithm').inputValue(), 'value-iteration');
+  assert.equal(await sweeps(page), 2, 'r on the algorithm list does not reset');
+  // On the layout list, R picks the robot layout (a new layout starts at sweep 0).
+  await page.getByLabel('Layout', { exact: true }).focus();
+  await page.keyboard.press('r');
+  assert.match(await page.getByLabel('Layout', { exact: true }).inputValue(), /^r/);
+  // On the page itself the shortcuts work.
+  await page.locator('body').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('r');
+  assert.equal(await sweeps(page), 0, 'R on the page resets');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('policy iteration: the overlay lists V and I, and V and I evaluate and improve', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await page.getByLabel('Algorithm').selectOption('policy-iteration');
+  await page.locator('body').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('?');
+  const help = await page.getByRole('dialog', { name: 'Keyboard shortcuts' }).innerText();
+  assert.match(help, /V\s+Policy iteration: Evaluate/);
+  assert.match(help, /I\s+Policy iteration: Improve/);
+  assert.doesNotMatch(help, /E \/ I/);
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('v');
+  assert.match(await page.locator('.last-event').innerText(), /Evaluat/);
+  await page.keyboard.press('i');
+  assert.match(await page.locator('.last-event').innerText(), /Improved|no action changed/);
+  assert.equal(await page.locator('.mode-line', { hasText: 'Editing' }).count(), 0, 'E is not what V does');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a typed reward is the reward painted, without Enter; Ctrl+Z works after picking a tool', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await page.getByRole('button', { name: 'Edit layout (E)' }).click();
+  await page.getByRole('radio', { name: 'Terminal', exact: true }).check();
+  await page.getByLabel('Terminal reward').fill('7');
+  await cell(page, 2, 2).click();
+  assert.match(await cell(page, 2, 2).getAttribute('aria-label'), /\+7|reward 7/);
+  assert.equal(await page.getByLabel('Terminal reward').inputValue(), '7');
+  await page.getByRole('radio', { name: 'Reward cell' }).check();
+  await page.getByLabel('Reward of the cell').fill('-2');
+  await cell(page, 2, 1).click();
+  assert.match(await cell(page, 2, 1).getAttribute('aria-label'), /-2|−2/);
+  assert.equal(await page.getByLabel('Reward of the cell').inputValue(), '-2');
+  // Pick a tool (the focus stays on its radio button), then undo and redo.
+  await page.getByRole('radio', { name: 'Wall' }).check();
+  await page.keyboard.press('Control+z');
+  assert.doesNotMatch(await cell(page, 2, 1).getAttribute('aria-label'), /-2|−2/, 'Ctrl+Z undid the reward cell');
+  await page.keyboard.press('Control+Shift+Z');
+  assert.match(await cell(page, 2, 1).getAttribute('aria-label'), /-2|−2/, 'Ctrl+Shift+Z redid it');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
