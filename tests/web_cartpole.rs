@@ -125,9 +125,11 @@ async fn a_bad_parameter_shows_a_message_and_keeps_the_old_value() {
     yew::scheduler::flush().await;
     let alert = find(&root, "[role=alert]");
     let text = alert.text_content().unwrap();
-    assert!(text.contains("Time step τ (s) = 0 rejected"), "{text}");
-    assert!(text.contains("tau must lie in (0, 1] s"), "{text}");
-    assert!(text.contains("The previous value 0.02 is kept"), "{text}");
+    // In the field's own units and words (#17 item 15).
+    assert!(
+        text.contains("Time step τ (s): 0 s is out of range: it must lie in (0 s, 1 s]; it stays 0.02."),
+        "{text}"
+    );
     assert_eq!(exact.value(), "0.02");
     assert_eq!(data(&find(&root, "#cp-tau"), "value"), "0.02");
     // Not a number at all.
@@ -147,7 +149,10 @@ async fn a_bad_parameter_shows_a_message_and_keeps_the_old_value() {
     fire(&theta, "input");
     yew::scheduler::flush().await;
     let text = find(&root, "[role=alert]").text_content().unwrap();
-    assert!(text.contains("start_range"), "{text}");
+    assert!(
+        text.contains("the start range 0.05 must be ≥ 0 and below both limits"),
+        "{text}"
+    );
     assert_eq!(data(&find(&root, "#cp-theta-threshold"), "value"), "12");
     // A good value clears the message and applies; Reset to defaults restores.
     theta.set_value("20");

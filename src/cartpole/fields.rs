@@ -2,7 +2,10 @@
 //! id, label (with the unit), slider range and step, and the page's units
 //! (degrees for the angle limit).
 
+use crate::cartpole::lab::MAX_UI_STEPS;
+use crate::cartpole::physics::{MAX_FORCE, MAX_GRAVITY, MAX_HALF_LENGTH, MAX_MASS, MAX_TAU, MAX_X_THRESHOLD};
 use crate::cartpole::Params;
+use crate::number::NumberSpec;
 
 /// A physics parameter edited with a slider and a typed value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,6 +31,11 @@ pub struct FieldSpec {
     pub min: f64,
     pub max: f64,
     pub step: f64,
+    /// What a typed value may be, in the page's units: the range
+    /// [`Params::validate`] admits (the slider's is narrower), so a refusal
+    /// says it in the field's own units ("720° is out of range: it must
+    /// lie in (0°, 90°]").
+    pub typed: NumberSpec,
 }
 
 pub const FIELDS: [FieldSpec; 10] = [
@@ -38,6 +46,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.0,
         max: 30.0,
         step: 0.1,
+        typed: NumberSpec::range(0.0, MAX_GRAVITY).with_unit(" m/s²"),
     },
     FieldSpec {
         field: Field::CartMass,
@@ -46,6 +55,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.1,
         max: 10.0,
         step: 0.1,
+        typed: NumberSpec::range(0.0, MAX_MASS).min_exclusive().with_unit(" kg"),
     },
     FieldSpec {
         field: Field::PoleMass,
@@ -54,6 +64,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.01,
         max: 5.0,
         step: 0.01,
+        typed: NumberSpec::range(0.0, MAX_MASS).min_exclusive().with_unit(" kg"),
     },
     FieldSpec {
         field: Field::HalfLength,
@@ -62,6 +73,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.05,
         max: 5.0,
         step: 0.05,
+        typed: NumberSpec::range(0.0, MAX_HALF_LENGTH).min_exclusive().with_unit(" m"),
     },
     FieldSpec {
         field: Field::Force,
@@ -70,6 +82,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.5,
         max: 50.0,
         step: 0.5,
+        typed: NumberSpec::range(0.0, MAX_FORCE).min_exclusive().with_unit(" N"),
     },
     FieldSpec {
         field: Field::Tau,
@@ -78,6 +91,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.002,
         max: 0.1,
         step: 0.002,
+        typed: NumberSpec::range(0.0, MAX_TAU).min_exclusive().with_unit(" s"),
     },
     FieldSpec {
         field: Field::ThetaThreshold,
@@ -86,6 +100,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 1.0,
         max: 90.0,
         step: 1.0,
+        typed: NumberSpec::range(0.0, 90.0).min_exclusive().with_unit("°"),
     },
     FieldSpec {
         field: Field::XThreshold,
@@ -94,6 +109,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.5,
         max: 10.0,
         step: 0.1,
+        typed: NumberSpec::range(0.0, MAX_X_THRESHOLD).min_exclusive().with_unit(" m"),
     },
     FieldSpec {
         field: Field::MaxSteps,
@@ -102,6 +118,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 10.0,
         max: 5000.0,
         step: 10.0,
+        typed: NumberSpec::whole(1.0, MAX_UI_STEPS as f64),
     },
     FieldSpec {
         field: Field::StartRange,
@@ -110,6 +127,7 @@ pub const FIELDS: [FieldSpec; 10] = [
         min: 0.0,
         max: 0.2,
         step: 0.005,
+        typed: NumberSpec::range(0.0, 1.0),
     },
 ];
 
@@ -163,5 +181,67 @@ impl Field {
             Field::StartRange => q.start_range = v,
         }
         q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_number;
+
+    /// A typed value the field admits is one the physics accepts, and the
+    /// field's bounds are the physics' own: just inside is accepted, just
+    /// outside refused (in the field's units).
+    #[test]
+    fn a_typed_value_is_refused_by_the_field_exactly_where_the_physics_refuses_it() {
+        // No start range: it must lie below the limits, a check across fields.
+        let p = Params {
+            start_range: 0.0,
+            ..Params::default()
+        };
+        for s in FIELDS.iter().filter(|s| s.field != Field::StartRange) {
+            let spec = s.typed;
+            for v in [
+                spec.min,
+                spec.max,
+                spec.max * 0.999,
+                spec.min + 1e-9,
+                (spec.min + spec.max) / 2.0,
+            ] {
+                let v = if spec.whole { v.round() } else { v };
+                if spec.admits(v) {
+                    let q = s.field.set(&p, v);
+                    assert!(q.validate().is_ok(), "{} = {v}: {:?}", s.id, q.validate());
+                }
+            }
+            assert!(!spec.admits(spec.max * 1.001 + 1e-9), "{}", s.id);
+            assert!(
+                s.min >= spec.min && s.max <= spec.max,
+                "{}: the slider inside the typed range",
+                s.id
+            );
+        }
+    }
+
+    #[test]
+    fn refusals_are_in_the_fields_units_with_short_numbers() {
+        let theta = Field::ThetaThreshold.spec().typed;
+        assert_eq!(
+            parse_number("720", &theta).unwrap_err().to_string(),
+            "720° is out of range: it must lie in (0°, 90°]"
+        );
+        assert_eq!(
+            parse_number("1e308", &theta).unwrap_err().to_string(),
+            "1e+308° is out of range: it must lie in (0°, 90°]"
+        );
+        assert_eq!(
+            parse_number("abc", &theta).unwrap_err().to_string(),
+            "`abc` is not a number"
+        );
+        let steps = Field::MaxSteps.spec().typed;
+        assert_eq!(
+            parse_number("1.5", &steps).unwrap_err().to_string(),
+            "1.5 is not a whole number"
+        );
     }
 }

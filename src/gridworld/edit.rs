@@ -63,7 +63,11 @@ pub fn set_cell(grid: &Gridworld, row: usize, col: usize, cell: Cell) -> Result<
 /// Resizes to rows × cols keeping the top-left overlap; new cells are open.
 pub fn resize(grid: &Gridworld, rows: usize, cols: usize) -> Result<Gridworld, GridError> {
     if rows > EDITOR_MAX_SIDE.min(MAX_SIDE) || cols > EDITOR_MAX_SIDE.min(MAX_SIDE) {
-        return Err(GridError::TooLarge { rows, cols });
+        return Err(GridError::TooLarge {
+            rows,
+            cols,
+            max: EDITOR_MAX_SIDE,
+        });
     }
     let cells = (0..rows * cols)
         .map(|i| {
@@ -86,7 +90,11 @@ pub fn add_line(grid: &Gridworld, edge: Edge) -> Result<Gridworld, GridError> {
         Edge::Left | Edge::Right => (rows, cols + 1),
     };
     if nr > EDITOR_MAX_SIDE || nc > EDITOR_MAX_SIDE {
-        return Err(GridError::TooLarge { rows: nr, cols: nc });
+        return Err(GridError::TooLarge {
+            rows: nr,
+            cols: nc,
+            max: EDITOR_MAX_SIDE,
+        });
     }
     let cells = (0..nr * nc)
         .map(|i| {
@@ -218,7 +226,12 @@ mod tests {
         let one = layout::parse(".\n").unwrap();
         assert_eq!(remove_line(&one, Edge::Top).unwrap_err(), GridError::Empty);
         assert_eq!(remove_line(&one, Edge::Right).unwrap_err(), GridError::Empty);
-        assert!(matches!(resize(&one, 101, 1), Err(GridError::TooLarge { .. })));
+        let too_big = resize(&one, 101, 5).unwrap_err();
+        assert!(matches!(too_big, GridError::TooLarge { max: 100, .. }));
+        // The message names the editor's limit, not the core's.
+        use crate::i18n::Localize;
+        let text = too_big.text().to_string();
+        assert!(text.contains("at most 100 × 100"), "{text}");
         assert!(set_cell(&one, 3, 3, Cell::Wall).is_err());
         let err = set_cell(&g, 0, 1, Cell::Terminal(f64::INFINITY)).unwrap_err();
         assert!(matches!(err, GridError::BadReward { .. }));

@@ -218,9 +218,11 @@ impl Default for Params {
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GridError {
     Empty,
+    /// Bigger than `max` × `max` (the core's limit, or the editor's).
     TooLarge {
         rows: usize,
         cols: usize,
+        max: usize,
     },
     WrongCellCount {
         expected: usize,
@@ -252,10 +254,10 @@ impl crate::i18n::Localize for GridError {
         let max_reward = MAX_ABS_REWARD as i64;
         match self {
             GridError::Empty => Text::new("error-grid-empty"),
-            GridError::TooLarge { rows, cols } => Text::new("error-grid-too-large")
+            GridError::TooLarge { rows, cols, max } => Text::new("error-grid-too-large")
                 .arg("rows", *rows)
                 .arg("cols", *cols)
-                .arg("max", MAX_SIDE),
+                .arg("max", *max),
             GridError::WrongCellCount { expected, got } => Text::new("error-grid-cell-count")
                 .arg("expected", *expected)
                 .arg("got", *got),
@@ -326,6 +328,7 @@ impl Gridworld {
             return Err(GridError::TooLarge {
                 rows: self.rows,
                 cols: self.cols,
+                max: MAX_SIDE,
             });
         }
         if self.cells.len() != self.rows * self.cols {

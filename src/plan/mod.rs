@@ -349,6 +349,24 @@ impl PlanLab {
         &self.problem.grid
     }
 
+    /// The layout's title for the header: a preset's title in `lang`;
+    /// "(edited)" after it once its layout was changed (a preset's name
+    /// on a layout that is no longer that preset); else the layout's name.
+    pub fn title(&self, lang: crate::i18n::Lang) -> String {
+        let name = self.problem.grid.name();
+        if let Some(p) = presets::find(&self.problem.preset) {
+            return crate::i18n::tr(lang, &p.title_id());
+        }
+        match presets::PRESETS.iter().find(|p| p.name() == name) {
+            Some(p) => crate::i18n::format(
+                lang,
+                "app-subtitle-edited",
+                &[("name", crate::i18n::tr(lang, &p.title_id()).into())],
+            ),
+            None => name.to_string(),
+        }
+    }
+
     /// What to keep in `localStorage`.
     pub fn to_saved(&self) -> Saved {
         Saved {
@@ -1225,5 +1243,58 @@ mod tests {
         let (restored, _) = PlanLab::start("", Some(&stored), 0.0, no_clock);
         assert_eq!(restored.step_choice(), Some(StepChoice::PolicyIteration));
         assert_eq!(restored.history_len(), edited.history_len(), "from its start");
+    }
+
+    #[test]
+    fn policy_iteration_counts_its_phases_and_stops_offering_them_once_optimal() {
+        use crate::i18n::Lang;
+        let mut lab = PlanLab::new();
+        apply(&mut lab, [PlanMsg::SetMode(Mode::Step(StepChoice::PolicyIteration))]);
+        apply(&mut lab, [PlanMsg::Step(StepKind::Evaluate)]);
+        let status = lab.stepping.status().render(Lang::En);
+        assert!(
+            status.contains("— 1 evaluation, 0 improvements") && status.ends_with("next: improve"),
+            "{status}"
+        );
+        let mut rounds = 0;
+        while !lab.stepping.lecture.is_converged() {
+            apply(&mut lab, [PlanMsg::Step(StepKind::Sweep)]);
+            rounds += 1;
+            assert!(rounds < 100, "policy iteration converges on AIMA 4x3");
+        }
+        let (e, i) = (lab.stepping.lecture.evaluations(), lab.stepping.lecture.improvements());
+        assert_eq!(e, i, "it ends on an improvement");
+        let status = lab.stepping.status().render(Lang::En);
+        assert!(
+            status.contains(&format!("{e} evaluations, {i} improvements")),
+            "{status}"
+        );
+        assert!(!status.contains("next:"), "nothing is next once converged: {status}");
+        // Another Step, Evaluate or Improve changes nothing and says why.
+        let before = lab.stepping.lecture.utility().to_vec();
+        for kind in [StepKind::Sweep, StepKind::Evaluate, StepKind::Improve] {
+            apply(&mut lab, [PlanMsg::Step(kind)]);
+            assert_eq!(lab.stepping.lecture.evaluations(), e);
+            assert_eq!(lab.stepping.lecture.improvements(), i);
+            assert_eq!(lab.stepping.lecture.utility(), &before[..]);
+            assert!(lab
+                .stepping
+                .last_event
+                .render(Lang::En)
+                .starts_with("Policy iteration is done"));
+        }
+        // Back undoes the last improvement, and the counts with it.
+        apply(&mut lab, [PlanMsg::Step(StepKind::Back)]);
+        assert_eq!(lab.stepping.lecture.improvements(), i - 1);
+    }
+
+    #[test]
+    fn the_title_says_when_a_presets_layout_was_edited() {
+        use crate::i18n::Lang;
+        let mut lab = PlanLab::new();
+        assert_eq!(lab.title(Lang::En), "AIMA 4x3");
+        apply(&mut lab, [PlanMsg::Resize(5, 4)]);
+        assert_eq!(lab.title(Lang::En), "AIMA 4x3 (edited)");
+        assert!(lab.title(Lang::De).ends_with("(bearbeitet)"), "{}", lab.title(Lang::De));
     }
 }

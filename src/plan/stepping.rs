@@ -177,6 +177,14 @@ impl Stepping {
             });
             return;
         }
+        // Policy iteration ends when an improvement changes no action: the
+        // policy is optimal, and another phase would only repeat it.
+        let policy_iteration = self.mode == Mode::Step(StepChoice::PolicyIteration);
+        if policy_iteration && self.lecture.is_converged() && kind != StepKind::State {
+            self.running = false;
+            self.last_event = Text::new("event-pi-done");
+            return;
+        }
         let result = match kind {
             StepKind::Evaluate => self.lecture.evaluate(model, &params),
             StepKind::Improve => Ok(self.lecture.improve(model, &params)),
@@ -240,9 +248,16 @@ impl Stepping {
             Phase::Evaluate => "status-next-evaluate",
             Phase::Improve => "status-next-improve",
         };
-        Text::new("status-line")
-            .arg("name", Text::new(name))
-            .arg("k", lecture.sweeps())
+        let pi = self.mode == Mode::Step(StepChoice::PolicyIteration);
+        let line = if pi {
+            // Its phases, not sweeps: an improvement is no sweep of U.
+            Text::new("status-line-pi")
+                .arg("evaluations", lecture.evaluations())
+                .arg("improvements", lecture.improvements())
+        } else {
+            Text::new("status-line").arg("k", lecture.sweeps())
+        };
+        line.arg("name", Text::new(name))
             .arg(
                 "residual",
                 part(
@@ -251,10 +266,7 @@ impl Stepping {
                 ),
             )
             .arg("mid", part(lecture.mid_sweep(), Text::new("status-mid-sweep")))
-            .arg(
-                "phase",
-                part(self.mode == Mode::Step(StepChoice::PolicyIteration), Text::new(phase)),
-            )
+            .arg("phase", part(pi && !lecture.is_converged(), Text::new(phase)))
             .arg("converged", part(lecture.is_converged(), Text::new("status-converged")))
             .arg(
                 "history",

@@ -103,6 +103,10 @@ struct Frame {
     /// Prioritized sweeping: backups done, and the count at the last "sweep".
     backups: usize,
     converged: bool,
+    /// Policy iteration: the evaluations and improvements done (its
+    /// "sweeps" count both phases).
+    evaluations: usize,
+    improvements: usize,
 }
 
 /// The stepping state machine.
@@ -143,6 +147,8 @@ impl<P: Clone> Lecture<P> {
                 last_state: None,
                 backups: 0,
                 converged: false,
+                evaluations: 0,
+                improvements: 0,
             },
             undo: Vec::new(),
             log: Vec::new(),
@@ -179,6 +185,14 @@ impl<P: Clone> Lecture<P> {
     }
     pub fn is_converged(&self) -> bool {
         self.frame.converged
+    }
+    /// Policy iteration: evaluations done.
+    pub fn evaluations(&self) -> usize {
+        self.frame.evaluations
+    }
+    /// Policy iteration: improvements done.
+    pub fn improvements(&self) -> usize {
+        self.frame.improvements
     }
     pub fn log(&self) -> &[SweepLog<P>] {
         &self.log
@@ -443,6 +457,7 @@ impl<P: Clone> Lecture<P> {
         self.frame.vi = rebuild(utility, SweepMode::Synchronous, sweeps, residual, before);
         self.frame.phase = Phase::Improve;
         self.frame.last_state = None;
+        self.frame.evaluations += 1;
         self.record_sweep(params, "evaluate".into());
         Ok(StepEvent::Evaluated)
     }
@@ -470,6 +485,7 @@ impl<P: Clone> Lecture<P> {
         self.frame.converged = changed.is_empty();
         self.frame.changed = changed.clone();
         self.frame.phase = Phase::Evaluate;
+        self.frame.improvements += 1;
         let sweeps = self.sweeps() + 1;
         let last_start = self.frame.vi.last_start().to_vec();
         self.frame.vi = rebuild(u, SweepMode::Synchronous, sweeps, self.residual(), last_start);

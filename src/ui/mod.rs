@@ -247,7 +247,7 @@ pub fn App() -> Html {
         Tab::CartPole => tr(l, "app-subtitle-cartpole"),
         Tab::Deep => tr(l, "app-subtitle-deep"),
         Tab::PolicySearch => tr(l, "app-subtitle-policy-search"),
-        _ => layout.name().to_string(),
+        _ => plan.borrow().title(l),
     };
     let view = match *tab {
         Tab::Plan => html! {

@@ -106,7 +106,23 @@ test('a bad parameter shows a message and keeps the old value; Reset to defaults
   await exact.press('Enter');
   const alert = page.getByRole('alert');
   await alert.waitFor();
-  assert.match(await alert.innerText(), /Pole mass m \(kg\) = -1 rejected: pole_mass must lie in \(0, 1000\] kg/);
+  assert.match(await alert.innerText(), /^Pole mass m \(kg\): [−-]1 kg is out of range: it must lie in \(0 kg, 1000 kg\]; it stays 0\.1\.$/);
+  // The field's units and short numbers (#17 item 15): degrees, not radians; 1e+308, not 309 digits.
+  const theta = page.getByLabel('Angle limit θ_max (°), exact value');
+  for (const [typed, said] of [['720', /^Angle limit θ_max \(°\): 720° is out of range: it must lie in \(0°, 90°\]; it stays 12\.$/],
+    ['1e308', /1e\+308° is out of range/], ['abc', /`abc` is not a number; it stays 12\./]]) {
+    await theta.fill(typed);
+    await theta.press('Enter');
+    assert.match(await alert.innerText(), said, typed);
+    assert.ok((await alert.innerText()).length < 120, `a short message for ${typed}`);
+    assert.equal(await theta.inputValue(), '12');
+  }
+  // A step limit is a whole number: 1.5 is refused, not rounded to 2.
+  const limit = page.getByLabel('Step limit, exact value');
+  await limit.fill('1.5');
+  await limit.press('Enter');
+  assert.match(await alert.innerText(), /^Step limit: 1\.5 is not a whole number; it stays 500\.$/);
+  assert.equal(await page.locator('#cp-max-steps').getAttribute('data-value'), '500');
   assert.equal(await exact.inputValue(), '0.1');
   assert.equal(await page.locator('#cp-pole-mass').getAttribute('data-value'), '0.1');
   // A valid edit clears the message; Reset to defaults restores Gymnasium's values.

@@ -113,6 +113,19 @@ test('policy iteration: the overlay lists V and I, and V and I evaluate and impr
   await page.keyboard.press('i');
   assert.match(await page.locator('.last-event').innerText(), /Improved|no action changed/);
   assert.equal(await page.locator('.mode-line', { hasText: 'Editing' }).count(), 0, 'E is not what V does');
+  // Phases are counted as phases, and once optimal none is offered (#17 item 16).
+  assert.match(await page.locator('.step-status').innerText(), /— 1 evaluation, 1 improvement/);
+  for (let k = 0; k < 20 && await page.getByRole('button', { name: 'Evaluate' }).isEnabled(); k++) {
+    await page.keyboard.press('Space');
+  }
+  const status = await page.locator('.step-status').innerText();
+  assert.match(status, /— (\d+) evaluations, \1 improvements.*converged/);
+  assert.doesNotMatch(status, /next:/);
+  for (const name of ['Evaluate', 'Improve', 'Step']) {
+    assert.ok(await page.getByRole('button', { name, exact: true }).isDisabled(), `${name} is disabled once optimal`);
+  }
+  await page.keyboard.press('Space');
+  assert.match(await page.locator('.last-event').innerText(), /^Policy iteration is done/);
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -136,6 +149,30 @@ test('a typed reward is the reward painted, without Enter; Ctrl+Z works after pi
   assert.doesNotMatch(await cell(page, 2, 1).getAttribute('aria-label'), /-2|−2/, 'Ctrl+Z undid the reward cell');
   await page.keyboard.press('Control+Shift+Z');
   assert.match(await cell(page, 2, 1).getAttribute('aria-label'), /-2|−2/, 'Ctrl+Shift+Z redid it');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('resize messages name the editor\'s limit and the field; the header says the layout was edited; the grid comes back into view', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1024, height: 768 } });
+  await page.getByRole('button', { name: 'Edit layout (E)' }).click();
+  const rows = page.getByLabel('Rows', { exact: true });
+  const resize = page.getByRole('button', { name: 'Resize' });
+  await rows.fill('101');
+  await resize.click();
+  const notice = page.locator('.notice.error');
+  assert.match(await notice.innerText(), /^Rows: 101 is out of range: it must lie in \[1, 100\]; it stays 3\.$/);
+  await rows.fill('-3');
+  await resize.click();
+  assert.match(await notice.innerText(), /^Rows: [−-]3 is out of range: it must lie in \[1, 100\]; it stays 3\.$/);
+  await rows.fill('5');
+  await resize.click();
+  assert.equal(await page.locator('[role=gridcell][data-row="4"]').count(), 4);
+  assert.equal(await page.locator('.subtitle').innerText(), 'AIMA 4x3 (edited)');
+  const box = await page.getByRole('grid').boundingBox();
+  assert.ok(box.y < 768 && box.y + 40 > 0, `the grid is in view after Resize (top at ${box.y})`);
+  await page.getByRole('tab', { name: /^Cart-pole/ }).click();
+  assert.match(await page.locator('.subtitle').innerText(), /^CartPole-v1/);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -7,7 +7,6 @@ use crate::cartpole::fields::FIELDS;
 use crate::cartpole::lab::CartpoleMsg;
 use crate::cartpole::{Integrator, Params, RewardMode};
 use crate::i18n::{tr, Text};
-use crate::number::NumberSpec;
 use crate::ui::hooks::use_lang;
 use crate::ui::widgets::NumberSlider;
 use web_sys::HtmlSelectElement;
@@ -19,9 +18,6 @@ pub struct ParamsPanelProps {
     pub error: Option<Text>,
     pub on_msg: Callback<CartpoleMsg>,
 }
-
-/// Any finite typed value goes to the lab, which says why it is refused.
-const ANY: NumberSpec = NumberSpec::range(f64::MIN, f64::MAX);
 
 #[component]
 pub fn ParamsPanel(props: &ParamsPanelProps) -> Html {
@@ -59,7 +55,7 @@ pub fn ParamsPanel(props: &ParamsPanelProps) -> Html {
                 let field = s.field;
                 html! {
                     <NumberSlider id={s.id} label={t(s.label)} min={s.min} max={s.max} step={s.step}
-                        value={field.get(&p)} spec={ANY}
+                        value={field.get(&p)} spec={s.typed}
                         on_value={props.on_msg.reform(move |v| CartpoleMsg::SetParam(field, v))}
                         on_invalid={props.on_msg.reform(CartpoleMsg::Invalid)} />
                 }

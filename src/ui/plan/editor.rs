@@ -3,11 +3,12 @@
 //! layout text box with Apply, downloads and file loading, the share link,
 //! exports for slides and handouts, and "My layouts".
 
-use crate::gridworld::edit::Edge;
+use crate::gridworld::edit::{Edge, EDITOR_MAX_SIDE};
 use crate::i18n::{tr, Text};
-use crate::number::NumberSpec;
+use crate::number::{parse_whole, NumberSpec};
 use crate::plan::{PlanMsg, TextBox, Tool};
 use crate::ui::hooks::use_lang;
+use crate::ui::widgets::slider::refused;
 use crate::ui::widgets::NumberField;
 use web_sys::{HtmlInputElement, HtmlTextAreaElement};
 use yew::prelude::*;
@@ -70,14 +71,20 @@ pub fn Editor(props: &EditorProps) -> Html {
     let cols_ref = use_node_ref();
     let on_resize = {
         let (rows_ref, cols_ref, act) = (rows_ref.clone(), cols_ref.clone(), act.clone());
+        let (rows, cols) = (props.rows, props.cols);
         Callback::from(move |_| {
             let read = |r: &NodeRef| r.cast::<HtmlInputElement>().map(|i| i.value()).unwrap_or_default();
+            let max = EDITOR_MAX_SIDE as u64;
+            // Each side read by the one parser: "−3" is refused as below 1, "2.5" as not whole.
+            let side = |r: &NodeRef, label: &str, kept: usize| {
+                parse_whole(&read(r), 1, max).map_err(|err| refused(&tr(lang, label), err, &kept.to_string()))
+            };
             match (
-                read(&rows_ref).trim().parse::<usize>(),
-                read(&cols_ref).trim().parse::<usize>(),
+                side(&rows_ref, "editor-rows", rows),
+                side(&cols_ref, "editor-columns", cols),
             ) {
-                (Ok(r), Ok(c)) => act.emit(PlanMsg::Resize(r, c)),
-                _ => act.emit(PlanMsg::Invalid(Text::new("editor-size-not-whole"))),
+                (Ok(r), Ok(c)) => act.emit(PlanMsg::Resize(r as usize, c as usize)),
+                (Err(text), _) | (_, Err(text)) => act.emit(PlanMsg::Invalid(text)),
             }
         })
     };
@@ -191,8 +198,8 @@ pub fn Editor(props: &EditorProps) -> Html {
                         on_value={act.reform(PlanMsg::SetRewardValue)} on_invalid={invalid.clone()} />
                 </div>
                 <div class="size">
-                    <label class="inline" for="rows">{t("editor-rows")}<input type="number" id="rows" min="1" max="100" ref={rows_ref} value={props.rows.to_string()} /></label>
-                    <label class="inline" for="cols">{t("editor-columns")}<input type="number" id="cols" min="1" max="100" ref={cols_ref} value={props.cols.to_string()} /></label>
+                    <label class="inline" for="rows">{t("editor-rows")}<input type="text" inputmode="numeric" id="rows" ref={rows_ref} value={props.rows.to_string()} /></label>
+                    <label class="inline" for="cols">{t("editor-columns")}<input type="text" inputmode="numeric" id="cols" ref={cols_ref} value={props.cols.to_string()} /></label>
                     <button type="button" onclick={on_resize}>{t("editor-resize")}</button>
                 </div>
                 { for lines }

@@ -178,6 +178,19 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             .map(|i| display.utility[i]),
     );
     let stepping = lab.step_choice().is_some();
+    let pi_done = lab.step_choice() == Some(StepChoice::PolicyIteration) && lab.stepping.lecture.is_converged();
+    // After Resize (pressed below the grid) the grid comes back into view.
+    let board = use_node_ref();
+    {
+        let (board, editing) = (board.clone(), lab.editor.editing);
+        use_effect_with((g.rows(), g.cols()), move |_| {
+            if let Some(el) = board.cast::<web_sys::Element>().filter(|_| editing) {
+                if el.get_bounding_client_rect().top() < 0.0 {
+                    el.scroll_into_view();
+                }
+            }
+        });
+    }
     let refining = lab.problem.refining().is_some();
     let status = lab.stepping.status().render(lang);
     let cell_series = lab
@@ -280,7 +293,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
                             running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                             history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
-                            show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}
+                            show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done}
                             on_msg={dispatch.clone()} />
                     </aside>
                 }
@@ -297,7 +310,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                 </div>
             }
             <div class="layout">
-                <section class="board" aria-label={t("plan-view")}>
+                <section class="board" aria-label={t("plan-view")} ref={board}>
                     <NoticeView notice={lab.notice.clone()} />
                     {grid_view}
                     <Legend scale={scale} decimals={lab.prefs.decimals} />
@@ -338,7 +351,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                     <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
                         running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                         history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
-                        show_equation={lab.prefs.show_equation} coords={lab.prefs.coords}
+                        show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done}
                         on_msg={dispatch.clone()} />
                     <Editor editing={lab.editor.editing} tool={lab.editor.tool}
                         terminal_value={lab.editor.terminal_value} reward_value={lab.editor.reward_value}

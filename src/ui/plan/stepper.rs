@@ -22,6 +22,9 @@ pub struct StepperProps {
     pub show_q: bool,
     pub show_equation: bool,
     pub coords: CoordStyle,
+    /// Policy iteration has converged: no phase is left to step.
+    #[prop_or_default]
+    pub done: bool,
     pub on_msg: Callback<PlanMsg>,
 }
 
@@ -97,14 +100,14 @@ pub fn Stepper(props: &StepperProps) -> Html {
             if stepping {
                 <p class="step-status" role="status" aria-live="polite">{props.status.clone()}</p>
                 <div class="buttons">
-                    {button("plan-step", "Space", PlanMsg::Step(StepKind::Sweep), false)}
+                    {button("plan-step", "Space", PlanMsg::Step(StepKind::Sweep), props.done)}
                     {button("plan-step-state", "Shift+Space .", PlanMsg::Step(StepKind::State), false)}
                     {button("plan-back", "Backspace", PlanMsg::Step(StepKind::Back), false)}
-                    {button(if props.running { "plan-pause" } else { "plan-run" }, "Enter", PlanMsg::ToggleRun, false)}
+                    {button(if props.running { "plan-pause" } else { "plan-run" }, "Enter", PlanMsg::ToggleRun, props.done)}
                     {button("plan-reset", "R", PlanMsg::Reset, false)}
                     if is_pi {
-                        {button("plan-evaluate", "V", PlanMsg::Step(StepKind::Evaluate), false)}
-                        {button("plan-improve", "I", PlanMsg::Step(StepKind::Improve), false)}
+                        {button("plan-evaluate", "V", PlanMsg::Step(StepKind::Evaluate), props.done)}
+                        {button("plan-improve", "I", PlanMsg::Step(StepKind::Improve), props.done)}
                     }
                 </div>
                 <p class="last-event">{props.last_event.clone()}</p>

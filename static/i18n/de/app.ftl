@@ -1,6 +1,7 @@
 # RL Lab — der Rahmen der App: Titel, Reiter, Sprache, Präsentationsmodus.
 app-title = RL Lab
 app-subtitle-cartpole = CartPole-v1 (Barto, Sutton & Anderson 1983)
+app-subtitle-edited = { $name } (bearbeitet)
 tabs-label = Ansichten
 tab-plan = Planen: Wert- und Strategieiteration
 tab-learn = Lernen: TD und Q-Lernen

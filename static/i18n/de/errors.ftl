@@ -75,7 +75,7 @@ error-learn-not-by-hand = { $learner } wählt seine nächste Aktion selbst; von 
 ## Der Wagen mit Stab
 error-cartpole-range = { $name } muss in { $range } liegen, erhalten: { $value }
 error-cartpole-max-steps = max_steps muss in [1, { $max }] liegen, erhalten: { $value }
-error-cartpole-start-range = start_range { $start } muss ≥ 0 und unter beiden Grenzen liegen (θ { $theta }, x { $x })
+error-cartpole-start-range = der Startbereich { $start } muss ≥ 0 sein und unter beiden Grenzen liegen (θ_max { $theta } rad, x_max { $x } m)
 error-cartpole-params = falscher Wagen-Parameter: { $error }
 error-cartpole-config = die Lerner-Einstellung { $name } = { $value } liegt außerhalb des Bereichs
 error-imitation-empty = keine Demonstrationen zum Lernen

@@ -52,6 +52,13 @@ plan-shortcuts = Tastenkürzel (?)
 
 ## Die Statuszeile beim schrittweisen Vorgehen
 status-line = { $name } — Durchlauf { $k }{ $residual }{ $mid }{ $phase }{ $converged }{ $history }
+status-line-pi = { $name } — { $evaluations ->
+    [one] 1 Bewertung
+   *[other] { $evaluations } Bewertungen
+}, { $improvements ->
+    [one] 1 Verbesserung
+   *[other] { $improvements } Verbesserungen
+}{ $residual }{ $mid }{ $phase }{ $converged }{ $history }
 status-residual = , max |ΔU| = { $residual }
 status-mid-sweep = {" "}(mitten im Durchlauf)
 status-next-evaluate = , als Nächstes: bewerten
@@ -79,6 +86,7 @@ event-improved = Verbessert: { $n ->
        *[other] { $n } Zustände haben ihre Aktion geändert (hervorgehoben).
     }
 event-converged = Konvergiert: nichts mehr zu tun.
+event-pi-done = Die Strategieiteration ist fertig: die letzte Verbesserung hat keine Aktion geändert, die Strategie ist also optimal. Zurücksetzen beginnt von vorn.
 event-reset = Auf U = 0 zurückgesetzt.
 
 ## Woher die erklärten Zahlen stammen
@@ -127,7 +135,6 @@ editor-cell-reward = Belohnung der Zelle
 editor-rows = Zeilen
 editor-columns = Spalten
 editor-resize = Größe ändern
-editor-size-not-whole = Zeilen und Spalten müssen ganze Zahlen sein
 editor-add-row = Zeile { $edge } hinzufügen
 editor-remove-row = Zeile { $edge } entfernen
 editor-add-column = Spalte { $edge } hinzufügen

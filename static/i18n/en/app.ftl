@@ -1,6 +1,7 @@
 # RL Lab — the app's chrome: title, tabs, language, presenter mode.
 app-title = RL Lab
 app-subtitle-cartpole = CartPole-v1 (Barto, Sutton & Anderson 1983)
+app-subtitle-edited = { $name } (edited)
 tabs-label = Views
 tab-plan = Plan: value & policy iteration
 tab-learn = Learn: TD & Q-learning

@@ -75,7 +75,7 @@ error-learn-not-by-hand = { $learner } chooses its next action itself; drive TD,
 ## The cart-pole
 error-cartpole-range = { $name } must lie in { $range }, got { $value }
 error-cartpole-max-steps = max_steps must lie in [1, { $max }], got { $value }
-error-cartpole-start-range = start_range { $start } must be ≥ 0 and below both thresholds (θ { $theta }, x { $x })
+error-cartpole-start-range = the start range { $start } must be ≥ 0 and below both limits (θ_max { $theta } rad, x_max { $x } m)
 error-cartpole-params = bad cart-pole parameter: { $error }
 error-cartpole-config = learner setting { $name } = { $value } is out of range
 error-imitation-empty = no demonstrations to learn from

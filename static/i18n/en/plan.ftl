@@ -49,6 +49,13 @@ plan-shortcuts = Keyboard shortcuts (?)
 
 ## The status line while stepping: "Value iteration (synchronous) — sweep 7, max |ΔU| = 0.0132"
 status-line = { $name } — sweep { $k }{ $residual }{ $mid }{ $phase }{ $converged }{ $history }
+status-line-pi = { $name } — { $evaluations ->
+    [one] 1 evaluation
+   *[other] { $evaluations } evaluations
+}, { $improvements ->
+    [one] 1 improvement
+   *[other] { $improvements } improvements
+}{ $residual }{ $mid }{ $phase }{ $converged }{ $history }
 status-residual = , max |ΔU| = { $residual }
 status-mid-sweep = {" "}(mid-sweep)
 status-next-evaluate = , next: evaluate
@@ -73,6 +80,7 @@ event-improved = Improved: { $n ->
        *[other] { $n } states changed action (highlighted).
     }
 event-converged = Converged: nothing left to do.
+event-pi-done = Policy iteration is done: the last improvement changed no action, so the policy is optimal. Reset to start again.
 event-reset = Reset to U = 0.
 
 ## Where the explained numbers come from
@@ -121,7 +129,6 @@ editor-cell-reward = Reward of the cell
 editor-rows = Rows
 editor-columns = Columns
 editor-resize = Resize
-editor-size-not-whole = Rows and columns must be whole numbers
 editor-add-row = Add row at { $edge }
 editor-remove-row = Remove row at { $edge }
 editor-add-column = Add column at { $edge }

@@ -1,6 +1,7 @@
 # RL Lab — okvir aplikacije: naslov, zavihki, jezik, način za predavatelja.
 app-title = RL Lab
 app-subtitle-cartpole = CartPole-v1 (Barto, Sutton in Anderson 1983)
+app-subtitle-edited = { $name } (spremenjeno)
 tabs-label = Pogledi
 tab-plan = Načrtovanje: iteracija koristnosti in strategije
 tab-learn = Učenje: TD in Q-učenje

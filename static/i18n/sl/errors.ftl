@@ -75,7 +75,7 @@ error-learn-not-by-hand = { $learner } sam izbira naslednje dejanje; ročno lahk
 ## Voziček z drogom
 error-cartpole-range = { $name } mora biti v { $range }, dano je { $value }
 error-cartpole-max-steps = max_steps mora biti v [1, { $max }], dano je { $value }
-error-cartpole-start-range = start_range { $start } mora biti ≥ 0 in pod obema mejama (θ { $theta }, x { $x })
+error-cartpole-start-range = začetni razpon { $start } mora biti ≥ 0 in pod obema mejama (θ_max { $theta } rad, x_max { $x } m)
 error-cartpole-params = napačen parameter vozička: { $error }
 error-cartpole-config = nastavitev učenca { $name } = { $value } je zunaj obsega
 error-imitation-empty = ni demonstracij, iz katerih bi se učili

@@ -54,6 +54,7 @@ plan-shortcuts = Bližnjice na tipkovnici (?)
 
 ## Vrstica stanja med korakanjem
 status-line = { $name } — prehod { $k }{ $residual }{ $mid }{ $phase }{ $converged }{ $history }
+status-line-pi = { $name } — vrednotenj: { $evaluations }, izboljšav: { $improvements }{ $residual }{ $mid }{ $phase }{ $converged }{ $history }
 status-residual = , max |ΔU| = { $residual }
 status-mid-sweep = {" "}(sredi prehoda)
 status-next-evaluate = , naslednje: vrednotenje
@@ -84,6 +85,7 @@ event-improved = Izboljšano: { $n ->
        *[other] { $n } stanj je spremenilo dejanje (označeno).
     }
 event-converged = Konvergirano: ni več dela.
+event-pi-done = Iteracija strategije je končana: zadnja izboljšava ni spremenila nobene akcije, zato je strategija optimalna. Za nov začetek pritisnite Ponastavi.
 event-reset = Ponastavljeno na U = 0.
 
 ## Od kod so razložena števila
@@ -132,7 +134,6 @@ editor-cell-reward = Nagrada celice
 editor-rows = Vrstice
 editor-columns = Stolpci
 editor-resize = Spremeni velikost
-editor-size-not-whole = Vrstice in stolpci morajo biti cela števila
 editor-add-row = Dodaj vrstico { $edge }
 editor-remove-row = Odstrani vrstico { $edge }
 editor-add-column = Dodaj stolpec { $edge }
