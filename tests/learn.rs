@@ -80,7 +80,7 @@ fn q_learning_learns_the_optimal_policy_of_aima_4x3() {
     let q_star = m.q_all(start, &u);
     for seed in 1..=3 {
         let mut c = Config::new(Method::QLearning);
-        c.learning_rate = LearningRate::Decay { c: 10.0 };
+        c.learning_rate = LearningRate::Decay { c: 10.0, d: 10.0 };
         c.exploration = epsilon(1.0, 0.5, 2000);
         c.seed = seed;
         let mut agent = Agent::new(&g, c).unwrap();
@@ -149,7 +149,7 @@ fn td_zero_with_the_optimal_policy_approaches_the_true_utilities() {
         let mut c = Config::new(Method::Td {
             policy: optimal_policy(&g),
         });
-        c.learning_rate = LearningRate::Decay { c: 10.0 };
+        c.learning_rate = LearningRate::Decay { c: 10.0, d: 10.0 };
         c.start = Start::RandomOpen;
         c.seed = seed;
         let mut agent = Agent::new(&g, c).unwrap();
@@ -169,7 +169,7 @@ fn td_from_the_start_cell_only_learns_what_the_policy_visits() {
     let mut c = Config::new(Method::Td {
         policy: optimal_policy(&g),
     });
-    c.learning_rate = LearningRate::Decay { c: 10.0 };
+    c.learning_rate = LearningRate::Decay { c: 10.0, d: 10.0 };
     let mut agent = Agent::new(&g, c).unwrap();
     agent.run_episodes(2000);
     let n = agent.state_visits();
@@ -191,7 +191,7 @@ fn td_learns_the_random_policy_values_of_sutton_barto_4x4() {
     let mut c = Config::new(Method::Td {
         policy: FixedPolicy::UniformRandom,
     });
-    c.learning_rate = LearningRate::Decay { c: 30.0 };
+    c.learning_rate = LearningRate::Decay { c: 30.0, d: 30.0 };
     c.seed = 2;
     let mut agent = Agent::new(&g, c).unwrap();
     agent.run_episodes(20_000);
@@ -206,7 +206,7 @@ fn td_lambda_zero_is_td_zero_and_td_lambda_also_converges() {
         let mut c = Config::new(Method::Td {
             policy: optimal_policy(&g),
         });
-        c.learning_rate = LearningRate::Decay { c: 10.0 };
+        c.learning_rate = LearningRate::Decay { c: 10.0, d: 10.0 };
         c.start = Start::RandomOpen;
         c.traces = traces;
         c.seed = 9;
@@ -686,9 +686,9 @@ fn schedules_behave_as_documented() {
     assert_eq!(LearningRate::Constant { alpha: 0.3 }.alpha(7), 0.3);
     assert_eq!(LearningRate::InverseCount.alpha(1), 1.0);
     assert_eq!(LearningRate::InverseCount.alpha(4), 0.25);
-    assert_eq!(LearningRate::Decay { c: 10.0 }.alpha(10), 0.5);
+    assert_eq!(LearningRate::Decay { c: 10.0, d: 10.0 }.alpha(10), 0.5);
     assert_eq!(
-        LearningRate::Decay { c: 60.0 }.alpha(0),
+        LearningRate::Decay { c: 60.0, d: 60.0 }.alpha(0),
         60.0 / 61.0,
         "N = 0 is read as 1"
     );
@@ -706,7 +706,7 @@ fn schedules_behave_as_documented() {
     let g = preset("aima-4x3");
     let mut c = Config::new(Method::QLearning);
     c.exploration = epsilon(1.0, 0.0, 4);
-    c.learning_rate = LearningRate::Decay { c: 2.0 };
+    c.learning_rate = LearningRate::Decay { c: 2.0, d: 2.0 };
     let mut agent = Agent::new(&g, c).unwrap();
     let mut explored = [0usize; 6];
     let mut steps = [0usize; 6];
@@ -863,12 +863,30 @@ fn cli_learn_prints_the_solve_fields_and_returns() {
     assert!(out.contains("sarsa, 100 episodes from seed 0"), "{out}");
     assert!(out.contains("α = 0.5, ε = 0.1"), "{out}");
     assert!(out.contains(" S "), "{out}");
+    // AIMA's own schedule, α(N) = 60/(59 + N) (#17 item 16).
+    let aima = rl_lab(&[
+        "learn",
+        "--preset",
+        "aima-4x3",
+        "--learner",
+        "td",
+        "--episodes",
+        "50",
+        "--alpha",
+        "60/(59+N)",
+    ]);
+    assert_eq!(aima.code, 0, "{}", aima.err);
+    assert!(aima.out.contains("α(N) = 60/(59 + N)"), "{}", aima.out);
 }
 
 #[test]
 fn cli_learn_errors_are_one_line() {
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 6] = [
         (&["--learner", "q-learning", "--alpha", "2"], "α = 2 is out of range"),
+        (
+            &["--learner", "q-learning", "--alpha", "60/(50+N)"],
+            "the first update would have α = 60/(50 + 1) > 1",
+        ),
         (
             &["--learner", "q-learning", "--alpha", "quick"],
             "cannot read learning rate",

@@ -495,8 +495,16 @@ impl Lab for LearnLab {
             LearnMsg::Toggle(which, on) => match which {
                 LearnToggle::QValues => self.show_q = on,
                 LearnToggle::TrueValues => self.show_true = on,
-                LearnToggle::Visits => self.show_visits = on,
-                LearnToggle::Traces => self.show_traces = on,
+                // One heat map at a time (two on one grid showed one of
+                // them with no word of which).
+                LearnToggle::Visits => {
+                    self.show_visits = on;
+                    self.show_traces &= !on;
+                }
+                LearnToggle::Traces => {
+                    self.show_traces = on;
+                    self.show_visits &= !on;
+                }
             },
             LearnMsg::SetCompare(on) => {
                 self.second = on.then(|| {
@@ -709,5 +717,16 @@ mod tests {
             Some(Heat::Visits(v)) => assert_eq!(v.iter().flatten().sum::<f64>(), 1.0),
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn one_heat_map_at_a_time() {
+        let mut lab = lab();
+        lab.apply(LearnMsg::Toggle(LearnToggle::Visits, true), 0.0);
+        lab.apply(LearnMsg::Toggle(LearnToggle::Traces, true), 0.0);
+        assert!(lab.show_traces && !lab.show_visits, "ticking traces unticks visits");
+        lab.apply(LearnMsg::Toggle(LearnToggle::Visits, true), 0.0);
+        assert!(lab.show_visits && !lab.show_traces, "and the other way round");
+        assert!(matches!(lab.heat(0), Some(Heat::Visits(_))));
     }
 }

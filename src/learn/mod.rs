@@ -164,6 +164,11 @@ impl Config {
 pub enum LearnError {
     Alpha(f64),
     DecayConstant(f64),
+    /// c/(d + N) with d + 1 < c: the first update would have α > 1.
+    DecayOffset {
+        c: f64,
+        d: f64,
+    },
     RateSyntax(String),
     Epsilon {
         which: &'static str,
@@ -201,6 +206,7 @@ impl crate::i18n::Localize for LearnError {
         match self {
             LearnError::Alpha(v) => Text::new("error-learn-alpha").val("value", *v),
             LearnError::DecayConstant(v) => Text::new("error-learn-decay").val("value", *v),
+            LearnError::DecayOffset { c, d } => Text::new("error-learn-decay-offset").val("c", *c).val("d", *d),
             LearnError::RateSyntax(t) => Text::new("error-learn-rate-syntax").arg("text", t.as_str()),
             LearnError::Epsilon { which, value } => Text::new("error-learn-epsilon")
                 .arg("which", *which)

@@ -1,8 +1,9 @@
 //! Learning-rate schedules α(N), the ε schedule of ε-greedy exploration and
 //! the exploration function f(u, n).
 //!
-//! - α(N): constant α; 1/N (the running mean of the targets); c/(c + N)
-//!   (AIMA's α(N) = 60/(59 + N) is the same shape). N is the entry's update
+//! - α(N): constant α; 1/N (the running mean of the targets); c/(d + N)
+//!   (AIMA's α(N) = 60/(59 + N); with d = c it is c/(c + N)), with c > 0 and
+//!   d + 1 ≥ c so that the first update has α(1) = c/(d + 1) ≤ 1. N is the entry's update
 //!   count including the current update, so N ≥ 1 (1/N starts at α = 1).
 //! - ε-greedy (the Dresden notes): a = argmax_a Q(s, a) with probability
 //!   1 − ε, a uniformly random action with probability ε; ε decays linearly
@@ -35,8 +36,8 @@ pub enum LearningRate {
     Constant { alpha: f64 },
     /// α(N) = 1/N.
     InverseCount,
-    /// α(N) = c/(c + N).
-    Decay { c: f64 },
+    /// α(N) = c/(d + N).
+    Decay { c: f64, d: f64 },
 }
 
 impl Default for LearningRate {
@@ -53,20 +54,21 @@ impl LearningRate {
         match *self {
             LearningRate::Constant { alpha } => alpha,
             LearningRate::InverseCount => 1.0 / n,
-            LearningRate::Decay { c } => c / (c + n),
+            LearningRate::Decay { c, d } => c / (d + n),
         }
     }
 
     pub fn validate(&self) -> Result<(), LearnError> {
         match *self {
             LearningRate::Constant { alpha } if !(alpha > 0.0 && alpha <= 1.0) => Err(LearnError::Alpha(alpha)),
-            LearningRate::Decay { c } if !(c > 0.0 && c.is_finite()) => Err(LearnError::DecayConstant(c)),
+            LearningRate::Decay { c, .. } if !(c > 0.0 && c.is_finite()) => Err(LearnError::DecayConstant(c)),
+            LearningRate::Decay { c, d } if !(d.is_finite() && d + 1.0 >= c) => Err(LearnError::DecayOffset { c, d }),
             _ => Ok(()),
         }
     }
 
-    /// Reads `0.1`, `1/N` or `C/(C+N)` (e.g. `60/(60+N)`; N or n, spaces
-    /// allowed) and validates it.
+    /// Reads `0.1`, `1/N` or `C/(D+N)` (e.g. AIMA's `60/(59+N)`; N or n,
+    /// spaces allowed) and validates it.
     pub fn parse(text: &str) -> Result<Self, LearnError> {
         let s: String = text
             .chars()
@@ -83,11 +85,8 @@ impl LearningRate {
                 .and_then(|d| d.strip_suffix("+n"))
                 .ok_or_else(syntax)?;
             let c: f64 = num.parse().map_err(|_| syntax())?;
-            let c2: f64 = inner.parse().map_err(|_| syntax())?;
-            if c != c2 {
-                return Err(syntax());
-            }
-            LearningRate::Decay { c }
+            let d: f64 = inner.parse().map_err(|_| syntax())?;
+            LearningRate::Decay { c, d }
         } else {
             LearningRate::Constant {
                 alpha: s.parse().map_err(|_| syntax())?,
@@ -102,7 +101,7 @@ impl LearningRate {
         match *self {
             LearningRate::Constant { alpha } => format!("α = {alpha}"),
             LearningRate::InverseCount => "α(N) = 1/N".to_string(),
-            LearningRate::Decay { c } => format!("α(N) = {c}/({c} + N)"),
+            LearningRate::Decay { c, d } => format!("α(N) = {c}/({d} + N)"),
         }
     }
 }
@@ -226,11 +225,20 @@ mod tests {
     fn parses_the_three_rates() {
         assert_eq!(LearningRate::parse("0.5"), Ok(LearningRate::Constant { alpha: 0.5 }));
         assert_eq!(LearningRate::parse(" 1/N "), Ok(LearningRate::InverseCount));
-        assert_eq!(LearningRate::parse("60/(60 + n)"), Ok(LearningRate::Decay { c: 60.0 }));
-        assert!(matches!(
-            LearningRate::parse("60/(59+N)"),
-            Err(LearnError::RateSyntax(_))
-        ));
+        assert_eq!(
+            LearningRate::parse("60/(60 + n)"),
+            Ok(LearningRate::Decay { c: 60.0, d: 60.0 })
+        );
+        // AIMA's own schedule (Fig. 22.2): α(1) = 1, α(61) = 1/2.
+        let aima = LearningRate::parse("60/(59+N)").unwrap();
+        assert_eq!(aima, LearningRate::Decay { c: 60.0, d: 59.0 });
+        assert_eq!((aima.alpha(1), aima.alpha(61)), (1.0, 0.5));
+        assert_eq!(aima.describe(), "α(N) = 60/(59 + N)");
+        assert_eq!(
+            LearningRate::parse("60/(50+N)"),
+            Err(LearnError::DecayOffset { c: 60.0, d: 50.0 }),
+            "α(1) = 60/51 > 1"
+        );
         assert_eq!(LearningRate::parse("1.5"), Err(LearnError::Alpha(1.5)));
         assert_eq!(LearningRate::parse("0"), Err(LearnError::Alpha(0.0)));
         assert!(matches!(LearningRate::parse("fast"), Err(LearnError::RateSyntax(_))));

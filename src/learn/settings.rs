@@ -177,7 +177,9 @@ pub struct Settings {
     pub learner: LearnerChoice,
     pub rate: RateKind,
     pub alpha: f64,
+    /// α(N) = c/(d + N): AIMA's 60/(59 + N) by default.
     pub c: f64,
+    pub d: f64,
     pub explore: ExploreKind,
     pub eps_start: f64,
     pub eps_end: f64,
@@ -201,6 +203,7 @@ impl Default for Settings {
             rate: RateKind::Constant,
             alpha: schedule::DEFAULT_ALPHA,
             c: 60.0,
+            d: 59.0,
             explore: ExploreKind::EpsilonGreedy,
             eps_start: 1.0,
             eps_end: 0.05,
@@ -237,7 +240,7 @@ impl Settings {
         match self.rate {
             RateKind::Constant => LearningRate::Constant { alpha: self.alpha },
             RateKind::InverseCount => LearningRate::InverseCount,
-            RateKind::Decay => LearningRate::Decay { c: self.c },
+            RateKind::Decay => LearningRate::Decay { c: self.c, d: self.d },
         }
     }
 

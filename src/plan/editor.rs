@@ -83,6 +83,9 @@ pub struct EditorState {
     /// The layout a paint stroke started from (while the pointer is down).
     pub stroke: Option<Rc<Gridworld>>,
     pub text_box: TextBox,
+    /// A save under a name "My layouts" already has, waiting for the user
+    /// to confirm that it replaces that layout.
+    pub confirm_replace: Option<String>,
 }
 
 impl EditorState {
@@ -95,6 +98,7 @@ impl EditorState {
             history: History::default(),
             stroke: None,
             text_box: TextBox::of(grid),
+            confirm_replace: None,
         }
     }
 

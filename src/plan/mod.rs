@@ -149,7 +149,11 @@ pub enum PlanMsg {
         name: String,
         text: String,
     },
+    /// Save the layout in "My layouts" under a name: an empty name is
+    /// refused, a name in use asks first ([`EditorState::confirm_replace`]).
     SaveLayout(String),
+    /// The answer to "replace the layout of that name?".
+    ConfirmReplace(bool),
     LoadLayout(usize),
     RenameLayout(usize, String),
     DeleteLayout(usize),
@@ -845,17 +849,27 @@ impl Lab for PlanLab {
             }
             PlanMsg::SaveLayout(name) => {
                 let name = name.trim().to_string();
-                let name = if name.is_empty() {
-                    self.problem.grid.name().to_string()
+                self.editor.confirm_replace = None;
+                if name.is_empty() {
+                    self.notice = Some(Notice::error(Text::new("notice-save-no-name")));
+                } else if self.saved.iter().any(|l| l.name == name) {
+                    self.editor.confirm_replace = Some(name);
+                } else if self.saved.len() >= crate::saved::MAX_LAYOUTS {
+                    self.notice = Some(Notice::error(
+                        Text::new("notice-save-full").arg("max", crate::saved::MAX_LAYOUTS),
+                    ));
                 } else {
-                    name
-                };
-                let grid = (*self.problem.grid).clone().with_name(&name);
-                match self.saved.iter_mut().find(|l| l.name == name) {
-                    Some(entry) => entry.grid = grid,
-                    None => self.saved.push(SavedLayout { name, grid }),
+                    let grid = (*self.problem.grid).clone().with_name(&name);
+                    self.saved.push(SavedLayout { name, grid });
                 }
-                self.saved.truncate(crate::saved::MAX_LAYOUTS);
+            }
+            PlanMsg::ConfirmReplace(yes) => {
+                if let Some(name) = self.editor.confirm_replace.take().filter(|_| yes) {
+                    let grid = (*self.problem.grid).clone().with_name(&name);
+                    if let Some(entry) = self.saved.iter_mut().find(|l| l.name == name) {
+                        entry.grid = grid;
+                    }
+                }
             }
             PlanMsg::LoadLayout(k) => {
                 if let Some(l) = self.saved.get(k) {
@@ -1286,6 +1300,38 @@ mod tests {
         // Back undoes the last improvement, and the counts with it.
         apply(&mut lab, [PlanMsg::Step(StepKind::Back)]);
         assert_eq!(lab.stepping.lecture.improvements(), i - 1);
+    }
+
+    #[test]
+    fn saving_needs_a_name_and_asks_before_replacing_a_layout_of_that_name() {
+        let mut lab = PlanLab::new();
+        apply(&mut lab, [PlanMsg::SaveLayout("  ".into())]);
+        assert!(lab.saved.is_empty(), "no layout saved under the preset's name");
+        assert!(lab
+            .notice
+            .as_ref()
+            .unwrap()
+            .text
+            .to_string()
+            .starts_with("Give the layout a name"));
+        apply(
+            &mut lab,
+            [PlanMsg::SaveLayout("mine".into()), PlanMsg::SetDiscount(0.5)],
+        );
+        assert_eq!(lab.saved.len(), 1);
+        // The same name again: asked, nothing replaced yet.
+        apply(&mut lab, [PlanMsg::SaveLayout("mine".into())]);
+        assert_eq!(lab.editor.confirm_replace.as_deref(), Some("mine"));
+        assert_eq!(lab.saved[0].grid.params().discount, 1.0);
+        apply(&mut lab, [PlanMsg::ConfirmReplace(false)]);
+        assert_eq!(lab.editor.confirm_replace, None);
+        assert_eq!(lab.saved[0].grid.params().discount, 1.0, "kept the old one");
+        apply(
+            &mut lab,
+            [PlanMsg::SaveLayout("mine".into()), PlanMsg::ConfirmReplace(true)],
+        );
+        assert_eq!(lab.saved.len(), 1);
+        assert_eq!(lab.saved[0].grid.params().discount, 0.5, "replaced");
     }
 
     #[test]

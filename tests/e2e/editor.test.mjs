@@ -162,9 +162,20 @@ test('exports: PNG, SVG, CSV and LaTeX download non-empty files; My layouts save
   assert.match(await readFile(tex.path, 'utf8'), /\\begin\{tabular\}/);
   const txt = await download('Download .txt');
   assert.match(await readFile(txt.path, 'utf8'), /living_reward: -0\.04/);
-  // My layouts.
+  // My layouts: a name is needed, and a name in use asks before it replaces.
+  await page.getByRole('button', { name: 'Save', exact: true }).click();
+  assert.match(await page.locator('.notice.error').innerText(), /Give the layout a name/);
+  assert.equal(await page.locator('.saved-name').count(), 0);
   await page.getByLabel('Layout name').fill('my maze');
   await page.getByRole('button', { name: 'Save', exact: true }).click();
+  await page.getByRole('button', { name: 'Save', exact: true }).click();
+  await page.getByRole('alert').filter({ hasText: 'already has a layout named “my maze”' }).waitFor();
+  await page.getByRole('button', { name: 'Keep the old one' }).click();
+  assert.equal(await page.locator('.saved-name').count(), 1);
+  await page.getByRole('button', { name: 'Save', exact: true }).click();
+  await page.getByRole('button', { name: 'Replace it' }).click();
+  assert.equal(await page.locator('.saved-name').count(), 1);
+  assert.equal(await page.getByRole('button', { name: 'Replace it' }).count(), 0);
   await page.getByLabel('New name for my maze').fill('renamed');
   await page.getByRole('button', { name: 'Rename' }).click();
   assert.equal(await page.locator('.saved-name').innerText(), 'renamed');

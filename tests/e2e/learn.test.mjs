@@ -270,6 +270,16 @@ test('eligibility traces as a heat map: none without λ, e(s,a) with SARSA(λ)',
   assert.equal(await page.getByText('This learner keeps no eligibility traces').count(), 0);
   const ink = await canvasInk(page, '.learner-1 .agent-layer');
   assert.ok(ink.ink > 10000, `traces drawn: ${JSON.stringify(ink)}`);
+  // Its legend says what the colours count, up to the largest trace.
+  const legend = page.locator('.learner-1 .heat-legend');
+  assert.equal(await legend.getAttribute('data-heat-kind'), 'traces');
+  assert.match(await legend.innerText(), /Eligibility traces e\(s,a\)[\s\S]*0 … \d/);
+  // One heat map at a time: ticking visit counts unticks the traces (#17 item 13).
+  await page.getByLabel('Visit counts N(s,a) (heat map)').check();
+  assert.equal(await page.getByLabel('Eligibility traces e(s,a) (heat map; set λ)').isChecked(), false);
+  assert.equal(await page.locator('.learner-1 .learn-grid').getAttribute('data-heat-kind'), 'visits');
+  assert.match(await legend.innerText(), /Visit counts N\(s,a\)[\s\S]*0 … [1-6] \(log scale\)/);
+  await page.getByLabel('Eligibility traces e(s,a) (heat map; set λ)').check();
   await page.screenshot({ path: join(OUT, 'learn-traces.png') });
   // Each grid on the page has its own accessible name.
   assert.equal(await page.getByRole('grid', { name: 'Learner 1: SARSA: learned values on AIMA 4x3' }).count(), 1);

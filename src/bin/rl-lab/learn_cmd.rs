@@ -90,7 +90,7 @@ pub struct LearnArgs {
     episodes: usize,
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Learning rate: a number in (0, 1], `1/N`, or `C/(C+N)` such as `60/(60+N)` [default: 0.1]
+    /// Learning rate: a number in (0, 1], `1/N`, or `C/(D+N)` such as AIMA's `60/(59+N)` [default: 0.1]
     /// (dqn: Adam's step size, a number [default: 0.001]).
     #[arg(long)]
     alpha: Option<String>,

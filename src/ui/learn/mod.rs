@@ -119,6 +119,20 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
             Some(Heat::Visits(v)) => (Some(Rc::new(v)), 0, "visits"),
             None => (None, 0, "visits"),
         };
+        // The legend: what the colours count, from 0 to the largest entry (log scale).
+        let heat_legend = heat.as_ref().filter(|_| heat_kind != "traces-off").map(|h| {
+            let max = h.iter().flatten().copied().filter(|v| v.is_finite()).fold(0.0, f64::max);
+            let what = if heat_kind == "traces" { "learn-heat-traces" } else { "learn-heat-visits" };
+            let top = crate::i18n::fmt_num(lang, max, heat_decimals);
+            html! {
+                <div class="legend heat-legend" data-heat-kind={heat_kind} data-max={max.to_string()}>
+                    <div class="legend-bar" style={format!("background: linear-gradient(to right, {}, {})",
+                        crate::ui::draw::learning::heat(max * 1e-3, max), crate::ui::draw::learning::heat(max, max))}></div>
+                    <div class="legend-labels"><span>{Text::new(what).render(lang)}</span>
+                        <span>{Text::new("learn-heat-range").arg("max", top).render(lang)}</span></div>
+                </div>
+            }
+        });
         let returns = agent.returns();
         let mean100 = crate::series::tail_mean(returns, 100).map(|m| m.to_string()).unwrap_or_default();
         let rms = s.rms.last().copied();
@@ -137,6 +151,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     label={AttrValue::from(Text::new("learn-grid-label").arg("title", title.as_str()).arg("name", g.name()).render(lang))}
                     layout={layout_key.clone()} />
                 <p class="status learner-status" role="status">{l.status(i, lang)}</p>
+                { heat_legend }
                 if heat_kind == "traces-off" {
                     <p class="notice">{t("learn-no-traces")}</p>
                 }

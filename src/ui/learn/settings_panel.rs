@@ -104,6 +104,8 @@ pub fn LearnerSettings(props: &SettingsProps) -> Html {
                 if s.rate == RateKind::Decay {
                     <NumberSlider id="alpha-c" label={t("learn-alpha-c")} min={1.0} max={500.0} step={1.0} value={s.c}
                         on_value={set_cb(s, ch, |s, v| s.c = v)} on_invalid={inv.clone()} />
+                    <NumberSlider id="alpha-d" label={t("learn-alpha-d")} min={0.0} max={500.0} step={1.0} value={s.d}
+                        on_value={set_cb(s, ch, |s, v| s.d = v)} on_invalid={inv.clone()} />
                 }
             }
             if !c.passive() {

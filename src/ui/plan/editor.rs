@@ -28,6 +28,9 @@ pub enum Export {
 pub struct EditorProps {
     pub editing: bool,
     pub tool: Tool,
+    /// A save waiting for "replace the layout of this name?".
+    #[prop_or_default]
+    pub confirm_replace: Option<AttrValue>,
     pub terminal_value: f64,
     pub reward_value: f64,
     pub rows: usize,
@@ -258,6 +261,15 @@ pub fn Editor(props: &EditorProps) -> Html {
                     <input type="text" ref={save_name} aria-label={t("editor-layout-name")} placeholder={t("editor-name")} />
                     <button type="button" onclick={on_save}>{t("editor-save")}</button>
                 </div>
+                if let Some(name) = &props.confirm_replace {
+                    <div class="confirm" role="alert">
+                        <p>{Text::new("editor-replace-ask").arg("name", name.as_str()).render(lang)}</p>
+                        <div class="buttons">
+                            <button type="button" onclick={act.reform(|_| PlanMsg::ConfirmReplace(true))}>{t("editor-replace-yes")}</button>
+                            <button type="button" onclick={act.reform(|_| PlanMsg::ConfirmReplace(false))}>{t("editor-replace-no")}</button>
+                        </div>
+                    </div>
+                }
                 <ul class="saved-list">{ for saved }</ul>
             </fieldset>
         </section>

@@ -354,6 +354,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done}
                         on_msg={dispatch.clone()} />
                     <Editor editing={lab.editor.editing} tool={lab.editor.tool}
+                        confirm_replace={lab.editor.confirm_replace.clone().map(AttrValue::from)}
                         terminal_value={lab.editor.terminal_value} reward_value={lab.editor.reward_value}
                         rows={g.rows()} cols={g.cols()}
                         can_undo={lab.editor.history.can_undo()} can_redo={lab.editor.history.can_redo()}

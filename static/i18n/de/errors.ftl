@@ -55,7 +55,8 @@ error-solve-policy-shape = die Strategie hat { $got } Einträge, das Modell aber
 ## Lernen auf dem Gitter
 error-learn-alpha = Lernrate α = { $value } liegt außerhalb des Bereichs: sie muss in (0, 1] liegen
 error-learn-decay = Lernratenkonstante c = { $value } liegt außerhalb des Bereichs: c/(c + N) braucht ein endliches c > 0
-error-learn-rate-syntax = die Lernrate `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in (0, 1] wie 0.1, `1/N` oder `C/(C+N)` wie `60/(60+N)`
+error-learn-decay-offset = die Lernrate { $c }/({ $d } + N) liegt außerhalb des Bereichs: die erste Aktualisierung hätte α = { $c }/({ $d } + 1) > 1; D muss mindestens C − 1 sein
+error-learn-rate-syntax = die Lernrate `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in (0, 1] wie 0.1, `1/N` oder `C/(D+N)` wie `60/(59+N)`
 error-learn-epsilon = ε { $which } = { $value } liegt außerhalb des Bereichs: es muss in [0, 1] liegen
 error-learn-epsilon-syntax = ε `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in [0, 1] wie 0.1 oder START..ENDE wie 1..0.05
 error-learn-optimistic = die Erkundungsbelohnung R⁺ = { $value } ist keine endliche Zahl innerhalb von ±1e6

@@ -21,7 +21,7 @@ reference-optimal = U*
 reference-random = U^π der Zufallsstrategie
 rate-constant = konstantes α
 rate-inverse = α(N) = 1/N
-rate-decay = α(N) = C/(C + N)
+rate-decay = α(N) = C/(D + N)
 traces-off = aus (ein Schritt)
 traces-accumulating = akkumulierend
 traces-replacing = ersetzend
@@ -113,7 +113,8 @@ learn-settings = Einstellungen des Lerners
 learn-learner = Lerner
 learn-rate-schedule = Verlauf der Lernrate
 learn-alpha = Lernrate α
-learn-alpha-c = Konstante C in C/(C + N)
+learn-alpha-c = Konstante C in C/(D + N)
+learn-alpha-d = Verschiebung D in C/(D + N)
 learn-exploration = Erkundung
 learn-epsilon-greedy = ε-gierig, ε fallend
 learn-exploration-function = Erkundungsfunktion f(u, n)
@@ -136,3 +137,6 @@ chart-returns-label = Ertrag pro Episode über { $n } Episoden, mit gleitendem M
 chart-rms-title = RMS-Fehler des gelernten U gegenüber { $reference }
 chart-rms-label = RMS-Fehler der gelernten Werte gegenüber { $reference } über { $n } Episoden
 chart-episode = Episode
+learn-heat-visits = Besuchszahlen N(s,a)
+learn-heat-traces = Eligibility Traces e(s,a)
+learn-heat-range = 0 … { $max } (logarithmische Skala)

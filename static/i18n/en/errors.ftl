@@ -55,7 +55,8 @@ error-solve-policy-shape = the policy has { $got } entries but the model has { $
 ## Learning on the grid
 error-learn-alpha = learning rate α = { $value } is out of range: it must lie in (0, 1]
 error-learn-decay = learning-rate constant c = { $value } is out of range: c/(c + N) needs a finite c > 0
-error-learn-rate-syntax = cannot read learning rate `{ $text }`: expected a number in (0, 1] such as 0.1, `1/N`, or `C/(C+N)` such as `60/(60+N)`
+error-learn-decay-offset = learning rate { $c }/({ $d } + N) is out of range: the first update would have α = { $c }/({ $d } + 1) > 1; D must be at least C − 1
+error-learn-rate-syntax = cannot read learning rate `{ $text }`: expected a number in (0, 1] such as 0.1, `1/N`, or `C/(D+N)` such as `60/(59+N)`
 error-learn-epsilon = ε { $which } = { $value } is out of range: it must lie in [0, 1]
 error-learn-epsilon-syntax = cannot read ε `{ $text }`: expected a number in [0, 1] such as 0.1, or START..END such as 1..0.05
 error-learn-optimistic = exploration reward R⁺ = { $value } is not a finite number within ±1e6

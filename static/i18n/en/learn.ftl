@@ -21,7 +21,7 @@ reference-optimal = U*
 reference-random = U^π of the random policy
 rate-constant = constant α
 rate-inverse = α(N) = 1/N
-rate-decay = α(N) = C/(C + N)
+rate-decay = α(N) = C/(D + N)
 traces-off = off (one-step)
 traces-accumulating = accumulating
 traces-replacing = replacing
@@ -113,7 +113,8 @@ learn-settings = Learner settings
 learn-learner = Learner
 learn-rate-schedule = Learning rate schedule
 learn-alpha = Learning rate α
-learn-alpha-c = Constant C of C/(C + N)
+learn-alpha-c = Constant C of C/(D + N)
+learn-alpha-d = Offset D of C/(D + N)
 learn-exploration = Exploration
 learn-epsilon-greedy = ε-greedy, ε decaying
 learn-exploration-function = exploration function f(u, n)
@@ -136,3 +137,6 @@ chart-returns-label = Return per episode over { $n } episodes, with its moving a
 chart-rms-title = RMS error of the learned U against { $reference }
 chart-rms-label = RMS error of the learned values against { $reference } over { $n } episodes
 chart-episode = episode
+learn-heat-visits = Visit counts N(s,a)
+learn-heat-traces = Eligibility traces e(s,a)
+learn-heat-range = 0 … { $max } (log scale)

@@ -55,7 +55,8 @@ error-solve-policy-shape = strategija ima { $got } vnosov, model pa { $expected 
 ## Učenje na mreži
 error-learn-alpha = stopnja učenja α = { $value } je zunaj obsega: biti mora v (0, 1]
 error-learn-decay = konstanta stopnje učenja c = { $value } je zunaj obsega: c/(c + N) potrebuje končen c > 0
-error-learn-rate-syntax = stopnje učenja `{ $text }` ni mogoče prebrati: pričakovano je število v (0, 1], npr. 0.1, `1/N` ali `C/(C+N)`, npr. `60/(60+N)`
+error-learn-decay-offset = stopnja učenja { $c }/({ $d } + N) je zunaj obsega: prva posodobitev bi imela α = { $c }/({ $d } + 1) > 1; D mora biti vsaj C − 1
+error-learn-rate-syntax = stopnje učenja `{ $text }` ni mogoče prebrati: pričakovano je število v (0, 1], npr. 0.1, `1/N` ali `C/(D+N)`, npr. `60/(59+N)`
 error-learn-epsilon = ε { $which } = { $value } je zunaj obsega: biti mora v [0, 1]
 error-learn-epsilon-syntax = ε `{ $text }` ni mogoče prebrati: pričakovano je število v [0, 1], npr. 0.1, ali ZAČETEK..KONEC, npr. 1..0.05
 error-learn-optimistic = raziskovalna nagrada R⁺ = { $value } ni končno število znotraj ±1e6

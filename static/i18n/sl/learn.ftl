@@ -21,7 +21,7 @@ reference-optimal = U*
 reference-random = U^π naključne strategije
 rate-constant = stalna α
 rate-inverse = α(N) = 1/N
-rate-decay = α(N) = C/(C + N)
+rate-decay = α(N) = C/(D + N)
 traces-off = izklopljene (en korak)
 traces-accumulating = seštevajoče
 traces-replacing = nadomeščajoče
@@ -115,7 +115,8 @@ learn-settings = Nastavitve učenca
 learn-learner = Učenec
 learn-rate-schedule = Potek stopnje učenja
 learn-alpha = Stopnja učenja α
-learn-alpha-c = Konstanta C v C/(C + N)
+learn-alpha-c = Konstanta C v C/(D + N)
+learn-alpha-d = Zamik D v C/(D + N)
 learn-exploration = Raziskovanje
 learn-epsilon-greedy = ε-požrešno, ε pada
 learn-exploration-function = raziskovalna funkcija f(u, n)
@@ -138,3 +139,6 @@ chart-returns-label = Izkupiček na epizodo v { $n } epizodah, z drsečim povpre
 chart-rms-title = RMS-napaka naučene U glede na { $reference }
 chart-rms-label = RMS-napaka naučenih vrednosti glede na { $reference } v { $n } epizodah
 chart-episode = epizoda
+learn-heat-visits = Število obiskov N(s,a)
+learn-heat-traces = Sledi upravičenosti e(s,a)
+learn-heat-range = 0 … { $max } (logaritemska lestvica)
