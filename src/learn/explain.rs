@@ -68,6 +68,34 @@ pub struct Explained {
     pub notes: Vec<String>,
 }
 
+/// What the noise did to a step: the agent tried one direction and went
+/// another ([`Slip::To`]), or slipped into a wall or the edge and stayed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slip {
+    To(Action),
+    Stayed,
+}
+
+/// The slip in `t`, if the agent did not end where its action leads
+/// ([`Gridworld::destination`]); `None` on a terminal's exit step.
+pub fn slip(g: &Gridworld, t: &crate::learn::env::Transition) -> Option<Slip> {
+    let (r, c) = g.position(t.state);
+    if g.cell(r, c).is_terminal() || t.next >= g.cells().len() {
+        return None;
+    }
+    let went = g.position(t.next);
+    if went == g.destination(r, c, t.action) {
+        return None;
+    }
+    if went == (r, c) {
+        return Some(Slip::Stayed);
+    }
+    Action::ALL
+        .into_iter()
+        .find(|&a| a != t.action && g.destination(r, c, a) == went)
+        .map(Slip::To)
+}
+
 /// Explains `rec` made by a learner of kind `choice` on `g` (γ `discount`), in `lang`.
 pub fn explain(
     g: &Gridworld,
@@ -110,6 +138,18 @@ pub fn explain(
         .arg("r", num(lang, tr_.reward))
         .arg("next", s2.as_str())
         .render(lang);
+    match slip(g, tr_) {
+        Some(Slip::To(went)) => transition.push_str(
+            &Text::new("explain-slip")
+                .arg("tried", a.as_str())
+                .arg("went", action_name(lang, went).as_str())
+                .render(lang),
+        ),
+        Some(Slip::Stayed) => {
+            transition.push_str(&Text::new("explain-slip-stayed").arg("tried", a.as_str()).render(lang))
+        }
+        None => {}
+    }
     if tr_.done {
         transition.push_str(
             &Text::new("explain-terminal")
@@ -250,5 +290,35 @@ pub fn truth(session: &Session, rec: &StepRecord, lang: Lang) -> Option<Truth> {
             name: name.to_string(),
             value: r.utility[s],
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gridworld::presets;
+    use crate::learn::env::Transition;
+
+    fn step(g: &Gridworld, from: (usize, usize), action: Action, to: (usize, usize)) -> Transition {
+        Transition {
+            state: g.index(from.0, from.1),
+            action,
+            reward: -0.04,
+            next: g.index(to.0, to.1),
+            done: false,
+            terminal_reward: 0.0,
+        }
+    }
+
+    #[test]
+    fn a_slip_is_named_by_where_the_agent_went() {
+        let g = presets::find("aima-4x3").unwrap().layout();
+        // From the start (row 3, col 1, top first): up leads to (2, 1).
+        assert_eq!(slip(&g, &step(&g, (2, 0), Action::Up, (1, 0))), None);
+        assert_eq!(slip(&g, &step(&g, (2, 0), Action::Up, (2, 1))), Some(Slip::To(Action::Right)));
+        // Slipping left runs into the edge: it stays.
+        assert_eq!(slip(&g, &step(&g, (2, 0), Action::Up, (2, 0))), Some(Slip::Stayed));
+        // Bumping into the edge on purpose is no slip.
+        assert_eq!(slip(&g, &step(&g, (2, 0), Action::Left, (2, 0))), None);
     }
 }

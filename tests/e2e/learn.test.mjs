@@ -139,6 +139,12 @@ test('the arrow keys drive the agent (passive TD learns from it); SARSA says it 
   await openLearn(page);
   await page.getByLabel('Learner', { exact: true }).selectOption('td-optimal');
   const board = page.locator('.learner-1 .learn-grid');
+  // A model-free learner of U shows no Q it never learned, and says what its arrows are (#17 item 14).
+  await page.getByLabel('Show Q-values (triangles)').check();
+  assert.equal(await board.getAttribute('data-q'), 'false');
+  assert.match(await page.locator('.learner-1 .td-note').innerText(), /no Q-triangles to show.*true model P/);
+  await page.getByLabel('Show Q-values (triangles)').uncheck();
+  assert.match(await page.locator('.learner-1 .td-note').innerText(), /^The arrows are a one-step look-ahead with the true model P/);
   assert.equal(await board.getAttribute('data-agent'), '8', 'the agent waits at the start');
   await page.locator('.learn-explain').click();
   let presses = 0;

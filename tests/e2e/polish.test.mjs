@@ -176,3 +176,19 @@ test('resize messages name the editor\'s limit and the field; the header says th
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('Learn says when the noise made the agent slip', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  const step = page.getByRole('button', { name: 'Step', exact: true });
+  await step.waitFor();
+  // The AIMA grid's noise is 0.2: within 100 steps from seed 0 the agent slips.
+  let text = '';
+  for (let k = 0; k < 100 && !/slipped/.test(text); k++) {
+    await step.click();
+    text = await page.locator('.learn-explain .transition').innerText();
+  }
+  assert.match(text, /a = (up|right|down|left) .*— tried \1, slipped (up|right|down|left|into a wall and stayed)/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

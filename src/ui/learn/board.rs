@@ -103,7 +103,8 @@ pub fn Board(props: &BoardProps) -> Html {
     }
     html! {
         <div class="learn-grid" ref={wrap} data-agent={props.agent.map(|s| s.to_string()).unwrap_or_default()}
-            data-heat={props.heat.is_some().to_string()} data-heat-kind={props.heat_kind.clone()}>
+            data-heat={props.heat.is_some().to_string()} data-heat-kind={props.heat_kind.clone()}
+            data-q={props.q.is_some().to_string()}>
             <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()}
                 decimals={props.decimals} q={props.q.clone()} selected={props.selected} on_select={props.on_select.clone()}
                 label={props.label.clone()} />

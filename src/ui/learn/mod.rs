@@ -112,7 +112,10 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
             .render(lang);
         let utility = Rc::new(agent.utility());
         let greedy = Rc::new(greedy_of(agent.greedy_ties()));
-        let q = l.show_q.then(|| Rc::new(agent.q_values()));
+        // Passive TD learns U(s) only: no Q-triangles of its own (its
+        // one-step look-ahead would use the true P, which it never learned).
+        let td = matches!(s.settings.learner, LearnerChoice::TdOptimal | LearnerChoice::TdRandom);
+        let q = (l.show_q && !td).then(|| Rc::new(agent.q_values()));
         let (heat, heat_decimals, heat_kind) = match l.heat(i) {
             Some(Heat::Traces(t)) => (Some(Rc::new(t)), 2usize, "traces"),
             Some(Heat::NoTraces) => (Some(Rc::new(vec![[0.0; 4]; g.cells().len()])), 2, "traces-off"),
@@ -152,6 +155,9 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     layout={layout_key.clone()} />
                 <p class="status learner-status" role="status">{l.status(i, lang)}</p>
                 { heat_legend }
+                if td {
+                    <p class="hint td-note">{t(if l.show_q { "learn-td-no-q" } else { "learn-td-arrows" })}</p>
+                }
                 if heat_kind == "traces-off" {
                     <p class="notice">{t("learn-no-traces")}</p>
                 }

@@ -140,3 +140,7 @@ chart-episode = Episode
 learn-heat-visits = Besuchszahlen N(s,a)
 learn-heat-traces = Eligibility Traces e(s,a)
 learn-heat-range = 0 … { $max } (logarithmische Skala)
+learn-td-no-q = Passives TD lernt die Nutzen U(s) der Strategie, der es folgt, nicht Q(s, a): es gibt keine Q-Dreiecke. Die Pfeile sind eine Vorausschau um einen Schritt mit dem wahren Modell P, das TD nicht kennt.
+learn-td-arrows = Die Pfeile sind eine Vorausschau um einen Schritt mit dem wahren Modell P, das passives TD nicht kennt: es lernt nur U(s).
+explain-slip = {" "}— versuchte { $tried }, rutschte { $went }
+explain-slip-stayed = {" "}— versuchte { $tried }, rutschte gegen eine Wand und blieb

@@ -140,3 +140,7 @@ chart-episode = episode
 learn-heat-visits = Visit counts N(s,a)
 learn-heat-traces = Eligibility traces e(s,a)
 learn-heat-range = 0 … { $max } (log scale)
+learn-td-no-q = Passive TD learns the utilities U(s) of the policy it follows, not Q(s, a): there are no Q-triangles to show. The arrows are a one-step look-ahead with the true model P, which TD does not know.
+learn-td-arrows = The arrows are a one-step look-ahead with the true model P, which passive TD does not know: it learns U(s) only.
+explain-slip = {" "}— tried { $tried }, slipped { $went }
+explain-slip-stayed = {" "}— tried { $tried }, slipped into a wall and stayed

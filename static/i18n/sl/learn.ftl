@@ -142,3 +142,7 @@ chart-episode = epizoda
 learn-heat-visits = Število obiskov N(s,a)
 learn-heat-traces = Sledi upravičenosti e(s,a)
 learn-heat-range = 0 … { $max } (logaritemska lestvica)
+learn-td-no-q = Pasivni TD se uči koristnosti U(s) strategije, ki ji sledi, ne Q(s, a): trikotnikov Q ni. Puščice so pogled en korak naprej s pravim modelom P, ki ga TD ne pozna.
+learn-td-arrows = Puščice so pogled en korak naprej s pravim modelom P, ki ga pasivni TD ne pozna: uči se le U(s).
+explain-slip = {" "}— poskusil { $tried }, zdrsnil { $went }
+explain-slip-stayed = {" "}— poskusil { $tried }, zdrsnil v zid in ostal
