@@ -315,7 +315,10 @@ mod tests {
         let g = presets::find("aima-4x3").unwrap().layout();
         // From the start (row 3, col 1, top first): up leads to (2, 1).
         assert_eq!(slip(&g, &step(&g, (2, 0), Action::Up, (1, 0))), None);
-        assert_eq!(slip(&g, &step(&g, (2, 0), Action::Up, (2, 1))), Some(Slip::To(Action::Right)));
+        assert_eq!(
+            slip(&g, &step(&g, (2, 0), Action::Up, (2, 1))),
+            Some(Slip::To(Action::Right))
+        );
         // Slipping left runs into the edge: it stays.
         assert_eq!(slip(&g, &step(&g, (2, 0), Action::Up, (2, 0))), Some(Slip::Stayed));
         // Bumping into the edge on purpose is no slip.

@@ -192,3 +192,35 @@ test('Learn says when the noise made the agent slip', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a Content-Security-Policy without unsafe-inline scripts: no violation on any tab, and a hostile link stays inert', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  await context.addInitScript(() => {
+    window.__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('dialog', (d) => { errors.push(`dialog: ${d.message()}`); d.dismiss(); });
+  // A link whose layout name carries markup and script.
+  const hostile = encodeURIComponent('name: <img src=x onerror=alert(1)><script>alert(2)</script>\ngamma: 0.9\n. . +1\nS . -1\n');
+  await page.goto(env.server.url + '#v1:' + hostile);
+  await page.getByRole('grid').waitFor();
+  const policy = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
+  assert.match(policy, /script-src 'self' 'wasm-unsafe-eval' 'sha256-[A-Za-z0-9+/=]+'/);
+  assert.doesNotMatch(policy.match(/script-src[^;]*/)[0], /unsafe-inline/);
+  assert.match(await page.locator('.subtitle').innerText(), /<img src=x onerror=alert\(1\)>/, 'the name is shown as text');
+  assert.equal(await page.locator('img[src=x]').count(), 0);
+  for (const tab of await page.getByRole('tab').all()) {
+    await tab.click();
+    await page.waitForTimeout(300);
+  }
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  await page.getByRole('button', { name: 'Run', exact: true }).click();
+  await page.waitForTimeout(500);
+  assert.deepEqual(await page.evaluate(() => window.__csp), []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
