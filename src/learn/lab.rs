@@ -120,6 +120,10 @@ pub struct LearnLab {
     /// The Plan view's layout when it differs from `grid` and the learners
     /// have progress to lose.
     pending: Option<Rc<Gridworld>>,
+    /// The settings (or the side-by-side learner) changed while the
+    /// learners had progress: they go on as they were, and the new
+    /// settings start with the next reset. One rule, said on the page.
+    pub settings_pending: bool,
     true_utility: Rc<Vec<f64>>,
     true_policy: Rc<Greedy>,
     pub settings: Settings,
@@ -154,6 +158,7 @@ impl LearnLab {
         LearnLab {
             grid: None,
             pending: None,
+            settings_pending: false,
             true_utility: Rc::new(Vec::new()),
             true_policy: Rc::new(Greedy {
                 action: Vec::new(),
@@ -253,10 +258,22 @@ impl LearnLab {
 
     fn reset(&mut self) {
         self.notice = None;
+        self.settings_pending = false;
         self.last_run = None;
         match self.pending.take() {
             Some(g) => self.build(g),
             None => self.rebuild(),
+        }
+    }
+
+    /// New settings: applied at once when nothing is lost (no learner has
+    /// taken a step), else kept for the next reset while the learners go
+    /// on with theirs ([`LearnLab::settings_pending`]).
+    fn change_learners(&mut self) {
+        if self.has_progress() {
+            self.settings_pending = true;
+        } else {
+            self.reset();
         }
     }
 
@@ -273,7 +290,8 @@ impl LearnLab {
     /// The arrow keys drive learner 1 (SARSA and Q(λ) choose their next
     /// action themselves, so they cannot be driven).
     pub fn can_drive(&self) -> bool {
-        let s = &self.settings;
+        // The learner that runs (new settings may wait for a reset).
+        let s = self.sessions.first().map(|s| &s.settings).unwrap_or(&self.settings);
         !(s.learner == LearnerChoice::Sarsa || (s.learner == LearnerChoice::QLearning && s.traces != TraceChoice::Off))
     }
 
@@ -483,7 +501,7 @@ impl Lab for LearnLab {
             LearnMsg::Reset => self.reset(),
             LearnMsg::SetSettings(s) => {
                 self.settings = s;
-                self.reset();
+                self.change_learners();
             }
             LearnMsg::Invalid(text) => self.notice = Some(Notice::error(text)),
             LearnMsg::SetSpeed(v) => {
@@ -514,11 +532,11 @@ impl Lab for LearnLab {
                         LearnerChoice::Sarsa
                     }
                 });
-                self.reset();
+                self.change_learners();
             }
             LearnMsg::SetSecond(c) => {
                 self.second = Some(c);
-                self.reset();
+                self.change_learners();
             }
             LearnMsg::Select(s) => self.selected = Some(s),
             LearnMsg::ModelAction(a) => self.model_action = Some(a),
@@ -667,6 +685,38 @@ mod tests {
         assert_eq!(lab.grid().unwrap().name(), aima().name());
         assert_eq!(lab.sessions[0].agent.steps(), 0);
         assert!(lab.pending_layout().is_none());
+    }
+
+    #[test]
+    fn new_settings_wait_for_a_reset_while_the_learners_have_progress() {
+        let mut lab = lab();
+        // Nothing learned yet: a new α applies at once.
+        let mut s = lab.settings.clone();
+        s.alpha = 0.5;
+        lab.apply(LearnMsg::SetSettings(s.clone()), 0.0);
+        assert_eq!(lab.sessions[0].settings.alpha, 0.5);
+        assert!(!lab.settings_pending);
+        // After some steps the learners keep their settings and progress.
+        for _ in 0..5 {
+            lab.apply(LearnMsg::Step, 0.0);
+        }
+        let steps = lab.sessions[0].agent.steps();
+        assert_eq!(steps, 5);
+        s.alpha = 0.2;
+        lab.apply(LearnMsg::SetSettings(s.clone()), 0.0);
+        lab.apply(LearnMsg::SetCompare(true), 0.0);
+        assert!(lab.settings_pending);
+        assert_eq!(lab.sessions.len(), 1, "the side-by-side learner waits too");
+        assert_eq!(lab.sessions[0].settings.alpha, 0.5);
+        assert_eq!(lab.sessions[0].agent.steps(), steps, "nothing thrown away");
+        lab.apply(LearnMsg::Step, 0.0);
+        assert_eq!(lab.sessions[0].agent.steps(), steps + 1, "training goes on");
+        // Reset starts both learners with the new settings.
+        lab.apply(LearnMsg::Reset, 0.0);
+        assert!(!lab.settings_pending);
+        assert_eq!(lab.sessions.len(), 2);
+        assert_eq!(lab.sessions[0].settings.alpha, 0.2);
+        assert_eq!(lab.sessions[0].agent.steps(), 0);
     }
 
     #[test]

@@ -161,7 +161,9 @@ test('the arrow keys drive the agent (passive TD learns from it); SARSA says it 
   assert.match(await page.locator('.learn-explain .update-numbers').innerText(), /^U\(1,1\) ← /);
   // The Plan view's shortcuts stay quiet here: the page did not scroll or switch.
   assert.equal(await page.getByRole('tab', { name: 'Learn: TD & Q-learning' }).getAttribute('aria-selected'), 'true');
+  // TD has learned from the keys: SARSA takes over at the reset, as the page says.
   await page.getByLabel('Learner', { exact: true }).selectOption('sarsa');
+  await page.getByRole('button', { name: 'Reset with the new settings' }).click();
   await page.locator('.learn-explain').click();
   await page.keyboard.press('ArrowRight');
   assert.match(await page.getByRole('alert').innerText(), /SARSA chooses its next action itself/);

@@ -224,3 +224,30 @@ test('a Content-Security-Policy without unsafe-inline scripts: no violation on a
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a Learn setting changed after training waits for a reset, and the page says so', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  await page.getByRole('button', { name: 'Run', exact: true }).click();
+  await page.locator('progress[data-finished="true"]').waitFor({ timeout: 20000 });
+  const learner = page.locator('.learner-1');
+  const episodes = await learner.getAttribute('data-episodes');
+  assert.ok(Number(episodes) >= 100, episodes);
+  // Idle, after 200 episodes: ε at the end and α change (#17 item 10).
+  for (const [label, v] of [['ε at the end, exact value', '0.2'], ['Learning rate α, exact value', '0.3']]) {
+    await page.getByLabel(label).fill(v);
+    await page.getByLabel(label).press('Enter');
+    assert.equal(await learner.getAttribute('data-episodes'), episodes, `${label}: training kept`);
+  }
+  const notice = page.locator('.settings-pending');
+  assert.match(await notice.innerText(), /The new settings start with the next reset; until then the learners go on as they were \(α = 0\.1/);
+  // Training goes on with the old settings; the button applies the new ones.
+  await page.getByRole('button', { name: 'Step', exact: true }).click();
+  assert.match(await learner.getAttribute('data-steps'), /^\d+$/);
+  await page.getByRole('button', { name: 'Reset with the new settings' }).click();
+  assert.equal(await learner.getAttribute('data-episodes'), '0');
+  assert.equal(await notice.count(), 0);
+  assert.match(await learner.locator('.panel-settings').innerText(), /α = 0\.3/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -226,6 +226,14 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     }
                     <NoticeView notice={l.notice.clone()} />
                     { for pending }
+                    if l.settings_pending {
+                        <div class="notice settings-pending" role="status">
+                            {Text::new("learn-settings-pending")
+                                .arg("settings", l.sessions.first().map(|s| s.settings.describe(lang)).unwrap_or_default())
+                                .render(lang)}{" "}
+                            <button type="button" onclick={msg(LearnMsg::Reset)}>{t("learn-settings-apply")}</button>
+                        </div>
+                    }
                     <div class={classes!("learn-boards", (l.sessions.len() + usize::from(truth_panel.is_some()) > 1).then_some("split"))}>
                         { for panels }
                         { for truth_panel }

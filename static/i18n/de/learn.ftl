@@ -144,3 +144,5 @@ learn-td-no-q = Passives TD lernt die Nutzen U(s) der Strategie, der es folgt, n
 learn-td-arrows = Die Pfeile sind eine Vorausschau um einen Schritt mit dem wahren Modell P, das passives TD nicht kennt: es lernt nur U(s).
 explain-slip = {" "}— versuchte { $tried }, rutschte { $went }
 explain-slip-stayed = {" "}— versuchte { $tried }, rutschte gegen eine Wand und blieb
+learn-settings-pending = Die neuen Einstellungen gelten ab dem nächsten Zurücksetzen; bis dahin lernen die Lernenden weiter wie bisher ({ $settings }) und behalten, was sie gelernt haben.
+learn-settings-apply = Mit den neuen Einstellungen zurücksetzen

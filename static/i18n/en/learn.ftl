@@ -144,3 +144,5 @@ learn-td-no-q = Passive TD learns the utilities U(s) of the policy it follows, n
 learn-td-arrows = The arrows are a one-step look-ahead with the true model P, which passive TD does not know: it learns U(s) only.
 explain-slip = {" "}— tried { $tried }, slipped { $went }
 explain-slip-stayed = {" "}— tried { $tried }, slipped into a wall and stayed
+learn-settings-pending = The new settings start with the next reset; until then the learners go on as they were ({ $settings }), keeping what they learned.
+learn-settings-apply = Reset with the new settings

@@ -146,3 +146,5 @@ learn-td-no-q = Pasivni TD se uči koristnosti U(s) strategije, ki ji sledi, ne 
 learn-td-arrows = Puščice so pogled en korak naprej s pravim modelom P, ki ga pasivni TD ne pozna: uči se le U(s).
 explain-slip = {" "}— poskusil { $tried }, zdrsnil { $went }
 explain-slip-stayed = {" "}— poskusil { $tried }, zdrsnil v zid in ostal
+learn-settings-pending = Nove nastavitve začnejo veljati ob naslednji ponastavitvi; do takrat se učenci učijo naprej kot prej ({ $settings }) in obdržijo, kar so se naučili.
+learn-settings-apply = Ponastavi z novimi nastavitvami
