@@ -281,3 +281,89 @@ async fn side_by_side_shows_two_learners_with_their_own_grids() {
     assert_eq!(root.query_selector_all(".learn-explain").unwrap().length(), 2);
     root.remove();
 }
+
+/// Chooses a file with `text` in the file input `#id`, as a person picking
+/// one does (the input's `files`, then a change event), and waits for the
+/// view to have read it.
+async fn choose_file(root: &Element, id: &str, name: &str, text: &str) {
+    let input: HtmlInputElement = find(root, &format!("#{id}")).dyn_into().unwrap();
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let file = web_sys::File::new_with_str_sequence(&parts, name).unwrap();
+    let transfer = web_sys::DataTransfer::new().unwrap();
+    let items = js_sys::Reflect::get(&transfer, &JsValue::from_str("items")).unwrap();
+    let add: js_sys::Function = js_sys::Reflect::get(&items, &JsValue::from_str("add"))
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    add.call1(&items, &file).unwrap();
+    input.set_files(transfer.files().as_ref());
+    fire(&input, "change");
+    // The file is read asynchronously.
+    let notice = || {
+        root.query_selector(".notice")
+            .unwrap()
+            .and_then(|n| n.text_content())
+            .is_some_and(|t| t.contains(name))
+    };
+    wait_until(notice).await;
+}
+
+#[wasm_bindgen_test]
+async fn a_q_table_loads_to_compare_and_to_continue_and_a_bad_one_is_refused() {
+    let root = mount_learn().await;
+    set_field(&root, "run-episodes", "40").await;
+    button(&root, "Run").click();
+    yew::scheduler::flush().await;
+    let progress = find(&root, "progress#train-progress");
+    wait_until(|| attr(&progress, "data-finished") == "true").await;
+    assert!(!button(&root, "Download the Q table (JSON)").has_attribute("disabled"));
+    // The same run in the core: the table its download holds.
+    let (g, mut agent) = core_agent(LearnerChoice::QLearning);
+    agent.run_episodes(40);
+    let json = rl_lab::learn::QTable::from_agent(&agent).to_json();
+    choose_file(&root, "learn-load-q-compare", "mine.json", &json).await;
+    let panel = find(&root, ".loaded-panel");
+    assert_eq!(attr(&panel, "data-file"), "mine.json");
+    let compare = find(&root, ".learn-q-compare");
+    assert_eq!(attr(&compare, "data-agree"), "9");
+    assert_eq!(attr(&compare, "data-open"), "9");
+    assert_eq!(num(&compare, "data-max-diff"), 0.0);
+    assert_eq!(
+        root.query_selector_all(".learn-boards [role=grid]").unwrap().length(),
+        2,
+        "learner 1 and the loaded table"
+    );
+    // Reset, then continue from the table: learner 1's values are the table's.
+    button(&root, "Reset").click();
+    yew::scheduler::flush().await;
+    assert!(num(&find(&root, ".learn-q-compare"), "data-max-diff") > 0.0);
+    choose_file(&root, "learn-load-q-continue", "again.json", &json).await;
+    assert_eq!(num(&find(&root, ".learn-q-compare"), "data-max-diff"), 0.0);
+    let u = agent.utility();
+    for &s in agent.env().open_cells() {
+        let (r, c) = g.position(s);
+        let cell = find(
+            &root,
+            &format!(".learner-1 [role=gridcell][data-row=\"{r}\"][data-col=\"{c}\"]"),
+        );
+        assert_eq!(num(&cell, "data-utility"), u[s], "cell ({r}, {c})");
+    }
+    button(&root, "Hide the loaded Q table").click();
+    yew::scheduler::flush().await;
+    assert!(root.query_selector(".loaded-panel").unwrap().is_none());
+    // A file that is not a Q table is refused, saying which and why.
+    choose_file(
+        &root,
+        "learn-load-q-compare",
+        "net.json",
+        r#"{"format":"rl-lab-network","version":1}"#,
+    )
+    .await;
+    let alert = find(&root, ".notice.error");
+    assert!(alert
+        .text_content()
+        .unwrap()
+        .contains("net.json is not an RL Lab Q table (its format is “rl-lab-network”"));
+    assert!(root.query_selector(".loaded-panel").unwrap().is_none());
+    root.remove();
+}

@@ -42,6 +42,7 @@ use crate::cartpole::{Params, EVALUATION_SEED_SALT};
 use crate::gridworld::Gridworld;
 use crate::i18n::Text;
 use crate::lab::Lab;
+use crate::learn::q_table::q_table_file_name;
 use crate::learn::{GridEnv, QTable, QTableError, Start};
 use crate::nn::{LayerMagnitudes, Network, NnError};
 use crate::notice::Notice;
@@ -684,8 +685,7 @@ impl DeepLab {
         Some(QTable::from_cells(task.env().rows(), task.env().cols(), &q).to_json())
     }
     pub fn q_table_file_name(&self) -> String {
-        let name = self.grid.as_ref().map_or("gridworld".to_string(), |g| slug(g.name()));
-        format!("rl-lab-dqn-{name}-q-table.json")
+        q_table_file_name("dqn", self.grid.as_ref().map_or("", |g| g.name()))
     }
 
     /// The greedy agent's outputs (Q or π) at the watched state, or at
@@ -1344,60 +1344,7 @@ fn network_error(file: &str, e: &NnError) -> Text {
 
 /// A Q-table file's error in the user's words, with where it is.
 fn q_table_error(file: &str, e: &QTableError) -> Text {
-    let f = || Text::verbatim(file.to_string());
-    match e {
-        QTableError::Json(detail) => Text::new("deep-import-not-json")
-            .arg("file", f())
-            .arg("detail", detail.clone()),
-        QTableError::Format(found) => Text::new("deep-import-not-q-table")
-            .arg("file", f())
-            .arg("found", found.clone()),
-        QTableError::Version(v) => Text::new("deep-import-version").arg("file", f()).arg("version", *v),
-        QTableError::LayoutSize {
-            rows,
-            cols,
-            layout_rows,
-            layout_cols,
-        } => Text::new("deep-import-q-size")
-            .arg("file", f())
-            .arg("rows", *rows)
-            .arg("cols", *cols)
-            .arg("layout_rows", *layout_rows)
-            .arg("layout_cols", *layout_cols),
-        QTableError::Value { row, col, action } => Text::new("deep-import-q-value")
-            .arg("file", f())
-            .arg("row", row + 1)
-            .arg("col", col + 1)
-            .arg("action", *action),
-        QTableError::Cell { row, col, what } => Text::new("deep-import-q-cell")
-            .arg("file", f())
-            .arg("row", row + 1)
-            .arg("col", col + 1)
-            .arg("detail", *what),
-        other => Text::new("deep-import-failed")
-            .arg("file", f())
-            .arg("reason", other.to_string()),
-    }
-}
-
-/// A file-name-friendly form of a layout's name.
-fn slug(name: &str) -> String {
-    let s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '-'
-            }
-        })
-        .collect();
-    let s = s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-");
-    if s.is_empty() {
-        "gridworld".into()
-    } else {
-        s
-    }
+    e.text(file)
 }
 
 #[cfg(test)]

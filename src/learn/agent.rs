@@ -568,6 +568,31 @@ impl Agent {
             .collect()
     }
 
+    /// Continues from a loaded Q table: Q(s, ·) of every open cell from
+    /// `cells` (row-major, one entry per cell, as [`super::QTable::cells`]
+    /// gives them; check the table against the layout first). Only the
+    /// learners that learn Q (Q-learning, SARSA, Dyna-Q) can; TD learns U and
+    /// ADP a model, so they refuse. N(s, a), the episodes and the returns
+    /// are kept: a Q table does not hold them.
+    pub fn load_q(&mut self, cells: &[Option<[f64; 4]>]) -> Result<(), LearnError> {
+        let GridLearner::Control(c) = &mut self.learner else {
+            return Err(LearnError::QNotLearned(self.config.method.name()));
+        };
+        if cells.len() != self.env.num_states() {
+            return Err(LearnError::PolicyShape {
+                got: cells.len(),
+                expected: self.env.num_states(),
+            });
+        }
+        for &s in self.env.open_cells() {
+            match cells[s] {
+                Some(q) => c.set_q(s, q),
+                None => return Err(LearnError::NotOpen(self.env.position(s))),
+            }
+        }
+        Ok(())
+    }
+
     /// N(s, a) of real steps, per state.
     pub fn visits(&self) -> Vec<[u64; 4]> {
         match &self.learner {

@@ -128,6 +128,13 @@ impl ControlLearner {
     pub fn planning_steps(&self) -> usize {
         self.dyna.as_ref().map_or(0, |d| d.1)
     }
+    /// Replaces Q(s, ·) (a loaded Q table to continue from); N(s, a), the
+    /// traces and Dyna-Q's model stay as they are.
+    pub fn set_q(&mut self, s: usize, q: [f64; 4]) {
+        if let Some(row) = self.q.get_mut(s) {
+            *row = q;
+        }
+    }
     pub fn end_episode(&mut self) {
         if let Some(t) = &mut self.traces {
             t.clear();

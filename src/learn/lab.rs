@@ -11,6 +11,7 @@
 //! going while the user looks at another tab.
 
 use super::explain::{truth, Truth};
+use super::q_table::{q_table_file_name, QTable};
 use super::session::Session;
 use super::settings::{LearnerChoice, Settings, TraceChoice};
 use crate::gridworld::{Action, Gridworld};
@@ -99,6 +100,51 @@ pub enum LearnMsg {
     ModelAction(Action),
     /// An arrow key: one step of learner 1 with this action.
     Drive(Action),
+    /// A Q table file (`rl-lab-q-table` JSON, as the download and
+    /// `rl-lab learn … --save-q` write it) was chosen.
+    LoadQTable {
+        name: String,
+        text: String,
+        how: QLoad,
+    },
+    /// Hide the loaded Q table.
+    ClearLoadedQ,
+    /// A file could not be read (by the browser) or written.
+    FileError {
+        name: String,
+        reason: String,
+    },
+}
+
+/// What a loaded Q table is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QLoad {
+    /// Shown beside learner 1, compared with its Q.
+    Compare,
+    /// Becomes learner 1's Q; learning goes on from it.
+    Continue,
+}
+
+/// A Q table loaded to compare with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedQ {
+    /// The file's name.
+    pub name: String,
+    /// Q(s, ·) per cell (`None` on walls and terminals).
+    pub q: Rc<Vec<Option<[f64; 4]>>>,
+    /// max_a Q(s, a) on open cells; the true U (the terminal's reward) elsewhere.
+    pub utility: Rc<Vec<f64>>,
+    pub greedy: Rc<Greedy>,
+}
+
+/// Learner 1's Q against the loaded table, over the open cells.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QComparison {
+    /// Cells where the greedy actions (with ties) are the same.
+    pub agree: usize,
+    pub open: usize,
+    /// The largest |Q(s, a) − Q_loaded(s, a)|.
+    pub max_abs_diff: f64,
 }
 
 /// What the heat map over a learner's grid shows.
@@ -141,6 +187,8 @@ pub struct LearnLab {
     pub show_traces: bool,
     pub selected: Option<usize>,
     pub model_action: Option<Action>,
+    /// A Q table loaded to compare with (it fits `grid`).
+    pub loaded_q: Option<LoadedQ>,
 }
 
 impl Default for LearnLab {
@@ -176,6 +224,7 @@ impl LearnLab {
             show_traces: false,
             selected: None,
             model_action: None,
+            loaded_q: None,
         }
     }
 
@@ -215,6 +264,10 @@ impl LearnLab {
         );
         self.true_policy = Rc::new(solve::greedy(&model, &solution.utility));
         self.true_utility = Rc::new(solution.utility);
+        if self.grid.as_ref().is_some_and(|g| **g != *grid) {
+            // A table of the old layout does not fit the new one.
+            self.loaded_q = None;
+        }
         self.grid = Some(grid);
         self.pending = None;
         self.rebuild();
@@ -258,6 +311,98 @@ impl LearnLab {
             Some(g) => self.build(g),
             None => self.rebuild(),
         }
+    }
+
+    /// Learner `i`'s Q as an `rl-lab-q-table` file (TD's Q through the true
+    /// model and ADP's through its learned one, as `rl-lab learn … --save-q`).
+    pub fn q_table_json(&self, i: usize) -> Option<String> {
+        self.sessions.get(i).map(|s| QTable::from_agent(&s.agent).to_json())
+    }
+
+    /// The file name a download of learner `i`'s Q gets.
+    pub fn q_table_file_name(&self, i: usize) -> String {
+        let learner = self
+            .sessions
+            .get(i)
+            .map_or(self.settings.learner, |s| s.settings.learner);
+        q_table_file_name(learner.id(), self.grid.as_ref().map_or("", |g| g.name()))
+    }
+
+    /// Reads a Q table file: refused with a located notice when it is not a
+    /// Q table or does not fit the layout; else shown beside learner 1, or
+    /// made learner 1's Q.
+    fn load_q_table(&mut self, name: String, text: &str, how: QLoad) {
+        let Some(grid) = self.grid.clone() else { return };
+        let table = match QTable::from_json(text).and_then(|t| t.check_layout(&grid).map(|()| t)) {
+            Ok(t) => t,
+            Err(e) => {
+                self.notice = Some(Notice::error(e.text(&name)));
+                return;
+            }
+        };
+        let cells = table.cells();
+        match how {
+            QLoad::Compare => {
+                let utility = cells
+                    .iter()
+                    .enumerate()
+                    .map(|(s, q)| match q {
+                        Some(q) => q[0].max(q[1]).max(q[2].max(q[3])),
+                        None => self.true_utility.get(s).copied().unwrap_or(0.0),
+                    })
+                    .collect();
+                let greedy = greedy_of(cells.iter().map(|q| tied_best(q.as_ref())).collect());
+                self.loaded_q = Some(LoadedQ {
+                    name: name.clone(),
+                    q: Rc::new(cells),
+                    utility: Rc::new(utility),
+                    greedy: Rc::new(greedy),
+                });
+                self.notice = Some(Notice::info(
+                    Text::new("learn-q-loaded").arg("file", Text::verbatim(name)),
+                ));
+            }
+            QLoad::Continue => {
+                self.activity = Activity::Idle;
+                let Some(s) = self.sessions.first_mut() else { return };
+                match s.agent.load_q(&cells) {
+                    Ok(()) => {
+                        s.last = None;
+                        self.notice = Some(Notice::info(
+                            Text::new("learn-q-continued").arg("file", Text::verbatim(name)),
+                        ));
+                    }
+                    Err(e) => {
+                        self.notice = Some(Notice::error(
+                            Text::new("learn-q-refused")
+                                .arg("file", Text::verbatim(name))
+                                .arg("error", e.text()),
+                        ))
+                    }
+                }
+            }
+        }
+    }
+
+    /// Learner 1's Q against the loaded table.
+    pub fn q_comparison(&self) -> Option<QComparison> {
+        let loaded = self.loaded_q.as_ref()?;
+        let q = self.sessions.first()?.agent.q_values();
+        let (mut agree, mut open, mut max_abs_diff) = (0, 0, 0.0f64);
+        for (mine, theirs) in q.iter().zip(loaded.q.iter()) {
+            if let (Some(a), Some(b)) = (mine, theirs) {
+                open += 1;
+                agree += usize::from(tied_best(Some(a)) == tied_best(Some(b)));
+                for k in 0..4 {
+                    max_abs_diff = max_abs_diff.max((a[k] - b[k]).abs());
+                }
+            }
+        }
+        Some(QComparison {
+            agree,
+            open,
+            max_abs_diff,
+        })
     }
 
     /// The arrow keys: one step of learner 1 with the action chosen by hand.
@@ -399,6 +544,17 @@ impl LearnLab {
     }
 }
 
+/// The greedy actions of Q(s, ·) with ties (as the learners break them).
+fn tied_best(q: Option<&[f64; 4]>) -> Vec<Action> {
+    q.map_or_else(Vec::new, |q| {
+        solve::backup::arg_max(q)
+            .1
+            .into_iter()
+            .map(Action::from_index)
+            .collect()
+    })
+}
+
 /// The greedy ties as the grid view draws them (action indices).
 pub fn greedy_of(ties: Vec<Vec<Action>>) -> Greedy {
     let ties: Vec<Vec<usize>> = ties
@@ -515,6 +671,15 @@ impl Lab for LearnLab {
             LearnMsg::Select(s) => self.selected = Some(s),
             LearnMsg::ModelAction(a) => self.model_action = Some(a),
             LearnMsg::Drive(a) => self.drive(a),
+            LearnMsg::LoadQTable { name, text, how } => self.load_q_table(name, &text, how),
+            LearnMsg::ClearLoadedQ => self.loaded_q = None,
+            LearnMsg::FileError { name, reason } => {
+                self.notice = Some(Notice::error(
+                    Text::new("learn-file-unreadable")
+                        .arg("file", Text::verbatim(name))
+                        .arg("reason", reason),
+                ))
+            }
         }
     }
 
@@ -709,5 +874,105 @@ mod tests {
             Some(Heat::Visits(v)) => assert_eq!(v.iter().flatten().sum::<f64>(), 1.0),
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn a_q_table_downloads_loads_back_to_compare_and_to_continue_from() {
+        let mut lab = lab();
+        lab.apply(LearnMsg::SetRunEpisodes(200), 0.0);
+        lab.apply(LearnMsg::Run, 0.0);
+        while lab.busy() {
+            lab.frame(0.0, &ticking());
+        }
+        let learned = lab.sessions[0].agent.q_values();
+        let json = lab.q_table_json(0).unwrap();
+        assert_eq!(lab.q_table_file_name(0), "rl-lab-q-learning-aima-4x3-q-table.json");
+        assert_eq!(QTable::from_json(&json).unwrap().cells(), learned);
+        // Compare: shown beside learner 1, which agrees with itself everywhere.
+        let load = |how| LearnMsg::LoadQTable {
+            name: "q.json".into(),
+            text: json.clone(),
+            how,
+        };
+        lab.apply(load(QLoad::Compare), 0.0);
+        assert_eq!(lab.notice.as_ref().map(|n| &*n.text.id), Some("learn-q-loaded"));
+        let loaded = lab.loaded_q.clone().unwrap();
+        assert_eq!(*loaded.q, learned);
+        assert_eq!(loaded.utility[lab.grid().unwrap().index(0, 3)], 1.0, "the terminal's U");
+        let c = lab.q_comparison().unwrap();
+        assert_eq!((c.agree, c.open, c.max_abs_diff), (9, 9, 0.0));
+        // Continue: a fresh learner takes the table's Q and learns on from it.
+        lab.apply(LearnMsg::Reset, 0.0);
+        assert_ne!(lab.sessions[0].agent.q_values(), learned);
+        assert!(lab.q_comparison().unwrap().max_abs_diff > 0.1);
+        lab.apply(load(QLoad::Continue), 0.0);
+        assert_eq!(lab.notice.as_ref().map(|n| &*n.text.id), Some("learn-q-continued"));
+        assert_eq!(lab.sessions[0].agent.q_values(), learned);
+        assert_eq!(lab.q_comparison().unwrap().max_abs_diff, 0.0);
+        lab.apply(LearnMsg::Episode, 0.0);
+        while lab.busy() {
+            lab.frame(1e9, &|| 0.0);
+        }
+        assert_eq!(lab.sessions[0].agent.episodes(), 1);
+        lab.apply(LearnMsg::ClearLoadedQ, 0.0);
+        assert!(lab.loaded_q.is_none() && lab.q_comparison().is_none());
+    }
+
+    #[test]
+    fn a_bad_q_table_is_refused_with_where_and_why_and_nothing_changes() {
+        let mut lab = lab();
+        lab.apply(LearnMsg::Step, 0.0);
+        let before = lab.sessions[0].agent.q_values();
+        let cliff = presets::find("cliff-walking").unwrap().layout();
+        let other = QTable::from_cells(cliff.rows(), cliff.cols(), &vec![None; cliff.cells().len()]).to_json();
+        let mut wall = QTable::from_agent(&lab.sessions[0].agent);
+        wall.q[1][1] = Some([0.0; 4]);
+        for (text, id, words) in [
+            ("{\"format\": ", "q-table-not-json", "bad.json is not valid JSON"),
+            (
+                r#"{"format":"rl-lab-network","version":1}"#,
+                "q-table-not-q-table",
+                "rl-lab-network",
+            ),
+            (
+                other.as_str(),
+                "q-table-size",
+                "bad.json is a 4 × 12 table, but the layout is 3 × 4.",
+            ),
+            (&wall.to_json(), "q-table-cell-blocked", "bad.json, row 2, column 2"),
+        ] {
+            for how in [QLoad::Compare, QLoad::Continue] {
+                lab.apply(
+                    LearnMsg::LoadQTable {
+                        name: "bad.json".into(),
+                        text: text.to_string(),
+                        how,
+                    },
+                    0.0,
+                );
+                let n = lab.notice.clone().unwrap();
+                assert!(n.is_error());
+                assert_eq!(n.text.id, id);
+                let en = n.text.render(Lang::En);
+                assert!(en.contains(words), "{en}");
+                assert!(lab.loaded_q.is_none());
+                assert_eq!(lab.sessions[0].agent.q_values(), before);
+            }
+        }
+        // TD learns U: it compares, but does not continue from a Q table.
+        let json = lab.q_table_json(0).unwrap();
+        let td = lab.settings.with_learner(LearnerChoice::TdOptimal);
+        lab.apply(LearnMsg::SetSettings(td), 0.0);
+        lab.apply(
+            LearnMsg::LoadQTable {
+                name: "q.json".into(),
+                text: json,
+                how: QLoad::Continue,
+            },
+            0.0,
+        );
+        let n = lab.notice.clone().unwrap();
+        assert_eq!(n.text.id, "learn-q-refused");
+        assert!(n.text.render(Lang::De).contains("q.json"));
     }
 }

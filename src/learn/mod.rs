@@ -57,7 +57,7 @@ pub use adp::{AdpLearner, CountModel, SolveSummary};
 pub use agent::{optimal_policy, Agent, EpisodeEnd, GridLearner, StepRecord, Update};
 pub use control::{ControlKind, ControlLearner};
 pub use env::{GridEnv, Transition};
-pub use q_table::{QTable, QTableError};
+pub use q_table::{CellProblem, QTable, QTableError, ShapeProblem};
 pub use schedule::{EpsilonSchedule, Exploration, ExplorationFunction, LearningRate};
 pub use td::TdLearner;
 pub use traces::{TraceKind, Traces};
@@ -193,6 +193,8 @@ pub enum LearnError {
     },
     Reward(f64),
     NotByHand(&'static str),
+    /// A Q table was loaded into a learner that does not learn Q (its method name).
+    QNotLearned(&'static str),
 }
 
 impl crate::i18n::Localize for LearnError {
@@ -234,6 +236,7 @@ impl crate::i18n::Localize for LearnError {
                 .arg("col2", to.1 + 1),
             LearnError::Reward(v) => Text::new("error-learn-reward").val("value", *v),
             LearnError::NotByHand(l) => Text::new("error-learn-not-by-hand").arg("learner", *l),
+            LearnError::QNotLearned(l) => Text::new("error-learn-q-not-learned").arg("learner", *l),
         }
     }
 }

@@ -17,6 +17,7 @@
 
 use super::Agent;
 use crate::gridworld::Gridworld;
+use crate::i18n::Text;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -38,8 +39,12 @@ pub enum QTableError {
     Version(u64),
     #[error("the actions must be listed as up, right, down, left; got {0:?}")]
     Actions(Vec<String>),
-    #[error("the table says {rows} × {cols} but {what}")]
-    Shape { rows: usize, cols: usize, what: String },
+    #[error("the table says {rows} × {cols} but {problem}")]
+    Shape {
+        rows: usize,
+        cols: usize,
+        problem: ShapeProblem,
+    },
     #[error("Q at row {}, column {}, action {action} is not a finite number", .row + 1, .col + 1)]
     Value {
         row: usize,
@@ -53,8 +58,87 @@ pub enum QTableError {
         layout_rows: usize,
         layout_cols: usize,
     },
-    #[error("row {}, column {}: {what}", .row + 1, .col + 1)]
-    Cell { row: usize, col: usize, what: &'static str },
+    #[error("row {}, column {}: {problem}", .row + 1, .col + 1)]
+    Cell {
+        row: usize,
+        col: usize,
+        problem: CellProblem,
+    },
+}
+
+/// How `q` disagrees with `rows` × `cols`.
+#[derive(Debug, Error, Clone, Copy, PartialEq, Eq)]
+pub enum ShapeProblem {
+    #[error("`q` has {0} rows")]
+    Rows(usize),
+    /// Row `row` (0-based) has `entries` entries.
+    #[error("row {} of `q` has {entries} entries", .row + 1)]
+    Entries { row: usize, entries: usize },
+}
+
+/// How a cell of the table disagrees with the layout.
+#[derive(Debug, Error, Clone, Copy, PartialEq, Eq)]
+pub enum CellProblem {
+    #[error("an open cell has no Q values")]
+    MissingValues,
+    #[error("a wall or terminal has Q values (it must be null)")]
+    ValuesWhereNoAction,
+}
+
+impl QTableError {
+    /// Why `file` was refused, as a catalogue text (the Learn and Deep RL
+    /// views' notices); rows and columns 1-based as in the messages above.
+    pub fn text(&self, file: &str) -> Text {
+        let f = || Text::verbatim(file.to_string());
+        match self {
+            QTableError::Json(detail) => Text::new("q-table-not-json")
+                .arg("file", f())
+                .arg("detail", detail.clone()),
+            QTableError::Format(found) => Text::new("q-table-not-q-table")
+                .arg("file", f())
+                .arg("found", Text::verbatim(found.clone())),
+            QTableError::Version(v) => Text::new("q-table-version").arg("file", f()).arg("version", *v),
+            QTableError::Actions(found) => Text::new("q-table-actions")
+                .arg("file", f())
+                .arg("found", Text::verbatim(found.join(", "))),
+            QTableError::Shape { rows, cols, problem } => match *problem {
+                ShapeProblem::Rows(got) => Text::new("q-table-shape-rows")
+                    .arg("file", f())
+                    .arg("rows", *rows)
+                    .arg("cols", *cols)
+                    .arg("got", got),
+                ShapeProblem::Entries { row, entries } => Text::new("q-table-shape-entries")
+                    .arg("file", f())
+                    .arg("rows", *rows)
+                    .arg("cols", *cols)
+                    .arg("row", row + 1)
+                    .arg("got", entries),
+            },
+            QTableError::Value { row, col, action } => Text::new("q-table-value")
+                .arg("file", f())
+                .arg("row", row + 1)
+                .arg("col", col + 1)
+                .arg("action", *action),
+            QTableError::LayoutSize {
+                rows,
+                cols,
+                layout_rows,
+                layout_cols,
+            } => Text::new("q-table-size")
+                .arg("file", f())
+                .arg("rows", *rows)
+                .arg("cols", *cols)
+                .arg("layout_rows", *layout_rows)
+                .arg("layout_cols", *layout_cols),
+            QTableError::Cell { row, col, problem } => Text::new(match problem {
+                CellProblem::MissingValues => "q-table-cell-missing",
+                CellProblem::ValuesWhereNoAction => "q-table-cell-blocked",
+            })
+            .arg("file", f())
+            .arg("row", row + 1)
+            .arg("col", col + 1),
+        }
+    }
 }
 
 /// Q(s, ·) per cell of a grid.
@@ -116,17 +200,20 @@ impl QTable {
         if table.actions != Q_TABLE_ACTIONS {
             return Err(QTableError::Actions(table.actions));
         }
-        let shape = |what: String| QTableError::Shape {
+        let shape = |problem: ShapeProblem| QTableError::Shape {
             rows: table.rows,
             cols: table.cols,
-            what,
+            problem,
         };
         if table.q.len() != table.rows {
-            return Err(shape(format!("`q` has {} rows", table.q.len())));
+            return Err(shape(ShapeProblem::Rows(table.q.len())));
         }
         for (r, row) in table.q.iter().enumerate() {
             if row.len() != table.cols {
-                return Err(shape(format!("row {} of `q` has {} entries", r + 1, row.len())));
+                return Err(shape(ShapeProblem::Entries {
+                    row: r,
+                    entries: row.len(),
+                }));
             }
             for (c, cell) in row.iter().enumerate() {
                 if let Some(q) = cell {
@@ -161,14 +248,14 @@ impl QTable {
                         return Err(QTableError::Cell {
                             row: r,
                             col: c,
-                            what: "an open cell has no Q values",
+                            problem: CellProblem::MissingValues,
                         })
                     }
                     (false, true) => {
                         return Err(QTableError::Cell {
                             row: r,
                             col: c,
-                            what: "a wall or terminal has Q values (it must be null)",
+                            problem: CellProblem::ValuesWhereNoAction,
                         })
                     }
                     _ => {}
@@ -177,6 +264,32 @@ impl QTable {
         }
         Ok(())
     }
+}
+
+/// A file-name-friendly form of a layout's name.
+pub fn slug(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    let s = s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-");
+    if s.is_empty() {
+        "gridworld".into()
+    } else {
+        s
+    }
+}
+
+/// The name a download of learner `learner`'s Q on the layout `layout`
+/// gets: `rl-lab-q-learning-aima-4x3-q-table.json`.
+pub fn q_table_file_name(learner: &str, layout: &str) -> String {
+    format!("rl-lab-{learner}-{}-q-table.json", slug(layout))
 }
 
 #[cfg(test)]
@@ -217,8 +330,13 @@ mod tests {
                 "cannot read",
             ),
         ] {
-            let err = QTable::from_json(bad).unwrap_err().to_string();
-            assert!(err.contains(want), "{bad}: {err}");
+            let err = QTable::from_json(bad).unwrap_err();
+            assert!(err.to_string().contains(want), "{bad}: {err}");
+            // The notice's text names the file in every language.
+            for lang in crate::i18n::Lang::ALL {
+                let text = err.text("f.json").render(lang);
+                assert!(text.starts_with("f.json") && !text.contains("{"), "{lang:?}: {text}");
+            }
         }
         // A wall given values.
         let mut wrong = table.clone();

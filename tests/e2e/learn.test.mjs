@@ -3,6 +3,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 
+import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { openApp, dragSlider, ROOT, OUT, useBrowser } from './lib.mjs';
 
@@ -302,6 +303,55 @@ test('budget: a 10 000-episode Run on the AIMA grid finishes in under 1 s and th
   assert.ok(result.longest < 250, `the page froze for ${result.longest} ms`);
   assert.ok(result.frames >= 2, `only ${result.frames} frames`);
   assert.equal(await page.locator('.learner-1').getAttribute('data-episodes'), '10000');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the Q table downloads, loads back to compare and to continue from; a bad file is refused', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1440, height: 900 } });
+  await openLearn(page);
+  await setField(page, 'Episodes per Run', 100);
+  await runAndWait(page);
+  const learned = await panelCells(page);
+  const [d] = await Promise.all([page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Download the Q table (JSON)' }).click()]);
+  assert.equal(d.suggestedFilename(), 'rl-lab-q-learning-aima-4x3-q-table.json');
+  const path = join(OUT, d.suggestedFilename());
+  await d.saveAs(path);
+  const table = JSON.parse(await readFile(path, 'utf8'));
+  assert.equal(table.format, 'rl-lab-q-table');
+  assert.deepEqual([table.rows, table.cols], [3, 4]);
+  assert.equal(table.q[1][1], null, 'the wall');
+  // Back in to compare: learner 1 agrees with its own table everywhere.
+  await page.getByLabel('Load a Q table to compare').setInputFiles(path);
+  await page.getByRole('status').filter({ hasText: `Loaded the Q table ${d.suggestedFilename()}` }).waitFor();
+  const compare = page.locator('.learn-q-compare');
+  assert.deepEqual([await compare.getAttribute('data-agree'), await compare.getAttribute('data-open'),
+    await compare.getAttribute('data-max-diff')], ['9', '9', '0']);
+  assert.equal(await page.locator('.learn-boards [role=grid]').count(), 2);
+  // A fresh learner continues from the file: the values are the downloaded ones.
+  await page.getByRole('button', { name: 'Reset', exact: true }).click();
+  assert.notEqual(await compare.getAttribute('data-max-diff'), '0');
+  await page.getByLabel('Continue from a Q table').setInputFiles(path);
+  await page.getByRole('status').filter({ hasText: 'Learner 1 continues from the Q table' }).waitFor();
+  assert.equal(await compare.getAttribute('data-max-diff'), '0');
+  // (The terminals' U is what the learner has seen of them: not in the file.)
+  const open = (cells) => Object.fromEntries(Object.entries(cells).filter(([k]) => {
+    const [r, c] = k.split(',').map(Number);
+    return table.q[r][c] !== null;
+  }));
+  assert.deepEqual(open(await panelCells(page)), open(learned));
+  const continued = await panelCells(page);
+  // A broken file and a table of another layout are refused, saying where.
+  await page.getByLabel('Load a Q table to compare').setInputFiles({ name: 'broken.json', mimeType: 'application/json',
+    buffer: Buffer.from('{"format": "rl-lab-q-table", ') });
+  await page.getByRole('alert').filter({ hasText: /^broken\.json is not valid JSON: .*line 1/ }).waitFor();
+  await page.getByLabel('Continue from a Q table').setInputFiles({ name: 'small.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ ...table, rows: 1, cols: 1, q: [[null]] })) });
+  await page.getByRole('alert').filter({ hasText: 'small.json is a 1 × 1 table, but the layout is 3 × 4.' }).waitFor();
+  assert.deepEqual(await panelCells(page), continued, 'nothing changed');
+  await page.getByRole('button', { name: 'Hide the loaded Q table' }).click();
+  assert.equal(await page.locator('.loaded-panel').count(), 0);
   assert.deepEqual(errors, []);
   await context.close();
 });

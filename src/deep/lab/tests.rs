@@ -376,7 +376,7 @@ fn the_gridworld_q_table_goes_out_and_comes_back_and_checks_the_layout() {
         0.0,
     );
     let n = lab.notice.clone().unwrap();
-    assert_eq!(n.text.id, "deep-import-q-size");
+    assert_eq!(n.text.id, "q-table-size");
     let en = n.text.render(Lang::En);
     assert!(
         en.contains("cliff.json") && en.contains("3") && en.contains("4"),

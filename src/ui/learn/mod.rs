@@ -11,10 +11,11 @@
 pub mod board;
 pub mod charts;
 pub mod explain;
+pub mod q_files;
 pub mod settings_panel;
 
 use crate::gridworld::{Action, Gridworld};
-use crate::i18n::{tr, Text};
+use crate::i18n::{fmt_num, tr, Text};
 use crate::learn::lab::{greedy_of, Heat, LearnLab, LearnMsg, LearnToggle, MAX_RUN_EPISODES, MAX_SPEED, MIN_SPEED};
 use crate::learn::settings::LearnerChoice;
 use crate::solve::Greedy;
@@ -23,6 +24,7 @@ use crate::ui::widgets::{GridView, NoticeView, NumberSlider, WholeField};
 use board::Board;
 use charts::{LearnCharts, LearnerSeries};
 use explain::{ExplainStep, ModelTable};
+use q_files::QFiles;
 use settings_panel::LearnerSettings;
 use std::rc::Rc;
 use web_sys::{HtmlInputElement, HtmlSelectElement};
@@ -75,7 +77,12 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
     };
     let show_true = l.show_true;
     let heat_shown = l.show_visits || l.show_traces;
-    let layout_key = format!("{show_true}{heat_shown}{}{}", l.sessions.len(), l.setup_error.is_some());
+    let layout_key = format!(
+        "{show_true}{heat_shown}{}{}{}",
+        l.sessions.len(),
+        l.setup_error.is_some(),
+        l.loaded_q.is_some()
+    );
     let idle = l.idle();
     let running = l.running();
     let msg = |m: LearnMsg| {
@@ -157,6 +164,34 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                 </section>
             }
         });
+    // A Q table loaded to compare with, and how learner 1's Q differs from it.
+    let loaded_panel = l.loaded_q.as_ref().map(|loaded| {
+        let file = Text::verbatim(loaded.name.clone());
+        let compare = l.q_comparison().map(|c| {
+            html! {
+                <p class="status learn-q-compare" data-agree={c.agree.to_string()} data-open={c.open.to_string()}
+                    data-max-diff={c.max_abs_diff.to_string()}>
+                    {Text::new("learn-loaded-compare").arg("agree", c.agree).arg("open", c.open)
+                        .arg("diff", fmt_num(lang, c.max_abs_diff, 3)).render(lang)}
+                </p>
+            }
+        });
+        html! {
+            <section class="learner-panel loaded-panel" aria-label={Text::new("learn-loaded-title").arg("file", file.clone()).render(lang)}
+                data-file={loaded.name.clone()}>
+                <h2 class="panel-title">{Text::new("learn-loaded-title").arg("file", file.clone()).render(lang)}</h2>
+                <div class="learn-grid loaded-grid">
+                    <GridView grid={g.clone()} utility={loaded.utility.clone()} greedy={loaded.greedy.clone()} decimals={2}
+                        q={l.show_q.then(|| loaded.q.clone())}
+                        label={AttrValue::from(Text::new("learn-loaded-grid-label").arg("file", file).arg("name", g.name()).render(lang))} />
+                </div>
+                { for compare }
+                <div class="buttons">
+                    <button type="button" onclick={msg(LearnMsg::ClearLoadedQ)}>{t("learn-clear-loaded")}</button>
+                </div>
+            </section>
+        }
+    });
     // --- explain panels, the learned model, charts
     let explains = l.sessions.iter().enumerate().map(|(i, s)| {
         html! {
@@ -205,9 +240,10 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     }
                     <NoticeView notice={l.notice.clone()} />
                     { for pending }
-                    <div class={classes!("learn-boards", (l.sessions.len() + usize::from(truth_panel.is_some()) > 1).then_some("split"))}>
+                    <div class={classes!("learn-boards", (l.sessions.len() + usize::from(truth_panel.is_some()) + usize::from(loaded_panel.is_some()) > 1).then_some("split"))}>
                         { for panels }
                         { for truth_panel }
+                        { for loaded_panel }
                     </div>
                     <p class="hint drive-hint">{
                         if l.can_drive() {
@@ -264,6 +300,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     </section>
                     <LearnerSettings settings={l.settings.clone()} on_change={dispatch.reform(LearnMsg::SetSettings)}
                         on_invalid={on_invalid} />
+                    <QFiles lab={handle.clone()} />
                 </aside>
             </div>
         </section>

@@ -71,6 +71,7 @@ error-learn-not-open = die Zelle in Zeile { $row }, Spalte { $col } ist nicht fr
 error-learn-impossible = von Zeile { $row }, Spalte { $col } erreicht die Bewegung { $action } Zeile { $row2 }, Spalte { $col2 } nicht (P = 0)
 error-learn-reward = die Belohnung { $value } ist keine endliche Zahl
 error-learn-not-by-hand = { $learner } wählt seine nächste Aktion selbst; von Hand steuern lassen sich TD, ADP, Q-Lernen (ohne Traces) oder Dyna-Q
+error-learn-q-not-learned = { $learner } lernt kein Q (TD lernt U, ADP ein Modell); nur Q-Lernen, SARSA und Dyna-Q können von einer Q-Tabelle aus weiterlernen
 
 ## Der Wagen mit Stab
 error-cartpole-range = { $name } muss in { $range } liegen, erhalten: { $value }

@@ -71,6 +71,7 @@ error-learn-not-open = the cell at row { $row }, column { $col } is not an open 
 error-learn-impossible = from row { $row }, column { $col }, moving { $action } cannot reach row { $row2 }, column { $col2 } (P = 0)
 error-learn-reward = reward { $value } is not a finite number
 error-learn-not-by-hand = { $learner } chooses its next action itself; drive TD, ADP, Q-learning (without traces) or Dyna-Q by hand instead
+error-learn-q-not-learned = { $learner } does not learn Q (TD learns U, ADP a model); only Q-learning, SARSA and Dyna-Q can continue from a Q table
 
 ## The cart-pole
 error-cartpole-range = { $name } must lie in { $range }, got { $value }

@@ -71,6 +71,7 @@ error-learn-not-open = celica v vrstici { $row }, stolpcu { $col } ni prosta, za
 error-learn-impossible = iz vrstice { $row }, stolpca { $col } premik { $action } ne more doseči vrstice { $row2 }, stolpca { $col2 } (P = 0)
 error-learn-reward = nagrada { $value } ni končno število
 error-learn-not-by-hand = { $learner } sam izbira naslednje dejanje; ročno lahko vodite TD, ADP, Q-učenje (brez sledi) ali Dyna-Q
+error-learn-q-not-learned = { $learner } se ne uči Q (TD se uči U, ADP model); iz tabele Q lahko nadaljujejo le Q-učenje, SARSA in Dyna-Q
 
 ## Voziček z drogom
 error-cartpole-range = { $name } mora biti v { $range }, dano je { $value }
