@@ -6,7 +6,11 @@
 //! - thinning: the indices of at most [`MAX_POINTS`] evenly spaced points
 //!   (every k-th and the last), so a million-episode curve draws as fast as
 //!   a short one;
-//! - bucket means for long traces ([`downsample`]).
+//! - bucket means for long traces ([`downsample`]);
+//! - the x ticks of a chart over episodes ([`integer_ticks`]): whole
+//!   numbers, each once (a float axis over 1..3 labelled `{:.0}` reads
+//!   "1 1 1 2 2");
+//! - the font size a caption fits its canvas at ([`fitted_font`]).
 
 /// Most points a curve is drawn with; longer series are thinned evenly.
 pub const MAX_POINTS: usize = 800;
@@ -95,9 +99,104 @@ pub fn padded_range<'a>(series: impl Iterator<Item = &'a [f64]>, floor_zero: boo
     (if floor_zero && lo >= 0.0 { 0.0 } else { lo - pad }, hi + pad)
 }
 
+/// The x ticks of a chart whose axis runs over the whole numbers
+/// `first..=last` (episodes): multiples of a step of 1, 2 or 5 × 10^k, the
+/// smallest that gives at most `most` ticks; every tick a whole number,
+/// each once, within the range. When no multiple of that step falls in the
+/// range (a short range and `most` = 1), the one tick is `first`.
+pub fn integer_ticks(first: usize, last: usize, most: usize) -> Vec<usize> {
+    let most = most.max(1);
+    if last <= first {
+        return vec![first];
+    }
+    let multiples = |step: usize| (first.div_ceil(step)..=last / step).map(move |k| k * step);
+    let mut base = 1usize;
+    loop {
+        for m in [1, 2, 5] {
+            let step = base.saturating_mul(m);
+            let count = (last / step + 1).saturating_sub(first.div_ceil(step));
+            if count <= most {
+                let ticks: Vec<usize> = multiples(step).collect();
+                return if ticks.is_empty() { vec![first] } else { ticks };
+            }
+        }
+        base = base.saturating_mul(10);
+    }
+}
+
+/// How many x ticks fit an axis `width` CSS pixels long: one per 70 px,
+/// between 2 and 10.
+pub fn ticks_for_width(width: f64) -> usize {
+    if width.is_finite() {
+        ((width / 70.0) as usize).clamp(2, 10)
+    } else {
+        2
+    }
+}
+
+/// The font size at which a caption `width_at_size` wide at font size
+/// `size` fits in `available` (text width grows in proportion to the font
+/// size): `size` when it fits, smaller when not, never below `min`. When it
+/// does not fit even at `min` the caller shortens the text.
+pub fn fitted_font(size: f64, width_at_size: f64, available: f64, min: f64) -> f64 {
+    if width_at_size.is_nan() || width_at_size <= 0.0 || width_at_size <= available {
+        return size;
+    }
+    (size * available.max(0.0) / width_at_size)
+        .floor()
+        .clamp(min.min(size), size)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn x_ticks_are_whole_numbers_each_once_within_the_range() {
+        // The few-points case that read "1 1 1 2 2".
+        assert_eq!(integer_ticks(1, 2, 10), vec![1, 2]);
+        assert_eq!(integer_ticks(1, 3, 10), vec![1, 2, 3]);
+        assert_eq!(integer_ticks(1, 5, 10), vec![1, 2, 3, 4, 5]);
+        assert_eq!(integer_ticks(0, 10, 10), vec![0, 2, 4, 6, 8, 10]);
+        assert_eq!(integer_ticks(1, 1, 10), vec![1]);
+        assert_eq!(integer_ticks(3, 0, 10), vec![3]);
+        assert_eq!(integer_ticks(1, 4, 1), vec![1]);
+        assert_eq!(integer_ticks(0, 1000, 5), vec![0, 500, 1000]);
+        assert_eq!(
+            integer_ticks(1, 1_000_000, 10),
+            (1..=10).map(|k| k * 100_000).collect::<Vec<_>>()
+        );
+        assert_eq!(
+            integer_ticks(1, 1_000_000, 9),
+            (1..=5).map(|k| k * 200_000).collect::<Vec<_>>()
+        );
+        for first in 0..4 {
+            for last in first..300 {
+                for most in 1..12 {
+                    let t = integer_ticks(first, last, most);
+                    assert!(!t.is_empty() && t.len() <= most, "{first}..{last} ({most}): {t:?}");
+                    assert!(t.windows(2).all(|w| w[0] < w[1]), "{t:?}");
+                    assert!(t.iter().all(|&x| (first..=last).contains(&x)), "{t:?}");
+                    // Evenly spaced.
+                    assert!(t.windows(3).all(|w| w[1] - w[0] == w[2] - w[1]), "{t:?}");
+                }
+            }
+        }
+        assert_eq!(ticks_for_width(320.0), 4);
+        assert_eq!(ticks_for_width(100.0), 2);
+        assert_eq!(ticks_for_width(5000.0), 10);
+        assert_eq!(ticks_for_width(f64::NAN), 2);
+    }
+
+    #[test]
+    fn a_caption_shrinks_to_fit_but_not_below_the_minimum() {
+        assert_eq!(fitted_font(16.0, 200.0, 300.0, 9.0), 16.0);
+        assert_eq!(fitted_font(16.0, 400.0, 300.0, 9.0), 12.0);
+        assert_eq!(fitted_font(16.0, 4000.0, 300.0, 9.0), 9.0);
+        assert_eq!(fitted_font(16.0, 0.0, 300.0, 9.0), 16.0);
+        assert_eq!(fitted_font(16.0, f64::NAN, 300.0, 9.0), 16.0);
+        assert_eq!(fitted_font(8.0, 400.0, 300.0, 9.0), 8.0);
+    }
 
     #[test]
     fn the_moving_average_is_the_trailing_mean() {

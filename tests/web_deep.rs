@@ -131,6 +131,22 @@ fn tinted(canvas: &Element, blue: bool) -> u32 {
         .unwrap_or(0.0) as u32
 }
 
+/// Opaque pixels of exactly this colour.
+fn coloured(canvas: &Element, c: plotters::style::RGBColor) -> u32 {
+    let count = js_sys::Function::new_with_args(
+        "c, r, g, b",
+        "if (!c.width || !c.height) return 0; \
+         const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; let n = 0; \
+         for (let i = 0; i < d.length; i += 4) { if (d[i] === r && d[i + 1] === g && d[i + 2] === b && d[i + 3] === 255) n++; } return n;",
+    );
+    let args = js_sys::Array::of4(canvas, &c.0.into(), &c.1.into(), &c.2.into());
+    count
+        .apply(&wasm_bindgen::JsValue::NULL, &args)
+        .unwrap()
+        .as_f64()
+        .unwrap_or(0.0) as u32
+}
+
 /// Waits (frame by frame, at most `max_s` seconds) until `ok` holds.
 async fn until(max_s: f64, what: &str, ok: impl Fn() -> bool) {
     let t0 = js_sys::Date::now();
@@ -178,8 +194,12 @@ async fn the_tab_mounts_with_labelled_controls_and_described_canvases() {
     let status = find(&root, "output.run-status").text_content().unwrap();
     assert_eq!(status, "Not trained yet: press Train.");
     assert!(button(&root, "Stop").has_attribute("disabled"));
-    // The cart at rest is drawn with the hint.
+    // The cart at rest is drawn with the hint; the empty pictures say how to fill them.
     assert!(ink(&find(&root, "canvas.deep-anim")) > 1000);
+    for class in ["deep-replay-canvas", "deep-td-canvas", "deep-phase"] {
+        let c = find(&root, &format!("canvas.{class}"));
+        assert!(ink(&c) > 150, "{class}: {} inked pixels before training", ink(&c));
+    }
     root.remove();
 }
 
@@ -189,6 +209,8 @@ async fn a_short_cartpole_run_completes_and_draws_its_charts_and_replay_memory()
     type_into(&root, "deep-limit", "20").await;
     type_into(&root, "deep-learning-starts", "100").await;
     type_into(&root, "deep-hidden-units", "32").await;
+    // Syncs within the run, to be marked on the charts.
+    type_into(&root, "deep-target-sync", "50").await;
     button(&root, "Train").click();
     yew::scheduler::flush().await;
     assert_eq!(data(&find(&root, "section.deep"), "status"), "training");
@@ -211,6 +233,14 @@ async fn a_short_cartpole_run_completes_and_draws_its_charts_and_replay_memory()
         let c = find(&root, &format!("canvas.{class}"));
         assert!(ink(&c) > 2000, "{class}: {} inked pixels", ink(&c));
         assert!(data(&c, "points").parse::<usize>().unwrap() > 0, "{class}");
+        // The target-network syncs are marked, in their own opaque colour.
+        let marks: usize = data(&c, "sync-marks").parse().unwrap();
+        assert!(marks > 0, "{class}: no sync marks");
+        let sync = coloured(&c, rl_lab::ui::draw::deep::SYNC);
+        assert!(
+            sync > 20 * marks as u32,
+            "{class}: {sync} sync pixels for {marks} marks"
+        );
     }
     let scatter = find(&root, "canvas.deep-replay-canvas");
     assert_eq!(data(&scatter, "drawn"), "true");

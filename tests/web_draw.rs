@@ -11,7 +11,7 @@ use rl_lab::gridworld::presets;
 use rl_lab::i18n::Lang;
 use rl_lab::mdp::Model;
 use rl_lab::solve::{self, value_iteration, Stopping, SweepMode};
-use rl_lab::ui::draw::{cartpole, chart, demos, grid, learning, policy_search, DrawError, Labels};
+use rl_lab::ui::draw::{cartpole, chart, deep, demos, grid, learning, policy_search, DrawError, Labels};
 
 const LABELS: Labels = Labels {
     title: "A chart's title",
@@ -365,7 +365,6 @@ fn the_deep_rl_drawings_draw_at_any_size() {
     use rl_lab::deep::settings::{DeepField, TaskKind};
     use rl_lab::i18n::Lang;
     use rl_lab::lab::Lab;
-    use rl_lab::ui::draw::deep;
     // A short cart-pole run gives every picture real data.
     let mut lab = DeepLab::new();
     lab.apply(DeepMsg::Set(DeepField::HiddenUnits, 16.0), 0.0);
@@ -394,11 +393,12 @@ fn the_deep_rl_drawings_draw_at_any_size() {
                 values,
                 average,
                 syncs: &[1, 3],
+                sync_label: "Zielnetz-Abgleich",
                 colour: deep::SERIES[0],
                 range,
                 lang: Lang::De,
             };
-            each("draw_series_chart", |c| deep::draw_series_chart(c, &chart));
+            each("draw_series_chart", |c| deep::draw_series_chart(c, &chart).map(|_| ()));
         }
     }
     let default_scatter = ReplayScatter::default();
@@ -504,4 +504,120 @@ fn the_deep_rl_drawings_draw_at_any_size() {
         each("draw_catch", |c| deep::draw_catch(c, &p));
     }
     let _ = TaskKind::CartPole;
+}
+
+/// A canvas of `w` × `h` CSS pixels in the page.
+fn sized_canvas(w: u32, h: u32) -> HtmlCanvasElement {
+    let document = web_sys::window().unwrap().document().unwrap();
+    let c: HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+    c.set_attribute("style", &format!("display: block; width: {w}px; height: {h}px"))
+        .unwrap();
+    document.body().unwrap().append_child(&c).unwrap();
+    c
+}
+
+/// Pixels of exactly this colour (opaque).
+fn pixels_of(c: &HtmlCanvasElement, rgb: (u8, u8, u8)) -> usize {
+    let count = js_sys::Function::new_with_args(
+        "c, r, g, b",
+        "if (!c.width || !c.height) return 0; \
+         const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; let n = 0; \
+         for (let i = 0; i < d.length; i += 4) { if (d[i] === r && d[i + 1] === g && d[i + 2] === b && d[i + 3] === 255) n++; } return n;",
+    );
+    let args = js_sys::Array::of4(&c.into(), &rgb.0.into(), &rgb.1.into(), &rgb.2.into());
+    count
+        .apply(&wasm_bindgen::JsValue::NULL, &args)
+        .unwrap()
+        .as_f64()
+        .unwrap_or(0.0) as usize
+}
+
+#[wasm_bindgen_test]
+fn a_learning_curve_of_few_episodes_labels_each_episode_once_and_marks_the_syncs() {
+    let values = [3.0, -1.0, 4.0, 1.0, 5.0];
+    for width in [320, 600, 1200] {
+        for n in 0..=5 {
+            let syncs: Vec<usize> = (1..=n).filter(|e| e % 2 == 1).collect();
+            let chart = deep::SeriesChart {
+                title: "Return per episode (moving average of 5)",
+                x_label: "episode",
+                values: &values[..n],
+                average: true,
+                syncs: &syncs,
+                sync_label: "target sync",
+                colour: deep::SERIES[1],
+                range: None,
+                lang: Lang::En,
+            };
+            let c = sized_canvas(width, 260);
+            let drawn = deep::draw_series_chart(&c, &chart).unwrap();
+            // Whole episodes from 1 to max(n, 2), each once: "1 2", never "1 1 1 2 2".
+            let last = n.max(2);
+            assert!(!drawn.x_ticks.is_empty(), "{width} px, {n} points");
+            assert!(drawn.x_ticks.windows(2).all(|w| w[0] < w[1]), "{:?}", drawn.x_ticks);
+            assert!(
+                drawn.x_ticks.iter().all(|t| (1..=last).contains(t)),
+                "{:?}",
+                drawn.x_ticks
+            );
+            if width >= 600 {
+                assert_eq!(drawn.x_ticks, (1..=last).collect::<Vec<_>>(), "{width} px, {n} points");
+            }
+            // The syncs are drawn, in their own opaque colour.
+            assert_eq!(drawn.sync_marks, syncs.len());
+            let sync = pixels_of(&c, (deep::SYNC.0, deep::SYNC.1, deep::SYNC.2));
+            if syncs.is_empty() {
+                assert_eq!(sync, 0, "{width} px, {n} points");
+            } else {
+                // Each mark is 2 px wide over a fifth of the plot's height (≥ 30 px of it).
+                assert!(sync >= syncs.len() * 30, "{width} px, {n} points: {sync} sync pixels");
+            }
+            c.remove();
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn captions_fit_a_narrow_canvas() {
+    use plotters::prelude::IntoFont;
+    let long = "Povprečna največja vrednost Q v mini paketu (drseče povprečje 20 epizod)";
+    for (w, title) in [(320, long), (320, "Loss"), (900, long)] {
+        let c = sized_canvas(w, 200);
+        let (area, dpr) = rl_lab::ui::draw::plot_area(&c).unwrap().unwrap();
+        let (text, font) = rl_lab::ui::draw::fitted_caption(&area, title, 16.0, dpr);
+        let (width, _) = area.estimate_text_size(&text, &font.into_font().into()).unwrap();
+        assert!(
+            width as f64 <= area.dim_in_pixel().0 as f64 * 0.94,
+            "{w} px: {text} is {width} px"
+        );
+        if title == "Loss" {
+            assert_eq!((text.as_str(), font.1), ("Loss", (16.0 * dpr).round() as u32));
+        } else {
+            assert!(text.starts_with("Povprečna"), "{text}");
+        }
+        if w == 320 && title == long {
+            assert!(font.1 < (16.0 * dpr) as u32, "shrunk: {font:?}");
+        }
+        c.remove();
+    }
+}
+
+#[wasm_bindgen_test]
+fn an_empty_picture_says_how_to_fill_it() {
+    for w in [320, 900] {
+        let c = sized_canvas(w, 240);
+        let lines = deep::draw_hint(&c, "Train to fill the replay memory: its stored states appear here.").unwrap();
+        assert!(!lines.is_empty());
+        assert_eq!(
+            lines.join(" "),
+            "Train to fill the replay memory: its stored states appear here."
+        );
+        if w == 320 {
+            assert!(lines.len() >= 2, "wrapped at 320 px: {lines:?}");
+        }
+        // Ink on the canvas.
+        assert!(pixels_of(&c, (255, 255, 255)) < (c.width() * c.height()) as usize);
+        c.remove();
+    }
+    each("draw_hint", |c| deep::draw_hint(c, "Train").map(|_| ()));
 }

@@ -31,8 +31,9 @@ use crate::i18n::{fmt_num, tr, Lang, Text};
 use crate::series::window_for;
 use crate::ui::draw::cartpole::{draw_cart, CartFrame};
 use crate::ui::draw::deep::{
-    draw_catch, draw_histogram, draw_network, draw_phase, draw_replay_heat, draw_replay_scatter, draw_series_chart,
-    CatchDrawing, HeatPicture, HistogramPicture, NetworkDrawing, PhaseDrawing, ScatterPicture, SeriesChart, SERIES,
+    draw_catch, draw_hint, draw_histogram, draw_network, draw_phase, draw_replay_heat, draw_replay_scatter,
+    draw_series_chart, CatchDrawing, HeatPicture, HistogramPicture, NetworkDrawing, PhaseDrawing, ScatterPicture,
+    SeriesChart, SERIES,
 };
 use crate::ui::draw::{canvas, report, resized};
 use crate::ui::files;
@@ -184,6 +185,7 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
     let shot = lab.snapshot();
     let curves = &shot.curves;
     let episode = tr(lang, "deep-chart-episode");
+    let sync_label = tr(lang, "deep-chart-sync-legend");
     let value_title = if method == DeepMethod::Dqn {
         "deep-chart-value"
     } else {
@@ -221,11 +223,15 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                     values,
                     average,
                     syncs: &curves.syncs,
+                    sync_label: &sync_label,
                     colour,
                     range,
                     lang,
                 };
-                report("learning curve", draw_series_chart(&el, &chart));
+                let drawn = draw_series_chart(&el, &chart).map(|d| {
+                    let _ = el.set_attribute("data-sync-marks", &d.sync_marks.to_string());
+                });
+                report("learning curve", drawn);
             }
         }
     }
@@ -273,6 +279,13 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                     lang,
                 };
                 report("Q picture", draw_phase(&el, &drawing));
+            } else {
+                let hint = if method == DeepMethod::Dqn {
+                    "deep-empty-q"
+                } else {
+                    "deep-empty-pi"
+                };
+                report("Q picture", draw_hint(&el, &tr(lang, hint)).map(|_| ()));
             }
         }
     }
@@ -320,6 +333,11 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                     title: &title,
                 };
                 report("replay memory", draw_replay_heat(&el, &picture));
+            } else {
+                report(
+                    "replay memory",
+                    draw_hint(&el, &tr(lang, "deep-empty-replay")).map(|_| ()),
+                );
             }
         }
     }
@@ -334,6 +352,8 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                     lang,
                 };
                 report("TD errors", draw_histogram(&el, &picture));
+            } else {
+                report("TD errors", draw_hint(&el, &tr(lang, "deep-empty-td")).map(|_| ()));
             }
         }
     }

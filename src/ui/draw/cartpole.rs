@@ -3,11 +3,12 @@
 //! and the imitation picture with plotters; the 3 × 3 × 6 × 3 BOXES.
 //! Each is a pure `draw_*(canvas, data) -> Result<(), DrawError>`.
 
-use super::{plot_area, plot_error, prepare, DrawError, Labels};
+use super::{fitted_caption, plot_area, plot_error, prepare, DrawError, EpisodeAxis, Labels};
 use crate::cartpole::boxes::{NUM_BOXES, THETA_EDGES};
 use crate::cartpole::{Action, State};
 use crate::i18n::{localise_number, Lang};
 use crate::series::downsample;
+use crate::series::ticks_for_width;
 use plotters::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -252,8 +253,9 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
         let peak = finite.fold(0.0f64, |m, v| m.max(v.abs()));
         let lim = if limit.is_finite() && limit > 0.0 { limit } else { 1.0 };
         let hi = (peak.max(lim) * 1.1).max(1e-6);
+        let (caption, caption_font) = fitted_caption(area, title, 13.0, dpr);
         let mut chart = ChartBuilder::on(area)
-            .caption(title, font(13.0))
+            .caption(caption, caption_font)
             .margin((6.0 * dpr) as u32)
             .x_label_area_size((22.0 * dpr) as u32)
             .y_label_area_size((46.0 * dpr) as u32)
@@ -323,12 +325,16 @@ pub fn draw_curves(
         .max(max_steps)
         .max(1) as f64
         * 1.05;
+    // Whole episodes along x, each labelled once.
+    let width = root.dim_in_pixel().0 as f64 / dpr - 58.0;
+    let x_axis = EpisodeAxis::new(0, n as usize, ticks_for_width(width));
+    let (caption, caption_font) = fitted_caption(&root, labels.title, 14.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(labels.title, font(14.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((50.0 * dpr) as u32)
-        .build_cartesian_2d(0.0..n, 0.0..top)
+        .build_cartesian_2d(x_axis, 0.0..top)
         .map_err(plot_error)?;
     chart
         .configure_mesh()
@@ -507,8 +513,9 @@ pub fn draw_imitation(canvas: &HtmlCanvasElement, p: &ImitationPicture) -> Resul
         ty = ty.max(b.abs());
     }
     let (tx, ty) = (tx * 1.1, ty * 1.1);
+    let (caption, caption_font) = fitted_caption(&root, p.title, 13.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(p.title, font(13.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((50.0 * dpr) as u32)

@@ -2,7 +2,7 @@
 //! sweep on a log scale with the stopping threshold ε(1 − γ)/γ, and one
 //! cell's utility over the sweeps.
 
-use super::{plot_area, plot_error, DrawError, Labels};
+use super::{fitted_caption, plot_area, plot_error, DrawError, Labels};
 use plotters::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -35,8 +35,9 @@ pub fn draw_convergence(
     }
     let (lo, hi) = (lo / 2.0, hi * 2.0);
     let n = points.len().max(2);
+    let (caption, caption_font) = fitted_caption(&root, labels.title, 14.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(labels.title, font(14.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((56.0 * dpr) as u32)
@@ -100,8 +101,9 @@ pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], labels: Labels) -
     }
     let pad = (hi - lo) * 0.08;
     let n = values.len().max(2);
+    let (caption, caption_font) = fitted_caption(&root, labels.title, 14.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(labels.title, font(14.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((56.0 * dpr) as u32)

@@ -9,11 +9,11 @@
 //! Every text on a canvas comes in with the picture (from the catalogue).
 //! Actions are told apart by shape or glyph as well as colour.
 
-use super::{plot_area, plot_error, prepare, DrawError};
+use super::{fitted_caption, plot_area, plot_error, prepare, DrawError, EpisodeAxis};
 use crate::deep::pictures::{strongest_edges, Histogram, ReplayHeat, ReplayScatter};
 use crate::i18n::{fmt_short, with_minus, Lang};
 use crate::nn::LayerMagnitudes;
-use crate::series::{padded_range, thinned, window_for};
+use crate::series::{padded_range, thinned, ticks_for_width, window_for};
 use plotters::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -22,8 +22,8 @@ const MUTED: &str = "#4a4a50";
 /// Push left / push right (the cart-pole's actions), as in the Cart-pole view.
 pub const LEFT: RGBColor = RGBColor(36, 86, 166);
 pub const RIGHT: RGBColor = RGBColor(214, 104, 16);
-/// The target-network syncs.
-const SYNC: RGBColor = RGBColor(120, 60, 160);
+/// The target-network syncs' marks (opaque, so a test can find them).
+pub const SYNC: RGBColor = RGBColor(120, 60, 160);
 /// The series colours of the four charts.
 pub const SERIES: [RGBColor; 4] = [
     RGBColor(36, 86, 166),
@@ -52,6 +52,41 @@ fn font(ctx: &CanvasRenderingContext2d, px: f64, bold: bool) {
     ));
 }
 
+/// An empty picture's hint ("Train to fill the replay memory"), centred
+/// and wrapped to the canvas's width; returns the lines drawn.
+pub fn draw_hint(canvas: &HtmlCanvasElement, hint: &str) -> Result<Vec<String>, DrawError> {
+    let (ctx, w, h) = prepare(canvas)?;
+    ctx.set_fill_style_str("#ffffff");
+    ctx.fill_rect(0.0, 0.0, w, h);
+    if w < 40.0 || h < 20.0 {
+        return Ok(Vec::new());
+    }
+    let size = if w < 360.0 { 14.0 } else { 16.0 };
+    font(&ctx, size, false);
+    let room = w - 24.0;
+    let mut lines: Vec<String> = Vec::new();
+    for word in hint.split_whitespace() {
+        let wider = match lines.last() {
+            Some(line) => format!("{line} {word}"),
+            None => word.to_string(),
+        };
+        if lines.is_empty() || ctx.measure_text(&wider)?.width() > room {
+            lines.push(word.to_string());
+        } else if let Some(line) = lines.last_mut() {
+            *line = wider;
+        }
+    }
+    let step = size * 1.35;
+    let top = h / 2.0 - step * (lines.len() as f64 - 1.0) / 2.0;
+    ctx.set_fill_style_str(MUTED);
+    ctx.set_text_align("center");
+    ctx.set_text_baseline("middle");
+    for (k, line) in lines.iter().enumerate() {
+        ctx.fill_text(line, w / 2.0, top + k as f64 * step)?;
+    }
+    Ok(lines)
+}
+
 /// One learning curve.
 pub struct SeriesChart<'a> {
     pub title: &'a str,
@@ -60,9 +95,11 @@ pub struct SeriesChart<'a> {
     pub values: &'a [f64],
     /// Draw the raw values faint and their moving average bold.
     pub average: bool,
-    /// Episodes (1-based) with a target-network sync, drawn as ticks along
-    /// the bottom.
+    /// Episodes (1-based) with a target-network sync, drawn as marks along
+    /// the bottom (with a legend entry `sync_label`).
     pub syncs: &'a [usize],
+    /// The legend's name of the marks ("target sync").
+    pub sync_label: &'a str,
     pub colour: RGBColor,
     /// A fixed y range (ε in [0, 1]).
     pub range: Option<(f64, f64)>,
@@ -70,10 +107,19 @@ pub struct SeriesChart<'a> {
     pub lang: Lang,
 }
 
+/// What [`draw_series_chart`] drew.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SeriesDrawn {
+    /// The episodes labelled along the x axis (whole numbers, each once).
+    pub x_ticks: Vec<usize>,
+    /// Target-network sync marks drawn (one per episode with a sync).
+    pub sync_marks: usize,
+}
+
 /// A value per episode, with its moving average and the syncs.
-pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<(), DrawError> {
+pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<SeriesDrawn, DrawError> {
     let Some((root, dpr)) = plot_area(canvas)? else {
-        return Ok(());
+        return Ok(SeriesDrawn::default());
     };
     let px = |v: f64| (v * dpr).round().max(1.0) as u32;
     let font = |v: f64| ("sans-serif", px(v));
@@ -100,12 +146,17 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
             (lo, hi)
         }
     };
+    let (caption, caption_font) = fitted_caption(&root, c.title, 16.0, dpr);
+    // Whole episodes along x, each labelled once.
+    let last = n.max(2);
+    let x_axis = EpisodeAxis::new(1, last, ticks_for_width(root.dim_in_pixel().0 as f64 / dpr - 62.0));
+    let x_ticks = x_axis.ticks();
     let mut chart = ChartBuilder::on(&root)
-        .caption(c.title, font(16.0))
+        .caption(caption, caption_font)
         .margin(px(8.0))
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(54.0))
-        .build_cartesian_2d(1.0..(n.max(2) as f64), lo..hi)
+        .build_cartesian_2d(x_axis, lo..hi)
         .map_err(plot_error)?;
     chart
         .configure_mesh()
@@ -116,16 +167,21 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(plot_error)?;
-    if !c.syncs.is_empty() {
-        // Ticks along the bottom (the hint under the charts says what they are).
-        let style = ShapeStyle::from(&SYNC.mix(0.5)).stroke_width(px(1.5));
+    // The syncs: opaque marks over the bottom fifth (the hint under the
+    // charts and the legend say what they are), one per episode.
+    let mut syncs: Vec<usize> = c.syncs.iter().copied().filter(|&e| e >= 1 && e <= last).collect();
+    syncs.dedup();
+    if !syncs.is_empty() {
+        let style = ShapeStyle::from(&SYNC).stroke_width(px(2.0));
         chart
             .draw_series(
-                c.syncs
+                syncs
                     .iter()
-                    .map(|&e| PathElement::new(vec![(e as f64, lo), (e as f64, lo + (hi - lo) * 0.07)], style)),
+                    .map(|&e| PathElement::new(vec![(e as f64, lo), (e as f64, lo + (hi - lo) * 0.2)], style)),
             )
-            .map_err(plot_error)?;
+            .map_err(plot_error)?
+            .label(c.sync_label)
+            .legend(move |(x, y)| PathElement::new(vec![(x + 8, y - 6), (x + 8, y + 6)], style));
     }
     let clamp = |v: f64| v.clamp(lo, hi);
     let idx = thinned(n);
@@ -160,8 +216,21 @@ pub fn draw_series_chart(canvas: &HtmlCanvasElement, c: &SeriesChart) -> Result<
             ))
             .map_err(plot_error)?;
     }
+    if !syncs.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(font(12.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .draw()
+            .map_err(plot_error)?;
+    }
     root.present().map_err(plot_error)?;
-    Ok(())
+    Ok(SeriesDrawn {
+        x_ticks,
+        sync_marks: syncs.len(),
+    })
 }
 
 /// The trailing moving average over the finite values of each window (NaN
@@ -211,8 +280,9 @@ pub fn draw_replay_scatter(canvas: &HtmlCanvasElement, p: &ScatterPicture) -> Re
     let tl = (p.theta_limit.abs() * deg).max(1e-6) * 1.05;
     let dl = p.theta_dot_limit.abs().max(1e-6);
     let s = p.scatter;
+    let (caption, caption_font) = fitted_caption(&root, p.title, 16.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(p.title, font(16.0))
+        .caption(caption, caption_font)
         .margin(px(8.0))
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(52.0))
@@ -289,8 +359,9 @@ pub fn draw_histogram(canvas: &HtmlCanvasElement, p: &HistogramPicture) -> Resul
     let h = p.histogram;
     let (lo, hi) = if h.hi > h.lo { (h.lo, h.hi) } else { (-1.0, 1.0) };
     let top = h.counts.iter().copied().max().unwrap_or(0).max(1) as f64 * 1.1;
+    let (caption, caption_font) = fitted_caption(&root, p.title, 16.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(p.title, font(16.0))
+        .caption(caption, caption_font)
         .margin(px(8.0))
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(40.0))

@@ -5,7 +5,7 @@
 //! curve of the inverse-RL objective (plotters).
 
 use super::grid::cell_rect;
-use super::{plot_area, plot_error, prepare, DrawError};
+use super::{fitted_caption, plot_area, plot_error, prepare, DrawError};
 use crate::demos::PathEdge;
 use crate::gridworld::{Cell, Gridworld};
 use crate::palette;
@@ -389,8 +389,9 @@ pub fn draw_objective(canvas: &HtmlCanvasElement, curve: &ObjectiveCurve) -> Res
     }
     let pad = (hi - lo) * 0.08;
     let n = finite.len().max(2);
+    let (caption, caption_font) = fitted_caption(&root, curve.title, 15.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(curve.title, font(15.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((30.0 * dpr) as u32)
         .y_label_area_size((60.0 * dpr) as u32)

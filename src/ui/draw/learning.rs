@@ -5,7 +5,7 @@
 //! heat map.
 
 use super::grid::cell_rect;
-use super::{plot_area, plot_error, prepare, DrawError, Labels};
+use super::{fitted_caption, plot_area, plot_error, prepare, DrawError, Labels};
 use crate::gridworld::{Cell, Gridworld};
 use crate::series::{moving_average, padded_range as bounds, thinned, window_for};
 use plotters::prelude::*;
@@ -43,8 +43,9 @@ pub fn draw_returns(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels
             hi = hi.max(sorted[sorted.len() - 1 - sorted.len() / 50]);
         }
     }
+    let (caption, caption_font) = fitted_caption(&root, labels.title, 14.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(labels.title, font(14.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((52.0 * dpr) as u32)
@@ -103,8 +104,9 @@ pub fn draw_rms(canvas: &HtmlCanvasElement, curves: &[Curve], labels: Labels) ->
     let font = |px: f64| ("sans-serif", (px * dpr) as u32);
     let n = curves.iter().map(|c| c.values.len()).max().unwrap_or(0);
     let (_, hi) = bounds(curves.iter().map(|c| c.values), true);
+    let (caption, caption_font) = fitted_caption(&root, labels.title, 14.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(labels.title, font(14.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((28.0 * dpr) as u32)
         .y_label_area_size((52.0 * dpr) as u32)

@@ -13,8 +13,10 @@ pub mod grid;
 pub mod learning;
 pub mod policy_search;
 
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
-use plotters::prelude::{DrawingArea, IntoDrawingArea, WHITE};
+use plotters::prelude::{DrawingArea, IntoDrawingArea, IntoFont, WHITE};
 use plotters_canvas::CanvasBackend;
 use thiserror::Error;
 use wasm_bindgen::{JsCast, JsValue};
@@ -125,6 +127,84 @@ pub fn plot_area(canvas: &HtmlCanvasElement) -> Result<Option<(PlotArea, f64)>, 
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
     Ok(Some((root, dpr)))
+}
+
+/// Smallest caption font, CSS pixels.
+const MIN_CAPTION_PX: f64 = 9.0;
+
+/// A chart's caption that fits `area`'s width: drawn at `size` CSS pixels
+/// when it fits, else at the size that fits (not below 9 px, see
+/// [`crate::series::fitted_font`]), else cut with "…" at 9 px. Returns the
+/// text and its font (device pixels) for `ChartBuilder::caption`.
+pub fn fitted_caption(area: &PlotArea, title: &str, size: f64, dpr: f64) -> (String, (&'static str, u32)) {
+    let font = |css: f64| ("sans-serif", (css * dpr).round().max(1.0) as u32);
+    // The caption is centred in the area, within its margins.
+    let available = area.dim_in_pixel().0 as f64 * 0.94;
+    let width = |text: &str, css: f64| {
+        area.estimate_text_size(text, &font(css).into_font().into())
+            .map_or(0.0, |(w, _)| w as f64)
+    };
+    let fitted = crate::series::fitted_font(size, width(title, size), available, MIN_CAPTION_PX);
+    if width(title, fitted) <= available {
+        return (title.to_string(), font(fitted));
+    }
+    // Still too wide at the smallest size: shorten it.
+    let mut text: Vec<char> = title.chars().collect();
+    while text.len() > 1 {
+        text.pop();
+        let cut: String = text.iter().collect::<String>().trim_end().to_string() + "…";
+        if width(&cut, fitted) <= available {
+            return (cut, font(fitted));
+        }
+    }
+    (String::new(), font(fitted))
+}
+
+/// An x axis over episodes (or iterations): f64 coordinates, since curves
+/// may be thinned or bucket-averaged, labelled only at the whole-number
+/// `ticks` of [`crate::series::integer_ticks`] (plotters' own key points
+/// for a float range put "1 1 1 2 2" under a chart of two points).
+#[derive(Clone)]
+pub struct EpisodeAxis {
+    inner: RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl EpisodeAxis {
+    /// The axis over `lo..hi` with `most` ticks at most.
+    pub fn new(lo: usize, hi: usize, most: usize) -> EpisodeAxis {
+        let hi = hi.max(lo + 1);
+        EpisodeAxis {
+            inner: (lo as f64..hi as f64).into(),
+            ticks: crate::series::integer_ticks(lo, hi, most)
+                .into_iter()
+                .map(|t| t as f64)
+                .collect(),
+        }
+    }
+    /// The labelled episodes.
+    pub fn ticks(&self) -> Vec<usize> {
+        self.ticks.iter().map(|&t| t as usize).collect()
+    }
+}
+
+impl Ranged for EpisodeAxis {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.inner.map(value, limit)
+    }
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // The bold grid lines and labels only; no light lines between.
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.clone()
+        }
+    }
+    fn range(&self) -> std::ops::Range<f64> {
+        self.inner.range()
+    }
 }
 
 /// A plotters error as a [`DrawError`].

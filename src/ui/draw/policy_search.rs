@@ -6,10 +6,11 @@
 //! path) with plotters. Each is a pure `draw_*(canvas, data) -> Result<(), DrawError>`
 //! that draws at any canvas size.
 
-use super::{plot_area, plot_error, prepare, DrawError};
+use super::{fitted_caption, plot_area, plot_error, prepare, DrawError, EpisodeAxis};
 use crate::ball_in_cup::lab::{StageFrame, UpdateRollout, Viewport};
 use crate::ball_in_cup::{CupParams, Vec2};
 use crate::i18n::{fmt_num, Lang};
+use crate::series::ticks_for_width;
 use plotters::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -426,18 +427,20 @@ pub fn draw_returns(
         .fold(1.0f64, f64::max)
         * 1.08;
     let width = root.dim_in_pixel().0 as f64 / dpr;
+    // Whole iterations along x, each labelled once.
+    let x_axis = EpisodeAxis::new(0, n as usize, ticks_for_width(width - 58.0).max(3));
+    let (caption, caption_font) = fitted_caption(&root, words.title, 17.0, dpr);
     let mut chart = ChartBuilder::on(&root)
-        .caption(words.title, font(17.0))
+        .caption(caption, caption_font)
         .margin((10.0 * dpr) as u32)
         .x_label_area_size((36.0 * dpr) as u32)
         .y_label_area_size((48.0 * dpr) as u32)
-        .build_cartesian_2d(0.0..n, 0.0..top)
+        .build_cartesian_2d(x_axis, 0.0..top)
         .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc(words.x)
         .y_desc(words.y)
-        .x_labels(((width / 70.0) as usize).clamp(3, 12))
         .label_style(font(14.0))
         .axis_desc_style(font(15.0))
         .x_label_formatter(&|v| format!("{v:.0}"))
@@ -607,8 +610,9 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .filter(|v| v.is_finite())
         .fold(0.1f64, f64::max)
         * 1.1;
+    let (caption, caption_font) = fitted_caption(&upper, p.basis_title, 15.0, dpr);
     let mut chart = ChartBuilder::on(&upper)
-        .caption(p.basis_title, font(15.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((22.0 * dpr) as u32)
         .y_label_area_size((42.0 * dpr) as u32)
@@ -646,8 +650,9 @@ pub fn draw_primitive(canvas: &HtmlCanvasElement, p: &PrimitivePicture) -> Resul
         .filter(|v| v.is_finite());
     let (lo, hi) = values.fold((-0.1f64, 0.1f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let pad = (hi - lo) * 0.08;
+    let (caption, caption_font) = fitted_caption(&lower, p.path_title, 15.0, dpr);
     let mut chart = ChartBuilder::on(&lower)
-        .caption(p.path_title, font(15.0))
+        .caption(caption, caption_font)
         .margin((8.0 * dpr) as u32)
         .x_label_area_size((38.0 * dpr) as u32)
         .y_label_area_size((42.0 * dpr) as u32)

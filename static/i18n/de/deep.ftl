@@ -142,7 +142,12 @@ deep-chart-value = Mittleres max Q(s, a) je Episode
 deep-chart-value-baseline = Mittleres V(s) der Baseline je Episode
 deep-chart-epsilon = ε je Episode
 deep-chart-aria = { $title }: { $episodes } Episoden, letzter Wert { $last }; { $syncs } Abgleiche des Zielnetzes markiert
-deep-syncs-note = Die violetten Striche am unteren Rand jedes Diagramms markieren die Episoden, in denen das Zielnetz abgeglichen wurde (θ⁻ ← θ).
+deep-syncs-note = Die violetten Marken am unteren Rand jedes Diagramms („Zielnetz-Abgleich“ in der Legende) sind die Episoden, in denen das Zielnetz abgeglichen wurde (θ⁻ ← θ).
+deep-chart-sync-legend = Zielnetz-Abgleich
+deep-empty-replay = Trainieren füllt den Wiederholungsspeicher: seine gespeicherten Zustände erscheinen hier.
+deep-empty-td = Trainieren: Hier erscheinen die TD-Fehler des letzten Minibatchs.
+deep-empty-q = Trainieren, um hier das gelernte Q zu sehen.
+deep-empty-pi = Trainieren, um hier die gelernte Strategie zu sehen.
 
 ## Der Wiederholungsspeicher
 deep-replay-heading = Der Wiederholungsspeicher D

@@ -142,7 +142,12 @@ deep-chart-value = Mean max Q(s, a) per episode
 deep-chart-value-baseline = Mean V(s) of the baseline per episode
 deep-chart-epsilon = ε per episode
 deep-chart-aria = { $title }: { $episodes } episodes, last value { $last }; { $syncs } target-network syncs marked
-deep-syncs-note = The purple ticks at the bottom of each chart mark the episodes in which the target network was synced (θ⁻ ← θ).
+deep-syncs-note = The purple marks along the bottom of each chart (“target sync” in the legend) are the episodes in which the target network was synced (θ⁻ ← θ).
+deep-chart-sync-legend = target sync
+deep-empty-replay = Train to fill the replay memory: its stored states appear here.
+deep-empty-td = Train: the TD errors of the last minibatch appear here.
+deep-empty-q = Train to see the learned Q here.
+deep-empty-pi = Train to see the learned policy here.
 
 ## The replay memory
 deep-replay-heading = The replay memory D

@@ -148,7 +148,12 @@ deep-chart-value = Povprečni max Q(s, a) na epizodo
 deep-chart-value-baseline = Povprečni V(s) osnovnice na epizodo
 deep-chart-epsilon = ε na epizodo
 deep-chart-aria = { $title }: { $episodes } epizod, zadnja vrednost { $last }; označenih { $syncs } osvežitev ciljne mreže
-deep-syncs-note = Vijolične črtice na dnu vsakega grafa označujejo epizode, v katerih se je ciljna mreža osvežila (θ⁻ ← θ).
+deep-syncs-note = Vijolične oznake na dnu vsakega grafa (v legendi »osvežitev ciljne mreže«) so epizode, v katerih se je ciljna mreža osvežila (θ⁻ ← θ).
+deep-chart-sync-legend = osvežitev ciljne mreže
+deep-empty-replay = Uči, da se spomin ponavljanja napolni: tu se pokažejo shranjena stanja.
+deep-empty-td = Uči: tu se pokažejo napake TD zadnjega mini paketa.
+deep-empty-q = Uči, da tu vidiš naučeni Q.
+deep-empty-pi = Uči, da tu vidiš naučeno strategijo.
 
 ## Pomnilnik izkušenj
 deep-replay-heading = Pomnilnik izkušenj D
