@@ -600,6 +600,49 @@ fn cli_learn_dqn_matches_value_iteration_and_saves_its_q_table() {
 }
 
 #[test]
+fn cli_learn_dqn_with_coordinate_features_learns_from_two_inputs() {
+    let dir = std::env::temp_dir().join(format!("rl-lab-deep-coords-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |features: &str| {
+        let file = dir.join(format!("{features}.json"));
+        let out = json(&[
+            "learn",
+            "--preset",
+            "aima-4x3",
+            "--learner",
+            "dqn",
+            "--features",
+            features,
+            "--episodes",
+            "60",
+            "--seed",
+            "2",
+            "--save-network",
+            file.to_str().unwrap(),
+            "--format",
+            "json",
+        ]);
+        let net = Network::from_json(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        (out, net)
+    };
+    let (coords, net) = run("coordinates");
+    assert_eq!(coords["learner"], "dqn");
+    assert_eq!(coords["returns"].as_array().unwrap().len(), 60);
+    // (row, column) in, Q of the four actions out.
+    assert_eq!((net.inputs(), net.outputs()), (2, 4));
+    // The policy names an action in every open cell and none on the wall.
+    let policy = coords["policy"].as_array().unwrap();
+    assert_eq!(policy.len(), 3);
+    assert!(policy[1][1].is_null(), "the wall: {}", policy[1][1]);
+    assert!(policy[2][0].is_string(), "the start: {}", policy[2][0]);
+    // One-hot features are another network (12 inputs) and another run.
+    let (one_hot, net) = run("one-hot");
+    assert_eq!(net.inputs(), 12);
+    assert_ne!(one_hot["returns"], coords["returns"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn cli_errors_are_one_line_and_exit_1() {
     for (args, want) in [
         (
