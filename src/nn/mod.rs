@@ -33,8 +33,12 @@
 //! **f64, not f32** — measured: a forward and backward pass of a
 //! 4-64-64-2 ReLU network (the loops of this module, per sample, release
 //! build) ran 184 000 samples/s in f64 and 240 000 in f32 natively (1.3×;
-//! 1.2–1.4× from 32 to 256 hidden units; a scratch benchmark, once, on the
-//! project's 2-core machine). The gain is small because these layers are
+//! 1.2–1.4× from 32 to 256 hidden units). That was a one-off: a scratch
+//! benchmark run once on the project's 2-core machine, not in the
+//! repository, so the f32 figure cannot be re-run from here.
+//! The f64 figures are measured today by `cargo bench --bench deep` and,
+//! natively and in wasm, by `make bench-wasm` (the `nn 4-128-2` workloads
+//! of `src/workloads.rs`). The gain is small because these layers are
 //! too narrow for wide vectors to pay, and it would cost: the portable
 //! [`crate::math`] functions, the environments and the gradient checks
 //! (relative error < 10⁻⁶, which needs f64's 16 digits) are all f64, and an
