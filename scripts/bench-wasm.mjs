@@ -176,7 +176,9 @@ const columns = Object.keys(results);
 const fmt = (w, ns) => {
   if (!Number.isFinite(ns)) return "—";
   if (w.unit === "cells") return `${(ns / 1e6).toPrecision(3)} ms`;
-  return `${((w.elements / ns) * 1e3).toPrecision(3)} M/s`;
+  const perSecond = (w.elements / ns) * 1e9;
+  if (perSecond < 1e6) return `${(perSecond / 1e3).toPrecision(3)} k/s`;
+  return `${(perSecond / 1e6).toPrecision(3)} M/s`;
 };
 const header = ["workload", "native", ...columns.flatMap((c) => [c, "×"])];
 const rows = workloads.map((w) => [
@@ -188,7 +190,7 @@ const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].l
 const line = (cells) => "| " + cells.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join(" | ") + " |";
 console.log(`CPU: ${cpus()[0].model} × ${cpus().length}; Node ${process.version}; Chromium: ${chromiumStatus}`);
 console.log(`The fastest batch (≥ 25 ms, after 250 ms of warm-up) of 11 per round, over ${ROUNDS} rounds: the figure least`);
-console.log("disturbed by other load on the machine. Sweeps in ms per sweep, the rest in millions per second;");
+console.log("disturbed by other load on the machine. Sweeps in ms per sweep, the rest in millions (M/s) or thousands (k/s) per second;");
 console.log("× = wasm time / native time. release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
 console.log(line(header));
 console.log("|" + widths.map((w, i) => (i === 0 ? "-".repeat(w + 2) : "-".repeat(w + 1) + ":")).join("|") + "|");

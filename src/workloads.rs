@@ -11,13 +11,23 @@
 //!   (ε-greedy, ε = 0.1, α = 0.1, seed 1), as the Learn view runs them per frame;
 //! - **cart-pole**: [`CARTPOLE_STEPS`] physics steps under a one-comparison
 //!   bang-bang controller that keeps the state bounded, so the loop times the
-//!   physics and not the policy.
+//!   physics and not the policy;
+//! - **nn**: [`NN_SAMPLES`] samples through the cart-pole DQN's network
+//!   (4-128-2, ReLU, seed 1), forward only and forward + backward (the
+//!   gradient of a fixed output gradient, accumulated);
+//! - **dqn**: [`DQN_STEPS`] environment steps of the cart-pole DQN with its
+//!   default settings (seed 0), past its first [`DQN_WARM_UP`] steps, so
+//!   every step also learns from a minibatch of 64 — as the Deep RL view
+//!   trains it.
 //!
 //! The timing itself ([`measure`]) takes the clock as an argument, so this
 //! module never reads one: natively it is `std::time::Instant`, in wasm the
 //! page's `performance.now()`.
 
 use crate::cartpole::{self, physics};
+use crate::deep::{CartPoleTask, Dqn, DqnConfig};
+use crate::nn::{Activation, Gradients, Network, Trace};
+use crate::rng::LabRng;
 use crate::gridworld::{presets, Cell, GridModel, Gridworld, NoiseModel, Params};
 use crate::learn::{Agent, Config, EpsilonSchedule, Exploration, LearningRate, Method};
 use crate::mdp::Model;
@@ -27,6 +37,14 @@ use std::hint::black_box;
 pub const LEARN_CHUNK: usize = 10_000;
 /// Physics steps per cart-pole iteration.
 pub const CARTPOLE_STEPS: usize = 10_000;
+/// Samples per nn iteration.
+pub const NN_SAMPLES: usize = 1000;
+/// The layer sizes of the nn workloads (the cart-pole DQN's network).
+pub const NN_SIZES: [usize; 3] = [4, 128, 2];
+/// Environment steps per dqn iteration.
+pub const DQN_STEPS: usize = 200;
+/// Steps the dqn workload trains before it is timed (past learning_starts).
+pub const DQN_WARM_UP: usize = 2000;
 /// The grid sides of the sweep workloads.
 pub const SWEEP_SIDES: [usize; 4] = [100, 200, 500, 1000];
 /// The noise of the sweep grids (CS188's default).
@@ -112,6 +130,19 @@ pub fn specs() -> Vec<Spec> {
             elements: CARTPOLE_STEPS as u64,
         });
     }
+    let sizes = NN_SIZES.map(|n| n.to_string()).join("-");
+    for pass in ["forward", "forward+backward"] {
+        specs.push(Spec {
+            name: format!("nn {sizes} {pass}"),
+            unit: "samples",
+            elements: NN_SAMPLES as u64,
+        });
+    }
+    specs.push(Spec {
+        name: "dqn cartpole".into(),
+        unit: "env steps",
+        elements: DQN_STEPS as u64,
+    });
     specs
 }
 
@@ -126,6 +157,62 @@ pub enum Workload {
     },
     Learn(Box<Agent>),
     CartPole(physics::Params),
+    Network(Box<NetworkPass>),
+    Dqn(Box<Dqn<CartPoleTask>>),
+}
+
+/// The nn workloads' network, inputs and scratch.
+#[derive(Debug, Clone)]
+pub struct NetworkPass {
+    pub network: Network,
+    pub inputs: Vec<Vec<f64>>,
+    pub trace: Trace,
+    pub grads: Gradients,
+    /// Forward + backward (else forward only).
+    pub backward: bool,
+}
+
+impl NetworkPass {
+    pub fn new(backward: bool) -> NetworkPass {
+        let network = Network::new(&NN_SIZES, Activation::Relu, Activation::Identity, &mut LabRng::new(1))
+            .expect("valid layer sizes");
+        let inputs = (0..NN_SAMPLES)
+            .map(|k| {
+                (0..NN_SIZES[0])
+                    .map(|i| ((k as f64 + 1.0) * (i as f64 + 0.5)).sin() * 0.5)
+                    .collect()
+            })
+            .collect();
+        NetworkPass {
+            trace: network.trace(),
+            grads: Gradients::zeros(&network),
+            network,
+            inputs,
+            backward,
+        }
+    }
+
+    /// [`NN_SAMPLES`] passes; returns the sum of the first outputs (and
+    /// accumulates the gradients of a fixed output gradient).
+    pub fn run(&mut self) -> f64 {
+        let g_out = [0.1; 2];
+        let mut sum = 0.0;
+        for x in &self.inputs {
+            sum += self.network.forward(black_box(x), &mut self.trace)[0];
+            if self.backward {
+                self.network.backward(&mut self.trace, &g_out, &mut self.grads);
+            }
+        }
+        sum
+    }
+}
+
+/// The dqn workload's agent, trained for [`DQN_WARM_UP`] steps.
+pub fn dqn_agent() -> Dqn<CartPoleTask> {
+    let task = CartPoleTask::new(physics::Params::default()).expect("the default cart-pole is valid");
+    let mut dqn = Dqn::new(task, DqnConfig::cartpole()).expect("the default DQN settings are valid");
+    dqn.train_steps(DQN_WARM_UP);
+    dqn
 }
 
 /// The Q-learning agent of the learn workload.
@@ -175,6 +262,9 @@ impl Workload {
                 integrator: physics::Integrator::SemiImplicitEuler,
                 ..physics::Params::default()
             })),
+            3 => Some(Workload::Network(Box::new(NetworkPass::new(false)))),
+            4 => Some(Workload::Network(Box::new(NetworkPass::new(true)))),
+            5 => Some(Workload::Dqn(Box::new(dqn_agent()))),
             _ => None,
         }
     }
@@ -186,6 +276,11 @@ impl Workload {
             Workload::Sweep { model, utility, next } => model.sweep_into(black_box(utility), black_box(next)),
             Workload::Learn(agent) => agent.run_steps(black_box(LEARN_CHUNK)) as f64,
             Workload::CartPole(params) => cartpole_steps(black_box(params)),
+            Workload::Network(pass) => pass.run(),
+            Workload::Dqn(dqn) => {
+                dqn.train_steps(black_box(DQN_STEPS));
+                dqn.steps() as f64
+            }
         }
     }
 }
@@ -202,6 +297,14 @@ impl Workload {
             Workload::Sweep { next, .. } => bits.extend(next.iter().map(|x| x.to_bits())),
             Workload::Learn(agent) => bits.extend(agent.q_values().into_iter().flatten().flatten().map(f64::to_bits)),
             Workload::CartPole(_) => {}
+            Workload::Network(pass) => bits.extend(pass.grads.weights.iter().flatten().map(|x| x.to_bits())),
+            Workload::Dqn(dqn) => bits.extend(
+                dqn.network()
+                    .layers
+                    .iter()
+                    .flat_map(|l| l.weights.iter().chain(&l.biases))
+                    .map(|x| x.to_bits()),
+            ),
         }
         // FNV-1a over the 64-bit words.
         Some(bits.into_iter().fold(0xcbf2_9ce4_8422_2325, |h: u64, x| {
