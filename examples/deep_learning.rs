@@ -257,7 +257,7 @@ fn main() {
         println!(
             "solved {}/{}; steps median {} (min {}, max {}); episodes median {} (max {}); mean train {:.2} s",
             results.len(),
-            seeds.count(),
+            seeds.clone().count(),
             steps[steps.len() / 2],
             steps[0],
             steps[steps.len() - 1],
@@ -265,5 +265,17 @@ fn main() {
             eps[eps.len() - 1],
             mean_t
         );
+        if task == "cartpole" {
+            // RL Baselines3 Zoo's tuned DQN balances CartPole-v1 within 5·10⁴ steps.
+            let anchor = steps.iter().filter(|&&s| s <= ZOO_ANCHOR_STEPS).count();
+            println!(
+                "within the RL Zoo anchor of {ZOO_ANCHOR_STEPS} environment steps: {anchor} of {} seeds",
+                seeds.count()
+            );
+        }
     }
 }
+
+/// Environment steps within which RL Baselines3 Zoo's tuned DQN balances
+/// CartPole-v1 (the sample-efficiency anchor).
+const ZOO_ANCHOR_STEPS: u64 = 50_000;
