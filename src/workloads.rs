@@ -26,11 +26,11 @@
 
 use crate::cartpole::{self, physics};
 use crate::deep::{CartPoleTask, Dqn, DqnConfig};
-use crate::nn::{Activation, Gradients, Network, Trace};
-use crate::rng::LabRng;
 use crate::gridworld::{presets, Cell, GridModel, Gridworld, NoiseModel, Params};
 use crate::learn::{Agent, Config, EpsilonSchedule, Exploration, LearningRate, Method};
 use crate::mdp::Model;
+use crate::nn::{Activation, Gradients, Network, Trace};
+use crate::rng::LabRng;
 use std::hint::black_box;
 
 /// Transitions per learn iteration.

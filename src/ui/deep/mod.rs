@@ -334,10 +334,8 @@ fn draw(lab: &DeepLab, c: &Canvases, d: &mut Drawn, lang: Lang) -> bool {
                 };
                 report("replay memory", draw_replay_heat(&el, &picture));
             } else {
-                report(
-                    "replay memory",
-                    draw_hint(&el, &tr(lang, "deep-empty-replay")).map(|_| ()),
-                );
+                let drawn = draw_hint(&el, &tr(lang, "deep-empty-replay")).map(|_| ());
+                report("replay memory", drawn);
             }
         }
     }
