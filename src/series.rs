@@ -125,12 +125,12 @@ pub fn integer_ticks(first: usize, last: usize, most: usize) -> Vec<usize> {
 }
 
 /// How many x ticks fit an axis `width` CSS pixels long: one per 70 px,
-/// between 2 and 10.
+/// between 3 and 10 (with at most 2, an axis over 1..=15 gets only "10").
 pub fn ticks_for_width(width: f64) -> usize {
     if width.is_finite() {
-        ((width / 70.0) as usize).clamp(2, 10)
+        ((width / 70.0) as usize).clamp(3, 10)
     } else {
-        2
+        3
     }
 }
 
@@ -183,9 +183,11 @@ mod tests {
             }
         }
         assert_eq!(ticks_for_width(320.0), 4);
-        assert_eq!(ticks_for_width(100.0), 2);
+        assert_eq!(ticks_for_width(100.0), 3);
         assert_eq!(ticks_for_width(5000.0), 10);
-        assert_eq!(ticks_for_width(f64::NAN), 2);
+        assert_eq!(ticks_for_width(f64::NAN), 3);
+        // A narrow chart of 15 episodes (seen at 320 px: only "10").
+        assert_eq!(integer_ticks(1, 15, ticks_for_width(208.0)), vec![5, 10, 15]);
     }
 
     #[test]

@@ -553,7 +553,7 @@ fn a_learning_curve_of_few_episodes_labels_each_episode_once_and_marks_the_syncs
             let drawn = deep::draw_series_chart(&c, &chart).unwrap();
             // Whole episodes from 1 to max(n, 2), each once: "1 2", never "1 1 1 2 2".
             let last = n.max(2);
-            assert!(!drawn.x_ticks.is_empty(), "{width} px, {n} points");
+            assert!(drawn.x_ticks.len() >= 2, "{width} px, {n} points: {:?}", drawn.x_ticks);
             assert!(drawn.x_ticks.windows(2).all(|w| w[0] < w[1]), "{:?}", drawn.x_ticks);
             assert!(
                 drawn.x_ticks.iter().all(|t| (1..=last).contains(t)),

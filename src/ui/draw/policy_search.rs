@@ -428,7 +428,7 @@ pub fn draw_returns(
         * 1.08;
     let width = root.dim_in_pixel().0 as f64 / dpr;
     // Whole iterations along x, each labelled once.
-    let x_axis = EpisodeAxis::new(0, n as usize, ticks_for_width(width - 58.0).max(3));
+    let x_axis = EpisodeAxis::new(0, n as usize, ticks_for_width(width - 58.0));
     let (caption, caption_font) = fitted_caption(&root, words.title, 17.0, dpr);
     let mut chart = ChartBuilder::on(&root)
         .caption(caption, caption_font)
