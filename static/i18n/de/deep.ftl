@@ -5,12 +5,12 @@ deep-view-label = Tiefes bestärkendes Lernen
 
 ## Aufgaben und Lernverfahren
 deep-task = Aufgabe
-deep-task-cartpole = Wagen mit Stab (4 Zustandsgrößen)
-deep-task-gridworld = Gitterwelt (das Layout der Ansicht Planen)
+deep-task-cartpole = Wagen mit Stab (4 Größen)
+deep-task-gridworld = Gitterwelt (Layout aus Planen)
 deep-task-catch = Catch (10 × 5 Pixel)
 deep-method = Lernverfahren
-deep-method-dqn = DQN (Deep Q-Learning mit Erfahrungswiederholung)
-deep-method-reinforce = REINFORCE mit einer Strategie als Netz
+deep-method-dqn = DQN (Erfahrungswiederholung)
+deep-method-reinforce = REINFORCE (Netz als Strategie)
 deep-method-not-offered = REINFORCE gibt es für den Wagen mit Stab und Catch; die Gitterwelt lernt mit DQN.
 deep-features = Eingabemerkmale φ(s)
 deep-features-one-hot = One-hot (ein Eingang je Zelle)

@@ -6,14 +6,14 @@ deep-view-label = Deep reinforcement learning
 ## Tasks and learners
 deep-task = Task
 deep-task-cartpole = Cart-pole (4 state variables)
-deep-task-gridworld = Gridworld (the Plan view's layout)
+deep-task-gridworld = Gridworld (Plan view's layout)
 deep-task-catch = Catch (10 × 5 pixels)
 deep-method = Learner
-deep-method-dqn = DQN (deep Q-learning with experience replay)
-deep-method-reinforce = REINFORCE with a network policy
+deep-method-dqn = DQN (experience replay)
+deep-method-reinforce = REINFORCE (network policy)
 deep-method-not-offered = REINFORCE is offered for the cart-pole and Catch; the gridworld trains with DQN.
 deep-features = Input features φ(s)
-deep-features-one-hot = one-hot (one input per cell)
+deep-features-one-hot = one-hot (an input per cell)
 deep-features-coordinates = coordinates (row, column)
 deep-random-start = Episodes start in random open cells
 

@@ -5,15 +5,15 @@ deep-view-label = Globoko spodbujevano učenje
 
 ## Naloge in učenci
 deep-task = Naloga
-deep-task-cartpole = Voziček z drogom (4 spremenljivke stanja)
-deep-task-gridworld = Mrežni svet (postavitev iz pogleda Načrtovanje)
-deep-task-catch = Lovljenje (Catch, 10 × 5 slikovnih točk)
+deep-task-cartpole = Voziček z drogom (4 spremenljivke)
+deep-task-gridworld = Mrežni svet (iz Načrtovanja)
+deep-task-catch = Lovljenje (Catch, 10 × 5)
 deep-method = Učenec
-deep-method-dqn = DQN (globoko Q-učenje s ponavljanjem izkušenj)
-deep-method-reinforce = REINFORCE s strategijo v nevronski mreži
+deep-method-dqn = DQN (ponavljanje izkušenj)
+deep-method-reinforce = REINFORCE (strategija v mreži)
 deep-method-not-offered = REINFORCE je na voljo za voziček z drogom in lovljenje; mrežni svet se uči z DQN.
 deep-features = Vhodne značilke φ(s)
-deep-features-one-hot = ena vroča (en vhod na celico)
+deep-features-one-hot = ena vroča (vhod na celico)
 deep-features-coordinates = koordinate (vrstica, stolpec)
 deep-random-start = Epizode se začnejo v naključni prosti celici
 
