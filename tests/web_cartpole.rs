@@ -276,11 +276,11 @@ fn episodes_to_solve(kind: LearnerKind, seed: u64) -> Option<usize> {
     TrainingRun::new(learner, seed, 20_000, 0.0).run_to_end()
 }
 
-/// The native figures of `cargo run --release --example cartpole_learning`.
-/// (Not REINFORCE seed 3: its softmax uses the platform's `exp`, which
-/// differs from glibc's in the last bit now and then, and that run drifts
-/// apart after 260 episodes — 270 natively, 440 here. The physics' sin/cos
-/// are portable, see `cartpole::trig`; exp and ln are not yet.)
+/// The native figures of `cargo run --release --example cartpole_learning`,
+/// REINFORCE seed 3 among them: its softmax's `exp` is the portable one of
+/// `src/math.rs` (as the physics' sin/cos are, `cartpole::trig`), so the run
+/// no longer drifts apart from the native one (it once gave 270 episodes
+/// natively and 440 here; both give 440 now).
 #[wasm_bindgen_test]
 fn episodes_to_solve_match_the_native_example() {
     for (kind, seed, episodes) in EPISODES_TO_SOLVE {

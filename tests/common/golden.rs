@@ -33,8 +33,9 @@ pub const BOXES_BLOCKS_SEED_0: [usize; 12] = [
 /// Training episodes until 100 of 100 evaluation episodes reach 500 steps,
 /// evaluated every 10 episodes (`cargo run --release --example
 /// cartpole_learning -- <learner> seeds=S..S+1 chunk=10`): (learner, seed, episodes).
-pub const EPISODES_TO_SOLVE: [(LearnerKind, u64, usize); 3] = [
+pub const EPISODES_TO_SOLVE: [(LearnerKind, u64, usize); 4] = [
     (LearnerKind::Reinforce, 0, 180),
+    (LearnerKind::Reinforce, 3, 440),
     (LearnerKind::FiniteDifference, 3, 200),
     (LearnerKind::Boxes, 0, 5610),
 ];
