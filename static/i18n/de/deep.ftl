@@ -5,12 +5,12 @@ deep-view-label = Tiefes bestärkendes Lernen
 
 ## Aufgaben und Lernverfahren
 deep-task = Aufgabe
-deep-task-cartpole = Wagen mit Stab (4 Zustandsgrößen)
-deep-task-gridworld = Gitterwelt (das Layout der Ansicht Planen)
+deep-task-cartpole = Wagen mit Stab (4 Größen)
+deep-task-gridworld = Gitterwelt (Layout aus Planen)
 deep-task-catch = Catch (10 × 5 Pixel)
 deep-method = Lernverfahren
-deep-method-dqn = DQN (Deep Q-Learning mit Erfahrungswiederholung)
-deep-method-reinforce = REINFORCE mit einer Strategie als Netz
+deep-method-dqn = DQN (Erfahrungswiederholung)
+deep-method-reinforce = REINFORCE (Netz als Strategie)
 deep-method-not-offered = REINFORCE gibt es für den Wagen mit Stab und Catch; die Gitterwelt lernt mit DQN.
 deep-features = Eingabemerkmale φ(s)
 deep-features-one-hot = One-hot (ein Eingang je Zelle)
@@ -142,7 +142,12 @@ deep-chart-value = Mittleres max Q(s, a) je Episode
 deep-chart-value-baseline = Mittleres V(s) der Baseline je Episode
 deep-chart-epsilon = ε je Episode
 deep-chart-aria = { $title }: { $episodes } Episoden, letzter Wert { $last }; { $syncs } Abgleiche des Zielnetzes markiert
-deep-syncs-note = Die violetten Striche am unteren Rand jedes Diagramms markieren die Episoden, in denen das Zielnetz abgeglichen wurde (θ⁻ ← θ).
+deep-syncs-note = Die violetten Marken am unteren Rand jedes Diagramms („Zielnetz-Abgleich“ in der Legende) sind die Episoden, in denen das Zielnetz abgeglichen wurde (θ⁻ ← θ).
+deep-chart-sync-legend = Zielnetz-Abgleich
+deep-empty-replay = Trainieren füllt den Wiederholungsspeicher: seine gespeicherten Zustände erscheinen hier.
+deep-empty-td = Trainieren: Hier erscheinen die TD-Fehler des letzten Minibatchs.
+deep-empty-q = Trainieren, um hier das gelernte Q zu sehen.
+deep-empty-pi = Trainieren, um hier die gelernte Strategie zu sehen.
 
 ## Der Wiederholungsspeicher
 deep-replay-heading = Der Wiederholungsspeicher D
@@ -186,13 +191,9 @@ deep-import-network-shape = { $file }: Das Netz hat { $got_inputs } Eingänge un
 deep-import-failed = { $file } kann nicht verwendet werden: { $reason }
 deep-import-not-json = { $file } ist kein gültiges JSON: { $detail }
 deep-import-not-network = { $file } ist keine Netzdatei von RL Lab (ihr Format ist „{ $found }“, erwartet „rl-lab-network“).
-deep-import-not-q-table = { $file } ist keine Q-Tabelle von RL Lab (ihr Format ist „{ $found }“, erwartet „rl-lab-q-table“).
 deep-import-version = { $file } hat die Formatversion { $version }; dieses RL Lab liest Version 1.
 deep-import-layer = { $file }, Schicht { $layer }: { $detail }
 deep-import-q-done = Q-Tabelle { $file } geladen: neben dem Q des Netzes gezeigt.
-deep-import-q-size = { $file } ist eine { $rows } × { $cols }-Tabelle, das Layout ist aber { $layout_rows } × { $layout_cols }.
-deep-import-q-value = { $file }: Q in Zeile { $row }, Spalte { $col }, Aktion { $action } ist keine endliche Zahl.
-deep-import-q-cell = { $file }, Zeile { $row }, Spalte { $col }: { $detail }
 deep-file-unreadable = { $file } konnte nicht gelesen werden: { $reason }
 deep-new-layout = Das Layout in der Ansicht Planen hat sich geändert (jetzt { $layout }); dieser Lauf behält sein ursprüngliches.
 deep-use-new-layout = Auf dem neuen Layout neu beginnen

@@ -6,14 +6,14 @@ deep-view-label = Deep reinforcement learning
 ## Tasks and learners
 deep-task = Task
 deep-task-cartpole = Cart-pole (4 state variables)
-deep-task-gridworld = Gridworld (the Plan view's layout)
+deep-task-gridworld = Gridworld (Plan view's layout)
 deep-task-catch = Catch (10 × 5 pixels)
 deep-method = Learner
-deep-method-dqn = DQN (deep Q-learning with experience replay)
-deep-method-reinforce = REINFORCE with a network policy
+deep-method-dqn = DQN (experience replay)
+deep-method-reinforce = REINFORCE (network policy)
 deep-method-not-offered = REINFORCE is offered for the cart-pole and Catch; the gridworld trains with DQN.
 deep-features = Input features φ(s)
-deep-features-one-hot = one-hot (one input per cell)
+deep-features-one-hot = one-hot (an input per cell)
 deep-features-coordinates = coordinates (row, column)
 deep-random-start = Episodes start in random open cells
 
@@ -142,7 +142,12 @@ deep-chart-value = Mean max Q(s, a) per episode
 deep-chart-value-baseline = Mean V(s) of the baseline per episode
 deep-chart-epsilon = ε per episode
 deep-chart-aria = { $title }: { $episodes } episodes, last value { $last }; { $syncs } target-network syncs marked
-deep-syncs-note = The purple ticks at the bottom of each chart mark the episodes in which the target network was synced (θ⁻ ← θ).
+deep-syncs-note = The purple marks along the bottom of each chart (“target sync” in the legend) are the episodes in which the target network was synced (θ⁻ ← θ).
+deep-chart-sync-legend = target sync
+deep-empty-replay = Train to fill the replay memory: its stored states appear here.
+deep-empty-td = Train: the TD errors of the last minibatch appear here.
+deep-empty-q = Train to see the learned Q here.
+deep-empty-pi = Train to see the learned policy here.
 
 ## The replay memory
 deep-replay-heading = The replay memory D
@@ -186,13 +191,9 @@ deep-import-network-shape = { $file }: the network takes { $got_inputs } inputs 
 deep-import-failed = { $file } could not be used: { $reason }
 deep-import-not-json = { $file } is not valid JSON: { $detail }
 deep-import-not-network = { $file } is not an RL Lab network file (its format is “{ $found }”, expected “rl-lab-network”).
-deep-import-not-q-table = { $file } is not an RL Lab Q table (its format is “{ $found }”, expected “rl-lab-q-table”).
 deep-import-version = { $file } is in format version { $version }; this RL Lab reads version 1.
 deep-import-layer = { $file }, layer { $layer }: { $detail }
 deep-import-q-done = Loaded the Q table { $file }: shown beside the network's Q.
-deep-import-q-size = { $file } is a { $rows } × { $cols } table, but the layout is { $layout_rows } × { $layout_cols }.
-deep-import-q-value = { $file }: Q at row { $row }, column { $col }, action { $action } is not a finite number.
-deep-import-q-cell = { $file }, row { $row }, column { $col }: { $detail }
 deep-file-unreadable = Could not read { $file }: { $reason }
 deep-new-layout = The layout changed in the Plan view (now { $layout }); this run keeps the one it started with.
 deep-use-new-layout = Start over on the new layout

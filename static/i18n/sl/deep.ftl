@@ -5,15 +5,15 @@ deep-view-label = Globoko spodbujevano učenje
 
 ## Naloge in učenci
 deep-task = Naloga
-deep-task-cartpole = Voziček z drogom (4 spremenljivke stanja)
-deep-task-gridworld = Mrežni svet (postavitev iz pogleda Načrtovanje)
-deep-task-catch = Lovljenje (Catch, 10 × 5 slikovnih točk)
+deep-task-cartpole = Voziček z drogom (4 spremenljivke)
+deep-task-gridworld = Mrežni svet (iz Načrtovanja)
+deep-task-catch = Lovljenje (Catch, 10 × 5)
 deep-method = Učenec
-deep-method-dqn = DQN (globoko Q-učenje s ponavljanjem izkušenj)
-deep-method-reinforce = REINFORCE s strategijo v nevronski mreži
+deep-method-dqn = DQN (ponavljanje izkušenj)
+deep-method-reinforce = REINFORCE (strategija v mreži)
 deep-method-not-offered = REINFORCE je na voljo za voziček z drogom in lovljenje; mrežni svet se uči z DQN.
 deep-features = Vhodne značilke φ(s)
-deep-features-one-hot = ena vroča (en vhod na celico)
+deep-features-one-hot = ena vroča (vhod na celico)
 deep-features-coordinates = koordinate (vrstica, stolpec)
 deep-random-start = Epizode se začnejo v naključni prosti celici
 
@@ -148,7 +148,12 @@ deep-chart-value = Povprečni max Q(s, a) na epizodo
 deep-chart-value-baseline = Povprečni V(s) osnovnice na epizodo
 deep-chart-epsilon = ε na epizodo
 deep-chart-aria = { $title }: { $episodes } epizod, zadnja vrednost { $last }; označenih { $syncs } osvežitev ciljne mreže
-deep-syncs-note = Vijolične črtice na dnu vsakega grafa označujejo epizode, v katerih se je ciljna mreža osvežila (θ⁻ ← θ).
+deep-syncs-note = Vijolične oznake na dnu vsakega grafa (v legendi »osvežitev ciljne mreže«) so epizode, v katerih se je ciljna mreža osvežila (θ⁻ ← θ).
+deep-chart-sync-legend = osvežitev ciljne mreže
+deep-empty-replay = Uči, da se spomin ponavljanja napolni: tu se pokažejo shranjena stanja.
+deep-empty-td = Uči: tu se pokažejo napake TD zadnjega mini paketa.
+deep-empty-q = Uči, da tu vidiš naučeni Q.
+deep-empty-pi = Uči, da tu vidiš naučeno strategijo.
 
 ## Pomnilnik izkušenj
 deep-replay-heading = Pomnilnik izkušenj D
@@ -192,13 +197,9 @@ deep-import-network-shape = { $file }: mreža ima { $got_inputs } vhodov in { $g
 deep-import-failed = { $file } ni mogoče uporabiti: { $reason }
 deep-import-not-json = { $file } ni veljaven JSON: { $detail }
 deep-import-not-network = { $file } ni datoteka z mrežo RL Laba (njena oblika je »{ $found }«, pričakovana »rl-lab-network«).
-deep-import-not-q-table = { $file } ni tabela Q RL Laba (njena oblika je »{ $found }«, pričakovana »rl-lab-q-table«).
 deep-import-version = { $file } je v različici oblike { $version }; ta RL Lab bere različico 1.
 deep-import-layer = { $file }, sloj { $layer }: { $detail }
 deep-import-q-done = Tabela Q { $file } naložena: prikazana je ob Q mreže.
-deep-import-q-size = { $file } je tabela { $rows } × { $cols }, postavitev pa je { $layout_rows } × { $layout_cols }.
-deep-import-q-value = { $file }: Q v vrstici { $row }, stolpcu { $col }, akcija { $action }, ni končno število.
-deep-import-q-cell = { $file }, vrstica { $row }, stolpec { $col }: { $detail }
 deep-file-unreadable = Datoteke { $file } ni mogoče prebrati: { $reason }
 deep-new-layout = Postavitev v pogledu Načrtovanje se je spremenila (zdaj { $layout }); ta tek ostane na začetni.
 deep-use-new-layout = Začni znova na novi postavitvi
