@@ -233,7 +233,14 @@ async fn the_arrow_keys_drive_passive_td_and_sarsa_refuses_with_a_message() {
         .unwrap()
         .starts_with("U(1,1) ← 0.000 + 0.1·(−0.040 + 1·0.000 − 0.000)"));
     assert_eq!(attr(&find(&root, ".learner-1"), "data-steps"), "1");
+    // TD has a step: SARSA waits for the reset, and the page says so.
     select(&root, "learner", "sarsa").await;
+    assert!(find(&root, ".settings-pending")
+        .text_content()
+        .unwrap()
+        .contains("The new settings start with the next reset"));
+    button(&root, "Reset with the new settings").click();
+    yew::scheduler::flush().await;
     press("ArrowLeft");
     yew::scheduler::flush().await;
     let alert = find(&root, "[role=alert]").text_content().unwrap();
