@@ -251,3 +251,39 @@ test('a Learn setting changed after training waits for a reset, and the page say
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('presenter mode keeps the grid, the explanation and the Step button on the first screen, for wide grids too', async () => {
+  for (const [width, height, preset] of [[1920, 1080, 'aima-4x3'], [1024, 768, 'cliff-walking'], [1920, 1080, 'cliff-walking']]) {
+    const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width, height } });
+    await page.getByLabel('Layout', { exact: true }).selectOption(preset);
+    await page.getByLabel('Algorithm').selectOption('value-iteration');
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await page.locator('[role=gridcell][data-row="2"][data-col="1"]').click();
+    await page.getByRole('button', { name: 'Presenter mode (F)' }).click();
+    const what = `${preset} at ${width} × ${height}`;
+    const grid = await page.getByRole('grid').boundingBox();
+    const explain = await page.locator('.explain').boundingBox();
+    const step = await page.getByRole('button', { name: 'Step', exact: true }).boundingBox();
+    const cols = preset === 'aima-4x3' ? 4 : 12;
+    assert.ok(grid.width / cols >= 80, `${what}: cells ${grid.width / cols} px wide`);
+    assert.ok(grid.y + grid.height <= height, `${what}: the grid on the first screen`);
+    assert.ok(explain.y < height - 150, `${what}: the explanation starts on the first screen (at ${explain.y})`);
+    assert.ok(step.y + step.height <= height, `${what}: Step on the first screen (at ${step.y})`);
+    const font = await page.locator('.explain').evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+    assert.ok(font >= 20, `${what}: the explanation in ${font} px type`);
+    await page.screenshot({ path: join(OUT, `presenter-${preset}-${width}x${height}.png`) });
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
+test('in edit mode the tools sit next to the grid, on the first screen at 1280 × 900', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 900 } });
+  await page.keyboard.press('e');
+  const wall = await page.getByRole('radio', { name: 'Wall' }).boundingBox();
+  const grid = await page.getByRole('grid').boundingBox();
+  assert.ok(wall.y + wall.height <= 900, `the Wall tool at ${wall.y}`);
+  assert.ok(wall.x > grid.x + grid.width, 'beside the grid');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -301,7 +301,9 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         };
     }
     html! {
-        <div class={classes!("plan", lab.editor.editing.then_some("editing"))} {ondragover} {ondrop}>
+        // A wide grid (cliff walking) gets the whole width in presenter mode.
+        <div class={classes!("plan", lab.editor.editing.then_some("editing"), (g.cols() * 2 > g.rows() * 3).then_some("wide"))}
+            {ondragover} {ondrop}>
             if lab.editor.editing || stepping || exercising {
                 <div class="mode-lines">
                     if exercising { <p class="mode-line">{t("exercise-mode-line")}</p> }
