@@ -287,3 +287,30 @@ test('in edit mode the tools sit next to the grid, on the first screen at 1280 Ã
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('on a phone the grid and its main buttons share the first screen, targets are 24 px, and Learn has arrows on the screen', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 390, height: 844 } });
+  const fits = async (what) => {
+    const width = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(width <= 390, `${what}: page ${width} px wide`);
+    const grid = await page.getByRole('grid').first().boundingBox();
+    const step = await page.getByRole('button', { name: 'Step', exact: true }).boundingBox();
+    assert.ok(grid.y + grid.height <= 844 && step.y + step.height <= 844, `${what}: grid to ${grid.y + grid.height}, Step at ${step.y}`);
+    const small = await page.evaluate(() => [...document.querySelectorAll('input[type=checkbox], input[type=radio]')]
+      .filter((e) => e.offsetParent).map((e) => e.getBoundingClientRect()).filter((b) => b.width < 24 || b.height < 24).length);
+    assert.equal(small, 0, `${what}: every checkbox and radio button at least 24 Ã— 24 px`);
+  };
+  await page.getByLabel('Algorithm').selectOption('value-iteration');
+  await fits('Plan');
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  await page.getByRole('button', { name: 'Step', exact: true }).waitFor();
+  await fits('Learn');
+  await page.getByRole('group', { name: 'Drive learner 1' }).getByRole('button', { name: 'Drive up' }).click();
+  assert.equal(await page.locator('.learner-1').getAttribute('data-steps'), '1');
+  await page.screenshot({ path: join(OUT, 'phone-learn-390x844.png') });
+  await page.getByRole('tab', { name: /^Cart-pole/ }).click();
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: join(OUT, 'phone-cartpole-390x844.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -184,13 +184,20 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     ctx.set_text_baseline("top");
     ctx.set_text_align("left");
     ctx.set_fill_style_str(INK);
-    font(&ctx, 22.0, true);
     let n = |text: String| localise_number(f.lang, &text);
-    ctx.fill_text(
-        &n(format!("t = {:.2} s   {} {}", f.time_s, f.step_word, f.steps)),
-        14.0,
-        12.0,
-    )?;
+    let clock = n(format!("t = {:.2} s   {} {}", f.time_s, f.step_word, f.steps));
+    // Who pushes goes first on the right; on a narrow canvas, where the two
+    // would meet, the clock and the state move down a line.
+    font(&ctx, 18.0, true);
+    let caption_w = ctx.measure_text(f.caption)?.width();
+    font(&ctx, 22.0, true);
+    let clock_w = ctx.measure_text(&clock)?.width();
+    let top = if 14.0 + clock_w + 20.0 + caption_w > w - 14.0 {
+        38.0
+    } else {
+        12.0
+    };
+    ctx.fill_text(&clock, 14.0, top)?;
     font(&ctx, 16.0, false);
     ctx.set_fill_style_str(MUTED);
     // The state on one line, or on two when the canvas is narrower than it.
@@ -198,21 +205,28 @@ pub fn draw_cart(canvas: &HtmlCanvasElement, f: &CartFrame) -> Result<(), DrawEr
     let angle = n(format!("θ = {:+.2}°   θ̇ = {:+.1}°/s", s.theta / DEG, s.theta_dot / DEG));
     let one = format!("{position}   {angle}");
     if ctx.measure_text(&one)?.width() <= w - 28.0 {
-        ctx.fill_text(&one, 14.0, 42.0)?;
+        ctx.fill_text(&one, 14.0, top + 30.0)?;
     } else {
-        ctx.fill_text(&position, 14.0, 42.0)?;
-        ctx.fill_text(&angle, 14.0, 62.0)?;
+        ctx.fill_text(&position, 14.0, top + 30.0)?;
+        ctx.fill_text(&angle, 14.0, top + 50.0)?;
     }
     ctx.set_text_align("right");
     font(&ctx, 18.0, true);
     ctx.set_fill_style_str(INK);
     ctx.fill_text(f.caption, w - 14.0, 12.0)?;
     if let Some(b) = f.banner {
-        font(&ctx, 22.0, true);
+        // The prompt in 22 px type, smaller (down to 11 px) where the canvas
+        // is narrower than it.
+        let mut px = 22.0;
+        font(&ctx, px, true);
+        let mut tw = ctx.measure_text(b)?.width();
+        while tw > w - 36.0 && px > 11.0 {
+            px -= 1.0;
+            font(&ctx, px, true);
+            tw = ctx.measure_text(b)?.width();
+        }
         ctx.set_text_align("center");
         ctx.set_text_baseline("middle");
-        // (No TextMetrics feature in web-sys here: estimate the width.)
-        let tw = b.chars().count() as f64 * 22.0 * 0.56;
         ctx.set_fill_style_str("rgba(255, 248, 220, 0.92)");
         // Below the track, clear of the cart and the pole.
         let y = (h - 26.0).max(track_y + 60.0);

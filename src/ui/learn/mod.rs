@@ -281,6 +281,17 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                             t("learn-drive-refused")
                         }
                     }</p>
+                    if l.can_drive() && idle {
+                        // The arrow keys on the screen, for a touch screen.
+                        <div class="drive-pad" role="group" aria-label={t("learn-drive-pad")}>
+                            { for [(Action::Up, "learn-drive-up", "↑"), (Action::Left, "learn-drive-left", "←"),
+                                   (Action::Down, "learn-drive-down", "↓"), (Action::Right, "learn-drive-right", "→")]
+                                .into_iter().map(|(a, label, arrow)| html! {
+                                    <button type="button" class={format!("drive-{}", a.name())} aria-label={t(label)}
+                                        onclick={msg(LearnMsg::Drive(a))}>{arrow}</button>
+                                }) }
+                        </div>
+                    }
                     <div class="below learn-below">
                         { for explains }
                         { for model_table }
