@@ -621,3 +621,25 @@ fn an_empty_picture_says_how_to_fill_it() {
     }
     each("draw_hint", |c| deep::draw_hint(c, "Train").map(|_| ()));
 }
+
+/// #17 item 11: numbers are fitted to their cell with the canvas' text
+/// metrics, so "−100.0000" does not run into the arrows or out of a frame.
+#[wasm_bindgen_test]
+fn a_number_is_fitted_to_its_width_by_its_text_metrics() {
+    let document = web_sys::window().unwrap().document().unwrap();
+    let c: HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+    let ctx: web_sys::CanvasRenderingContext2d = c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
+    for (sample, max) in [("−100.0000", 40.0), ("0.8116", 30.0), ("−1.0000", 200.0)] {
+        let px = grid::fit_font_px(&ctx, "650", 24.0, sample, max).unwrap();
+        ctx.set_font(&format!("650 {px}px system-ui, sans-serif"));
+        let width = ctx.measure_text(sample).unwrap().width();
+        assert!(
+            width <= max + 0.5,
+            "{sample} at {px} px is {width} px wide, more than {max}"
+        );
+        assert!((6.0..=24.0).contains(&px));
+        if max >= 200.0 {
+            assert_eq!(px, 24.0, "a number that fits keeps its size");
+        }
+    }
+}

@@ -177,6 +177,9 @@ test('budget: BOXES and REINFORCE train in the browser to 500 steps on 100/100; 
   // Watch the trained policy: real time is 50 steps/s at τ = 0.02.
   await page.getByRole('button', { name: 'Watch A' }).click();
   assert.equal((await data(anim)).driver, 'watch-a');
+  // The cart is on the screen, wherever the page was scrolled to press Watch (#17 item 16).
+  const seen = await anim.evaluate((el) => { const r = el.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, h: innerHeight }; });
+  assert.ok(seen.top >= -1 && seen.bottom <= seen.h + 1, `Watch brings the cart into view: ${JSON.stringify(seen)}`);
   await page.waitForFunction(() => Number(document.querySelector('.cp-anim').dataset.step) >= 5);
   const t0 = Date.now();
   const s0 = Number((await data(anim)).step);

@@ -268,6 +268,27 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
         boxes: use_node_ref(),
         imitation: use_node_ref(),
     };
+    // Watching a learner (pressed below the animation): the cart comes
+    // into view if the page has scrolled it away.
+    {
+        let anim = canvases.anim.clone();
+        let watching = match handle.borrow().driver {
+            Driver::Watch(slot) => Some(slot_name(slot)),
+            Driver::Play => None,
+        };
+        use_effect_with(watching, move |watching| {
+            let height = web_sys::window()
+                .and_then(|w| w.inner_height().ok())
+                .and_then(|h| h.as_f64())
+                .unwrap_or(0.0);
+            if let Some(el) = anim.cast::<web_sys::Element>().filter(|_| watching.is_some()) {
+                let r = el.get_bounding_client_rect();
+                if r.top() < 0.0 || r.bottom() > height {
+                    el.scroll_into_view();
+                }
+            }
+        });
+    }
     let section = use_node_ref();
     let size = use_size(section.clone());
     let lang = use_lang();

@@ -271,7 +271,8 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
         let mut chart = ChartBuilder::on(area)
             .caption(caption, caption_font)
             .margin((6.0 * dpr) as u32)
-            .x_label_area_size((22.0 * dpr) as u32)
+            // Room for the tick labels and, below them, the axis' name.
+            .x_label_area_size((36.0 * dpr) as u32)
             .y_label_area_size((46.0 * dpr) as u32)
             .build_cartesian_2d(0.0..end, -hi..hi)
             .map_err(plot_error)?;
@@ -279,6 +280,7 @@ pub fn draw_trace(canvas: &HtmlCanvasElement, t: &Trace) -> Result<(), DrawError
             .configure_mesh()
             .x_desc(t.time_axis)
             .label_style(font(11.0))
+            .axis_desc_style(font(11.0))
             .x_labels(8)
             .y_labels(3)
             .draw()

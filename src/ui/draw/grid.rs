@@ -83,6 +83,31 @@ pub fn cell_rect(rows: usize, cols: usize, width: f64, height: f64, row: usize, 
     )
 }
 
+/// The largest font size, at most `base` px (and at least 6 px), at which
+/// `sample` is no wider than `max_width`, measured with the canvas' text
+/// metrics (a text's width grows with its size).
+pub fn fit_font_px(
+    ctx: &CanvasRenderingContext2d,
+    weight: &str,
+    base: f64,
+    sample: &str,
+    max_width: f64,
+) -> Result<f64, DrawError> {
+    ctx.set_font(&format!("{weight} {base}px system-ui, sans-serif"));
+    let width = ctx.measure_text(sample)?.width();
+    Ok(if width > max_width && width > 0.0 {
+        (base * max_width / width).floor().clamp(6.0, base)
+    } else {
+        base
+    })
+}
+
+/// The widest number of `values` as printed: the largest magnitude, negative.
+fn widest(lang: Lang, values: impl Iterator<Item = f64>, decimals: usize) -> String {
+    let top = values.filter(|v| v.is_finite()).fold(0.0f64, |m, v| m.max(v.abs()));
+    fmt_num(lang, -top, decimals)
+}
+
 /// Adds the arrow of `a` in the cell at (x, y) of size s to the current path.
 /// The arrow of `a` in the cell at (x, y) of side s: three corners appended
 /// to `out` as x, y pairs.
@@ -140,8 +165,33 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
             .filter(|&i| !g.cells()[i].is_wall())
             .map(|i| pic.utility[i]),
     );
-    let value_font = format!("650 {}px system-ui, sans-serif", (s0 * 0.2).clamp(6.0, 44.0).round());
-    let badge_font = format!("700 {}px system-ui, sans-serif", (s0 * 0.13).clamp(6.0, 24.0).round());
+    // Every number fits its cell: between the left and right arrows (0.58 of
+    // the cell), and a badge inside the terminal's frame.
+    let widest_value = widest(pic.lang, (0..g.cells().len()).map(|i| pic.utility[i]), pic.decimals);
+    let value_px = fit_font_px(
+        &ctx,
+        "650",
+        (s0 * 0.2).clamp(6.0, 44.0).round(),
+        &widest_value,
+        s0 * 0.58,
+    )?;
+    let value_font = format!("650 {value_px}px system-ui, sans-serif");
+    let widest_badge = g
+        .cells()
+        .iter()
+        .filter_map(|c| match c {
+            Cell::Terminal(r) | Cell::Reward(r) => Some(r.abs()),
+            _ => None,
+        })
+        .fold(0.0f64, f64::max);
+    let badge_px = fit_font_px(
+        &ctx,
+        "700",
+        (s0 * 0.13).clamp(6.0, 24.0).round(),
+        &localise_number(pic.lang, &format!("r {:+}", -widest_badge)),
+        s0 * 0.6,
+    )?;
+    let badge_font = format!("700 {badge_px}px system-ui, sans-serif");
     ctx.set_text_align("center");
     ctx.set_text_baseline("middle");
     let show_text = s0 >= 14.0 && pic.values;
@@ -316,7 +366,11 @@ fn draw_q_triangles(
     s: f64,
     scale: f64,
 ) -> Result<(), DrawError> {
-    let font = format!("600 {}px system-ui, sans-serif", (s * 0.12).clamp(6.0, 22.0).round());
+    // A triangle's number fits its triangle (0.34 of the cell beside the
+    // centre line), the terminals' values their frame.
+    let widest_q = widest(pic.lang, q.iter().flatten().flatten().copied(), pic.decimals);
+    let px = fit_font_px(ctx, "600", (s * 0.12).clamp(6.0, 22.0).round(), &widest_q, s * 0.34)?;
+    let font = format!("600 {px}px system-ui, sans-serif");
     ctx.set_font(&font);
     ctx.set_text_align("center");
     ctx.set_text_baseline("middle");
