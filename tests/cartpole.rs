@@ -861,3 +861,45 @@ fn cli_errors_are_one_line_without_a_panic() {
         assert!(!err.contains("panicked"));
     }
 }
+
+/// #17 item 16: BOXES by default trains until its greedy policy balances,
+/// as the Cart-pole tab does (seed 11's policy after a fixed 10 000 episodes
+/// had a mean of 430), and seed 0 takes the page's 5 610 episodes.
+#[test]
+fn cli_boxes_trains_until_solved_by_default() {
+    for (seed, episodes) in [("11", None), ("0", Some(5610))] {
+        let CliRun { code, out, err } = rl_lab(&[
+            "cartpole",
+            "train",
+            "--learner",
+            "boxes",
+            "--seed",
+            seed,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let mean = v["evaluation"]["mean_length"].as_f64().unwrap();
+        assert!(mean >= 475.0, "seed {seed}: mean {mean}");
+        let n = v["episode_lengths"].as_array().unwrap().len();
+        assert!(n <= 20_000 && n % 10 == 0, "seed {seed}: {n} episodes, in chunks of 10");
+        if let Some(want) = episodes {
+            assert_eq!(n, want, "seed {seed}: the same run as the page");
+        }
+    }
+    // --episodes N without --until-solved trains exactly N.
+    let out = rl_lab(&[
+        "cartpole",
+        "train",
+        "--learner",
+        "boxes",
+        "--episodes",
+        "30",
+        "--format",
+        "json",
+    ])
+    .out;
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["episode_lengths"].as_array().unwrap().len(), 30);
+}

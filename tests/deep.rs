@@ -666,8 +666,8 @@ fn cli_errors_are_one_line_and_exit_1() {
             "is not a number",
         ),
         (
-            vec!["cartpole", "train", "--learner", "boxes", "--until-solved"],
-            "are for --learner dqn or reinforce-nn",
+            vec!["cartpole", "train", "--learner", "boxes", "--save-network", "x.json"],
+            "is for --learner dqn or reinforce-nn",
         ),
         (
             vec!["catch", "train", "--learner", "dqn", "--episodes", "2000000"],

@@ -16,6 +16,13 @@
 //!   `LabRng::new(seed ^ EVALUATION_SEED_SALT)` (xoshiro256++, the same on
 //!   every platform): the same seed prints the same output, and the same run
 //!   as the web page's Cart-pole tab with that seed.
+//! - `--until-solved` (boxes, reinforce, finite-difference) trains as the
+//!   Cart-pole tab does ([`rl_lab::cartpole::training::TrainingRun`]): chunks
+//!   of 10 episodes, each followed by the evaluation, stopping at the first
+//!   whose greedy policy balances; `--episodes` is then the budget. BOXES
+//!   trains this way by default (budget 20 000): its policy after a fixed
+//!   number of episodes can be worse than one it had on the way (seed 11:
+//!   mean 430 after 10 000 episodes).
 //! - `train --learner dqn|reinforce-nn` trains the deep learners
 //!   ([`rl_lab::deep`]) with their cart-pole defaults and the seed in their
 //!   config, and prints the same fields; with `--until-solved` training
@@ -26,6 +33,7 @@
 
 use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
+use rl_lab::cartpole::training::TrainingRun;
 use rl_lab::cartpole::{
     physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
@@ -107,12 +115,12 @@ struct SimulateArgs {
 struct TrainArgs {
     #[arg(long, value_enum)]
     learner: LearnerArg,
-    /// Training episodes (default: boxes 10000, reinforce 1000, finite-difference 2000, imitation 10,
-    /// dqn 500, reinforce-nn 1000).
+    /// Training episodes (default: boxes until solved within 20000, reinforce 1000,
+    /// finite-difference 2000, imitation 10, dqn 500, reinforce-nn 1000).
     #[arg(long)]
     episodes: Option<usize>,
-    /// dqn, reinforce-nn: stop once the greedy policy's mean evaluation length reaches 475
-    /// (checked every 10 episodes).
+    /// Stop once the greedy policy's mean evaluation length reaches 475 (checked every 10
+    /// episodes; not for imitation); --episodes is then the budget.
     #[arg(long)]
     until_solved: bool,
     /// dqn, reinforce-nn: write the trained network to FILE (JSON).
@@ -381,8 +389,11 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         (None, LearnerArg::Dqn) => "dqn",
         (None, _) => "reinforce-nn",
     };
+    // BOXES' final policy after a fixed budget can be worse than one it had
+    // on the way: by default it trains until solved, as on the page.
+    let until_solved = args.until_solved || (args.episodes.is_none() && args.learner == LearnerArg::Boxes);
     let episodes = args.episodes.unwrap_or(match args.learner {
-        LearnerArg::Boxes => 10_000,
+        LearnerArg::Boxes => 20_000,
         LearnerArg::Reinforce => 1000,
         LearnerArg::FiniteDifference => 2000,
         LearnerArg::Imitation => 10,
@@ -398,10 +409,15 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
             args.eval_episodes
         )));
     }
-    if kind.is_some() && (args.until_solved || args.save_network.is_some()) {
+    if kind.is_some() && args.save_network.is_some() {
         return Err(Failure(format!(
-            "--until-solved and --save-network are for --learner dqn or reinforce-nn, not {name}"
+            "--save-network is for --learner dqn or reinforce-nn, not {name}"
         )));
+    }
+    if kind == Some(LearnerKind::Imitation) && args.until_solved {
+        return Err(Failure(
+            "--until-solved is not for --learner imitation: it fits once".to_string(),
+        ));
     }
     let params = Params {
         integrator: integrator(args.integrator),
@@ -415,10 +431,18 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
     let (lengths, evaluation) = match kind {
         Some(kind) => {
             let mut learner = AnyLearner::new(kind, params)?;
-            let mut rng = LabRng::new(args.seed);
-            let lengths = learner.train_episodes(episodes, &mut rng);
             let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
-            (lengths, learner.evaluate(args.eval_episodes, &mut eval_rng))
+            if until_solved {
+                let mut run = TrainingRun::new(learner, args.seed, episodes, 0.0);
+                run.run_to_end();
+                let trained = run.learner().expect("a learner's run has its learner");
+                let evaluation = trained.evaluate(args.eval_episodes, &mut eval_rng);
+                (run.lengths, evaluation)
+            } else {
+                let mut rng = LabRng::new(args.seed);
+                let lengths = learner.train_episodes(episodes, &mut rng);
+                (lengths, learner.evaluate(args.eval_episodes, &mut eval_rng))
+            }
         }
         None => train_deep(args.learner, params, &args, episodes)?,
     };
