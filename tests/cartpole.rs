@@ -883,7 +883,10 @@ fn cli_boxes_trains_until_solved_by_default() {
         let mean = v["evaluation"]["mean_length"].as_f64().unwrap();
         assert!(mean >= 475.0, "seed {seed}: mean {mean}");
         let n = v["episode_lengths"].as_array().unwrap().len();
-        assert!(n <= 20_000 && n.is_multiple_of(10), "seed {seed}: {n} episodes, in chunks of 10");
+        assert!(
+            n <= 20_000 && n.is_multiple_of(10),
+            "seed {seed}: {n} episodes, in chunks of 10"
+        );
         if let Some(want) = episodes {
             assert_eq!(n, want, "seed {seed}: the same run as the page");
         }
