@@ -314,3 +314,28 @@ test('on a phone the grid and its main buttons share the first screen, targets a
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a finger paints walls across the grid in edit mode, and the page does not scroll', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 390, height: 844 } });
+  await page.keyboard.press('e');
+  await page.getByRole('radio', { name: 'Wall' }).check();
+  await page.evaluate(() => window.scrollTo(0, 0));
+  const cdp = await context.newCDPSession(page);
+  const centre = async (r, c) => {
+    const b = await cell(page, r, c).boundingBox();
+    return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+  };
+  const [a, b] = [await centre(0, 0), await centre(0, 2)];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [a] });
+  for (let k = 1; k <= 10; k++) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: a.x + (b.x - a.x) * k / 10, y: a.y }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  for (const c of [0, 1, 2]) assert.match(await cell(page, 0, c).getAttribute('aria-label'), /wall/, `cell (0, ${c})`);
+  assert.equal(await page.evaluate(() => window.scrollY), 0);
+  // One stroke is one undo step.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  assert.doesNotMatch(await cell(page, 0, 1).getAttribute('aria-label'), /wall/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
