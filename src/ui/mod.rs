@@ -98,6 +98,26 @@ pub fn App() -> Html {
     let embed = use_state(start_embed);
     let presenter = use_state(|| false);
     let lang = use_state(start_lang);
+    // The colours of values and heat maps (red–green, or blue–orange for
+    // colour-blind readers), kept between visits.
+    let scheme = use_state(|| {
+        let s = files::storage_get(PALETTE_KEY)
+            .and_then(|v| crate::palette::Scheme::parse(&v))
+            .unwrap_or_default();
+        crate::palette::set_scheme(s);
+        s
+    });
+    let on_scheme = {
+        let scheme = scheme.clone();
+        Callback::from(move |e: Event| {
+            let select: web_sys::HtmlSelectElement = e.target_unchecked_into();
+            if let Some(s) = crate::palette::Scheme::parse(&select.value()) {
+                files::storage_set(PALETTE_KEY, s.id());
+                crate::palette::set_scheme(s);
+                scheme.set(s);
+            }
+        })
+    };
     // The page's language for the browser and screen readers.
     use_effect_with(*lang, |lang| {
         if let Some(root) = web_sys::window()
@@ -298,6 +318,14 @@ pub fn App() -> Html {
                 <button type="button" class="presenter-toggle" aria-pressed={presenter.to_string()}
                     onclick={let on = on_presenter.clone(); let now = *presenter; Callback::from(move |_| on.emit(!now))}>
                     {tr(l, "presenter-button")}</button>
+                <div class="param lang-picker palette-picker">
+                    <label for="palette">{tr(l, "palette")}</label>
+                    <select id="palette" onchange={on_scheme}>
+                        { for crate::palette::Scheme::ALL.iter().map(|&s| html! {
+                            <option value={s.id()} selected={s == *scheme}>{tr(l, s.label())}</option>
+                        }) }
+                    </select>
+                </div>
                 <div class="param lang-picker">
                     <label for="language">{tr(l, "language")}</label>
                     <select id="language" onchange={on_lang}>
@@ -307,7 +335,8 @@ pub fn App() -> Html {
                     </select>
                 </div>
             </header>
-            <main class="views">
+            // Keyed by the colours: a new scheme redraws every canvas.
+            <main class="views" key={scheme.id()} data-palette={scheme.id()}>
                 <div class="tabpanel" role="tabpanel" id={format!("panel-{}", tab.id())}
                     aria-labelledby={format!("tab-{}", tab.id())}>
                     {view}
@@ -347,6 +376,9 @@ fn start_embed() -> Option<crate::plan::embed::Embed> {
 
 /// The `localStorage` key of the chosen language.
 pub const LANG_KEY: &str = "rl-lab.lang";
+
+/// The `localStorage` key of the chosen colours.
+pub const PALETTE_KEY: &str = "rl-lab.palette";
 
 /// The language at start-up: a share link's `;lang=`, else the saved
 /// choice, else the browser's preferred languages, else English.

@@ -339,3 +339,39 @@ test('a finger paints walls across the grid in edit mode, and the page does not 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a colour-blind-safe palette: blue–orange values and a viridis heat map, kept on reload, with a clean axe run', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 800 } });
+  const pixel = (sel, fx, fy) => page.locator(sel).first().evaluate((c, [fx, fy]) => {
+    const ctx = c.getContext('2d');
+    const d = ctx.getImageData(Math.floor(c.width * fx), Math.floor(c.height * fy), 1, 1).data;
+    return [d[0], d[1], d[2]];
+  }, [fx, fy]);
+  // The +1 terminal of AIMA 4x3 (top right): green, then blue.
+  const before = await pixel('.grid-canvas', 0.9, 0.1);
+  assert.ok(before[1] > before[2], `green at first: ${before}`);
+  await page.getByLabel('Colours').selectOption('blue-orange');
+  await page.waitForTimeout(200);
+  const after = await pixel('.grid-canvas', 0.9, 0.1);
+  assert.ok(after[2] > after[1] && after[2] > after[0], `blue after: ${after}`);
+  // The −1 terminal: orange (red above blue, green between).
+  const negative = await pixel('.grid-canvas', 0.9, 0.45);
+  assert.ok(negative[0] > negative[2], `orange: ${negative}`);
+  await page.screenshot({ path: join(OUT, 'palette-blue-orange-1280x800.png') });
+  await page.reload();
+  await page.getByRole('grid').waitFor();
+  assert.equal(await page.getByLabel('Colours').inputValue(), 'blue-orange');
+  assert.equal(await page.locator('main').getAttribute('data-palette'), 'blue-orange');
+  // Learn's visit counts in viridis.
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  await page.getByLabel('Visit counts N(s,a) (heat map)').check();
+  for (let i = 0; i < 5; i++) await page.getByRole('button', { name: 'Step', exact: true }).click();
+  const bar = await page.locator('.heat-legend .legend-bar').getAttribute('style');
+  assert.match(bar, /rgb\(\d+, \d+, \d+\).*rgb\(68, 1, 84\)/, `the legend ends in viridis' dark purple: ${bar}`);
+  await page.screenshot({ path: join(OUT, 'palette-blue-orange-learn.png') });
+  const { default: AxeBuilder } = await import('@axe-core/playwright');
+  const axe = await new AxeBuilder({ page }).analyze();
+  assert.deepEqual(axe.violations.map((v) => v.id), []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

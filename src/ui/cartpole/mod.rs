@@ -590,7 +590,8 @@ fn run_panel(m: &CartpoleLab, slot: usize, on_msg: &Callback<CartpoleMsg>, lang:
             <label for={progress_id.clone()}>{progress_label.clone()}</label>
             <progress id={progress_id} value={value.to_string()} max={max.to_string()}
                 aria-label={progress_label}></progress>
-            <p class="cp-status">{status}</p>
+            // Announced once training settles (busy while it trains).
+            <p class="cp-status" role="status" aria-busy={(r.status == RunStatus::Training).to_string()}>{status}</p>
             <p class="cp-stats">
                 { if is_play {
                     Text::new("cp-stats-play").arg("episodes", r.episodes()).arg("pairs", r.pairs).render(lang)

@@ -645,22 +645,10 @@ fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
 
-/// A perceptually ordered scale from dark purple (0) to yellow (1), close to viridis.
+/// A perceptually ordered scale from dark purple (0) to yellow (1): viridis.
 fn heat_colour(t: f64) -> String {
-    const STOPS: [(f64, f64, f64); 5] = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
-    let x = t * (STOPS.len() - 1) as f64;
-    let k = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - k as f64;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    let m = |p: f64, q: f64| (p + (q - p) * f).round();
-    format!("rgb({}, {}, {})", m(a.0, b.0), m(a.1, b.1), m(a.2, b.2))
+    let (r, g, b) = crate::palette::viridis(t);
+    format!("rgb({r}, {g}, {b})")
 }
 
 /// The network: its layers' units as columns of dots, the largest weights

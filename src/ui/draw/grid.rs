@@ -14,7 +14,7 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 thread_local! {
     /// The fill colours of the quantised scale as JS strings, made once:
     /// passing a Rust string to the canvas costs a UTF-8 decode per call.
-    static FILLS: RefCell<Vec<JsValue>> = const { RefCell::new(Vec::new()) };
+    static FILLS: RefCell<(palette::Scheme, Vec<JsValue>)> = const { RefCell::new((palette::Scheme::RedGreen, Vec::new())) };
 }
 
 /// Sets the fill to the colour of `value` on the scale.
@@ -30,13 +30,17 @@ fn fill_index(value: f64, scale: f64) -> usize {
 fn set_fill_index(ctx: &CanvasRenderingContext2d, index: usize) {
     FILLS.with(|f| {
         let mut f = f.borrow_mut();
-        if f.is_empty() {
-            *f = (-palette::LEVELS..=palette::LEVELS)
-                .map(|l| JsValue::from_str(&palette::fill_level(l)))
-                .collect();
+        let scheme = palette::scheme();
+        if f.1.is_empty() || f.0 != scheme {
+            *f = (
+                scheme,
+                (-palette::LEVELS..=palette::LEVELS)
+                    .map(|l| JsValue::from_str(&palette::fill_level(l)))
+                    .collect(),
+            );
         }
         #[allow(deprecated)]
-        ctx.set_fill_style(&f[index]);
+        ctx.set_fill_style(&f.1[index]);
     });
 }
 

@@ -172,6 +172,11 @@ pub fn heat(n: f64, max: f64) -> String {
         return "rgb(250, 250, 248)".to_string();
     }
     let t = heat_level(n, max);
+    if crate::palette::scheme() == crate::palette::Scheme::BlueOrange {
+        // Perceptually uniform, from light (few) to dark (many).
+        let (r, g, b) = crate::palette::viridis(1.0 - t);
+        return format!("rgb({r}, {g}, {b})");
+    }
     let mix = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
     format!("rgb({}, {}, {})", mix(232.0, 16.0), mix(240.0, 52.0), mix(252.0, 128.0))
 }

@@ -136,8 +136,9 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
             let top = crate::i18n::fmt_num(lang, max, heat_decimals);
             html! {
                 <div class="legend heat-legend" data-heat-kind={heat_kind} data-max={max.to_string()}>
-                    <div class="legend-bar" style={format!("background: linear-gradient(to right, {}, {})",
-                        crate::ui::draw::learning::heat(max * 1e-3, max), crate::ui::draw::learning::heat(max, max))}></div>
+                    <div class="legend-bar" style={format!("background: linear-gradient(to right, {})",
+                        (0..=6).map(|k| crate::ui::draw::learning::heat(max * 10f64.powf(-3.0 + k as f64 / 2.0), max))
+                            .collect::<Vec<_>>().join(", "))}></div>
                     <div class="legend-labels"><span>{Text::new(what).render(lang)}</span>
                         <span>{Text::new("learn-heat-range").arg("max", top).render(lang)}</span></div>
                 </div>

@@ -11,3 +11,6 @@ presenter-button = Präsentationsmodus (F)
 number-refused = { $label }: { $reason }; es bleibt { $kept }.
 slider-exact = { $label }, genauer Wert
 app-crashed = RL Lab ist auf einen internen Fehler gestoßen und hat angehalten: { $message } — laden Sie die Seite neu, um weiterzumachen.
+palette = Farben
+palette-red-green = Rot–Grün
+palette-blue-orange = Blau–Orange (farbenblind-sicher)

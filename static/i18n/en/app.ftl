@@ -11,3 +11,6 @@ presenter-button = Presenter mode (F)
 number-refused = { $label }: { $reason }; it stays { $kept }.
 slider-exact = { $label }, exact value
 app-crashed = RL Lab hit an internal error and stopped: { $message } — reload the page to continue.
+palette = Colours
+palette-red-green = red–green
+palette-blue-orange = blue–orange (colour-blind safe)

@@ -11,3 +11,6 @@ presenter-button = Način za predavatelja (F)
 number-refused = { $label }: { $reason }; ostane { $kept }.
 slider-exact = { $label }, natančna vrednost
 app-crashed = RL Lab je naletel na notranjo napako in se ustavil: { $message } — znova naložite stran, da nadaljujete.
+palette = Barve
+palette-red-green = rdeča–zelena
+palette-blue-orange = modra–oranžna (primerno pri barvni slepoti)
