@@ -526,6 +526,7 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
         "utilities",
         "policy",
         "bc_policy",
+        "bc_ties",
         "demonstrated_states",
         "iterations",
     ] {
@@ -570,7 +571,7 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
     } = rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path]);
     assert_eq!(code, 0);
     assert!(
-        table.contains("π_BC: behaviour cloning (· = no demonstration here)"),
+        table.contains("π_BC: behaviour cloning (· = no demonstration here; ↑→ = tied counts)"),
         "{table}"
     );
     assert!(table.contains("converged after"), "{table}");
@@ -593,6 +594,59 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
         "json",
     ]);
     assert_eq!(code, 0, "{err}");
+}
+
+/// Two demonstrations leave the start with different actions: behaviour
+/// cloning's counts tie there, and `rl-lab irl` lists both in `bc_ties` (and
+/// the table), `bc_policy` taking the first in `Up, Right, Down, Left` order.
+#[test]
+fn cli_lists_behaviour_clonings_tied_actions() {
+    let layout_path = temp("tie-layout.txt");
+    std::fs::write(&layout_path, "name: tie\nnoise: 0\n. . . +1\nS . . .\n").unwrap();
+    let demos_path = temp("tie-demos.json");
+    std::fs::write(
+        &demos_path,
+        concat!(
+            r#"{"demonstrations": [[{"row": 1, "col": 0, "action": "up"}, {"row": 0, "col": 0, "action": "right"}, "#,
+            r#"{"row": 0, "col": 1, "action": "right"}, {"row": 0, "col": 2, "action": "right"}, {"row": 0, "col": 3}],"#,
+            r#"[{"row": 1, "col": 0, "action": "right"}, {"row": 1, "col": 1, "action": "right"}, "#,
+            r#"{"row": 1, "col": 2, "action": "up"}, {"row": 0, "col": 2, "action": "right"}, {"row": 0, "col": 3}]]}"#
+        ),
+    )
+    .unwrap();
+    let (layout_path, demos_path) = (layout_path.to_str().unwrap(), demos_path.to_str().unwrap());
+    let CliRun { code, out, err } = rl_lab(&["irl", layout_path, "--demos", demos_path, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let ties = |r: usize, c: usize| -> Vec<String> {
+        v["bc_ties"][r][c]
+            .as_array()
+            .unwrap_or_else(|| panic!("bc_ties[{r}][{c}] is not an array: {}", v["bc_ties"]))
+            .iter()
+            .map(|a| a.as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(ties(1, 0), ["up", "right"], "the start's counts tie 1–1");
+    assert_eq!(v["bc_policy"][1][0], "up", "the clone acts by the first of the ties");
+    assert_eq!(ties(0, 2), ["right"], "two demonstrations agree at (0, 2)");
+    assert_eq!(ties(1, 3), Vec::<String>::new(), "no demonstration passed (1, 3)");
+    assert!(v["bc_policy"][1][3].is_null());
+    assert_eq!(ties(0, 3), Vec::<String>::new(), "a terminal takes no action");
+    // Every cell: bc_policy is the first tie, null exactly where there is none.
+    for r in 0..2 {
+        for c in 0..4 {
+            assert_eq!(
+                v["bc_policy"][r][c].as_str(),
+                ties(r, c).first().map(String::as_str),
+                "({r}, {c})"
+            );
+        }
+    }
+    // The table lists both arrows at the start.
+    let CliRun { code, out: table, err } = rl_lab(&["irl", layout_path, "--demos", demos_path]);
+    assert_eq!(code, 0, "{err}");
+    let bc = table.split("π_BC").nth(1).expect("the clone's grid");
+    assert!(bc.contains("↑→ S"), "{table}");
 }
 
 #[test]

@@ -4,7 +4,9 @@
 //! demonstrations, where the demonstrations passed, and how the inferred
 //! policy does under the true reward. Rows are top first; `None` (JSON
 //! `null`) on walls, on terminals for policies, and for `bc_policy` where no
-//! demonstration took an action.
+//! demonstration took an action. `bc_ties` lists every action tied for the
+//! clone's argmax_a N(s, a) (`bc_policy` is the first of them in
+//! `Up, Right, Down, Left` order), `[]` where `bc_policy` is `null`.
 
 use super::plan::{compare, plan, Comparison};
 use super::{normalise, IrlError, IrlRun, Progress};
@@ -26,8 +28,12 @@ pub struct IrlSummary {
     pub utilities: Vec<Vec<Option<f64>>>,
     /// π̂: value iteration's greedy policy for R̂.
     pub policy: Vec<Vec<Option<Action>>>,
-    /// π_BC: the most frequent demonstrated action.
+    /// π_BC: the most frequent demonstrated action (the first of ties).
     pub bc_policy: Vec<Vec<Option<Action>>>,
+    /// Every action tied for the most frequent in each cell, in
+    /// `Up, Right, Down, Left` order; empty where no demonstration took an
+    /// action (and on walls and terminals).
+    pub bc_ties: Vec<Vec<Vec<Action>>>,
     /// Σ_a N(s, a): demonstrated steps taken in each cell.
     pub demonstrated_states: Vec<Vec<Option<u32>>>,
     pub iterations: usize,
@@ -104,6 +110,7 @@ impl IrlSummary {
             utilities: by_rows(grid, |s| (!wall(s)).then(|| planned.utility[s])),
             policy: by_rows(grid, |s| planned.policy[s]),
             bc_policy: by_rows(grid, |s| clone.action(s)),
+            bc_ties: by_rows(grid, |s| clone.ties(s).to_vec()),
             demonstrated_states: by_rows(grid, |s| (!wall(s)).then(|| counts.steps_in(s))),
             iterations: run.iterations(),
             method: run.method().name(),
@@ -131,7 +138,8 @@ impl IrlSummary {
 
     /// Three grids as a person reads them: R̂ (normalised to 0–1, with
     /// terminals in brackets), π̂'s arrows and π_BC's arrows (`·` where no
-    /// demonstration passed), `#` for walls, `S` after the start cell.
+    /// demonstration passed), each with all its tied actions (`↑→`), `#` for
+    /// walls, `S` after the start cell.
     pub fn to_table(&self, grid: &Gridworld, decimals: usize) -> String {
         let mut out = String::new();
         let grids: [(&str, CellText); 3] = [
@@ -152,11 +160,12 @@ impl IrlSummary {
                 }),
             ),
             (
-                "π_BC: behaviour cloning (· = no demonstration here)",
+                "π_BC: behaviour cloning (· = no demonstration here; ↑→ = tied counts)",
                 Box::new(|r, c| match grid.cell(r, c) {
                     Cell::Wall => "#".into(),
                     Cell::Terminal(_) => "T".into(),
-                    _ => self.bc_policy[r][c].map_or("·".into(), |a| a.arrow().to_string()),
+                    _ if self.bc_ties[r][c].is_empty() => "·".into(),
+                    _ => self.bc_ties[r][c].iter().map(|a| a.arrow()).collect(),
                 }),
             ),
         ];

@@ -3,12 +3,15 @@
 //! print it beside behaviour cloning's policy.
 //!
 //! `--format json` prints one object `{"rows", "cols", "reward", "utilities",
-//! "policy", "bc_policy", "demonstrated_states", "iterations", …}` (see
-//! `rl_lab::irl::summary`): rows top first, `null` on walls (and on
+//! "policy", "bc_policy", "bc_ties", "demonstrated_states", "iterations", …}`
+//! (see `rl_lab::irl::summary`): rows top first, `null` on walls (and on
 //! terminals for the policies, and in `bc_policy` where no demonstration
 //! took an action); `reward` is the inferred R(s) under the layout's own γ
-//! and noise, `policy` value iteration's greedy policy for it,
-//! `demonstrated_states` the number of demonstrated steps taken in each cell.
+//! and noise, `policy` value iteration's greedy policy for it, `bc_ties`
+//! every action tied for behaviour cloning's most frequent one (`bc_policy`
+//! is the first of them; `[]` where it is `null`), `demonstrated_states` the
+//! number of demonstrated steps taken in each cell. The table lists the tied
+//! actions of both policies (`↑→`).
 //! The run is deterministic: the same files print the same output.
 
 use crate::cli::{load_layout, Failure, LayoutArgs};
