@@ -153,6 +153,35 @@ test('a student demonstrates from the left room: the clone has no arrow in the r
   const optimal = Number(await irl.getAttribute('data-optimal'));
   assert.ok(value <= optimal + 1e-9 && optimal - value < 0.05, `U^π̂(start) = ${value}, U* = ${optimal}`);
   assert.match(await page.locator('.demos-value').innerText(), /U\^π̂ = .*U\* = /);
+  // The command line reproduces the page: the student's demonstrations, saved and given to
+  // `rl-lab irl`, give the π̂, π_BC (with its ties) and R̂ the boards show.
+  assert.ok(existsSync(CLI), `the CLI comparison needs ${CLI} (cargo build --release --bin rl-lab)`);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save (JSON)' }).click()]);
+  const saved = join(OUT, 'student-demonstrations.json');
+  await download.saveAs(saved);
+  assert.equal(JSON.parse(await readFile(saved, 'utf8')).demonstrations.length, 3);
+  const cli = JSON.parse(execFileSync(CLI, ['irl', '--preset', 'irl-goal-pit', '--demos', saved, '--format', 'json'], { encoding: 'utf8' }));
+  assert.equal(cli.demonstrations, 3);
+  assert.equal(cli.progress, 'converged');
+  assert.equal(cli.iterations, Number(await irl.getAttribute('data-iterations')), 'as many iterations as the page');
+  let compared = 0;
+  for (let r = 0; r < grid.length; r++) {
+    for (let c = 0; c < grid[0].length; c++) {
+      const key = `${r},${c}`;
+      if (grid[r][c] === '#') {
+        assert.equal(cli.reward[r][c], null, `R̂ at the wall ${key}`);
+        continue;
+      }
+      assert.equal(cli.policy[r][c] ?? '', plan[key].policy, `π̂ at ${key}`);
+      assert.equal(cli.bc_policy[r][c] ?? '', bc[key].policy, `π_BC at ${key}`);
+      assert.equal(cli.bc_ties[r][c].join(' '), bc[key].ties, `π_BC's ties at ${key}`);
+      const page_r = Number(plan[key].reward);
+      assert.ok(Math.abs(cli.reward[r][c] - page_r) <= 1e-9 * Math.max(1, Math.abs(page_r)),
+        `R̂ at ${key}: CLI ${cli.reward[r][c]}, page ${page_r}`);
+      compared++;
+    }
+  }
+  assert.equal(compared, 39, 'every open cell and terminal compared');
   // Move the start into the right room and run both (noise-free, so π̂'s path is sure): the
   // clone is lost at once, π̂ reaches the goal.
   await page.getByLabel(/^Moves follow the layout's noise/).uncheck();
@@ -169,6 +198,14 @@ test('a student demonstrates from the left room: the clone has no arrow in the r
   const iterations = Number(await irl.getAttribute('data-iterations'));
   await page.locator(`.demos-chart[data-drawn-points="${iterations}"]`).waitFor();
   await page.waitForTimeout(150);
+  // On a wide screen the clone, π̂ and the truth sit side by side in one row.
+  const boxes = [];
+  for (const board of ['.demos-bc', '.demos-plan', '.demos-truth']) boxes.push(await page.locator(`${board} .grid-box`).boundingBox());
+  for (let k = 1; k < 3; k++) {
+    assert.ok(Math.abs(boxes[k].y - boxes[0].y) < 2, `board ${k + 1} at y = ${boxes[k].y}, the first at ${boxes[0].y}`);
+    assert.ok(boxes[k].x >= boxes[k - 1].x + boxes[k - 1].width, `board ${k + 1} starts right of board ${k}`);
+  }
+  assert.ok(boxes[2].x + boxes[2].width <= 1920, 'the third board fits the screen');
   await page.screenshot({ path: join(OUT, 'demos-1920x1080.png') });
   await page.screenshot({ path: join(OUT, 'demos-1920x1080-full.png'), fullPage: true });
   for (const [w, h] of [[1024, 768], [390, 844]]) {
@@ -187,6 +224,75 @@ test('a student demonstrates from the left room: the clone has no arrow in the r
   await page.waitForTimeout(200);
   await page.screenshot({ path: join(OUT, 'demos-sl-de-1920x1080.png') });
   await page.locator('#language').selectOption('en');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** Clicks cell (r, c) of the paths board and waits until the view has taken it. */
+async function clickCell(page, r, c) {
+  const before = [await data(page, 'moves'), await data(page, 'demonstrations'), await data(page, 'recording')];
+  await page.locator(`.demos-paths [role=gridcell][data-row="${r}"][data-col="${c}"]`).click();
+  await page.waitForFunction((b) => {
+    const el = document.querySelector('section.demos');
+    return el.dataset.moves !== b[0] || el.dataset.demonstrations !== b[1] || el.dataset.recording !== b[2];
+  }, before);
+}
+
+test('clicking a path records it cell by cell: a far cell is refused, the goal or "End the path here" stores it', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url);
+  await openGoalPit(page);
+  await page.getByLabel('clicks along a path (noise-free)').check();
+  await page.getByText(/^Click an open cell to start a path there/).waitFor();
+  // From the start along the bottom of the left room, up and through the door: stored at the goal.
+  const first = [[4, 0], [3, 0], [2, 0], [2, 1], [2, 2], [2, 3]];
+  await clickCell(page, ...first[0]);
+  assert.equal(await data(page, 'recording'), 'true');
+  assert.equal(await data(page, 'agent'), '4,0');
+  for (const [r, c] of first.slice(1)) {
+    await clickCell(page, r, c);
+    assert.equal(await data(page, 'agent'), `${r},${c}`);
+  }
+  assert.equal(await data(page, 'moves'), '5');
+  await clickCell(page, 2, 4);
+  assert.equal(await data(page, 'recording'), 'false', 'the goal ends the path');
+  assert.equal(await data(page, 'demonstrations'), '1');
+  assert.equal(await data(page, 'steps'), '6');
+  // A second path in the top left: a cell two moves away is refused, Backspace takes a move back,
+  // and "End the path here" stores it where it is.
+  await clickCell(page, 0, 0);
+  await clickCell(page, 0, 1);
+  await page.locator('.demos-paths [role=gridcell][data-row="2"][data-col="1"]').click();
+  await page.getByRole('alert').filter({ hasText: 'row 2, col 1 is not next to the agent at row 0, col 1: click a neighbouring open cell.' }).waitFor();
+  assert.equal(await data(page, 'moves'), '7', 'the far click moved nothing (6 stored steps and 1 of this path)');
+  assert.equal(await data(page, 'agent'), '0,1');
+  await clickCell(page, 1, 1);
+  assert.equal(await data(page, 'agent'), '1,1');
+  await press(page, 'Backspace');
+  assert.equal(await data(page, 'agent'), '0,1');
+  await clickCell(page, 1, 1);
+  await page.getByRole('button', { name: 'End the path here' }).click();
+  await page.locator('section.demos[data-demonstrations="2"][data-recording="false"]').waitFor();
+  assert.equal(await data(page, 'steps'), '8');
+  assert.equal(await page.locator('.demos-summary').innerText(), '2 demonstrations, 8 steps; 8 of 37 open cells demonstrated.');
+  // The counts on the paths board, the clone's arrows.
+  const paths = await boardCells(page, '.demos-paths');
+  for (const [key, visits, steps] of [['4,0', 1, 1], ['2,3', 1, 1], ['2,4', 1, 0], ['0,1', 1, 1], ['1,1', 1, 0], ['0,2', 0, 0]]) {
+    assert.equal(paths[key].visits, String(visits), `visits at ${key}`);
+    assert.equal(paths[key].steps, String(steps), `steps at ${key}`);
+  }
+  const bc = await boardCells(page, '.demos-bc');
+  assert.deepEqual(['4,0', '2,0', '2,3', '0,0', '0,1', '1,1'].map((k) => bc[k].policy), ['up', 'right', 'right', 'right', 'down', '']);
+  // The file holds exactly the two clicked paths, the second ending where it was stopped.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save (JSON)' }).click()]);
+  const file = join(OUT, 'clicked-demonstrations.json');
+  await download.saveAs(file);
+  const step = (row, col, action) => (action ? { row, col, action } : { row, col });
+  assert.deepEqual(JSON.parse(await readFile(file, 'utf8')), {
+    demonstrations: [
+      [step(4, 0, 'up'), step(3, 0, 'up'), step(2, 0, 'right'), step(2, 1, 'right'), step(2, 2, 'right'), step(2, 3, 'right'), step(2, 4)],
+      [step(0, 0, 'right'), step(0, 1, 'down'), step(1, 1)],
+    ],
+  });
   assert.deepEqual(errors, []);
   await context.close();
 });
