@@ -179,7 +179,9 @@ impl NetworkPass {
         let inputs = (0..NN_SAMPLES)
             .map(|k| {
                 (0..NN_SIZES[0])
-                    .map(|i| ((k as f64 + 1.0) * (i as f64 + 0.5)).sin() * 0.5)
+                    // The portable sin: std's may differ in the last bit
+                    // between native and wasm, and the inputs with it.
+                    .map(|i| crate::cartpole::trig::sin((k as f64 + 1.0) * (i as f64 + 0.5)) * 0.5)
                     .collect()
             })
             .collect();
