@@ -17,6 +17,7 @@ use rl_lab::ball_in_cup::{
     BallInCup, CatchReward, FiniteDifferenceSearchConfig, MotorPrimitive, PolicySearch, PowerSearch, PowerSearchConfig,
     SearchConfig, SearchError, SearchMethod, SearchState, SetupError, TaskError, TaskSetup, Vec2,
 };
+use rl_lab::i18n::{Lang, Localize, Text};
 use rl_lab::rng::{uniform, LabRng};
 
 fn task() -> BallInCup {
@@ -236,6 +237,242 @@ fn every_parameter_is_validated() {
         prim
     )
     .is_err());
+}
+
+/// `text` in English, Slovenian and German: every id found (no id falls
+/// back to itself), and the three languages different.
+fn in_three_languages(text: &Text) -> [String; 3] {
+    let all = [Lang::En, Lang::Sl, Lang::De].map(|l| text.render(l));
+    for s in &all {
+        assert!(!s.contains("error-") && !s.contains('{'), "an id was not found: {s}");
+    }
+    assert!(all[0] != all[1] && all[0] != all[2] && all[1] != all[2], "{all:?}");
+    all
+}
+
+#[test]
+fn parameter_errors_name_the_field_and_its_units_in_every_language() {
+    let d = CupParams::default();
+    // (a bad set, the parameter's name in en, sl, de, its unit)
+    let cases: [(CupParams, [&str; 3], &str); 12] = [
+        (
+            CupParams { gravity: -1.0, ..d },
+            ["gravity g", "težni pospešek g", "Schwerebeschleunigung g"],
+            "m/s²",
+        ),
+        (
+            CupParams {
+                string_length: 0.0,
+                ..d
+            },
+            ["the string's length L", "dolžina vrvice L", "Schnurlänge L"],
+            "] m",
+        ),
+        (
+            CupParams { ball_radius: 0.0, ..d },
+            ["the ball's radius r_b", "polmer žogice r_b", "Ballradius r_b"],
+            "] m",
+        ),
+        (
+            CupParams { ball_mass: 0.0, ..d },
+            ["the ball's mass m", "masa žogice m", "Ballmasse m"],
+            "kg",
+        ),
+        (
+            CupParams {
+                cup_inner_radius: 2.0,
+                ..d
+            },
+            ["the cup's opening r_in", "odprtina lončka r_in", "Becheröffnung r_in"],
+            "] m",
+        ),
+        (
+            CupParams { cup_depth: 2.0, ..d },
+            ["the cup's depth H", "globina lončka H", "Bechertiefe H"],
+            "] m",
+        ),
+        (
+            CupParams { cup_wall: 0.2, ..d },
+            [
+                "the cup's wall thickness w",
+                "debelina stene lončka w",
+                "Wandstärke des Bechers w",
+            ],
+            "] m",
+        ),
+        (
+            CupParams { restitution: 1.5, ..d },
+            ["the restitution e", "koeficient odboja e", "Stoßzahl e"],
+            "[0, 1]",
+        ),
+        (
+            CupParams {
+                contact_friction: -0.1,
+                ..d
+            },
+            ["the contact friction μ", "trenje ob stiku μ", "Kontaktreibung μ"],
+            "[0, 1]",
+        ),
+        (
+            CupParams { time_step: 0.0, ..d },
+            ["the time step τ_s", "časovni korak τ_s", "Zeitschritt τ_s"],
+            "] s",
+        ),
+        (
+            CupParams { duration: 30.0, ..d },
+            ["the rollout's length T", "dolžina poskusa T", "Länge des Durchlaufs T"],
+            "] s",
+        ),
+        (
+            CupParams {
+                max_hand_acceleration: 0.0,
+                ..d
+            },
+            [
+                "acceleration limit a_max",
+                "pospeška roke a_max",
+                "Beschleunigungsgrenze der Hand a_max",
+            ],
+            "m/s²",
+        ),
+    ];
+    for (params, names, unit) in cases {
+        let e = params.validate().unwrap_err();
+        let CupParamsError::OutOfRange { name, .. } = e else {
+            panic!("{e:?}")
+        };
+        let all = in_three_languages(&e.text());
+        for (s, label) in all.iter().zip(names) {
+            assert!(
+                s.contains(label) && s.contains(name) && s.contains(unit),
+                "{s}: {label}, {name}, {unit}"
+            );
+        }
+        assert_eq!(e.to_string(), all[0], "Display is the English text");
+    }
+    // The cross-parameter rules, with their numbers in each language's notation.
+    let e = CupParams { ball_radius: 0.06, ..d }.validate().unwrap_err();
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert_eq!(
+        en,
+        "the ball (radius 0.06 m) must be smaller than the cup's opening (inner half-width 0.055 m)"
+    );
+    assert!(sl.contains("0,06 m") && sl.contains("0,055 m"), "{sl}");
+    assert!(de.contains("0,06 m") && de.contains("0,055 m"), "{de}");
+    let e = CupParams {
+        string_length: 0.1,
+        ..d
+    }
+    .validate()
+    .unwrap_err();
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert!(
+        en.starts_with("the string (0.1 m) must be longer") && en.contains("(0.14 m)"),
+        "{en}"
+    );
+    assert!(sl.contains("(0,1 m)") && de.contains("(0,1 m)"), "{sl} / {de}");
+    let e = CupParams {
+        time_step: 1e-5,
+        duration: 20.0,
+        ..d
+    }
+    .validate()
+    .unwrap_err();
+    let [en, ..] = in_three_languages(&e.text());
+    assert!(
+        en.contains("20 s") && en.contains("0.00001 s") && en.contains("200000"),
+        "{en}"
+    );
+    // The reward's α goes through the same error.
+    let e = CatchReward {
+        alpha: 0.0,
+        shaping: 0.0,
+    }
+    .validate()
+    .unwrap_err();
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert!(en.contains("the reward's width α") && en.contains("m⁻²"), "{en}");
+    assert!(
+        sl.contains("širina nagrade α") && de.contains("Breite der Belohnung α"),
+        "{sl} / {de}"
+    );
+}
+
+#[test]
+fn primitive_search_task_and_file_errors_render_in_every_language() {
+    let p = Vec2::ZERO;
+    let e = teach_in(
+        &Demonstration::new(vec![0.0, 0.5, 0.5], vec![p, p, p]),
+        10,
+        false,
+        0.001,
+    )
+    .unwrap_err();
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert_eq!(
+        en,
+        "demonstration sample 2: times must increase (t = 0.5 s after 0.5 s)"
+    );
+    assert!(sl.contains("t = 0,5 s") && de.contains("t = 0,5 s"), "{sl} / {de}");
+    // θ of the wrong length, with and without the goal.
+    let t = task();
+    let e = t.evaluate(&[0.0; 3]).unwrap_err();
+    let [en, ..] = in_three_languages(&e.text());
+    assert_eq!(en, "bad motor primitive: θ needs 20 numbers (2 × 10 weights), got 3");
+    let shape = PrimitiveShape {
+        learn_goal: true,
+        ..*t.shape()
+    };
+    let e = MotorPrimitive::from_theta(shape, &[0.0; 3], Vec2::ZERO).unwrap_err();
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert_eq!(en, "θ needs 22 numbers (2 × 10 weights + 2 goal coordinates), got 3");
+    assert!(sl.contains("uteži + 2 koordinati cilja") && de.contains("Gewichte + 2 Zielkoordinaten"));
+    let e = TaskError::from(
+        CupParams {
+            ball_mass: 0.0,
+            ..CupParams::default()
+        }
+        .validate()
+        .unwrap_err(),
+    );
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert!(
+        en.starts_with("bad ball-in-a-cup parameter: the ball's mass m (ball_mass)"),
+        "{en}"
+    );
+    assert!(
+        sl.contains("masa žogice m") && de.contains("Ballmasse m") && de.contains("kg"),
+        "{de}"
+    );
+    // The learners' settings.
+    let config = SearchConfig {
+        finite_difference: FiniteDifferenceSearchConfig {
+            step_size: 0.0,
+            perturbations: 0,
+        },
+        ..SearchConfig::default()
+    };
+    let e = PolicySearch::new(t.clone(), SearchMethod::FiniteDifference, config, 0).unwrap_err();
+    let [en, sl, de] = in_three_languages(&e.text());
+    assert_eq!(en, "search setting the step size α (step_size) = 0 is out of range");
+    assert!(
+        sl.contains("velikost koraka α") && de.contains("Schrittweite α"),
+        "{sl} / {de}"
+    );
+    let e = SearchError::Perturbations {
+        value: 5,
+        dimension: 20,
+    };
+    let [en, ..] = in_three_languages(&e.text());
+    assert!(en.contains("(20)") && en.ends_with("got 5"), "{en}");
+    // The parameter file: the serde message stays as serde wrote it.
+    let e = TaskSetup::from_json("{\"phyiscs\": {}}").unwrap_err();
+    let [en, sl, ..] = in_three_languages(&e.text());
+    assert!(en.contains("not valid JSON") && en.contains("phyiscs"), "{en}");
+    assert!(sl.contains("phyiscs"), "{sl}");
+    let e = SetupError::PrimitiveAndDemonstration;
+    let [en, ..] = in_three_languages(&e.text());
+    assert_eq!(en, "give either \"primitive\" or \"demonstration\", not both");
 }
 
 // ------------------------------------------------------- motor primitives

@@ -146,22 +146,88 @@ impl Default for CupParams {
     }
 }
 
-/// Why a parameter set was rejected.
+/// Why a parameter set was rejected. Its words are the catalogue's
+/// (`error-cup-*` in `static/i18n/*/errors.ftl`): [`crate::i18n::Localize`]
+/// in the user's language, `Display` in English.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum CupParamsError {
-    #[error("{name} must lie in {range}, got {value}")]
+    /// `name` is the field's name in [`CupParams`] (or the reward's `alpha`,
+    /// `shaping`), `range` its range with its unit.
     OutOfRange {
         name: &'static str,
         range: &'static str,
         value: f64,
     },
-    #[error("the ball (radius {ball_radius} m) must be smaller than the cup's opening (inner half-width {cup_inner_radius} m)")]
-    BallTooBig { ball_radius: f64, cup_inner_radius: f64 },
-    #[error("the string ({string_length} m) must be longer than the cup's depth plus the ball's diameter ({needed} m), so the ball hangs clear of the cup")]
-    StringTooShort { string_length: f64, needed: f64 },
-    #[error("a rollout of {duration} s at a step of {time_step} s has more than {max} steps")]
-    TooManySteps { duration: f64, time_step: f64, max: usize },
+    BallTooBig {
+        ball_radius: f64,
+        cup_inner_radius: f64,
+    },
+    StringTooShort {
+        string_length: f64,
+        needed: f64,
+    },
+    TooManySteps {
+        duration: f64,
+        time_step: f64,
+        max: usize,
+    },
 }
+
+/// The catalogue's name of a parameter of [`CupParams`] or of the reward
+/// (the field's own name when it is none of them).
+pub fn parameter_label(name: &'static str) -> crate::i18n::Text {
+    use crate::i18n::Text;
+    let id = match name {
+        "gravity" => "error-cup-name-gravity",
+        "string_length" => "error-cup-name-string-length",
+        "ball_radius" => "error-cup-name-ball-radius",
+        "ball_mass" => "error-cup-name-ball-mass",
+        "cup_inner_radius" => "error-cup-name-cup-inner-radius",
+        "cup_depth" => "error-cup-name-cup-depth",
+        "cup_wall" => "error-cup-name-cup-wall",
+        "restitution" => "error-cup-name-restitution",
+        "contact_friction" => "error-cup-name-contact-friction",
+        "time_step" => "error-cup-name-time-step",
+        "duration" => "error-cup-name-duration",
+        "max_hand_acceleration" => "error-cup-name-max-hand-acceleration",
+        "alpha" => "error-cup-name-alpha",
+        "shaping" => "error-cup-name-shaping",
+        other => return Text::verbatim(other),
+    };
+    Text::new(id)
+}
+
+impl crate::i18n::Localize for CupParamsError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            CupParamsError::OutOfRange { name, range, value } => Text::new("error-cup-range")
+                .arg("label", parameter_label(name))
+                .arg("name", *name)
+                .arg("range", *range)
+                .val("value", *value),
+            CupParamsError::BallTooBig {
+                ball_radius,
+                cup_inner_radius,
+            } => Text::new("error-cup-ball-big")
+                .val("ball", *ball_radius)
+                .val("opening", *cup_inner_radius),
+            CupParamsError::StringTooShort { string_length, needed } => Text::new("error-cup-string-short")
+                .val("length", *string_length)
+                .val("needed", *needed),
+            CupParamsError::TooManySteps {
+                duration,
+                time_step,
+                max,
+            } => Text::new("error-cup-too-many-steps")
+                .val("duration", *duration)
+                .val("step", *time_step)
+                .arg("max", *max),
+        }
+    }
+}
+
+crate::english_display!(CupParamsError);
 
 pub(crate) fn check<E: From<CupParamsError>>(
     name: &'static str,

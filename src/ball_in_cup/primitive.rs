@@ -103,39 +103,96 @@ pub struct PrimitiveShape {
     pub learn_goal: bool,
 }
 
-/// Why a primitive or a demonstration was rejected.
+/// Why a primitive or a demonstration was rejected (words: `error-primitive-*`
+/// in `static/i18n/*/errors.ftl`).
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum PrimitiveError {
-    #[error("the primitive's duration τ must lie in [0.1, 10] s, got {0}")]
+    /// τ (s) outside [0.1, 10].
     Duration(f64),
-    #[error("the number of basis functions per axis must lie in [2, 50], got {0}")]
+    /// K outside [2, 50].
     BasisCount(usize),
-    #[error("the start must be finite and within 1000 m, got ({x}, {y})")]
-    Start { x: f64, y: f64 },
-    #[error("θ needs {expected} numbers (2 × {basis} weights{goal}), got {got}")]
+    Start {
+        x: f64,
+        y: f64,
+    },
+    /// `goal` when θ ends with the goal.
     ThetaLength {
         expected: usize,
         basis: usize,
-        goal: &'static str,
+        goal: bool,
         got: usize,
     },
-    #[error("θ[{index}] = {value} is not a finite number within ±1e6")]
-    ThetaValue { index: usize, value: f64 },
-    #[error("a demonstration needs as many positions as times, got {positions} positions and {times} times")]
-    LengthMismatch { times: usize, positions: usize },
-    #[error("a demonstration needs at least 2 samples, got {0}")]
+    ThetaValue {
+        index: usize,
+        value: f64,
+    },
+    LengthMismatch {
+        times: usize,
+        positions: usize,
+    },
     TooFewSamples(usize),
-    #[error("a demonstration has at most 1000000 samples, got {0}")]
     TooManySamples(usize),
-    #[error("demonstration sample {index}: the time and both coordinates must be finite")]
-    NotFinite { index: usize },
-    #[error("demonstration sample {index}: times must increase (t = {time} s after {previous} s)")]
-    TimesNotIncreasing { index: usize, time: f64, previous: f64 },
-    #[error("the demonstration is {0} s long; it must last between 0.1 and 10 s")]
+    NotFinite {
+        index: usize,
+    },
+    TimesNotIncreasing {
+        index: usize,
+        time: f64,
+        previous: f64,
+    },
+    /// The demonstration's length τ (s) outside [0.1, 10].
     DemonstrationLength(f64),
-    #[error("the least-squares fit of the demonstration is singular")]
     Singular,
 }
+
+impl crate::i18n::Localize for PrimitiveError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            PrimitiveError::Duration(v) => Text::new("error-primitive-duration").val("value", *v),
+            PrimitiveError::BasisCount(k) => Text::new("error-primitive-basis-count").arg("value", *k),
+            PrimitiveError::Start { x, y } => Text::new("error-primitive-start").val("x", *x).val("y", *y),
+            PrimitiveError::ThetaLength {
+                expected,
+                basis,
+                goal,
+                got,
+            } => Text::new("error-primitive-theta-length")
+                .arg("expected", *expected)
+                .arg("basis", *basis)
+                .arg(
+                    "goal",
+                    if *goal {
+                        Text::new("error-primitive-goal-part")
+                    } else {
+                        Text::empty()
+                    },
+                )
+                .arg("got", *got),
+            PrimitiveError::ThetaValue { index, value } => Text::new("error-primitive-theta-value")
+                .arg("index", *index)
+                .val("value", *value),
+            PrimitiveError::LengthMismatch { times, positions } => Text::new("error-primitive-length-mismatch")
+                .arg("times", *times)
+                .arg("positions", *positions),
+            PrimitiveError::TooFewSamples(n) => Text::new("error-primitive-too-few").arg("got", *n),
+            PrimitiveError::TooManySamples(n) => Text::new("error-primitive-too-many")
+                .arg("got", *n)
+                .arg("max", MAX_DEMONSTRATION_SAMPLES),
+            PrimitiveError::NotFinite { index } => Text::new("error-primitive-not-finite").arg("index", *index),
+            PrimitiveError::TimesNotIncreasing { index, time, previous } => Text::new("error-primitive-times")
+                .arg("index", *index)
+                .val("time", *time)
+                .val("previous", *previous),
+            PrimitiveError::DemonstrationLength(v) => {
+                Text::new("error-primitive-demonstration-length").num("value", *v, 2)
+            }
+            PrimitiveError::Singular => Text::new("error-primitive-singular"),
+        }
+    }
+}
+
+crate::english_display!(PrimitiveError);
 
 impl PrimitiveShape {
     pub fn validate(&self) -> Result<(), PrimitiveError> {
@@ -163,7 +220,7 @@ impl PrimitiveShape {
             return Err(PrimitiveError::ThetaLength {
                 expected: self.theta_len(),
                 basis: self.basis_count,
-                goal: if self.learn_goal { " + 2 goal coordinates" } else { "" },
+                goal: self.learn_goal,
                 got: theta.len(),
             });
         }
@@ -243,7 +300,7 @@ impl MotorPrimitive {
             return Err(PrimitiveError::ThetaLength {
                 expected: 2 * k,
                 basis: k,
-                goal: "",
+                goal: false,
                 got: all.len(),
             });
         }

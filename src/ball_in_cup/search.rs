@@ -29,18 +29,59 @@ pub const GOAL_EXPLORATION: f64 = 0.02;
 /// train --rollouts`, the learning test).
 pub const ROLLOUT_BUDGET: usize = 200;
 
-/// Why a search could not be set up.
+/// Why a search could not be set up (words: `error-search-*` in
+/// `static/i18n/*/errors.ftl`).
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SearchError {
-    #[error("search setting {name} = {value} is out of range")]
-    Config { name: &'static str, value: f64 },
-    #[error("finite differences need at least as many perturbations as parameters ({dimension}) and at most 1000, got {value}")]
-    Perturbations { value: usize, dimension: usize },
-    #[error("the exploration scales must be finite and in (0, 1000] m, got weights {weights}, goal {goal}")]
-    Exploration { weights: f64, goal: f64 },
-    #[error("θ_0 has {got} numbers, the task needs {expected}")]
-    Theta { expected: usize, got: usize },
+    /// `name`: `step_size`, `batch` or `best_rollouts`.
+    Config {
+        name: &'static str,
+        value: f64,
+    },
+    Perturbations {
+        value: usize,
+        dimension: usize,
+    },
+    Exploration {
+        weights: f64,
+        goal: f64,
+    },
+    Theta {
+        expected: usize,
+        got: usize,
+    },
 }
+
+impl crate::i18n::Localize for SearchError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            SearchError::Config { name, value } => {
+                let label = match *name {
+                    "step_size" => Text::new("error-search-name-step-size"),
+                    "batch" => Text::new("error-search-name-batch"),
+                    "best_rollouts" => Text::new("error-search-name-best-rollouts"),
+                    other => Text::verbatim(other),
+                };
+                Text::new("error-search-config")
+                    .arg("label", label)
+                    .arg("name", *name)
+                    .val("value", *value)
+            }
+            SearchError::Perturbations { value, dimension } => Text::new("error-search-perturbations")
+                .arg("value", *value)
+                .arg("n", *dimension),
+            SearchError::Exploration { weights, goal } => Text::new("error-search-exploration")
+                .val("weights", *weights)
+                .val("goal", *goal),
+            SearchError::Theta { expected, got } => Text::new("error-search-theta")
+                .arg("expected", *expected)
+                .arg("got", *got),
+        }
+    }
+}
+
+crate::english_display!(SearchError);
 
 /// Which method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

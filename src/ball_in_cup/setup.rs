@@ -58,13 +58,24 @@ pub struct TaskSetup {
 /// Why a parameter file was rejected.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SetupError {
-    #[error("the parameter file is not valid JSON for ball-in-a-cup: {0}")]
+    /// serde_json's message (English: it names the file's fields and lines).
     Json(String),
-    #[error("give either \"primitive\" or \"demonstration\", not both")]
     PrimitiveAndDemonstration,
-    #[error(transparent)]
     Task(#[from] TaskError),
 }
+
+impl crate::i18n::Localize for SetupError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            SetupError::Json(e) => Text::new("error-setup-json").arg("error", e.as_str()),
+            SetupError::PrimitiveAndDemonstration => Text::new("error-setup-both"),
+            SetupError::Task(e) => e.text(),
+        }
+    }
+}
+
+crate::english_display!(SetupError);
 
 impl TaskSetup {
     pub fn from_json(text: &str) -> Result<TaskSetup, SetupError> {

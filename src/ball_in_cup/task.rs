@@ -19,11 +19,21 @@ use thiserror::Error;
 /// Why a task could not be built or a θ not run.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum TaskError {
-    #[error("bad ball-in-a-cup parameter: {0}")]
     Params(#[from] CupParamsError),
-    #[error("bad motor primitive: {0}")]
     Primitive(#[from] PrimitiveError),
 }
+
+impl crate::i18n::Localize for TaskError {
+    fn text(&self) -> crate::i18n::Text {
+        use crate::i18n::Text;
+        match self {
+            TaskError::Params(e) => Text::new("error-task-params").arg("error", e.text()),
+            TaskError::Primitive(e) => Text::new("error-task-primitive").arg("error", e.text()),
+        }
+    }
+}
+
+crate::english_display!(TaskError);
 
 /// What a rollout scored.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
