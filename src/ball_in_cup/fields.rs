@@ -16,7 +16,7 @@ use super::primitive::{teach_in, Demonstration, PrimitiveError, BASIS_COUNT, MAX
 use super::reward::CatchReward;
 use super::search::{SearchConfig, SearchError, ROLLOUT_BUDGET};
 use super::task::{BallInCup, TaskError};
-use crate::i18n::Text;
+use crate::i18n::{Localize, Text};
 
 /// A rollout lasts the demonstration's τ plus this much (s), so the ball has
 /// time to come down after the primitive ends (the built-in 1.6 s swing:
@@ -362,12 +362,24 @@ impl Settings {
 }
 
 /// Why a setting (or a demonstration) could not make a task.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SettingsError {
     Physics(CupParamsError),
     Primitive(PrimitiveError),
     Search(SearchError),
 }
+
+impl crate::i18n::Localize for SettingsError {
+    fn text(&self) -> Text {
+        match self {
+            SettingsError::Physics(e) => e.text(),
+            SettingsError::Primitive(e) => e.text(),
+            SettingsError::Search(e) => e.text(),
+        }
+    }
+}
+
+crate::english_display!(SettingsError);
 
 /// The message for refusing `value` for `field` (keeping `kept`): the
 /// field's own range, or the core's reason for the candidate settings.
@@ -391,7 +403,7 @@ pub fn refusal(field: PsField, value: f64, kept: f64, reason: Option<&SettingsEr
         Some(SettingsError::Search(SearchError::Perturbations { dimension, .. })) => {
             base("ps-refused-perturbations").arg("n", *dimension)
         }
-        Some(_) => base("ps-refused-other"),
+        Some(other) => base("ps-refused-reason").arg("reason", other.text()),
         None => base("ps-refused").arg("range", spec.range_text()),
     }
 }

@@ -32,7 +32,7 @@ use super::primitive::{Demonstration, PrimitiveError, MAX_DURATION};
 use super::reward::Crossing;
 use super::search::{PolicySearch, RolloutRecord, SearchMethod};
 use super::task::{BallInCup, Trial, TrialTrace};
-use crate::i18n::Text;
+use crate::i18n::{Localize, Text};
 use crate::lab::Lab;
 use crate::notice::Notice;
 
@@ -451,7 +451,7 @@ impl PolicySearchLab {
                         self.set_task(task);
                         self.notice = None;
                     }
-                    Err(_) => self.error(Text::new("ps-teach-failed")),
+                    Err(e) => self.error(Text::new("ps-defaults-failed").arg("reason", e.text())),
                 }
             }
             PolicySearchMsg::SetPace(p) => {
@@ -604,8 +604,8 @@ impl PolicySearchLab {
                     catch_compute_ms: None,
                     catch_wall_ms: None,
                 }),
-                Err(_) => {
-                    self.error(Text::new("ps-search-failed"));
+                Err(e) => {
+                    self.error(Text::new("ps-search-failed").arg("reason", e.text()));
                     self.runs.clear();
                     return;
                 }
@@ -979,7 +979,7 @@ impl PolicySearchLab {
             Err(SettingsError::Primitive(PrimitiveError::TooFewSamples(_))) => {
                 self.error(Text::new("ps-teach-too-short").num("tau", demo.duration().max(0.0), 2))
             }
-            Err(_) => self.error(Text::new("ps-teach-failed")),
+            Err(e) => self.error(Text::new("ps-teach-failed").arg("reason", e.text())),
         }
     }
 

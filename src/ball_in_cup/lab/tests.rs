@@ -435,6 +435,61 @@ fn bad_parameters_are_refused_with_a_reason_and_the_old_value_kept() {
 }
 
 #[test]
+fn a_refusal_for_any_other_reason_says_the_core_s_reason_in_the_user_s_language() {
+    use crate::ball_in_cup::fields::refusal;
+    use crate::ball_in_cup::physics::CupParamsError;
+    let reason = SettingsError::Physics(CupParamsError::TooManySteps {
+        duration: 2.0,
+        time_step: 1e-6,
+        max: 200_000,
+    });
+    let t = refusal(PsField::StringLength, 0.5, 0.4, Some(&reason));
+    assert_in_catalogue(&t);
+    assert_eq!(
+        t.render(Lang::En),
+        "String length L (m) = 0.5 m is refused: a rollout of 2 s at a step of 0.000001 s has more than \
+         200000 steps. It stays 0.4 m."
+    );
+    assert!(
+        t.render(Lang::Sl).contains("poskus dolžine 2 s s korakom 0,000001 s"),
+        "{}",
+        t.render(Lang::Sl)
+    );
+    assert!(
+        t.render(Lang::De).contains("mit einem Schritt von 0,000001 s"),
+        "{}",
+        t.render(Lang::De)
+    );
+}
+
+#[test]
+fn a_demonstration_that_cannot_be_fitted_says_why_and_keeps_the_starting_policy() {
+    let mut lab = PolicySearchLab::new();
+    let p = Vec2::new(0.0, 0.0);
+    // Two samples at the same time (a mouse that sent two events in one ms).
+    let demo = Demonstration::new(vec![0.0, 0.2, 0.2, 0.5], vec![p, p, Vec2::new(0.1, 0.0), p]);
+    lab.teach(demo, true);
+    let n = lab.notice.clone().expect("a message");
+    assert!(n.is_error());
+    assert_in_catalogue(&n.text);
+    assert_eq!(
+        n.text.render(Lang::En),
+        "The demonstration could not be fitted: demonstration sample 2: times must increase (t = 0.2 s after \
+         0.2 s). The starting policy is as it was."
+    );
+    assert!(n
+        .text
+        .render(Lang::Sl)
+        .contains("časi morajo naraščati (t = 0,2 s po 0,2 s)"));
+    assert!(n
+        .text
+        .render(Lang::De)
+        .contains("die Zeiten müssen zunehmen (t = 0,2 s nach 0,2 s)"));
+    assert_eq!(lab.task, BallInCup::standard());
+    assert!(!lab.taught);
+}
+
+#[test]
 fn the_animation_plays_at_real_time_or_slowed_down_and_stops_at_the_end() {
     let mut lab = PolicySearchLab::new();
     lab.apply(PolicySearchMsg::TogglePlay, 0.0);

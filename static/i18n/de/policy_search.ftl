@@ -28,10 +28,10 @@ ps-refused = { $label } = { $value }{ $unit } wird abgelehnt: der Wert muss in {
 ps-refused-string-short = { $label } = { $value }{ $unit } wird abgelehnt: die Schnur muss länger sein als die Bechertiefe plus der Balldurchmesser ({ $needed }{ $unit }), damit der Ball frei unter dem Becher hängt. Sie bleibt { $kept }{ $unit }.
 ps-refused-ball-big = { $label } = { $value }{ $unit } wird abgelehnt: die Öffnung muss breiter sein als der Ball (Radius { $ball }{ $unit }). Sie bleibt { $kept }{ $unit }.
 ps-refused-perturbations = { $label } = { $value }{ $unit } wird abgelehnt: finite Differenzen brauchen mindestens so viele Störungen wie Parameter (n = { $n }) und höchstens 1000. Der Wert bleibt { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } wird abgelehnt: damit lässt sich die Aufgabe nicht bilden. Der Wert bleibt { $kept }{ $unit }.
+ps-refused-reason = { $label } = { $value }{ $unit } wird abgelehnt: { $reason }. Der Wert bleibt { $kept }{ $unit }.
 ps-p-follows-n = Mit dem neuen K ist p wieder die Zahl der Parameter (p = n = { $n }).
 ps-need-a-learner = Mindestens ein Lernverfahren muss teilnehmen.
-ps-search-failed = Mit diesen Einstellungen lassen sich die Lernverfahren nicht aufsetzen.
+ps-search-failed = Mit diesen Einstellungen lassen sich die Lernverfahren nicht aufsetzen: { $reason }.
 ps-budget-used = Jedes Lernverfahren hat sein Budget von { $budget ->
         [one] { $budget } Durchlauf
        *[other] { $budget } Durchläufen
@@ -42,7 +42,8 @@ ps-teach-click = Um einen Schwung vorzumachen, halten Sie die Maustaste (oder ei
 ps-teach-cancelled = Das Ziehen wurde unterbrochen; die Startstrategie bleibt, wie sie war.
 ps-teach-too-short = Die Vorführung dauerte { $tau } s; sie muss mindestens 0,1 s dauern. Die Startstrategie bleibt, wie sie war.
 ps-teach-too-long = Die Vorführung dauerte { $tau } s; sie darf höchstens 10 s dauern. Die Startstrategie bleibt, wie sie war.
-ps-teach-failed = Die Vorführung ließ sich nicht anpassen; die Startstrategie bleibt, wie sie war.
+ps-teach-failed = Die Vorführung ließ sich nicht anpassen: { $reason }. Die Startstrategie bleibt, wie sie war.
+ps-defaults-failed = Die Standardeinstellungen passen nicht zur aktuellen Vorführung: { $reason }. Die Einstellungen bleiben, wie sie waren.
 ps-taught = Ihre Vorführung ({ $tau } s, { $samples } Abtastwerte) ist mit K = { $k } Basisfunktionen je Achse angepasst und nun die Startstrategie θ₀. Drücken Sie Trainieren.
 ps-start-builtin = Startstrategie θ₀: die eingebaute Vorführung ({ $tau } s), angepasst mit K = { $k } Basisfunktionen je Achse; ein Durchlauf dauert { $duration } s; J(θ₀) = { $j }.
 ps-start-taught = Startstrategie θ₀: Ihre Vorführung ({ $tau } s, { $samples } Abtastwerte), angepasst mit K = { $k } Basisfunktionen je Achse; ein Durchlauf dauert { $duration } s; J(θ₀) = { $j }.

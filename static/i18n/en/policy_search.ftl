@@ -28,10 +28,10 @@ ps-refused = { $label } = { $value }{ $unit } is refused: it must lie in { $rang
 ps-refused-string-short = { $label } = { $value }{ $unit } is refused: the string must be longer than the cup's depth plus the ball's diameter ({ $needed }{ $unit }), so that the ball hangs clear of the cup. It stays { $kept }{ $unit }.
 ps-refused-ball-big = { $label } = { $value }{ $unit } is refused: the opening must be wider than the ball (radius { $ball }{ $unit }). It stays { $kept }{ $unit }.
 ps-refused-perturbations = { $label } = { $value }{ $unit } is refused: finite differences need at least as many perturbations as parameters (n = { $n }) and at most 1000. It stays { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } is refused: the task cannot be built with it. It stays { $kept }{ $unit }.
+ps-refused-reason = { $label } = { $value }{ $unit } is refused: { $reason }. It stays { $kept }{ $unit }.
 ps-p-follows-n = With the new K, p is the number of parameters again (p = n = { $n }).
 ps-need-a-learner = At least one learner must take part.
-ps-search-failed = The learners could not be set up with these settings.
+ps-search-failed = The learners could not be set up with these settings: { $reason }.
 ps-budget-used = Every learner has used its budget of { $budget } rollouts: raise the budget to continue, or press Reset.
 
 ## Teach-in
@@ -39,7 +39,8 @@ ps-teach-click = To teach a swing, hold the mouse button (or a finger) on the st
 ps-teach-cancelled = The drag was interrupted; the starting policy is as it was.
 ps-teach-too-short = The demonstration lasted { $tau } s; it must last at least 0.1 s. The starting policy is as it was.
 ps-teach-too-long = The demonstration lasted { $tau } s; it may last at most 10 s. The starting policy is as it was.
-ps-teach-failed = The demonstration could not be fitted; the starting policy is as it was.
+ps-teach-failed = The demonstration could not be fitted: { $reason }. The starting policy is as it was.
+ps-defaults-failed = The default settings do not fit the current demonstration: { $reason }. The settings are as they were.
 ps-taught = Your demonstration ({ $tau } s, { $samples } samples) is fitted with K = { $k } basis functions per axis and is now the starting policy θ₀. Press Train.
 ps-start-builtin = Starting policy θ₀: the built-in demonstration ({ $tau } s) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.
 ps-start-taught = Starting policy θ₀: your demonstration ({ $tau } s, { $samples } samples) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.

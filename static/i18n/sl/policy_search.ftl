@@ -28,10 +28,10 @@ ps-refused = { $label } = { $value }{ $unit } ni sprejeto: vrednost mora biti v 
 ps-refused-string-short = { $label } = { $value }{ $unit } ni sprejeto: vrvica mora biti daljša od globine lončka in premera žogice ({ $needed }{ $unit }), da žogica visi prosto pod lončkom. Ostaja { $kept }{ $unit }.
 ps-refused-ball-big = { $label } = { $value }{ $unit } ni sprejeto: odprtina mora biti širša od žogice (polmer { $ball }{ $unit }). Ostaja { $kept }{ $unit }.
 ps-refused-perturbations = { $label } = { $value }{ $unit } ni sprejeto: končne razlike potrebujejo vsaj toliko motenj, kot je parametrov (n = { $n }), in največ 1000. Ostaja { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } ni sprejeto: s to vrednostjo naloge ni mogoče sestaviti. Ostaja { $kept }{ $unit }.
+ps-refused-reason = { $label } = { $value }{ $unit } ni sprejeto: { $reason }. Ostaja { $kept }{ $unit }.
 ps-p-follows-n = Z novim K je p spet enak številu parametrov (p = n = { $n }).
 ps-need-a-learner = Sodelovati mora vsaj en učenec.
-ps-search-failed = S temi nastavitvami učencev ni mogoče pripraviti.
+ps-search-failed = S temi nastavitvami učencev ni mogoče pripraviti: { $reason }.
 ps-budget-used = Vsi učenci so porabili svojih { $budget ->
         [one] { $budget } poskus
         [two] { $budget } poskusa
@@ -44,7 +44,8 @@ ps-teach-click = Za učenje zamaha držite gumb miške (ali prst) na odru in vle
 ps-teach-cancelled = Vlečenje je bilo prekinjeno; začetna strategija ostaja, kakršna je bila.
 ps-teach-too-short = Prikaz je trajal { $tau } s; trajati mora vsaj 0,1 s. Začetna strategija ostaja, kakršna je bila.
 ps-teach-too-long = Prikaz je trajal { $tau } s; trajati sme največ 10 s. Začetna strategija ostaja, kakršna je bila.
-ps-teach-failed = Prikaza ni bilo mogoče prilagoditi; začetna strategija ostaja, kakršna je bila.
+ps-teach-failed = Prikaza ni bilo mogoče prilagoditi: { $reason }. Začetna strategija ostaja, kakršna je bila.
+ps-defaults-failed = Privzete nastavitve se ne ujemajo s trenutnim prikazom: { $reason }. Nastavitve ostajajo, kakršne so bile.
 ps-taught = Vaš prikaz ({ $tau } s, { $samples ->
         [one] { $samples } vzorec
         [two] { $samples } vzorca
