@@ -187,6 +187,20 @@ async fn a_bad_setting_shows_a_message_and_keeps_the_old_value() {
         text,
         "Rollout budget = 0 is refused: it must lie in [1, 10000]. It stays 200."
     );
+    // A physical parameter: refused in its units, the old value kept.
+    type_into(&root, "#ps-gravity-exact", "-1").await;
+    assert_eq!(
+        find(&root, "[role=alert]").text_content().unwrap(),
+        "Gravity g (m/s²) = −1 m/s² is refused: it must lie in [0 m/s², 100 m/s²]. It stays 9.81 m/s²."
+    );
+    assert_eq!(data(&find(&root, "#ps-gravity"), "value"), "9.81");
+    type_into(&root, "#ps-ball-radius-exact", "0.06").await;
+    let text = find(&root, "[role=alert]").text_content().unwrap();
+    assert!(
+        text.contains("the opening must be wider than the ball") && text.ends_with("It stays 0.018 m."),
+        "{text}"
+    );
+    assert_eq!(data(&find(&root, "#ps-ball-radius"), "value"), "0.018");
     // A good value clears the message.
     type_into(&root, "#ps-budget", "30").await;
     assert!(root.query_selector("[role=alert]").unwrap().is_none());

@@ -11,7 +11,7 @@
 //! what is allowed and the value kept.
 
 use super::demonstration::SwingDemonstration;
-use super::physics::{CupParams, CupParamsError};
+use super::physics::{CupParams, CupParamsError, MAX_ACCELERATION, MAX_GRAVITY, MAX_LENGTH, MAX_MASS};
 use super::primitive::{teach_in, Demonstration, PrimitiveError, BASIS_COUNT, MAX_BASIS, MIN_BASIS};
 use super::reward::CatchReward;
 use super::search::{SearchConfig, SearchError, ROLLOUT_BUDGET};
@@ -47,10 +47,24 @@ pub enum PsField {
     RewardAlpha,
     /// The shaping weight β.
     Shaping,
+    /// g (m/s²).
+    Gravity,
     /// L (m).
     StringLength,
+    /// r_b (m).
+    BallRadius,
+    /// m (kg).
+    BallMass,
     /// r_in (m).
     CupRadius,
+    /// H (m).
+    CupDepth,
+    /// w (m).
+    CupWall,
+    /// e.
+    Restitution,
+    /// μ.
+    Friction,
     /// a_max (m/s²).
     MaxAcceleration,
     /// K, basis functions per axis (the teach-in's).
@@ -181,8 +195,11 @@ pub const SEARCH_FIELDS: [FieldSpec; 7] = [
     ),
 ];
 
-/// The task's settings: the reward and the toy.
-pub const TASK_FIELDS: [FieldSpec; 5] = [
+/// The task's settings: the reward and the toy. The ranges are
+/// [`CupParams::validate`]'s and [`CatchReward::validate`]'s (the test
+/// `the_fields_admit_what_the_core_admits` holds them to it); τ_s and T are
+/// not fields (T follows the demonstration, τ_s is the integrator's).
+pub const TASK_FIELDS: [FieldSpec; 12] = [
     spec(
         PsField::RewardAlpha,
         "ps-alpha",
@@ -200,12 +217,36 @@ pub const TASK_FIELDS: [FieldSpec; 5] = [
         "",
     ),
     spec(
+        PsField::Gravity,
+        "ps-gravity",
+        "ps-field-gravity",
+        (0.0, MAX_GRAVITY, false, false),
+        (0.0, 20.0, 0.01),
+        " m/s²",
+    ),
+    spec(
         PsField::StringLength,
         "ps-string",
         "ps-field-string",
-        (0.0, 5.0, true, false),
+        (0.0, MAX_LENGTH, true, false),
         (0.2, 1.0, 0.01),
         " m",
+    ),
+    spec(
+        PsField::BallRadius,
+        "ps-ball-radius",
+        "ps-field-ball-radius",
+        (0.0, 1.0, true, false),
+        (0.005, 0.05, 0.001),
+        " m",
+    ),
+    spec(
+        PsField::BallMass,
+        "ps-ball-mass",
+        "ps-field-ball-mass",
+        (0.0, MAX_MASS, true, false),
+        (0.005, 0.2, 0.001),
+        " kg",
     ),
     spec(
         PsField::CupRadius,
@@ -216,10 +257,42 @@ pub const TASK_FIELDS: [FieldSpec; 5] = [
         " m",
     ),
     spec(
+        PsField::CupDepth,
+        "ps-cup-depth",
+        "ps-field-cup-depth",
+        (0.0, 1.0, true, false),
+        (0.03, 0.3, 0.005),
+        " m",
+    ),
+    spec(
+        PsField::CupWall,
+        "ps-cup-wall",
+        "ps-field-cup-wall",
+        (0.0, 0.1, true, false),
+        (0.001, 0.02, 0.001),
+        " m",
+    ),
+    spec(
+        PsField::Restitution,
+        "ps-restitution",
+        "ps-field-restitution",
+        (0.0, 1.0, false, false),
+        (0.0, 1.0, 0.05),
+        "",
+    ),
+    spec(
+        PsField::Friction,
+        "ps-friction",
+        "ps-field-friction",
+        (0.0, 1.0, false, false),
+        (0.0, 1.0, 0.05),
+        "",
+    ),
+    spec(
         PsField::MaxAcceleration,
         "ps-accel",
         "ps-field-accel",
-        (0.0, 1000.0, true, false),
+        (0.0, MAX_ACCELERATION, true, false),
         (5.0, 100.0, 1.0),
         " m/s²",
     ),
@@ -296,8 +369,15 @@ impl Settings {
             PsField::ReinforceBatch => s.reinforce.batch as f64,
             PsField::RewardAlpha => self.reward.alpha,
             PsField::Shaping => self.reward.shaping,
+            PsField::Gravity => self.physics.gravity,
             PsField::StringLength => self.physics.string_length,
+            PsField::BallRadius => self.physics.ball_radius,
+            PsField::BallMass => self.physics.ball_mass,
             PsField::CupRadius => self.physics.cup_inner_radius,
+            PsField::CupDepth => self.physics.cup_depth,
+            PsField::CupWall => self.physics.cup_wall,
+            PsField::Restitution => self.physics.restitution,
+            PsField::Friction => self.physics.contact_friction,
             PsField::MaxAcceleration => self.physics.max_hand_acceleration,
             PsField::BasisCount => self.basis_count as f64,
         }
@@ -321,8 +401,15 @@ impl Settings {
             PsField::ReinforceBatch => s.reinforce.batch = whole,
             PsField::RewardAlpha => c.reward.alpha = v,
             PsField::Shaping => c.reward.shaping = v,
+            PsField::Gravity => c.physics.gravity = v,
             PsField::StringLength => c.physics.string_length = v,
+            PsField::BallRadius => c.physics.ball_radius = v,
+            PsField::BallMass => c.physics.ball_mass = v,
             PsField::CupRadius => c.physics.cup_inner_radius = v,
+            PsField::CupDepth => c.physics.cup_depth = v,
+            PsField::CupWall => c.physics.cup_wall = v,
+            PsField::Restitution => c.physics.restitution = v,
+            PsField::Friction => c.physics.contact_friction = v,
             PsField::MaxAcceleration => c.physics.max_hand_acceleration = v,
             PsField::BasisCount => c.basis_count = whole,
         }

@@ -434,6 +434,146 @@ fn bad_parameters_are_refused_with_a_reason_and_the_old_value_kept() {
     assert_eq!(lab.task, BallInCup::standard());
 }
 
+/// The name [`CupParams::validate`] or [`CatchReward::validate`] reports for a task field.
+fn core_name(field: PsField) -> &'static str {
+    match field {
+        PsField::RewardAlpha => "alpha",
+        PsField::Shaping => "shaping",
+        PsField::Gravity => "gravity",
+        PsField::StringLength => "string_length",
+        PsField::BallRadius => "ball_radius",
+        PsField::BallMass => "ball_mass",
+        PsField::CupRadius => "cup_inner_radius",
+        PsField::CupDepth => "cup_depth",
+        PsField::CupWall => "cup_wall",
+        PsField::Restitution => "restitution",
+        PsField::Friction => "contact_friction",
+        PsField::MaxAcceleration => "max_hand_acceleration",
+        other => panic!("{other:?} is not a task field"),
+    }
+}
+
+#[test]
+fn the_fields_admit_what_the_core_admits() {
+    use crate::ball_in_cup::fields::TASK_FIELDS;
+    use crate::ball_in_cup::physics::CupParamsError;
+    let d = Settings::default();
+    for spec in &TASK_FIELDS {
+        let name = core_name(spec.field);
+        let out_of_range = |v: f64| {
+            let s = d.with(spec.field, v);
+            matches!(
+                s.physics.validate().and(s.reward.validate()),
+                Err(CupParamsError::OutOfRange { name: n, .. }) if n == name
+            )
+        };
+        let probes = [
+            spec.min,
+            spec.min - 1e-9,
+            spec.min + 1e-9,
+            spec.max,
+            spec.max - 1e-9,
+            spec.max + 1e-9,
+            spec.max * 2.0,
+            -1.0,
+            f64::NAN,
+            f64::INFINITY,
+        ];
+        for v in probes {
+            assert_eq!(spec.admits(v), !out_of_range(v), "{} = {v}", spec.id);
+        }
+        // The slider stays inside what is admitted, and the default is on it.
+        assert!(
+            spec.admits(spec.slider_max) && spec.slider_min >= spec.min,
+            "{}",
+            spec.id
+        );
+        let v = d.get(spec.field);
+        assert!(
+            spec.admits(v) && (spec.slider_min..=spec.slider_max).contains(&v),
+            "{} = {v}",
+            spec.id
+        );
+    }
+}
+
+#[test]
+fn a_bad_physical_parameter_is_refused_in_its_units_and_the_old_value_kept() {
+    let mut lab = PolicySearchLab::new();
+    let before = lab.settings;
+    let mut refused = |field: PsField, v: f64| -> Text {
+        lab.apply(PolicySearchMsg::SetField(field, v), 0.0);
+        let n = lab.notice.clone().expect("a refusal");
+        assert!(n.is_error());
+        assert_in_catalogue(&n.text);
+        assert_eq!(lab.settings, before, "{field:?} = {v} kept the settings");
+        assert_eq!(lab.task, BallInCup::standard());
+        n.text
+    };
+    let t = refused(PsField::Gravity, -1.0);
+    assert_eq!(
+        t.render(Lang::En),
+        "Gravity g (m/s²) = −1 m/s² is refused: it must lie in [0 m/s², 100 m/s²]. It stays 9.81 m/s²."
+    );
+    assert!(t.render(Lang::De).contains("Schwerebeschleunigung g") && t.render(Lang::De).contains("9,81 m/s²"));
+    assert!(t.render(Lang::Sl).contains("Težni pospešek g") && t.render(Lang::Sl).contains("9,81 m/s²"));
+    let t = refused(PsField::BallMass, 0.0);
+    assert_eq!(
+        t.render(Lang::En),
+        "Ball mass m (kg) = 0 kg is refused: it must lie in (0 kg, 10 kg]. It stays 0.018 kg."
+    );
+    assert!(t.render(Lang::Sl).contains("0,018 kg") && t.render(Lang::De).contains("0,018 kg"));
+    // (field, a value out of its own range, the range and the old value as the message writes them)
+    for (field, bad, range, kept) in [
+        (PsField::BallRadius, 0.0, "(0 m, 1 m]", "0.018 m."),
+        (PsField::CupDepth, 1.5, "(0 m, 1 m]", "0.1 m."),
+        (PsField::CupWall, 0.2, "(0 m, 0.1 m]", "0.004 m."),
+        (PsField::Restitution, 1.5, "[0, 1]", "0.3."),
+        (PsField::Friction, -0.5, "[0, 1]", "0.2."),
+    ] {
+        let en = refused(field, bad).render(Lang::En);
+        assert!(en.contains(&format!("it must lie in {range}. It stays {kept}")), "{en}");
+    }
+    // Values in range that break a rule between parameters: the core's reason.
+    assert_eq!(
+        refused(PsField::BallRadius, 0.06).render(Lang::En),
+        "Ball radius r_b (m) = 0.06 m is refused: the opening must be wider than the ball (radius 0.06 m). \
+         It stays 0.018 m."
+    );
+    let en = refused(PsField::CupDepth, 0.5).render(Lang::En);
+    assert!(
+        en.contains("the string must be longer") && en.contains("(0.54 m)"),
+        "{en}"
+    );
+    // A good value is taken, and the task is rebuilt with it.
+    for (field, v) in [
+        (PsField::Gravity, 3.7),
+        (PsField::BallRadius, 0.02),
+        (PsField::BallMass, 0.05),
+        (PsField::CupDepth, 0.12),
+        (PsField::CupWall, 0.006),
+        (PsField::Restitution, 0.5),
+        (PsField::Friction, 0.4),
+    ] {
+        lab.apply(PolicySearchMsg::SetField(field, v), 0.0);
+        assert!(lab.notice.is_none(), "{field:?} = {v}: {:?}", lab.notice);
+        assert_eq!(lab.settings.get(field), v);
+    }
+    let p = lab.task.params();
+    assert_eq!(
+        (
+            p.gravity,
+            p.ball_radius,
+            p.ball_mass,
+            p.cup_depth,
+            p.cup_wall,
+            p.restitution,
+            p.contact_friction
+        ),
+        (3.7, 0.02, 0.05, 0.12, 0.006, 0.5, 0.4)
+    );
+}
+
 #[test]
 fn a_refusal_for_any_other_reason_says_the_core_s_reason_in_the_user_s_language() {
     use crate::ball_in_cup::fields::refusal;

@@ -19,8 +19,15 @@ ps-field-rf-batch = REINFORCE: Durchläufe m je Aktualisierung
 ps-field-basis = Basisfunktionen K je Achse
 ps-field-alpha = Breite der Belohnung α (m⁻²)
 ps-field-shaping = Gewicht der Formung β (0 = die Belohnung der Vorlesung)
+ps-field-gravity = Schwerebeschleunigung g (m/s²)
 ps-field-string = Schnurlänge L (m)
+ps-field-ball-radius = Ballradius r_b (m)
+ps-field-ball-mass = Ballmasse m (kg)
 ps-field-cup = Becheröffnung r_in (m, halbe Breite)
+ps-field-cup-depth = Bechertiefe H (m)
+ps-field-cup-wall = Wandstärke des Bechers w (m)
+ps-field-restitution = Stoßzahl e eines Abpralls (0–1)
+ps-field-friction = Kontaktreibung μ (0–1, verlorener Anteil der Tangentialgeschwindigkeit)
 ps-field-accel = Beschleunigungsgrenze der Hand a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]

@@ -19,8 +19,15 @@ ps-field-rf-batch = REINFORCE: rollouts m per update
 ps-field-basis = Basis functions K per axis
 ps-field-alpha = Reward width α (m⁻²)
 ps-field-shaping = Shaping weight β (0 = the notes' reward)
+ps-field-gravity = Gravity g (m/s²)
 ps-field-string = String length L (m)
+ps-field-ball-radius = Ball radius r_b (m)
+ps-field-ball-mass = Ball mass m (kg)
 ps-field-cup = Cup opening r_in (m, half-width)
+ps-field-cup-depth = Cup depth H (m)
+ps-field-cup-wall = Cup wall thickness w (m)
+ps-field-restitution = Restitution e of a bounce (0–1)
+ps-field-friction = Contact friction μ (0–1, tangential speed lost)
 ps-field-accel = Hand acceleration limit a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]

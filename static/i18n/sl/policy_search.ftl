@@ -19,8 +19,15 @@ ps-field-rf-batch = REINFORCE: poskusov m na posodobitev
 ps-field-basis = Baznih funkcij K na os
 ps-field-alpha = Širina nagrade α (m⁻²)
 ps-field-shaping = Utež oblikovanja β (0 = nagrada iz zapiskov)
+ps-field-gravity = Težni pospešek g (m/s²)
 ps-field-string = Dolžina vrvice L (m)
+ps-field-ball-radius = Polmer žogice r_b (m)
+ps-field-ball-mass = Masa žogice m (kg)
 ps-field-cup = Odprtina lončka r_in (m, polovična širina)
+ps-field-cup-depth = Globina lončka H (m)
+ps-field-cup-wall = Debelina stene lončka w (m)
+ps-field-restitution = Koeficient odboja e (0–1)
+ps-field-friction = Trenje ob stiku μ (0–1, izgubljeni delež tangentne hitrosti)
 ps-field-accel = Omejitev pospeška roke a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
