@@ -18,12 +18,19 @@
 //! - **dqn**: [`DQN_STEPS`] environment steps of the cart-pole DQN with its
 //!   default settings (seed 0), past its first [`DQN_WARM_UP`] steps, so
 //!   every step also learns from a minibatch of 64 — as the Deep RL view
-//!   trains it.
+//!   trains it;
+//! - **ball-in-cup**: a fresh PoWER run of [`BALL_IN_CUP_ROLLOUTS`] rollouts
+//!   on the default ball-in-a-cup task from the built-in demonstration
+//!   (seed 0, default settings), as the Policy-search view trains it: each
+//!   rollout simulates the string, the cup and the hand at τ_s = 1 ms up to
+//!   the ball's first downward crossing of the rim line (or the whole 2 s),
+//!   then PoWER's update over the σ best rollouts.
 //!
 //! The timing itself ([`measure`]) takes the clock as an argument, so this
 //! module never reads one: natively it is `std::time::Instant`, in wasm the
 //! page's `performance.now()`.
 
+use crate::ball_in_cup::{BallInCup, PolicySearch, SearchConfig, SearchMethod};
 use crate::cartpole::{self, physics};
 use crate::deep::{CartPoleTask, Dqn, DqnConfig};
 use crate::gridworld::{presets, Cell, GridModel, Gridworld, NoiseModel, Params};
@@ -45,6 +52,8 @@ pub const NN_SIZES: [usize; 3] = [4, 128, 2];
 pub const DQN_STEPS: usize = 200;
 /// Steps the dqn workload trains before it is timed (past learning_starts).
 pub const DQN_WARM_UP: usize = 2000;
+/// Rollouts per ball-in-cup iteration (one PoWER run).
+pub const BALL_IN_CUP_ROLLOUTS: usize = 20;
 /// The grid sides of the sweep workloads.
 pub const SWEEP_SIDES: [usize; 4] = [100, 200, 500, 1000];
 /// The noise of the sweep grids (CS188's default).
@@ -143,6 +152,11 @@ pub fn specs() -> Vec<Spec> {
         unit: "env steps",
         elements: DQN_STEPS as u64,
     });
+    specs.push(Spec {
+        name: "ball-in-cup power".into(),
+        unit: "rollouts",
+        elements: BALL_IN_CUP_ROLLOUTS as u64,
+    });
     specs
 }
 
@@ -159,6 +173,8 @@ pub enum Workload {
     CartPole(physics::Params),
     Network(Box<NetworkPass>),
     Dqn(Box<Dqn<CartPoleTask>>),
+    /// The task, and the last run (for the fingerprint).
+    BallInCup(Box<(BallInCup, Option<PolicySearch>)>),
 }
 
 /// The nn workloads' network, inputs and scratch.
@@ -215,6 +231,14 @@ pub fn dqn_agent() -> Dqn<CartPoleTask> {
     dqn
 }
 
+/// A PoWER run of [`BALL_IN_CUP_ROLLOUTS`] rollouts on `task` (seed 0).
+pub fn ball_in_cup_run(task: &BallInCup) -> PolicySearch {
+    let mut run = PolicySearch::new(task.clone(), SearchMethod::Power, SearchConfig::default(), 0)
+        .expect("the default PoWER settings are valid");
+    run.train(black_box(BALL_IN_CUP_ROLLOUTS));
+    run
+}
+
 /// The Q-learning agent of the learn workload.
 pub fn learn_agent() -> Agent {
     let grid = presets::find("aima-4x3").expect("the aima-4x3 preset exists").layout();
@@ -265,6 +289,7 @@ impl Workload {
             3 => Some(Workload::Network(Box::new(NetworkPass::new(false)))),
             4 => Some(Workload::Network(Box::new(NetworkPass::new(true)))),
             5 => Some(Workload::Dqn(Box::new(dqn_agent()))),
+            6 => Some(Workload::BallInCup(Box::new((BallInCup::standard(), None)))),
             _ => None,
         }
     }
@@ -280,6 +305,11 @@ impl Workload {
             Workload::Dqn(dqn) => {
                 dqn.train_steps(black_box(DQN_STEPS));
                 dqn.steps() as f64
+            }
+            Workload::BallInCup(state) => {
+                let (task, last) = &mut **state;
+                *last = Some(ball_in_cup_run(task));
+                last.as_ref().map_or(0.0, |run| run.returns().iter().sum())
             }
         }
     }
@@ -305,6 +335,11 @@ impl Workload {
                     .flat_map(|l| l.weights.iter().chain(&l.biases))
                     .map(|x| x.to_bits()),
             ),
+            Workload::BallInCup(state) => {
+                if let Some(run) = &state.1 {
+                    bits.extend(run.returns().iter().chain(run.theta()).map(|x| x.to_bits()));
+                }
+            }
         }
         // FNV-1a over the 64-bit words.
         Some(bits.into_iter().fold(0xcbf2_9ce4_8422_2325, |h: u64, x| {
