@@ -162,6 +162,49 @@ fn a_ball_through_the_opening_is_caught_and_one_on_the_outside_falls() {
 }
 
 #[test]
+fn a_ball_thrown_at_the_outside_of_a_side_wall_bounces_off_and_is_not_caught() {
+    let p = CupParams::default();
+    let outer_face = p.wall_centre() + 0.5 * p.cup_wall;
+    for (side, speed) in [(1.0, 2.0), (-1.0, 2.0), (1.0, 4.0)] {
+        // Level with the middle of the wall, 20 cm out, moving at the cup;
+        // the string (0.4 m) is slack.
+        let mut s = p.hanging_start(Vec2::ZERO);
+        s.ball = Vec2::new(side * 0.2, 0.06);
+        s.ball_velocity = Vec2::new(-side * speed, 0.0);
+        s.taut = false;
+        let mut first_contact = None;
+        for k in 0..3000 {
+            let before = s.ball_velocity;
+            let report = physics::step(&p, &mut s, Vec2::ZERO);
+            let rel = s.ball;
+            assert!(
+                !(rel.x.abs() < p.cup_inner_radius && rel.y > 0.0 && rel.y < p.cup_depth),
+                "side {side}, {speed} m/s: inside the cup at step {k}: {rel:?}"
+            );
+            if report.contact && first_contact.is_none() {
+                first_contact = Some((k, rel, before, s.ball_velocity));
+            }
+        }
+        let (k, at, before, after) = first_contact.unwrap_or_else(|| panic!("side {side}: no contact"));
+        // It touched the outside face, below the rim, and came back at e times its speed or less.
+        assert!(
+            side * at.x >= outer_face && at.y > 0.0 && at.y < p.cup_depth,
+            "step {k}: {at:?}"
+        );
+        assert!(
+            side * after.x > 0.0,
+            "step {k}: moving away after the bounce: {before:?} → {after:?}"
+        );
+        assert!(
+            after.x.abs() <= p.restitution * before.x.abs() + 1e-9,
+            "{before:?} → {after:?}"
+        );
+        // It fell: 3 s later it swings on the string below the cup's bottom.
+        assert!(s.ball.y < 0.0, "ended at {:?}", s.ball);
+    }
+}
+
+#[test]
 fn every_parameter_is_validated() {
     let d = CupParams::default();
     let bad = [
