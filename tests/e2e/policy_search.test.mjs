@@ -235,6 +235,13 @@ test('a refused setting, a click that teaches nothing, and the view in Slovenian
   await alert.waitFor();
   assert.match(await alert.innerText(), /= 0\.01 m is refused: the opening must be wider than the ball \(radius 0\.018 m\)\. It stays 0\.055 m\./);
   assert.equal(await exact.inputValue(), '0.055');
+  // A physical parameter out of its range: the reason in its units, the old value kept.
+  const gravity = page.getByLabel('Gravity g (m/s²), exact value');
+  await gravity.fill('-1');
+  await gravity.press('Enter');
+  await page.waitForFunction(() => document.querySelector('[role=alert]')?.innerText.startsWith('Gravity'));
+  assert.equal(await page.getByRole('alert').innerText(), 'Gravity g (m/s²) = −1 m/s² is refused: it must lie in [0 m/s², 100 m/s²]. It stays 9.81 m/s².');
+  assert.equal(await gravity.inputValue(), '9.81');
   // A click on the stage is not a demonstration: a hint, nothing changes.
   const box = await stage.boundingBox();
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
