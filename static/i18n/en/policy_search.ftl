@@ -19,8 +19,15 @@ ps-field-rf-batch = REINFORCE: rollouts m per update
 ps-field-basis = Basis functions K per axis
 ps-field-alpha = Reward width α (m⁻²)
 ps-field-shaping = Shaping weight β (0 = the notes' reward)
+ps-field-gravity = Gravity g (m/s²)
 ps-field-string = String length L (m)
+ps-field-ball-radius = Ball radius r_b (m)
+ps-field-ball-mass = Ball mass m (kg)
 ps-field-cup = Cup opening r_in (m, half-width)
+ps-field-cup-depth = Cup depth H (m)
+ps-field-cup-wall = Cup wall thickness w (m)
+ps-field-restitution = Restitution e of a bounce (0–1)
+ps-field-friction = Contact friction μ (0–1)
 ps-field-accel = Hand acceleration limit a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
@@ -28,10 +35,10 @@ ps-refused = { $label } = { $value }{ $unit } is refused: it must lie in { $rang
 ps-refused-string-short = { $label } = { $value }{ $unit } is refused: the string must be longer than the cup's depth plus the ball's diameter ({ $needed }{ $unit }), so that the ball hangs clear of the cup. It stays { $kept }{ $unit }.
 ps-refused-ball-big = { $label } = { $value }{ $unit } is refused: the opening must be wider than the ball (radius { $ball }{ $unit }). It stays { $kept }{ $unit }.
 ps-refused-perturbations = { $label } = { $value }{ $unit } is refused: finite differences need at least as many perturbations as parameters (n = { $n }) and at most 1000. It stays { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } is refused: the task cannot be built with it. It stays { $kept }{ $unit }.
+ps-refused-reason = { $label } = { $value }{ $unit } is refused: { $reason }. It stays { $kept }{ $unit }.
 ps-p-follows-n = With the new K, p is the number of parameters again (p = n = { $n }).
 ps-need-a-learner = At least one learner must take part.
-ps-search-failed = The learners could not be set up with these settings.
+ps-search-failed = The learners could not be set up with these settings: { $reason }.
 ps-budget-used = Every learner has used its budget of { $budget } rollouts: raise the budget to continue, or press Reset.
 
 ## Teach-in
@@ -39,7 +46,8 @@ ps-teach-click = To teach a swing, hold the mouse button (or a finger) on the st
 ps-teach-cancelled = The drag was interrupted; the starting policy is as it was.
 ps-teach-too-short = The demonstration lasted { $tau } s; it must last at least 0.1 s. The starting policy is as it was.
 ps-teach-too-long = The demonstration lasted { $tau } s; it may last at most 10 s. The starting policy is as it was.
-ps-teach-failed = The demonstration could not be fitted; the starting policy is as it was.
+ps-teach-failed = The demonstration could not be fitted: { $reason }. The starting policy is as it was.
+ps-defaults-failed = The default settings do not fit the current demonstration: { $reason }. The settings are as they were.
 ps-taught = Your demonstration ({ $tau } s, { $samples } samples) is fitted with K = { $k } basis functions per axis and is now the starting policy θ₀. Press Train.
 ps-start-builtin = Starting policy θ₀: the built-in demonstration ({ $tau } s) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.
 ps-start-taught = Starting policy θ₀: your demonstration ({ $tau } s, { $samples } samples) fitted with K = { $k } basis functions per axis; a rollout lasts { $duration } s; J(θ₀) = { $j }.

@@ -19,8 +19,15 @@ ps-field-rf-batch = REINFORCE: poskusov m na posodobitev
 ps-field-basis = Baznih funkcij K na os
 ps-field-alpha = Širina nagrade α (m⁻²)
 ps-field-shaping = Utež oblikovanja β (0 = nagrada iz zapiskov)
+ps-field-gravity = Težni pospešek g (m/s²)
 ps-field-string = Dolžina vrvice L (m)
+ps-field-ball-radius = Polmer žogice r_b (m)
+ps-field-ball-mass = Masa žogice m (kg)
 ps-field-cup = Odprtina lončka r_in (m, polovična širina)
+ps-field-cup-depth = Globina lončka H (m)
+ps-field-cup-wall = Debelina stene lončka w (m)
+ps-field-restitution = Koeficient odboja e (0–1)
+ps-field-friction = Trenje ob stiku μ (0–1)
 ps-field-accel = Omejitev pospeška roke a_max (m/s²)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
@@ -28,10 +35,10 @@ ps-refused = { $label } = { $value }{ $unit } ni sprejeto: vrednost mora biti v 
 ps-refused-string-short = { $label } = { $value }{ $unit } ni sprejeto: vrvica mora biti daljša od globine lončka in premera žogice ({ $needed }{ $unit }), da žogica visi prosto pod lončkom. Ostaja { $kept }{ $unit }.
 ps-refused-ball-big = { $label } = { $value }{ $unit } ni sprejeto: odprtina mora biti širša od žogice (polmer { $ball }{ $unit }). Ostaja { $kept }{ $unit }.
 ps-refused-perturbations = { $label } = { $value }{ $unit } ni sprejeto: končne razlike potrebujejo vsaj toliko motenj, kot je parametrov (n = { $n }), in največ 1000. Ostaja { $kept }{ $unit }.
-ps-refused-other = { $label } = { $value }{ $unit } ni sprejeto: s to vrednostjo naloge ni mogoče sestaviti. Ostaja { $kept }{ $unit }.
+ps-refused-reason = { $label } = { $value }{ $unit } ni sprejeto: { $reason }. Ostaja { $kept }{ $unit }.
 ps-p-follows-n = Z novim K je p spet enak številu parametrov (p = n = { $n }).
 ps-need-a-learner = Sodelovati mora vsaj en učenec.
-ps-search-failed = S temi nastavitvami učencev ni mogoče pripraviti.
+ps-search-failed = S temi nastavitvami učencev ni mogoče pripraviti: { $reason }.
 ps-budget-used = Vsi učenci so porabili svojih { $budget ->
         [one] { $budget } poskus
         [two] { $budget } poskusa
@@ -44,7 +51,8 @@ ps-teach-click = Za učenje zamaha držite gumb miške (ali prst) na odru in vle
 ps-teach-cancelled = Vlečenje je bilo prekinjeno; začetna strategija ostaja, kakršna je bila.
 ps-teach-too-short = Prikaz je trajal { $tau } s; trajati mora vsaj 0,1 s. Začetna strategija ostaja, kakršna je bila.
 ps-teach-too-long = Prikaz je trajal { $tau } s; trajati sme največ 10 s. Začetna strategija ostaja, kakršna je bila.
-ps-teach-failed = Prikaza ni bilo mogoče prilagoditi; začetna strategija ostaja, kakršna je bila.
+ps-teach-failed = Prikaza ni bilo mogoče prilagoditi: { $reason }. Začetna strategija ostaja, kakršna je bila.
+ps-defaults-failed = Privzete nastavitve se ne ujemajo s trenutnim prikazom: { $reason }. Nastavitve ostajajo, kakršne so bile.
 ps-taught = Vaš prikaz ({ $tau } s, { $samples ->
         [one] { $samples } vzorec
         [two] { $samples } vzorca
