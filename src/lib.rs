@@ -25,6 +25,7 @@ pub mod rng;
 pub mod saved;
 pub mod series;
 pub mod share;
+pub mod shortcuts;
 pub mod solve;
 pub mod workloads;
 

@@ -29,6 +29,7 @@ pub mod boxes;
 pub mod fields;
 pub mod finite_difference;
 pub mod imitation;
+pub mod keys;
 pub mod lab;
 pub mod physics;
 pub mod reinforce;

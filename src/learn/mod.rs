@@ -45,6 +45,7 @@ pub mod agent;
 pub mod control;
 pub mod env;
 pub mod explain;
+pub mod keys;
 pub mod lab;
 pub mod q_table;
 pub mod schedule;

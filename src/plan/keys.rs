@@ -1,6 +1,10 @@
 //! The Plan view's keyboard shortcuts: one table, read both by the key
 //! handler ([`command_for`]) and by the help overlay ([`SHORTCUTS`]), so the
-//! overlay can never list a key that does nothing.
+//! overlay can never list a key that does nothing (the shared machinery is
+//! [`crate::shortcuts`]).
+
+pub use crate::shortcuts::KeyPress;
+use crate::shortcuts::{find, Mods, Shortcut};
 
 /// What a shortcut does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -23,25 +27,6 @@ pub enum PlanCommand {
     Move(i8, i8),
 }
 
-/// A key as the browser reports it (`KeyboardEvent.key`) with its modifiers.
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
-pub struct KeyPress {
-    pub key: String,
-    pub shift: bool,
-    /// Ctrl, or ⌘ on a Mac.
-    pub ctrl: bool,
-    pub alt: bool,
-}
-
-impl KeyPress {
-    pub fn plain(key: &str) -> KeyPress {
-        KeyPress {
-            key: key.to_string(),
-            ..KeyPress::default()
-        }
-    }
-}
-
 /// When a shortcut works.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Only {
@@ -50,177 +35,124 @@ pub enum Only {
     PolicyIteration,
 }
 
-/// One row of the table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Shortcut {
-    /// The keys as the overlay prints them.
-    pub keys: &'static str,
-    /// What the row does (its catalogue id), as the overlay prints it.
-    pub what: &'static str,
-    pub command: PlanCommand,
-    pub only: Only,
-    /// The `KeyboardEvent.key` values (and whether Shift / Ctrl are held) that trigger it.
-    matches: &'static [(&'static str, Mods)],
-}
-
-/// The modifiers a key needs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Mods {
-    None,
-    Shift,
-    Ctrl,
-    CtrlShift,
-    /// Shift may be held or not (characters typed with Shift on some layouts: `?`).
-    Any,
+impl PlanCommand {
+    /// When the command's key works.
+    pub fn only(self) -> Only {
+        match self {
+            PlanCommand::Evaluate | PlanCommand::Improve => Only::PolicyIteration,
+            _ => Only::Always,
+        }
+    }
 }
 
 /// Every shortcut of the Plan view, in the overlay's order.
-pub const SHORTCUTS: &[Shortcut] = &[
+pub const SHORTCUTS: &[Shortcut<PlanCommand>] = &[
     Shortcut {
         keys: "Space",
         what: "keys-step",
         command: PlanCommand::Step,
-        only: Only::Always,
         matches: &[(" ", Mods::None)],
     },
     Shortcut {
         keys: "Shift+Space or .",
         what: "keys-step-state",
         command: PlanCommand::StepState,
-        only: Only::Always,
         matches: &[(" ", Mods::Shift), (".", Mods::Any)],
     },
     Shortcut {
         keys: "Backspace",
         what: "keys-back",
         command: PlanCommand::Back,
-        only: Only::Always,
         matches: &[("Backspace", Mods::None)],
     },
     Shortcut {
         keys: "Enter",
         what: "keys-run",
         command: PlanCommand::ToggleRun,
-        only: Only::Always,
         matches: &[("Enter", Mods::None)],
     },
     Shortcut {
         keys: "R",
         what: "keys-reset",
         command: PlanCommand::Reset,
-        only: Only::Always,
-        matches: &[("r", Mods::None), ("R", Mods::Shift)],
+        matches: crate::letter!("r", "R"),
     },
     Shortcut {
         keys: "V",
         what: "keys-evaluate",
         command: PlanCommand::Evaluate,
-        only: Only::PolicyIteration,
-        matches: &[("v", Mods::None), ("V", Mods::Shift)],
+        matches: crate::letter!("v", "V"),
     },
     Shortcut {
         keys: "I",
         what: "keys-improve",
         command: PlanCommand::Improve,
-        only: Only::PolicyIteration,
-        matches: &[("i", Mods::None), ("I", Mods::Shift)],
+        matches: crate::letter!("i", "I"),
     },
     Shortcut {
         keys: "Q",
         what: "keys-q",
         command: PlanCommand::ToggleQ,
-        only: Only::Always,
-        matches: &[("q", Mods::None), ("Q", Mods::Shift)],
+        matches: crate::letter!("q", "Q"),
     },
     Shortcut {
         keys: "F",
         what: "keys-presenter",
         command: PlanCommand::TogglePresenter,
-        only: Only::Always,
-        matches: &[("f", Mods::None), ("F", Mods::Shift)],
+        matches: crate::letter!("f", "F"),
     },
     Shortcut {
         keys: "E",
         what: "keys-edit",
         command: PlanCommand::ToggleEdit,
-        only: Only::Always,
-        matches: &[("e", Mods::None), ("E", Mods::Shift)],
+        matches: crate::letter!("e", "E"),
     },
     Shortcut {
         keys: "Ctrl+Z",
         what: "keys-undo",
         command: PlanCommand::Undo,
-        only: Only::Always,
         matches: &[("z", Mods::Ctrl)],
     },
     Shortcut {
         keys: "Ctrl+Shift+Z or Ctrl+Y",
         what: "keys-redo",
         command: PlanCommand::Redo,
-        only: Only::Always,
         matches: &[("Z", Mods::CtrlShift), ("z", Mods::CtrlShift), ("y", Mods::Ctrl)],
     },
     Shortcut {
         keys: "← ↑ → ↓",
         what: "keys-move",
         command: PlanCommand::Move(0, 0),
-        only: Only::Always,
         matches: &[],
     },
     Shortcut {
         keys: "?",
         what: "keys-help",
         command: PlanCommand::ToggleHelp,
-        only: Only::Always,
         matches: &[("?", Mods::Any)],
     },
     Shortcut {
         keys: "Esc",
         what: "keys-close",
         command: PlanCommand::CloseOverlays,
-        only: Only::Always,
         matches: &[("Escape", Mods::Any)],
     },
 ];
 
-fn mods_match(m: Mods, press: &KeyPress) -> bool {
-    match m {
-        Mods::None => !press.shift && !press.ctrl,
-        Mods::Shift => press.shift && !press.ctrl,
-        Mods::Ctrl => press.ctrl && !press.shift,
-        Mods::CtrlShift => press.ctrl && press.shift,
-        Mods::Any => !press.ctrl,
-    }
-}
-
 /// The shortcuts that work now (the overlay's rows).
-pub fn active(policy_iteration: bool) -> impl Iterator<Item = &'static Shortcut> {
+pub fn active(policy_iteration: bool) -> impl Iterator<Item = &'static Shortcut<PlanCommand>> {
     SHORTCUTS
         .iter()
-        .filter(move |s| s.only == Only::Always || policy_iteration)
+        .filter(move |s| s.command.only() == Only::Always || policy_iteration)
 }
 
 /// The command of a key press (`policy_iteration`: stepping through policy
 /// iteration, where V and I are Evaluate and Improve).
 pub fn command_for(press: &KeyPress, policy_iteration: bool) -> Option<PlanCommand> {
-    if press.alt {
-        return None;
+    if let Some((dr, dc)) = press.arrow() {
+        return Some(PlanCommand::Move(dr, dc));
     }
-    if !press.ctrl && !press.shift {
-        let arrow = match press.key.as_str() {
-            "ArrowUp" => Some((-1, 0)),
-            "ArrowDown" => Some((1, 0)),
-            "ArrowLeft" => Some((0, -1)),
-            "ArrowRight" => Some((0, 1)),
-            _ => None,
-        };
-        if let Some((dr, dc)) = arrow {
-            return Some(PlanCommand::Move(dr, dc));
-        }
-    }
-    active(policy_iteration)
-        .find(|s| s.matches.iter().any(|(k, m)| *k == press.key && mods_match(*m, press)))
-        .map(|s| s.command)
+    find(active(policy_iteration), press)
 }
 
 #[cfg(test)]
@@ -248,17 +180,11 @@ mod tests {
                 }
                 continue;
             }
-            let pi = s.only == Only::PolicyIteration;
             assert!(!s.matches.is_empty(), "{}", s.keys);
-            for (k, m) in s.matches {
-                let press = match m {
-                    Mods::None | Mods::Any => with(k, false, false),
-                    Mods::Shift => with(k, true, false),
-                    Mods::Ctrl => with(k, false, true),
-                    Mods::CtrlShift => with(k, true, true),
-                };
-                assert_eq!(command_for(&press, pi), Some(s.command), "{} ({k:?})", s.keys);
-            }
+        }
+        for (press, command) in crate::shortcuts::listed(SHORTCUTS) {
+            let pi = command.only() == Only::PolicyIteration;
+            assert_eq!(command_for(&press, pi), Some(command), "{press:?}");
         }
     }
 
@@ -269,7 +195,7 @@ mod tests {
         assert_eq!(command_for(&KeyPress::plain("i"), true), Some(PlanCommand::Improve));
         assert_eq!(command_for(&KeyPress::plain("v"), true), Some(PlanCommand::Evaluate));
         assert_eq!(command_for(&KeyPress::plain("e"), true), Some(PlanCommand::ToggleEdit));
-        assert!(active(false).all(|s| s.only == Only::Always));
+        assert!(active(false).all(|s| s.command.only() == Only::Always));
         assert!(active(true).any(|s| s.command == PlanCommand::Improve));
     }
 

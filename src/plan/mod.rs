@@ -18,6 +18,7 @@ pub mod editor;
 pub mod embed;
 pub mod exercise_mode;
 pub mod keys;
+pub mod presenter;
 pub mod problem;
 pub mod stepping;
 

@@ -225,14 +225,14 @@ pub fn App() -> Html {
         let presenter = presenter.clone();
         Callback::from(move |on: bool| presenter.set(on))
     };
-    // F toggles presenter mode on every view (the Plan view's own shortcut
-    // table has it, with its overlay).
+    // F toggles presenter mode on every view (the Plan, Learn and cart-pole
+    // views' own shortcut tables have it, with their overlays).
     {
         let (presenter, on) = (*presenter, on_presenter.clone());
         hooks::use_event_listener(
             hooks::Target::Document,
             "keydown",
-            *tab != Tab::Plan && embed.is_none(),
+            !matches!(*tab, Tab::Plan | Tab::Learn | Tab::CartPole) && embed.is_none(),
             move |e: web_sys::KeyboardEvent| {
                 if e.ctrl_key() || e.meta_key() || e.alt_key() || hooks::uses_key(&e) {
                     return;
@@ -273,8 +273,12 @@ pub fn App() -> Html {
         Tab::Plan => html! {
             <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter.clone()} />
         },
-        Tab::Learn => html! { <learn::LearnView lab={learn.clone()} layout={layout} /> },
-        Tab::CartPole => html! { <cartpole::CartpoleView lab={cartpole.clone()} /> },
+        Tab::Learn => html! {
+            <learn::LearnView lab={learn.clone()} layout={layout} presenter={*presenter} on_presenter={on_presenter.clone()} />
+        },
+        Tab::CartPole => html! {
+            <cartpole::CartpoleView lab={cartpole.clone()} presenter={*presenter} on_presenter={on_presenter.clone()} />
+        },
         Tab::Demos => {
             let p = plan.borrow();
             // The lecturer's arrows, while the Plan view evaluates them.

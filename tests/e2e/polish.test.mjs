@@ -3,11 +3,13 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { openApp, allUtilities, OUT, useBrowser } from './lib.mjs';
+import { openApp, allUtilities, bigLayoutFragment, OUT, useBrowser } from './lib.mjs';
 
 const env = useBrowser();
 const cell = (page, r, c) => page.locator(`[role=gridcell][data-row="${r}"][data-col="${c}"]`);
 const sweeps = async (page) => Number((await page.locator('.step-status').innerText()).match(/sweep (\d+)/)?.[1]);
+// Focus leaves the control (as a click on the page's background does).
+const blur = (page) => page.evaluate(() => document.activeElement?.blur());
 const presenter = async (page) => /presenter/.test(await page.locator('.app').getAttribute('class'));
 
 test('presenter mode shows the grid and its own way out on a phone, a tablet and a small window', async () => {
@@ -372,6 +374,93 @@ test('a colour-blind-safe palette: blue–orange values and a viridis heat map, 
   const { default: AxeBuilder } = await import('@axe-core/playwright');
   const axe = await new AxeBuilder({ page }).analyze();
   assert.deepEqual(axe.violations.map((v) => v.id), []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('Learn and Cart-pole have the shortcuts of Plan: ? lists them, Space, Enter, R, E, N and F do what the list says', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 800 } });
+  await page.getByRole('tab', { name: /^Learn/ }).click();
+  const learner = page.locator('.learner-1');
+  const steps = async () => Number(await learner.getAttribute('data-steps'));
+  const episodes = async () => Number(await learner.getAttribute('data-episodes'));
+  assert.equal(await steps(), 0);
+  // Space on the focused tab is the tab's: the shortcut works once focus leaves it.
+  await blur(page);
+  await page.keyboard.press('Space');
+  assert.equal(await steps(), 1, 'Space steps learner 1');
+  // Space on a focused button presses that button only.
+  await page.getByRole('button', { name: 'Step', exact: true }).focus();
+  await page.keyboard.press('Space');
+  assert.equal(await steps(), 2, 'Space on Step: one step, not two');
+  await blur(page);
+  await page.getByLabel('Episodes per Run').fill('30');
+  await page.getByLabel('Episodes per Run').press('Tab');
+  await blur(page);
+  await page.keyboard.press('Enter');
+  await page.locator('#train-progress[data-finished="true"]').waitFor({ timeout: 30000 });
+  assert.ok(await episodes() >= 30, `Enter ran 30 episodes (${await episodes()})`);
+  await page.keyboard.press('r');
+  assert.equal(await steps(), 0, 'R resets');
+  const q = page.getByLabel('Show Q-values (triangles)');
+  const shown = await q.isChecked();
+  await page.keyboard.press('q');
+  assert.equal(await q.isChecked(), !shown, 'Q toggles the Q-values');
+  // The list comes from the same table: every row's key is a key that works.
+  await page.keyboard.press('?');
+  const help = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await help.waitFor();
+  const keys = await help.locator('kbd').allInnerTexts();
+  for (const k of ['Space', 'E', 'Enter', 'R', 'Q', 'F', '?', 'Esc']) assert.ok(keys.includes(k), `Learn lists ${k}: ${keys}`);
+  await page.screenshot({ path: join(OUT, 'learn-shortcuts.png') });
+  await page.keyboard.press('Escape');
+  assert.equal(await help.count(), 0, 'Esc closes the list');
+  await page.keyboard.press('e');
+  await page.waitForFunction(() => Number(document.querySelector('.learner-1').dataset.episodes) >= 1, null, { timeout: 30000 });
+  await page.keyboard.press('f');
+  assert.ok(await presenter(page), 'F on Learn');
+  await page.keyboard.press('f');
+
+  await page.getByRole('tab', { name: /^Cart-pole/ }).click();
+  const anim = page.getByRole('img', { name: /^Cart-pole animation/ });
+  await blur(page);
+  const paused = await anim.getAttribute('data-paused');
+  await page.keyboard.press('Space');
+  assert.notEqual(await anim.getAttribute('data-paused'), paused, 'Space pauses or resumes the cart');
+  await page.keyboard.press('?');
+  const cpHelp = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await cpHelp.waitFor();
+  const cpKeys = await cpHelp.locator('kbd').allInnerTexts();
+  for (const k of ['←', '→', 'Space', 'N', 'Enter', 'F', '?', 'Esc']) assert.ok(cpKeys.includes(k), `Cart-pole lists ${k}: ${cpKeys}`);
+  await page.screenshot({ path: join(OUT, 'cartpole-shortcuts.png') });
+  await page.getByRole('button', { name: 'Close' }).click();
+  assert.equal(await cpHelp.count(), 0, 'the Close button closes the list');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => Number(document.querySelector('.cp-anim').dataset.step) > 0, null, { timeout: 10000 });
+  await page.keyboard.press('n');
+  await page.waitForFunction(() => Number(document.querySelector('.cp-anim').dataset.step) < 5, null, { timeout: 10000 });
+  await page.keyboard.press('f');
+  assert.ok(await presenter(page), 'F on Cart-pole');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('presenter mode says when a grid is too big to read from the back of the room', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1024, height: 768 } });
+  const notice = page.locator('.presenter-too-big');
+  await page.getByRole('button', { name: 'Presenter mode (F)' }).click();
+  assert.equal(await notice.count(), 0, 'AIMA 4x3 reads well');
+  await page.getByRole('button', { name: 'Presenter mode (F)' }).click();
+  await page.goto(env.server.url + bigLayoutFragment(30));
+  await page.getByRole('grid').waitFor();
+  assert.equal(await notice.count(), 0, 'no notice outside presenter mode');
+  await page.getByRole('button', { name: 'Presenter mode (F)' }).click();
+  await notice.waitFor();
+  assert.match(await notice.innerText(), /30 × 30 grid is too big to read from the back of the room/);
+  const cell = Number(await notice.getAttribute('data-cell-px'));
+  const grid = await page.getByRole('grid').boundingBox();
+  assert.ok(Math.abs(cell - grid.width / 30) <= 1.5, `the notice's ${cell} px is the drawn cell (${grid.width / 30})`);
+  await page.screenshot({ path: join(OUT, 'presenter-too-big-1024x768.png') });
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -17,6 +17,7 @@
 pub mod params;
 
 use crate::cartpole::boxes::box_index;
+use crate::cartpole::keys::{command_for, CartpoleCommand, KeyPress, SHORTCUTS};
 use crate::cartpole::lab::{CartpoleLab, CartpoleMsg, Driver, End, SPEEDS};
 use crate::cartpole::training::{self, LabLearner, RunPolicy, RunStatus, TrainingRun};
 use crate::cartpole::{Action, State};
@@ -27,7 +28,7 @@ use crate::ui::draw::cartpole::{
 };
 use crate::ui::draw::{canvas, report, resized, Labels};
 use crate::ui::hooks::{now_ms, use_event_listener, use_lang, use_size, uses_key, LabHandle, Target};
-use crate::ui::widgets::WholeField;
+use crate::ui::widgets::{HelpRow, ShortcutsHelp, WholeField};
 use gloo_timers::callback::Timeout;
 use params::ParamsPanel;
 use web_sys::HtmlSelectElement;
@@ -241,20 +242,12 @@ fn imitation_run(m: &CartpoleLab) -> Option<(usize, &TrainingRun)> {
 }
 
 /// ← / → push the cart, unless the focused control uses the key.
-fn key_push(e: &KeyboardEvent) -> Option<Action> {
-    if e.ctrl_key() || e.meta_key() || e.alt_key() || uses_key(e) {
-        return None;
-    }
-    match e.key().as_str() {
-        "ArrowLeft" => Some(Action::Left),
-        "ArrowRight" => Some(Action::Right),
-        _ => None,
-    }
-}
-
 #[derive(Properties, PartialEq)]
 pub struct CartpoleViewProps {
     pub lab: LabHandle<CartpoleLab>,
+    /// Presenter mode (the app's): F toggles it here too.
+    pub presenter: bool,
+    pub on_presenter: Callback<bool>,
 }
 
 #[component]
@@ -292,14 +285,41 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
     let section = use_node_ref();
     let size = use_size(section.clone());
     let lang = use_lang();
-    // The keyboard, while this view is shown.
+    // The keyboard shortcuts, while this view is shown; `?` lists them.
+    let help_open = use_state(|| false);
     {
         let on_msg = on_msg.clone();
+        let lab = handle.shared();
+        let help_open = help_open.clone();
+        let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
-            if let Some(a) = key_push(&e) {
-                e.prevent_default();
-                on_msg.emit(CartpoleMsg::Push(a));
+            if uses_key(&e) {
+                return;
             }
+            let press = KeyPress {
+                key: e.key(),
+                shift: e.shift_key(),
+                ctrl: e.ctrl_key() || e.meta_key(),
+                alt: e.alt_key(),
+            };
+            let Some(command) = command_for(&press) else {
+                return;
+            };
+            let Ok(training) = lab.try_borrow().map(|l| l.training()) else {
+                return;
+            };
+            e.prevent_default();
+            let msg = match command {
+                CartpoleCommand::Push(a) => CartpoleMsg::Push(a),
+                CartpoleCommand::TogglePause => CartpoleMsg::TogglePause,
+                CartpoleCommand::NewEpisode => CartpoleMsg::NewEpisode,
+                CartpoleCommand::ToggleTrain if training => CartpoleMsg::Stop,
+                CartpoleCommand::ToggleTrain => CartpoleMsg::Train,
+                CartpoleCommand::TogglePresenter => return on_presenter.emit(!presenter),
+                CartpoleCommand::ToggleHelp => return help_open.set(!*help_open),
+                CartpoleCommand::CloseOverlays => return help_open.set(false),
+            };
+            on_msg.emit(msg);
         });
     }
     // Draw what changed, after every change (and at every new size). A chart
@@ -334,18 +354,28 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
     html! {
         <section class="cartpole" aria-label={tr(lang, "cp-label")} ref={section}>
             <div class="cp-top">
-                { stage(&m, &canvases, &on_msg, lang) }
+                { stage(&m, &canvases, &on_msg, lang, &help_open) }
                 <aside class="cp-side">
                     <ParamsPanel params={m.params} error={m.error.clone()} on_msg={on_msg.clone()} />
                 </aside>
             </div>
             { learners(&m, &canvases, &on_msg, lang) }
+            if *help_open {
+                <ShortcutsHelp rows={SHORTCUTS.iter().map(HelpRow::from).collect::<Vec<_>>()}
+                    on_close={let h = help_open.clone(); Callback::from(move |()| h.set(false))} />
+            }
         </section>
     }
 }
 
 /// The animation, its controls and the student's record.
-fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>, lang: Lang) -> Html {
+fn stage(
+    m: &CartpoleLab,
+    c: &Canvases,
+    on_msg: &Callback<CartpoleMsg>,
+    lang: Lang,
+    help_open: &UseStateHandle<bool>,
+) -> Html {
     let s = m.sim.state;
     let p = &m.params;
     let t = |id: &str| tr(lang, id);
@@ -397,11 +427,13 @@ fn stage(m: &CartpoleLab, c: &Canvases, on_msg: &Callback<CartpoleMsg>, lang: La
                 data-theta={format!("{:.6}", s.theta)} data-driver={driver} data-end={end}
                 data-paused={m.paused.to_string()}></canvas>
             <div class="buttons cp-buttons">
-                <button type="button" class="cp-push" onclick={push(Action::Left)}>{t("cp-push-left")}</button>
-                <button type="button" class="cp-push" onclick={push(Action::Right)}>{t("cp-push-right")}</button>
-                <button type="button" aria-pressed={m.paused.to_string()} onclick={on_msg.reform(|_| CartpoleMsg::TogglePause)}>
+                <button type="button" class="cp-push" onclick={push(Action::Left)} aria-keyshortcuts="ArrowLeft">{t("cp-push-left")}</button>
+                <button type="button" class="cp-push" onclick={push(Action::Right)} aria-keyshortcuts="ArrowRight">{t("cp-push-right")}</button>
+                <button type="button" aria-pressed={m.paused.to_string()} onclick={on_msg.reform(|_| CartpoleMsg::TogglePause)} aria-keyshortcuts="Space">
                     { t(if m.paused { "cp-resume" } else { "cp-pause" }) }</button>
-                <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::NewEpisode)}>{t("cp-new-episode")}</button>
+                <button type="button" onclick={on_msg.reform(|_| CartpoleMsg::NewEpisode)} aria-keyshortcuts="N">{t("cp-new-episode")}</button>
+                <button type="button" class="help-button" aria-keyshortcuts="?"
+                    onclick={let h = help_open.clone(); Callback::from(move |_| h.set(!*h))}>{t("cp-shortcuts")}</button>
                 <label class="cp-inline" for="cp-speed">{t("cp-speed")}</label>
                 <select id="cp-speed" onchange={on_speed}>
                     { for SPEEDS.iter().map(|&v| html! {

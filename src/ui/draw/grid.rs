@@ -175,7 +175,7 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
     let value_px = fit_font_px(
         &ctx,
         "650",
-        (s0 * 0.2).clamp(6.0, 44.0).round(),
+        (s0 * crate::plan::presenter::VALUE_SHARE).clamp(6.0, 44.0).round(),
         &widest_value,
         s0 * 0.58,
     )?;

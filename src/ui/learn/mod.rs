@@ -16,11 +16,12 @@ pub mod settings_panel;
 
 use crate::gridworld::{Action, Gridworld};
 use crate::i18n::{fmt_num, tr, Text};
+use crate::learn::keys::{command_for, KeyPress, LearnCommand, SHORTCUTS};
 use crate::learn::lab::{greedy_of, Heat, LearnLab, LearnMsg, LearnToggle, MAX_RUN_EPISODES, MAX_SPEED, MIN_SPEED};
 use crate::learn::settings::LearnerChoice;
 use crate::solve::Greedy;
 use crate::ui::hooks::{use_event_listener, use_lang, uses_key, LabHandle, Target};
-use crate::ui::widgets::{GridView, NoticeView, NumberSlider, WholeField};
+use crate::ui::widgets::{GridView, HelpRow, NoticeView, NumberSlider, ShortcutsHelp, WholeField};
 use board::Board;
 use charts::{LearnCharts, LearnerSeries};
 use explain::{ExplainStep, ModelTable};
@@ -38,6 +39,9 @@ pub struct LearnViewProps {
     pub lab: LabHandle<LearnLab>,
     /// The Plan view's layout with its parameters.
     pub layout: Rc<Gridworld>,
+    /// Presenter mode (the app's): F toggles it here too.
+    pub presenter: bool,
+    pub on_presenter: Callback<bool>,
 }
 
 #[component]
@@ -51,22 +55,56 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
             dispatch.emit(LearnMsg::Layout(layout.clone()))
         });
     }
-    // The arrow keys drive learner 1, while this view is shown.
+    // The keyboard shortcuts (the arrow keys drive learner 1), while this
+    // view is shown; `?` lists them.
+    let help_open = use_state(|| false);
     {
         let dispatch = dispatch.clone();
+        let lab = handle.shared();
+        let help_open = help_open.clone();
+        let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
-            if e.ctrl_key() || e.meta_key() || e.alt_key() || uses_key(&e) {
+            if uses_key(&e) {
                 return;
             }
-            let action = match e.key().as_str() {
-                "ArrowUp" => Action::Up,
-                "ArrowRight" => Action::Right,
-                "ArrowDown" => Action::Down,
-                "ArrowLeft" => Action::Left,
-                _ => return,
+            let press = KeyPress {
+                key: e.key(),
+                shift: e.shift_key(),
+                ctrl: e.ctrl_key() || e.meta_key(),
+                alt: e.alt_key(),
             };
+            let Some(command) = command_for(&press) else {
+                return;
+            };
+            let Ok(l) = lab.try_borrow() else {
+                return;
+            };
+            let idle = l.idle();
+            let msg = match command {
+                LearnCommand::Step => idle.then_some(LearnMsg::Step),
+                LearnCommand::Episode => idle.then_some(LearnMsg::Episode),
+                LearnCommand::ToggleRun => Some(if idle { LearnMsg::Run } else { LearnMsg::Stop }),
+                LearnCommand::Reset => Some(LearnMsg::Reset),
+                LearnCommand::ToggleQ => Some(LearnMsg::Toggle(LearnToggle::QValues, !l.show_q)),
+                LearnCommand::Drive(action) => Some(LearnMsg::Drive(action)),
+                LearnCommand::TogglePresenter => {
+                    on_presenter.emit(!presenter);
+                    None
+                }
+                LearnCommand::ToggleHelp => {
+                    help_open.set(!*help_open);
+                    None
+                }
+                LearnCommand::CloseOverlays => {
+                    help_open.set(false);
+                    None
+                }
+            };
+            drop(l);
             e.prevent_default();
-            dispatch.emit(LearnMsg::Drive(action));
+            if let Some(msg) = msg {
+                dispatch.emit(msg);
+            }
         });
     }
     let l = handle.borrow();
@@ -302,11 +340,13 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                 <aside class="side learn-side">
                     <section class="stepper learn-run" aria-label={t("learn-training")}>
                         <div class="buttons">
-                            <button type="button" onclick={msg(LearnMsg::Step)} disabled={!idle}>{t("learn-step")}</button>
-                            <button type="button" onclick={msg(LearnMsg::Episode)} disabled={!idle}>{t("learn-episode")}</button>
-                            <button type="button" onclick={msg(LearnMsg::Run)} disabled={!idle}>{t("learn-run")}</button>
-                            <button type="button" onclick={msg(LearnMsg::Stop)} disabled={idle}>{t("learn-stop")}</button>
-                            <button type="button" onclick={msg(LearnMsg::Reset)}>{t("learn-reset")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Step)} disabled={!idle} aria-keyshortcuts="Space">{t("learn-step")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Episode)} disabled={!idle} aria-keyshortcuts="E">{t("learn-episode")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Run)} disabled={!idle} aria-keyshortcuts="Enter">{t("learn-run")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Stop)} disabled={idle} aria-keyshortcuts="Enter">{t("learn-stop")}</button>
+                            <button type="button" onclick={msg(LearnMsg::Reset)} aria-keyshortcuts="R">{t("learn-reset")}</button>
+                            <button type="button" class="help-button" aria-keyshortcuts="?"
+                                onclick={let h = help_open.clone(); Callback::from(move |_| h.set(!*h))}>{t("learn-shortcuts")}</button>
                         </div>
                         <WholeField id="run-episodes" label={t("learn-run-episodes")} value={l.run_episodes as u64} min={1}
                             max={MAX_RUN_EPISODES} on_value={dispatch.reform(|v: u64| LearnMsg::SetRunEpisodes(v as usize))}
@@ -344,6 +384,10 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                     <QFiles lab={handle.clone()} />
                 </aside>
             </div>
+            if *help_open {
+                <ShortcutsHelp rows={SHORTCUTS.iter().map(HelpRow::from).collect::<Vec<_>>()}
+                    on_close={let h = help_open.clone(); Callback::from(move |()| h.set(false))} />
+            }
         </section>
     }
 }

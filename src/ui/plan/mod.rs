@@ -10,7 +10,6 @@ pub mod editor;
 pub mod exercise;
 pub mod explain_panel;
 pub mod export;
-pub mod help;
 pub mod legend;
 pub mod stepper;
 
@@ -23,13 +22,12 @@ use crate::ui::files;
 use crate::ui::hooks::{now_ms, use_event_listener, use_lang, uses_key, LabHandle, Target};
 use crate::ui::palette;
 use crate::ui::widgets::grid_view::FULL_OVERLAY_MAX_CELLS;
-use crate::ui::widgets::{GridView, NoticeView, ValuesTable};
+use crate::ui::widgets::{GridView, HelpRow, NoticeView, ShortcutsHelp, ValuesTable};
 use charts::Charts;
 use controls::Controls;
 use editor::{Editor, Export};
 use exercise::ExercisePanel;
 use explain_panel::ExplainPanel;
-use help::Help;
 use legend::Legend;
 use std::rc::Rc;
 use stepper::Stepper;
@@ -276,7 +274,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
             current={lab.current()} successors={Rc::new(lab.successors())} selected={lab.selected}
             hover={lab.hover} changed={Rc::new(lab.changed())}
             q={lab.prefs.show_q.then(|| display.q.clone())} on_select={on_select.clone()}
-            on_press={on_press.clone()} on_enter={on_enter.clone()} />
+            on_press={on_press.clone()} on_enter={on_enter.clone()} presenter={props.presenter} />
     };
     if let Some(embed) = props.embed {
         return html! {
@@ -370,8 +368,8 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                 </aside>
             </div>
             if lab.help_open {
-                <Help on_msg={dispatch.clone()}
-                    policy_iteration={lab.step_choice() == Some(StepChoice::PolicyIteration)} />
+                <ShortcutsHelp on_close={dispatch.reform(|()| PlanMsg::CloseOverlays)}
+                    rows={crate::plan::keys::active(lab.step_choice() == Some(StepChoice::PolicyIteration)).map(HelpRow::from).collect::<Vec<_>>()} />
             }
         </div>
     }

@@ -67,6 +67,10 @@ pub struct GridViewProps {
     pub on_press: Callback<usize>,
     #[prop_or_default]
     pub on_enter: Callback<usize>,
+    /// Presenter mode: say when the cells are too small to read from the
+    /// back of the room ([`crate::plan::presenter`]).
+    #[prop_or_default]
+    pub presenter: bool,
 }
 
 /// Grids up to this many cells get one overlay element per cell.
@@ -359,7 +363,21 @@ pub fn GridView(props: &GridViewProps) -> Html {
             }
         })
     });
+    let too_big = props
+        .presenter
+        .then(|| crate::plan::presenter::too_big(size_tick.0 as f64, size_tick.1 as f64, rows, cols))
+        .flatten()
+        .map(|t| {
+            html! {
+                <p class="notice presenter-too-big" role="status" data-cell-px={t.cell_px.to_string()}>
+                    {Text::new("presenter-too-big").arg("rows", rows).arg("cols", cols)
+                        .arg("px", t.cell_px).arg("min", t.min_px).render(lang)}
+                </p>
+            }
+        });
     html! {
+        <>
+        { for too_big }
         <div class="grid-box" style={style}>
             <canvas ref={canvas} class="grid-canvas" aria-hidden="true"></canvas>
             <div class={classes!("grid", window.windowed.then_some("windowed"))} role="grid" ref={overlay}
@@ -370,6 +388,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
                 { (*cells).clone() }
             </div>
         </div>
+        </>
     }
 }
 

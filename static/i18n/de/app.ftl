@@ -14,3 +14,4 @@ app-crashed = RL Lab ist auf einen internen Fehler gestoßen und hat angehalten:
 palette = Farben
 palette-red-green = Rot–Grün
 palette-blue-orange = Blau–Orange (farbenblind-sicher)
+presenter-too-big = Dieses { $rows } × { $cols }-Gitter ist zu groß, um es von hinten im Hörsaal zu lesen: Seine Zellen sind hier { $px } px groß, der Präsentationsmodus braucht { $min } px. Wähle ein kleineres Layout oder einen größeren Bildschirm.

@@ -111,3 +111,11 @@ cp-reset-defaults = Auf Standard zurücksetzen
 cp-rejected = { $label } = { $value } abgelehnt: { $error }. Der bisherige Wert { $kept } bleibt.
 cp-max-steps-page = { $label }: auf dieser Seite höchstens { $max } Schritte (längere Episoden würden sie einfrieren); { $kept } bleibt.
 cp-limit-range = Das Episodenlimit muss in [1, 1000000] liegen, erhalten: { $value }.
+
+## Tastenkürzel (die Hilfe, geöffnet mit ?)
+keys-cp-left = Den Wagen nach links schieben (du bist dran)
+keys-cp-right = Den Wagen nach rechts schieben (du bist dran)
+keys-cp-pause = Die Animation anhalten oder fortsetzen
+keys-cp-new = Eine neue Episode von einem zufälligen Start
+keys-cp-train = Die gewählten Lerner trainieren, oder Stopp
+cp-shortcuts = Tastenkürzel (?)

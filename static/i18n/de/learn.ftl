@@ -176,3 +176,11 @@ learn-drive-up = Nach oben steuern
 learn-drive-left = Nach links steuern
 learn-drive-down = Nach unten steuern
 learn-drive-right = Nach rechts steuern
+
+## Tastenkürzel (die Hilfe, geöffnet mit ?)
+keys-learn-step = Schritt: ein Übergang jedes Lerners, erklärt
+keys-learn-episode = Episode: eine ganze Episode, animiert
+keys-learn-run = Die eingestellte Zahl an Episoden starten, oder Stopp
+keys-learn-reset = Die Lerner zurücksetzen (von vorn beginnen)
+keys-learn-drive = Lerner 1 von Hand steuern (das Rauschen wirkt weiter)
+learn-shortcuts = Tastenkürzel (?)

@@ -14,3 +14,4 @@ app-crashed = RL Lab hit an internal error and stopped: { $message } — reload 
 palette = Colours
 palette-red-green = red–green
 palette-blue-orange = blue–orange (colour-blind safe)
+presenter-too-big = This { $rows } × { $cols } grid is too big to read from the back of the room: its cells are { $px } px here, and presenter mode needs { $min } px. Choose a smaller layout, or a bigger screen.

@@ -111,3 +111,11 @@ cp-reset-defaults = Reset to defaults
 cp-rejected = { $label } = { $value } rejected: { $error }. The previous value { $kept } is kept.
 cp-max-steps-page = { $label }: at most { $max } steps on this page (longer episodes would freeze it); { $kept } is kept.
 cp-limit-range = Episode limit must lie in [1, 1000000], got { $value }.
+
+## Keyboard shortcuts (the overlay opened with ?)
+keys-cp-left = Push the cart left (your turn)
+keys-cp-right = Push the cart right (your turn)
+keys-cp-pause = Pause or resume the animation
+keys-cp-new = A new episode from a random start
+keys-cp-train = Train the chosen learners, or Stop
+cp-shortcuts = Keyboard shortcuts (?)

@@ -176,3 +176,11 @@ learn-drive-up = Drive up
 learn-drive-left = Drive left
 learn-drive-down = Drive down
 learn-drive-right = Drive right
+
+## Keyboard shortcuts (the overlay opened with ?)
+keys-learn-step = Step: one transition of every learner, explained
+keys-learn-episode = Episode: one whole episode, animated
+keys-learn-run = Run the set number of episodes, or Stop
+keys-learn-reset = Reset the learners (start over)
+keys-learn-drive = Drive learner 1 by hand (the noise still applies)
+learn-shortcuts = Keyboard shortcuts (?)

@@ -14,3 +14,4 @@ app-crashed = RL Lab je naletel na notranjo napako in se ustavil: { $message } �
 palette = Barve
 palette-red-green = rdeča–zelena
 palette-blue-orange = modra–oranžna (primerno pri barvni slepoti)
+presenter-too-big = Ta mreža { $rows } × { $cols } je prevelika, da bi jo videli z zadnjih vrst: njene celice so tu velike { $px } px, način za predavatelja pa potrebuje { $min } px. Izberi manjšo postavitev ali večji zaslon.

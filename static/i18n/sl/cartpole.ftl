@@ -113,3 +113,11 @@ cp-reset-defaults = Ponastavi na privzeto
 cp-rejected = { $label } = { $value } zavrnjeno: { $error }. Ostane prejšnja vrednost { $kept }.
 cp-max-steps-page = { $label }: na tej strani največ { $max } korakov (daljše epizode bi jo zamrznile); ostane { $kept }.
 cp-limit-range = Omejitev epizod mora biti v [1, 1000000], dano je { $value }.
+
+## Bližnjice na tipkovnici (pomoč, odprta s ?)
+keys-cp-left = Potisni voziček v levo (ti si na vrsti)
+keys-cp-right = Potisni voziček v desno (ti si na vrsti)
+keys-cp-pause = Ustavi ali nadaljuj animacijo
+keys-cp-new = Nova epizoda z naključnega začetka
+keys-cp-train = Uči izbrane učence ali Ustavi
+cp-shortcuts = Bližnjice na tipkovnici (?)

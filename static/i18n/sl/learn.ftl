@@ -178,3 +178,11 @@ learn-drive-up = Vodi gor
 learn-drive-left = Vodi levo
 learn-drive-down = Vodi dol
 learn-drive-right = Vodi desno
+
+## Bližnjice na tipkovnici (pomoč, odprta s ?)
+keys-learn-step = Korak: en prehod vsakega učenca, z razlago
+keys-learn-episode = Epizoda: ena cela epizoda, animirana
+keys-learn-run = Zaženi nastavljeno število epizod ali Ustavi
+keys-learn-reset = Ponastavi učence (začni znova)
+keys-learn-drive = Vodi učenca 1 ročno (šum še vedno deluje)
+learn-shortcuts = Bližnjice na tipkovnici (?)
