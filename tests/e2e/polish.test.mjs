@@ -464,3 +464,32 @@ test('presenter mode says when a grid is too big to read from the back of the ro
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('presenter mode on Learn and Cart-pole gives the width to the grids and the cart; wide grids side by side stack', async () => {
+  for (const [width, height, least] of [[1024, 768, 50], [1920, 1080, 90]]) {
+    const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width, height } });
+    await page.getByLabel('Layout', { exact: true }).selectOption('cliff-walking');
+    await page.getByRole('tab', { name: /^Learn/ }).click();
+    await page.getByLabel('Side by side: a second learner').check();
+    await blur(page);
+    await page.keyboard.press('f');
+    const one = await page.getByRole('grid', { name: /^Learner 1/ }).boundingBox();
+    const two = await page.getByRole('grid', { name: /^Learner 2/ }).boundingBox();
+    assert.ok(one.width / 12 >= least, `${width}: side-by-side cliff cells ${one.width / 12} px`);
+    assert.ok(two.y >= one.y + one.height, `${width}: the second learner below the first`);
+    assert.ok(await page.getByRole('button', { name: 'Step', exact: true }).isVisible(), 'Step stays');
+    assert.ok(!(await page.getByLabel('Learner', { exact: true }).isVisible()), 'the settings wait outside presenter mode');
+    await page.screenshot({ path: join(OUT, `presenter-learn-cliff-${width}x${height}.png`) });
+    await page.keyboard.press('f');
+    await page.getByRole('tab', { name: /^Cart-pole/ }).click();
+    const before = await page.getByRole('img', { name: /^Cart-pole animation/ }).boundingBox();
+    await blur(page);
+    await page.keyboard.press('f');
+    const after = await page.getByRole('img', { name: /^Cart-pole animation/ }).boundingBox();
+    assert.ok(after.width > before.width && after.height >= before.height, `${width}: the cart's stage grows (${before.width} → ${after.width})`);
+    assert.ok(after.y + after.height <= height, `${width}: the stage on the first screen`);
+    await page.screenshot({ path: join(OUT, `presenter-cartpole-${width}x${height}.png`) });
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});

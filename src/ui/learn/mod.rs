@@ -292,7 +292,9 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         }
     });
     html! {
-        <section class="learn" aria-label={t("learn-label")} data-running={(!idle).to_string()}>
+        // A wide grid (cliff walking) stacks the learners in presenter mode.
+        <section class={classes!("learn", (g.cols() * 2 > g.rows() * 3).then_some("wide"))} aria-label={t("learn-label")}
+            data-running={(!idle).to_string()}>
             <div class="learn-layout">
                 <div class="learn-main">
                     if let Some(e) = &l.setup_error {
