@@ -535,7 +535,7 @@ impl PlanLab {
         if self.selected.is_some_and(|s| s >= grid.cells().len()) {
             self.selected = None;
         }
-        self.problem = Problem::new(String::new(), grid, &self.clock);
+        self.problem = self.problem.edited(String::new(), grid, &self.clock);
         self.notice = self.problem.convergence_notice();
         let choice = self.step_choice().unwrap_or(StepChoice::ValueIteration);
         self.stepping.lecture = choice.lecture(&mut self.problem);

@@ -43,6 +43,24 @@ pub struct Solved {
     pub convergence: Convergence,
 }
 
+impl Solved {
+    /// Nothing solved yet: U = 0 and no arrows. [`Problem::advance`] always
+    /// sweeps at least once and replaces it, so its greedy policy is never
+    /// computed for nothing.
+    fn unsolved(n: usize) -> Solved {
+        Solved {
+            utility: Rc::new(vec![0.0; n]),
+            greedy: Rc::new(Greedy {
+                action: vec![None; n],
+                ties: vec![Vec::new(); n],
+            }),
+            sweeps: 0,
+            residual: f64::INFINITY,
+            convergence: Convergence::SweepCap { cap: 0 },
+        }
+    }
+}
+
 /// Where a refining solve started.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Start {
@@ -92,7 +110,7 @@ impl Problem {
         let mut problem = Problem {
             preset,
             grid: Rc::new(grid),
-            solved: partial(&model, &ValueIteration::new(n, SweepMode::Synchronous)),
+            solved: Solved::unsolved(n),
             model: Rc::new(model),
             solve_ms: 0.0,
             refine: Some(Refine {
@@ -108,6 +126,19 @@ impl Problem {
     /// The same layout under new parameters, solved from the values shown
     /// (when they are a converged answer or on the way to one).
     pub fn reparametrised(&self, grid: Gridworld, clock: &dyn Fn() -> f64) -> Problem {
+        self.changed_to(self.preset.clone(), grid, clock)
+    }
+
+    /// An edit of the layout (`preset`: empty once edited), solved from the
+    /// values shown when it has as many states (value iteration converges
+    /// from any start, and the cold solve that follows makes the answer the
+    /// one a fresh load shows): painting a wall does not flash the whole
+    /// grid back to U = 0.
+    pub fn edited(&self, preset: String, grid: Gridworld, clock: &dyn Fn() -> f64) -> Problem {
+        self.changed_to(preset, grid, clock)
+    }
+
+    fn changed_to(&self, preset: String, grid: Gridworld, clock: &dyn Fn() -> f64) -> Problem {
         let model = grid.model();
         let n = model.num_states();
         let warm_ok = self.solved.utility.len() == n
@@ -120,12 +151,9 @@ impl Problem {
             (Start::Cold, ValueIteration::new(n, SweepMode::Synchronous))
         };
         let mut problem = Problem {
-            preset: self.preset.clone(),
+            preset,
             grid: Rc::new(grid),
-            solved: Solved {
-                convergence: Convergence::SweepCap { cap: 0 },
-                ..partial(&model, &vi)
-            },
+            solved: Solved::unsolved(n),
             model: Rc::new(model),
             solve_ms: 0.0,
             refine: Some(Refine { start, vi, shown: true }),
@@ -358,6 +386,32 @@ mod tests {
             q.advance(&ticking, FRAME_BUDGET_MS);
         }
         assert_eq!(bits(&q.solved.utility), bits(&fresh.solved.utility));
+    }
+
+    #[test]
+    fn an_edit_refines_from_the_values_shown_to_the_answer_a_fresh_load_gives() {
+        let g = grid(30, 0.99);
+        let p = Problem::new("preset".into(), g.clone(), &still);
+        // A wall painted in the middle of the grid.
+        let (r, c) = (15, 10);
+        assert!(!g.cell(r, c).is_wall());
+        let walled = crate::gridworld::edit::set_cell(&g, r, c, crate::gridworld::Cell::Wall).unwrap();
+        let fresh = Problem::new(String::new(), walled.clone(), &still);
+        let mut q = p.edited(String::new(), walled, &ticking);
+        assert_eq!(q.preset, "", "an edited layout is no preset's");
+        assert_eq!(q.refining().map(|r| r.start), Some(Start::Warm));
+        // The values shown right after the edit are the old answer, refined,
+        // not U = 0 (a cold start would still be near −0.04 · k after k
+        // sweeps at the start, 29 rows from the +1): far from the wall they
+        // have hardly moved.
+        let start = g.index(29, 0);
+        assert!(p.solved.utility[start].abs() > 0.3, "{}", p.solved.utility[start]);
+        assert!((q.solved.utility[start] - p.solved.utility[start]).abs() < 0.05);
+        while q.refining().is_some() {
+            q.advance(&ticking, FRAME_BUDGET_MS);
+        }
+        assert_eq!(bits(&q.solved.utility), bits(&fresh.solved.utility));
+        assert_eq!(q.solved.greedy, fresh.solved.greedy);
     }
 
     #[test]

@@ -133,8 +133,11 @@ impl<P: Clone> Lecture<P> {
             Algorithm::PrioritizedSweeping => SweepMode::InPlace,
             _ => SweepMode::Synchronous,
         };
+        // Value iteration and prioritized sweeping back up the max and never
+        // read a policy: only the policy algorithms pay for the first one.
         let policy = match &algorithm {
             Algorithm::PolicyEvaluation(Policy::Deterministic(p)) if p.len() == model.num_states() => p.clone(),
+            Algorithm::ValueIteration(_) | Algorithm::PrioritizedSweeping => vec![None; model.num_states()],
             _ => toward_terminals(model),
         };
         Lecture {
@@ -170,6 +173,9 @@ impl<P: Clone> Lecture<P> {
     pub fn residual(&self) -> f64 {
         self.frame.vi.residual()
     }
+    /// The policy being evaluated or improved (policy evaluation and
+    /// iteration; `None` everywhere for value iteration and prioritized
+    /// sweeping, which back up the max).
     pub fn policy(&self) -> &[Option<usize>] {
         &self.frame.policy
     }

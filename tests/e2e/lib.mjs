@@ -52,6 +52,20 @@ export function launch() {
 /** Opens the app in a fresh context; collects console errors and page errors. */
 export async function openApp(browser, url, { viewport = { width: 1280, height: 800 }, hash = '', locale, permissions } = {}) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1, locale, permissions });
+  // The grid's first redraw after a moment t0 (for the speed budgets): a
+  // later one (the live solve refining in the next frames) is not the
+  // response to the event, so the stamp is caught as it is written.
+  await context.addInitScript(() => {
+    window.rlLabFirstDraw = (t0) => new Promise((resolve) => {
+      const grid = document.querySelector('[role=grid]');
+      const stamp = () => Number(grid?.dataset.drawnAt);
+      if (!grid) { resolve(NaN); return; }
+      const done = () => { observer.disconnect(); clearTimeout(timer); resolve(stamp()); };
+      const observer = new MutationObserver(() => { if (stamp() > t0) done(); });
+      observer.observe(grid, { attributes: true, attributeFilter: ['data-drawn-at'] });
+      const timer = setTimeout(done, 3000);
+    });
+  });
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
@@ -84,17 +98,14 @@ export async function allUtilities(page) {
 export async function dragSlider(page, label, value) {
   return page.getByLabel(label, { exact: true }).evaluate(async (el, v) => {
     await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
-    const grid = document.querySelector('[role=grid]');
     const t0 = performance.now();
+    const drawn = window.rlLabFirstDraw(t0);
     el.value = String(v);
     el.dispatchEvent(new Event('input', { bubbles: true }));
     await new Promise((ok) => setTimeout(ok, 0));
     const task = performance.now() - t0;
-    // The scheduler may finish the render after that task on a busy machine: wait for the stamp.
-    while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
-      await new Promise((ok) => setTimeout(ok, 1));
-    }
-    return { app: Number(grid.dataset.drawnAt) - t0, task };
+    // The scheduler may finish the render after that task on a busy machine: the first stamp after t0.
+    return { app: (await drawn) - t0, task };
   }, value);
 }
 
@@ -146,15 +157,12 @@ export const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length
 export async function clickAndTime(locator) {
   return locator.evaluate(async (el) => {
     await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
-    const grid = document.querySelector('[role=grid]');
     const t0 = performance.now();
+    const drawn = window.rlLabFirstDraw(t0);
     el.click();
     await new Promise((ok) => setTimeout(ok, 0));
     const task = performance.now() - t0;
-    while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
-      await new Promise((ok) => setTimeout(ok, 1));
-    }
-    return { app: Number(grid.dataset.drawnAt) - t0, task };
+    return { app: (await drawn) - t0, task };
   });
 }
 
@@ -174,12 +182,10 @@ export async function strokeAndTime(page, cells) {
       const [r, c] = cells[k];
       const at = { clientX: rect.left + (c + 0.5) * rect.width / cols, clientY: rect.top + (r + 0.5) * rect.height / rows };
       const t0 = performance.now();
+      const drawn = window.rlLabFirstDraw(t0);
       grid.dispatchEvent(new PointerEvent(k === 0 ? 'pointerdown' : 'pointermove',
         { bubbles: true, cancelable: true, button: 0, buttons: 1, pointerType: 'mouse', ...at }));
-      while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
-        await new Promise((ok) => setTimeout(ok, 1));
-      }
-      times.push(Number(grid.dataset.drawnAt) - t0);
+      times.push((await drawn) - t0);
     }
     window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true, button: 0, buttons: 0 }));
     return times;

@@ -159,18 +159,15 @@ test('speed: one step redraws within a frame on 30 × 30; Run holds 60 sweeps/s 
   // Two figures: click → the app finished redrawing (canvas and overlay), and
   // click → the next task (which also includes whatever the browser did in between).
   const times = await page.getByRole('button', { name: 'Step', exact: true }).evaluate(async (b) => {
-    const grid = document.querySelector('[role=grid]');
     const app = [];
     const task = [];
     for (let i = 0; i < 21; i++) {
       const t0 = performance.now();
+      const drawn = window.rlLabFirstDraw(t0);
       b.click();
       await new Promise((ok) => setTimeout(ok, 0));
       task.push(performance.now() - t0);
-      while (!(Number(grid.dataset.drawnAt) > t0) && performance.now() - t0 < 3000) {
-        await new Promise((ok) => setTimeout(ok, 1));
-      }
-      app.push(Number(grid.dataset.drawnAt) - t0);
+      app.push((await drawn) - t0);
       await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
     }
     const sort = (xs) => xs.sort((x, y) => x - y);
