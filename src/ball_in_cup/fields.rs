@@ -11,16 +11,19 @@
 //! what is allowed and the value kept.
 
 use super::demonstration::SwingDemonstration;
-use super::physics::{CupParams, CupParamsError, MAX_ACCELERATION, MAX_GRAVITY, MAX_LENGTH, MAX_MASS};
+use super::physics::{
+    CupParams, CupParamsError, MAX_ACCELERATION, MAX_DURATION, MAX_GRAVITY, MAX_LENGTH, MAX_MASS, MAX_TIME_STEP,
+};
 use super::primitive::{teach_in, Demonstration, PrimitiveError, BASIS_COUNT, MAX_BASIS, MIN_BASIS};
 use super::reward::CatchReward;
 use super::search::{SearchConfig, SearchError, ROLLOUT_BUDGET};
 use super::task::{BallInCup, TaskError};
 use crate::i18n::{Localize, Text};
 
-/// A rollout lasts the demonstration's τ plus this much (s), so the ball has
-/// time to come down after the primitive ends (the built-in 1.6 s swing:
-/// T = 2 s, the core's default).
+/// A new demonstration sets the rollout's length T to its τ plus this much
+/// (s), so the ball has time to come down after the primitive ends (the
+/// built-in 1.6 s swing: T = 2 s, the core's default); T is then a field of
+/// its own.
 pub const TAIL: f64 = 0.4;
 /// The most rollouts one run of the page may have (10 000 rollouts keep
 /// about 3 MB of history).
@@ -67,6 +70,10 @@ pub enum PsField {
     Friction,
     /// a_max (m/s²).
     MaxAcceleration,
+    /// τ_s (s), the simulation's time step.
+    TimeStep,
+    /// T (s), the rollout's length.
+    Duration,
     /// K, basis functions per axis (the teach-in's).
     BasisCount,
 }
@@ -195,11 +202,11 @@ pub const SEARCH_FIELDS: [FieldSpec; 7] = [
     ),
 ];
 
-/// The task's settings: the reward and the toy. The ranges are
-/// [`CupParams::validate`]'s and [`CatchReward::validate`]'s (the test
-/// `the_fields_admit_what_the_core_admits` holds them to it); τ_s and T are
-/// not fields (T follows the demonstration, τ_s is the integrator's).
-pub const TASK_FIELDS: [FieldSpec; 12] = [
+/// The task's settings: the reward, the toy, the time step and the
+/// rollout's length. The ranges are [`CupParams::validate`]'s and
+/// [`CatchReward::validate`]'s (the test `the_fields_admit_what_the_core_admits`
+/// holds them to it); a new demonstration sets T to τ + [`TAIL`].
+pub const TASK_FIELDS: [FieldSpec; 14] = [
     spec(
         PsField::RewardAlpha,
         "ps-alpha",
@@ -296,6 +303,22 @@ pub const TASK_FIELDS: [FieldSpec; 12] = [
         (5.0, 100.0, 1.0),
         " m/s²",
     ),
+    spec(
+        PsField::TimeStep,
+        "ps-time-step",
+        "ps-field-time-step",
+        (0.0, MAX_TIME_STEP, true, false),
+        (0.0001, 0.005, 0.0001),
+        " s",
+    ),
+    spec(
+        PsField::Duration,
+        "ps-duration",
+        "ps-field-duration",
+        (0.0, MAX_DURATION, true, false),
+        (0.5, 10.0, 0.01),
+        " s",
+    ),
 ];
 
 /// The rollout budget (a whole-number field of its own).
@@ -321,7 +344,8 @@ impl PsField {
 /// Everything a run depends on, apart from the starting demonstration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// The toy; its `duration` is set from the demonstration (τ + [`TAIL`]).
+    /// The toy, with τ_s and T (a new demonstration sets T to τ + [`TAIL`]:
+    /// [`Settings::with_duration_for`]).
     pub physics: CupParams,
     pub reward: CatchReward,
     pub search: SearchConfig,
@@ -379,6 +403,8 @@ impl Settings {
             PsField::Restitution => self.physics.restitution,
             PsField::Friction => self.physics.contact_friction,
             PsField::MaxAcceleration => self.physics.max_hand_acceleration,
+            PsField::TimeStep => self.physics.time_step,
+            PsField::Duration => self.physics.duration,
             PsField::BasisCount => self.basis_count as f64,
         }
     }
@@ -411,19 +437,29 @@ impl Settings {
             PsField::Restitution => c.physics.restitution = v,
             PsField::Friction => c.physics.contact_friction = v,
             PsField::MaxAcceleration => c.physics.max_hand_acceleration = v,
+            PsField::TimeStep => c.physics.time_step = v,
+            PsField::Duration => c.physics.duration = v,
             PsField::BasisCount => c.basis_count = whole,
         }
         c
     }
 
-    /// The task these settings make from `demo`: the toy with T = τ + 0.4 s,
-    /// the reward, and the teach-in of `demo` with K basis functions per
+    /// These settings with the rollout's length T = τ + [`TAIL`] of `demo`
+    /// (what a new demonstration sets).
+    pub fn with_duration_for(&self, demo: &Demonstration) -> Settings {
+        let mut c = *self;
+        c.physics.duration = demo.duration() + TAIL;
+        c
+    }
+
+    /// The task these settings make from `demo`: the toy (with its τ_s and
+    /// T), the reward, and the teach-in of `demo` with K basis functions per
     /// axis as the starting policy; and the search settings checked against
-    /// its 2K parameters.
+    /// its 2K parameters. The command line's [`super::setup::TaskSetup::build`]
+    /// makes the same task from the run file ([`super::run_file`]).
     pub fn build_task(&self, demo: &Demonstration) -> Result<BallInCup, SettingsError> {
         demo.validate().map_err(SettingsError::Primitive)?;
-        let mut physics = self.physics;
-        physics.duration = demo.duration() + TAIL;
+        let physics = self.physics;
         physics.validate().map_err(SettingsError::Physics)?;
         self.reward.validate().map_err(SettingsError::Physics)?;
         let primitive = teach_in(demo, self.basis_count, false, physics.time_step).map_err(SettingsError::Primitive)?;

@@ -8,8 +8,14 @@
 //!   by default, or the student's own (**kinesthetic teach-in**: the student
 //!   drags the cup, [`PolicySearchMsg::DragStart`] … [`PolicySearchMsg::DragEnd`];
 //!   while dragging, the ball swings on its string under the dragged cup,
-//!   and on release the recorded positions over time become θ_0). A rollout
-//!   lasts T = τ + 0.4 s.
+//!   and on release the recorded positions over time become θ_0). A new
+//!   demonstration sets the rollout's length T to τ + 0.4 s; T and the time
+//!   step τ_s are settings like the others.
+//! - **The run file** ([`PolicySearchLab::run_file`], [`PolicySearchMsg::LoadRun`]):
+//!   everything that defines the runs — the toy and the reward, the
+//!   demonstration, K, the learners, their settings and the seed — in the
+//!   command line's parameter file ([`super::run_file`]), so that
+//!   `rl-lab ball-in-cup train --params FILE` replays them.
 //! - **The learners** — PoWER and finite differences, and REINFORCE for
 //!   contrast — run side by side on the same task from the same θ_0 and the
 //!   same seed ([`PolicySearch`]), one rollout each in turn, so their curves
@@ -30,7 +36,9 @@ use super::maths::Vec2;
 use super::physics::{self, CupParams, CupState};
 use super::primitive::{Demonstration, PrimitiveError, MAX_DURATION};
 use super::reward::Crossing;
+use super::run_file;
 use super::search::{PolicySearch, RolloutRecord, SearchMethod};
+use super::setup::TaskSetup;
 use super::task::{BallInCup, Trial, TrialTrace};
 use crate::i18n::{Localize, Text};
 use crate::lab::Lab;
@@ -296,6 +304,16 @@ pub enum PolicySearchMsg {
     DragCancel,
     /// The built-in demonstration as the starting policy again.
     UseBuiltIn,
+    /// A run file was read (its name and text): load it, or say why not and change nothing.
+    LoadRun {
+        name: String,
+        text: String,
+    },
+    /// A file could not be read or written (its name and the browser's reason).
+    FileError {
+        name: String,
+        reason: String,
+    },
 }
 
 /// The view's state.
@@ -342,8 +360,8 @@ impl Default for PolicySearchLab {
 impl PolicySearchLab {
     /// The default view: the built-in demonstration, PoWER and finite differences, seed 0.
     pub fn new() -> PolicySearchLab {
-        let settings = Settings::default();
         let demonstration = built_in_demonstration();
+        let settings = Settings::default().with_duration_for(&demonstration);
         // The defaults make the core's standard task (checked by the tests).
         let task = settings
             .build_task(&demonstration)
@@ -444,7 +462,7 @@ impl PolicySearchLab {
             PolicySearchMsg::SetField(field, v) => self.set_field(field, v),
             PolicySearchMsg::BadInput(text) => self.error(text),
             PolicySearchMsg::DefaultSettings => {
-                let candidate = Settings::default();
+                let candidate = Settings::default().with_duration_for(&self.demonstration);
                 match candidate.build_task(&self.demonstration) {
                     Ok(task) => {
                         self.settings = candidate;
@@ -512,7 +530,71 @@ impl PolicySearchLab {
                 self.drag = None;
                 self.teach(built_in_demonstration(), false);
             }
+            PolicySearchMsg::LoadRun { name, text } => self.load_run(name, &text),
+            PolicySearchMsg::FileError { name, reason } => self.error(
+                Text::new("ps-file-failed")
+                    .arg("name", Text::verbatim(name))
+                    .arg("reason", Text::verbatim(reason)),
+            ),
         }
+    }
+
+    // ------------------------------------------------------------ the run file
+
+    /// The rollouts per learner of the current runs, when they are runs of
+    /// the current setup (else None: the file then says only the budget).
+    pub fn rollouts_of_this_setup(&self) -> Option<usize> {
+        if self.runs.is_empty() || self.runs_stale() {
+            return None;
+        }
+        self.runs.iter().map(LearnerRun::rollouts).max().filter(|&n| n > 0)
+    }
+
+    /// The run file of the current setup (what "Download the run" writes).
+    pub fn run_file(&self) -> TaskSetup {
+        run_file::write(
+            &self.settings,
+            &self.demonstration,
+            &self.methods,
+            self.rollouts_of_this_setup(),
+        )
+    }
+
+    /// The run file's name: `ball-in-cup-run-seed-S.json`.
+    pub fn run_file_name(&self) -> String {
+        format!("ball-in-cup-run-seed-{}.json", self.settings.seed)
+    }
+
+    fn load_run(&mut self, name: String, text: &str) {
+        let loaded = run_file::read(text);
+        let failed = |e: &run_file::RunFileError| {
+            Text::new("ps-load-failed")
+                .arg("name", Text::verbatim(name.clone()))
+                .arg("reason", e.text())
+        };
+        let run = match loaded {
+            Ok(run) => run,
+            Err(e) => return self.error(failed(&e)),
+        };
+        self.drag = None;
+        if self.training() {
+            self.stop();
+        }
+        let taught = run.demonstration != built_in_demonstration();
+        self.settings = run.settings;
+        self.demonstration = run.demonstration;
+        self.taught = taught;
+        self.methods = run.methods;
+        self.clear_runs();
+        self.set_task(run.task);
+        self.show(Shown::Start, false);
+        self.info(
+            Text::new(if taught { "ps-loaded-taught" } else { "ps-loaded-builtin" })
+                .arg("name", Text::verbatim(name))
+                .arg("seed", self.settings.seed)
+                .num("tau", self.demonstration.duration(), 2)
+                .num("duration", self.settings.physics.duration, 2),
+        );
     }
 
     // ------------------------------------------------------------ settings
@@ -948,10 +1030,12 @@ impl PolicySearchLab {
 
     /// `demo` as the starting policy (fitted with the current K).
     fn teach(&mut self, demo: Demonstration, taught: bool) {
-        match self.settings.build_task(&demo) {
+        let candidate = self.settings.with_duration_for(&demo);
+        match candidate.build_task(&demo) {
             Ok(task) => {
                 let tau = demo.duration();
                 let samples = demo.times.len();
+                self.settings = candidate;
                 self.demonstration = demo;
                 self.taught = taught;
                 self.clear_runs();

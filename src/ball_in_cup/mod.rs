@@ -22,7 +22,9 @@
 //!   REINFORCE with parameter exploration.
 //! - [`search`]: a run of any of them ([`PolicySearch`]), advanced one
 //!   rollout or one update at a time, with the history a UI plots.
-//! - [`setup`]: the JSON parameter file of the command line.
+//! - [`setup`]: the JSON parameter file of the command line; [`run_file`]:
+//!   the view's runs written as one (downloaded and loaded by the page,
+//!   replayed by `rl-lab ball-in-cup train --params`).
 //! - [`lab`]: the Policy-search view's state ([`lab::PolicySearchLab`]):
 //!   the learners side by side in frames, the animation, the teach-in by
 //!   dragging the cup; [`fields`]: its editable settings.
@@ -58,6 +60,7 @@ pub mod power;
 pub mod primitive;
 pub mod reinforce;
 pub mod reward;
+pub mod run_file;
 pub mod search;
 pub mod setup;
 pub mod task;
@@ -70,5 +73,5 @@ pub use primitive::{Demonstration, MotorPrimitive, PrimitiveBasis, PrimitiveErro
 pub use reinforce::{ReinforceSearch, ReinforceSearchConfig};
 pub use reward::{CatchReward, Crossing};
 pub use search::{PolicySearch, RolloutRecord, SearchConfig, SearchError, SearchMethod, SearchState};
-pub use setup::{SetupError, TaskSetup};
+pub use setup::{SearchSetup, SetupError, TaskSetup};
 pub use task::{BallInCup, TaskError, Trial, TrialTrace};

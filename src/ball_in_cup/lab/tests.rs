@@ -449,6 +449,8 @@ fn core_name(field: PsField) -> &'static str {
         PsField::Restitution => "restitution",
         PsField::Friction => "contact_friction",
         PsField::MaxAcceleration => "max_hand_acceleration",
+        PsField::TimeStep => "time_step",
+        PsField::Duration => "duration",
         other => panic!("{other:?} is not a task field"),
     }
 }
@@ -744,4 +746,240 @@ fn the_viewport_maps_metres_to_pixels_and_back() {
     ] {
         assert!(z.scale > 0.0 && z.scale.is_finite() && z.origin_x.is_finite() && z.origin_y.is_finite());
     }
+}
+
+#[test]
+fn the_time_step_and_the_rollout_length_are_fields_the_task_follows() {
+    let mut lab = PolicySearchLab::new();
+    let refused = |lab: &mut PolicySearchLab, field: PsField, v: f64| -> String {
+        let before = (lab.settings, lab.task.clone());
+        lab.apply(PolicySearchMsg::SetField(field, v), 0.0);
+        let n = lab.notice.clone().expect("a refusal");
+        assert!(n.is_error());
+        assert_eq!((lab.settings, lab.task.clone()), before, "{field:?} = {v} changed nothing");
+        en(&n.text)
+    };
+    assert_eq!(
+        refused(&mut lab, PsField::Duration, 25.0),
+        "Rollout length T (s) = 25 s is refused: it must lie in (0 s, 20 s]. It stays 2 s."
+    );
+    assert_eq!(
+        refused(&mut lab, PsField::TimeStep, 0.02),
+        "Time step τ_s (s) = 0.02 s is refused: it must lie in (0 s, 0.01 s]. It stays 0.001 s."
+    );
+    // In range on its own, but too many steps for the rollout: the core's reason.
+    assert_eq!(
+        refused(&mut lab, PsField::TimeStep, 0.000001),
+        "Time step τ_s (s) = 1e-6 s is refused: a rollout of 2 s at a step of 0.000001 s has more than \
+         200000 steps. It stays 0.001 s."
+    );
+    // A longer rollout: the task, the shown rollout and the start line follow.
+    lab.apply(PolicySearchMsg::SetField(PsField::Duration, 3.0), 0.0);
+    assert!(lab.notice.is_none());
+    assert_eq!(lab.task.params().duration, 3.0);
+    assert!((lab.animation.shown.duration() - 3.0).abs() < 1e-9);
+    assert!(en(&lab.start_line()).contains("a rollout lasts 3.00 s"));
+    // A coarser step: the teach-in and the rollouts use it.
+    lab.apply(PolicySearchMsg::SetField(PsField::TimeStep, 0.002), 0.0);
+    assert_eq!(lab.task.params().time_step, 0.002);
+    assert_eq!(lab.task.params().steps(), 1500);
+    assert_ne!(lab.task.initial_theta(), BallInCup::standard().initial_theta());
+    // A new demonstration sets T to its length + 0.4 s again; the step stays.
+    drag_the_swing(&mut lab, 1.0, Vec2::ZERO);
+    assert!(lab.taught);
+    assert!((lab.task.params().duration - 2.0).abs() < 1e-9);
+    assert_eq!(lab.task.params().time_step, 0.002);
+    // Default settings: T follows the demonstration, τ_s is 1 ms again.
+    lab.apply(PolicySearchMsg::SetField(PsField::Duration, 4.0), 0.0);
+    lab.apply(PolicySearchMsg::DefaultSettings, 0.0);
+    assert_eq!(lab.task.params().time_step, 0.001);
+    assert!((lab.task.params().duration - (lab.demonstration.duration() + 0.4)).abs() < 1e-12);
+}
+
+/// A lab that differs from the default in every part a run file holds: a
+/// taught swing, τ_s, T, K, a learner's setting, the learners, the seed and
+/// the budget; with `steps` rollouts of each learner run.
+fn a_changed_lab(steps: usize) -> PolicySearchLab {
+    let mut lab = PolicySearchLab::new();
+    drag_the_swing(&mut lab, 1.0, Vec2::new(0.05, 0.02));
+    for (field, v) in [
+        (PsField::TimeStep, 0.002),
+        (PsField::Duration, 2.3),
+        (PsField::BasisCount, 8.0),
+        (PsField::PowerBest, 3.0),
+        (PsField::Gravity, 9.5),
+        (PsField::Budget, 50.0),
+    ] {
+        lab.apply(PolicySearchMsg::SetField(field, v), 0.0);
+        assert!(lab.notice.is_none(), "{field:?} = {v}: {:?}", lab.notice);
+    }
+    lab.apply(PolicySearchMsg::SetSeed(7), 0.0);
+    lab.apply(PolicySearchMsg::SetLearner(SearchMethod::Reinforce, true), 0.0);
+    for _ in 0..steps {
+        lab.apply(PolicySearchMsg::StepRollout, 0.0);
+    }
+    lab
+}
+
+#[test]
+fn the_run_file_round_trips_everything_that_defines_the_runs() {
+    let mut lab = a_changed_lab(12);
+    assert!(lab.taught);
+    let file = lab.run_file();
+    assert_eq!(file.version, Some(crate::ball_in_cup::setup::SETUP_VERSION));
+    assert_eq!(file.demonstration.as_ref(), Some(&lab.demonstration));
+    assert_eq!(file.physics.time_step, 0.002);
+    assert_eq!(file.physics.duration, 2.3);
+    assert_eq!(file.basis_count, Some(8));
+    let search = file.search.clone().unwrap();
+    assert_eq!((search.seed, search.budget, search.rollouts), (7, Some(50), Some(12)));
+    assert_eq!(search.learners, SearchMethod::ALL.to_vec());
+    assert_eq!(search.config.power.best_rollouts, 3);
+    let text = file.to_json();
+    assert_eq!(crate::ball_in_cup::setup::TaskSetup::from_json(&text).unwrap(), file);
+    // Loaded into a fresh view: the same setup, the same task, and Train makes the same runs.
+    let mut other = PolicySearchLab::new();
+    other.apply(
+        PolicySearchMsg::LoadRun {
+            name: "run.json".into(),
+            text: text.clone(),
+        },
+        0.0,
+    );
+    let notice = other.notice.clone().expect("a note");
+    assert!(!notice.is_error());
+    assert_eq!(
+        en(&notice.text),
+        "Loaded the run run.json: its demonstration (1.60 s), seed 7, a rollout lasts 2.30 s. Press Train to replay it."
+    );
+    assert!(other.taught);
+    assert_eq!(other.setup(), lab.setup());
+    assert_eq!(other.task, lab.task);
+    assert!(other.runs.is_empty());
+    for _ in 0..12 {
+        other.apply(PolicySearchMsg::StepRollout, 0.0);
+    }
+    for m in SearchMethod::ALL {
+        assert_eq!(
+            other.run(m).unwrap().search.returns(),
+            lab.run(m).unwrap().search.returns(),
+            "{m:?}"
+        );
+    }
+    // The loaded view writes the same file again.
+    assert_eq!(other.run_file().to_json(), text);
+    // A stale run (a setting changed since) is not claimed: only the budget is written.
+    lab.apply(PolicySearchMsg::SetSeed(8), 0.0);
+    assert!(lab.runs_stale());
+    assert_eq!(lab.run_file().search.unwrap().rollouts, None);
+    // The built-in demonstration reads back as the built-in one.
+    let plain = PolicySearchLab::new();
+    let mut back = a_changed_lab(0);
+    back.apply(
+        PolicySearchMsg::LoadRun {
+            name: "plain.json".into(),
+            text: plain.run_file().to_json(),
+        },
+        0.0,
+    );
+    assert!(!back.taught);
+    assert_eq!(back.setup(), plain.setup());
+    assert_eq!(back.task, BallInCup::standard());
+}
+
+#[test]
+fn the_run_file_builds_the_page_s_task_and_replays_its_runs() {
+    use crate::ball_in_cup::setup::TaskSetup;
+    let lab = a_changed_lab(30);
+    // What `rl-lab ball-in-cup train --params FILE` does with the downloaded file.
+    let setup = TaskSetup::from_json(&lab.run_file().to_json()).unwrap();
+    let (task, theta) = setup.build().unwrap();
+    assert_eq!(task, lab.task);
+    let search = setup.search_or_default();
+    assert_eq!(search.rollouts_to_run(), 30);
+    for m in SearchMethod::ALL {
+        let mut run = PolicySearch::from_theta(task.clone(), m, search.config, search.seed, theta.clone()).unwrap();
+        run.train(search.rollouts_to_run());
+        assert_eq!(run.returns(), lab.run(m).unwrap().search.returns(), "{m:?}");
+    }
+}
+
+#[test]
+fn a_bad_run_file_is_refused_with_the_reason_and_the_view_is_kept() {
+    let mut lab = a_changed_lab(5);
+    let good: serde_json::Value = serde_json::from_str(&lab.run_file().to_json()).unwrap();
+    let with = |path: &[&str], v: serde_json::Value| {
+        let mut f = good.clone();
+        let (last, parents) = path.split_last().unwrap();
+        let mut at = &mut f;
+        for k in parents {
+            at = &mut at[*k];
+        }
+        at[*last] = v;
+        f.to_string()
+    };
+    let snapshot = |lab: &PolicySearchLab| {
+        (
+            lab.setup(),
+            lab.taught,
+            lab.task.clone(),
+            lab.runs.iter().map(|r| r.search.returns()).collect::<Vec<_>>(),
+        )
+    };
+    let before = snapshot(&lab);
+    let primitive = serde_json::to_value(lab.task.initial_primitive()).unwrap();
+    let mut without_demo = good.clone();
+    without_demo.as_object_mut().unwrap().remove("demonstration");
+    let mut with_primitive = without_demo.clone();
+    with_primitive["primitive"] = primitive;
+    let cases: Vec<(String, &str)> = vec![
+        (r#"{"version": 1, "physics": {"gravity": "#.into(), "is not valid JSON for ball-in-a-cup: EOF while parsing"),
+        (with(&["physics", "gravty"], 9.8.into()), "unknown field `gravty`"),
+        (with(&["version"], 2.into()), "the file is version 2 of the parameter format; this RL Lab reads version 1"),
+        (with_primitive.to_string(), "it gives a motor primitive (\"primitive\")"),
+        (with(&["theta"], serde_json::json!(vec![0.0; 16])), "it gives a θ to start from"),
+        (with(&["learn_goal"], true.into()), "it learns the goal too"),
+        (with(&["search", "budget"], 0.into()), "its rollout budget 0 is not in [1, 10000]"),
+        (with(&["physics", "gravity"], (-1.0).into()), "gravity g (gravity) must lie in [0, 100] m/s², got -1"),
+        (with(&["physics", "duration"], 0.into()), "the rollout's length T (duration)"),
+        (with(&["search", "config", "power", "best_rollouts"], 0.into()), "PoWER's best rollouts σ"),
+        (
+            with(&["demonstration", "times"], serde_json::json!([0.0, 0.05])),
+            "a demonstration needs as many positions as times",
+        ),
+        (
+            with(&["search", "learners"], serde_json::json!(["power", "magic"])),
+            "unknown variant `magic`",
+        ),
+    ];
+    for (text, want) in cases {
+        lab.apply(
+            PolicySearchMsg::LoadRun {
+                name: "bad.json".into(),
+                text: text.clone(),
+            },
+            0.0,
+        );
+        let n = lab.notice.clone().expect("a refusal");
+        assert!(n.is_error(), "{text}");
+        let words = en(&n.text);
+        assert!(
+            words.starts_with("bad.json was not loaded: ") && words.ends_with(". The view is as it was."),
+            "{words}"
+        );
+        assert!(words.contains(want), "want `{want}` in: {words}");
+        assert!(n.text.render(Lang::Sl).contains("ni bila naložena"));
+        assert!(n.text.render(Lang::De).contains("wurde nicht geladen"));
+        assert_eq!(snapshot(&lab), before, "{text}: the view is kept");
+    }
+    // A file the browser could not read: its reason, nothing changed.
+    lab.apply(
+        PolicySearchMsg::FileError {
+            name: "x.json".into(),
+            reason: "NotReadableError".into(),
+        },
+        0.0,
+    );
+    assert_eq!(en(&lab.notice.clone().unwrap().text), "x.json: NotReadableError");
+    assert_eq!(snapshot(&lab), before);
 }

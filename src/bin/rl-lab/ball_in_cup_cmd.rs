@@ -15,7 +15,11 @@
 //!   "first_catch": rollout index (0-based) or null, "best_return": r,
 //!   "params": the best rollout's θ, "final_params": θ after the last
 //!   update}`. The generator is `LabRng::new(seed)`: the same arguments print
-//!   the same output.
+//!   the same output. The seed, the learners' settings and the rollouts come
+//!   from the file's `search` section when the flags do not give them (the
+//!   flags win), so the run file the Policy search view downloads replays
+//!   the page's runs: `train --learner power --params run.json` prints the
+//!   returns the page showed for PoWER.
 //!
 //! The parameter file's format is documented in `rl_lab::ball_in_cup::setup`
 //! (and the README); `{"theta": […]}` with the printed `params` replays the
@@ -23,7 +27,7 @@
 
 use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
-use rl_lab::ball_in_cup::{BallInCup, Crossing, PolicySearch, SearchConfig, SearchMethod, TaskSetup};
+use rl_lab::ball_in_cup::{BallInCup, Crossing, PolicySearch, SearchMethod, TaskSetup};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -73,12 +77,14 @@ struct SimulateArgs {
 struct TrainArgs {
     #[arg(long, value_enum)]
     learner: LearnerArg,
-    /// Rollouts to run.
-    #[arg(long, default_value_t = rl_lab::ball_in_cup::search::ROLLOUT_BUDGET)]
-    rollouts: usize,
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// A parameter file (JSON; see the README); its theta, if any, is θ_0.
+    /// Rollouts to run [default: the file's `search.rollouts`, else its `search.budget`, else 200].
+    #[arg(long)]
+    rollouts: Option<usize>,
+    /// The generator's seed [default: the file's `search.seed`, else 0].
+    #[arg(long)]
+    seed: Option<u64>,
+    /// A parameter file or a run file of the Policy search view (JSON; see
+    /// the README); its theta, if any, is θ_0.
     #[arg(long)]
     params: Option<PathBuf>,
     #[arg(long, value_enum, default_value = "table")]
@@ -92,15 +98,18 @@ pub fn run(args: BallInCupArgs) -> Result<(), Failure> {
     }
 }
 
-fn load(path: &Option<PathBuf>) -> Result<(BallInCup, Vec<f64>), Failure> {
-    let setup = match path {
+fn read_setup(path: &Option<PathBuf>) -> Result<TaskSetup, Failure> {
+    Ok(match path {
         Some(p) => {
             let text = std::fs::read_to_string(p).map_err(|e| Failure(format!("cannot read {}: {e}", p.display())))?;
             TaskSetup::from_json(&text).map_err(|e| Failure(format!("{}: {e}", p.display())))?
         }
         None => TaskSetup::default(),
-    };
-    Ok(setup.build()?)
+    })
+}
+
+fn load(path: &Option<PathBuf>) -> Result<(BallInCup, Vec<f64>), Failure> {
+    Ok(read_setup(path)?.build()?)
 }
 
 #[derive(Serialize)]
@@ -195,10 +204,13 @@ struct TrainReport<'a> {
 }
 
 fn train(args: TrainArgs) -> Result<(), Failure> {
-    if args.rollouts == 0 || args.rollouts > MAX_ROLLOUTS {
+    let setup = read_setup(&args.params)?;
+    let search = setup.search_or_default();
+    let rollouts = args.rollouts.unwrap_or(search.rollouts_to_run());
+    let seed = args.seed.unwrap_or(search.seed);
+    if rollouts == 0 || rollouts > MAX_ROLLOUTS {
         return Err(Failure(format!(
-            "--rollouts must lie in [1, {MAX_ROLLOUTS}], got {}",
-            args.rollouts
+            "--rollouts must lie in [1, {MAX_ROLLOUTS}], got {rollouts}"
         )));
     }
     let method = match args.learner {
@@ -206,9 +218,9 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         LearnerArg::FiniteDifference => SearchMethod::FiniteDifference,
         LearnerArg::Reinforce => SearchMethod::Reinforce,
     };
-    let (task, theta) = load(&args.params)?;
-    let mut run = PolicySearch::from_theta(task, method, SearchConfig::default(), args.seed, theta)?;
-    run.train(args.rollouts);
+    let (task, theta) = setup.build()?;
+    let mut run = PolicySearch::from_theta(task, method, search.config, seed, theta)?;
+    run.train(rollouts);
     let returns = run.returns();
     // At least one rollout ran.
     let best = run.best().expect("a rollout ran");
@@ -216,8 +228,8 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         Format::Json => {
             let report = TrainReport {
                 learner: method.name(),
-                seed: args.seed,
-                rollouts: args.rollouts,
+                seed,
+                rollouts,
                 returns: &returns,
                 first_catch: run.first_catch(),
                 best_return: best.trial.reward,
@@ -230,11 +242,11 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
             println!(
                 "ball-in-a-cup, {} from the demonstration, seed {}, {} rollouts, {} updates",
                 method.name(),
-                args.seed,
-                args.rollouts,
+                seed,
+                rollouts,
                 run.updates()
             );
-            let block = args.rollouts.div_ceil(10).max(1);
+            let block = rollouts.div_ceil(10).max(1);
             println!("\n{:>13} {:>10} {:>10} {:>8}", "rollouts", "mean J", "max J", "catches");
             for (i, chunk) in run.rollouts().chunks(block).enumerate() {
                 let mean = chunk.iter().map(|r| r.trial.reward).sum::<f64>() / chunk.len() as f64;
@@ -248,7 +260,7 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
             }
             match run.first_catch() {
                 Some(i) => println!("\nfirst catch: rollout {i}"),
-                None => println!("\nno catch in {} rollouts", args.rollouts),
+                None => println!("\nno catch in {rollouts} rollouts"),
             }
             println!("best return: {:.4} (rollout {})", best.trial.reward, best.index);
         }

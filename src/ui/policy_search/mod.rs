@@ -19,12 +19,16 @@
 //! `data-catch-wall-ms` and, when not training, `data-returns`; the view's
 //! section `data-status`, `data-start`, `data-demo-samples`,
 //! `data-demo-duration` and `data-wall-ms` (wall-clock training time).
+//!
+//! "Download the run (JSON)" writes the core's run file
+//! ([`PolicySearchLab::run_file`]); "Load a run" reads one back through
+//! [`PolicySearchMsg::LoadRun`] (the lab refuses a bad file and keeps the view).
 
 pub mod learners;
 pub mod settings;
 pub mod stage;
 
-use crate::ball_in_cup::lab::{method_label, PolicySearchLab, Shown, UpdateRollout};
+use crate::ball_in_cup::lab::{method_label, PolicySearchLab, PolicySearchMsg, Shown, UpdateRollout};
 use crate::ball_in_cup::SearchMethod;
 use crate::i18n::{tr, Lang, Text};
 use crate::ui::draw::policy_search::{
@@ -32,11 +36,12 @@ use crate::ui::draw::policy_search::{
     UpdatePicture,
 };
 use crate::ui::draw::{canvas, report, resized};
+use crate::ui::files;
 use crate::ui::hooks::{now_ms, use_lang, use_size, LabHandle};
 use gloo_timers::callback::Timeout;
 use std::cell::RefCell;
 use std::rc::Rc;
-use web_sys::HtmlCanvasElement;
+use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
 /// Charts redraw at most this often (ms) while they change.
@@ -318,6 +323,46 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
         });
     }
 
+    // A run file being read (the reader is cancelled when dropped).
+    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let on_run_file = {
+        let (dispatch, reading) = (handle.dispatch.clone(), reading.clone());
+        Callback::from(move |e: Event| {
+            let input: HtmlInputElement = e.target_unchecked_into();
+            let Some(file) = input.files().and_then(|f| f.get(0)) else {
+                return;
+            };
+            // The same file may be chosen again.
+            input.set_value("");
+            let name = file.name();
+            let dispatch = dispatch.clone();
+            let blob = gloo_file::Blob::from(file);
+            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
+                Ok(text) => dispatch.emit(PolicySearchMsg::LoadRun { name, text }),
+                Err(e) => dispatch.emit(PolicySearchMsg::FileError {
+                    name,
+                    reason: e.to_string(),
+                }),
+            });
+            *reading.borrow_mut() = Some(reader);
+        })
+    };
+    let download_run = {
+        let (shared, dispatch) = (handle.shared(), handle.dispatch.clone());
+        Callback::from(move |_: MouseEvent| {
+            let (name, json) = {
+                let lab = shared.borrow();
+                (lab.run_file_name(), lab.run_file().to_json())
+            };
+            if let Err(e) = files::download_text(&name, "application/json", &json) {
+                dispatch.emit(PolicySearchMsg::FileError {
+                    name,
+                    reason: format!("{e:?}"),
+                });
+            }
+        })
+    };
+
     let m = handle.borrow();
     let status = if m.training() {
         "training"
@@ -344,6 +389,15 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
                 <stage::Stage lab={handle.clone()} canvas={canvases.stage.clone()} size={stage_size} />
                 <aside class="ps-side">
                     <settings::SettingsPanel settings={m.settings} on_msg={handle.dispatch.clone()} />
+                    <section class="controls ps-files" aria-labelledby="ps-files-title">
+                        <h2 id="ps-files-title">{tr(lang, "ps-files")}</h2>
+                        <div class="buttons">
+                            <button type="button" onclick={download_run}>{tr(lang, "ps-download-run")}</button>
+                            <label class="file-button" for="ps-load-run">{tr(lang, "ps-load-run")}
+                                <input type="file" id="ps-load-run" accept=".json,application/json" onchange={on_run_file} /></label>
+                        </div>
+                        <p class="hint">{tr(lang, "ps-files-hint")}</p>
+                    </section>
                 </aside>
             </div>
             <learners::Learners lab={handle.clone()} canvases={canvases.clone()}

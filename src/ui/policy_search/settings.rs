@@ -1,8 +1,9 @@
 //! The settings: the learners' numbers (σ, PoWER's σ best, finite
 //! differences' α and p, REINFORCE's α and m, K) and the task's (the
-//! reward's α and β, g, the string, the ball, the cup, its bounce and the
-//! hand's limit), each a slider with its typed twin; the lab refuses a value
-//! out of range with a message and keeps the old one. "Default settings" restores them all.
+//! reward's α and β, g, the string, the ball, the cup, its bounce, the
+//! hand's limit, the time step τ_s and the rollout's length T), each a
+//! slider with its typed twin; the lab refuses a value out of range with a
+//! message and keeps the old one. "Default settings" restores them all.
 
 use crate::ball_in_cup::fields::{FieldSpec, Settings, SEARCH_FIELDS, TASK_FIELDS};
 use crate::ball_in_cup::lab::PolicySearchMsg;

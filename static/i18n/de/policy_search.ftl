@@ -29,6 +29,8 @@ ps-field-cup-wall = Wandstärke des Bechers w (m)
 ps-field-restitution = Stoßzahl e eines Abpralls (0–1)
 ps-field-friction = Kontaktreibung μ (0–1)
 ps-field-accel = Beschleunigungsgrenze der Hand a_max (m/s²)
+ps-field-time-step = Zeitschritt τ_s (s)
+ps-field-duration = Länge eines Durchlaufs T (s)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
 ps-refused = { $label } = { $value }{ $unit } wird abgelehnt: der Wert muss in { $range } liegen. Er bleibt { $kept }{ $unit }.
@@ -141,8 +143,16 @@ ps-formula-general = r(t_c) = exp(−α(x_c − x_b)² − α(y_c − y_b)²) im
 ps-settings = Einstellungen
 ps-settings-learners = Einstellungen der Lernverfahren
 ps-settings-task = Die Aufgabe
-ps-settings-hint = Eine neue Einstellung gilt für die nächsten Läufe: Trainieren beginnt sie neu (das Budget verlängert die Läufe nur).
+ps-settings-hint = Eine neue Einstellung gilt für die nächsten Läufe: Trainieren beginnt sie neu (das Budget verlängert die Läufe nur). Eine neue Vorführung setzt die Länge T eines Durchlaufs auf ihre eigene Länge plus 0,4 s.
 ps-default-settings = Standardeinstellungen
+ps-files = Der Lauf als Datei
+ps-download-run = Lauf herunterladen (JSON)
+ps-load-run = Lauf laden
+ps-files-hint = Die Datei enthält alles, was die Läufe bestimmt: die Aufgabe mit τ_s und T, die Vorführung (Ihre oder die eingebaute), K, die Lernverfahren, ihre Einstellungen und den Startwert. rl-lab ball-in-cup train --learner power --params DATEI --format json wiederholt den Lauf von PoWER und gibt dieselben Erträge aus.
+ps-file-failed = { $name }: { $reason }
+ps-load-failed = { $name } wurde nicht geladen: { $reason }. Die Ansicht bleibt, wie sie war.
+ps-loaded-builtin = Lauf { $name } geladen: die eingebaute Vorführung, Startwert { $seed }, ein Durchlauf dauert { $duration } s. Drücken Sie Trainieren, um ihn zu wiederholen.
+ps-loaded-taught = Lauf { $name } geladen: seine Vorführung ({ $tau } s), Startwert { $seed }, ein Durchlauf dauert { $duration } s. Drücken Sie Trainieren, um ihn zu wiederholen.
 
 ## The learners
 ps-learners = Lernverfahren

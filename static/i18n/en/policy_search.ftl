@@ -29,6 +29,8 @@ ps-field-cup-wall = Cup wall thickness w (m)
 ps-field-restitution = Restitution e of a bounce (0–1)
 ps-field-friction = Contact friction μ (0–1)
 ps-field-accel = Hand acceleration limit a_max (m/s²)
+ps-field-time-step = Time step τ_s (s)
+ps-field-duration = Rollout length T (s)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
 ps-refused = { $label } = { $value }{ $unit } is refused: it must lie in { $range }. It stays { $kept }{ $unit }.
@@ -132,8 +134,16 @@ ps-formula-general = r(t_c) = exp(−α(x_c − x_b)² − α(y_c − y_b)²) at
 ps-settings = Settings
 ps-settings-learners = Learners' settings
 ps-settings-task = The task
-ps-settings-hint = A new setting applies to the next runs: Train starts them afresh (the rollout budget only extends the runs).
+ps-settings-hint = A new setting applies to the next runs: Train starts them afresh (the rollout budget only extends the runs). A new demonstration sets the rollout length T to its own length plus 0.4 s.
 ps-default-settings = Default settings
+ps-files = The run as a file
+ps-download-run = Download the run (JSON)
+ps-load-run = Load a run
+ps-files-hint = The file holds everything that defines the runs: the task with τ_s and T, the demonstration (yours or the built-in one), K, the learners, their settings and the seed. rl-lab ball-in-cup train --learner power --params FILE --format json replays PoWER's run and prints the same returns.
+ps-file-failed = { $name }: { $reason }
+ps-load-failed = { $name } was not loaded: { $reason }. The view is as it was.
+ps-loaded-builtin = Loaded the run { $name }: the built-in demonstration, seed { $seed }, a rollout lasts { $duration } s. Press Train to replay it.
+ps-loaded-taught = Loaded the run { $name }: its demonstration ({ $tau } s), seed { $seed }, a rollout lasts { $duration } s. Press Train to replay it.
 
 ## The learners
 ps-learners = Learners

@@ -29,6 +29,8 @@ ps-field-cup-wall = Debelina stene lončka w (m)
 ps-field-restitution = Koeficient odboja e (0–1)
 ps-field-friction = Trenje ob stiku μ (0–1)
 ps-field-accel = Omejitev pospeška roke a_max (m/s²)
+ps-field-time-step = Časovni korak τ_s (s)
+ps-field-duration = Dolžina poskusa T (s)
 ps-range-open = ({ $min }{ $unit }, { $max }{ $unit }]
 ps-range-closed = [{ $min }{ $unit }, { $max }{ $unit }]
 ps-refused = { $label } = { $value }{ $unit } ni sprejeto: vrednost mora biti v { $range }. Ostaja { $kept }{ $unit }.
@@ -168,8 +170,16 @@ ps-formula-general = r(t_c) = exp(−α(x_c − x_b)² − α(y_c − y_b)²) v 
 ps-settings = Nastavitve
 ps-settings-learners = Nastavitve učencev
 ps-settings-task = Naloga
-ps-settings-hint = Nova nastavitev velja za naslednje učenje: Uči ga začne znova (število poskusov učenje le podaljša).
+ps-settings-hint = Nova nastavitev velja za naslednje učenje: Uči ga začne znova (število poskusov učenje le podaljša). Nov prikaz nastavi dolžino poskusa T na svojo dolžino in še 0,4 s.
 ps-default-settings = Privzete nastavitve
+ps-files = Učenje kot datoteka
+ps-download-run = Prenesi učenje (JSON)
+ps-load-run = Naloži učenje
+ps-files-hint = Datoteka vsebuje vse, kar določa učenje: nalogo s τ_s in T, prikaz (vaš ali vgrajeni), K, učence, njihove nastavitve in seme. rl-lab ball-in-cup train --learner power --params DATOTEKA --format json ponovi učenje PoWER in izpiše enake donose.
+ps-file-failed = { $name }: { $reason }
+ps-load-failed = Datoteka { $name } ni bila naložena: { $reason }. Pogled ostaja, kakršen je bil.
+ps-loaded-builtin = Naloženo učenje { $name }: vgrajeni prikaz, seme { $seed }, poskus traja { $duration } s. Pritisnite Uči, da ga ponovite.
+ps-loaded-taught = Naloženo učenje { $name }: njegov prikaz ({ $tau } s), seme { $seed }, poskus traja { $duration } s. Pritisnite Uči, da ga ponovite.
 
 ## The learners
 ps-learners = Učenci
