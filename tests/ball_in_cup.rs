@@ -1199,3 +1199,106 @@ fn cli_errors_are_one_line_without_a_panic() {
     let CliRun { code, out: _, err: _ } = rl_lab(&["ball-in-cup", "train", "--learner", "magic"]);
     assert_eq!(code, 2);
 }
+
+/// The Policy search view with a swing dragged in (wider and slower than the
+/// built-in one), a longer rollout, seed 5 and `steps` rollouts of PoWER and
+/// finite differences: a run as a student makes it in the browser.
+fn a_taught_view(steps: usize) -> rl_lab::ball_in_cup::lab::PolicySearchLab {
+    use rl_lab::ball_in_cup::demonstration::SwingDemonstration;
+    use rl_lab::ball_in_cup::fields::PsField;
+    use rl_lab::ball_in_cup::lab::{PolicySearchLab, PolicySearchMsg};
+    use rl_lab::lab::Lab;
+    let mut lab = PolicySearchLab::new();
+    let swing = SwingDemonstration {
+        swing_amplitude: 0.23,
+        duration: 1.7,
+        ..SwingDemonstration::default()
+    };
+    lab.apply(
+        PolicySearchMsg::DragStart {
+            at: Vec2::ZERO,
+            time_ms: 0.0,
+        },
+        0.0,
+    );
+    let mut ms = 0.0;
+    while ms / 1000.0 < swing.duration {
+        ms += 1000.0 / 60.0;
+        let at = swing.position((ms / 1000.0).min(swing.duration));
+        lab.apply(PolicySearchMsg::DragMove { at, time_ms: ms }, ms);
+    }
+    lab.apply(PolicySearchMsg::DragEnd { time_ms: ms }, ms);
+    assert!(lab.taught, "{:?}", lab.notice);
+    lab.apply(PolicySearchMsg::SetField(PsField::Duration, 2.4), 0.0);
+    lab.apply(PolicySearchMsg::SetSeed(5), 0.0);
+    assert!(lab.notice.is_none(), "{:?}", lab.notice);
+    for _ in 0..steps {
+        lab.apply(PolicySearchMsg::StepRollout, 0.0);
+    }
+    lab
+}
+
+#[test]
+fn cli_train_replays_the_view_s_run_file_with_a_taught_demonstration() {
+    let lab = a_taught_view(25);
+    let file = temp_file("run.json", &lab.run_file().to_json());
+    let path = file.to_str().unwrap();
+    for method in [SearchMethod::Power, SearchMethod::FiniteDifference] {
+        let args = [
+            "ball-in-cup",
+            "train",
+            "--learner",
+            method.name(),
+            "--params",
+            path,
+            "--format",
+            "json",
+        ];
+        let CliRun { code, out, err } = rl_lab(&args);
+        assert_eq!(code, 0, "{err}");
+        let page = lab.run(method).unwrap().search.returns();
+        assert_eq!(page.len(), 25);
+        // The page's returns, number for number (compared as printed).
+        assert!(
+            out.contains(&format!("\"returns\":{},", serde_json::to_string(&page).unwrap())),
+            "{method:?}: {out}"
+        );
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!((v["seed"].as_u64(), v["rollouts"].as_u64()), (Some(5), Some(25)));
+        // The flags win over the file.
+        let more = rl_lab(&[&args[..], &["--rollouts", "30", "--seed", "6"]].concat());
+        let v: serde_json::Value = serde_json::from_str(&more.out).unwrap();
+        assert_eq!((v["seed"].as_u64(), v["rollouts"].as_u64()), (Some(6), Some(30)));
+    }
+    // The demonstration matters: the built-in one with the same seed is another run.
+    let builtin = rl_lab(&[
+        "ball-in-cup",
+        "train",
+        "--learner",
+        "power",
+        "--seed",
+        "5",
+        "--rollouts",
+        "25",
+        "--format",
+        "json",
+    ]);
+    let page = lab.run(SearchMethod::Power).unwrap().search.returns();
+    assert!(!builtin.out.contains(&serde_json::to_string(&page).unwrap()));
+    // `simulate` runs the taught θ₀ on the file's toy: J(θ₀) and T as the page shows them.
+    let CliRun { code, out, err } = rl_lab(&["ball-in-cup", "simulate", "--params", path, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let printed = serde_json::to_string(&lab.start_return).unwrap();
+    assert!(out.contains(&format!("\"reward\":{printed},")), "{out}");
+    let sim: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let last = sim["times"].as_array().unwrap().last().unwrap().as_f64().unwrap();
+    assert!((last - 2.4).abs() < 1e-9, "{last}");
+    // A run file of a newer version is refused in one line.
+    let newer = temp_file(
+        "newer.json",
+        &lab.run_file().to_json().replacen("\"version\": 1", "\"version\": 2", 1),
+    );
+    let CliRun { code, out: _, err } = rl_lab(&["ball-in-cup", "simulate", "--params", newer.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("the file is version 2 of the parameter format"), "{err}");
+}

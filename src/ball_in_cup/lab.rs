@@ -589,11 +589,15 @@ impl PolicySearchLab {
         self.set_task(run.task);
         self.show(Shown::Start, false);
         self.info(
-            Text::new(if taught { "ps-loaded-taught" } else { "ps-loaded-builtin" })
-                .arg("name", Text::verbatim(name))
-                .arg("seed", self.settings.seed)
-                .num("tau", self.demonstration.duration(), 2)
-                .num("duration", self.settings.physics.duration, 2),
+            Text::new(if taught {
+                "ps-loaded-taught"
+            } else {
+                "ps-loaded-builtin"
+            })
+            .arg("name", Text::verbatim(name))
+            .arg("seed", self.settings.seed)
+            .num("tau", self.demonstration.duration(), 2)
+            .num("duration", self.settings.physics.duration, 2),
         );
     }
 

@@ -756,7 +756,11 @@ fn the_time_step_and_the_rollout_length_are_fields_the_task_follows() {
         lab.apply(PolicySearchMsg::SetField(field, v), 0.0);
         let n = lab.notice.clone().expect("a refusal");
         assert!(n.is_error());
-        assert_eq!((lab.settings, lab.task.clone()), before, "{field:?} = {v} changed nothing");
+        assert_eq!(
+            (lab.settings, lab.task.clone()),
+            before,
+            "{field:?} = {v} changed nothing"
+        );
         en(&n.text)
     };
     assert_eq!(
@@ -933,16 +937,37 @@ fn a_bad_run_file_is_refused_with_the_reason_and_the_view_is_kept() {
     let mut with_primitive = without_demo.clone();
     with_primitive["primitive"] = primitive;
     let cases: Vec<(String, &str)> = vec![
-        (r#"{"version": 1, "physics": {"gravity": "#.into(), "is not valid JSON for ball-in-a-cup: EOF while parsing"),
+        (
+            r#"{"version": 1, "physics": {"gravity": "#.into(),
+            "is not valid JSON for ball-in-a-cup: EOF while parsing",
+        ),
         (with(&["physics", "gravty"], 9.8.into()), "unknown field `gravty`"),
-        (with(&["version"], 2.into()), "the file is version 2 of the parameter format; this RL Lab reads version 1"),
+        (
+            with(&["version"], 2.into()),
+            "the file is version 2 of the parameter format; this RL Lab reads version 1",
+        ),
         (with_primitive.to_string(), "it gives a motor primitive (\"primitive\")"),
-        (with(&["theta"], serde_json::json!(vec![0.0; 16])), "it gives a θ to start from"),
+        (
+            with(&["theta"], serde_json::json!(vec![0.0; 16])),
+            "it gives a θ to start from",
+        ),
         (with(&["learn_goal"], true.into()), "it learns the goal too"),
-        (with(&["search", "budget"], 0.into()), "its rollout budget 0 is not in [1, 10000]"),
-        (with(&["physics", "gravity"], (-1.0).into()), "gravity g (gravity) must lie in [0, 100] m/s², got -1"),
-        (with(&["physics", "duration"], 0.into()), "the rollout's length T (duration)"),
-        (with(&["search", "config", "power", "best_rollouts"], 0.into()), "PoWER's best rollouts σ"),
+        (
+            with(&["search", "budget"], 0.into()),
+            "its rollout budget 0 is not in [1, 10000]",
+        ),
+        (
+            with(&["physics", "gravity"], (-1.0).into()),
+            "gravity g (gravity) must lie in [0, 100] m/s², got -1",
+        ),
+        (
+            with(&["physics", "duration"], 0.into()),
+            "the rollout's length T (duration)",
+        ),
+        (
+            with(&["search", "config", "power", "best_rollouts"], 0.into()),
+            "PoWER's best rollouts σ",
+        ),
         (
             with(&["demonstration", "times"], serde_json::json!([0.0, 0.05])),
             "a demonstration needs as many positions as times",
