@@ -2,7 +2,8 @@
 //! Chromium): mount the app, open the tab, and check the DOM — the
 //! accessible stage, every setting, a refused value, training in frames to
 //! the same run as the core's, teaching by dragging the cup (pointer
-//! events), and the language switch.
+//! events), the language switch, the time step and the rollout length as
+//! fields, and a run file loaded through the file input (a bad one refused).
 //!
 //! Run: `wasm-pack test --headless --chrome --mode no-install --chromedriver /usr/bin/chromedriver -- --test web_policy_search`
 #![cfg(target_arch = "wasm32")]
@@ -312,5 +313,75 @@ async fn the_view_speaks_slovenian_and_german() {
     select.set_value("en");
     fire(&select, "change");
     yew::scheduler::flush().await;
+    root.remove();
+}
+
+/// Chooses a file with `text` named `name` in the file input `selector`, as a person picking it does.
+async fn choose_file(root: &Element, selector: &str, name: &str, text: &str) {
+    let input = find(root, selector);
+    let choose = js_sys::Function::new_with_args(
+        "input, name, text",
+        "const t = new DataTransfer();
+         t.items.add(new File([text], name, { type: 'application/json' }));
+         input.files = t.files;
+         input.dispatchEvent(new Event('change', { bubbles: true }));",
+    );
+    let args = js_sys::Array::of3(&input.into(), &name.into(), &text.into());
+    choose.apply(&wasm_bindgen::JsValue::NULL, &args).unwrap();
+    // The file is read asynchronously.
+    for _ in 0..50 {
+        frames(1).await;
+        let notice = root.query_selector("section.policy-search .notice").unwrap();
+        if notice.is_some_and(|n| n.text_content().unwrap_or_default().contains(name)) {
+            break;
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+async fn the_time_step_and_the_rollout_length_are_fields_and_a_run_file_loads_back() {
+    use rl_lab::ball_in_cup::lab::{PolicySearchLab, PolicySearchMsg};
+    use rl_lab::ball_in_cup::fields::PsField;
+    use rl_lab::lab::Lab;
+    let root = mount().await;
+    laid_out(&root).await;
+    assert_eq!(data(&find(&root, "#ps-time-step"), "value"), "0.001");
+    assert_eq!(data(&find(&root, "#ps-duration"), "value"), "2");
+    type_into(&root, "#ps-duration-exact", "0").await;
+    assert_eq!(
+        find(&root, "[role=alert]").text_content().unwrap(),
+        "Rollout length T (s) = 0 s is refused: it must lie in (0 s, 20 s]. It stays 2 s."
+    );
+    type_into(&root, "#ps-duration-exact", "2.5").await;
+    assert_eq!(data(&find(&root, "#ps-duration"), "value"), "2.5");
+    let start = find(&root, ".ps-start-line").text_content().unwrap();
+    assert!(start.contains("a rollout lasts 2.50 s"), "{start}");
+    // The file buttons.
+    button(&root, "Download the run (JSON)");
+    let label = find(&root, "label[for=\"ps-load-run\"]");
+    assert_eq!(label.text_content().unwrap(), "Load a run");
+    // A run file made natively (another seed, T and τ_s) loads through the file input.
+    let mut made = PolicySearchLab::new();
+    made.apply(PolicySearchMsg::SetField(PsField::TimeStep, 0.002), 0.0);
+    made.apply(PolicySearchMsg::SetField(PsField::Duration, 2.2), 0.0);
+    made.apply(PolicySearchMsg::SetSeed(9), 0.0);
+    let text = made.run_file().to_json();
+    choose_file(&root, "#ps-load-run", "made.json", &text).await;
+    let status = find(&root, "section.policy-search .notice").text_content().unwrap_or_default();
+    assert!(status.contains("Loaded the run made.json: the built-in demonstration, seed 9"), "{status}");
+    assert_eq!(data(&find(&root, "#ps-time-step"), "value"), "0.002");
+    assert_eq!(data(&find(&root, "#ps-duration"), "value"), "2.2");
+    let seed: HtmlInputElement = find(&root, "#ps-seed").dyn_into().unwrap();
+    assert_eq!(seed.value(), "9");
+    // A broken file: the reason, and the view as it was.
+    choose_file(&root, "#ps-load-run", "broken.json", "{\"version\": 1, \"physics\": {").await;
+    let alert = find(&root, "[role=alert]").text_content().unwrap();
+    assert!(
+        alert.starts_with("broken.json was not loaded: the parameter file is not valid JSON for ball-in-a-cup")
+            && alert.ends_with("The view is as it was."),
+        "{alert}"
+    );
+    assert_eq!(data(&find(&root, "#ps-duration"), "value"), "2.2");
+    assert_eq!(seed.value(), "9");
     root.remove();
 }

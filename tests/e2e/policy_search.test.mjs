@@ -2,10 +2,13 @@
 // dragging the cup with the mouse, press Train, and watch PoWER and finite
 // differences improve it until the ball lands in the cup; the in-browser
 // PoWER runs replay the command line's runs number for number; a finger
-// drags too; screenshots at three sizes and a sequence of animation frames.
+// drags too; screenshots at three sizes and a sequence of animation frames;
+// a run the student made (a taught swing, another τ_s and T) downloaded as
+// a file replays on the command line with the same returns, and loads back.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
+import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { openApp, OUT, ROOT, useBrowser } from './lib.mjs';
 
@@ -305,6 +308,101 @@ test('on a phone (390 × 844) a finger drags the cup too; the view mid-training'
   assert.deepEqual(await overflow(), []);
   await page.getByLabel('Jezik').selectOption('en');
   await page.getByRole('button', { name: 'Stop' }).click();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a run taught and trained in the browser, downloaded as a file, replays on the command line with the same returns', async () => {
+  const { context, page, errors, stage } = await openPolicySearch({ viewport: { width: 1280, height: 900 } });
+  // Teach a swing at half speed (3.2 s of dragging for the 1.6 s swing).
+  await page.getByLabel('Speed').selectOption('0.5');
+  await dragWithMouse(page, stage, swing, 1.6, 0.5);
+  await page.waitForFunction(() => document.querySelector('section.policy-search').dataset.start === 'taught');
+  const samples = Number((await data(section(page))).demoSamples);
+  // The time step and the rollout length are typed fields; a bad one is refused and the old value kept.
+  const length = page.getByLabel('Rollout length T (s), exact value');
+  await length.fill('30');
+  await length.press('Enter');
+  await page.getByRole('alert').filter({ hasText: 'Rollout length T (s) = 30 s is refused: it must lie in (0 s, 20 s].' }).waitFor();
+  const kept = await length.inputValue();
+  assert.ok(Math.abs(Number(kept) - (Number((await data(section(page))).demoDuration) + 0.4)) < 0.01, `T stays ${kept}`);
+  await length.fill('2.3');
+  await length.press('Enter');
+  const step = page.getByLabel('Time step τ_s (s), exact value');
+  await step.fill('0.002');
+  await step.press('Enter');
+  await page.waitForFunction(() => /a rollout lasts 2\.30 s/.test(document.querySelector('.ps-start-line').innerText));
+  assert.equal(await step.inputValue(), '0.002');
+  // A few rollouts with seed 3.
+  await page.getByLabel('Seed').fill('3');
+  await page.getByLabel('Seed').press('Enter');
+  await page.getByLabel('Rollout budget').fill('12');
+  await page.getByLabel('Rollout budget').press('Enter');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await trained(page, 3);
+  const shown = {};
+  for (const learner of ['power', 'finite-difference']) {
+    const run = await data(page.locator(`.ps-run-${learner}`));
+    assert.equal(run.rollouts, '12');
+    shown[learner] = { returns: run.returns.split(',').map(Number), firstCatch: run.firstCatch };
+  }
+
+  // Download the run: one JSON file with everything that defines it.
+  const download = async () => {
+    const [d] = await Promise.all([page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Download the run (JSON)' }).click()]);
+    const path = join(OUT, d.suggestedFilename());
+    await d.saveAs(path);
+    return { path, name: d.suggestedFilename(), text: await readFile(path, 'utf8') };
+  };
+  const saved = await download();
+  assert.equal(saved.name, 'ball-in-cup-run-seed-3.json');
+  const file = JSON.parse(saved.text);
+  assert.equal(file.version, 1);
+  assert.equal(file.physics.time_step, 0.002);
+  assert.equal(file.physics.duration, 2.3);
+  assert.equal(file.demonstration.times.length, samples, 'the taught demonstration, every sample');
+  assert.deepEqual(file.search.learners, ['power', 'finite-difference']);
+  assert.equal(file.search.seed, 3);
+  assert.equal(file.search.rollouts, 12);
+
+  // The command line replays it: the returns the page shows, number for number.
+  for (const learner of ['power', 'finite-difference']) {
+    const cli = JSON.parse(execFileSync(CLI, ['ball-in-cup', 'train', '--learner', learner, '--params', saved.path, '--format', 'json'], { encoding: 'utf8' }));
+    assert.equal(cli.seed, 3);
+    assert.deepEqual(cli.returns, shown[learner].returns, `${learner}: the command line's returns are the page's`);
+    assert.equal(cli.first_catch === null ? '' : String(cli.first_catch), shown[learner].firstCatch);
+    console.log(`# ${learner}: the browser's 12 returns from a taught swing (τ_s = 2 ms, T = 2.3 s, seed 3) replayed by rl-lab ball-in-cup train --params: best ${Math.max(...cli.returns).toFixed(4)}`);
+  }
+
+  // Back to the built-in demonstration, then load the run: the same setup and, trained, the same runs.
+  await page.getByRole('button', { name: 'Use the built-in demonstration' }).click();
+  assert.equal((await data(section(page))).start, 'builtin');
+  await page.getByLabel('Load a run').setInputFiles(saved.path);
+  await page.getByRole('status').filter({ hasText: 'Loaded the run ball-in-cup-run-seed-3.json: its demonstration' }).waitFor();
+  assert.equal((await data(section(page))).start, 'taught');
+  assert.equal(await length.inputValue(), '2.3');
+  assert.equal(await step.inputValue(), '0.002');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await trained(page, 3);
+  const again = await data(page.locator('.ps-run-power'));
+  assert.deepEqual(again.returns.split(',').map(Number), shown.power.returns);
+  assert.equal((await download()).text, saved.text, 'the loaded run writes the same file');
+
+  // Bad files: the reason in the user's words, and nothing lost.
+  await page.getByLabel('Load a run').setInputFiles({ name: 'broken.json', mimeType: 'application/json',
+    buffer: Buffer.from('{"version": 1, "physics": {') });
+  await page.getByRole('alert').filter({ hasText: /^broken\.json was not loaded: the parameter file is not valid JSON for ball-in-a-cup: .*line 1 column \d+\. The view is as it was\.$/ }).waitFor();
+  await page.getByLabel('Load a run').setInputFiles({ name: 'newer.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ ...file, version: 2 })) });
+  await page.getByRole('alert').filter({ hasText: 'newer.json was not loaded: the file is version 2 of the parameter format; this RL Lab reads version 1. The view is as it was.' }).waitFor();
+  await page.getByLabel('Load a run').setInputFiles({ name: 'fast.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ ...file, physics: { ...file.physics, time_step: 0.5 } })) });
+  await page.getByRole('alert').filter({ hasText: /^fast\.json was not loaded: the time step τ_s \(time_step\) must lie in \(0, 0\.01\] s, got 0\.5/ }).waitFor();
+  assert.equal(await length.inputValue(), '2.3');
+  assert.equal((await data(page.locator('.ps-run-power'))).returns, again.returns, 'the runs are kept');
+  assert.equal((await download()).text, saved.text, 'the run is kept');
+  await page.screenshot({ path: join(OUT, 'policy-search-run-file.png'), fullPage: true });
   assert.deepEqual(errors, []);
   await context.close();
 });
