@@ -340,8 +340,8 @@ async fn choose_file(root: &Element, selector: &str, name: &str, text: &str) {
 
 #[wasm_bindgen_test]
 async fn the_time_step_and_the_rollout_length_are_fields_and_a_run_file_loads_back() {
-    use rl_lab::ball_in_cup::lab::{PolicySearchLab, PolicySearchMsg};
     use rl_lab::ball_in_cup::fields::PsField;
+    use rl_lab::ball_in_cup::lab::{PolicySearchLab, PolicySearchMsg};
     use rl_lab::lab::Lab;
     let root = mount().await;
     laid_out(&root).await;
@@ -367,8 +367,13 @@ async fn the_time_step_and_the_rollout_length_are_fields_and_a_run_file_loads_ba
     made.apply(PolicySearchMsg::SetSeed(9), 0.0);
     let text = made.run_file().to_json();
     choose_file(&root, "#ps-load-run", "made.json", &text).await;
-    let status = find(&root, "section.policy-search .notice").text_content().unwrap_or_default();
-    assert!(status.contains("Loaded the run made.json: the built-in demonstration, seed 9"), "{status}");
+    let status = find(&root, "section.policy-search .notice")
+        .text_content()
+        .unwrap_or_default();
+    assert!(
+        status.contains("Loaded the run made.json: the built-in demonstration, seed 9"),
+        "{status}"
+    );
     assert_eq!(data(&find(&root, "#ps-time-step"), "value"), "0.002");
     assert_eq!(data(&find(&root, "#ps-duration"), "value"), "2.2");
     let seed: HtmlInputElement = find(&root, "#ps-seed").dyn_into().unwrap();
