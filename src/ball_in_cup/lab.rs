@@ -565,16 +565,17 @@ impl PolicySearchLab {
         format!("ball-in-cup-run-seed-{}.json", self.settings.seed)
     }
 
+    /// A run file as the view's setup (the runs are cleared; Train replays
+    /// them), or the reason it was refused, the view kept.
     fn load_run(&mut self, name: String, text: &str) {
-        let loaded = run_file::read(text);
-        let failed = |e: &run_file::RunFileError| {
-            Text::new("ps-load-failed")
-                .arg("name", Text::verbatim(name.clone()))
-                .arg("reason", e.text())
-        };
-        let run = match loaded {
+        let run = match run_file::read(text) {
             Ok(run) => run,
-            Err(e) => return self.error(failed(&e)),
+            Err(e) => {
+                let text = Text::new("ps-load-failed")
+                    .arg("name", Text::verbatim(name))
+                    .arg("reason", e.text());
+                return self.error(text);
+            }
         };
         self.drag = None;
         if self.training() {
@@ -1032,7 +1033,7 @@ impl PolicySearchLab {
         self.teach(demo, true);
     }
 
-    /// `demo` as the starting policy (fitted with the current K).
+    /// `demo` as the starting policy (fitted with the current K; T becomes τ + 0.4 s).
     fn teach(&mut self, demo: Demonstration, taught: bool) {
         let candidate = self.settings.with_duration_for(&demo);
         match candidate.build_task(&demo) {
