@@ -314,49 +314,135 @@ fn latex_escape(s: &str) -> String {
     out
 }
 
-/// A value with `decimals` places; never prints `-0.00`.
 /// The spoken label of a cell (its accessible name on the page), in `lang`:
 /// "row 3, column 1, start: utility 0.705, best action up".
 pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize], lang: Lang) -> String {
-    let (row, col) = (r + 1, c + 1);
-    let u = fmt_num(lang, value, 3);
-    let signed = |v: f64| localise_number(lang, &format!("{v:+}"));
-    match g.cell(r, c) {
-        Cell::Wall => Text::new("cell-wall").arg("row", row).arg("col", col).render(lang),
-        Cell::Terminal(reward) => Text::new("cell-terminal")
-            .arg("row", row)
-            .arg("col", col)
-            .arg("reward", signed(reward))
-            .arg("u", u)
-            .render(lang),
-        cell => {
-            let own = match cell {
-                Cell::Reward(rw) => Text::new("cell-own-reward").arg("reward", signed(rw)),
-                Cell::Start => Text::new("cell-own-start"),
-                _ => Text::empty(),
-            };
-            let best = if ties.is_empty() {
-                Text::empty()
-            } else {
-                let or = format!(" {} ", tr(lang, "word-or"));
-                let names: Vec<String> = ties.iter().map(|&a| tr(lang, Action::from_index(a).label())).collect();
-                Text::new("cell-best").arg("actions", names.join(&or))
-            };
-            Text::new(if value.is_nan() {
-                "cell-open-hidden"
-            } else {
-                "cell-open"
-            })
-            .arg("row", row)
-            .arg("col", col)
-            .arg("own", own)
-            .arg("u", u)
-            .arg("best", best)
-            .render(lang)
+    CellLabels::new(lang).label(g, r, c, value, ties)
+}
+
+/// The cells' spoken labels in one language, the messages (`cell-*` in the
+/// catalogue) formatted once with markers in their slots and filled in per
+/// cell: the page rewrites a 30 × 30 grid's 900 labels on every slider move,
+/// and formatting three Fluent messages a cell was a third of that redraw.
+/// [`cell_label`] is the same text for one cell.
+#[derive(Debug, Clone)]
+pub struct CellLabels {
+    lang: Lang,
+    wall: Template,
+    terminal: Template,
+    open: Template,
+    hidden: Template,
+    own_reward: Template,
+    own_start: String,
+    best: Template,
+    or: String,
+    actions: [String; 4],
+}
+
+/// A message with its slots (`\u{1}`, `\u{2}`, … in the formatted text) as pieces.
+#[derive(Debug, Clone)]
+struct Template(Vec<Piece>);
+
+#[derive(Debug, Clone)]
+enum Piece {
+    Text(String),
+    Slot(usize),
+}
+
+impl Template {
+    /// `id` formatted with slot k's marker (char k + 1) as argument `args[k]`.
+    fn new(lang: Lang, id: &'static str, args: &[&'static str]) -> Template {
+        let markers: Vec<String> = (0..args.len()).map(|k| char::from(k as u8 + 1).to_string()).collect();
+        let text = args
+            .iter()
+            .zip(&markers)
+            .fold(Text::new(id), |t, (name, m)| t.arg(name, m.clone()))
+            .render(lang);
+        let mut pieces = Vec::new();
+        let mut literal = String::new();
+        for ch in text.chars() {
+            match (ch as usize).checked_sub(1).filter(|k| *k < args.len()) {
+                Some(k) => {
+                    if !literal.is_empty() {
+                        pieces.push(Piece::Text(std::mem::take(&mut literal)));
+                    }
+                    pieces.push(Piece::Slot(k));
+                }
+                None => literal.push(ch),
+            }
+        }
+        if !literal.is_empty() {
+            pieces.push(Piece::Text(literal));
+        }
+        Template(pieces)
+    }
+
+    fn fill(&self, out: &mut String, values: &[&str]) {
+        for piece in &self.0 {
+            match piece {
+                Piece::Text(t) => out.push_str(t),
+                Piece::Slot(k) => out.push_str(values[*k]),
+            }
+        }
+    }
+
+    fn filled(&self, values: &[&str]) -> String {
+        let mut out = String::new();
+        self.fill(&mut out, values);
+        out
+    }
+}
+
+impl CellLabels {
+    pub fn new(lang: Lang) -> CellLabels {
+        CellLabels {
+            lang,
+            wall: Template::new(lang, "cell-wall", &["row", "col"]),
+            terminal: Template::new(lang, "cell-terminal", &["row", "col", "reward", "u"]),
+            open: Template::new(lang, "cell-open", &["row", "col", "own", "u", "best"]),
+            hidden: Template::new(lang, "cell-open-hidden", &["row", "col", "own", "best"]),
+            own_reward: Template::new(lang, "cell-own-reward", &["reward"]),
+            own_start: tr(lang, "cell-own-start"),
+            best: Template::new(lang, "cell-best", &["actions"]),
+            or: format!(" {} ", tr(lang, "word-or")),
+            actions: std::array::from_fn(|a| tr(lang, Action::from_index(a).label())),
+        }
+    }
+
+    /// The label of the cell at (`r`, `c`) with utility `value` (NaN:
+    /// hidden) and best actions `ties`.
+    pub fn label(&self, g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize]) -> String {
+        let lang = self.lang;
+        let (row, col) = ((r + 1).to_string(), (c + 1).to_string());
+        let signed = |v: f64| localise_number(lang, &format!("{v:+}"));
+        match g.cell(r, c) {
+            Cell::Wall => self.wall.filled(&[&row, &col]),
+            Cell::Terminal(reward) => self
+                .terminal
+                .filled(&[&row, &col, &signed(reward), &fmt_num(lang, value, 3)]),
+            cell => {
+                let own = match cell {
+                    Cell::Reward(rw) => self.own_reward.filled(&[&signed(rw)]),
+                    Cell::Start => self.own_start.clone(),
+                    _ => String::new(),
+                };
+                let best = if ties.is_empty() {
+                    String::new()
+                } else {
+                    let names: Vec<&str> = ties.iter().map(|&a| self.actions[a % 4].as_str()).collect();
+                    self.best.filled(&[&names.join(&self.or)])
+                };
+                if value.is_nan() {
+                    self.hidden.filled(&[&row, &col, &own, &best])
+                } else {
+                    self.open.filled(&[&row, &col, &own, &fmt_num(lang, value, 3), &best])
+                }
+            }
         }
     }
 }
 
+/// A value with `decimals` places; never prints `-0.00`.
 pub fn fmt_value(v: f64, decimals: usize) -> String {
     let s = format!("{v:.decimals$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
@@ -371,6 +457,75 @@ mod tests {
     use super::*;
     use crate::gridworld::presets;
     use crate::solve::{value_iteration, Stopping, SweepMode};
+
+    /// The label as the catalogue's messages give it, one Fluent format per
+    /// message: what [`CellLabels`] must print.
+    fn label_by_fluent(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize], lang: Lang) -> String {
+        let (row, col) = (r + 1, c + 1);
+        let u = fmt_num(lang, value, 3);
+        let signed = |v: f64| localise_number(lang, &format!("{v:+}"));
+        match g.cell(r, c) {
+            Cell::Wall => Text::new("cell-wall").arg("row", row).arg("col", col).render(lang),
+            Cell::Terminal(reward) => Text::new("cell-terminal")
+                .arg("row", row)
+                .arg("col", col)
+                .arg("reward", signed(reward))
+                .arg("u", u)
+                .render(lang),
+            cell => {
+                let own = match cell {
+                    Cell::Reward(rw) => Text::new("cell-own-reward").arg("reward", signed(rw)),
+                    Cell::Start => Text::new("cell-own-start"),
+                    _ => Text::empty(),
+                };
+                let best = if ties.is_empty() {
+                    Text::empty()
+                } else {
+                    let or = format!(" {} ", tr(lang, "word-or"));
+                    let names: Vec<String> = ties.iter().map(|&a| tr(lang, Action::from_index(a).label())).collect();
+                    Text::new("cell-best").arg("actions", names.join(&or))
+                };
+                Text::new(if value.is_nan() {
+                    "cell-open-hidden"
+                } else {
+                    "cell-open"
+                })
+                .arg("row", row)
+                .arg("col", col)
+                .arg("own", own)
+                .arg("u", u)
+                .arg("best", best)
+                .render(lang)
+            }
+        }
+    }
+
+    #[test]
+    fn the_cells_labels_are_the_catalogues_messages_in_every_language() {
+        // Every kind of cell: wall, terminals, a reward cell, the start, plain.
+        let g = crate::gridworld::layout::parse("S . r-2 +1\n. # . -1\n. . . .").unwrap();
+        let big = crate::gridworld::layout::parse(&format!("{}\n", vec!["."; 1000].join(" "))).unwrap();
+        let ties: [&[usize]; 4] = [&[], &[0], &[1, 3], &[0, 1, 2, 3]];
+        for lang in Lang::ALL {
+            let labels = CellLabels::new(lang);
+            for r in 0..g.rows() {
+                for c in 0..g.cols() {
+                    for (k, t) in ties.iter().enumerate() {
+                        for value in [0.705, -1.0, f64::NAN, -0.0004, 12.5] {
+                            let t: &[usize] = if g.cell(r, c).is_open() { t } else { &[] };
+                            let want = label_by_fluent(&g, r, c, value, t, lang);
+                            assert_eq!(labels.label(&g, r, c, value, t), want, "{lang:?} ({r}, {c}) ties {k}");
+                        }
+                    }
+                }
+            }
+            // Column 1000: numbers as Fluent prints them.
+            assert_eq!(
+                labels.label(&big, 0, 999, 0.5, &[2]),
+                label_by_fluent(&big, 0, 999, 0.5, &[2], lang)
+            );
+        }
+    }
 
     #[test]
     fn table_csv_and_latex_of_aima() {

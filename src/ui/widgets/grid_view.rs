@@ -24,7 +24,7 @@
 
 use crate::gridworld::{Action, Cell, Gridworld};
 use crate::i18n::{Lang, Text};
-use crate::report::cell_label;
+use crate::report::CellLabels;
 use crate::solve::Greedy;
 use crate::ui::draw::grid::{draw_grid, draw_grid_sized, GridPicture};
 use crate::ui::hooks::{now_ms, use_lang};
@@ -171,9 +171,10 @@ pub fn GridView(props: &GridViewProps) -> Html {
     let size_tick = crate::ui::hooks::use_size(canvas.clone());
     let overlay = use_node_ref();
     // What was last written into each overlay cell, to write only changes.
-    // (The overlay's DOM is rebuilt only when the grid's shape changes, so
-    // this cache too is kept across parameter changes.)
-    let written = use_mut_ref(|| (None::<(Shape, Window)>, Vec::<[String; 7]>::new()));
+    // (The overlay's elements stay while the grid's size and window do: yew
+    // patches a painted cell in place, so this cache is kept across
+    // parameter changes and edits.)
+    let written = use_mut_ref(|| (None::<(usize, usize, Window)>, Vec::<[String; 7]>::new()));
     let g = &props.grid;
     let focus = props
         .selected
@@ -242,7 +243,10 @@ pub fn GridView(props: &GridViewProps) -> Html {
                 }
                 if let Some(root) = overlay.cast::<web_sys::Element>() {
                     let mut cache = written.borrow_mut();
-                    let key = (Shape::of(grid), *window);
+                    // The same elements while the grid's size and window stay: a
+                    // painted wall rewrites its own cell only (a cell whose kind
+                    // changed is written whole, over what yew patched).
+                    let key = (grid.rows(), grid.cols(), *window);
                     let cells = window.cells(grid.cols());
                     if cache.0.as_ref() != Some(&key) {
                         *cache = (Some(key), vec![Default::default(); cells.len()]);
@@ -418,11 +422,12 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
     } = *data;
     let mut payload = String::new();
     let flag = |on: bool| if on { "1" } else { "0" }.to_string();
+    let labels = CellLabels::new(lang);
     for (k, &i) in cells.iter().enumerate() {
         let (r, c) = g.position(i);
         let values: [String; 7] = if g.cells()[i].is_wall() {
             // A cell painted into a wall loses the attributes it had as an open cell.
-            let label = cell_label(g, r, c, 0.0, &[], lang);
+            let label = labels.label(g, r, c, 0.0, &[]);
             [
                 String::new(),
                 String::new(),
@@ -441,7 +446,7 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
                 if u[i].is_nan() { String::new() } else { u[i].to_string() },
                 policy.to_string(),
                 names.join(" "),
-                cell_label(g, r, c, u[i], ties, lang),
+                labels.label(g, r, c, u[i], ties),
                 flag(current == Some(i)),
                 flag(changed.contains(&i)),
                 "o".into(),
