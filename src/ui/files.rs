@@ -1,9 +1,19 @@
 //! Files in and out of the browser: downloads (text, JSON, SVG, CSV, LaTeX,
-//! PNG), `localStorage`, the clipboard and the address bar. (Reading a chosen or dropped file is gloo-file's
-//! `read_as_text`, in the Plan view.)
+//! PNG), `localStorage`, the clipboard and the address bar, and the file a
+//! file input was given ([`chosen_file`]; reading it is
+//! [`crate::ui::hooks::use_file_reading`]).
 
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
+
+/// The file chosen in a file input's `change` event. The input is cleared,
+/// so that choosing the same file again is a change too.
+pub fn chosen_file(e: &web_sys::Event) -> Option<web_sys::File> {
+    let input: web_sys::HtmlInputElement = e.target()?.dyn_into().ok()?;
+    let file = input.files().and_then(|f| f.get(0));
+    input.set_value("");
+    file
+}
 
 /// Offers `content` as a download named `name`.
 pub fn download_text(name: &str, mime: &str, content: &str) -> Result<(), JsValue> {

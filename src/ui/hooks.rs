@@ -10,6 +10,8 @@
 //!   effects: it changes with the window, the layout and a tab switch;
 //! - [`use_next_frame`]: drawing deferred to the next animation frame, a newer
 //!   request replacing a pending one;
+//! - [`use_file_reading`]: the text of a file the user chose or dropped
+//!   (gloo-file's `read_as_text`), one at a time;
 //! - [`uses_key`]: the one rule for when a key belongs to the focused control
 //!   rather than to a shortcut.
 
@@ -21,6 +23,29 @@ use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
+
+/// Files chosen or dropped by the user, read as text one at a time: a new
+/// read cancels the one under way, and so does the component going away.
+#[derive(Clone)]
+pub struct FileReading(Rc<RefCell<Option<gloo_file::callbacks::FileReader>>>);
+
+impl FileReading {
+    /// Reads `file` as text; `done` gets the file's name and its text, or
+    /// the browser's reason it could not be read.
+    pub fn read(&self, file: web_sys::File, done: impl FnOnce(String, Result<String, String>) + 'static) {
+        let name = file.name();
+        let blob = gloo_file::Blob::from(file);
+        let reader =
+            gloo_file::callbacks::read_as_text(&blob, move |result| done(name, result.map_err(|e| e.to_string())));
+        *self.0.borrow_mut() = Some(reader);
+    }
+}
+
+/// A [`FileReading`] for this component.
+#[hook]
+pub fn use_file_reading() -> FileReading {
+    FileReading(use_mut_ref(|| None))
+}
 
 /// Milliseconds since the page loaded (`performance.now()`), 0 if unavailable.
 pub fn now_ms() -> f64 {

@@ -37,12 +37,12 @@ use crate::ui::draw::deep::{
 };
 use crate::ui::draw::{canvas, report, resized};
 use crate::ui::files;
-use crate::ui::hooks::{now_ms, use_lang, use_size, LabHandle};
+use crate::ui::hooks::{now_ms, use_file_reading, use_lang, use_size, LabHandle};
 use crate::ui::learn::board::Board;
 use crate::ui::widgets::{GridView, NoticeView};
 use settings::SettingsPanel;
 use std::rc::Rc;
-use web_sys::{HtmlInputElement, HtmlSelectElement};
+use web_sys::HtmlSelectElement;
 use yew::prelude::*;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -443,29 +443,21 @@ pub fn DeepView(props: &DeepViewProps) -> Html {
             }
         });
     }
-    // A file being read (the reader is cancelled when dropped).
-    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let reading = use_file_reading();
     let on_file = |q_table: bool| {
         let (on_msg, reading) = (on_msg.clone(), reading.clone());
         Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            let Some(file) = input.files().and_then(|f| f.get(0)) else {
+            let Some(file) = files::chosen_file(&e) else {
                 return;
             };
-            // The same file may be chosen again.
-            input.set_value("");
-            let name = file.name();
             let on_msg = on_msg.clone();
-            let blob = gloo_file::Blob::from(file);
-            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
-                Ok(text) if q_table => on_msg.emit(DeepMsg::ImportQTable { name, text }),
-                Ok(text) => on_msg.emit(DeepMsg::ImportNetwork { name, text }),
-                Err(e) => on_msg.emit(DeepMsg::FileError {
-                    name,
-                    reason: e.to_string(),
-                }),
+            reading.read(file, move |name, result| {
+                on_msg.emit(match result {
+                    Ok(text) if q_table => DeepMsg::ImportQTable { name, text },
+                    Ok(text) => DeepMsg::ImportNetwork { name, text },
+                    Err(reason) => DeepMsg::FileError { name, reason },
+                })
             });
-            *reading.borrow_mut() = Some(reader);
         })
     };
     let download = |q_table: bool| {

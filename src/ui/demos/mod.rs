@@ -24,7 +24,7 @@ use crate::demos::lab::{DemosLab, DemosMsg};
 use crate::gridworld::{Action, Cell, Gridworld};
 use crate::i18n::{fmt_num, tr, Lang, Text};
 use crate::solve::Greedy;
-use crate::ui::hooks::{use_event_listener, use_lang, uses_key, LabHandle, Target};
+use crate::ui::hooks::{use_event_listener, use_file_reading, use_lang, uses_key, LabHandle, Target};
 use crate::ui::widgets::NoticeView;
 use board::{Board, Layer};
 use std::cell::RefCell;
@@ -252,23 +252,21 @@ pub fn DemosView(props: &DemosViewProps) -> Html {
             dispatch.emit(msg);
         });
     }
-    // A file being read (the reader is cancelled when dropped).
-    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let reading = use_file_reading();
     let on_file = {
-        let (dispatch, reading) = (dispatch.clone(), reading.clone());
+        let dispatch = dispatch.clone();
         Callback::from(move |file: web_sys::File| {
-            let name = file.name();
             let dispatch = dispatch.clone();
-            let blob = gloo_file::Blob::from(file);
-            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
-                Ok(text) => dispatch.emit(DemosMsg::Load { name, text }),
-                Err(e) => dispatch.emit(DemosMsg::Invalid(
-                    Text::new("demos-read-failed")
-                        .arg("name", Text::verbatim(name))
-                        .arg("error", Text::verbatim(e.to_string())),
-                )),
+            reading.read(file, move |name, result| {
+                dispatch.emit(match result {
+                    Ok(text) => DemosMsg::Load { name, text },
+                    Err(error) => DemosMsg::Invalid(
+                        Text::new("demos-read-failed")
+                            .arg("name", Text::verbatim(name))
+                            .arg("error", Text::verbatim(error)),
+                    ),
+                })
             });
-            *reading.borrow_mut() = Some(reader);
         })
     };
     let ondragover = Callback::from(|e: DragEvent| e.prevent_default());

@@ -117,12 +117,9 @@ pub fn SidePanels(props: &SidePanelsProps) -> Html {
     let on_pick = {
         let on = props.on_file.clone();
         Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            if let Some(file) = input.files().and_then(|f| f.get(0)) {
+            if let Some(file) = crate::ui::files::chosen_file(&e) {
                 on.emit(file);
             }
-            // The same file may be chosen again.
-            input.set_value("");
         })
     };
     html! {

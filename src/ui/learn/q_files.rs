@@ -6,8 +6,7 @@
 use crate::i18n::tr;
 use crate::learn::lab::{LearnLab, LearnMsg, QLoad};
 use crate::ui::files;
-use crate::ui::hooks::{use_lang, LabHandle};
-use web_sys::HtmlInputElement;
+use crate::ui::hooks::{use_file_reading, use_lang, LabHandle};
 use yew::prelude::*;
 
 #[derive(Properties, PartialEq)]
@@ -19,28 +18,20 @@ pub struct QFilesProps {
 pub fn QFiles(props: &QFilesProps) -> Html {
     let lang = use_lang();
     let dispatch = props.lab.dispatch.clone();
-    // A file being read (the reader is cancelled when dropped).
-    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let reading = use_file_reading();
     let on_file = |how: QLoad| {
         let (dispatch, reading) = (dispatch.clone(), reading.clone());
         Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            let Some(file) = input.files().and_then(|f| f.get(0)) else {
+            let Some(file) = files::chosen_file(&e) else {
                 return;
             };
-            // The same file may be chosen again.
-            input.set_value("");
-            let name = file.name();
             let dispatch = dispatch.clone();
-            let blob = gloo_file::Blob::from(file);
-            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
-                Ok(text) => dispatch.emit(LearnMsg::LoadQTable { name, text, how }),
-                Err(e) => dispatch.emit(LearnMsg::FileError {
-                    name,
-                    reason: e.to_string(),
-                }),
+            reading.read(file, move |name, result| {
+                dispatch.emit(match result {
+                    Ok(text) => LearnMsg::LoadQTable { name, text, how },
+                    Err(reason) => LearnMsg::FileError { name, reason },
+                })
             });
-            *reading.borrow_mut() = Some(reader);
         })
     };
     let download = {

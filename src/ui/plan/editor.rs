@@ -101,11 +101,9 @@ pub fn Editor(props: &EditorProps) -> Html {
     let on_file = {
         let on = props.on_file.clone();
         Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            if let Some(file) = input.files().and_then(|f| f.get(0)) {
+            if let Some(file) = crate::ui::files::chosen_file(&e) {
                 on.emit(file);
             }
-            input.set_value("");
         })
     };
     // When the browser refused the clipboard, the link is selected for Ctrl+C.

@@ -19,7 +19,7 @@ use crate::plan::exercise_mode::SCORE_KEY;
 use crate::plan::keys::{command_for, KeyPress, PlanCommand};
 use crate::plan::{Backup, ExerciseMsg, PlanLab, PlanMsg, Score, StepChoice, StepKind};
 use crate::ui::files;
-use crate::ui::hooks::{now_ms, use_event_listener, use_lang, uses_key, LabHandle, Target};
+use crate::ui::hooks::{now_ms, use_event_listener, use_file_reading, use_lang, uses_key, LabHandle, Target};
 use crate::ui::palette;
 use crate::ui::widgets::grid_view::FULL_OVERLAY_MAX_CELLS;
 use crate::ui::widgets::{GridView, HelpRow, NoticeView, ShortcutsHelp, ValuesTable};
@@ -165,8 +165,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         }
     });
     let export_annotated = use_state(|| true);
-    // A file being read (the reader is cancelled when dropped).
-    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let reading = use_file_reading();
 
     let g = &lab.problem.grid;
     let display = &lab.display;
@@ -215,20 +214,19 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
     };
     let on_enter = dispatch.reform(PlanMsg::PaintEnter);
     let on_file = {
-        let (dispatch, reading) = (dispatch.clone(), reading.clone());
+        let dispatch = dispatch.clone();
         Callback::from(move |file: web_sys::File| {
-            let name = file.name();
             let dispatch = dispatch.clone();
-            let blob = gloo_file::Blob::from(file);
-            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
-                Ok(text) => dispatch.emit(PlanMsg::ImportFile { name, text }),
-                Err(e) => dispatch.emit(PlanMsg::Invalid(
-                    Text::new("notice-read-failed")
-                        .arg("name", name.as_str())
-                        .arg("error", e.to_string()),
-                )),
+            reading.read(file, move |name, result| {
+                dispatch.emit(match result {
+                    Ok(text) => PlanMsg::ImportFile { name, text },
+                    Err(error) => PlanMsg::Invalid(
+                        Text::new("notice-read-failed")
+                            .arg("name", name.as_str())
+                            .arg("error", error),
+                    ),
+                })
             });
-            *reading.borrow_mut() = Some(reader);
         })
     };
     let on_export = {

@@ -37,11 +37,11 @@ use crate::ui::draw::policy_search::{
 };
 use crate::ui::draw::{canvas, report, resized};
 use crate::ui::files;
-use crate::ui::hooks::{now_ms, use_lang, use_size, LabHandle};
+use crate::ui::hooks::{now_ms, use_file_reading, use_lang, use_size, LabHandle};
 use gloo_timers::callback::Timeout;
 use std::cell::RefCell;
 use std::rc::Rc;
-use web_sys::{HtmlCanvasElement, HtmlInputElement};
+use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
 
 /// Charts redraw at most this often (ms) while they change.
@@ -323,28 +323,20 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
         });
     }
 
-    // A run file being read (the reader is cancelled when dropped).
-    let reading = use_mut_ref(|| None::<gloo_file::callbacks::FileReader>);
+    let reading = use_file_reading();
     let on_run_file = {
-        let (dispatch, reading) = (handle.dispatch.clone(), reading.clone());
+        let dispatch = handle.dispatch.clone();
         Callback::from(move |e: Event| {
-            let input: HtmlInputElement = e.target_unchecked_into();
-            let Some(file) = input.files().and_then(|f| f.get(0)) else {
+            let Some(file) = files::chosen_file(&e) else {
                 return;
             };
-            // The same file may be chosen again.
-            input.set_value("");
-            let name = file.name();
             let dispatch = dispatch.clone();
-            let blob = gloo_file::Blob::from(file);
-            let reader = gloo_file::callbacks::read_as_text(&blob, move |result| match result {
-                Ok(text) => dispatch.emit(PolicySearchMsg::LoadRun { name, text }),
-                Err(e) => dispatch.emit(PolicySearchMsg::FileError {
-                    name,
-                    reason: e.to_string(),
-                }),
+            reading.read(file, move |name, result| {
+                dispatch.emit(match result {
+                    Ok(text) => PolicySearchMsg::LoadRun { name, text },
+                    Err(reason) => PolicySearchMsg::FileError { name, reason },
+                })
             });
-            *reading.borrow_mut() = Some(reader);
         })
     };
     let download_run = {
