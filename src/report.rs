@@ -442,6 +442,33 @@ impl CellLabels {
     }
 }
 
+/// A file-name-friendly form of a name, for downloads: ASCII letters and
+/// digits in lower case, every other run of characters one `-`
+/// ("Cliff walking (Example 6.6)" → "cliff-walking-example-6-6"), and
+/// `fallback` when nothing is left.
+pub fn file_stem(name: &str, fallback: &str) -> String {
+    let mapped: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    let stem = mapped
+        .split('-')
+        .filter(|p| !p.is_empty())
+        .collect::<Vec<_>>()
+        .join("-");
+    if stem.is_empty() {
+        fallback.to_string()
+    } else {
+        stem
+    }
+}
+
 /// A value with `decimals` places; never prints `-0.00`.
 pub fn fmt_value(v: f64, decimals: usize) -> String {
     let s = format!("{v:.decimals$}");
@@ -498,6 +525,18 @@ mod tests {
                 .render(lang)
             }
         }
+    }
+
+    #[test]
+    fn file_stems_keep_letters_and_digits_and_fall_back_when_nothing_is_left() {
+        assert_eq!(file_stem("AIMA 4x3", "layout"), "aima-4x3");
+        assert_eq!(
+            file_stem("Cliff walking (Example 6.6)", "layout"),
+            "cliff-walking-example-6-6"
+        );
+        assert_eq!(file_stem("  Größe — 2 ", "layout"), "gr-e-2");
+        assert_eq!(file_stem("", "layout"), "layout");
+        assert_eq!(file_stem("***", "gridworld"), "gridworld");
     }
 
     #[test]

@@ -266,30 +266,13 @@ impl QTable {
     }
 }
 
-/// A file-name-friendly form of a layout's name.
-pub fn slug(name: &str) -> String {
-    let s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '-'
-            }
-        })
-        .collect();
-    let s = s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-");
-    if s.is_empty() {
-        "gridworld".into()
-    } else {
-        s
-    }
-}
-
 /// The name a download of learner `learner`'s Q on the layout `layout`
 /// gets: `rl-lab-q-learning-aima-4x3-q-table.json`.
 pub fn q_table_file_name(learner: &str, layout: &str) -> String {
-    format!("rl-lab-{learner}-{}-q-table.json", slug(layout))
+    format!(
+        "rl-lab-{learner}-{}-q-table.json",
+        crate::report::file_stem(layout, "gridworld")
+    )
 }
 
 #[cfg(test)]

@@ -10,26 +10,6 @@ use crate::solve;
 use crate::ui::{draw, files};
 use wasm_bindgen::JsCast;
 
-/// A file name stem from the layout's name: "aima-4x3".
-fn stem(name: &str) -> String {
-    let s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '-'
-            }
-        })
-        .collect();
-    let s = s.trim_matches('-').to_string();
-    if s.is_empty() {
-        "layout".into()
-    } else {
-        s
-    }
-}
-
 /// Offers the current layout or its results as a file.
 pub fn export(
     lab: &PlanLab,
@@ -38,7 +18,7 @@ pub fn export(
     lang: crate::i18n::Lang,
 ) -> Result<(), wasm_bindgen::JsValue> {
     let g = &lab.problem.grid;
-    let stem = stem(g.name());
+    let stem = crate::report::file_stem(g.name(), "layout");
     let decimals = lab.prefs.decimals;
     let solution = solve::Solution {
         utility: (*lab.display.utility).clone(),
