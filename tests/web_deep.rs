@@ -363,3 +363,31 @@ async fn the_tab_speaks_slovenian_and_german() {
     choose(&root, "language", "en").await;
     root.remove();
 }
+
+/// The network's simd128 `dot` and `axpy` give the bits of the scalar code
+/// (the same four partial sums in the same order; elementwise updates), for
+/// every length from 0 to 13, so the page trains the native run.
+#[wasm_bindgen_test]
+fn simd_dot_and_axpy_give_the_scalar_bits() {
+    let mut rng = rl_lab::rng::LabRng::new(7);
+    for n in 0..14 {
+        let a: Vec<f64> = (0..n).map(|_| rl_lab::rng::uniform(&mut rng, -1.0, 1.0)).collect();
+        let b: Vec<f64> = (0..n).map(|_| rl_lab::rng::uniform(&mut rng, -1.5, 1.5)).collect();
+        let mut acc = [0.0f64; 4];
+        for k in 0..n / 4 {
+            for lane in 0..4 {
+                acc[lane] += a[4 * k + lane] * b[4 * k + lane];
+            }
+        }
+        let mut want = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        for k in 4 * (n / 4)..n {
+            want += a[k] * b[k];
+        }
+        assert_eq!(rl_lab::nn::dot(&a, &b).to_bits(), want.to_bits(), "dot, n = {n}");
+        let mut y = b.clone();
+        rl_lab::nn::axpy(&mut y, 0.37, &a);
+        for k in 0..n {
+            assert_eq!(y[k].to_bits(), (b[k] + 0.37 * a[k]).to_bits(), "axpy, n = {n}, k = {k}");
+        }
+    }
+}

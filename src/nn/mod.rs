@@ -408,13 +408,9 @@ impl Network {
                     continue;
                 }
                 *gb += d;
-                for (g, x) in g_row.iter_mut().zip(input) {
-                    *g += d * x;
-                }
+                axpy(g_row, *d, input);
                 if l > 0 {
-                    for (out, w) in below.iter_mut().zip(w_row) {
-                        *out += d * w;
-                    }
+                    axpy(below, *d, w_row);
                 }
             }
         }
@@ -520,6 +516,7 @@ impl Network {
 
 /// Σ_k a_k b_k, summed in four interleaved partial sums (a fixed order, so
 /// the same bits everywhere, and one the compiler can keep in registers).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 #[inline(always)]
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
@@ -536,6 +533,61 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
         sum += a[k] * b[k];
     }
     sum
+}
+
+/// [`dot`] on wasm32 with simd128: the four partial sums as two `f64x2`
+/// (lanes 0, 1 and 2, 3), each lane rounding as the scalar sum does, so the
+/// bits are the native ones (the page's opt-level "s" does not vectorise
+/// the loop by itself; `tests/web_deep.rs` checks the bits, and `make
+/// bench-wasm`'s fingerprints the whole network's).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    use core::arch::wasm32::*;
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut lo, mut hi) = (f64x2_splat(0.0), f64x2_splat(0.0));
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        lo = f64x2_add(lo, f64x2_mul(f64x2(x[0], x[1]), f64x2(y[0], y[1])));
+        hi = f64x2_add(hi, f64x2_mul(f64x2(x[2], x[3]), f64x2(y[2], y[3])));
+    }
+    let mut sum = (f64x2_extract_lane::<0>(lo) + f64x2_extract_lane::<1>(lo))
+        + (f64x2_extract_lane::<0>(hi) + f64x2_extract_lane::<1>(hi));
+    for (x, y) in ra.iter().zip(rb) {
+        sum += x * y;
+    }
+    sum
+}
+
+/// y_k += a x_k for every k (elementwise, so any grouping gives the same bits).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += a * x;
+    }
+}
+
+/// [`axpy`] on wasm32 with simd128, two elements at a time.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    use core::arch::wasm32::*;
+    let n = y.len().min(x.len());
+    let (y, x) = (&mut y[..n], &x[..n]);
+    let av = f64x2_splat(a);
+    let mut cy = y.chunks_exact_mut(2);
+    let mut cx = x.chunks_exact(2);
+    for (y2, x2) in (&mut cy).zip(&mut cx) {
+        let r = f64x2_add(f64x2(y2[0], y2[1]), f64x2_mul(av, f64x2(x2[0], x2[1])));
+        y2[0] = f64x2_extract_lane::<0>(r);
+        y2[1] = f64x2_extract_lane::<1>(r);
+    }
+    for (y, x) in cy.into_remainder().iter_mut().zip(cx.remainder()) {
+        *y += a * x;
+    }
 }
 
 #[cfg(test)]
