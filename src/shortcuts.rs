@@ -104,6 +104,37 @@ macro_rules! letter {
     };
 }
 
+/// The rows every view has, with the view's own command: F (presenter
+/// mode), `?` (this list) and Esc (close it).
+pub const fn presenter_row<C>(command: C) -> Shortcut<C> {
+    Shortcut {
+        keys: "F",
+        what: "keys-presenter",
+        command,
+        matches: &[("f", Mods::None), ("F", Mods::Shift)],
+    }
+}
+
+/// `?`: the list of the view's shortcuts (see [`presenter_row`]).
+pub const fn help_row<C>(command: C) -> Shortcut<C> {
+    Shortcut {
+        keys: "?",
+        what: "keys-help",
+        command,
+        matches: &[("?", Mods::Any)],
+    }
+}
+
+/// Esc: close the list (see [`presenter_row`]).
+pub const fn close_row<C>(command: C) -> Shortcut<C> {
+    Shortcut {
+        keys: "Esc",
+        what: "keys-close",
+        command,
+        matches: &[("Escape", Mods::Any)],
+    }
+}
+
 /// The command of the first row among `rows` that `press` triggers (Alt is
 /// never a shortcut: it types characters on many layouts).
 pub fn find<'a, C: Copy + 'static>(rows: impl IntoIterator<Item = &'a Shortcut<C>>, press: &KeyPress) -> Option<C> {

@@ -5,7 +5,7 @@
 
 use crate::cartpole::Action;
 pub use crate::shortcuts::KeyPress;
-use crate::shortcuts::{find, Mods, Shortcut};
+use crate::shortcuts::{close_row, find, help_row, presenter_row, Mods, Shortcut};
 
 /// What a shortcut does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -53,24 +53,9 @@ pub const SHORTCUTS: &[Shortcut<CartpoleCommand>] = &[
         command: CartpoleCommand::ToggleTrain,
         matches: &[("Enter", Mods::None)],
     },
-    Shortcut {
-        keys: "F",
-        what: "keys-presenter",
-        command: CartpoleCommand::TogglePresenter,
-        matches: crate::letter!("f", "F"),
-    },
-    Shortcut {
-        keys: "?",
-        what: "keys-help",
-        command: CartpoleCommand::ToggleHelp,
-        matches: &[("?", Mods::Any)],
-    },
-    Shortcut {
-        keys: "Esc",
-        what: "keys-close",
-        command: CartpoleCommand::CloseOverlays,
-        matches: &[("Escape", Mods::Any)],
-    },
+    presenter_row(CartpoleCommand::TogglePresenter),
+    help_row(CartpoleCommand::ToggleHelp),
+    close_row(CartpoleCommand::CloseOverlays),
 ];
 
 /// The command of a key press.

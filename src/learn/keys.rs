@@ -6,7 +6,7 @@
 
 use crate::gridworld::Action;
 pub use crate::shortcuts::KeyPress;
-use crate::shortcuts::{find, Mods, Shortcut};
+use crate::shortcuts::{close_row, find, help_row, presenter_row, Mods, Shortcut};
 
 /// What a shortcut does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,24 +63,9 @@ pub const SHORTCUTS: &[Shortcut<LearnCommand>] = &[
         command: LearnCommand::Drive(Action::Up),
         matches: &[],
     },
-    Shortcut {
-        keys: "F",
-        what: "keys-presenter",
-        command: LearnCommand::TogglePresenter,
-        matches: crate::letter!("f", "F"),
-    },
-    Shortcut {
-        keys: "?",
-        what: "keys-help",
-        command: LearnCommand::ToggleHelp,
-        matches: &[("?", Mods::Any)],
-    },
-    Shortcut {
-        keys: "Esc",
-        what: "keys-close",
-        command: LearnCommand::CloseOverlays,
-        matches: &[("Escape", Mods::Any)],
-    },
+    presenter_row(LearnCommand::TogglePresenter),
+    help_row(LearnCommand::ToggleHelp),
+    close_row(LearnCommand::CloseOverlays),
 ];
 
 /// The command of a key press.

@@ -4,7 +4,7 @@
 //! [`crate::shortcuts`]).
 
 pub use crate::shortcuts::KeyPress;
-use crate::shortcuts::{find, Mods, Shortcut};
+use crate::shortcuts::{close_row, find, help_row, presenter_row, Mods, Shortcut};
 
 /// What a shortcut does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -95,12 +95,7 @@ pub const SHORTCUTS: &[Shortcut<PlanCommand>] = &[
         command: PlanCommand::ToggleQ,
         matches: crate::letter!("q", "Q"),
     },
-    Shortcut {
-        keys: "F",
-        what: "keys-presenter",
-        command: PlanCommand::TogglePresenter,
-        matches: crate::letter!("f", "F"),
-    },
+    presenter_row(PlanCommand::TogglePresenter),
     Shortcut {
         keys: "E",
         what: "keys-edit",
@@ -125,18 +120,8 @@ pub const SHORTCUTS: &[Shortcut<PlanCommand>] = &[
         command: PlanCommand::Move(0, 0),
         matches: &[],
     },
-    Shortcut {
-        keys: "?",
-        what: "keys-help",
-        command: PlanCommand::ToggleHelp,
-        matches: &[("?", Mods::Any)],
-    },
-    Shortcut {
-        keys: "Esc",
-        what: "keys-close",
-        command: PlanCommand::CloseOverlays,
-        matches: &[("Escape", Mods::Any)],
-    },
+    help_row(PlanCommand::ToggleHelp),
+    close_row(PlanCommand::CloseOverlays),
 ];
 
 /// The shortcuts that work now (the overlay's rows).

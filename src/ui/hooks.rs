@@ -360,6 +360,17 @@ pub fn focus_of(el: &web_sys::Element) -> Focus {
     }
 }
 
+/// The key press of `e` for a view's shortcut table, or `None` when the
+/// focused control uses the key itself ([`uses_key`]).
+pub fn shortcut_press(e: &KeyboardEvent) -> Option<crate::shortcuts::KeyPress> {
+    (!uses_key(e)).then(|| crate::shortcuts::KeyPress {
+        key: e.key(),
+        shift: e.shift_key(),
+        ctrl: e.ctrl_key() || e.meta_key(),
+        alt: e.alt_key(),
+    })
+}
+
 /// Whether the element a key event went to uses the key itself.
 pub fn uses_key(e: &KeyboardEvent) -> bool {
     let focus = e

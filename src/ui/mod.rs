@@ -234,10 +234,9 @@ pub fn App() -> Html {
             "keydown",
             !matches!(*tab, Tab::Plan | Tab::Learn | Tab::CartPole) && embed.is_none(),
             move |e: web_sys::KeyboardEvent| {
-                if e.ctrl_key() || e.meta_key() || e.alt_key() || hooks::uses_key(&e) {
-                    return;
-                }
-                if matches!(e.key().as_str(), "f" | "F") {
+                let presenter_key = hooks::shortcut_press(&e)
+                    .and_then(|press| crate::shortcuts::find(&[crate::shortcuts::presenter_row(())], &press));
+                if presenter_key.is_some() {
                     e.prevent_default();
                     on.emit(!presenter);
                 }

@@ -17,7 +17,7 @@
 pub mod params;
 
 use crate::cartpole::boxes::box_index;
-use crate::cartpole::keys::{command_for, CartpoleCommand, KeyPress, SHORTCUTS};
+use crate::cartpole::keys::{command_for, CartpoleCommand, SHORTCUTS};
 use crate::cartpole::lab::{CartpoleLab, CartpoleMsg, Driver, End, SPEEDS};
 use crate::cartpole::training::{self, LabLearner, RunPolicy, RunStatus, TrainingRun};
 use crate::cartpole::{Action, State};
@@ -27,7 +27,7 @@ use crate::ui::draw::cartpole::{
     Trace,
 };
 use crate::ui::draw::{canvas, report, resized, Labels};
-use crate::ui::hooks::{now_ms, use_event_listener, use_lang, use_size, uses_key, LabHandle, Target};
+use crate::ui::hooks::{now_ms, shortcut_press, use_event_listener, use_lang, use_size, LabHandle, Target};
 use crate::ui::widgets::{HelpRow, ShortcutsHelp, WholeField};
 use gloo_timers::callback::Timeout;
 use params::ParamsPanel;
@@ -241,7 +241,6 @@ fn imitation_run(m: &CartpoleLab) -> Option<(usize, &TrainingRun)> {
     })
 }
 
-/// ← / → push the cart, unless the focused control uses the key.
 #[derive(Properties, PartialEq)]
 pub struct CartpoleViewProps {
     pub lab: LabHandle<CartpoleLab>,
@@ -293,16 +292,7 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
         let help_open = help_open.clone();
         let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
-            if uses_key(&e) {
-                return;
-            }
-            let press = KeyPress {
-                key: e.key(),
-                shift: e.shift_key(),
-                ctrl: e.ctrl_key() || e.meta_key(),
-                alt: e.alt_key(),
-            };
-            let Some(command) = command_for(&press) else {
+            let Some(command) = shortcut_press(&e).and_then(|press| command_for(&press)) else {
                 return;
             };
             let Ok(training) = lab.try_borrow().map(|l| l.training()) else {

@@ -16,11 +16,11 @@ pub mod settings_panel;
 
 use crate::gridworld::{Action, Gridworld};
 use crate::i18n::{fmt_num, tr, Text};
-use crate::learn::keys::{command_for, KeyPress, LearnCommand, SHORTCUTS};
+use crate::learn::keys::{command_for, LearnCommand, SHORTCUTS};
 use crate::learn::lab::{greedy_of, Heat, LearnLab, LearnMsg, LearnToggle, MAX_RUN_EPISODES, MAX_SPEED, MIN_SPEED};
 use crate::learn::settings::LearnerChoice;
 use crate::solve::Greedy;
-use crate::ui::hooks::{use_event_listener, use_lang, uses_key, LabHandle, Target};
+use crate::ui::hooks::{shortcut_press, use_event_listener, use_lang, LabHandle, Target};
 use crate::ui::widgets::{GridView, HelpRow, NoticeView, NumberSlider, ShortcutsHelp, WholeField};
 use board::Board;
 use charts::{LearnCharts, LearnerSeries};
@@ -64,16 +64,7 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         let help_open = help_open.clone();
         let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
-            if uses_key(&e) {
-                return;
-            }
-            let press = KeyPress {
-                key: e.key(),
-                shift: e.shift_key(),
-                ctrl: e.ctrl_key() || e.meta_key(),
-                alt: e.alt_key(),
-            };
-            let Some(command) = command_for(&press) else {
+            let Some(command) = shortcut_press(&e).and_then(|press| command_for(&press)) else {
                 return;
             };
             let Ok(l) = lab.try_borrow() else {

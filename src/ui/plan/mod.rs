@@ -16,10 +16,10 @@ pub mod stepper;
 use crate::i18n::{tr, Text};
 use crate::plan::embed::Embed;
 use crate::plan::exercise_mode::SCORE_KEY;
-use crate::plan::keys::{command_for, KeyPress, PlanCommand};
+use crate::plan::keys::{command_for, PlanCommand};
 use crate::plan::{Backup, ExerciseMsg, PlanLab, PlanMsg, Score, StepChoice, StepKind};
 use crate::ui::files;
-use crate::ui::hooks::{now_ms, use_event_listener, use_file_reading, use_lang, uses_key, LabHandle, Target};
+use crate::ui::hooks::{now_ms, shortcut_press, use_event_listener, use_file_reading, use_lang, LabHandle, Target};
 use crate::ui::palette;
 use crate::ui::widgets::grid_view::FULL_OVERLAY_MAX_CELLS;
 use crate::ui::widgets::{GridView, HelpRow, NoticeView, ShortcutsHelp, ValuesTable};
@@ -96,16 +96,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
         let policy_iteration = lab.step_choice() == Some(StepChoice::PolicyIteration);
         let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
-            if uses_key(&e) {
-                return;
-            }
-            let press = KeyPress {
-                key: e.key(),
-                shift: e.shift_key(),
-                ctrl: e.ctrl_key() || e.meta_key(),
-                alt: e.alt_key(),
-            };
-            let Some(command) = command_for(&press, policy_iteration) else {
+            let Some(command) = shortcut_press(&e).and_then(|press| command_for(&press, policy_iteration)) else {
                 return;
             };
             e.prevent_default();
