@@ -314,17 +314,12 @@ fn latex_escape(s: &str) -> String {
     out
 }
 
-/// The spoken label of a cell (its accessible name on the page), in `lang`:
-/// "row 3, column 1, start: utility 0.705, best action up".
-pub fn cell_label(g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize], lang: Lang) -> String {
-    CellLabels::new(lang).label(g, r, c, value, ties)
-}
-
-/// The cells' spoken labels in one language, the messages (`cell-*` in the
-/// catalogue) formatted once with markers in their slots and filled in per
-/// cell: the page rewrites a 30 × 30 grid's 900 labels on every slider move,
-/// and formatting three Fluent messages a cell was a third of that redraw.
-/// [`cell_label`] is the same text for one cell.
+/// The cells' spoken labels (their accessible names on the page: "row 3,
+/// column 1, start: utility 0.705, best action up") in one language: the
+/// messages (`cell-*` in the catalogue) formatted once with markers in their
+/// slots, and filled in per cell. The page rewrites a 30 × 30 grid's 900
+/// labels on every slider move, and three Fluent formats a cell were among
+/// the largest costs in a CPU profile of that redraw.
 #[derive(Debug, Clone)]
 pub struct CellLabels {
     lang: Lang,
