@@ -476,6 +476,8 @@ test('presenter mode on Learn and Cart-pole gives the width to the grids and the
     const one = await page.getByRole('grid', { name: /^Learner 1/ }).boundingBox();
     const two = await page.getByRole('grid', { name: /^Learner 2/ }).boundingBox();
     assert.ok(one.width / 12 >= least, `${width}: side-by-side cliff cells ${one.width / 12} px`);
+    const cell = await page.getByRole('grid', { name: /^Learner 1/ }).getByRole('gridcell').first().boundingBox();
+    console.log(`presenter mode, Learn, cliff walking side by side at ${width} × ${height}: gridcells ${cell.width.toFixed(1)} px wide`);
     assert.ok(two.y >= one.y + one.height, `${width}: the second learner below the first`);
     assert.ok(await page.getByRole('button', { name: 'Step', exact: true }).isVisible(), 'Step stays');
     assert.ok(!(await page.getByLabel('Learner', { exact: true }).isVisible()), 'the settings wait outside presenter mode');
