@@ -12,7 +12,10 @@
 //! once that has converged — from U₀ = 0, the solve a fresh load of the same
 //! layout does. The cold answer replaces the warm one when it converges, so
 //! the values shown do not depend on the path the parameters took: a share
-//! link shows the same last digit as the page it was made on.
+//! link shows the same last digit as the page it was made on. The cold
+//! phase shows nothing until it ends, so it never starts in the piece of
+//! solving that has just shown new values: the redraw comes first, and the
+//! cold solve runs in the frames after it.
 //!
 //! **One cap.** Every solve stops at [`MAX_SWEEPS`] sweeps, whatever the
 //! grid's size (the time budget, not a backup budget, keeps big grids
@@ -222,7 +225,13 @@ impl Problem {
                         vi: ValueIteration::new(model.num_states(), SweepMode::Synchronous),
                         shown: false,
                     });
-                    if clock() - t0 >= budget_ms {
+                    // The cold solve shows nothing until it ends, so it does
+                    // not hold up the redraw of the answer just shown: with a
+                    // running clock it starts on the next frame (a clock that
+                    // does not move asks for the whole solve at once).
+                    let hidden_next = self.refine.as_ref().is_some_and(|r| !r.shown);
+                    let now = clock();
+                    if now - t0 >= budget_ms || (hidden_next && now > t0) {
                         break;
                     }
                 }
@@ -412,6 +421,24 @@ mod tests {
         }
         assert_eq!(bits(&q.solved.utility), bits(&fresh.solved.utility));
         assert_eq!(q.solved.greedy, fresh.solved.greedy);
+    }
+
+    #[test]
+    fn the_cold_solve_waits_for_the_next_frame_once_the_warm_answer_is_shown() {
+        let p = Problem::new(String::new(), grid(20, 0.9), &still);
+        // The same parameters again: the warm start converges at once.
+        let q = p.reparametrised(grid(20, 0.9), &ticking);
+        assert_eq!(q.solved.convergence, Convergence::Converged);
+        let r = q.refining().expect("the cold solve is still to come");
+        assert_eq!(r.start, Start::Cold);
+        assert_eq!(
+            r.sweeps, 0,
+            "no cold sweep in the piece of solving that showed the warm answer"
+        );
+        // Without a moving clock the whole solve runs at once.
+        let whole = p.reparametrised(grid(20, 0.9), &still);
+        assert!(whole.refining().is_none());
+        assert_eq!(bits(&whole.solved.utility), bits(&p.solved.utility));
     }
 
     #[test]
