@@ -8,6 +8,10 @@
 //! "median_ns", "min_ns", "iterations"}`), the median and fastest time per
 //! iteration over 11 batches of at least 25 ms.
 //!
+//! `--baseline-cpu` keeps the sweeps to the build's baseline CPU (SSE2 on
+//! x86-64, the vector width of wasm's simd128) instead of the AVX2 path
+//! chosen at run time.
+//!
 //! `--list` prints the workloads with their fingerprints (a hash of the bits
 //! one iteration computes) instead of timing them.
 //!
@@ -23,7 +27,14 @@ use rl_lab::workloads::{measure, specs, Workload};
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
-    let filter = std::env::args().nth(1).unwrap_or_default();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    // `--baseline-cpu`: native sweeps as compiled for the build's baseline
+    // CPU (SSE2 on x86-64), without the AVX2 path chosen at run time.
+    if let Some(at) = args.iter().position(|a| a == "--baseline-cpu") {
+        args.remove(at);
+        rl_lab::gridworld::set_wide_native(false);
+    }
+    let filter = args.first().cloned().unwrap_or_default();
     if filter == "--list" {
         for (index, spec) in specs().into_iter().enumerate() {
             println!(

@@ -86,6 +86,12 @@ for (let round = 1; round <= ROUNDS; round++) {
     const run = spawnSync(nativeBin, [`#${w.index}`], { encoding: "utf8" });
     if (run.status !== 0) fail(`the native run failed: ${run.stderr}`);
     w.ns = Math.min(w.ns ?? Infinity, JSON.parse(run.stdout).min_ns);
+    if (w.unit === "cells") {
+      // The sweep as compiled for the baseline CPU too (SSE2: two lanes, as simd128).
+      const base = spawnSync(nativeBin, ["--baseline-cpu", `#${w.index}`], { encoding: "utf8" });
+      if (base.status !== 0) fail(`the native baseline run failed: ${base.stderr}`);
+      w.baseNs = Math.min(w.baseNs ?? Infinity, JSON.parse(base.stdout).min_ns);
+    }
     for (const { key, exports } of instances) {
       exports.measure_workload(w.index);
       results[key][w.index] = Math.min(results[key][w.index] ?? Infinity, exports.last_min_ns());
@@ -180,19 +186,32 @@ const fmt = (w, ns) => {
   if (perSecond < 1e6) return `${(perSecond / 1e3).toPrecision(3)} k/s`;
   return `${(perSecond / 1e6).toPrecision(3)} M/s`;
 };
-const header = ["workload", "native", ...columns.flatMap((c) => [c, "×"])];
+// The sweeps' × is against native code of the same vector width (the
+// baseline build's SSE2, two lanes like simd128); against the AVX2 path
+// natives take when the CPU has it, in a line below the table.
+const reference = (w) => w.baseNs ?? w.ns;
+const header = ["workload", "native", "native, baseline CPU", ...columns.flatMap((c) => [c, "×"])];
 const rows = workloads.map((w) => [
   w.name + (w.unit === "cells" ? "" : ` (${w.unit})`),
   fmt(w, w.ns),
-  ...columns.flatMap((c) => [fmt(w, results[c][w.index]), (results[c][w.index] / w.ns).toFixed(2)]),
+  w.baseNs === undefined ? "same" : fmt(w, w.baseNs),
+  ...columns.flatMap((c) => [fmt(w, results[c][w.index]), (results[c][w.index] / reference(w)).toFixed(2)]),
 ]);
+const sweeps = workloads.filter((w) => w.baseNs !== undefined);
 const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (cells) => "| " + cells.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join(" | ") + " |";
 console.log(`CPU: ${cpus()[0].model} × ${cpus().length}; Node ${process.version}; Chromium: ${chromiumStatus}`);
 console.log(`The fastest batch (≥ 25 ms, after 250 ms of warm-up) of 11 per round, over ${ROUNDS} rounds: the figure least`);
 console.log("disturbed by other load on the machine. Sweeps in ms per sweep, the rest in millions (M/s) or thousands (k/s) per second;");
-console.log("× = wasm time / native time. release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
+console.log("× = wasm time / native time (for the sweeps: native on the baseline CPU, SSE2 on x86-64, the vector width of simd128;");
+console.log("\"native\" sweeps use AVX2 where the CPU has it). release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
 console.log(line(header));
 console.log("|" + widths.map((w, i) => (i === 0 ? "-".repeat(w + 2) : "-".repeat(w + 1) + ":")).join("|") + "|");
 for (const r of rows) console.log(line(r));
+for (const c of columns) {
+  const ratios = sweeps.map((w) => results[c][w.index] / w.ns).filter(Number.isFinite);
+  if (ratios.length > 0) {
+    console.log(`${c}: sweeps ${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)} × the native sweep with the CPU's widest vectors`);
+  }
+}
 console.log(`load average before: ${loadBefore}; after: ${load()}`);

@@ -18,6 +18,8 @@ pub mod mdp;
 pub mod nn;
 pub mod notice;
 pub mod number;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub mod pairs;
 pub mod palette;
 pub mod plan;
 pub mod report;

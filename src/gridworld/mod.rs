@@ -32,7 +32,7 @@ pub mod layout;
 mod model;
 pub mod presets;
 
-pub use model::GridModel;
+pub use model::{set_wide_native, GridModel};
 
 use crate::mdp::{Mdp, MdpError, Model};
 use serde::{Deserialize, Serialize};

@@ -60,10 +60,24 @@ use super::{Action, Cell, Gridworld, NoiseModel, RewardConvention};
 use crate::mdp::{larger, Model, Outcome};
 use std::hint::select_unpredictable;
 use std::ops::{Add, Mul, Sub};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 const KIND_OPEN: u8 = 0;
 const KIND_TERMINAL: u8 = 1;
 const KIND_WALL: u8 = 2;
+
+/// Whether a native sweep may use wider vectors than the build's baseline
+/// CPU when the CPU has them (AVX2 on x86-64, detected at run time).
+static WIDE_NATIVE: AtomicBool = AtomicBool::new(true);
+
+/// Lets native sweeps use AVX2 when the CPU has it (the default), or keeps
+/// them to the build's baseline (SSE2 on x86-64: two `f64` lanes, as wasm's
+/// simd128). Both compute the same bits (`tests/fast_sweep.rs`); `make
+/// bench-wasm` times both, to compare the browser with native code of the
+/// same vector width. No effect on wasm32.
+pub fn set_wide_native(on: bool) {
+    WIDE_NATIVE.store(on, Ordering::Relaxed);
+}
 
 /// Independent maxima the residual of a row is reduced in (so the reduction
 /// is not one serial chain and vectorises).
@@ -231,6 +245,7 @@ impl GridModel {
 
     /// One synchronous sweep with the kernel and convention fixed (see the
     /// module docs): `next[s] = backup(s, u)`, returns max_s |next[s] − u[s]|.
+    #[inline(always)]
     fn sweep<K: Kernel, const TRANSITION: bool>(&self, u: &[f64], next: &mut [f64]) -> f64 {
         let (rows, cols) = (self.rows, self.cols);
         let u = &u[..rows * cols];
@@ -484,24 +499,16 @@ mod wide {
         }
     }
 
-    /// Cells c and c + 1 of `s`, in one 16-byte load.
+    /// Cells c and c + 1 of `s`.
     #[inline(always)]
     fn pair(s: &[f64], c: usize) -> F64x2 {
-        let two = &s[c..c + 2];
-        // SAFETY: `two` is a live slice of exactly two f64, so its pointer is
-        // valid for reading 16 bytes, and `v128_load` has no alignment
-        // requirement (it is a 1-aligned load).
-        F64x2(unsafe { v128_load(two.as_ptr().cast()) })
+        F64x2(crate::pairs::load(s, c))
     }
 
-    /// Stores `value` into cells c and c + 1 of `s`, in one 16-byte store.
+    /// Stores `value` into cells c and c + 1 of `s`.
     #[inline(always)]
     fn store_pair(s: &mut [f64], c: usize, value: F64x2) {
-        let two = &mut s[c..c + 2];
-        // SAFETY: `two` is a live, exclusive slice of exactly two f64, so its
-        // pointer is valid for writing 16 bytes, and `v128_store` has no
-        // alignment requirement.
-        unsafe { v128_store(two.as_mut_ptr().cast(), value.0) }
+        crate::pairs::store(s, c, value.0)
     }
 
     /// All ones in the lane of each of cells c and c + 1 whose kind is `kind`.
@@ -795,6 +802,20 @@ impl Model for GridModel {
         self.base[s] + best
     }
     fn sweep_into(&self, current: &[f64], next: &mut [f64]) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        if WIDE_NATIVE.load(Ordering::Relaxed) && std::is_x86_feature_detected!("avx2") {
+            // SAFETY: `sweep_avx2` only needs the CPU to have AVX2, which
+            // was detected at run time on this very line.
+            return unsafe { self.sweep_avx2(current, next) };
+        }
+        self.sweep_any(current, next)
+    }
+}
+
+impl GridModel {
+    /// [`Model::sweep_into`] compiled for whatever CPU the build targets.
+    #[inline(always)]
+    fn sweep_any(&self, current: &[f64], next: &mut [f64]) -> f64 {
         match (self.noise_model, self.transition) {
             (NoiseModel::Perpendicular, false) => self.sweep::<Perpendicular, false>(current, next),
             (NoiseModel::Perpendicular, true) => self.sweep::<Perpendicular, true>(current, next),
@@ -803,5 +824,16 @@ impl Model for GridModel {
             (NoiseModel::Adjacent, false) => self.sweep::<Adjacent, false>(current, next),
             (NoiseModel::Adjacent, true) => self.sweep::<Adjacent, true>(current, next),
         }
+    }
+
+    /// The same sweep compiled with AVX2 (x86-64's baseline is SSE2), so the
+    /// one-cell loop is vectorised four cells at a time: the same IEEE
+    /// operations lane by lane (Rust never fuses a multiply and an add by
+    /// itself), so the same bits; `make bench-wasm`'s native column, 1000 ×
+    /// 1000 perpendicular on this project's machine: 3.07 ms with SSE2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn sweep_avx2(&self, current: &[f64], next: &mut [f64]) -> f64 {
+        self.sweep_any(current, next)
     }
 }

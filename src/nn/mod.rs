@@ -543,6 +543,7 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 #[inline(always)]
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    use crate::pairs::load;
     use core::arch::wasm32::*;
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
@@ -550,8 +551,8 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
     let (ra, rb) = (ca.remainder(), cb.remainder());
     for (x, y) in ca.zip(cb) {
-        lo = f64x2_add(lo, f64x2_mul(f64x2(x[0], x[1]), f64x2(y[0], y[1])));
-        hi = f64x2_add(hi, f64x2_mul(f64x2(x[2], x[3]), f64x2(y[2], y[3])));
+        lo = f64x2_add(lo, f64x2_mul(load(x, 0), load(y, 0)));
+        hi = f64x2_add(hi, f64x2_mul(load(x, 2), load(y, 2)));
     }
     let mut sum = (f64x2_extract_lane::<0>(lo) + f64x2_extract_lane::<1>(lo))
         + (f64x2_extract_lane::<0>(hi) + f64x2_extract_lane::<1>(hi));
@@ -574,6 +575,7 @@ pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 #[inline(always)]
 pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    use crate::pairs::{load, store};
     use core::arch::wasm32::*;
     let n = y.len().min(x.len());
     let (y, x) = (&mut y[..n], &x[..n]);
@@ -581,9 +583,7 @@ pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
     let mut cy = y.chunks_exact_mut(2);
     let mut cx = x.chunks_exact(2);
     for (y2, x2) in (&mut cy).zip(&mut cx) {
-        let r = f64x2_add(f64x2(y2[0], y2[1]), f64x2_mul(av, f64x2(x2[0], x2[1])));
-        y2[0] = f64x2_extract_lane::<0>(r);
-        y2[1] = f64x2_extract_lane::<1>(r);
+        store(y2, 0, f64x2_add(load(y2, 0), f64x2_mul(av, load(x2, 0))));
     }
     for (y, x) in cy.into_remainder().iter_mut().zip(cx.remainder()) {
         *y += a * x;
