@@ -22,12 +22,13 @@
 //! to the cell under the pointer, so painting works with a finger too (in
 //! edit mode the overlay has `touch-action: none`).
 
-use crate::gridworld::{Action, Cell, Gridworld};
+use crate::gridworld::{Action, Gridworld};
 use crate::i18n::{Lang, Text};
 use crate::report::CellLabels;
 use crate::solve::Greedy;
 use crate::ui::draw::grid::{draw_grid, draw_grid_sized, GridPicture};
 use crate::ui::hooks::{now_ms, use_lang};
+use std::cell::RefCell;
 use std::rc::Rc;
 use web_sys::HtmlCanvasElement;
 use yew::prelude::*;
@@ -138,31 +139,6 @@ fn cell_at(overlay: &web_sys::Element, rows: usize, cols: usize, x: f64, y: f64)
     Some(r.min(rows - 1) * cols + c.min(cols - 1))
 }
 
-/// What the overlay's structure depends on: the size and the cells, not
-/// the parameters (a slider move must not rebuild 900 elements).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Shape {
-    rows: usize,
-    cols: usize,
-    cells: Vec<Cell>,
-}
-
-impl Shape {
-    pub fn of(g: &Gridworld) -> Self {
-        Shape {
-            rows: g.rows(),
-            cols: g.cols(),
-            cells: g.cells().to_vec(),
-        }
-    }
-    fn index(&self, r: usize, c: usize) -> usize {
-        r * self.cols + c
-    }
-    fn cell(&self, r: usize, c: usize) -> Cell {
-        self.cells[r * self.cols + c]
-    }
-}
-
 #[component]
 pub fn GridView(props: &GridViewProps) -> Html {
     let canvas = use_node_ref();
@@ -267,49 +243,23 @@ pub fn GridView(props: &GridViewProps) -> Html {
         );
     }
     let style = format!("--rows: {}; --cols: {};", g.rows(), g.cols());
-    // The overlay's structure depends only on the grid, the window and the
-    // selection; the per-cell values are written straight into it after each
-    // render ([`write_cell_data`]), which keeps a slider move inside a frame.
-    let cells = {
-        let on_select = props.on_select.clone();
-        use_memo(
-            (Shape::of(&props.grid), window, props.selected, lang),
-            move |(shape, window, selected, lang)| {
-                let g = shape;
-                let place = |r: usize, c: usize| {
-                    window
-                        .windowed
-                        .then(|| format!("grid-row: {}; grid-column: {};", r + 1, c + 1))
-                };
-                let rows = (window.rows.0..window.rows.1).map(|r| {
-                    let cells = (window.cols.0..window.cols.1).map(|c| {
-                        let i = g.index(r, c);
-                        let colindex = window.windowed.then(|| (c + 1).to_string());
-                        if g.cell(r, c).is_wall() {
-                            return html! {
-                                <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
-                                    aria-colindex={colindex} style={place(r, c)}
-                                    aria-label={Text::new("cell-wall").arg("row", r + 1).arg("col", c + 1).render(*lang)}></div>
-                            };
-                        }
-                        let onclick = {
-                            let on_select = on_select.clone();
-                            Callback::from(move |_: MouseEvent| on_select.emit(i))
-                        };
-                        let is_selected = *selected == Some(i);
-                        html! {
-                            <div role="gridcell" class={classes!("cell", is_selected.then_some("selected"))}
-                                data-row={r.to_string()} data-col={c.to_string()} aria-selected={is_selected.to_string()}
-                                aria-colindex={colindex} style={place(r, c)} {onclick}></div>
-                        }
-                    });
-                    let rowindex = window.windowed.then(|| (r + 1).to_string());
-                    html! { <div role="row" class="grid-row" aria-rowindex={rowindex}>{ for cells }</div> }
-                });
-                html! { <>{ for rows }</> }
-            },
-        )
-    };
+    // The overlay's structure depends only on the grid's walls, the window
+    // and the selection; the per-cell values are written straight into it
+    // after each render ([`write_cell_data`]). One component a row: a slider
+    // move re-renders no row, a painted wall the one row it is in.
+    let latest_select = use_mut_ref(Callback::<usize>::noop);
+    *latest_select.borrow_mut() = props.on_select.clone();
+    let rows_html = (window.rows.0..window.rows.1).map(|r| {
+        let walls: Vec<bool> = (window.cols.0..window.cols.1).map(|c| g.cell(r, c).is_wall()).collect();
+        let selected = props
+            .selected
+            .filter(|&s| s < g.cells().len() && g.position(s).0 == r)
+            .map(|s| g.position(s).1);
+        html! {
+            <OverlayRow key={r} r={r} cols={window.cols} grid_cols={g.cols()} walls={walls} selected={selected}
+                windowed={window.windowed} lang={lang} on_select={latest_select.clone()} />
+        }
+    });
     // Presses and drags, mapped to the cell under the pointer.
     let last = use_mut_ref(|| None::<usize>);
     let (rows, cols) = (g.rows(), g.cols());
@@ -389,11 +339,89 @@ pub fn GridView(props: &GridViewProps) -> Html {
                 data-windowed={window.windowed.to_string()}
                 aria-label={props.label.clone().unwrap_or_else(|| Text::new("grid-label").arg("name", g.name()).render(lang).into())}
                 {onpointerdown} {onpointermove} {onclick}>
-                { (*cells).clone() }
+                { for rows_html }
             </div>
         </div>
         </>
     }
+}
+
+#[derive(Properties)]
+struct OverlayRowProps {
+    r: usize,
+    /// The window's columns (all of them below [`FULL_OVERLAY_MAX_CELLS`]).
+    cols: (usize, usize),
+    grid_cols: usize,
+    /// Which of the row's cells in the window are walls.
+    walls: Vec<bool>,
+    /// The selected column, when the selection is in this row.
+    selected: Option<usize>,
+    windowed: bool,
+    lang: Lang,
+    /// The grid view's newest `on_select` (the same cell for every render,
+    /// so the rows need not re-render when the view's callback changes).
+    on_select: Rc<RefCell<Callback<usize>>>,
+}
+
+impl PartialEq for OverlayRowProps {
+    fn eq(&self, other: &Self) -> bool {
+        (
+            self.r,
+            self.cols,
+            self.grid_cols,
+            &self.walls,
+            self.selected,
+            self.windowed,
+            self.lang,
+        ) == (
+            other.r,
+            other.cols,
+            other.grid_cols,
+            &other.walls,
+            other.selected,
+            other.windowed,
+            other.lang,
+        ) && Rc::ptr_eq(&self.on_select, &other.on_select)
+    }
+}
+
+/// One row of the overlay's elements (values and labels are written into
+/// them by [`write_cell_data`], not rendered).
+#[component]
+fn OverlayRow(props: &OverlayRowProps) -> Html {
+    let r = props.r;
+    let lang = props.lang;
+    let place = |c: usize| {
+        props
+            .windowed
+            .then(|| format!("grid-row: {}; grid-column: {};", r + 1, c + 1))
+    };
+    let cells = (props.cols.0..props.cols.1).zip(&props.walls).map(|(c, &wall)| {
+        let colindex = props.windowed.then(|| (c + 1).to_string());
+        if wall {
+            return html! {
+                <div role="gridcell" class="cell wall" data-row={r.to_string()} data-col={c.to_string()}
+                    aria-colindex={colindex} style={place(c)}
+                    aria-label={Text::new("cell-wall").arg("row", r + 1).arg("col", c + 1).render(lang)}></div>
+            };
+        }
+        let i = r * props.grid_cols + c;
+        let onclick = {
+            let on_select = props.on_select.clone();
+            Callback::from(move |_: MouseEvent| {
+                let latest = on_select.borrow().clone();
+                latest.emit(i)
+            })
+        };
+        let is_selected = props.selected == Some(c);
+        html! {
+            <div role="gridcell" class={classes!("cell", is_selected.then_some("selected"))}
+                data-row={r.to_string()} data-col={c.to_string()} aria-selected={is_selected.to_string()}
+                aria-colindex={colindex} style={place(c)} {onclick}></div>
+        }
+    });
+    let rowindex = props.windowed.then(|| (r + 1).to_string());
+    html! { <div role="row" class="grid-row" aria-rowindex={rowindex}>{ for cells }</div> }
 }
 
 /// What the overlay's cells say.
