@@ -73,7 +73,8 @@ impl Activation {
     pub fn apply_all(self, values: &mut [f64]) {
         match self {
             Activation::Identity => {}
-            Activation::Relu => values.iter_mut().for_each(|v| *v = v.max(0.0)),
+            // `apply`'s comparison, not `f64::max` (a call to `fmax` in wasm).
+            Activation::Relu => values.iter_mut().for_each(|v| *v = Activation::Relu.apply(*v)),
             Activation::Tanh => values.iter_mut().for_each(|v| *v = crate::math::tanh(*v)),
         }
     }
