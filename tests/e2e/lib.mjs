@@ -60,7 +60,18 @@ export async function openApp(browser, url, { viewport = { width: 1280, height: 
       const grid = document.querySelector('[role=grid]');
       const stamp = () => Number(grid?.dataset.drawnAt);
       if (!grid) { resolve(NaN); return; }
-      const done = () => { observer.disconnect(); clearTimeout(timer); resolve(stamp()); };
+      // The parts of that redraw, read as its stamp is written: the canvas,
+      // the overlay's writes, and the solving in the message before it.
+      const done = () => {
+        observer.disconnect(); clearTimeout(timer);
+        const num = (el, k) => Number(el?.getAttribute(k) ?? NaN);
+        window.rlLabLastParts = {
+          canvas: num(grid.parentElement?.querySelector('canvas'), 'data-draw-ms'),
+          overlay: num(grid, 'data-overlay-ms'),
+          solve: num(document.querySelector('p.status[data-solve-ms]'), 'data-solve-ms'),
+        };
+        resolve(stamp());
+      };
       const observer = new MutationObserver(() => { if (stamp() > t0) done(); });
       observer.observe(grid, { attributes: true, attributeFilter: ['data-drawn-at'] });
       const timer = setTimeout(done, 3000);
@@ -105,7 +116,7 @@ export async function dragSlider(page, label, value) {
     await new Promise((ok) => setTimeout(ok, 0));
     const task = performance.now() - t0;
     // The scheduler may finish the render after that task on a busy machine: the first stamp after t0.
-    return { app: (await drawn) - t0, task };
+    return { app: (await drawn) - t0, task, parts: window.rlLabLastParts };
   }, value);
 }
 
@@ -162,20 +173,22 @@ export async function clickAndTime(locator) {
     el.click();
     await new Promise((ok) => setTimeout(ok, 0));
     const task = performance.now() - t0;
-    return { app: (await drawn) - t0, task };
+    return { app: (await drawn) - t0, task, parts: window.rlLabLastParts };
   });
 }
 
 /**
  * A paint stroke with the pointer over `cells` ([row, col] pairs) of the
  * grid, one cell a frame; resolves with the milliseconds from each pointer
- * event to the grid's redraw.
+ * event to the grid's redraw (`times`) and the parts of each redraw (`parts`:
+ * canvas, overlay and solve milliseconds).
  */
 export async function strokeAndTime(page, cells) {
   return page.getByRole('grid').evaluate(async (grid, cells) => {
     const rows = Number(getComputedStyle(grid.parentElement).getPropertyValue('--rows'));
     const cols = Number(getComputedStyle(grid.parentElement).getPropertyValue('--cols'));
     const times = [];
+    const parts = [];
     for (let k = 0; k < cells.length; k++) {
       await new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
       const rect = grid.getBoundingClientRect();
@@ -186,9 +199,10 @@ export async function strokeAndTime(page, cells) {
       grid.dispatchEvent(new PointerEvent(k === 0 ? 'pointerdown' : 'pointermove',
         { bubbles: true, cancelable: true, button: 0, buttons: 1, pointerType: 'mouse', ...at }));
       times.push((await drawn) - t0);
+      parts.push(window.rlLabLastParts);
     }
     window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true, button: 0, buttons: 0 }));
-    return times;
+    return { times, parts };
   }, cells);
 }
 

@@ -16,19 +16,26 @@ test('budgets: slider, Step and an edit stroke on 30 × 30, 50 × 50 and 100 × 
     await settled(page);
     // Dragging γ between 0.95 and 0.99, one input event a frame.
     const slider = [];
+    const sliderParts = [];
     // 0.98, 0.97, 0.96, 0.95, 0.96, …, 0.99, 0.98, … (the slider's step is 0.01)
     const values = Array.from({ length: 21 }, (_, k) => { const p = (k + 1) % 8; return (0.99 - 0.01 * (p <= 4 ? p : 8 - p)).toFixed(2); });
     for (const v of values) {
       const t = await dragSlider(page, 'Discount γ', v);
       assert.ok(t.app > 0, `γ = ${v} redrew the grid`);
       slider.push(t.app);
+      sliderParts.push(t.parts);
     }
     await settled(page);
     // Step: value iteration one sweep a click.
     await page.getByLabel('Algorithm').selectOption('value-iteration');
     const step = [];
+    const stepParts = [];
     const button = page.getByRole('button', { name: /^Step/ }).first();
-    for (let k = 0; k < 21; k++) step.push((await clickAndTime(button)).app);
+    for (let k = 0; k < 21; k++) {
+      const t = await clickAndTime(button);
+      step.push(t.app);
+      stepParts.push(t.parts);
+    }
     await page.getByLabel('Algorithm').selectOption('live');
     await settled(page);
     // An edit stroke: walls painted along a row, one cell a frame.
@@ -36,13 +43,20 @@ test('budgets: slider, Step and an edit stroke on 30 × 30, 50 × 50 and 100 × 
     await page.getByRole('radio', { name: 'Wall' }).check();
     const row = Math.floor(n / 2);
     const cells = Array.from({ length: 21 }, (_, k) => [row, 2 + k]);
-    const stroke = await strokeAndTime(page, cells);
+    const { times: stroke, parts: strokeParts } = await strokeAndTime(page, cells);
     const painted = await page.getByRole('textbox', { name: 'Layout text' }).inputValue();
     const line = painted.split('\n').filter((l) => /^[.#S+\-\d ]+$/.test(l) && l.includes(' '))[row];
     assert.equal(line.split(' ').slice(2, 23).join(''), '#'.repeat(21), 'the stroke painted its 21 cells');
     await page.screenshot({ path: join(OUT, `grid-${n}x${n}.png`) });
-    for (const [what, ms] of [['slider input', slider], ['Step', step], ['edit stroke (per cell)', stroke]]) {
+    for (const [what, ms, parts] of [['slider input', slider, sliderParts], ['Step', step, stepParts], ['edit stroke (per cell)', stroke, strokeParts]]) {
       lines.push(`budget: ${what} to the app's redraw done on ${n}x${n} at γ = 0.99, median of ${ms.length}: ${median(ms).toFixed(1)} ms (aim ≤ ${n === 30 ? 8 : 16} ms${n === 50 ? ', printed' : ''})`);
+      // Where it went: the parts of the same redraws, each its own median.
+      const part = (k) => {
+        const ms = parts.map((p) => p[k]).filter(Number.isFinite);
+        return ms.length === 0 ? '—' : median(ms).toFixed(1);
+      };
+      assert.ok(parts.every((p) => p.canvas >= 0 && p.overlay >= 0), `${what}: every redraw says how long its parts took`);
+      lines.push(`budget:   of which (medians) the live solve before it ${part('solve')} ms (— when stepping), canvas ${part('canvas')} ms, overlay ${part('overlay')} ms; the rest is yew's render and the event`);
     }
     assert.deepEqual(errors, []);
     await context.close();

@@ -6,7 +6,9 @@
 //! `data-col` (0-based, top row 0), and for open and terminal cells
 //! `data-utility` (full precision) and `data-policy` (`up|right|down|left`,
 //! empty for terminals; `data-ties` lists every tied action), and an
-//! `aria-label` a screen reader can speak.
+//! `aria-label` a screen reader can speak. For the speed budgets the canvas
+//! carries `data-draw-ms` (its last drawing) and the grid `data-overlay-ms`
+//! (its last overlay write) and `data-drawn-at` (when that redraw ended).
 //!
 //! **Big grids.** Up to [`FULL_OVERLAY_MAX_CELLS`] cells (32 × 32) every cell
 //! has its element. A bigger grid (up to 1000 × 1000) would need that many
@@ -150,7 +152,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
     // (The overlay's elements stay while the grid's size and window do: yew
     // patches a painted cell in place, so this cache is kept across
     // parameter changes and edits.)
-    let written = use_mut_ref(|| (None::<(usize, usize, Window)>, Vec::<[String; 7]>::new()));
+    let written = use_mut_ref(|| (None::<(usize, usize, Window)>, Vec::<Written>::new()));
     let g = &props.grid;
     let focus = props
         .selected
@@ -235,9 +237,13 @@ pub fn GridView(props: &GridViewProps) -> Html {
                         changed,
                         lang: *lang,
                     };
+                    let t1 = now_ms();
                     write_cell_data(&root, &data, &cells, &mut cache.1);
-                    // When the redraw (canvas and overlay) finished, for the speed budgets.
-                    let _ = root.set_attribute("data-drawn-at", &format!("{:.3}", now_ms()));
+                    let t2 = now_ms();
+                    // For the speed budgets: how long the overlay took, and
+                    // when the redraw (canvas and overlay) finished.
+                    let _ = root.set_attribute("data-overlay-ms", &format!("{:.2}", t2 - t1));
+                    let _ = root.set_attribute("data-drawn-at", &format!("{t2:.3}"));
                 }
             },
         );
@@ -434,12 +440,26 @@ struct CellData<'a> {
     lang: Lang,
 }
 
+/// What was last written into one overlay cell (`kind` `None`: nothing yet).
+#[derive(Debug, Clone, Default)]
+struct Written {
+    utility: String,
+    policy: &'static str,
+    ties: String,
+    label: String,
+    current: bool,
+    changed: bool,
+    wall: Option<bool>,
+}
+
 /// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`,
 /// `data-changed` and the `aria-label` of the overlay's `cells` (grid
-/// indices, in the overlay's order), in one batch of the cells that changed
-/// since the last write.
-fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], written: &mut [[String; 7]]) {
+/// indices, in the overlay's order), in one batch of the fields that changed
+/// since the last write. (The cache's strings are reused, so a redraw
+/// allocates little but the labels.)
+fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], written: &mut [Written]) {
     use crate::ui::batch::{write_cells, FIELD, RECORD, SAME};
+    use std::fmt::Write;
     let CellData {
         grid: g,
         utility: u,
@@ -449,52 +469,75 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
         lang,
     } = *data;
     let mut payload = String::new();
-    let flag = |on: bool| if on { "1" } else { "0" }.to_string();
     let labels = CellLabels::new(lang);
+    let (mut utility, mut ties) = (String::new(), String::new());
+    let flag = |on: bool| if on { "1" } else { "0" };
     for (k, &i) in cells.iter().enumerate() {
         let (r, c) = g.position(i);
-        let values: [String; 7] = if g.cells()[i].is_wall() {
-            // A cell painted into a wall loses the attributes it had as an open cell.
-            let label = labels.label(g, r, c, 0.0, &[]);
-            [
-                String::new(),
-                String::new(),
-                String::new(),
-                label,
-                flag(false),
-                flag(false),
-                "w".into(),
-            ]
+        let wall = g.cells()[i].is_wall();
+        utility.clear();
+        ties.clear();
+        // NaN: not shown (an exercise hides the number it asks for). A cell
+        // painted into a wall loses the attributes it had as an open cell.
+        let (policy, label, is_current, is_changed) = if wall {
+            ("", labels.label(g, r, c, 0.0, &[]), false, false)
         } else {
-            let ties = &greedy.ties[i];
-            let policy = greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or("");
-            let names: Vec<&str> = ties.iter().map(|&a| Action::from_index(a).name()).collect();
-            [
-                // NaN: not shown (an exercise hides the number it asks for).
-                if u[i].is_nan() { String::new() } else { u[i].to_string() },
-                policy.to_string(),
-                names.join(" "),
-                labels.label(g, r, c, u[i], ties),
-                flag(current == Some(i)),
-                flag(changed.contains(&i)),
-                "o".into(),
-            ]
-        };
-        if written[k] != values {
-            // Only the fields that changed; the kind (wall or open) always.
-            let kind_changed = written[k][6] != values[6];
-            payload.push_str(&k.to_string());
-            for (f, v) in values.iter().enumerate() {
-                payload.push(FIELD);
-                if f < 6 && !kind_changed && written[k][f] == *v {
-                    payload.push(SAME);
-                } else {
-                    payload.push_str(v);
-                }
+            if !u[i].is_nan() {
+                let _ = write!(utility, "{}", u[i]);
             }
-            payload.push(RECORD);
-            written[k] = values;
+            for (n, &a) in greedy.ties[i].iter().enumerate() {
+                if n > 0 {
+                    ties.push(' ');
+                }
+                ties.push_str(Action::from_index(a).name());
+            }
+            (
+                greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or(""),
+                labels.label(g, r, c, u[i], &greedy.ties[i]),
+                current == Some(i),
+                changed.contains(&i),
+            )
+        };
+        let w = &mut written[k];
+        // The kind (wall or open) always; the other fields when they changed
+        // or the kind did.
+        let whole = w.wall != Some(wall);
+        let fields: [(bool, &str); 6] = [
+            (whole || w.utility != utility, &utility),
+            (whole || w.policy != policy, policy),
+            (whole || w.ties != ties, &ties),
+            (whole || w.label != label, &label),
+            (whole || w.current != is_current, flag(is_current)),
+            (whole || w.changed != is_changed, flag(is_changed)),
+        ];
+        if fields.iter().all(|&(write, _)| !write) {
+            continue;
         }
+        let _ = write!(payload, "{k}");
+        for (write, value) in fields {
+            payload.push(FIELD);
+            if write {
+                payload.push_str(value);
+            } else {
+                payload.push(SAME);
+            }
+        }
+        payload.push(FIELD);
+        payload.push(if wall { 'w' } else { 'o' });
+        payload.push(RECORD);
+        if w.utility != utility {
+            w.utility.clear();
+            w.utility.push_str(&utility);
+        }
+        if w.ties != ties {
+            w.ties.clear();
+            w.ties.push_str(&ties);
+        }
+        w.policy = policy;
+        w.label = label;
+        w.current = is_current;
+        w.changed = is_changed;
+        w.wall = Some(wall);
     }
     write_cells(root, &payload);
 }
