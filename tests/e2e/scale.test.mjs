@@ -56,7 +56,9 @@ test('budgets: slider, Step and an edit stroke on 30 × 30, 50 × 50 and 100 × 
         return ms.length === 0 ? '—' : median(ms).toFixed(1);
       };
       assert.ok(parts.every((p) => p.canvas >= 0 && p.overlay >= 0), `${what}: every redraw says how long its parts took`);
-      lines.push(`budget:   of which (medians) the live solve before it ${part('solve')} ms (— when stepping), canvas ${part('canvas')} ms, overlay ${part('overlay')} ms; the rest is yew's render and the event`);
+      const solve = part('solve');
+      const solved = solve === '—' ? 'no live solve' : `the live solve before it ${solve} ms`;
+      lines.push(`budget:   of which (medians) ${solved}, canvas ${part('canvas')} ms, overlay ${part('overlay')} ms; the rest is yew's render and the event`);
     }
     assert.deepEqual(errors, []);
     await context.close();
