@@ -5,6 +5,9 @@
 //! conventions, on random layouts and on the edge cases (one row, one
 //! column, walls everywhere but one cell, γ = 1, noise 0 and 1).
 
+mod common;
+
+use common::random_grid::{random_cells, random_params};
 use rl_lab::gridworld::{Cell, Gridworld, NoiseModel, Params, RewardConvention};
 use rl_lab::mdp::Model;
 use rl_lab::rng::{below, unit, LabRng};
@@ -13,32 +16,6 @@ use rl_lab::solve::{value_iteration, Convergence, Stopping, SweepMode};
 /// |a − b| within a few ulps of the magnitudes involved.
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs()))
-}
-
-/// A random layout of up to 12 × 12 cells with every cell kind.
-fn random_cells(rng: &mut LabRng, rows: usize, cols: usize) -> Vec<Cell> {
-    (0..rows * cols)
-        .map(|_| match below(rng, 10) {
-            0 | 1 => Cell::Wall,
-            2 => Cell::Terminal((below(rng, 41) as f64 - 20.0) / 2.0),
-            3 => Cell::Reward((below(rng, 17) as f64 - 8.0) / 4.0),
-            4 => Cell::Open,
-            _ => Cell::Open,
-        })
-        .collect()
-}
-
-fn params(rng: &mut LabRng, noise_model: NoiseModel, convention: RewardConvention) -> Params {
-    Params {
-        discount: [0.0, 0.5, 0.9, 0.99, 1.0][below(rng, 5)],
-        noise: match noise_model {
-            NoiseModel::Adjacent => below(rng, 26) as f64 / 100.0,
-            _ => [0.0, 0.2, 0.5, 1.0, unit(rng)][below(rng, 5)],
-        },
-        noise_model,
-        living_reward: (below(rng, 21) as f64 - 10.0) / 10.0,
-        convention,
-    }
 }
 
 /// Checks one sweep from `u` every way: the generic MDP's sweep (values and
@@ -82,7 +59,7 @@ fn fast_sweep_equals_the_generic_mdp_for_every_model_and_convention() {
             while checked < 60 {
                 let (rows, cols) = (1 + below(&mut rng, 12), 1 + below(&mut rng, 12));
                 let cells = random_cells(&mut rng, rows, cols);
-                let p = params(&mut rng, noise_model, convention);
+                let p = random_params(&mut rng, noise_model, convention);
                 let Ok(g) = Gridworld::new("random", rows, cols, cells, p) else {
                     continue; // no open cell, or too much adjacent noise
                 };

@@ -4,7 +4,10 @@
 //! noise models and both reward conventions, on the benchmark grids and on
 //! random layouts. (Its own test binary: the switch is process-wide.)
 
-use rl_lab::gridworld::{set_wide_native, Cell, Gridworld, NoiseModel, Params, RewardConvention};
+mod common;
+
+use common::random_grid::{random_cells, random_params};
+use rl_lab::gridworld::{set_wide_native, Gridworld, NoiseModel, RewardConvention};
 use rl_lab::mdp::Model;
 use rl_lab::rng::{below, unit, LabRng};
 use rl_lab::workloads::{sweep_grid, sweep_utility};
@@ -44,24 +47,8 @@ fn the_wide_native_sweep_computes_the_baseline_bits() {
             let mut checked = 0;
             while checked < 40 {
                 let (rows, cols) = (1 + below(&mut rng, 40), 1 + below(&mut rng, 40));
-                let cells: Vec<Cell> = (0..rows * cols)
-                    .map(|_| match below(&mut rng, 8) {
-                        0 => Cell::Wall,
-                        1 => Cell::Terminal((below(&mut rng, 41) as f64 - 20.0) / 2.0),
-                        2 => Cell::Reward((below(&mut rng, 17) as f64 - 8.0) / 4.0),
-                        _ => Cell::Open,
-                    })
-                    .collect();
-                let p = Params {
-                    discount: [0.5, 0.9, 0.99, 1.0][below(&mut rng, 4)],
-                    noise: match noise_model {
-                        NoiseModel::Adjacent => below(&mut rng, 26) as f64 / 100.0,
-                        _ => unit(&mut rng),
-                    },
-                    noise_model,
-                    living_reward: (below(&mut rng, 21) as f64 - 10.0) / 10.0,
-                    convention,
-                };
+                let cells = random_cells(&mut rng, rows, cols);
+                let p = random_params(&mut rng, noise_model, convention);
                 let Ok(g) = Gridworld::new("random", rows, cols, cells, p) else {
                     continue;
                 };

@@ -72,7 +72,7 @@ static WIDE_NATIVE: AtomicBool = AtomicBool::new(true);
 
 /// Lets native sweeps use AVX2 when the CPU has it (the default), or keeps
 /// them to the build's baseline (SSE2 on x86-64: two `f64` lanes, as wasm's
-/// simd128). Both compute the same bits (`tests/fast_sweep.rs`); `make
+/// simd128). Both compute the same bits (`tests/wide_sweep.rs`); `make
 /// bench-wasm` times both, to compare the browser with native code of the
 /// same vector width. No effect on wasm32.
 pub fn set_wide_native(on: bool) {
@@ -829,8 +829,8 @@ impl GridModel {
     /// The same sweep compiled with AVX2 (x86-64's baseline is SSE2), so the
     /// one-cell loop is vectorised four cells at a time: the same IEEE
     /// operations lane by lane (Rust never fuses a multiply and an add by
-    /// itself), so the same bits; `make bench-wasm`'s native column, 1000 ×
-    /// 1000 perpendicular on this project's machine: 3.07 ms with SSE2.
+    /// itself), so the same bits. `make bench-wasm`, 1000 × 1000
+    /// perpendicular on this project's machine: 1.56 ms, 2.91 ms with SSE2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn sweep_avx2(&self, current: &[f64], next: &mut [f64]) -> f64 {

@@ -1,9 +1,11 @@
 //! Shared by the integration tests: the command-line runner and the golden
-//! tables (`golden`), and the browser tests' fresh page (`page`). Each test file that needs them says `mod common;`.
+//! tables (`golden`), the browser tests' fresh page (`page`) and random
+//! gridworlds (`random_grid`). Each test file that needs them says `mod common;`.
 #![allow(dead_code)]
 
 pub mod golden;
 pub mod page;
+pub mod random_grid;
 
 use std::process::Command;
 

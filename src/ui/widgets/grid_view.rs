@@ -352,7 +352,7 @@ pub fn GridView(props: &GridViewProps) -> Html {
     }
 }
 
-#[derive(Properties)]
+#[derive(Properties, PartialEq)]
 struct OverlayRowProps {
     r: usize,
     /// The window's columns (all of them below [`FULL_OVERLAY_MAX_CELLS`]).
@@ -364,31 +364,10 @@ struct OverlayRowProps {
     selected: Option<usize>,
     windowed: bool,
     lang: Lang,
-    /// The grid view's newest `on_select` (the same cell for every render,
-    /// so the rows need not re-render when the view's callback changes).
+    /// The grid view's newest `on_select`, in the one cell the view keeps:
+    /// equal props from render to render, so the rows need not re-render
+    /// when the view's callback changes.
     on_select: Rc<RefCell<Callback<usize>>>,
-}
-
-impl PartialEq for OverlayRowProps {
-    fn eq(&self, other: &Self) -> bool {
-        (
-            self.r,
-            self.cols,
-            self.grid_cols,
-            &self.walls,
-            self.selected,
-            self.windowed,
-            self.lang,
-        ) == (
-            other.r,
-            other.cols,
-            other.grid_cols,
-            &other.walls,
-            other.selected,
-            other.windowed,
-            other.lang,
-        ) && Rc::ptr_eq(&self.on_select, &other.on_select)
-    }
 }
 
 /// One row of the overlay's elements (values and labels are written into
@@ -440,7 +419,7 @@ struct CellData<'a> {
     lang: Lang,
 }
 
-/// What was last written into one overlay cell (`kind` `None`: nothing yet).
+/// What was last written into one overlay cell (`wall` `None`: nothing yet).
 #[derive(Debug, Clone, Default)]
 struct Written {
     utility: String,
