@@ -5,6 +5,7 @@
 
 pub mod ball_in_cup;
 pub mod cartpole;
+pub mod decimal;
 pub mod deep;
 pub mod demos;
 pub mod exercise;

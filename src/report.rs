@@ -4,7 +4,7 @@
 //! from `rl-lab solve` agree.
 
 use crate::gridworld::{Action, Cell, GridModel, Gridworld};
-use crate::i18n::{fmt_num, localise_number, tr, Lang, Text};
+use crate::i18n::{localise_number, tr, Lang, Text};
 use crate::solve::{self, Solution};
 use serde::Serialize;
 use std::fmt::Write;
@@ -380,12 +380,6 @@ impl Template {
             }
         }
     }
-
-    fn filled(&self, values: &[&str]) -> String {
-        let mut out = String::new();
-        self.fill(&mut out, values);
-        out
-    }
 }
 
 impl CellLabels {
@@ -407,34 +401,92 @@ impl CellLabels {
     /// The label of the cell at (`r`, `c`) with utility `value` (NaN:
     /// hidden) and best actions `ties`.
     pub fn label(&self, g: &Gridworld, r: usize, c: usize, value: f64, ties: &[usize]) -> String {
+        let mut out = String::new();
+        self.write_label(&mut out, &mut LabelScratch::default(), g, r, c, value, ties);
+        out
+    }
+
+    /// Writes [`CellLabels::label`] into `out` (cleared first), with the
+    /// pieces formatted in `scratch`: no allocation once the buffers have
+    /// grown to a label's size.
+    #[allow(clippy::too_many_arguments)]
+    pub fn write_label(
+        &self,
+        out: &mut String,
+        scratch: &mut LabelScratch,
+        g: &Gridworld,
+        r: usize,
+        c: usize,
+        value: f64,
+        ties: &[usize],
+    ) {
+        use std::fmt::Write;
         let lang = self.lang;
-        let (row, col) = ((r + 1).to_string(), (c + 1).to_string());
-        let signed = |v: f64| localise_number(lang, &format!("{v:+}"));
+        out.clear();
+        let LabelScratch { row, col, own, u, best } = scratch;
+        for s in [&mut *row, &mut *col, &mut *own, &mut *u, &mut *best] {
+            s.clear();
+        }
+        let _ = write!(row, "{}", r + 1);
+        let _ = write!(col, "{}", c + 1);
+        let signed = |out: &mut String, v: f64| {
+            let _ = write!(out, "{v:+}");
+            if lang.decimal_separator() != '.' {
+                *out = localise_number(lang, out);
+            }
+        };
         match g.cell(r, c) {
-            Cell::Wall => self.wall.filled(&[&row, &col]),
-            Cell::Terminal(reward) => self
-                .terminal
-                .filled(&[&row, &col, &signed(reward), &fmt_num(lang, value, 3)]),
+            Cell::Wall => self.wall.fill(out, &[row.as_str(), col.as_str()]),
+            Cell::Terminal(reward) => {
+                signed(own, reward);
+                crate::i18n::push_num(u, lang, value, 3);
+                self.terminal
+                    .fill(out, &[row.as_str(), col.as_str(), own.as_str(), u.as_str()]);
+            }
             cell => {
-                let own = match cell {
-                    Cell::Reward(rw) => self.own_reward.filled(&[&signed(rw)]),
-                    Cell::Start => self.own_start.clone(),
-                    _ => String::new(),
-                };
-                let best = if ties.is_empty() {
-                    String::new()
-                } else {
-                    let names: Vec<&str> = ties.iter().map(|&a| self.actions[a % 4].as_str()).collect();
-                    self.best.filled(&[&names.join(&self.or)])
-                };
+                match cell {
+                    Cell::Reward(rw) => {
+                        signed(u, rw);
+                        self.own_reward.fill(own, &[u.as_str()]);
+                        u.clear();
+                    }
+                    Cell::Start => own.push_str(&self.own_start),
+                    _ => {}
+                }
+                if !ties.is_empty() {
+                    // The names joined by " or ", in `u` for the moment.
+                    for (k, &a) in ties.iter().enumerate() {
+                        if k > 0 {
+                            u.push_str(&self.or);
+                        }
+                        u.push_str(&self.actions[a % 4]);
+                    }
+                    self.best.fill(best, &[u.as_str()]);
+                    u.clear();
+                }
                 if value.is_nan() {
-                    self.hidden.filled(&[&row, &col, &own, &best])
+                    self.hidden
+                        .fill(out, &[row.as_str(), col.as_str(), own.as_str(), best.as_str()]);
                 } else {
-                    self.open.filled(&[&row, &col, &own, &fmt_num(lang, value, 3), &best])
+                    crate::i18n::push_num(u, lang, value, 3);
+                    self.open.fill(
+                        out,
+                        &[row.as_str(), col.as_str(), own.as_str(), u.as_str(), best.as_str()],
+                    );
                 }
             }
         }
     }
+}
+
+/// Reused buffers for [`CellLabels::write_label`].
+#[derive(Debug, Default)]
+pub struct LabelScratch {
+    row: String,
+    col: String,
+    own: String,
+    u: String,
+    best: String,
 }
 
 /// A file-name-friendly form of a name, for downloads: ASCII letters and
@@ -466,18 +518,14 @@ pub fn file_stem(name: &str, fallback: &str) -> String {
 
 /// A value with `decimals` places; never prints `-0.00`.
 pub fn fmt_value(v: f64, decimals: usize) -> String {
-    let s = format!("{v:.decimals$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
+    crate::decimal::fixed(v, decimals)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::gridworld::presets;
+    use crate::i18n::fmt_num;
     use crate::solve::{value_iteration, Stopping, SweepMode};
 
     /// The label as the catalogue's messages give it, one Fluent format per

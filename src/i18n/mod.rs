@@ -328,7 +328,14 @@ macro_rules! english_display {
 /// "-0,040" (no "-0.00"; the sign as Rust writes it — texts that want the
 /// typographic minus use [`with_minus`]).
 pub fn fmt_num(lang: Lang, value: f64, decimals: usize) -> String {
-    localise_number(lang, &crate::report::fmt_value(value, decimals))
+    let mut s = String::new();
+    push_num(&mut s, lang, value, decimals);
+    s
+}
+
+/// Appends [`fmt_num`]'s text to `out`.
+pub fn push_num(out: &mut String, lang: Lang, value: f64, decimals: usize) {
+    crate::decimal::push_fixed(out, value, decimals, lang.decimal_separator());
 }
 
 /// A number in the short form of messages, in `lang`'s notation.

@@ -1,8 +1,9 @@
 //! Batched DOM and canvas writes. Crossing from wasm to JS costs a string
 //! decode per call; a 30 × 30 grid needs thousands of attribute writes and
 //! text draws per frame, so they travel as one string each and a few lines
-//! of JS apply them. Records are separated by U+001E, fields by U+001F;
-//! rectangles and polygons travel as one `f64` array (a view, not a copy).
+//! of JS apply them: the overlay's cells as fields each ended by U+001F,
+//! texts separated by U+001E with their points as numbers; rectangles and
+//! polygons travel as one `f64` array (a view, not a copy).
 //! The Rust side sends only the cells that changed since its last write.
 
 use wasm_bindgen::prelude::*;
@@ -16,24 +17,30 @@ pub const RECORD: char = '\u{1e}';
 pub const SAME: char = '\u{15}';
 
 #[wasm_bindgen(inline_js = r#"
-const ATTRS = ['data-utility', 'data-policy', 'data-ties', 'aria-label'];
+// Each grid's cells as a live collection, found once (it follows yew's edits).
+const CELLS = new WeakMap();
+// Records of eight fields, each field ended by U+001F (one split for the
+// whole payload); a field of U+0015 alone is unchanged since the last write.
 export function rl_lab_write_cells(root, payload) {
-  const cells = root.querySelectorAll('[role=gridcell]');
-  for (const rec of payload.split('\u001e')) {
-    if (!rec) continue;
-    const f = rec.split('\u001f');
-    const el = cells[+f[0]];
+  let cells = CELLS.get(root);
+  if (!cells) { cells = root.getElementsByClassName('cell'); CELLS.set(root, cells); }
+  const f = payload.split('\u001f');
+  const SAME = '\u0015';
+  for (let i = 0; i + 8 <= f.length; i += 8) {
+    const el = cells[+f[i]];
     if (!el) continue;
-    // A field of U+0015 alone is unchanged since the last write.
-    const same = (k) => f[k] === '\u0015';
-    if (f[7] === 'w') {
-      for (let k = 0; k < 3; k++) el.removeAttribute(ATTRS[k]);
-      if (!same(4)) el.setAttribute('aria-label', f[4]);
+    if (f[i + 7] === 'w') {
+      el.removeAttribute('data-utility');
+      el.removeAttribute('data-policy');
+      el.removeAttribute('data-ties');
     } else {
-      for (let k = 0; k < 4; k++) if (!same(k + 1)) el.setAttribute(ATTRS[k], f[k + 1]);
+      if (f[i + 1] !== SAME) el.setAttribute('data-utility', f[i + 1]);
+      if (f[i + 2] !== SAME) el.setAttribute('data-policy', f[i + 2]);
+      if (f[i + 3] !== SAME) el.setAttribute('data-ties', f[i + 3]);
     }
-    if (!same(5)) { if (f[5] === '1') el.setAttribute('data-current', 'true'); else el.removeAttribute('data-current'); }
-    if (!same(6)) { if (f[6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed'); }
+    if (f[i + 4] !== SAME) el.setAttribute('aria-label', f[i + 4]);
+    if (f[i + 5] !== SAME) { if (f[i + 5] === '1') el.setAttribute('data-current', 'true'); else el.removeAttribute('data-current'); }
+    if (f[i + 6] !== SAME) { if (f[i + 6] === '1') el.setAttribute('data-changed', 'true'); else el.removeAttribute('data-changed'); }
   }
 }
 export function rl_lab_fill_rects(ctx, xywh) {
@@ -46,20 +53,18 @@ export function rl_lab_path_polygons(ctx, points, corners) {
     for (let k = 1; k < corners; k++) ctx.lineTo(points[i + 2 * k], points[i + 2 * k + 1]);
   }
 }
-export function rl_lab_fill_texts(ctx, payload) {
-  for (const rec of payload.split('\u001e')) {
-    if (!rec) continue;
-    const f = rec.split('\u001f');
-    ctx.fillText(f[2], +f[0], +f[1]);
-  }
+export function rl_lab_fill_texts(ctx, xy, texts) {
+  const t = texts.split('\u001e');
+  for (let i = 0; i < t.length && 2 * i + 1 < xy.length; i++) ctx.fillText(t[i], xy[2 * i], xy[2 * i + 1]);
 }
 "#)]
 extern "C" {
-    /// Applies cell records `index, utility, policy, ties, label, current, changed, kind`
-    /// (kind `w`: a wall, whose value attributes are removed).
+    /// Applies cell records `index, utility, policy, ties, label, current, changed, kind`,
+    /// every field ended by U+001F (kind `w`: a wall, whose value attributes are removed).
     fn rl_lab_write_cells(root: &Element, payload: &str);
-    /// Draws text records `x, y, text` with the context's current font and fill.
-    fn rl_lab_fill_texts(ctx: &CanvasRenderingContext2d, payload: &str);
+    /// Draws the texts (separated by U+001E) at the points `x, y, …` with the
+    /// context's current font and fill.
+    fn rl_lab_fill_texts(ctx: &CanvasRenderingContext2d, xy: &[f64], texts: &str);
     /// Fills rectangles `x, y, w, h, …` with the current fill.
     fn rl_lab_fill_rects(ctx: &CanvasRenderingContext2d, xywh: &[f64]);
     /// Adds polygons of `corners` points `x, y, …` to the current path.
@@ -88,15 +93,33 @@ pub fn write_cells(root: &Element, payload: &str) {
     }
 }
 
-/// Draws many texts in one call.
-pub fn fill_texts(ctx: &CanvasRenderingContext2d, payload: &str) {
-    if !payload.is_empty() {
-        rl_lab_fill_texts(ctx, payload);
-    }
+/// Texts to draw in one call: their points as numbers (no formatting of
+/// coordinates), their characters as one string.
+#[derive(Debug, Default)]
+pub struct Texts {
+    xy: Vec<f64>,
+    text: String,
 }
 
-/// Appends one text record.
-pub fn push_text(out: &mut String, x: f64, y: f64, text: &str) {
-    use std::fmt::Write;
-    let _ = write!(out, "{x:.1}{FIELD}{y:.1}{FIELD}{text}{RECORD}");
+impl Texts {
+    pub fn clear(&mut self) {
+        self.xy.clear();
+        self.text.clear();
+    }
+
+    /// Adds a text at (x, y), written into the buffer by `write`.
+    pub fn push(&mut self, x: f64, y: f64, write: impl FnOnce(&mut String)) {
+        if !self.xy.is_empty() {
+            self.text.push(RECORD);
+        }
+        self.xy.extend([x, y]);
+        write(&mut self.text);
+    }
+
+    /// Draws them with the context's current font and fill.
+    pub fn fill(&self, ctx: &CanvasRenderingContext2d) {
+        if !self.xy.is_empty() {
+            rl_lab_fill_texts(ctx, &self.xy, &self.text);
+        }
+    }
 }

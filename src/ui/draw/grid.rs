@@ -5,7 +5,7 @@
 
 use super::{prepare, DrawError};
 use crate::gridworld::{Action, Cell, Gridworld};
-use crate::i18n::{fmt_num, localise_number, Lang};
+use crate::i18n::{fmt_num, localise_number, push_num, Lang};
 use crate::ui::{batch, palette};
 use std::cell::RefCell;
 use wasm_bindgen::JsValue;
@@ -258,22 +258,20 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
     if show_text {
         // Pass 3: values, one font.
         ctx.set_font(&value_font);
+        let mut texts = batch::Texts::default();
         for (ink, want_light) in [("#1d1d1f", false), ("#ffffff", true)] {
             ctx.set_fill_style_str(ink);
-            let mut texts = String::new();
+            texts.clear();
             // NaN: a value not shown (the number an exercise asks for).
             for &i in cells.iter().filter(|&&i| !pic.utility[i].is_nan()) {
                 if light[i] == want_light {
                     let (x, y) = place(i);
-                    batch::push_text(
-                        &mut texts,
-                        x + s0 / 2.0,
-                        y + s0 / 2.0,
-                        &fmt_num(pic.lang, pic.utility[i], pic.decimals),
-                    );
+                    texts.push(x + s0 / 2.0, y + s0 / 2.0, |out| {
+                        push_num(out, pic.lang, pic.utility[i], pic.decimals)
+                    });
                 }
             }
-            batch::fill_texts(&ctx, &texts);
+            texts.fill(&ctx);
         }
         // Pass 4: badges (start, own rewards, terminal rewards).
         ctx.set_font(&badge_font);

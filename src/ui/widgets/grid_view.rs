@@ -26,7 +26,7 @@
 
 use crate::gridworld::{Action, Gridworld};
 use crate::i18n::{Lang, Text};
-use crate::report::CellLabels;
+use crate::report::{CellLabels, LabelScratch};
 use crate::solve::Greedy;
 use crate::ui::draw::grid::{draw_grid, draw_grid_sized, GridPicture};
 use crate::ui::hooks::{now_ms, use_lang};
@@ -434,10 +434,10 @@ struct Written {
 /// Writes `data-utility`, `data-policy`, `data-ties`, `data-current`,
 /// `data-changed` and the `aria-label` of the overlay's `cells` (grid
 /// indices, in the overlay's order), in one batch of the fields that changed
-/// since the last write. (The cache's strings are reused, so a redraw
-/// allocates little but the labels.)
+/// since the last write. (The labels are written into reused buffers and
+/// swapped into the cache when they changed, so a redraw allocates little.)
 fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], written: &mut [Written]) {
-    use crate::ui::batch::{write_cells, FIELD, RECORD, SAME};
+    use crate::ui::batch::{write_cells, FIELD, SAME};
     use std::fmt::Write;
     let CellData {
         grid: g,
@@ -449,7 +449,8 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
     } = *data;
     let mut payload = String::new();
     let labels = CellLabels::new(lang);
-    let (mut utility, mut ties) = (String::new(), String::new());
+    let (mut utility, mut ties, mut label) = (String::new(), String::new(), String::new());
+    let mut scratch = LabelScratch::default();
     let flag = |on: bool| if on { "1" } else { "0" };
     for (k, &i) in cells.iter().enumerate() {
         let (r, c) = g.position(i);
@@ -458,11 +459,12 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
         ties.clear();
         // NaN: not shown (an exercise hides the number it asks for). A cell
         // painted into a wall loses the attributes it had as an open cell.
-        let (policy, label, is_current, is_changed) = if wall {
-            ("", labels.label(g, r, c, 0.0, &[]), false, false)
+        let (policy, is_current, is_changed) = if wall {
+            labels.write_label(&mut label, &mut scratch, g, r, c, 0.0, &[]);
+            ("", false, false)
         } else {
             if !u[i].is_nan() {
-                let _ = write!(utility, "{}", u[i]);
+                crate::decimal::push_shortest(&mut utility, u[i]);
             }
             for (n, &a) in greedy.ties[i].iter().enumerate() {
                 if n > 0 {
@@ -470,9 +472,9 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
                 }
                 ties.push_str(Action::from_index(a).name());
             }
+            labels.write_label(&mut label, &mut scratch, g, r, c, u[i], &greedy.ties[i]);
             (
                 greedy.action[i].map(|a| Action::from_index(a).name()).unwrap_or(""),
-                labels.label(g, r, c, u[i], &greedy.ties[i]),
                 current == Some(i),
                 changed.contains(&i),
             )
@@ -503,7 +505,7 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
         }
         payload.push(FIELD);
         payload.push(if wall { 'w' } else { 'o' });
-        payload.push(RECORD);
+        payload.push(FIELD);
         if w.utility != utility {
             w.utility.clear();
             w.utility.push_str(&utility);
@@ -513,7 +515,9 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
             w.ties.push_str(&ties);
         }
         w.policy = policy;
-        w.label = label;
+        if w.label != label {
+            std::mem::swap(&mut w.label, &mut label);
+        }
         w.current = is_current;
         w.changed = is_changed;
         w.wall = Some(wall);
