@@ -30,8 +30,11 @@ use std::rc::Rc;
 
 /// The sweep cap of every live solve.
 pub const MAX_SWEEPS: usize = solve::DEFAULT_MAX_SWEEPS;
-/// Milliseconds of solving in the message that changed the layout.
-pub const APPLY_BUDGET_MS: f64 = 6.0;
+/// Milliseconds of solving in the message that changed the layout: the
+/// change's frame also draws the grid (4–7 ms of canvas on 100 × 100 in
+/// Chromium on this project's machine), so 4 ms keeps it within a 60 Hz
+/// frame; with 6 ms, the 100 × 100 slider took 2–2.5 ms longer (24 December).
+pub const APPLY_BUDGET_MS: f64 = 4.0;
 /// Milliseconds of solving in each later animation frame.
 pub const FRAME_BUDGET_MS: f64 = 8.0;
 
