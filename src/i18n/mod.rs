@@ -364,8 +364,9 @@ pub fn with_minus(s: &str) -> String {
 type Bundle = FluentBundle<FluentResource>;
 
 thread_local! {
-    /// The three bundles, built on first use (a bundle is not `Sync`).
-    static BUNDLES: RefCell<Option<Vec<Bundle>>> = const { RefCell::new(None) };
+    /// The bundles, each built on its language's first use (a bundle is not
+    /// `Sync`): a page in English never parses the other catalogues.
+    static BUNDLES: RefCell<[Option<Bundle>; Lang::ALL.len()]> = const { RefCell::new([const { None }; Lang::ALL.len()]) };
 }
 
 fn build(lang: Lang) -> Bundle {
@@ -386,8 +387,7 @@ fn build(lang: Lang) -> Bundle {
 fn with_bundle<R>(lang: Lang, f: impl FnOnce(&Bundle) -> R) -> R {
     BUNDLES.with(|b| {
         let mut b = b.borrow_mut();
-        let bundles = b.get_or_insert_with(|| Lang::ALL.iter().map(|&l| build(l)).collect());
-        f(&bundles[lang.index()])
+        f(b[lang.index()].get_or_insert_with(|| build(lang)))
     })
 }
 
