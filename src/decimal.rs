@@ -54,12 +54,6 @@ pub fn push_fixed(out: &mut String, v: f64, decimals: usize, sep: char) {
     }
 }
 
-/// Appends the shortest digits that read back as `v` (Ryū: `0.705`, `1.0`,
-/// `1e-7`; `NaN`, `inf`, `-inf`), for machine-readable attributes.
-pub fn push_shortest(out: &mut String, v: f64) {
-    out.push_str(ryu::Buffer::new().format(v));
-}
-
 /// `v` with `decimals` places and a decimal point (see [`push_fixed`]).
 pub fn fixed(v: f64, decimals: usize) -> String {
     let mut s = String::new();
@@ -92,7 +86,6 @@ fn fast_digits(v: f64, decimals: usize) -> Option<u64> {
 mod tests {
     use super::*;
     use crate::rng::{below, chance, uniform, LabRng};
-    use rand::RngCore;
 
     /// What core prints, with the minus of a zero dropped.
     fn reference(v: f64, d: usize) -> String {
@@ -202,33 +195,6 @@ mod tests {
         ] {
             for d in [0, 1, 2, 3, 4, 9, 15, 16, 20] {
                 check(v, d);
-            }
-        }
-    }
-
-    #[test]
-    fn the_shortest_digits_read_back_as_the_same_number() {
-        let mut rng = LabRng::new(12);
-        let mut s = String::new();
-        for k in 0..200_000 {
-            let v = if k % 2 == 0 {
-                uniform(&mut rng, -2.0, 2.0)
-            } else {
-                f64::from_bits(rng.next_u64())
-            };
-            s.clear();
-            push_shortest(&mut s, v);
-            let back: f64 = s.parse().unwrap_or(f64::NAN);
-            assert!(
-                back.to_bits() == v.to_bits() || (v.is_nan() && back.is_nan()),
-                "{v:e} printed {s}"
-            );
-            // No longer than core's shortest Display, exponent aside.
-            if v.is_finite() && v.abs() > 1e-5 && v.abs() < 1e15 {
-                assert!(
-                    s.trim_end_matches(".0").len() <= format!("{v}").len(),
-                    "{v:e} printed {s}"
-                );
             }
         }
     }

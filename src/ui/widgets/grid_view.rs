@@ -464,7 +464,7 @@ fn write_cell_data(root: &web_sys::Element, data: &CellData, cells: &[usize], wr
             ("", false, false)
         } else {
             if !u[i].is_nan() {
-                crate::decimal::push_shortest(&mut utility, u[i]);
+                let _ = write!(utility, "{}", u[i]);
             }
             for (n, &a) in greedy.ties[i].iter().enumerate() {
                 if n > 0 {
