@@ -300,7 +300,7 @@ test('eligibility traces as a heat map: none without λ, e(s,a) with SARSA(λ)',
   await context.close();
 });
 
-test('budget: a 10 000-episode Run on the AIMA grid finishes in under 1 s and the page keeps drawing frames', async () => {
+test('budget: a 10 000-episode Run on the AIMA grid, timed; the page keeps drawing frames during it', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url);
   await openLearn(page);
   await setField(page, 'Episodes per Run', 10000);
