@@ -8,14 +8,14 @@
 //! the page's time while γ is dragged (a Chromium profile, 24 December), so
 //! the common case takes a shorter road:
 //!
-//! x = |v| · 10^d is one correctly rounded product, so the exact x* = |v| · 10^d
-//! lies within |x| · 2⁻⁵³ of it. Unless x's fractional part f is within that
+//! The computed x = fl(|v| · 10^d) (10^d exact for d ≤ 15) is one correctly
+//! rounded product, so the exact x* = |v| · 10^d lies within |x| · 2⁻⁵³ of it. Unless x's fractional part f is within that
 //! error of ½, x* rounds to the same integer n as x does (n = ⌊x⌋ + [f > ½]),
 //! and the printed number is n's digits with the point d places from the
 //! right. Near ½ (where core's rule, round half to even on the exact binary
 //! value, decides), for large numbers (x ≥ 2⁵²) and for NaN and ±∞, the
 //! number goes through core's formatter as before; the tests compare both
-//! roads on millions of values, halves and their neighbours included.
+//! roads on over a million values, halves and their neighbours included.
 
 use std::fmt::Write;
 
