@@ -391,3 +391,93 @@ fn simd_dot_and_axpy_give_the_scalar_bits() {
         }
     }
 }
+
+/// A dense layer's simd128 forward pass (two rows at a time) gives the bits
+/// of the scalar z_j = b_j + Σ W_ji x_i in [`rl_lab::nn::dot`]'s order, for
+/// odd and even row counts and every input count from 1 to 13.
+#[wasm_bindgen_test]
+fn simd_forward_gives_the_scalar_bits() {
+    let mut rng = rl_lab::rng::LabRng::new(11);
+    for inputs in 1..14 {
+        for outputs in 1..6 {
+            let layer = rl_lab::nn::Dense::new(
+                inputs,
+                outputs,
+                rl_lab::nn::Activation::Identity,
+                rl_lab::nn::Init::Xavier,
+                &mut rng,
+            );
+            let biases: Vec<f64> = (0..outputs)
+                .map(|_| rl_lab::rng::uniform(&mut rng, -0.5, 0.5))
+                .collect();
+            let layer = rl_lab::nn::Dense { biases, ..layer };
+            let x: Vec<f64> = (0..inputs).map(|_| rl_lab::rng::uniform(&mut rng, -2.0, 2.0)).collect();
+            let mut z = vec![0.0; outputs];
+            layer.forward_into(&x, &mut z);
+            for (j, got) in z.iter().enumerate() {
+                let row = &layer.weights[j * inputs..(j + 1) * inputs];
+                let mut acc = [0.0f64; 4];
+                for k in 0..inputs / 4 {
+                    for lane in 0..4 {
+                        acc[lane] += row[4 * k + lane] * x[4 * k + lane];
+                    }
+                }
+                let mut sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+                for k in 4 * (inputs / 4)..inputs {
+                    sum += row[k] * x[k];
+                }
+                let want = layer.biases[j] + sum;
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "{inputs} inputs, {outputs} outputs, row {j}"
+                );
+            }
+        }
+    }
+}
+
+/// Adam's simd128 step (two parameters at a time) gives the bits of the
+/// scalar formulas of `nn::optimizer`'s docs, over three steps, on layers
+/// with odd and even parameter counts.
+#[wasm_bindgen_test]
+fn simd_adam_gives_the_scalar_bits() {
+    use rl_lab::nn::{Activation, Gradients, Network, Optimizer, OptimizerConfig};
+    let mut rng = rl_lab::rng::LabRng::new(5);
+    let mut net = Network::new(&[3, 5, 2], Activation::Relu, Activation::Identity, &mut rng).unwrap();
+    let (alpha, b1, b2, eps) = (0.01, 0.9, 0.999, 1e-8);
+    let mut opt = Optimizer::new(OptimizerConfig::adam(alpha), &net).unwrap();
+    let flat = |n: &Network| -> Vec<f64> {
+        n.layers
+            .iter()
+            .flat_map(|l| l.weights.iter().chain(&l.biases).copied())
+            .collect()
+    };
+    let mut want = flat(&net);
+    let (mut m, mut v) = (vec![0.0f64; want.len()], vec![0.0f64; want.len()]);
+    let (mut p1, mut p2) = (1.0f64, 1.0f64);
+    for _ in 0..3 {
+        let mut g = Gradients::zeros(&net);
+        for w in g.weights.iter_mut().chain(g.biases.iter_mut()).flatten() {
+            *w = rl_lab::rng::uniform(&mut rng, -1.0, 1.0);
+        }
+        let gflat: Vec<f64> = g
+            .weights
+            .iter()
+            .zip(&g.biases)
+            .flat_map(|(w, b)| w.iter().chain(b).copied())
+            .collect();
+        opt.step(&mut net, &g);
+        p1 *= b1;
+        p2 *= b2;
+        let (c1, c2) = (1.0 - p1, 1.0 - p2);
+        for (((w, d), m), v) in want.iter_mut().zip(&gflat).zip(m.iter_mut()).zip(v.iter_mut()) {
+            *m = b1 * *m + (1.0 - b1) * d;
+            *v = b2 * *v + (1.0 - b2) * (d * d);
+            *w -= alpha * (*m / c1) / ((*v / c2).sqrt() + eps);
+        }
+        for (k, (got, want)) in flat(&net).iter().zip(&want).enumerate() {
+            assert_eq!(got.to_bits(), want.to_bits(), "parameter {k}");
+        }
+    }
+}

@@ -248,7 +248,7 @@ impl DqnConfig {
 }
 
 /// The last minibatch: which transitions were replayed and how far off Q was.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Minibatch {
     /// Slots of the replay memory (with repeats: drawn with replacement).
     pub indices: Vec<usize>,
@@ -549,14 +549,14 @@ impl<E: Environment> Dqn<E> {
         self.grads.clear();
         let gamma = self.config.discount;
         let loss = self.config.loss;
-        let mut record = Minibatch {
-            indices: self.batch.clone(),
-            targets: Vec::with_capacity(b),
-            predictions: Vec::with_capacity(b),
-            td_errors: Vec::with_capacity(b),
-            loss: 0.0,
-            gradient_norm: 0.0,
-        };
+        // The last record's buffers are reused: no allocation per step.
+        let mut record = self.last_batch.take().unwrap_or_default();
+        record.indices.clone_from(&self.batch);
+        for column in [&mut record.targets, &mut record.predictions, &mut record.td_errors] {
+            column.clear();
+            column.reserve(b);
+        }
+        record.loss = 0.0;
         let mut output_gradient = vec![0.0; self.env.num_actions()];
         for &slot in &self.batch {
             let Some(t) = self.replay.get(slot) else {

@@ -78,4 +78,23 @@ impl Activation {
             Activation::Tanh => values.iter_mut().for_each(|v| *v = crate::math::tanh(*v)),
         }
     }
+
+    /// δ_k ← δ_k · f'(z_k) for every k, from the outputs a_k (one loop per
+    /// function, the `match` outside it).
+    #[inline]
+    pub fn scale_by_derivative(self, deltas: &mut [f64], outputs: &[f64]) {
+        match self {
+            Activation::Identity => {}
+            Activation::Relu => {
+                for (d, a) in deltas.iter_mut().zip(outputs) {
+                    *d *= Activation::Relu.derivative_from_output(*a);
+                }
+            }
+            Activation::Tanh => {
+                for (d, a) in deltas.iter_mut().zip(outputs) {
+                    *d *= Activation::Tanh.derivative_from_output(*a);
+                }
+            }
+        }
+    }
 }

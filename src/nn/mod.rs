@@ -169,14 +169,7 @@ impl Dense {
     /// a = f(W x + b) into `out` (`x.len() == inputs`, `out.len() == outputs`).
     #[inline]
     pub fn forward_into(&self, x: &[f64], out: &mut [f64]) {
-        // z_j = b_j + W_j· x
-        for ((z, b), row) in out
-            .iter_mut()
-            .zip(&self.biases)
-            .zip(self.weights.chunks_exact(self.inputs))
-        {
-            *z = b + dot(row, x);
-        }
+        affine_into(&self.weights, self.inputs, &self.biases, x, out);
         self.activation.apply_all(out);
     }
 
@@ -390,11 +383,7 @@ impl Network {
             // δ_l = ∂L/∂a_l ⊙ f'(z_l), in place.
             let delta = &mut above[0];
             let a = &trace.activations[l + 1];
-            if layer.activation != Activation::Identity {
-                for (d, a) in delta.iter_mut().zip(a) {
-                    *d *= layer.activation.derivative_from_output(*a);
-                }
-            }
+            layer.activation.scale_by_derivative(delta, a);
             // ∂L/∂b_l = δ_l;  ∂L/∂W_j· += δ_j a_{l−1};  ∂L/∂a_{l−1} = Σ_j δ_j W_j·.
             let input = &trace.activations[l];
             let below = &mut below[l];
@@ -562,6 +551,67 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     sum
 }
 
+/// z_j = b_j + [`dot`](W_j·, x) for every row j of the row-major `weights`
+/// (`inputs` to a row).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+pub fn affine_into(weights: &[f64], inputs: usize, biases: &[f64], x: &[f64], out: &mut [f64]) {
+    for ((z, b), row) in out.iter_mut().zip(biases).zip(weights.chunks_exact(inputs.max(1))) {
+        *z = b + dot(row, x);
+    }
+}
+
+/// [`affine_into`] on wasm32 with simd128, two rows at a time: rows j and
+/// j + 1 keep their four partial sums each in two `f64x2`, and at the end
+/// two lane shuffles add each row's (0 + 1) and (2 + 3) side by side, so
+/// both z's come out of one vector with [`dot`]'s bits (same sums, same
+/// order). A layer of four inputs, the cart-pole network's first, would
+/// otherwise pay a whole [`dot`] call's set-up for one iteration per row.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+pub fn affine_into(weights: &[f64], inputs: usize, biases: &[f64], x: &[f64], out: &mut [f64]) {
+    use crate::pairs::{load, store};
+    use core::arch::wasm32::*;
+    let inputs = inputs.max(1);
+    let x = &x[..inputs.min(x.len())];
+    let n = x.len();
+    let full = n / 4 * 4;
+    let mut rows = weights.chunks_exact(2 * inputs);
+    let mut zs = out.chunks_exact_mut(2);
+    let mut bs = biases.chunks_exact(2);
+    for ((two_rows, z2), b2) in (&mut rows).zip(&mut zs).zip(&mut bs) {
+        let (wj, wk) = two_rows.split_at(inputs);
+        let zero = f64x2_splat(0.0);
+        let (mut lo_j, mut hi_j, mut lo_k, mut hi_k) = (zero, zero, zero, zero);
+        let mut c = 0;
+        while c < full {
+            let (x01, x23) = (load(x, c), load(x, c + 2));
+            lo_j = f64x2_add(lo_j, f64x2_mul(load(wj, c), x01));
+            hi_j = f64x2_add(hi_j, f64x2_mul(load(wj, c + 2), x23));
+            lo_k = f64x2_add(lo_k, f64x2_mul(load(wk, c), x01));
+            hi_k = f64x2_add(hi_k, f64x2_mul(load(wk, c + 2), x23));
+            c += 4;
+        }
+        // (acc₀ + acc₁) and (acc₂ + acc₃) of row j in lane 0, of row k in lane 1.
+        let s01 = f64x2_add(i64x2_shuffle::<0, 2>(lo_j, lo_k), i64x2_shuffle::<1, 3>(lo_j, lo_k));
+        let s23 = f64x2_add(i64x2_shuffle::<0, 2>(hi_j, hi_k), i64x2_shuffle::<1, 3>(hi_j, hi_k));
+        let mut sum = f64x2_add(s01, s23);
+        for k in full..n {
+            sum = f64x2_add(sum, f64x2_mul(f64x2(wj[k], wk[k]), f64x2_splat(x[k])));
+        }
+        store(z2, 0, f64x2_add(load(b2, 0), sum));
+    }
+    // An odd last row.
+    for ((z, b), row) in zs
+        .into_remainder()
+        .iter_mut()
+        .zip(bs.remainder())
+        .zip(rows.remainder().chunks_exact(inputs))
+    {
+        *z = b + dot(row, x);
+    }
+}
+
 /// y_k += a x_k for every k (elementwise, so any grouping gives the same bits).
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 #[inline(always)]
@@ -571,7 +621,7 @@ pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
     }
 }
 
-/// [`axpy`] on wasm32 with simd128, two elements at a time.
+/// [`axpy`] on wasm32 with simd128, four elements (two pairs) at a time, then a pair and a single one.
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 #[inline(always)]
 pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
@@ -580,12 +630,22 @@ pub fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
     let n = y.len().min(x.len());
     let (y, x) = (&mut y[..n], &x[..n]);
     let av = f64x2_splat(a);
-    let mut cy = y.chunks_exact_mut(2);
-    let mut cx = x.chunks_exact(2);
-    for (y2, x2) in (&mut cy).zip(&mut cx) {
-        store(y2, 0, f64x2_add(load(y2, 0), f64x2_mul(av, load(x2, 0))));
+    // Four elements (two pairs) an iteration: the page's opt-level "s"
+    // does not unroll, and a 4-input layer's rows are one iteration each.
+    let mut cy = y.chunks_exact_mut(4);
+    let mut cx = x.chunks_exact(4);
+    for (y4, x4) in (&mut cy).zip(&mut cx) {
+        let lo = f64x2_add(load(y4, 0), f64x2_mul(av, load(x4, 0)));
+        let hi = f64x2_add(load(y4, 2), f64x2_mul(av, load(x4, 2)));
+        store(y4, 0, lo);
+        store(y4, 2, hi);
     }
-    for (y, x) in cy.into_remainder().iter_mut().zip(cx.remainder()) {
+    let (ry, rx) = (cy.into_remainder(), cx.remainder());
+    let pair = ry.len() / 2 * 2;
+    if pair == 2 {
+        store(ry, 0, f64x2_add(load(ry, 0), f64x2_mul(av, load(rx, 0))));
+    }
+    for (y, x) in ry[pair..].iter_mut().zip(&rx[pair..]) {
         *y += a * x;
     }
 }

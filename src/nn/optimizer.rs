@@ -148,20 +148,86 @@ impl Optimizer {
                 let (Some(m), Some(v)) = (self.first_moment.as_mut(), self.second_moment.as_mut()) else {
                     return; // invariant: Adam always has its moments (set in `new`)
                 };
-                let update = |theta: &mut [f64], grad: &[f64], m: &mut [f64], v: &mut [f64]| {
-                    for (((t, d), m), v) in theta.iter_mut().zip(grad).zip(m.iter_mut()).zip(v.iter_mut()) {
-                        *m = beta1 * *m + (1.0 - beta1) * d;
-                        *v = beta2 * *v + (1.0 - beta2) * (d * d);
-                        let m_hat = *m / c1;
-                        let v_hat = *v / c2;
-                        *t -= learning_rate * m_hat / (v_hat.sqrt() + epsilon);
-                    }
+                let adam = AdamStep {
+                    learning_rate,
+                    beta1,
+                    beta2,
+                    epsilon,
+                    c1,
+                    c2,
                 };
                 for (l, layer) in network.layers.iter_mut().enumerate() {
-                    update(&mut layer.weights, &g.weights[l], &mut m.weights[l], &mut v.weights[l]);
-                    update(&mut layer.biases, &g.biases[l], &mut m.biases[l], &mut v.biases[l]);
+                    adam.update(&mut layer.weights, &g.weights[l], &mut m.weights[l], &mut v.weights[l]);
+                    adam.update(&mut layer.biases, &g.biases[l], &mut m.biases[l], &mut v.biases[l]);
                 }
             }
+        }
+    }
+}
+
+/// One Adam step's constants: the settings and the bias corrections
+/// c₁ = 1 − β₁ᵗ, c₂ = 1 − β₂ᵗ.
+#[derive(Debug, Clone, Copy)]
+struct AdamStep {
+    learning_rate: f64,
+    beta1: f64,
+    beta2: f64,
+    epsilon: f64,
+    c1: f64,
+    c2: f64,
+}
+
+impl AdamStep {
+    /// The module's Adam update of one parameter θ with gradient d.
+    #[inline(always)]
+    fn update_one(&self, t: &mut f64, d: f64, m: &mut f64, v: &mut f64) {
+        *m = self.beta1 * *m + (1.0 - self.beta1) * d;
+        *v = self.beta2 * *v + (1.0 - self.beta2) * (d * d);
+        let m_hat = *m / self.c1;
+        let v_hat = *v / self.c2;
+        *t -= self.learning_rate * m_hat / (v_hat.sqrt() + self.epsilon);
+    }
+
+    /// [`AdamStep::update_one`] for every parameter of a slice.
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    #[inline(always)]
+    fn update(&self, theta: &mut [f64], grad: &[f64], m: &mut [f64], v: &mut [f64]) {
+        for (((t, d), m), v) in theta.iter_mut().zip(grad).zip(m.iter_mut()).zip(v.iter_mut()) {
+            self.update_one(t, *d, m, v);
+        }
+    }
+
+    /// [`AdamStep::update`] on wasm32 with simd128, two parameters at a
+    /// time: the same operations lane by lane (division and square root are
+    /// correctly rounded in both), so the same bits as the scalar code; the
+    /// page's opt-level "s" would do its three divisions and a square root
+    /// one parameter at a time.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    fn update(&self, theta: &mut [f64], grad: &[f64], m: &mut [f64], v: &mut [f64]) {
+        use crate::pairs::{load, store};
+        use core::arch::wasm32::*;
+        let n = theta.len().min(grad.len()).min(m.len()).min(v.len());
+        let (theta, grad, m, v) = (&mut theta[..n], &grad[..n], &mut m[..n], &mut v[..n]);
+        let splat = f64x2_splat;
+        let (b1, b2) = (splat(self.beta1), splat(self.beta2));
+        let (one_b1, one_b2) = (splat(1.0 - self.beta1), splat(1.0 - self.beta2));
+        let (c1, c2) = (splat(self.c1), splat(self.c2));
+        let (lr, eps) = (splat(self.learning_rate), splat(self.epsilon));
+        let pairs = n / 2 * 2;
+        for c in (0..pairs).step_by(2) {
+            let d = load(grad, c);
+            let m2 = f64x2_add(f64x2_mul(b1, load(m, c)), f64x2_mul(one_b1, d));
+            let v2 = f64x2_add(f64x2_mul(b2, load(v, c)), f64x2_mul(one_b2, f64x2_mul(d, d)));
+            store(m, c, m2);
+            store(v, c, v2);
+            let m_hat = f64x2_div(m2, c1);
+            let v_hat = f64x2_div(v2, c2);
+            let step = f64x2_div(f64x2_mul(lr, m_hat), f64x2_add(f64x2_sqrt(v_hat), eps));
+            store(theta, c, f64x2_sub(load(theta, c), step));
+        }
+        for k in pairs..n {
+            self.update_one(&mut theta[k], grad[k], &mut m[k], &mut v[k]);
         }
     }
 }
