@@ -1,6 +1,7 @@
 //! Pairs of `f64` in one wasm `v128`: the 16-byte loads and stores the
 //! simd128 kernels (the sweep's cell pairs in [`crate::gridworld::GridModel`],
-//! the network's [`crate::nn::dot`] and [`crate::nn::axpy`]) share.
+//! the network's [`crate::nn::dot`], [`crate::nn::axpy`] and
+//! [`crate::nn::affine_into`], and Adam's step) share.
 //!
 //! Why not `f64x2(s[c], s[c + 1])`: V8 compiles that to two 8-byte loads and
 //! a lane insert, which was the hottest part of the sweep's loop in its

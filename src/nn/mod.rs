@@ -49,7 +49,8 @@
 //!
 //! **Storage.** `weights[j * inputs + i]` holds W_ji (the weight from input
 //! i to unit j): W row-major, one row per unit, as it is written. The
-//! forward pass is one dot product per unit, z_j = b_j + W_j· x; the
+//! forward pass is one dot product per unit, z_j = b_j + W_j· x
+//! ([`affine_into`]; on wasm32 two units at a time); the
 //! backward pass adds scaled rows, ∂L/∂W_j· += δ_j a_{l−1} and
 //! W_lᵀ δ_l = Σ_j δ_j W_j· (skipping units with δ_j = 0, as dead ReLUs are).
 //!
