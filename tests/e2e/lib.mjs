@@ -94,8 +94,16 @@ export async function utilityAt(page, row, col) {
   return v === null ? null : Number(v);
 }
 
-/** Every cell's data-utility as a map "r,c" -> number. */
+/**
+ * Every cell's data-utility as a map "r,c" -> number, once the live solve
+ * has settled: after a change the page shows the warm answer first (from the
+ * values shown before it, within the residual of the stopping rule) and, in
+ * the next frames, the cold one a fresh load of the same parameters shows;
+ * the exact comparisons here are with the cold answer. (Read at once, an
+ * undo on a fast machine gave values 10⁻⁸ off the layout's own.)
+ */
 export async function allUtilities(page) {
+  await page.waitForFunction(() => !document.querySelector('p.status[data-refining="true"]'), null, { timeout: 60_000 });
   return page.$$eval('[role=gridcell][data-utility]', (cells) =>
     Object.fromEntries(cells.map((c) => [`${c.dataset.row},${c.dataset.col}`, Number(c.dataset.utility)])));
 }
