@@ -364,6 +364,23 @@ async fn the_tab_speaks_slovenian_and_german() {
     root.remove();
 }
 
+/// Σ_k a_k b_k as the scalar `nn::dot` sums it: four interleaved partial
+/// sums, added (0 + 1) + (2 + 3), then the rest one by one.
+fn scalar_dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let mut acc = [0.0f64; 4];
+    for k in 0..n / 4 {
+        for lane in 0..4 {
+            acc[lane] += a[4 * k + lane] * b[4 * k + lane];
+        }
+    }
+    let mut sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for k in 4 * (n / 4)..n {
+        sum += a[k] * b[k];
+    }
+    sum
+}
+
 /// The network's simd128 `dot` and `axpy` give the bits of the scalar code
 /// (the same four partial sums in the same order; elementwise updates), for
 /// every length from 0 to 13, so the page trains the native run.
@@ -373,17 +390,11 @@ fn simd_dot_and_axpy_give_the_scalar_bits() {
     for n in 0..14 {
         let a: Vec<f64> = (0..n).map(|_| rl_lab::rng::uniform(&mut rng, -1.0, 1.0)).collect();
         let b: Vec<f64> = (0..n).map(|_| rl_lab::rng::uniform(&mut rng, -1.5, 1.5)).collect();
-        let mut acc = [0.0f64; 4];
-        for k in 0..n / 4 {
-            for lane in 0..4 {
-                acc[lane] += a[4 * k + lane] * b[4 * k + lane];
-            }
-        }
-        let mut want = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-        for k in 4 * (n / 4)..n {
-            want += a[k] * b[k];
-        }
-        assert_eq!(rl_lab::nn::dot(&a, &b).to_bits(), want.to_bits(), "dot, n = {n}");
+        assert_eq!(
+            rl_lab::nn::dot(&a, &b).to_bits(),
+            scalar_dot(&a, &b).to_bits(),
+            "dot, n = {n}"
+        );
         let mut y = b.clone();
         rl_lab::nn::axpy(&mut y, 0.37, &a);
         for k in 0..n {
@@ -416,17 +427,7 @@ fn simd_forward_gives_the_scalar_bits() {
             layer.forward_into(&x, &mut z);
             for (j, got) in z.iter().enumerate() {
                 let row = &layer.weights[j * inputs..(j + 1) * inputs];
-                let mut acc = [0.0f64; 4];
-                for k in 0..inputs / 4 {
-                    for lane in 0..4 {
-                        acc[lane] += row[4 * k + lane] * x[4 * k + lane];
-                    }
-                }
-                let mut sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                for k in 4 * (inputs / 4)..inputs {
-                    sum += row[k] * x[k];
-                }
-                let want = layer.biases[j] + sum;
+                let want = layer.biases[j] + scalar_dot(row, &x);
                 assert_eq!(
                     got.to_bits(),
                     want.to_bits(),

@@ -103,7 +103,7 @@ export async function utilityAt(page, row, col) {
  * undo on a fast machine gave values 10⁻⁸ off the layout's own.)
  */
 export async function allUtilities(page) {
-  await page.waitForFunction(() => !document.querySelector('p.status[data-refining="true"]'), null, { timeout: 60_000 });
+  await settled(page);
   return page.$$eval('[role=gridcell][data-utility]', (cells) =>
     Object.fromEntries(cells.map((c) => [`${c.dataset.row},${c.dataset.col}`, Number(c.dataset.utility)])));
 }
@@ -214,7 +214,7 @@ export async function strokeAndTime(page, cells) {
   }, cells);
 }
 
-/** Waits until the live solve is no longer refining. */
+/** Waits until the live solve is no longer refining (no status says it is). */
 export async function settled(page) {
-  await page.locator('p.status[data-refining="false"]').waitFor({ timeout: 60_000 });
+  await page.waitForFunction(() => !document.querySelector('p.status[data-refining="true"]'), null, { timeout: 60_000 });
 }
