@@ -30,6 +30,7 @@ pub mod series;
 pub mod share;
 pub mod shortcuts;
 pub mod solve;
+pub mod view_module;
 pub mod workloads;
 
 #[cfg(target_arch = "wasm32")]

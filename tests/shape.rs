@@ -239,6 +239,69 @@ fn every_message_id_in_the_code_exists() {
     );
 }
 
+/// The page's own module speaks only `i18n::PAGE_RESOURCES` (the other
+/// views' modules bring the whole catalogue): every message id written in
+/// the files the page is built from is in it. Those files are all of `src/`
+/// but the other views' own (their core folders, their UI folders and
+/// drawings, the modules' side `ui/guest.rs`) and the command line. An id
+/// made at run time escapes this check; the page logs any message it cannot
+/// find to the console, which the e2e tests watch.
+#[test]
+fn the_page_speaks_every_message_its_code_names() {
+    use rl_lab::i18n::{ids, ids_of, Lang, PAGE_RESOURCES};
+    let all: std::collections::BTreeSet<String> = ids(Lang::En).into_iter().collect();
+    let page: std::collections::BTreeSet<String> = ids_of(&PAGE_RESOURCES, Lang::En).into_iter().collect();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let elsewhere = [
+        "bin",
+        "learn",
+        "cartpole",
+        "demos",
+        "deep",
+        "irl",
+        "nn",
+        "ball_in_cup",
+        "workloads.rs",
+        "ui/learn",
+        "ui/cartpole",
+        "ui/demos",
+        "ui/deep",
+        "ui/policy_search",
+        "ui/guest.rs",
+        "ui/draw/learning.rs",
+        "ui/draw/cartpole.rs",
+        "ui/draw/deep.rs",
+        "ui/draw/demos.rs",
+        "ui/draw/policy_search.rs",
+    ];
+    let mut files = 0;
+    let mut missing = Vec::new();
+    for f in rust_files(&root) {
+        let rel = f.strip_prefix(&root).unwrap();
+        if elsewhere.iter().any(|e| rel.starts_with(e)) {
+            continue;
+        }
+        files += 1;
+        let text = fs::read_to_string(&f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            if line.trim_start().starts_with("//") {
+                continue;
+            }
+            for lit in literals(line) {
+                if all.contains(&lit) && !page.contains(&lit) {
+                    missing.push(format!("{}:{}: {lit}", rel.display(), n + 1));
+                }
+            }
+        }
+    }
+    assert!(files > 50, "only {files} files of the page were read");
+    assert!(
+        missing.is_empty(),
+        "the page names messages outside PAGE_RESOURCES (move them to app.ftl, or the code to its view):\n{}",
+        missing.join("\n")
+    );
+}
+
 /// The stylesheet's blocks are closed: an unclosed `@media {` (a merge that
 /// lost one `}`) silently puts every later rule inside the media query.
 #[test]

@@ -10,7 +10,7 @@
 
 use rl_lab::ball_in_cup::fields::{SEARCH_FIELDS, TASK_FIELDS};
 use rl_lab::ball_in_cup::{BallInCup, PolicySearch, SearchConfig, SearchMethod};
-use rl_lab::ui::App;
+use rl_lab::ui::OneModuleApp;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::{Element, HtmlInputElement, HtmlSelectElement};
@@ -25,7 +25,8 @@ fn document() -> web_sys::Document {
 async fn mount() -> Element {
     let root = document().create_element("div").unwrap();
     document().body().unwrap().append_child(&root).unwrap();
-    yew::Renderer::<App>::with_root(root.clone()).render();
+    rl_lab::i18n::use_catalogue(&rl_lab::i18n::RESOURCES);
+    yew::Renderer::<OneModuleApp>::with_root(root.clone()).render();
     yew::scheduler::flush().await;
     let tabs = root.query_selector_all("[role=tab]").unwrap();
     let tab = (0..tabs.length())

@@ -22,7 +22,7 @@
 
 use fluent_bundle::{FluentArgs, FluentBundle, FluentResource, FluentValue};
 use std::borrow::Cow;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 /// The languages RL Lab speaks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -95,72 +95,50 @@ pub const FILES: [&str; 9] = [
     "deep.ftl",
 ];
 
-/// The catalogue's text: (language, file, content).
-pub const RESOURCES: [(Lang, &str, &str); 27] = [
-    (Lang::En, "app.ftl", include_str!("../../static/i18n/en/app.ftl")),
-    (Lang::Sl, "app.ftl", include_str!("../../static/i18n/sl/app.ftl")),
-    (Lang::De, "app.ftl", include_str!("../../static/i18n/de/app.ftl")),
-    (Lang::En, "errors.ftl", include_str!("../../static/i18n/en/errors.ftl")),
-    (Lang::Sl, "errors.ftl", include_str!("../../static/i18n/sl/errors.ftl")),
-    (Lang::De, "errors.ftl", include_str!("../../static/i18n/de/errors.ftl")),
-    (Lang::En, "plan.ftl", include_str!("../../static/i18n/en/plan.ftl")),
-    (Lang::Sl, "plan.ftl", include_str!("../../static/i18n/sl/plan.ftl")),
-    (Lang::De, "plan.ftl", include_str!("../../static/i18n/de/plan.ftl")),
-    (Lang::En, "learn.ftl", include_str!("../../static/i18n/en/learn.ftl")),
-    (Lang::Sl, "learn.ftl", include_str!("../../static/i18n/sl/learn.ftl")),
-    (Lang::De, "learn.ftl", include_str!("../../static/i18n/de/learn.ftl")),
-    (
-        Lang::En,
-        "cartpole.ftl",
-        include_str!("../../static/i18n/en/cartpole.ftl"),
-    ),
-    (
-        Lang::Sl,
-        "cartpole.ftl",
-        include_str!("../../static/i18n/sl/cartpole.ftl"),
-    ),
-    (
-        Lang::De,
-        "cartpole.ftl",
-        include_str!("../../static/i18n/de/cartpole.ftl"),
-    ),
-    (Lang::En, "demos.ftl", include_str!("../../static/i18n/en/demos.ftl")),
-    (Lang::Sl, "demos.ftl", include_str!("../../static/i18n/sl/demos.ftl")),
-    (Lang::De, "demos.ftl", include_str!("../../static/i18n/de/demos.ftl")),
-    (
-        Lang::En,
-        "exercise.ftl",
-        include_str!("../../static/i18n/en/exercise.ftl"),
-    ),
-    (
-        Lang::Sl,
-        "exercise.ftl",
-        include_str!("../../static/i18n/sl/exercise.ftl"),
-    ),
-    (
-        Lang::De,
-        "exercise.ftl",
-        include_str!("../../static/i18n/de/exercise.ftl"),
-    ),
-    (
-        Lang::En,
-        "policy_search.ftl",
-        include_str!("../../static/i18n/en/policy_search.ftl"),
-    ),
-    (
-        Lang::Sl,
-        "policy_search.ftl",
-        include_str!("../../static/i18n/sl/policy_search.ftl"),
-    ),
-    (
-        Lang::De,
-        "policy_search.ftl",
-        include_str!("../../static/i18n/de/policy_search.ftl"),
-    ),
-    (Lang::En, "deep.ftl", include_str!("../../static/i18n/en/deep.ftl")),
-    (Lang::Sl, "deep.ftl", include_str!("../../static/i18n/sl/deep.ftl")),
-    (Lang::De, "deep.ftl", include_str!("../../static/i18n/de/deep.ftl")),
-];
+/// One message file in one language: (language, file, content).
+pub type Resource = (Lang, &'static str, &'static str);
+
+/// A catalogue file in the three languages.
+macro_rules! in_three {
+    ($file:literal) => {
+        [
+            (Lang::En, $file, include_str!(concat!("../../static/i18n/en/", $file))),
+            (Lang::Sl, $file, include_str!(concat!("../../static/i18n/sl/", $file))),
+            (Lang::De, $file, include_str!(concat!("../../static/i18n/de/", $file))),
+        ]
+    };
+}
+
+/// Files in three languages, one after the other.
+macro_rules! flat {
+    ($($file:ident),* $(,)?) => { [$($file[0], $file[1], $file[2]),*] };
+}
+
+const APP: [Resource; 3] = in_three!("app.ftl");
+const ERRORS: [Resource; 3] = in_three!("errors.ftl");
+const PLAN: [Resource; 3] = in_three!("plan.ftl");
+const LEARN: [Resource; 3] = in_three!("learn.ftl");
+const CARTPOLE: [Resource; 3] = in_three!("cartpole.ftl");
+const DEMOS: [Resource; 3] = in_three!("demos.ftl");
+const EXERCISE: [Resource; 3] = in_three!("exercise.ftl");
+const POLICY_SEARCH: [Resource; 3] = in_three!("policy_search.ftl");
+const DEEP: [Resource; 3] = in_three!("deep.ftl");
+
+/// The whole catalogue, in [`FILES`]' order.
+pub const RESOURCES: [Resource; 27] = flat![APP, ERRORS, PLAN, LEARN, CARTPOLE, DEMOS, EXERCISE, POLICY_SEARCH, DEEP];
+
+/// What the page's own module speaks: the app's frame, the errors, the Plan
+/// view and its exercises (each other view's module brings the whole
+/// catalogue: [`use_catalogue`]). `tests/shape.rs` checks that the page's
+/// code names no message outside it.
+pub const PAGE_RESOURCES: [Resource; 12] = flat![APP, ERRORS, PLAN, EXERCISE];
+
+/// The files a module speaks before [`use_catalogue`] says otherwise: the
+/// page's in the browser, every file natively (the command line, the tests).
+#[cfg(target_arch = "wasm32")]
+const DEFAULT_RESOURCES: &[Resource] = &PAGE_RESOURCES;
+#[cfg(not(target_arch = "wasm32"))]
+const DEFAULT_RESOURCES: &[Resource] = &RESOURCES;
 
 /// An argument of a message.
 #[derive(Debug, Clone, PartialEq)]
@@ -367,13 +345,30 @@ thread_local! {
     /// The bundles, each built on its language's first use (a bundle is not
     /// `Sync`): a page in English never parses the other catalogues.
     static BUNDLES: RefCell<[Option<Bundle>; Lang::ALL.len()]> = const { RefCell::new([const { None }; Lang::ALL.len()]) };
+    /// The files the bundles are built from.
+    static CATALOGUE: Cell<&'static [Resource]> = const { Cell::new(DEFAULT_RESOURCES) };
+    /// Told of a message found in no language (the page logs it to the console).
+    static ON_MISSING: Cell<Option<fn(&str)>> = const { Cell::new(None) };
+}
+
+/// The files this module speaks from now on (a view's module: the whole
+/// catalogue, [`RESOURCES`]); the bundles are built again from them.
+pub fn use_catalogue(files: &'static [Resource]) {
+    CATALOGUE.with(|c| c.set(files));
+    BUNDLES.with(|b| *b.borrow_mut() = [const { None }; Lang::ALL.len()]);
+}
+
+/// `report` is told the id of every message found in no language (shown as
+/// its id): the page sends it to the console, where the tests look.
+pub fn on_missing(report: fn(&str)) {
+    ON_MISSING.with(|m| m.set(Some(report)));
 }
 
 fn build(lang: Lang) -> Bundle {
     let id: unic_langid::LanguageIdentifier = lang.code().parse().expect("the three codes are valid language ids");
     let mut bundle = FluentBundle::new(vec![id]);
     bundle.set_use_isolating(false);
-    for (l, file, text) in RESOURCES {
+    for &(l, file, text) in CATALOGUE.with(Cell::get) {
         if l == lang {
             // A resource with a syntax error keeps the messages it could read;
             // the catalogue tests fail on any such error.
@@ -415,10 +410,18 @@ pub fn format(lang: Lang, id: &str, args: &[(&'static str, Arg)]) -> String {
     let found = with_bundle(lang, |b| format_in(b, id, &fluent_args));
     match found {
         Some(s) => s,
-        None if lang != Lang::En => {
-            with_bundle(Lang::En, |b| format_in(b, id, &fluent_args)).unwrap_or_else(|| id.to_string())
-        }
-        None => id.to_string(),
+        None => match (lang != Lang::En)
+            .then(|| with_bundle(Lang::En, |b| format_in(b, id, &fluent_args)))
+            .flatten()
+        {
+            Some(s) => s,
+            None => {
+                if let Some(report) = ON_MISSING.with(Cell::get) {
+                    report(id);
+                }
+                id.to_string()
+            }
+        },
     }
 }
 
@@ -441,8 +444,13 @@ fn format_in(bundle: &Bundle, id: &str, args: &FluentArgs) -> Option<String> {
 /// Every message id (with its attributes as `id.attribute`) of `lang`'s
 /// catalogue, for the tests and the catalogue checks.
 pub fn ids(lang: Lang) -> Vec<String> {
+    ids_of(&RESOURCES, lang)
+}
+
+/// Every message id of `lang` in `files` (e.g. [`PAGE_RESOURCES`]).
+pub fn ids_of(files: &[Resource], lang: Lang) -> Vec<String> {
     let mut out = Vec::new();
-    for (l, _, text) in RESOURCES {
+    for &(l, _, text) in files {
         if l != lang {
             continue;
         }

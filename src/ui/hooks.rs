@@ -13,7 +13,9 @@
 //! - [`use_file_reading`]: the text of a file the user chose or dropped
 //!   (gloo-file's `read_as_text`), one at a time;
 //! - [`uses_key`]: the one rule for when a key belongs to the focused control
-//!   rather than to a shortcut.
+//!   rather than to a shortcut;
+//! - [`js_function`]: a Rust function JavaScript can call for as long as the
+//!   page lives (a view's module sends its events through one).
 
 use crate::lab::Lab;
 use gloo_events::{EventListener, EventListenerOptions};
@@ -23,6 +25,12 @@ use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
+
+/// A JavaScript function that calls `f` with its one argument as text; it
+/// lives as long as the page (made once, for a page-wide channel).
+pub fn js_function(f: impl Fn(String) + 'static) -> js_sys::Function {
+    Closure::<dyn Fn(String)>::new(f).into_js_value().unchecked_into()
+}
 
 /// Files chosen or dropped by the user, read as text one at a time: a new
 /// read cancels the one under way, and so does the component going away.

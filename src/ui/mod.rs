@@ -1,13 +1,18 @@
 //! The web UI (wasm32 only): a thin yew face over the core.
 //!
-//! - [`App`]: the root; it owns the tabs, presenter mode and the views'
-//!   states — each a core [`crate::lab::Lab`] mounted with
-//!   [`hooks::use_lab`] — so a view's state outlives a tab switch and its
-//!   running work (a training run) keeps going while another tab is shown;
+//! - [`App`]: the root; it owns the tabs, presenter mode, the language, the
+//!   colours and the Plan view's state (a core [`crate::lab::Lab`] mounted
+//!   with [`hooks::use_lab`]);
+//! - the other views, each a module of its own ([`crate::view_module`]):
+//!   [`lazy`] fetches a view's module the first time its tab is opened and
+//!   keeps it in step with the page; [`guest`] is the module's side, whose
+//!   root owns the view's lab, so the view's state outlives a tab switch and
+//!   its running work (a training run) keeps going while another tab is
+//!   shown. [`Page`] is the app as served; [`OneModuleApp`] the same app
+//!   with every view in one module (the browser tests);
 //! - one folder per view — [`plan`], [`learn`], [`cartpole`], [`demos`], [`deep`],
-//!   [`policy_search`] — whose
-//!   component gets its lab's handle and renders it (only the shown view is
-//!   in the page);
+//!   [`policy_search`] — whose component gets its lab's handle and renders
+//!   it (only the shown view is in the page);
 //! - [`hooks`]: the shared hooks (the lab, event listeners, animation
 //!   frames, element sizes, the focus rule for shortcuts);
 //! - [`widgets`]: components every view uses (grid, slider, number field,
@@ -20,7 +25,9 @@ pub mod deep;
 pub mod demos;
 pub mod draw;
 pub mod files;
+pub mod guest;
 pub mod hooks;
+pub mod lazy;
 pub mod learn;
 pub mod plan;
 pub mod policy_search;
@@ -29,11 +36,8 @@ pub mod widgets;
 pub use crate::palette;
 pub use hooks::now_ms;
 
-use crate::ball_in_cup::lab::PolicySearchLab;
-use crate::cartpole::lab::CartpoleLab;
-use crate::deep::lab::DeepLab;
 use crate::i18n::{tr, Lang};
-use crate::learn::lab::LearnLab;
+use crate::view_module::{Link, Props, ViewEvent};
 use hooks::{use_lab, LangContext};
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
@@ -92,8 +96,32 @@ impl Tab {
     }
 }
 
+/// What the page gives the views that are not Plan ([`lazy::LazyViews`],
+/// each in its own module, or [`guest::InlineViews`], in the page's).
+#[derive(Properties, PartialEq, Clone)]
+pub struct ViewsProps {
+    /// The tab shown.
+    pub shown: Tab,
+    /// The page's state the views follow.
+    pub props: Rc<Props>,
+    /// Where the views' events go.
+    pub host: Callback<ViewEvent>,
+}
+
+/// The page: the app's frame and the Plan view in this module, every other
+/// view fetched as a module of its own when its tab is first opened.
+pub type Page = App<lazy::LazyViews>;
+
+/// The whole app in one module (the browser tests mount it: no module to fetch).
+pub type OneModuleApp = App<guest::InlineViews>;
+
+/// The app's root: the tabs, presenter mode, the language and colours, and
+/// the Plan view's lab; `V` provides the other views.
 #[component]
-pub fn App() -> Html {
+pub fn App<V>() -> Html
+where
+    V: BaseComponent<Properties = ViewsProps>,
+{
     let tab = use_state(start_tab);
     let embed = use_state(start_embed);
     let presenter = use_state(|| false);
@@ -139,11 +167,14 @@ pub fn App() -> Html {
     };
     let l = *lang;
     let plan = use_lab(plan::start);
-    let learn = use_lab(LearnLab::new);
-    let cartpole = use_lab(CartpoleLab::new);
-    let demos = use_lab(demos::start);
-    let deep = use_lab(DeepLab::new);
-    let policy_search = use_lab(PolicySearchLab::new);
+    // The link the page was opened with, then each one pasted into its
+    // address bar (the Demonstrations view opens its own).
+    let link = use_state(|| Link {
+        seq: 0,
+        fragment: web_sys::window()
+            .and_then(|w| w.location().hash().ok())
+            .unwrap_or_default(),
+    });
     // Embedded in a slide: the deck drives the Plan view with postMessage
     // (`crate::plan::embed` lists the commands) and hears back.
     {
@@ -196,7 +227,7 @@ pub fn App() -> Html {
     );
     // A link pasted into the address bar of the open page is opened in place.
     {
-        let (plan, demos, tab, lang) = (plan.clone(), demos.clone(), tab.clone(), lang.clone());
+        let (plan, link, tab, lang) = (plan.clone(), link.clone(), tab.clone(), lang.clone());
         hooks::use_event_listener(hooks::Target::Window, "hashchange", true, move |_: web_sys::Event| {
             let hash = web_sys::window()
                 .and_then(|w| w.location().hash().ok())
@@ -214,9 +245,10 @@ pub fn App() -> Html {
                 .unwrap_or(Tab::Plan);
             tab.set(to);
             plan.dispatch.emit(crate::plan::PlanMsg::OpenLink(hash.clone()));
-            if to == Tab::Demos {
-                demos.dispatch.emit(crate::demos::lab::DemosMsg::OpenLink(hash));
-            }
+            link.set(Link {
+                seq: link.seq + 1,
+                fragment: hash,
+            });
             files::show_address(&files::page_address());
         });
     }
@@ -225,14 +257,15 @@ pub fn App() -> Html {
         let presenter = presenter.clone();
         Callback::from(move |on: bool| presenter.set(on))
     };
-    // F toggles presenter mode on every view (the Plan, Learn and cart-pole
-    // views' own shortcut tables have it, with their overlays).
+    // F toggles presenter mode on every view but Plan, whose key handler has
+    // it (the Learn and cart-pole tables list it for their overlays and leave
+    // it to this one: one owner of the key, whichever module a view is in).
     {
         let (presenter, on) = (*presenter, on_presenter.clone());
         hooks::use_event_listener(
             hooks::Target::Document,
             "keydown",
-            !matches!(*tab, Tab::Plan | Tab::Learn | Tab::CartPole) && embed.is_none(),
+            *tab != Tab::Plan && embed.is_none(),
             move |e: web_sys::KeyboardEvent| {
                 let presenter_key = hooks::shortcut_press(&e)
                     .and_then(|press| crate::shortcuts::find(&[crate::shortcuts::presenter_row(())], &press));
@@ -268,38 +301,39 @@ pub fn App() -> Html {
         Tab::PolicySearch => tr(l, "app-subtitle-policy-search"),
         _ => plan.borrow().title(l),
     };
-    let view = match *tab {
-        Tab::Plan => html! {
-            <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter.clone()} />
-        },
-        Tab::Learn => html! {
-            <learn::LearnView lab={learn.clone()} layout={layout} presenter={*presenter} on_presenter={on_presenter.clone()} />
-        },
-        Tab::CartPole => html! {
-            <cartpole::CartpoleView lab={cartpole.clone()} presenter={*presenter} on_presenter={on_presenter.clone()} />
-        },
-        Tab::Demos => {
-            let p = plan.borrow();
-            // The lecturer's arrows, while the Plan view evaluates them.
-            let arrows = (p.step_choice() == Some(crate::plan::StepChoice::EvaluateCustom)).then(|| {
-                Rc::new(
-                    p.stepping
-                        .lecture
-                        .policy()
-                        .iter()
-                        .map(|a| a.map(crate::gridworld::Action::from_index))
-                        .collect(),
-                )
-            });
-            let on_preset = plan.dispatch.reform(crate::plan::PlanMsg::SelectPreset);
-            html! {
-                <demos::DemosView lab={demos.clone()} layout={layout} preset={AttrValue::from(p.problem.preset.clone())}
-                    arrows={arrows} on_preset={on_preset} />
-            }
-        }
-        Tab::Deep => html! { <deep::DeepView lab={deep.clone()} layout={layout} /> },
-        Tab::PolicySearch => html! { <policy_search::PolicySearchView lab={policy_search.clone()} /> },
+    // The other views follow the page: its language, colours, presenter
+    // mode, the Plan view's layout, preset and arrows, and its links.
+    let props = {
+        let p = plan.borrow();
+        // The lecturer's arrows, while the Plan view evaluates them.
+        let arrows = (p.step_choice() == Some(crate::plan::StepChoice::EvaluateCustom)).then(|| {
+            Rc::new(
+                p.stepping
+                    .lecture
+                    .policy()
+                    .iter()
+                    .map(|a| a.map(crate::gridworld::Action::from_index))
+                    .collect(),
+            )
+        });
+        Rc::new(Props {
+            visible: false,
+            lang: l,
+            scheme: *scheme,
+            presenter: *presenter,
+            layout,
+            preset: p.problem.preset.clone(),
+            arrows,
+            link: (*link).clone(),
+        })
     };
+    let host = {
+        let on_preset = plan.dispatch.reform(crate::plan::PlanMsg::SelectPreset);
+        Callback::from(move |e: ViewEvent| match e {
+            ViewEvent::Preset { id } => on_preset.emit(id),
+        })
+    };
+    let others = html! { <V shown={*tab} props={props} host={host} /> };
     if let Some(embed) = *embed {
         return html! {
             <ContextProvider<LangContext> context={LangContext(l)}>
@@ -313,7 +347,7 @@ pub fn App() -> Html {
     }
     html! {
         <ContextProvider<LangContext> context={LangContext(l)}>
-        <div class={classes!("app", presenter.then_some("presenter"))}>
+        <div class={classes!("app", presenter.then_some("presenter"), (*tab != Tab::Plan).then_some("other-view"))}>
             <header class="top">
                 <h1>{tr(l, "app-title")}</h1>
                 <nav class="tabs" role="tablist" aria-label={tr(l, "tabs-label")}>{ for tabs }</nav>
@@ -338,13 +372,15 @@ pub fn App() -> Html {
                     </select>
                 </div>
             </header>
-            // Keyed by the colours: a new scheme redraws every canvas.
-            <main class="views" key={scheme.id()} data-palette={scheme.id()}>
-                <div class="tabpanel" role="tabpanel" id={format!("panel-{}", tab.id())}
-                    aria-labelledby={format!("tab-{}", tab.id())}>
-                    {view}
-                </div>
-            </main>
+            if *tab == Tab::Plan {
+                // Keyed by the colours: a new scheme redraws every canvas.
+                <main class="views" key={scheme.id()} data-palette={scheme.id()}>
+                    <div class="tabpanel" role="tabpanel" id="panel-plan" aria-labelledby="tab-plan">
+                        <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter} />
+                    </div>
+                </main>
+            }
+            {others}
         </div>
         </ContextProvider<LangContext>>
     }
@@ -430,22 +466,34 @@ pub fn show_error_banner(message: &str) {
     ));
 }
 
-/// Installs the panic hook and mounts the app into `#app` (or the body).
-pub fn start() {
+/// What the page and every view's module set up first: the catalogue files
+/// the module speaks, a message found in none of them logged to the console
+/// (where the tests look), and a panic shown in the banner (and logged)
+/// instead of a dead page.
+pub fn start_module(catalogue: &'static [crate::i18n::Resource]) {
+    crate::i18n::use_catalogue(catalogue);
+    crate::i18n::on_missing(|id| {
+        web_sys::console::error_1(&format!("RL Lab: the message {id} is in no catalogue file of this module").into())
+    });
     yew::set_custom_panic_hook(Box::new(|info| {
         console_error_panic_hook::hook(info);
         show_error_banner(&info.to_string());
     }));
+}
+
+/// Sets up the page's module and mounts the page into `#app` (or the body).
+pub fn start() {
+    start_module(&crate::i18n::PAGE_RESOURCES);
     let root = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.get_element_by_id("app"))
         .and_then(|e| e.dyn_into::<web_sys::Element>().ok());
     match root {
         Some(root) => {
-            yew::Renderer::<App>::with_root(root).render();
+            yew::Renderer::<Page>::with_root(root).render();
         }
         None => {
-            yew::Renderer::<App>::new().render();
+            yew::Renderer::<Page>::new().render();
         }
     }
 }

@@ -22,7 +22,9 @@ pub async fn mount_fresh() -> Element {
     let document = window.document().expect("a page has a document");
     let root = document.create_element("div").expect("a div");
     document.body().expect("a body").append_child(&root).expect("append");
-    yew::Renderer::<rl_lab::ui::App>::with_root(root.clone()).render();
+    // The whole app in one module speaks the whole catalogue.
+    rl_lab::i18n::use_catalogue(&rl_lab::i18n::RESOURCES);
+    yew::Renderer::<rl_lab::ui::OneModuleApp>::with_root(root.clone()).render();
     yew::scheduler::flush().await;
     root
 }

@@ -3,7 +3,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import AxeBuilder from '@axe-core/playwright';
-import { openApp, useBrowser } from './lib.mjs';
+import { openApp, useBrowser, viewReady } from './lib.mjs';
 
 const env = useBrowser();
 
@@ -39,6 +39,7 @@ for (const [name, reach] of STATES) {
   test(`axe finds no violation: ${name}`, async () => {
     const { context, page, errors } = await openApp(env.browser, env.server.url);
     await reach(page);
+    await viewReady(page);
     await page.waitForTimeout(100);
     const found = await violations(page);
     assert.deepEqual(found, [], found.join('\n'));
@@ -54,6 +55,7 @@ test('axe finds no violation in Slovenian and German (Plan, Demonstrations)', as
     let found = await violations(page);
     assert.deepEqual(found, [], found.join('\n'));
     await page.locator('#tab-demos').click();
+    await viewReady(page);
     found = await violations(page);
     assert.deepEqual(found, [], found.join('\n'));
     assert.deepEqual(errors, []);
@@ -104,6 +106,7 @@ for (const [name, tab] of [['Plan', null], ['Learn', '#tab-learn'], ['Cart-pole'
   test(`keyboard alone reaches every control of ${name}, each with a visible focus ring`, async () => {
     const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 2400 } });
     if (tab) await page.locator(tab).click();
+    await viewReady(page);
     const { missed, unmarked } = await tabThrough(page);
     assert.deepEqual(missed, [], `not reached by Tab: ${missed.join(', ')}`);
     assert.deepEqual(unmarked, [], `no visible focus: ${unmarked.join(', ')}`);

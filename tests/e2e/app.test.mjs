@@ -63,15 +63,24 @@ test('a damaged share link shows a message and the default layout', async () => 
 });
 
 test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
-  // Bundle: the wasm and JS of dist/, gzipped.
+  // Bundle: the wasm and JS of dist/, gzipped. What a first visit loads is
+  // the page's module (the files index.html names); each other view's
+  // module (rl-lab-<view>.js and _bg.wasm) comes when its tab is opened.
+  const index = await readFile(join(DIST, 'index.html'), 'utf8');
   const files = (await readdir(DIST)).filter((f) => f.endsWith('.wasm') || f.endsWith('.js'));
-  let raw = 0;
-  let gz = 0;
+  const sizes = new Map();
   for (const f of files) {
     const body = await readFile(join(DIST, f));
-    raw += body.length;
-    gz += gzipSync(body, { level: 9 }).length;
+    const module = index.includes(f) ? 'page' : f.replace(/(_bg)?\.(wasm|js)$/, '');
+    const s = sizes.get(module) ?? { raw: 0, gz: 0 };
+    s.raw += body.length;
+    s.gz += gzipSync(body, { level: 9 }).length;
+    sizes.set(module, s);
   }
+  const { raw, gz } = sizes.get('page');
+  assert.ok(sizes.size >= 6, `the page and five view modules in dist/: ${[...sizes.keys()]}`);
+  // A size is not a timing: the same build always has it, so the budget is held here.
+  assert.ok(gz <= 400_000, `a first visit loads ${gz} bytes gzipped, over the 400 KB budget`);
   // Time from navigation to the grid being visible (median of 5 fresh contexts).
   const loads = [];
   for (let i = 0; i < 5; i++) {
@@ -103,7 +112,10 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
     assert.deepEqual(errors, []);
     await context.close();
   }
-  console.log(`budget: bundle (wasm + js) ${(raw / 1024).toFixed(0)} KiB raw, ${(gz / 1024).toFixed(0)} KiB gzipped (aim ≤ 400 KB)`);
+  console.log(`budget: bundle (wasm + js) a first visit loads ${(raw / 1024).toFixed(0)} KiB raw, ${(gz / 1024).toFixed(1)} KiB gzipped (aim ≤ 400 KB)`);
+  for (const [module, s] of sizes) {
+    if (module !== 'page') console.log(`budget: the ${module} module, loaded when its tab is opened: ${(s.gz / 1024).toFixed(1)} KiB gzipped`);
+  }
   console.log(`budget: navigation to visible grid, median of 5: ${median(loads)} ms (aim ≤ 1000 ms)`);
   for (const [name, ms] of Object.entries(sliderMs)) {
     console.log(`budget: slider input to the app's redraw done on ${name}, median of 21: ${ms.toFixed(1)} ms (aim ≤ 16 ms); to the next task: ${sliderTaskMs[name].toFixed(1)} ms`);

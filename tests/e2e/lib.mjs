@@ -49,6 +49,16 @@ export function launch() {
   });
 }
 
+/**
+ * Waits until the shown tab's view is there: every view but Plan is a module
+ * of its own, fetched the first time its tab is opened, and until it has
+ * arrived the tab shows a notice that it is loading (its panel says
+ * `data-module="loading"`).
+ */
+export async function viewReady(page) {
+  await page.waitForFunction(() => document.querySelector('[role=tabpanel]:not([data-module])') !== null);
+}
+
 /** Opens the app in a fresh context; collects console errors and page errors. */
 export async function openApp(browser, url, { viewport = { width: 1280, height: 800 }, hash = '', locale, permissions } = {}) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1, locale, permissions });

@@ -244,9 +244,6 @@ fn imitation_run(m: &CartpoleLab) -> Option<(usize, &TrainingRun)> {
 #[derive(Properties, PartialEq)]
 pub struct CartpoleViewProps {
     pub lab: LabHandle<CartpoleLab>,
-    /// Presenter mode (the app's): F toggles it here too.
-    pub presenter: bool,
-    pub on_presenter: Callback<bool>,
 }
 
 #[component]
@@ -290,7 +287,6 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
         let on_msg = on_msg.clone();
         let lab = handle.shared();
         let help_open = help_open.clone();
-        let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
             let Some(command) = shortcut_press(&e).and_then(|press| command_for(&press)) else {
                 return;
@@ -305,7 +301,9 @@ pub fn CartpoleView(props: &CartpoleViewProps) -> Html {
                 CartpoleCommand::NewEpisode => CartpoleMsg::NewEpisode,
                 CartpoleCommand::ToggleTrain if training => CartpoleMsg::Stop,
                 CartpoleCommand::ToggleTrain => CartpoleMsg::Train,
-                CartpoleCommand::TogglePresenter => return on_presenter.emit(!presenter),
+                // The page's frame toggles presenter mode on every view but
+                // Plan: one owner of the key, whichever module the view is in.
+                CartpoleCommand::TogglePresenter => return,
                 CartpoleCommand::ToggleHelp => return help_open.set(!*help_open),
                 CartpoleCommand::CloseOverlays => return help_open.set(false),
             };
@@ -707,5 +705,23 @@ fn imitation_panel(slot: usize, run: &TrainingRun, c: &Canvases, on_msg: &Callba
             <canvas ref={c.imitation.clone()} class="cp-imitation-canvas" role="img"
                 aria-label={tr(lang, "cp-imitation-canvas")}></canvas>
         </section>
+    }
+}
+
+/// The cart-pole view in its own module (`src/bin/rl-lab-cartpole.rs`).
+pub struct CartpoleModule;
+
+impl crate::ui::guest::GuestView for CartpoleModule {
+    type L = CartpoleLab;
+    const TAB: crate::ui::Tab = crate::ui::Tab::CartPole;
+    fn start(_: &crate::view_module::Props) -> CartpoleLab {
+        CartpoleLab::new()
+    }
+    fn view(
+        lab: &LabHandle<CartpoleLab>,
+        _: &crate::view_module::Props,
+        _: &Callback<crate::view_module::ViewEvent>,
+    ) -> Html {
+        html! { <CartpoleView lab={lab.clone()} /> }
     }
 }

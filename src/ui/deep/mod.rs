@@ -1006,3 +1006,21 @@ fn network(
         </section>
     }
 }
+
+/// The Deep RL view in its own module (`src/bin/rl-lab-deep.rs`).
+pub struct DeepModule;
+
+impl crate::ui::guest::GuestView for DeepModule {
+    type L = DeepLab;
+    const TAB: crate::ui::Tab = crate::ui::Tab::Deep;
+    fn start(_: &crate::view_module::Props) -> DeepLab {
+        DeepLab::new()
+    }
+    fn view(
+        lab: &LabHandle<DeepLab>,
+        props: &crate::view_module::Props,
+        _: &Callback<crate::view_module::ViewEvent>,
+    ) -> Html {
+        html! { <DeepView lab={lab.clone()} layout={props.layout.clone()} /> }
+    }
+}

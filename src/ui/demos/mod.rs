@@ -34,14 +34,6 @@ use yew::prelude::*;
 /// The preset the view offers for inverse RL.
 pub const IRL_PRESET: &str = "irl-goal-pit";
 
-/// The start-up state: the page's URL fragment may carry demonstrations.
-pub fn start() -> DemosLab {
-    let hash = web_sys::window()
-        .and_then(|w| w.location().hash().ok())
-        .unwrap_or_default();
-    DemosLab::from_fragment(&hash)
-}
-
 #[derive(Properties, PartialEq)]
 pub struct DemosViewProps {
     pub lab: LabHandle<DemosLab>,
@@ -375,5 +367,34 @@ pub fn DemosView(props: &DemosViewProps) -> Html {
             <compare::CompareSection lab={handle.clone()} />
             <inside::InsideSection lab={handle.clone()} />
         </section>
+    }
+}
+
+/// The Demonstrations view in its own module (`src/bin/rl-lab-demos.rs`).
+pub struct DemosModule;
+
+impl crate::ui::guest::GuestView for DemosModule {
+    type L = DemosLab;
+    const TAB: crate::ui::Tab = crate::ui::Tab::Demos;
+    /// From the link the page was opened with (its `;demos=` part, if any).
+    fn start(props: &crate::view_module::Props) -> DemosLab {
+        DemosLab::from_fragment(&props.link.fragment)
+    }
+    fn view(
+        lab: &LabHandle<DemosLab>,
+        props: &crate::view_module::Props,
+        host: &Callback<crate::view_module::ViewEvent>,
+    ) -> Html {
+        let on_preset = host.reform(|id| crate::view_module::ViewEvent::Preset { id });
+        html! {
+            <DemosView lab={lab.clone()} layout={props.layout.clone()} preset={AttrValue::from(props.preset.clone())}
+                arrows={props.arrows.clone()} {on_preset} />
+        }
+    }
+    /// A link to this view pasted into the address bar opens its demonstrations.
+    fn open_link(lab: &LabHandle<DemosLab>, fragment: &str) {
+        if crate::share::extra(fragment, "tab").as_deref() == Some(crate::ui::Tab::Demos.id()) {
+            lab.dispatch.emit(DemosMsg::OpenLink(fragment.to_string()));
+        }
     }
 }

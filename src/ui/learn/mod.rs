@@ -39,9 +39,6 @@ pub struct LearnViewProps {
     pub lab: LabHandle<LearnLab>,
     /// The Plan view's layout with its parameters.
     pub layout: Rc<Gridworld>,
-    /// Presenter mode (the app's): F toggles it here too.
-    pub presenter: bool,
-    pub on_presenter: Callback<bool>,
 }
 
 #[component]
@@ -62,7 +59,6 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
         let dispatch = dispatch.clone();
         let lab = handle.shared();
         let help_open = help_open.clone();
-        let (presenter, on_presenter) = (props.presenter, props.on_presenter.clone());
         use_event_listener(Target::Document, "keydown", true, move |e: KeyboardEvent| {
             let Some(command) = shortcut_press(&e).and_then(|press| command_for(&press)) else {
                 return;
@@ -78,10 +74,9 @@ pub fn LearnView(props: &LearnViewProps) -> Html {
                 LearnCommand::Reset => Some(LearnMsg::Reset),
                 LearnCommand::ToggleQ => Some(LearnMsg::Toggle(LearnToggle::QValues, !l.show_q)),
                 LearnCommand::Drive(action) => Some(LearnMsg::Drive(action)),
-                LearnCommand::TogglePresenter => {
-                    on_presenter.emit(!presenter);
-                    None
-                }
+                // The page's frame toggles presenter mode on every view but
+                // Plan: one owner of the key, whichever module the view is in.
+                LearnCommand::TogglePresenter => return,
                 LearnCommand::ToggleHelp => {
                     help_open.set(!*help_open);
                     None
@@ -401,5 +396,23 @@ fn TrueGrid(props: &TrueProps) -> Html {
             <GridView grid={props.grid.clone()} utility={props.utility.clone()} greedy={props.greedy.clone()} decimals={2}
                 label={AttrValue::from(Text::new("learn-true-grid-label").arg("name", props.grid.name()).render(lang))} />
         </div>
+    }
+}
+
+/// The Learn view in its own module (`src/bin/rl-lab-learn.rs`).
+pub struct LearnModule;
+
+impl crate::ui::guest::GuestView for LearnModule {
+    type L = LearnLab;
+    const TAB: crate::ui::Tab = crate::ui::Tab::Learn;
+    fn start(_: &crate::view_module::Props) -> LearnLab {
+        LearnLab::new()
+    }
+    fn view(
+        lab: &LabHandle<LearnLab>,
+        props: &crate::view_module::Props,
+        _: &Callback<crate::view_module::ViewEvent>,
+    ) -> Html {
+        html! { <LearnView lab={lab.clone()} layout={props.layout.clone()} /> }
     }
 }

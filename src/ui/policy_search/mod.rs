@@ -397,3 +397,21 @@ pub fn PolicySearchView(props: &PolicySearchViewProps) -> Html {
         </section>
     }
 }
+
+/// The Policy-search view in its own module (`src/bin/rl-lab-policy-search.rs`).
+pub struct PolicySearchModule;
+
+impl crate::ui::guest::GuestView for PolicySearchModule {
+    type L = PolicySearchLab;
+    const TAB: crate::ui::Tab = crate::ui::Tab::PolicySearch;
+    fn start(_: &crate::view_module::Props) -> PolicySearchLab {
+        PolicySearchLab::new()
+    }
+    fn view(
+        lab: &LabHandle<PolicySearchLab>,
+        _: &crate::view_module::Props,
+        _: &Callback<crate::view_module::ViewEvent>,
+    ) -> Html {
+        html! { <PolicySearchView lab={lab.clone()} /> }
+    }
+}

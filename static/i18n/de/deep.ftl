@@ -1,6 +1,4 @@
 # RL Lab — die Ansicht Deep RL: DQN mit Erfahrungswiederholung und REINFORCE mit einem Netz.
-tab-deep = Tiefes bestärkendes Lernen
-app-subtitle-deep = Deep Q-Learning mit Erfahrungswiederholung (Mnih u. a. 2013, 2015)
 deep-view-label = Tiefes bestärkendes Lernen
 
 ## Aufgaben und Lernverfahren

@@ -1,7 +1,6 @@
 # RL Lab — die Ansicht „Demonstrationen“: Demonstrationen aufzeichnen und erzeugen,
 # Verhaltensklonen, inverses RL. Zellen sind (Zeile, Spalte), ab 0 gezählt, Zeile 0 oben,
 # wie im Dateiformat der Demonstrationen.
-tab-demos = Demonstrationen
 demos-view-label = Lernen aus Demonstrationen
 demos-loading = Das Layout wird geladen …
 demos-signed = { $sign }{ $value }

@@ -1,6 +1,4 @@
 # RL Lab — die Ansicht Strategiesuche: Ball im Becher, Bewegungsprimitive, PoWER und finite Differenzen, Vormachen.
-tab-policy-search = Strategiesuche
-app-subtitle-policy-search = Ball im Becher (Kober & Peters 2009)
 ps-view = Strategiesuche: Ball im Becher
 
 ## The learners

@@ -1,6 +1,4 @@
 # RL Lab — the Deep RL view: DQN with experience replay and REINFORCE with a network.
-tab-deep = Deep RL
-app-subtitle-deep = Deep Q-learning with experience replay (Mnih et al. 2013, 2015)
 deep-view-label = Deep reinforcement learning
 
 ## Tasks and learners

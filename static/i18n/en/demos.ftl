@@ -1,7 +1,6 @@
 # RL Lab — the Demonstrations view: recording and generating demonstrations,
 # behaviour cloning, inverse RL. Cells are (row, col), 0-based, row 0 at the top,
 # as in the demonstration file format.
-tab-demos = Demonstrations
 demos-view-label = Learning from demonstrations
 demos-loading = Loading the layout…
 demos-signed = { $sign }{ $value }

@@ -1,6 +1,4 @@
 # RL Lab — the Policy search view: ball-in-a-cup, motor primitives, PoWER and finite differences, teach-in.
-tab-policy-search = Policy search
-app-subtitle-policy-search = Ball-in-a-cup (Kober & Peters 2009)
 ps-view = Policy search: ball-in-a-cup
 
 ## The learners

@@ -1,6 +1,4 @@
 # RL Lab — pogled Globoko spodbujevano učenje: DQN s pomnilnikom izkušenj in REINFORCE z mrežo.
-tab-deep = Globoko spodbujevalno učenje
-app-subtitle-deep = Globoko Q-učenje s ponavljanjem izkušenj (Mnih in sod. 2013, 2015)
 deep-view-label = Globoko spodbujevano učenje
 
 ## Naloge in učenci

@@ -2,7 +2,6 @@
 # kloniranje vedenja, inverzno spodbujevano učenje. Celice so (vrstica, stolpec),
 # šteto od 0, vrstica 0 na vrhu, kot v zapisu datoteke z demonstracijami;
 # demos-cell jih piše kot (vrstica, stolpec), stavki jim dodajo »celica« v pravem sklonu.
-tab-demos = Demonstracije
 demos-view-label = Učenje iz demonstracij
 demos-loading = Nalagam mrežo …
 demos-signed = { $sign }{ $value }

@@ -1,6 +1,4 @@
 # RL Lab — pogled Iskanje strategije: žogica v lonček, gibalni primitivi, PoWER in končne razlike, učenje s kazanjem.
-tab-policy-search = Iskanje strategije
-app-subtitle-policy-search = Žogica v lonček (Kober in Peters 2009)
 ps-view = Iskanje strategije: žogica v lonček
 
 ## The learners
