@@ -1,10 +1,9 @@
 // The wasm benchmark: runs the workloads of src/workloads.rs natively, in
 // Node and in headless Chromium (both V8), compiled to wasm32 with the
-// release profile (opt-level 3, LTO), the views' modules' wasm-release
-// (opt-level "s") and the page's own module's wasm-page (opt-level "z"), and
-// prints one table with the wasm/native ratios.
+// release profile (opt-level 3, LTO) and with the page's wasm-release profile
+// (opt-level "s"), and prints one table with the wasm/native ratios.
 // Usage (scripts/bench-wasm.sh builds the inputs):
-//   node scripts/bench-wasm.mjs NATIVE_BIN release=A.wasm wasm-release=B.wasm wasm-page=C.wasm [--filter TEXT] [--rounds N] [--no-chromium]
+//   node scripts/bench-wasm.mjs NATIVE_BIN release=A.wasm wasm-release=B.wasm [--filter TEXT] [--rounds N] [--no-chromium]
 import { spawn, spawnSync } from "node:child_process";
 import { readFileSync, mkdtempSync, rmSync, existsSync } from "node:fs";
 import { createServer } from "node:http";
@@ -205,8 +204,7 @@ console.log(`CPU: ${cpus()[0].model} × ${cpus().length}; Node ${process.version
 console.log(`The fastest batch (≥ 25 ms, after 250 ms of warm-up) of 11 per round, over ${ROUNDS} rounds: the figure least`);
 console.log("disturbed by other load on the machine. Sweeps in ms per sweep, the rest in millions (M/s) or thousands (k/s) per second;");
 console.log("× = wasm time / native time (for the sweeps: native on the baseline CPU, SSE2 on x86-64, the vector width of simd128;");
-console.log("\"native\" sweeps use AVX2 where the CPU has it). release = opt-level 3 + LTO; wasm-release = the views' modules'");
-console.log("opt-level \"s\"; wasm-page = the page's own module's opt-level \"z\" (the Plan view's sweeps run there).");
+console.log("\"native\" sweeps use AVX2 where the CPU has it). release = opt-level 3 + LTO; wasm-release = the page's opt-level \"s\".");
 console.log(line(header));
 console.log("|" + widths.map((w, i) => (i === 0 ? "-".repeat(w + 2) : "-".repeat(w + 1) + ":")).join("|") + "|");
 for (const r of rows) console.log(line(r));

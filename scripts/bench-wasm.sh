@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # `make bench-wasm`: builds the workloads of src/workloads.rs
-# (examples/bench_workloads.rs) natively and for wasm32 with the release
-# profile (opt-level 3, LTO), the views' modules' wasm-release profile
-# (opt-level "s") and the page's own module's wasm-page (opt-level "z": the
-# Plan view's sweeps run there), then times them natively, in Node and in headless Chromium and prints
+# (examples/bench_workloads.rs) natively and for wasm32 with both the release
+# profile (opt-level 3, LTO) and the page's wasm-release profile (opt-level
+# "s"), then times them natively, in Node and in headless Chromium and prints
 # one table (scripts/bench-wasm.mjs). Extra arguments go to the .mjs script:
 #   scripts/bench-wasm.sh --filter 200x200    only the workloads whose name contains it
 #   scripts/bench-wasm.sh --rounds 5          the fastest over 5 rounds (default 3)
@@ -19,9 +18,7 @@ target_dir=$(cargo metadata --format-version 1 --no-deps |
 cargo build --quiet --release --example bench_workloads
 cargo build --quiet --release --example bench_workloads --target wasm32-unknown-unknown
 cargo build --quiet --profile wasm-release --example bench_workloads --target wasm32-unknown-unknown
-cargo build --quiet --profile wasm-page --example bench_workloads --target wasm32-unknown-unknown
 wasm="$target_dir/wasm32-unknown-unknown"
 node scripts/bench-wasm.mjs "$target_dir/release/examples/bench_workloads" \
   "release=$wasm/release/examples/bench_workloads.wasm" \
-  "wasm-release=$wasm/wasm-release/examples/bench_workloads.wasm" \
-  "wasm-page=$wasm/wasm-page/examples/bench_workloads.wasm" "$@"
+  "wasm-release=$wasm/wasm-release/examples/bench_workloads.wasm" "$@"
