@@ -35,3 +35,38 @@ pub mod workloads;
 
 #[cfg(target_arch = "wasm32")]
 pub mod ui;
+
+/// The whole of a view module's entry, `src/bin/rl-lab-<view>.rs`
+/// (`view_module`): in the browser its exports `mount` and `update`
+/// (`ui::guest`) and its `main` (the whole catalogue, the panic banner);
+/// natively a `main` that says the module belongs to the browser app.
+#[macro_export]
+macro_rules! view_module_exports {
+    ($view:ty) => {
+        #[cfg(target_arch = "wasm32")]
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        pub fn mount(root: web_sys::Element, props: &str, host: js_sys::Function) -> Result<(), wasm_bindgen::JsValue> {
+            $crate::ui::guest::mount::<$view>(root, props, host)
+        }
+
+        #[cfg(target_arch = "wasm32")]
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        pub fn update(props: &str) -> Result<(), wasm_bindgen::JsValue> {
+            $crate::ui::guest::update(props)
+        }
+
+        #[cfg(target_arch = "wasm32")]
+        fn main() {
+            $crate::ui::start_module(&$crate::i18n::RESOURCES);
+        }
+
+        #[cfg(not(target_arch = "wasm32"))]
+        fn main() {
+            eprintln!(
+                "{} is a module of the browser app: build and serve it with `make serve` (see README.md).",
+                env!("CARGO_BIN_NAME")
+            );
+            std::process::exit(2);
+        }
+    };
+}

@@ -50,14 +50,16 @@ pub struct ViewProps {
 
 /// A link opened in the page: the one it was opened with (`seq` 0) or one
 /// pasted into its address bar later (`seq` counts them).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Link {
     pub seq: u32,
     pub fragment: String,
 }
 
-/// [`ViewProps`] read and checked: what a view's component takes.
-#[derive(Debug, Clone, PartialEq)]
+/// [`ViewProps`] read and checked: what a view's component takes. The
+/// layout, the arrows and the link are shared, not copied: the page makes
+/// these props on every render of its frame (every move of a Plan slider).
+#[derive(Debug, Clone)]
 pub struct Props {
     pub visible: bool,
     pub lang: Lang,
@@ -66,7 +68,27 @@ pub struct Props {
     pub layout: Rc<Gridworld>,
     pub preset: String,
     pub arrows: Option<Rc<Vec<Option<Action>>>>,
-    pub link: Link,
+    pub link: Rc<Link>,
+}
+
+/// Equal values; the same shared layout or arrows are equal without being
+/// read (a 100 × 100 layout compared cell by cell on every render would be
+/// work on the hot path).
+impl PartialEq for Props {
+    fn eq(&self, other: &Self) -> bool {
+        let arrows = match (&self.arrows, &other.arrows) {
+            (Some(a), Some(b)) => Rc::ptr_eq(a, b) || a == b,
+            (a, b) => a.is_none() && b.is_none(),
+        };
+        self.visible == other.visible
+            && self.lang == other.lang
+            && self.scheme == other.scheme
+            && self.presenter == other.presenter
+            && self.preset == other.preset
+            && self.link == other.link
+            && arrows
+            && (Rc::ptr_eq(&self.layout, &other.layout) || self.layout == other.layout)
+    }
 }
 
 /// What a view's module tells the page.
@@ -114,7 +136,7 @@ impl ViewProps {
                 .arrows
                 .as_ref()
                 .map(|a| a.iter().map(|x| x.map(Action::index)).collect()),
-            link: props.link.clone(),
+            link: (*props.link).clone(),
         }
     }
 
@@ -151,7 +173,7 @@ impl ViewProps {
             layout: Rc::new(layout),
             preset: p.preset,
             arrows,
-            link: p.link,
+            link: Rc::new(p.link),
         })
     }
 }
@@ -196,10 +218,10 @@ mod tests {
             layout: Rc::new(grid),
             preset: "aima-4x3".into(),
             arrows: Some(Rc::new(vec![Some(Action::Up), None, Some(Action::Left)])),
-            link: Link {
+            link: Rc::new(Link {
                 seq: 2,
                 fragment: "#v1:x;tab=demos".into(),
-            },
+            }),
         };
         let json = ViewProps::of(&props).to_json();
         assert_eq!(ViewProps::read(&json), Ok(props.clone()));
@@ -212,6 +234,48 @@ mod tests {
     }
 
     #[test]
+    fn props_compare_by_value_and_shared_parts_by_pointer_first() {
+        let props = Props {
+            visible: true,
+            lang: Lang::En,
+            scheme: Scheme::RedGreen,
+            presenter: false,
+            layout: Rc::new(aima()),
+            preset: String::new(),
+            arrows: Some(Rc::new(vec![None, Some(Action::Down)])),
+            link: Rc::default(),
+        };
+        let copied = Props {
+            layout: Rc::new(aima()),
+            arrows: Some(Rc::new(vec![None, Some(Action::Down)])),
+            ..props.clone()
+        };
+        assert_eq!(props, props.clone());
+        assert_eq!(props, copied);
+        let other_arrows = Props {
+            arrows: Some(Rc::new(vec![None, Some(Action::Up)])),
+            ..props.clone()
+        };
+        assert_ne!(props, other_arrows);
+        assert_ne!(
+            props,
+            Props {
+                arrows: None,
+                ..props.clone()
+            }
+        );
+        let params = crate::gridworld::Params {
+            discount: 0.5,
+            ..*aima().params()
+        };
+        let other_layout = Props {
+            layout: Rc::new(aima().with_params(params).unwrap()),
+            ..props.clone()
+        };
+        assert_ne!(props, other_layout);
+    }
+
+    #[test]
     fn bad_props_are_typed_errors() {
         let good = ViewProps::of(&Props {
             visible: true,
@@ -221,7 +285,7 @@ mod tests {
             layout: Rc::new(aima()),
             preset: String::new(),
             arrows: None,
-            link: Link::default(),
+            link: Rc::default(),
         });
         assert!(matches!(ViewProps::read("{"), Err(ViewModuleError::Json(_))));
         assert!(matches!(ViewProps::read("[]"), Err(ViewModuleError::Json(_))));

@@ -3,7 +3,7 @@
 //!
 //! Each view but Plan implements [`GuestView`] (its lab, how the lab starts
 //! and how the view renders from the page's [`Props`]); its module's entry
-//! (`src/bin/rl-lab-<view>.rs`: [`crate::view_module_exports!`]) exports
+//! (`src/bin/rl-lab-<view>.rs`: one [`crate::view_module_exports!`]) exports
 //! `mount` and `update`, which the page calls (`ui::lazy`). [`GuestApp`] is
 //! the module's root: it owns the lab, so the view's state and its running
 //! work outlive a tab switch, and renders the view only while its tab is
@@ -38,17 +38,11 @@ pub trait GuestView: 'static {
     }
 }
 
-#[derive(Properties, Clone)]
+#[derive(Properties, Clone, PartialEq)]
 pub struct GuestAppProps {
     pub props: Rc<Props>,
     /// What the view tells the page.
     pub host: Callback<ViewEvent>,
-}
-
-impl PartialEq for GuestAppProps {
-    fn eq(&self, other: &Self) -> bool {
-        (Rc::ptr_eq(&self.props, &other.props) || self.props == other.props) && self.host == other.host
-    }
 }
 
 /// A view's module's root.
@@ -147,30 +141,6 @@ pub fn update(props: &str) -> Result<(), wasm_bindgen::JsValue> {
         }
         None => Err(js_error(NotMounted)),
     })
-}
-
-/// A view module's exports (`mount`, `update`) and its `main` (the whole
-/// catalogue, the panic banner), for `src/bin/rl-lab-<view>.rs`.
-#[macro_export]
-macro_rules! view_module_exports {
-    ($view:ty) => {
-        #[cfg(target_arch = "wasm32")]
-        #[wasm_bindgen::prelude::wasm_bindgen]
-        pub fn mount(root: web_sys::Element, props: &str, host: js_sys::Function) -> Result<(), wasm_bindgen::JsValue> {
-            $crate::ui::guest::mount::<$view>(root, props, host)
-        }
-
-        #[cfg(target_arch = "wasm32")]
-        #[wasm_bindgen::prelude::wasm_bindgen]
-        pub fn update(props: &str) -> Result<(), wasm_bindgen::JsValue> {
-            $crate::ui::guest::update(props)
-        }
-
-        #[cfg(target_arch = "wasm32")]
-        fn main() {
-            $crate::ui::start_module(&$crate::i18n::RESOURCES);
-        }
-    };
 }
 
 /// The views that are not Plan, rendered inside the page's own module (no

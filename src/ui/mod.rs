@@ -169,11 +169,13 @@ where
     let plan = use_lab(plan::start);
     // The link the page was opened with, then each one pasted into its
     // address bar (the Demonstrations view opens its own).
-    let link = use_state(|| Link {
-        seq: 0,
-        fragment: web_sys::window()
-            .and_then(|w| w.location().hash().ok())
-            .unwrap_or_default(),
+    let link = use_state(|| {
+        Rc::new(Link {
+            seq: 0,
+            fragment: web_sys::window()
+                .and_then(|w| w.location().hash().ok())
+                .unwrap_or_default(),
+        })
     });
     // Embedded in a slide: the deck drives the Plan view with postMessage
     // (`crate::plan::embed` lists the commands) and hears back.
@@ -245,10 +247,10 @@ where
                 .unwrap_or(Tab::Plan);
             tab.set(to);
             plan.dispatch.emit(crate::plan::PlanMsg::OpenLink(hash.clone()));
-            link.set(Link {
+            link.set(Rc::new(Link {
                 seq: link.seq + 1,
                 fragment: hash,
-            });
+            }));
             files::show_address(&files::page_address());
         });
     }
@@ -305,8 +307,10 @@ where
     // mode, the Plan view's layout, preset and arrows, and its links.
     let props = {
         let p = plan.borrow();
-        // The lecturer's arrows, while the Plan view evaluates them.
-        let arrows = (p.step_choice() == Some(crate::plan::StepChoice::EvaluateCustom)).then(|| {
+        // The lecturer's arrows, while the Plan view evaluates them (only the
+        // Demonstrations view shows them, and only while it is shown).
+        let evaluating = p.step_choice() == Some(crate::plan::StepChoice::EvaluateCustom);
+        let arrows = (*tab == Tab::Demos && evaluating).then(|| {
             Rc::new(
                 p.stepping
                     .lecture
@@ -324,15 +328,14 @@ where
             layout,
             preset: p.problem.preset.clone(),
             arrows,
-            link: (*link).clone(),
+            link: Rc::clone(&link),
         })
     };
-    let host = {
-        let on_preset = plan.dispatch.reform(crate::plan::PlanMsg::SelectPreset);
-        Callback::from(move |e: ViewEvent| match e {
-            ViewEvent::Preset { id } => on_preset.emit(id),
-        })
-    };
+    // The same callback every render, so props that did not change leave
+    // the other views alone.
+    let host = use_callback(plan.dispatch.clone(), |e: ViewEvent, dispatch| match e {
+        ViewEvent::Preset { id } => dispatch.emit(crate::plan::PlanMsg::SelectPreset(id)),
+    });
     let others = html! { <V shown={*tab} props={props} host={host} /> };
     if let Some(embed) = *embed {
         return html! {
