@@ -233,17 +233,25 @@ mod tests {
         assert_eq!(ViewProps::read(&ViewProps::of(&hidden).to_json()), Ok(hidden));
     }
 
-    #[test]
-    fn props_compare_by_value_and_shared_parts_by_pointer_first() {
-        let props = Props {
+    /// The AIMA grid shown in English, red–green, with no arrows or link.
+    fn plain() -> Props {
+        Props {
             visible: true,
             lang: Lang::En,
             scheme: Scheme::RedGreen,
             presenter: false,
             layout: Rc::new(aima()),
             preset: String::new(),
-            arrows: Some(Rc::new(vec![None, Some(Action::Down)])),
+            arrows: None,
             link: Rc::default(),
+        }
+    }
+
+    #[test]
+    fn props_compare_by_value_and_shared_parts_by_pointer_first() {
+        let props = Props {
+            arrows: Some(Rc::new(vec![None, Some(Action::Down)])),
+            ..plain()
         };
         let copied = Props {
             layout: Rc::new(aima()),
@@ -277,16 +285,7 @@ mod tests {
 
     #[test]
     fn bad_props_are_typed_errors() {
-        let good = ViewProps::of(&Props {
-            visible: true,
-            lang: Lang::En,
-            scheme: Scheme::RedGreen,
-            presenter: false,
-            layout: Rc::new(aima()),
-            preset: String::new(),
-            arrows: None,
-            link: Rc::default(),
-        });
+        let good = ViewProps::of(&plain());
         assert!(matches!(ViewProps::read("{"), Err(ViewModuleError::Json(_))));
         assert!(matches!(ViewProps::read("[]"), Err(ViewModuleError::Json(_))));
         let mut p = good.clone();
