@@ -57,6 +57,10 @@ export function launch() {
  */
 export async function viewReady(page) {
   await page.waitForFunction(() => document.querySelector('[role=tabpanel]:not([data-module])') !== null);
+  // The view's DOM can be there before its effects (its key listeners) have
+  // run: yew finishes a big first render in later tasks. A frame and a task
+  // after it, and the view is whole.
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 0))));
 }
 
 /** Opens the app in a fresh context; collects console errors and page errors. */

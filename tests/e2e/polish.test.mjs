@@ -3,7 +3,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { openApp, allUtilities, bigLayoutFragment, OUT, useBrowser } from './lib.mjs';
+import { openApp, allUtilities, bigLayoutFragment, OUT, useBrowser, viewReady } from './lib.mjs';
 
 const env = useBrowser();
 const cell = (page, r, c) => page.locator(`[role=gridcell][data-row="${r}"][data-col="${c}"]`);
@@ -381,6 +381,7 @@ test('a colour-blind-safe palette: blue–orange values and a viridis heat map, 
 test('Learn and Cart-pole have the shortcuts of Plan: ? lists them, Space, Enter, R, E, N and F do what the list says', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url, { viewport: { width: 1280, height: 800 } });
   await page.getByRole('tab', { name: /^Learn/ }).click();
+  await viewReady(page);
   const learner = page.locator('.learner-1');
   const steps = async () => Number(await learner.getAttribute('data-steps'));
   const episodes = async () => Number(await learner.getAttribute('data-episodes'));
@@ -422,6 +423,7 @@ test('Learn and Cart-pole have the shortcuts of Plan: ? lists them, Space, Enter
   await page.keyboard.press('f');
 
   await page.getByRole('tab', { name: /^Cart-pole/ }).click();
+  await viewReady(page);
   const anim = page.getByRole('img', { name: /^Cart-pole animation/ });
   await blur(page);
   const paused = await anim.getAttribute('data-paused');
