@@ -3,6 +3,7 @@
 //! The core (MDPs, gridworlds, solvers) is plain Rust with no web
 //! dependency; the web UI lives in [`ui`], compiled only for wasm32.
 
+pub mod axes;
 pub mod ball_in_cup;
 pub mod cartpole;
 pub mod decimal;

@@ -116,7 +116,7 @@ fn the_charts_draw_at_any_size() {
         each("draw_convergence", |c| {
             chart::draw_convergence(c, values, Some(1e-6), LABELS)
         });
-        each("draw_series", |c| chart::draw_series(c, values, LABELS));
+        each("draw_series", |c| chart::draw_series(c, values, LABELS, Lang::Sl));
     }
     each("draw_convergence without a threshold", |c| {
         chart::draw_convergence(c, &rms, None, LABELS)

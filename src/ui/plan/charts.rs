@@ -1,5 +1,5 @@
-//! The convergence chart and the selected cell's utility over sweeps, drawn
-//! with plotters; both redraw live as sweeps are recorded. Drawing waits for
+//! The convergence chart and the selected cell's utility over sweeps
+//! ([`crate::ui::draw::chart`]); both redraw live as sweeps are recorded. Drawing waits for
 //! the next animation frame, so a burst of steps (Run at 60 sweeps/s) costs
 //! one chart drawing per frame, after the grid has been redrawn.
 
@@ -49,7 +49,7 @@ pub fn Charts(props: &ChartProps) -> Html {
                     }
                 }
                 if let (Some(el), Some((title, values))) = (cell.cast::<HtmlCanvasElement>(), &series) {
-                    if let Err(e) = draw_series(&el, values, Labels { title, x: &x }) {
+                    if let Err(e) = draw_series(&el, values, Labels { title, x: &x }, lang) {
                         web_sys::console::error_1(&format!("drawing the utility chart failed: {e}").into());
                     }
                 }
