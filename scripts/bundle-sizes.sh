@@ -12,9 +12,13 @@ target_dir=$(cargo metadata --format-version 1 --no-deps |
 CARGO_PROFILE_WASM_RELEASE_STRIP=false cargo build --quiet --profile wasm-release \
   --target wasm32-unknown-unknown --bin rl-lab-web
 node scripts/bundle-sizes.mjs "$target_dir/wasm32-unknown-unknown/wasm-release/rl-lab-web.wasm" "$@"
-# The catalogues (embedded in the data section), raw and gzipped: the page's
-# files (i18n::PAGE_RESOURCES) and the whole catalogue (each view's module).
-page_ftl=$(for l in en sl de; do printf 'static/i18n/%s/%s.ftl ' $l app $l errors $l plan $l exercise; done)
-# shellcheck disable=SC2086
-echo "Fluent catalogue files of the page: $(cat $page_ftl | wc -c) bytes, $(cat $page_ftl | gzip -9 | wc -c) gzipped"
+# The catalogues, raw and gzipped: the page's files in English (embedded in
+# its data section: i18n::PAGE_ENGLISH), the same files in Slovenian and
+# German (fetched when a reader chooses the language) and the whole catalogue
+# (embedded in each view's module).
+page_files() { for l in "$@"; do printf 'static/i18n/%s/%s.ftl ' $l app $l errors $l plan $l exercise; done; }
+# shellcheck disable=SC2046
+echo "Fluent catalogue files of the page, English (embedded): $(cat $(page_files en) | wc -c) bytes, $(cat $(page_files en) | gzip -9 | wc -c) gzipped"
+# shellcheck disable=SC2046
+echo "the same in Slovenian and German (fetched when chosen): $(cat $(page_files sl) | gzip -9 | wc -c) and $(cat $(page_files de) | gzip -9 | wc -c) gzipped"
 echo "Fluent catalogues static/i18n/*/*.ftl: $(cat static/i18n/*/*.ftl | wc -c) bytes, $(cat static/i18n/*/*.ftl | gzip -9 | wc -c) gzipped"

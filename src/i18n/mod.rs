@@ -127,16 +127,26 @@ const DEEP: [Resource; 3] = in_three!("deep.ftl");
 /// The whole catalogue, in [`FILES`]' order.
 pub const RESOURCES: [Resource; 27] = flat![APP, ERRORS, PLAN, LEARN, CARTPOLE, DEMOS, EXERCISE, POLICY_SEARCH, DEEP];
 
-/// What the page's own module speaks: the app's frame, the errors, the Plan
-/// view and its exercises (each other view's module brings the whole
-/// catalogue: [`use_catalogue`]). `tests/shape.rs` checks that the page's
-/// code names no message outside it.
+/// The files the page's own module speaks: the app's frame, the errors,
+/// the Plan view and its exercises (each other view's module brings the
+/// whole catalogue: [`use_catalogue`]).
+pub const PAGE_FILES: [&str; 4] = ["app.ftl", "errors.ftl", "plan.ftl", "exercise.ftl"];
+
+/// [`PAGE_FILES`] in the three languages. `tests/shape.rs` checks that the
+/// page's code names no message outside them.
 pub const PAGE_RESOURCES: [Resource; 12] = flat![APP, ERRORS, PLAN, EXERCISE];
 
+/// What the page's module embeds: [`PAGE_FILES`] in English. The page
+/// fetches them in Slovenian or German the first time a reader chooses that
+/// language ([`add_files`]), which keeps 15 KB of the other two languages
+/// out of every first visit (README, "Bundle").
+pub const PAGE_ENGLISH: [Resource; 4] = [APP[0], ERRORS[0], PLAN[0], EXERCISE[0]];
+
 /// The files a module speaks before [`use_catalogue`] says otherwise: the
-/// page's in the browser, every file natively (the command line, the tests).
+/// page's English ones in the browser, every file natively (the command
+/// line, the tests).
 #[cfg(target_arch = "wasm32")]
-const DEFAULT_RESOURCES: &[Resource] = &PAGE_RESOURCES;
+const DEFAULT_RESOURCES: &[Resource] = &PAGE_ENGLISH;
 #[cfg(not(target_arch = "wasm32"))]
 const DEFAULT_RESOURCES: &[Resource] = &RESOURCES;
 
@@ -356,6 +366,70 @@ thread_local! {
 pub fn use_catalogue(files: &'static [Resource]) {
     CATALOGUE.with(|c| c.set(files));
     BUNDLES.with(|b| *b.borrow_mut() = [const { None }; Lang::ALL.len()]);
+}
+
+/// Whether this module has any catalogue file in `lang` (the page has only
+/// English until it fetches another language's files: [`add_files`]).
+pub fn speaks(lang: Lang) -> bool {
+    CATALOGUE.with(|c| c.get().iter().any(|r| r.0 == lang))
+}
+
+/// A catalogue file fetched at run time that is not one.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file} is not a catalogue file (line {line})")]
+pub struct CatalogueError {
+    /// The file, as fetched (`i18n/sl/plan.ftl`).
+    pub file: String,
+    /// The line of its first syntax error, from 1.
+    pub line: usize,
+}
+
+impl Localize for CatalogueError {
+    fn text(&self) -> Text {
+        Text::new("lang-file-invalid")
+            .arg("file", self.file.as_str())
+            .arg("line", self.line)
+    }
+}
+
+/// Adds `lang`'s catalogue `files` (each a name from [`FILES`], where it was
+/// fetched from, and its text), fetched at run time: the page's files in
+/// the reader's language. Every file is read first; if any is not a
+/// catalogue file (a server's error page, a cut-off download) nothing is
+/// added. A language this module speaks already is left as it is.
+///
+/// The texts stay for the page's life (a [`Resource`] borrows its text for
+/// `'static`, as the embedded ones do): each language is added at most
+/// once, so that is at most the page's four files in two languages.
+pub fn add_files(lang: Lang, files: Vec<(&'static str, String, String)>) -> Result<(), CatalogueError> {
+    if speaks(lang) {
+        return Ok(());
+    }
+    for (_, from, text) in &files {
+        if let Err((_, errors)) = FluentResource::try_new(text.clone()) {
+            let at = errors.first().map_or(0, |e| e.pos.start);
+            let line = text.as_bytes()[..at.min(text.len())]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count()
+                + 1;
+            return Err(CatalogueError {
+                file: from.clone(),
+                line,
+            });
+        }
+    }
+    CATALOGUE.with(|c| {
+        let mut all = c.get().to_vec();
+        all.extend(
+            files
+                .into_iter()
+                .map(|(file, _, text)| -> Resource { (lang, file, text.leak()) }),
+        );
+        c.set(all.leak());
+    });
+    BUNDLES.with(|b| b.borrow_mut()[lang.index()] = None);
+    Ok(())
 }
 
 /// `report` is told the id of every message found in no language (shown as

@@ -147,3 +147,55 @@ fn every_preset_has_a_title_and_the_english_one_is_its_file_s_name() {
         assert_eq!(tr(Lang::En, &p.title_id()), p.name());
     }
 }
+
+/// The page's module: English embedded, Slovenian added when fetched.
+#[test]
+fn a_language_fetched_later_is_spoken_from_then_on_and_a_bad_file_adds_nothing() {
+    use_catalogue(&PAGE_ENGLISH);
+    assert!(speaks(Lang::En));
+    assert!(!speaks(Lang::Sl));
+    // Until then, Slovenian falls back to English.
+    assert_eq!(tr(Lang::Sl, "view-load-retry"), "Try again");
+    let page_file = |lang: Lang, file: &str| -> String {
+        PAGE_RESOURCES
+            .iter()
+            .find(|r| r.0 == lang && r.1 == file)
+            .map(|r| r.2.to_string())
+            .unwrap()
+    };
+    // A server's error page in place of one file: nothing is added.
+    let mut files: Vec<(&'static str, String, String)> = PAGE_FILES
+        .iter()
+        .map(|&f| (f, format!("i18n/sl/{f}"), page_file(Lang::Sl, f)))
+        .collect();
+    let good = std::mem::replace(
+        &mut files[2].2,
+        "ok = fine\n<!DOCTYPE html>\n<p>Not found</p>\n".to_string(),
+    );
+    let err = add_files(Lang::Sl, files.clone()).unwrap_err();
+    assert_eq!(
+        err,
+        CatalogueError {
+            file: "i18n/sl/plan.ftl".into(),
+            line: 2
+        }
+    );
+    assert_eq!(
+        err.text().render(Lang::En),
+        "i18n/sl/plan.ftl is not a catalogue file (line 2)"
+    );
+    assert!(!speaks(Lang::Sl));
+    assert_eq!(tr(Lang::Sl, "view-load-retry"), "Try again");
+    // The real files: Slovenian from then on.
+    files[2].2 = good;
+    add_files(Lang::Sl, files.clone()).unwrap();
+    assert!(speaks(Lang::Sl));
+    assert_eq!(tr(Lang::Sl, "view-load-retry"), "Poskusi znova");
+    let catalogue_len = CATALOGUE.with(|c| c.get().len());
+    // Added again (a second fetch that raced the first): nothing changes.
+    add_files(Lang::Sl, files).unwrap();
+    assert_eq!(CATALOGUE.with(|c| c.get().len()), catalogue_len);
+    // German is still not spoken.
+    assert!(!speaks(Lang::De));
+    assert_eq!(tr(Lang::De, "view-load-retry"), "Try again");
+}

@@ -27,6 +27,7 @@ pub mod draw;
 pub mod files;
 pub mod guest;
 pub mod hooks;
+pub mod language;
 pub mod lazy;
 pub mod learn;
 pub mod plan;
@@ -36,7 +37,7 @@ pub mod widgets;
 pub use crate::palette;
 pub use hooks::now_ms;
 
-use crate::i18n::{tr, Lang};
+use crate::i18n::{tr, Lang, Text};
 use crate::view_module::{Link, Props, ViewEvent};
 use hooks::{use_lab, LangContext};
 use std::rc::Rc;
@@ -125,7 +126,17 @@ where
     let tab = use_state(start_tab);
     let embed = use_state(start_embed);
     let presenter = use_state(|| false);
-    let lang = use_state(start_lang);
+    // The language shown: the one asked for at start-up once the page speaks
+    // it ([`language::load_at_start`] ran before the page was mounted).
+    let lang = use_state(|| {
+        Some(start_lang())
+            .filter(|&l| crate::i18n::speaks(l))
+            .unwrap_or_default()
+    });
+    // A language on its way, or one that could not be loaded.
+    let lang_status = use_state(|| language::failed_at_start().map(LangStatus::Failed));
+    // The latest choice (a slower fetch of an earlier one does not override it).
+    let lang_choice = use_mut_ref(|| 0u32);
     // The colours of values and heat maps (red–green, or blue–orange for
     // colour-blind readers), kept between visits.
     let scheme = use_state(|| {
@@ -155,13 +166,49 @@ where
             let _ = root.set_attribute("lang", lang.code());
         }
     });
+    // A language chosen (in the picker or by a link): shown at once when the
+    // page speaks it, else once its files are fetched.
+    let choose_lang = {
+        let (lang, status, choice) = (lang.clone(), lang_status.clone(), lang_choice.clone());
+        Callback::from(move |l: Lang| {
+            let n = {
+                let mut c = choice.borrow_mut();
+                *c += 1;
+                *c
+            };
+            if crate::i18n::speaks(l) {
+                files::storage_set(LANG_KEY, l.code());
+                status.set(None);
+                lang.set(l);
+                return;
+            }
+            status.set(Some(LangStatus::Loading(l)));
+            let (lang, status, choice) = (lang.clone(), status.clone(), choice.clone());
+            wasm_bindgen_futures::spawn_local(async move {
+                let loaded = language::load(l).await;
+                if *choice.borrow() != n {
+                    return;
+                }
+                match loaded {
+                    Ok(()) => {
+                        files::storage_set(LANG_KEY, l.code());
+                        status.set(None);
+                        lang.set(l);
+                    }
+                    Err(failure) => {
+                        status.set(Some(LangStatus::Failed(failure)));
+                        show_language_in_picker();
+                    }
+                }
+            });
+        })
+    };
     let on_lang = {
-        let lang = lang.clone();
+        let choose = choose_lang.clone();
         Callback::from(move |e: Event| {
             let select: web_sys::HtmlSelectElement = e.target_unchecked_into();
             if let Some(l) = Lang::parse(&select.value()) {
-                files::storage_set(LANG_KEY, l.code());
-                lang.set(l);
+                choose.emit(l);
             }
         })
     };
@@ -229,7 +276,7 @@ where
     );
     // A link pasted into the address bar of the open page is opened in place.
     {
-        let (plan, link, tab, lang) = (plan.clone(), link.clone(), tab.clone(), lang.clone());
+        let (plan, link, tab, choose_lang) = (plan.clone(), link.clone(), tab.clone(), choose_lang.clone());
         hooks::use_event_listener(hooks::Target::Window, "hashchange", true, move |_: web_sys::Event| {
             let hash = web_sys::window()
                 .and_then(|w| w.location().hash().ok())
@@ -238,8 +285,7 @@ where
                 return;
             }
             if let Some(l) = crate::share::extra(&hash, "lang").and_then(|v| Lang::parse(&v)) {
-                files::storage_set(LANG_KEY, l.code());
-                lang.set(l);
+                choose_lang.emit(l);
             }
             // The link's view (`;tab=`, the Plan view if none) opens it.
             let to = crate::share::extra(&hash, "tab")
@@ -374,6 +420,15 @@ where
                         }) }
                     </select>
                 </div>
+                { match &*lang_status {
+                        Some(LangStatus::Loading(x)) => html! {
+                            <p class="lang-status" role="status">{Text::new("lang-loading").arg("language", x.name()).render(l)}</p>
+                        },
+                        Some(LangStatus::Failed(f)) => html! {
+                            <p class="lang-status error" role="alert">{f.render(l)}</p>
+                        },
+                        None => html! {},
+                    } }
             </header>
             if *tab == Tab::Plan {
                 // Keyed by the colours: a new scheme redraws every canvas.
@@ -386,6 +441,35 @@ where
             {others}
         </div>
         </ContextProvider<LangContext>>
+    }
+}
+
+/// The language picker's news.
+#[derive(Debug, Clone, PartialEq)]
+enum LangStatus {
+    /// The language's files are on their way.
+    Loading(Lang),
+    /// They could not be loaded.
+    Failed(language::Failure),
+}
+
+/// The picker back at the language shown (`<html lang>`), after a choice
+/// that could not be loaded: the `<select>` keeps what the reader picked
+/// until told otherwise.
+fn show_language_in_picker() {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let shown = document
+        .document_element()
+        .map(|e| e.get_attribute("lang").unwrap_or_default());
+    if let (Some(select), Some(code)) = (
+        document
+            .get_element_by_id("language")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlSelectElement>().ok()),
+        shown,
+    ) {
+        select.set_value(&code);
     }
 }
 
@@ -484,19 +568,24 @@ pub fn start_module(catalogue: &'static [crate::i18n::Resource]) {
     }));
 }
 
-/// Sets up the page's module and mounts the page into `#app` (or the body).
+/// Sets up the page's module, fetches the page's files in the language it
+/// opens in (when not English: [`language`]) and mounts the page into
+/// `#app` (or the body).
 pub fn start() {
-    start_module(&crate::i18n::PAGE_RESOURCES);
-    let root = web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.get_element_by_id("app"))
-        .and_then(|e| e.dyn_into::<web_sys::Element>().ok());
-    match root {
-        Some(root) => {
-            yew::Renderer::<Page>::with_root(root).render();
+    start_module(&crate::i18n::PAGE_ENGLISH);
+    wasm_bindgen_futures::spawn_local(async {
+        language::load_at_start(start_lang()).await;
+        let root = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("app"))
+            .and_then(|e| e.dyn_into::<web_sys::Element>().ok());
+        match root {
+            Some(root) => {
+                yew::Renderer::<Page>::with_root(root).render();
+            }
+            None => {
+                yew::Renderer::<Page>::new().render();
+            }
         }
-        None => {
-            yew::Renderer::<Page>::new().render();
-        }
-    }
+    });
 }

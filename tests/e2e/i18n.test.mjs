@@ -112,3 +112,86 @@ test('numbers are shown with the decimal comma in Slovenian and German; data-* s
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** The catalogue files the page has fetched so far ("sl/plan.ftl"). */
+function catalogueRequests(page) {
+  const seen = [];
+  page.on('request', (r) => {
+    const m = r.url().match(/i18n\/([a-z]+\/[a-z_]+\.ftl)$/);
+    if (m) seen.push(m[1]);
+  });
+  return seen;
+}
+const PAGE_FILES = ['app.ftl', 'errors.ftl', 'exercise.ftl', 'plan.ftl'];
+
+test('the page embeds English only: another language is fetched once, the first time it is chosen or asked for', async () => {
+  const { context, page, errors } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
+  const seen = catalogueRequests(page);
+  await page.reload();
+  await page.getByRole('grid').waitFor();
+  assert.deepEqual(seen, [], 'an English visit fetches no catalogue file');
+  await pick(page, 'sl');
+  assert.deepEqual(seen.sort(), PAGE_FILES.map((f) => `sl/${f}`));
+  assert.match(await page.getByRole('tab', { selected: true }).innerText(), /koristnosti in strategije/);
+  await pick(page, 'en');
+  await pick(page, 'sl');
+  assert.equal(seen.length, 4, `fetched again: ${seen}`);
+  await context.close();
+  // A visit in German (the browser's language) fetches German before the page is shown.
+  const german = await openApp(env.browser, env.server.url, { locale: 'de-DE' });
+  const fetched = catalogueRequests(german.page);
+  await german.page.reload();
+  await german.page.getByRole('grid').waitFor();
+  assert.equal(await german.page.evaluate(() => document.documentElement.lang), 'de');
+  assert.deepEqual(fetched.sort(), PAGE_FILES.map((f) => `de/${f}`));
+  await german.page.getByLabel('Algorithmus', { exact: true }).waitFor();
+  assert.deepEqual([...errors, ...german.errors], []);
+  await german.context.close();
+});
+
+test('a language that cannot be loaded leaves the page as it was and says why; chosen again, it loads', async () => {
+  const { context, page } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
+  let serve = 'refuse';
+  await page.route(/i18n\/de\/plan\.ftl$/, (route) => {
+    if (serve === 'refuse') return route.abort('connectionrefused');
+    if (serve === 'html') return route.fulfill({ status: 200, contentType: 'text/html', body: '<!DOCTYPE html>\n<p>Not here</p>\n' });
+    return route.continue();
+  });
+  const alert = page.getByRole('alert').filter({ hasText: 'could not be loaded' });
+  const stays = async () => {
+    assert.equal(await page.evaluate(() => document.documentElement.lang), 'en');
+    assert.equal(await page.locator('#language').inputValue(), 'en', 'the picker shows the language shown');
+    await page.getByLabel('Algorithm', { exact: true }).waitFor();
+  };
+  await page.locator('#language').selectOption('de');
+  await alert.waitFor();
+  assert.match(await alert.innerText(), /^Deutsch could not be loaded: .+\. The page stays in English; check the connection/);
+  await stays();
+  // A server that answers with a page instead of the file.
+  serve = 'html';
+  await page.locator('#language').selectOption('de');
+  await page.getByRole('alert').filter({ hasText: 'i18n/de/plan.ftl is not a catalogue file (line 1)' }).waitFor();
+  await stays();
+  // Served: German.
+  serve = 'file';
+  await page.locator('#language').selectOption('de');
+  await page.waitForFunction(() => document.documentElement.lang === 'de');
+  await page.getByLabel('Algorithmus', { exact: true }).waitFor();
+  assert.equal(await alert.count(), 0);
+  assert.equal(await page.locator('#language').inputValue(), 'de');
+  await context.close();
+});
+
+test('a first visit in a language that cannot be loaded opens in English and says so', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, locale: 'sl-SI' });
+  await context.route(/i18n\/sl\//, (route) => route.abort('connectionrefused'));
+  const page = await context.newPage();
+  await page.goto(env.server.url);
+  await page.getByRole('grid').waitFor();
+  assert.equal(await page.evaluate(() => document.documentElement.lang), 'en');
+  assert.equal(await page.locator('#language').inputValue(), 'en');
+  assert.match(await page.getByRole('alert').filter({ hasText: 'could not be loaded' }).innerText(),
+    /^Slovenščina could not be loaded: .+\. The page stays in English/);
+  await page.getByLabel('Algorithm', { exact: true }).waitFor();
+  await context.close();
+});
