@@ -119,3 +119,14 @@ keys-cp-pause = Die Animation anhalten oder fortsetzen
 keys-cp-new = Eine neue Episode von einem zufälligen Start
 keys-cp-train = Die gewählten Lerner trainieren, oder Stopp
 cp-shortcuts = Tastenkürzel (?)
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Der Wagen mit Stab
+error-cartpole-range = { $name } muss in { $range } liegen, erhalten: { $value }
+error-cartpole-max-steps = max_steps muss in [1, { $max }] liegen, erhalten: { $value }
+error-cartpole-start-range = der Startbereich { $start } muss ≥ 0 sein und unter beiden Grenzen liegen (θ_max { $theta } rad, x_max { $x } m)
+error-cartpole-params = falscher Wagen-Parameter: { $error }
+error-cartpole-config = die Lerner-Einstellung { $name } = { $value } liegt außerhalb des Bereichs
+error-imitation-empty = keine Demonstrationen zum Lernen
+error-imitation-not-finite = Demonstration { $index } enthält einen Zustand, der nicht endlich ist
+error-imitation-config = die Einstellung des Verhaltensklonens { $name } = { $value } liegt außerhalb des Bereichs

@@ -184,3 +184,26 @@ keys-learn-run = Die eingestellte Zahl an Episoden starten, oder Stopp
 keys-learn-reset = Die Lerner zurücksetzen (von vorn beginnen)
 keys-learn-drive = Lerner 1 von Hand steuern (das Rauschen wirkt weiter)
 learn-shortcuts = Tastenkürzel (?)
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Lernen auf dem Gitter
+error-learn-alpha = Lernrate α = { $value } liegt außerhalb des Bereichs: sie muss in (0, 1] liegen
+error-learn-decay = Lernratenkonstante c = { $value } liegt außerhalb des Bereichs: c/(c + N) braucht ein endliches c > 0
+error-learn-decay-offset = die Lernrate { $c }/({ $d } + N) liegt außerhalb des Bereichs: die erste Aktualisierung hätte α = { $c }/({ $d } + 1) > 1; D muss mindestens C − 1 sein
+error-learn-rate-syntax = die Lernrate `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in (0, 1] wie 0.1, `1/N` oder `C/(D+N)` wie `60/(59+N)`
+error-learn-epsilon = ε { $which } = { $value } liegt außerhalb des Bereichs: es muss in [0, 1] liegen
+error-learn-epsilon-syntax = ε `{ $text }` ist nicht lesbar: erwartet wird eine Zahl in [0, 1] wie 0.1 oder START..ENDE wie 1..0.05
+error-learn-optimistic = die Erkundungsbelohnung R⁺ = { $value } ist keine endliche Zahl innerhalb von ±1e6
+error-learn-lambda = λ = { $value } liegt außerhalb des Bereichs: es muss in [0, 1] liegen
+error-learn-step-cap = das Schrittlimit muss mindestens 1 sein
+error-learn-initial = der Anfangswert { $value } ist keine endliche Zahl innerhalb von ±1e6
+error-learn-planning = Dyna-Q-Planungsschritte = { $value }: erlaubt sind höchstens { $max } je echtem Schritt
+error-learn-traces = Eligibility Traces gibt es nicht mit { $learner }; für Traces td, q-learning oder sarsa verwenden
+error-learn-policy-shape = die Strategie hat { $got } Einträge, das Gitter aber { $expected } Zellen
+error-learn-policy-missing = die Strategie gibt für die freie Zelle in Zeile { $row }, Spalte { $col } keine Aktion an
+error-learn-state = Zustand { $state } liegt außerhalb des Bereichs: das Gitter hat { $states } Zellen
+error-learn-not-open = die Zelle in Zeile { $row }, Spalte { $col } ist nicht frei, der Agent kann dort nicht handeln
+error-learn-impossible = von Zeile { $row }, Spalte { $col } erreicht die Bewegung { $action } Zeile { $row2 }, Spalte { $col2 } nicht (P = 0)
+error-learn-reward = die Belohnung { $value } ist keine endliche Zahl
+error-learn-not-by-hand = { $learner } wählt seine nächste Aktion selbst; von Hand steuern lassen sich TD, ADP, Q-Lernen (ohne Traces) oder Dyna-Q
+error-learn-q-not-learned = { $learner } lernt kein Q (TD lernt U, ADP ein Modell); nur Q-Lernen, SARSA und Dyna-Q können von einer Q-Tabelle aus weiterlernen

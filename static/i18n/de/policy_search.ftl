@@ -183,3 +183,53 @@ ps-primitive-t = t (s)
 ps-primitive-label = Das Bewegungsprimitiv: die { $k } Basisfunktionen je Achse über der Zeit und der Weg der Hand x(t), y(t) für { $what }, für θ₀ und für die Vorführung.
 ps-primitive-legend = Unten: x(t) der Hand blau und y(t) orange (m) für den gezeigten Durchlauf (durchgezogen) und für θ₀ (gestrichelt); die Abtastwerte der Vorführung als graue Punkte; t_c als grüne gepunktete Linie.
 ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) je Achse; die Phase x = exp(−α_x t/τ) läuft von 1 bis 0,01; die Gewichte wᵢ sind die Strategieparameter θ, so formt das Lernen den Weg um, während Start und Ziel bleiben.
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Ball im Becher (src/ball_in_cup/: physics, primitive, search, task, setup)
+error-cup-range = { $label } ({ $name }) muss in { $range } liegen, erhalten: { $value }
+error-cup-ball-big = der Ball (Radius { $ball } m) muss kleiner sein als die Becheröffnung (innere halbe Breite { $opening } m)
+error-cup-string-short = die Schnur ({ $length } m) muss länger sein als die Bechertiefe samt Wand plus der Balldurchmesser ({ $needed } m), damit der Ball frei unter dem Becher hängt
+error-cup-too-many-steps = ein Durchlauf von { $duration } s mit einem Schritt von { $step } s hat mehr als { $max } Schritte
+error-cup-name-gravity = die Schwerebeschleunigung g
+error-cup-name-string-length = die Schnurlänge L
+error-cup-name-ball-radius = der Ballradius r_b
+error-cup-name-ball-mass = die Ballmasse m
+error-cup-name-cup-inner-radius = die Becheröffnung r_in (halbe Breite)
+error-cup-name-cup-depth = die Bechertiefe H
+error-cup-name-cup-wall = die Wandstärke des Bechers w
+error-cup-name-restitution = die Stoßzahl e
+error-cup-name-contact-friction = die Kontaktreibung μ
+error-cup-name-time-step = der Zeitschritt τ_s
+error-cup-name-duration = die Länge des Durchlaufs T
+error-cup-name-max-hand-acceleration = die Beschleunigungsgrenze der Hand a_max
+error-cup-name-alpha = die Breite der Belohnung α
+error-cup-name-shaping = das Gewicht der Formung β
+error-primitive-duration = die Dauer τ des Primitivs muss in [0,1, 10] s liegen, erhalten: { $value } s
+error-primitive-basis-count = die Zahl der Basisfunktionen je Achse muss in [2, 50] liegen, erhalten: { $value }
+error-primitive-start = der Start muss endlich sein und innerhalb von 1000 m liegen, erhalten: ({ $x }, { $y }) m
+error-primitive-theta-length = θ braucht { $expected } Zahlen (2 × { $basis } Gewichte{ $goal }), erhalten: { $got }
+error-primitive-goal-part = { " " }+ 2 Zielkoordinaten
+error-primitive-theta-value = θ[{ $index }] = { $value } ist keine endliche Zahl innerhalb von ±1e6
+error-primitive-length-mismatch = eine Vorführung braucht so viele Positionen wie Zeiten, erhalten: { $positions } Positionen und { $times } Zeiten
+error-primitive-too-few = eine Vorführung braucht mindestens 2 Abtastwerte, erhalten: { $got }
+error-primitive-too-many = eine Vorführung hat höchstens { $max } Abtastwerte, erhalten: { $got }
+error-primitive-not-finite = Abtastwert { $index } der Vorführung: die Zeit und beide Koordinaten müssen endlich sein
+error-primitive-times = Abtastwert { $index } der Vorführung: die Zeiten müssen zunehmen (t = { $time } s nach { $previous } s)
+error-primitive-demonstration-length = die Vorführung dauert { $value } s; sie muss zwischen 0,1 und 10 s dauern
+error-primitive-singular = die Anpassung der Vorführung nach kleinsten Quadraten ist singulär
+error-search-config = die Sucheinstellung { $label } ({ $name }) = { $value } liegt außerhalb des Bereichs
+error-search-name-step-size = die Schrittweite α
+error-search-name-batch = die Durchläufe m je Aktualisierung bei REINFORCE
+error-search-name-best-rollouts = die besten Durchläufe σ bei PoWER
+error-search-perturbations = finite Differenzen brauchen mindestens so viele Störungen wie Parameter ({ $n }) und höchstens 1000, erhalten: { $value }
+error-search-exploration = die Explorationsskalen müssen endlich sein und in (0, 1000] m liegen, erhalten: Gewichte { $weights } m, Ziel { $goal } m
+error-search-theta = θ₀ hat { $got } Zahlen, die Aufgabe braucht { $expected }
+error-task-params = falscher Parameter von Ball im Becher: { $error }
+error-task-primitive = falsches Bewegungsprimitiv: { $error }
+error-setup-json = die Parameterdatei ist kein gültiges JSON für Ball im Becher: { $error }
+error-setup-both = geben Sie entweder "primitive" oder "demonstration" an, nicht beides
+error-setup-version = die Datei hat Version { $version } des Parameterformats; dieses RL Lab liest Version { $supported }
+error-run-primitive = sie gibt ein Bewegungsprimitiv an ("primitive"), die Ansicht beginnt aber mit einer Vorführung; die Kommandozeile führt sie aus
+error-run-theta = sie gibt ein θ als Start an ("theta"), die Ansicht beginnt aber mit der Anpassung der Vorführung; die Kommandozeile führt sie aus
+error-run-learn-goal = sie lernt auch das Ziel ("learn_goal": true), was die Ansicht nicht tut; die Kommandozeile führt sie aus
+error-run-budget = ihr Budget von { $budget } Durchläufen liegt nicht in [1, { $max }]

@@ -119,3 +119,14 @@ keys-cp-pause = Pause or resume the animation
 keys-cp-new = A new episode from a random start
 keys-cp-train = Train the chosen learners, or Stop
 cp-shortcuts = Keyboard shortcuts (?)
+
+# Errors (moved from errors.ftl: only this view makes them).
+## The cart-pole
+error-cartpole-range = { $name } must lie in { $range }, got { $value }
+error-cartpole-max-steps = max_steps must lie in [1, { $max }], got { $value }
+error-cartpole-start-range = the start range { $start } must be ≥ 0 and below both limits (θ_max { $theta } rad, x_max { $x } m)
+error-cartpole-params = bad cart-pole parameter: { $error }
+error-cartpole-config = learner setting { $name } = { $value } is out of range
+error-imitation-empty = no demonstrations to learn from
+error-imitation-not-finite = demonstration { $index } has a state that is not finite
+error-imitation-config = behaviour-cloning setting { $name } = { $value } is out of range

@@ -184,3 +184,26 @@ keys-learn-run = Run the set number of episodes, or Stop
 keys-learn-reset = Reset the learners (start over)
 keys-learn-drive = Drive learner 1 by hand (the noise still applies)
 learn-shortcuts = Keyboard shortcuts (?)
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Learning on the grid
+error-learn-alpha = learning rate α = { $value } is out of range: it must lie in (0, 1]
+error-learn-decay = learning-rate constant c = { $value } is out of range: c/(c + N) needs a finite c > 0
+error-learn-decay-offset = learning rate { $c }/({ $d } + N) is out of range: the first update would have α = { $c }/({ $d } + 1) > 1; D must be at least C − 1
+error-learn-rate-syntax = cannot read learning rate `{ $text }`: expected a number in (0, 1] such as 0.1, `1/N`, or `C/(D+N)` such as `60/(59+N)`
+error-learn-epsilon = ε { $which } = { $value } is out of range: it must lie in [0, 1]
+error-learn-epsilon-syntax = cannot read ε `{ $text }`: expected a number in [0, 1] such as 0.1, or START..END such as 1..0.05
+error-learn-optimistic = exploration reward R⁺ = { $value } is not a finite number within ±1e6
+error-learn-lambda = λ = { $value } is out of range: it must lie in [0, 1]
+error-learn-step-cap = the step cap must be at least 1
+error-learn-initial = initial value { $value } is not a finite number within ±1e6
+error-learn-planning = Dyna-Q planning steps = { $value }: at most { $max } per real step are allowed
+error-learn-traces = eligibility traces are not available with { $learner }; use td, q-learning or sarsa for traces
+error-learn-policy-shape = the policy has { $got } entries but the grid has { $expected } cells
+error-learn-policy-missing = the policy gives no action for the open cell at row { $row }, column { $col }
+error-learn-state = state { $state } is out of range: the grid has { $states } cells
+error-learn-not-open = the cell at row { $row }, column { $col } is not an open cell, so the agent cannot act there
+error-learn-impossible = from row { $row }, column { $col }, moving { $action } cannot reach row { $row2 }, column { $col2 } (P = 0)
+error-learn-reward = reward { $value } is not a finite number
+error-learn-not-by-hand = { $learner } chooses its next action itself; drive TD, ADP, Q-learning (without traces) or Dyna-Q by hand instead
+error-learn-q-not-learned = { $learner } does not learn Q (TD learns U, ADP a model); only Q-learning, SARSA and Dyna-Q can continue from a Q table

@@ -174,3 +174,53 @@ ps-primitive-t = t (s)
 ps-primitive-label = The motor primitive: the { $k } basis functions per axis over time, and the hand's path x(t), y(t) of { $what }, of θ₀ and of the demonstration.
 ps-primitive-legend = Below: the hand's x(t) in blue and y(t) in orange (m) for the rollout shown (solid) and for θ₀ (dashed); the demonstration's samples as grey dots; t_c as a green dotted line.
 ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) per axis; the phase x = exp(−α_x t/τ) runs from 1 to 0.01; the weights wᵢ are the policy parameters θ, so learning reshapes the path while the start and the goal stay.
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Ball-in-a-cup (src/ball_in_cup/: physics, primitive, search, task, setup)
+error-cup-range = { $label } ({ $name }) must lie in { $range }, got { $value }
+error-cup-ball-big = the ball (radius { $ball } m) must be smaller than the cup's opening (inner half-width { $opening } m)
+error-cup-string-short = the string ({ $length } m) must be longer than the cup's depth plus its wall and the ball's diameter ({ $needed } m), so the ball hangs clear of the cup
+error-cup-too-many-steps = a rollout of { $duration } s at a step of { $step } s has more than { $max } steps
+error-cup-name-gravity = gravity g
+error-cup-name-string-length = the string's length L
+error-cup-name-ball-radius = the ball's radius r_b
+error-cup-name-ball-mass = the ball's mass m
+error-cup-name-cup-inner-radius = the cup's opening r_in (half-width)
+error-cup-name-cup-depth = the cup's depth H
+error-cup-name-cup-wall = the cup's wall thickness w
+error-cup-name-restitution = the restitution e
+error-cup-name-contact-friction = the contact friction μ
+error-cup-name-time-step = the time step τ_s
+error-cup-name-duration = the rollout's length T
+error-cup-name-max-hand-acceleration = the hand's acceleration limit a_max
+error-cup-name-alpha = the reward's width α
+error-cup-name-shaping = the shaping weight β
+error-primitive-duration = the primitive's duration τ must lie in [0.1, 10] s, got { $value } s
+error-primitive-basis-count = the number of basis functions per axis must lie in [2, 50], got { $value }
+error-primitive-start = the start must be finite and within 1000 m, got ({ $x }, { $y }) m
+error-primitive-theta-length = θ needs { $expected } numbers (2 × { $basis } weights{ $goal }), got { $got }
+error-primitive-goal-part = { " " }+ 2 goal coordinates
+error-primitive-theta-value = θ[{ $index }] = { $value } is not a finite number within ±1e6
+error-primitive-length-mismatch = a demonstration needs as many positions as times, got { $positions } positions and { $times } times
+error-primitive-too-few = a demonstration needs at least 2 samples, got { $got }
+error-primitive-too-many = a demonstration has at most { $max } samples, got { $got }
+error-primitive-not-finite = demonstration sample { $index }: the time and both coordinates must be finite
+error-primitive-times = demonstration sample { $index }: times must increase (t = { $time } s after { $previous } s)
+error-primitive-demonstration-length = the demonstration is { $value } s long; it must last between 0.1 and 10 s
+error-primitive-singular = the least-squares fit of the demonstration is singular
+error-search-config = search setting { $label } ({ $name }) = { $value } is out of range
+error-search-name-step-size = the step size α
+error-search-name-batch = REINFORCE's rollouts m per update
+error-search-name-best-rollouts = PoWER's best rollouts σ
+error-search-perturbations = finite differences need at least as many perturbations as parameters ({ $n }) and at most 1000, got { $value }
+error-search-exploration = the exploration scales must be finite and in (0, 1000] m, got weights { $weights } m, goal { $goal } m
+error-search-theta = θ₀ has { $got } numbers, the task needs { $expected }
+error-task-params = bad ball-in-a-cup parameter: { $error }
+error-task-primitive = bad motor primitive: { $error }
+error-setup-json = the parameter file is not valid JSON for ball-in-a-cup: { $error }
+error-setup-both = give either "primitive" or "demonstration", not both
+error-setup-version = the file is version { $version } of the parameter format; this RL Lab reads version { $supported }
+error-run-primitive = it gives a motor primitive ("primitive"), and the view starts from a demonstration; the command line runs it
+error-run-theta = it gives a θ to start from ("theta"), and the view starts from the demonstration's fit; the command line runs it
+error-run-learn-goal = it learns the goal too ("learn_goal": true), which the view does not; the command line runs it
+error-run-budget = its rollout budget { $budget } is not in [1, { $max }]

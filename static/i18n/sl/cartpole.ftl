@@ -121,3 +121,14 @@ keys-cp-pause = Ustavi ali nadaljuj animacijo
 keys-cp-new = Nova epizoda z naključnega začetka
 keys-cp-train = Uči izbrane učence ali Ustavi
 cp-shortcuts = Bližnjice na tipkovnici (?)
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Voziček z drogom
+error-cartpole-range = { $name } mora biti v { $range }, dano je { $value }
+error-cartpole-max-steps = max_steps mora biti v [1, { $max }], dano je { $value }
+error-cartpole-start-range = začetni razpon { $start } mora biti ≥ 0 in pod obema mejama (θ_max { $theta } rad, x_max { $x } m)
+error-cartpole-params = napačen parameter vozička: { $error }
+error-cartpole-config = nastavitev učenca { $name } = { $value } je zunaj obsega
+error-imitation-empty = ni demonstracij, iz katerih bi se učili
+error-imitation-not-finite = demonstracija { $index } ima stanje, ki ni končno
+error-imitation-config = nastavitev kloniranja vedenja { $name } = { $value } je zunaj obsega

@@ -52,38 +52,6 @@ error-solve-improper = strategija iz stanja { $state } nikoli ne doseže končne
 error-solve-too-large = natančno reševanje zmore največ { $max } stanj; ta model jih ima { $states }
 error-solve-policy-shape = strategija ima { $got } vnosov, model pa { $expected } stanj
 
-## Učenje na mreži
-error-learn-alpha = stopnja učenja α = { $value } je zunaj obsega: biti mora v (0, 1]
-error-learn-decay = konstanta stopnje učenja c = { $value } je zunaj obsega: c/(c + N) potrebuje končen c > 0
-error-learn-decay-offset = stopnja učenja { $c }/({ $d } + N) je zunaj obsega: prva posodobitev bi imela α = { $c }/({ $d } + 1) > 1; D mora biti vsaj C − 1
-error-learn-rate-syntax = stopnje učenja `{ $text }` ni mogoče prebrati: pričakovano je število v (0, 1], npr. 0.1, `1/N` ali `C/(D+N)`, npr. `60/(59+N)`
-error-learn-epsilon = ε { $which } = { $value } je zunaj obsega: biti mora v [0, 1]
-error-learn-epsilon-syntax = ε `{ $text }` ni mogoče prebrati: pričakovano je število v [0, 1], npr. 0.1, ali ZAČETEK..KONEC, npr. 1..0.05
-error-learn-optimistic = raziskovalna nagrada R⁺ = { $value } ni končno število znotraj ±1e6
-error-learn-lambda = λ = { $value } je zunaj obsega: biti mora v [0, 1]
-error-learn-step-cap = omejitev korakov mora biti vsaj 1
-error-learn-initial = začetna vrednost { $value } ni končno število znotraj ±1e6
-error-learn-planning = Dyna-Q: korakov načrtovanja = { $value }: dovoljenih je največ { $max } na resnični korak
-error-learn-traces = sledi upravičenosti niso na voljo z { $learner }; za sledi uporabite td, q-learning ali sarsa
-error-learn-policy-shape = strategija ima { $got } vnosov, mreža pa { $expected } celic
-error-learn-policy-missing = strategija ne da dejanja za prosto celico v vrstici { $row }, stolpcu { $col }
-error-learn-state = stanje { $state } je zunaj obsega: mreža ima { $states } celic
-error-learn-not-open = celica v vrstici { $row }, stolpcu { $col } ni prosta, zato agent tam ne more delovati
-error-learn-impossible = iz vrstice { $row }, stolpca { $col } premik { $action } ne more doseči vrstice { $row2 }, stolpca { $col2 } (P = 0)
-error-learn-reward = nagrada { $value } ni končno število
-error-learn-not-by-hand = { $learner } sam izbira naslednje dejanje; ročno lahko vodite TD, ADP, Q-učenje (brez sledi) ali Dyna-Q
-error-learn-q-not-learned = { $learner } se ne uči Q (TD se uči U, ADP model); iz tabele Q lahko nadaljujejo le Q-učenje, SARSA in Dyna-Q
-
-## Voziček z drogom
-error-cartpole-range = { $name } mora biti v { $range }, dano je { $value }
-error-cartpole-max-steps = max_steps mora biti v [1, { $max }], dano je { $value }
-error-cartpole-start-range = začetni razpon { $start } mora biti ≥ 0 in pod obema mejama (θ_max { $theta } rad, x_max { $x } m)
-error-cartpole-params = napačen parameter vozička: { $error }
-error-cartpole-config = nastavitev učenca { $name } = { $value } je zunaj obsega
-error-imitation-empty = ni demonstracij, iz katerih bi se učili
-error-imitation-not-finite = demonstracija { $index } ima stanje, ki ni končno
-error-imitation-config = nastavitev kloniranja vedenja { $name } = { $value } je zunaj obsega
-
 error-exercise-outside = Ta celica je zunaj mreže.
 error-exercise-wall = Ta celica je zid: izberite prosto celico.
 error-exercise-terminal = Končno stanje nima akcij: vprašajte raje po njegovi koristnosti U.
@@ -98,51 +66,3 @@ error-puzzle-not-converged = S temi parametri koristnosti ne konvergirajo (γ = 
 error-puzzle-no-start = Postavitev nima začetne celice, od koder bi sledili strategiji.
 error-puzzle-fixed = Ta uganka ohranja { $name } = { $value }; drsnik kaže { $given }.
 
-## Žogica v lončku (src/ball_in_cup/: physics, primitive, search, task, setup)
-error-cup-range = { $label } ({ $name }) mora biti v { $range }, dano je { $value }
-error-cup-ball-big = žogica (polmer { $ball } m) mora biti manjša od odprtine lončka (notranja polovična širina { $opening } m)
-error-cup-string-short = vrvica ({ $length } m) mora biti daljša od globine lončka s steno in premera žogice ({ $needed } m), da žogica visi prosto pod lončkom
-error-cup-too-many-steps = poskus dolžine { $duration } s s korakom { $step } s ima več kot { $max } korakov
-error-cup-name-gravity = težni pospešek g
-error-cup-name-string-length = dolžina vrvice L
-error-cup-name-ball-radius = polmer žogice r_b
-error-cup-name-ball-mass = masa žogice m
-error-cup-name-cup-inner-radius = odprtina lončka r_in (polovična širina)
-error-cup-name-cup-depth = globina lončka H
-error-cup-name-cup-wall = debelina stene lončka w
-error-cup-name-restitution = koeficient odboja e
-error-cup-name-contact-friction = trenje ob stiku μ
-error-cup-name-time-step = časovni korak τ_s
-error-cup-name-duration = dolžina poskusa T
-error-cup-name-max-hand-acceleration = omejitev pospeška roke a_max
-error-cup-name-alpha = širina nagrade α
-error-cup-name-shaping = utež oblikovanja β
-error-primitive-duration = trajanje primitiva τ mora biti v [0,1, 10] s, dano je { $value } s
-error-primitive-basis-count = število baznih funkcij na os mora biti v [2, 50], dano je { $value }
-error-primitive-start = začetek mora biti končen in znotraj 1000 m, dano je ({ $x }, { $y }) m
-error-primitive-theta-length = θ potrebuje { $expected } števil (2 × { $basis } uteži{ $goal }), dano je { $got }
-error-primitive-goal-part = { " " }+ 2 koordinati cilja
-error-primitive-theta-value = θ[{ $index }] = { $value } ni končno število znotraj ±1e6
-error-primitive-length-mismatch = prikaz potrebuje toliko položajev kot časov, dano je { $positions } položajev in { $times } časov
-error-primitive-too-few = prikaz potrebuje vsaj 2 vzorca, dano je { $got }
-error-primitive-too-many = prikaz ima lahko največ { $max } vzorcev, dano je { $got }
-error-primitive-not-finite = vzorec prikaza { $index }: čas in obe koordinati morata biti končni
-error-primitive-times = vzorec prikaza { $index }: časi morajo naraščati (t = { $time } s po { $previous } s)
-error-primitive-demonstration-length = prikaz traja { $value } s; trajati mora med 0,1 in 10 s
-error-primitive-singular = prilagajanje prikaza po metodi najmanjših kvadratov je singularno
-error-search-config = nastavitev iskanja { $label } ({ $name }) = { $value } je zunaj obsega
-error-search-name-step-size = velikost koraka α
-error-search-name-batch = število poskusov m na posodobitev pri REINFORCE
-error-search-name-best-rollouts = število najboljših poskusov σ pri PoWER
-error-search-perturbations = končne razlike potrebujejo vsaj toliko motenj, kot je parametrov ({ $n }), in največ 1000, dano je { $value }
-error-search-exploration = merili raziskovanja morata biti končni in v (0, 1000] m, dano je uteži { $weights } m, cilj { $goal } m
-error-search-theta = θ₀ ima { $got } števil, naloga jih potrebuje { $expected }
-error-task-params = napačen parameter žogice v lončku: { $error }
-error-task-primitive = napačen gibalni primitiv: { $error }
-error-setup-json = datoteka s parametri ni veljaven JSON za žogico v lončku: { $error }
-error-setup-both = podajte bodisi "primitive" bodisi "demonstration", ne obojega
-error-setup-version = datoteka je različica { $version } oblike parametrov; ta RL Lab bere različico { $supported }
-error-run-primitive = podaja gibalni primitiv ("primitive"), pogled pa začne s prikazom; ukazna vrstica jo izvede
-error-run-theta = podaja θ za začetek ("theta"), pogled pa začne s prilagoditvijo prikaza; ukazna vrstica jo izvede
-error-run-learn-goal = uči se tudi cilja ("learn_goal": true), česar pogled ne počne; ukazna vrstica jo izvede
-error-run-budget = njeno število poskusov { $budget } ni v [1, { $max }]

@@ -186,3 +186,26 @@ keys-learn-run = Zaženi nastavljeno število epizod ali Ustavi
 keys-learn-reset = Ponastavi učence (začni znova)
 keys-learn-drive = Vodi učenca 1 ročno (šum še vedno deluje)
 learn-shortcuts = Bližnjice na tipkovnici (?)
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Učenje na mreži
+error-learn-alpha = stopnja učenja α = { $value } je zunaj obsega: biti mora v (0, 1]
+error-learn-decay = konstanta stopnje učenja c = { $value } je zunaj obsega: c/(c + N) potrebuje končen c > 0
+error-learn-decay-offset = stopnja učenja { $c }/({ $d } + N) je zunaj obsega: prva posodobitev bi imela α = { $c }/({ $d } + 1) > 1; D mora biti vsaj C − 1
+error-learn-rate-syntax = stopnje učenja `{ $text }` ni mogoče prebrati: pričakovano je število v (0, 1], npr. 0.1, `1/N` ali `C/(D+N)`, npr. `60/(59+N)`
+error-learn-epsilon = ε { $which } = { $value } je zunaj obsega: biti mora v [0, 1]
+error-learn-epsilon-syntax = ε `{ $text }` ni mogoče prebrati: pričakovano je število v [0, 1], npr. 0.1, ali ZAČETEK..KONEC, npr. 1..0.05
+error-learn-optimistic = raziskovalna nagrada R⁺ = { $value } ni končno število znotraj ±1e6
+error-learn-lambda = λ = { $value } je zunaj obsega: biti mora v [0, 1]
+error-learn-step-cap = omejitev korakov mora biti vsaj 1
+error-learn-initial = začetna vrednost { $value } ni končno število znotraj ±1e6
+error-learn-planning = Dyna-Q: korakov načrtovanja = { $value }: dovoljenih je največ { $max } na resnični korak
+error-learn-traces = sledi upravičenosti niso na voljo z { $learner }; za sledi uporabite td, q-learning ali sarsa
+error-learn-policy-shape = strategija ima { $got } vnosov, mreža pa { $expected } celic
+error-learn-policy-missing = strategija ne da dejanja za prosto celico v vrstici { $row }, stolpcu { $col }
+error-learn-state = stanje { $state } je zunaj obsega: mreža ima { $states } celic
+error-learn-not-open = celica v vrstici { $row }, stolpcu { $col } ni prosta, zato agent tam ne more delovati
+error-learn-impossible = iz vrstice { $row }, stolpca { $col } premik { $action } ne more doseči vrstice { $row2 }, stolpca { $col2 } (P = 0)
+error-learn-reward = nagrada { $value } ni končno število
+error-learn-not-by-hand = { $learner } sam izbira naslednje dejanje; ročno lahko vodite TD, ADP, Q-učenje (brez sledi) ali Dyna-Q
+error-learn-q-not-learned = { $learner } se ne uči Q (TD se uči U, ADP model); iz tabele Q lahko nadaljujejo le Q-učenje, SARSA in Dyna-Q

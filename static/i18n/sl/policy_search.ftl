@@ -210,3 +210,53 @@ ps-primitive-t = t (s)
 ps-primitive-label = Gibalni primitiv: { $k } baznih funkcij na os skozi čas in pot roke x(t), y(t) za { $what }, za θ₀ in za prikaz.
 ps-primitive-legend = Spodaj: x(t) roke modro in y(t) oranžno (m) za prikazani poskus (polna črta) in za θ₀ (črtkano); vzorci prikaza kot sive pike; t_c kot zelena pikčasta črta.
 ps-primitive-hint = τ² ÿ = α_z(β_z(g − y) − τẏ) + f(x) za vsako os; faza x = exp(−α_x t/τ) teče od 1 do 0,01; uteži wᵢ so parametri strategije θ, zato učenje preoblikuje pot, začetek in cilj pa ostaneta.
+
+# Errors (moved from errors.ftl: only this view makes them).
+## Žogica v lončku (src/ball_in_cup/: physics, primitive, search, task, setup)
+error-cup-range = { $label } ({ $name }) mora biti v { $range }, dano je { $value }
+error-cup-ball-big = žogica (polmer { $ball } m) mora biti manjša od odprtine lončka (notranja polovična širina { $opening } m)
+error-cup-string-short = vrvica ({ $length } m) mora biti daljša od globine lončka s steno in premera žogice ({ $needed } m), da žogica visi prosto pod lončkom
+error-cup-too-many-steps = poskus dolžine { $duration } s s korakom { $step } s ima več kot { $max } korakov
+error-cup-name-gravity = težni pospešek g
+error-cup-name-string-length = dolžina vrvice L
+error-cup-name-ball-radius = polmer žogice r_b
+error-cup-name-ball-mass = masa žogice m
+error-cup-name-cup-inner-radius = odprtina lončka r_in (polovična širina)
+error-cup-name-cup-depth = globina lončka H
+error-cup-name-cup-wall = debelina stene lončka w
+error-cup-name-restitution = koeficient odboja e
+error-cup-name-contact-friction = trenje ob stiku μ
+error-cup-name-time-step = časovni korak τ_s
+error-cup-name-duration = dolžina poskusa T
+error-cup-name-max-hand-acceleration = omejitev pospeška roke a_max
+error-cup-name-alpha = širina nagrade α
+error-cup-name-shaping = utež oblikovanja β
+error-primitive-duration = trajanje primitiva τ mora biti v [0,1, 10] s, dano je { $value } s
+error-primitive-basis-count = število baznih funkcij na os mora biti v [2, 50], dano je { $value }
+error-primitive-start = začetek mora biti končen in znotraj 1000 m, dano je ({ $x }, { $y }) m
+error-primitive-theta-length = θ potrebuje { $expected } števil (2 × { $basis } uteži{ $goal }), dano je { $got }
+error-primitive-goal-part = { " " }+ 2 koordinati cilja
+error-primitive-theta-value = θ[{ $index }] = { $value } ni končno število znotraj ±1e6
+error-primitive-length-mismatch = prikaz potrebuje toliko položajev kot časov, dano je { $positions } položajev in { $times } časov
+error-primitive-too-few = prikaz potrebuje vsaj 2 vzorca, dano je { $got }
+error-primitive-too-many = prikaz ima lahko največ { $max } vzorcev, dano je { $got }
+error-primitive-not-finite = vzorec prikaza { $index }: čas in obe koordinati morata biti končni
+error-primitive-times = vzorec prikaza { $index }: časi morajo naraščati (t = { $time } s po { $previous } s)
+error-primitive-demonstration-length = prikaz traja { $value } s; trajati mora med 0,1 in 10 s
+error-primitive-singular = prilagajanje prikaza po metodi najmanjših kvadratov je singularno
+error-search-config = nastavitev iskanja { $label } ({ $name }) = { $value } je zunaj obsega
+error-search-name-step-size = velikost koraka α
+error-search-name-batch = število poskusov m na posodobitev pri REINFORCE
+error-search-name-best-rollouts = število najboljših poskusov σ pri PoWER
+error-search-perturbations = končne razlike potrebujejo vsaj toliko motenj, kot je parametrov ({ $n }), in največ 1000, dano je { $value }
+error-search-exploration = merili raziskovanja morata biti končni in v (0, 1000] m, dano je uteži { $weights } m, cilj { $goal } m
+error-search-theta = θ₀ ima { $got } števil, naloga jih potrebuje { $expected }
+error-task-params = napačen parameter žogice v lončku: { $error }
+error-task-primitive = napačen gibalni primitiv: { $error }
+error-setup-json = datoteka s parametri ni veljaven JSON za žogico v lončku: { $error }
+error-setup-both = podajte bodisi "primitive" bodisi "demonstration", ne obojega
+error-setup-version = datoteka je različica { $version } oblike parametrov; ta RL Lab bere različico { $supported }
+error-run-primitive = podaja gibalni primitiv ("primitive"), pogled pa začne s prikazom; ukazna vrstica jo izvede
+error-run-theta = podaja θ za začetek ("theta"), pogled pa začne s prilagoditvijo prikaza; ukazna vrstica jo izvede
+error-run-learn-goal = uči se tudi cilja ("learn_goal": true), česar pogled ne počne; ukazna vrstica jo izvede
+error-run-budget = njeno število poskusov { $budget } ni v [1, { $max }]
