@@ -7,7 +7,7 @@
 //!   [0, 1], so no value (∞ and NaN included) is drawn outside the plot.
 //! - A linear axis is ticked at the multiples of a step of 1, 2 or 5 × 10^k,
 //!   the smallest step that gives at most `most` ticks, and labelled with
-//!   the decimals that step needs (0.25 → 2); a log axis at the powers of
+//!   the decimals that step needs (a step of 0.05 → 2); a log axis at the powers of
 //!   ten (every m-th when there are more than `most`), or at 1, 2 and 5 ×
 //!   10^k when its range holds fewer than two powers.
 //! - Axes are made from any numbers: an empty, reversed or non-finite range
@@ -43,9 +43,10 @@ pub struct Ticks {
 }
 
 impl Axis {
-    /// A linear axis over `lo..hi`: an equal pair is widened by 1 (or a
-    /// tenth of its value) either side, a reversed pair swapped, a
-    /// non-finite end replaced (0..1 when both are).
+    /// A linear axis over `lo..hi`, within ±10³⁰⁰: a range narrower than
+    /// 10⁻⁹ of its size (an equal pair) is widened by 1 (or a tenth of its
+    /// value) either side, a reversed pair swapped, a non-finite end
+    /// replaced by the other ± 1 (0..1 when both are).
     pub fn linear(lo: f64, hi: f64) -> Axis {
         let (lo, hi) = match (lo.is_finite(), hi.is_finite()) {
             (true, true) => (lo.min(hi), lo.max(hi)),
@@ -68,8 +69,9 @@ impl Axis {
         }
     }
 
-    /// A log axis over `lo..hi`: ends that are not positive and finite
-    /// become 10⁻⁶ and 1, an equal pair is widened ten times either side.
+    /// A log axis over `lo..hi`, within 10⁻³⁰⁰..10³⁰⁰: an end that is not
+    /// positive and finite is replaced by the other ÷ or × 10 (10⁻⁶..1 when
+    /// both are), an equal pair is widened ten times either side.
     pub fn log(lo: f64, hi: f64) -> Axis {
         let ok = |v: f64| v.is_finite() && v > 0.0;
         let (lo, hi) = match (ok(lo), ok(hi)) {
@@ -78,6 +80,8 @@ impl Axis {
             (false, true) => (hi / 10.0, hi),
             (false, false) => (1e-6, 1.0),
         };
+        // Within 10^±300, so that log₁₀ and the ticks stay finite.
+        let (lo, hi) = (lo.clamp(1e-300, 1e300), hi.clamp(1e-300, 1e300));
         let (lo, hi) = if hi > lo * (1.0 + 1e-9) {
             (lo, hi)
         } else {
@@ -119,7 +123,9 @@ impl Axis {
         }
     }
 
-    /// At most `most` ticks (at least one is asked for), each within the range.
+    /// At most `most` ticks (at least one is asked for), each within the
+    /// range (none on a linear axis where no multiple of the step falls:
+    /// 0.71..0.74 with one tick).
     pub fn ticks(&self, most: usize) -> Ticks {
         let most = most.max(1);
         match self.scale {
@@ -230,6 +236,11 @@ mod tests {
             (f64::NAN, f64::NAN),
             (1e300, 1e300),
             (-f64::MAX, f64::MAX),
+            (f64::MAX, f64::MAX),
+            (1e308, f64::NAN),
+            (5e-324, 5e-324),
+            (0.0, 1e-323),
+            (-0.0, 0.0),
         ] {
             let (l, h) = Axis::linear(lo, hi).range();
             assert!(
@@ -238,6 +249,9 @@ mod tests {
             );
             let (l, h) = Axis::log(lo, hi).range();
             assert!(l > 0.0 && h.is_finite() && l < h, "log {lo}..{hi} gave {l}..{h}");
+            let axis = Axis::log(lo, hi);
+            assert!(axis.ticks(10).values.len() <= 10);
+            assert!(Axis::linear(lo, hi).ticks(10).values.len() <= 10);
         }
         assert_eq!(Axis::linear(3.0, -1.0).range(), (-1.0, 3.0));
         assert_eq!(Axis::linear(5.0, 5.0).range(), (4.0, 6.0));

@@ -91,8 +91,8 @@ impl PartialEq for Props {
     }
 }
 
-/// What a view's module tells the page.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// What a view's module tells the page (read by [`ViewEvent::read`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "type", rename_all = "kebab-case")]
 pub enum ViewEvent {
     /// The Demonstrations view asks the Plan view for a preset.
@@ -185,9 +185,21 @@ impl ViewEvent {
         serde_json::to_string(self).expect("ViewEvent serialises")
     }
 
-    /// Reads a module's message.
+    /// Reads a module's message: by hand from a JSON value, not with serde's
+    /// derive, whose reader of an internally tagged enum buffers the message
+    /// through code of its own that the page would carry for this one
+    /// message (3 KB of its module).
     pub fn read(json: &str) -> Result<ViewEvent, ViewModuleError> {
-        serde_json::from_str(json).map_err(|e| ViewModuleError::Event(e.to_string()))
+        let bad = |why: String| ViewModuleError::Event(why);
+        let value: serde_json::Value = serde_json::from_str(json).map_err(|e| bad(e.to_string()))?;
+        match value.get("type").and_then(serde_json::Value::as_str) {
+            Some("preset") => match value.get("id").and_then(serde_json::Value::as_str) {
+                Some(id) => Ok(ViewEvent::Preset { id: id.to_string() }),
+                None => Err(bad("a preset event without its id".into())),
+            },
+            Some(other) => Err(bad(format!("an event of unknown type {other:?}"))),
+            None => Err(bad("an event without a type".into())),
+        }
     }
 }
 
@@ -312,9 +324,15 @@ mod tests {
         };
         assert_eq!(ViewEvent::read(&e.to_json()), Ok(e.clone()));
         assert_eq!(e.to_json(), r#"{"type":"preset","id":"cs188-bridge"}"#);
-        assert!(matches!(
-            ViewEvent::read(r#"{"type":"jump"}"#),
-            Err(ViewModuleError::Event(_))
-        ));
+        for bad in [
+            r#"{"type":"jump"}"#,
+            r#"{"type":"preset"}"#,
+            r#"{"id":"x"}"#,
+            "[1]",
+            "{",
+            "",
+        ] {
+            assert!(matches!(ViewEvent::read(bad), Err(ViewModuleError::Event(_))), "{bad}");
+        }
     }
 }

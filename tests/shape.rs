@@ -337,3 +337,22 @@ fn the_stylesheet_closes_every_block() {
     }
     assert_eq!(depth, 0, "static/style.css: {depth} block(s) not closed");
 }
+
+/// The trunk hook that joins the page's catalogue files into the one file
+/// the page fetches (`scripts/page-catalogue.sh`) names `i18n::PAGE_FILES`,
+/// in their order.
+#[test]
+fn the_page_catalogue_hook_joins_the_page_files() {
+    let script = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/page-catalogue.sh")).unwrap();
+    let line = script
+        .lines()
+        .find(|l| l.trim_start().starts_with("for file in "))
+        .expect("the script's list of files");
+    let listed: Vec<&str> = line
+        .trim()
+        .trim_start_matches("for file in ")
+        .trim_end_matches("; do")
+        .split_whitespace()
+        .collect();
+    assert_eq!(listed, rl_lab::i18n::PAGE_FILES);
+}

@@ -182,7 +182,7 @@ async fn generate_clone_and_one_irl_step_match_the_core() {
     config.episodes_per_start = 5;
     let demos = generate(&g, &config).unwrap();
     assert_eq!(attr(&view(&root), "data-demonstrations"), "5");
-    assert!(find(&root, "[role=status]")
+    assert!(find(&view(&root), "[role=status]")
         .text_content()
         .unwrap()
         .starts_with("Generated 5 demonstrations (the optimal policy (value iteration), ε = 0.00, seed 0)"));

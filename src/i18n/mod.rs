@@ -374,37 +374,48 @@ pub fn speaks(lang: Lang) -> bool {
     CATALOGUE.with(|c| c.get().iter().any(|r| r.0 == lang))
 }
 
-/// A catalogue file fetched at run time that is not one.
+/// Catalogue files fetched at run time that are not catalogue files, or
+/// not all of one.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{file} is not a catalogue file (line {line})")]
-pub struct CatalogueError {
-    /// The file, as fetched (`i18n/sl/plan.ftl`).
-    pub file: String,
-    /// The line of its first syntax error, from 1.
-    pub line: usize,
+pub enum CatalogueError {
+    /// Not Fluent (a server's error page): the line of its first error, from 1.
+    #[error("{file} is not a catalogue file (line {line})")]
+    Syntax { file: String, line: usize },
+    /// Fluent, but without messages the module's English files have (an
+    /// empty answer, a download cut off between two messages, an old copy).
+    #[error("{file} lacks {count} of its messages ({first} among them)")]
+    Incomplete { file: String, count: usize, first: String },
 }
 
 impl Localize for CatalogueError {
     fn text(&self) -> Text {
-        Text::new("lang-file-invalid")
-            .arg("file", self.file.as_str())
-            .arg("line", self.line)
+        match self {
+            CatalogueError::Syntax { file, line } => Text::new("lang-file-invalid")
+                .arg("file", file.as_str())
+                .arg("line", *line),
+            CatalogueError::Incomplete { file, count, first } => Text::new("lang-file-incomplete")
+                .arg("file", file.as_str())
+                .arg("count", *count)
+                .arg("first", first.as_str()),
+        }
     }
 }
 
-/// Adds `lang`'s catalogue `files` (each a name from [`FILES`], where it was
-/// fetched from, and its text), fetched at run time: the page's files in
-/// the reader's language. Every file is read first; if any is not a
-/// catalogue file (a server's error page, a cut-off download) nothing is
-/// added. A language this module speaks already is left as it is.
+/// Adds `lang`'s catalogue `files` (each a name, where it was fetched
+/// from, and its text), fetched at run time: the page's files in the
+/// reader's language (one file, `page.ftl`, made of [`PAGE_FILES`]). Every
+/// file is read first; if one is not a catalogue file, or together they
+/// lack a message the module speaks in English ([`CatalogueError`]),
+/// nothing is added. A language this module speaks already is left as it is.
 ///
 /// The texts stay for the page's life (a [`Resource`] borrows its text for
 /// `'static`, as the embedded ones do): each language is added at most
-/// once, so that is at most the page's four files in two languages.
+/// once, so that is at most the page's files in two languages.
 pub fn add_files(lang: Lang, files: Vec<(&'static str, String, String)>) -> Result<(), CatalogueError> {
     if speaks(lang) {
         return Ok(());
     }
+    let mut has = Vec::new();
     for (_, from, text) in &files {
         if let Err((_, errors)) = FluentResource::try_new(text.clone()) {
             let at = errors.first().map_or(0, |e| e.pos.start);
@@ -413,11 +424,28 @@ pub fn add_files(lang: Lang, files: Vec<(&'static str, String, String)>) -> Resu
                 .filter(|&&b| b == b'\n')
                 .count()
                 + 1;
-            return Err(CatalogueError {
+            return Err(CatalogueError::Syntax {
                 file: from.clone(),
                 line,
             });
         }
+        has.extend(ids_in(text));
+    }
+    let english: Vec<String> = CATALOGUE.with(|c| {
+        c.get()
+            .iter()
+            .filter(|r| r.0 == Lang::En)
+            .flat_map(|r| ids_in(r.2))
+            .collect()
+    });
+    // (The page speaks a few hundred messages: no need to sort them.)
+    let lacking: Vec<String> = english.into_iter().filter(|id| !has.contains(id)).collect();
+    if let Some(first) = lacking.first() {
+        return Err(CatalogueError::Incomplete {
+            file: files.iter().map(|f| f.1.as_str()).collect::<Vec<_>>().join(", "),
+            count: lacking.len(),
+            first: first.clone(),
+        });
     }
     CATALOGUE.with(|c| {
         let mut all = c.get().to_vec();
@@ -523,24 +551,25 @@ pub fn ids(lang: Lang) -> Vec<String> {
 
 /// Every message id of `lang` in `files` (e.g. [`PAGE_RESOURCES`]).
 pub fn ids_of(files: &[Resource], lang: Lang) -> Vec<String> {
+    let mut out: Vec<String> = files.iter().filter(|r| r.0 == lang).flat_map(|r| ids_in(r.2)).collect();
+    out.sort();
+    out
+}
+
+/// The message ids (and `id.attribute`s) of one file's text.
+fn ids_in(text: &str) -> Vec<String> {
+    let resource = match FluentResource::try_new(text.to_string()) {
+        Ok(r) | Err((r, _)) => r,
+    };
     let mut out = Vec::new();
-    for &(l, _, text) in files {
-        if l != lang {
-            continue;
-        }
-        let resource = match FluentResource::try_new(text.to_string()) {
-            Ok(r) | Err((r, _)) => r,
-        };
-        for entry in resource.entries() {
-            if let fluent_syntax::ast::Entry::Message(m) = entry {
-                out.push(m.id.name.to_string());
-                for a in &m.attributes {
-                    out.push(format!("{}.{}", m.id.name, a.id.name));
-                }
+    for entry in resource.entries() {
+        if let fluent_syntax::ast::Entry::Message(m) = entry {
+            out.push(m.id.name.to_string());
+            for a in &m.attributes {
+                out.push(format!("{}.{}", m.id.name, a.id.name));
             }
         }
     }
-    out.sort();
     out
 }
 

@@ -156,38 +156,54 @@ fn a_language_fetched_later_is_spoken_from_then_on_and_a_bad_file_adds_nothing()
     assert!(!speaks(Lang::Sl));
     // Until then, Slovenian falls back to English.
     assert_eq!(tr(Lang::Sl, "view-load-retry"), "Try again");
-    let page_file = |lang: Lang, file: &str| -> String {
+    // What the page fetches: its files in one (scripts/page-catalogue.sh).
+    let page_file = |lang: Lang| -> String {
         PAGE_RESOURCES
             .iter()
-            .find(|r| r.0 == lang && r.1 == file)
-            .map(|r| r.2.to_string())
-            .unwrap()
+            .filter(|r| r.0 == lang)
+            .map(|r| format!("{}\n", r.2))
+            .collect()
     };
-    // A server's error page in place of one file: nothing is added.
-    let mut files: Vec<(&'static str, String, String)> = PAGE_FILES
-        .iter()
-        .map(|&f| (f, format!("i18n/sl/{f}"), page_file(Lang::Sl, f)))
-        .collect();
-    let good = std::mem::replace(
-        &mut files[2].2,
-        "ok = fine\n<!DOCTYPE html>\n<p>Not found</p>\n".to_string(),
-    );
-    let err = add_files(Lang::Sl, files.clone()).unwrap_err();
+    let fetched = |text: String| vec![("page.ftl", "i18n/sl/page.ftl".to_string(), text)];
+    let good = page_file(Lang::Sl);
+    // A server's error page: nothing is added.
+    let err = add_files(
+        Lang::Sl,
+        fetched("ok = fine\n<!DOCTYPE html>\n<p>Not found</p>\n".into()),
+    )
+    .unwrap_err();
     assert_eq!(
         err,
-        CatalogueError {
-            file: "i18n/sl/plan.ftl".into(),
+        CatalogueError::Syntax {
+            file: "i18n/sl/page.ftl".into(),
             line: 2
         }
     );
     assert_eq!(
         err.text().render(Lang::En),
-        "i18n/sl/plan.ftl is not a catalogue file (line 2)"
+        "i18n/sl/page.ftl is not a catalogue file (line 2)"
     );
     assert!(!speaks(Lang::Sl));
     assert_eq!(tr(Lang::Sl, "view-load-retry"), "Try again");
+    // An empty answer, and one cut off after its first file.
+    let english = ids_of(&PAGE_ENGLISH, Lang::En).len();
+    let first_file = PAGE_RESOURCES
+        .iter()
+        .find(|r| r.0 == Lang::Sl)
+        .map(|r| r.2.to_string())
+        .unwrap();
+    for text in [String::new(), first_file] {
+        match add_files(Lang::Sl, fetched(text)).unwrap_err() {
+            CatalogueError::Incomplete { file, count, .. } => {
+                assert_eq!(file, "i18n/sl/page.ftl");
+                assert!(count > 0 && count <= english, "{count} of {english}");
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(!speaks(Lang::Sl));
+    }
+    let files = fetched(good);
     // The real files: Slovenian from then on.
-    files[2].2 = good;
     add_files(Lang::Sl, files.clone()).unwrap();
     assert!(speaks(Lang::Sl));
     assert_eq!(tr(Lang::Sl, "view-load-retry"), "Poskusi znova");

@@ -126,17 +126,22 @@ where
     let tab = use_state(start_tab);
     let embed = use_state(start_embed);
     let presenter = use_state(|| false);
-    // The language shown: the one asked for at start-up once the page speaks
-    // it ([`language::load_at_start`] ran before the page was mounted).
-    let lang = use_state(|| {
-        Some(start_lang())
-            .filter(|&l| crate::i18n::speaks(l))
-            .unwrap_or_default()
+    // The language shown: the one the page was asked to open in, once it
+    // speaks it (`start` waited a moment for its files), else English.
+    let wanted = language::wanted_at_start().unwrap_or_else(start_lang);
+    let lang = use_state(|| Some(wanted).filter(|&l| crate::i18n::speaks(l)).unwrap_or_default());
+    // A language on its way, or one that could not be loaded: the start-up
+    // language still on its way, or failed.
+    let lang_status = use_state(|| {
+        language::failed_at_start()
+            .map(LangStatus::Failed)
+            .or_else(|| (!crate::i18n::speaks(wanted)).then_some(LangStatus::Loading(wanted)))
     });
-    // A language on its way, or one that could not be loaded.
-    let lang_status = use_state(|| language::failed_at_start().map(LangStatus::Failed));
     // The latest choice (a slower fetch of an earlier one does not override it).
     let lang_choice = use_mut_ref(|| 0u32);
+    // The language shown, for code that runs later (a failed fetch puts the
+    // picker back at it).
+    let shown = use_mut_ref(|| *lang);
     // The colours of values and heat maps (red–green, or blue–orange for
     // colour-blind readers), kept between visits.
     let scheme = use_state(|| {
@@ -157,15 +162,20 @@ where
             }
         })
     };
-    // The page's language for the browser and screen readers.
-    use_effect_with(*lang, |lang| {
-        if let Some(root) = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.document_element())
-        {
-            let _ = root.set_attribute("lang", lang.code());
-        }
-    });
+    // The page's language for the browser and screen readers, and in the picker.
+    {
+        let shown = shown.clone();
+        use_effect_with(*lang, move |lang| {
+            *shown.borrow_mut() = *lang;
+            if let Some(root) = web_sys::window()
+                .and_then(|w| w.document())
+                .and_then(|d| d.document_element())
+            {
+                let _ = root.set_attribute("lang", lang.code());
+            }
+            show_in_picker(*lang);
+        });
+    }
     // A language chosen (in the picker or by a link): shown at once when the
     // page speaks it, else once its files are fetched.
     let choose_lang = {
@@ -180,29 +190,46 @@ where
                 files::storage_set(LANG_KEY, l.code());
                 status.set(None);
                 lang.set(l);
+                // The shown language again: the effect above does not run.
+                show_in_picker(l);
                 return;
             }
             status.set(Some(LangStatus::Loading(l)));
-            let (lang, status, choice) = (lang.clone(), status.clone(), choice.clone());
-            wasm_bindgen_futures::spawn_local(async move {
-                let loaded = language::load(l).await;
+            let (lang, status, choice, shown) = (lang.clone(), status.clone(), choice.clone(), shown.clone());
+            language::load(l, move |loaded| {
                 if *choice.borrow() != n {
                     return;
                 }
                 match loaded {
-                    Ok(()) => {
+                    // (An earlier fetch of the same language may have
+                    // brought it while this one failed.)
+                    Err(failure) if !crate::i18n::speaks(l) => {
+                        status.set(Some(LangStatus::Failed(failure)));
+                        show_in_picker(*shown.borrow());
+                    }
+                    _ => {
                         files::storage_set(LANG_KEY, l.code());
                         status.set(None);
                         lang.set(l);
-                    }
-                    Err(failure) => {
-                        status.set(Some(LangStatus::Failed(failure)));
-                        show_language_in_picker();
                     }
                 }
             });
         })
     };
+    // The start-up language, if the page opened before its files came: the
+    // same fetch, waited for here.
+    {
+        let resume = match *lang_status {
+            Some(LangStatus::Loading(l)) => Some(l),
+            _ => None,
+        };
+        let choose = choose_lang.clone();
+        use_effect_with((), move |_| {
+            if let Some(l) = resume {
+                choose.emit(l);
+            }
+        });
+    }
     let on_lang = {
         let choose = choose_lang.clone();
         Callback::from(move |e: Event| {
@@ -383,10 +410,19 @@ where
         ViewEvent::Preset { id } => dispatch.emit(crate::plan::PlanMsg::SelectPreset(id)),
     });
     let others = html! { <V shown={*tab} props={props} host={host} /> };
+    let loading = match &*lang_status {
+        Some(LangStatus::Loading(x)) => Text::new("lang-loading").arg("language", x.name()).render(l),
+        _ => String::new(),
+    };
+    let failed = match &*lang_status {
+        Some(LangStatus::Failed(f)) => html! { <p class="lang-status error" role="alert">{f.render(l)}</p> },
+        _ => html! {},
+    };
     if let Some(embed) = *embed {
         return html! {
             <ContextProvider<LangContext> context={LangContext(l)}>
             <div class={classes!("app", "embedded", presenter.then_some("presenter"))}>
+                {failed}
                 <main class="views">
                     <plan::PlanView lab={plan.clone()} presenter={*presenter} on_presenter={on_presenter} embed={Some(embed)} />
                 </main>
@@ -420,15 +456,9 @@ where
                         }) }
                     </select>
                 </div>
-                { match &*lang_status {
-                        Some(LangStatus::Loading(x)) => html! {
-                            <p class="lang-status" role="status">{Text::new("lang-loading").arg("language", x.name()).render(l)}</p>
-                        },
-                        Some(LangStatus::Failed(f)) => html! {
-                            <p class="lang-status error" role="alert">{f.render(l)}</p>
-                        },
-                        None => html! {},
-                    } }
+                // Always in the page, so that screen readers hear it change.
+                <p class="lang-status" role="status">{loading}</p>
+                {failed.clone()}
             </header>
             if *tab == Tab::Plan {
                 // Keyed by the colours: a new scheme redraws every canvas.
@@ -453,23 +483,18 @@ enum LangStatus {
     Failed(language::Failure),
 }
 
-/// The picker back at the language shown (`<html lang>`), after a choice
-/// that could not be loaded: the `<select>` keeps what the reader picked
-/// until told otherwise.
-fn show_language_in_picker() {
-    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
-        return;
-    };
-    let shown = document
-        .document_element()
-        .map(|e| e.get_attribute("lang").unwrap_or_default());
-    if let (Some(select), Some(code)) = (
-        document
-            .get_element_by_id("language")
-            .and_then(|e| e.dyn_into::<web_sys::HtmlSelectElement>().ok()),
-        shown,
-    ) {
-        select.set_value(&code);
+/// The picker at `lang`: a `<select>` keeps what the reader picked (a
+/// language that could not be loaded) until told otherwise, and yew's
+/// `selected` attribute no longer moves it once the reader has.
+fn show_in_picker(lang: Lang) {
+    if let Some(select) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("language"))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlSelectElement>().ok())
+    {
+        if select.value() != lang.code() {
+            select.set_value(lang.code());
+        }
     }
 }
 
@@ -568,24 +593,37 @@ pub fn start_module(catalogue: &'static [crate::i18n::Resource]) {
     }));
 }
 
-/// Sets up the page's module, fetches the page's files in the language it
-/// opens in (when not English: [`language`]) and mounts the page into
-/// `#app` (or the body).
+/// Sets up the page's module and mounts the page into `#app` (or the
+/// body): at once in English or a language the page embeds, else once the
+/// page's files in that language are fetched, or after
+/// [`language::START_WAIT_MS`] (the page then opens in English and
+/// switches when they come).
 pub fn start() {
     start_module(&crate::i18n::PAGE_ENGLISH);
-    wasm_bindgen_futures::spawn_local(async {
-        language::load_at_start(start_lang()).await;
-        let root = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.get_element_by_id("app"))
-            .and_then(|e| e.dyn_into::<web_sys::Element>().ok());
-        match root {
-            Some(root) => {
-                yew::Renderer::<Page>::with_root(root).render();
-            }
-            None => {
-                yew::Renderer::<Page>::new().render();
-            }
+    let mounted = Rc::new(std::cell::Cell::new(false));
+    let open = move || {
+        if !mounted.replace(true) {
+            mount_page();
         }
-    });
+    };
+    let lang = start_lang();
+    if !crate::i18n::speaks(lang) {
+        gloo_timers::callback::Timeout::new(language::START_WAIT_MS, open.clone()).forget();
+    }
+    language::begin(lang, open);
+}
+
+fn mount_page() {
+    let root = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("app"))
+        .and_then(|e| e.dyn_into::<web_sys::Element>().ok());
+    match root {
+        Some(root) => {
+            yew::Renderer::<Page>::with_root(root).render();
+        }
+        None => {
+            yew::Renderer::<Page>::new().render();
+        }
+    }
 }

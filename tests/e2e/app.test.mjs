@@ -79,6 +79,12 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
   }
   const { raw, gz } = sizes.get('page');
   assert.ok(sizes.size >= 6, `the page and five view modules in dist/: ${[...sizes.keys()]}`);
+  // A first visit in Slovenian or German also fetches the page's catalogue
+  // files in that language, as one file (src/ui/language.rs).
+  const catalogue = {};
+  for (const lang of ['sl', 'de']) {
+    catalogue[lang] = gzipSync(await readFile(join(DIST, 'i18n', lang, 'page.ftl')), { level: 9 }).length;
+  }
   // Time from navigation to the grid being visible (median of 5 fresh contexts).
   const loads = [];
   for (let i = 0; i < 5; i++) {
@@ -111,6 +117,9 @@ test('budgets: bundle size, time to grid, slider-to-redraw', async () => {
     await context.close();
   }
   console.log(`budget: bundle (wasm + js) a first visit loads ${(raw / 1024).toFixed(0)} KiB raw, ${(gz / 1024).toFixed(1)} KiB gzipped (aim ≤ 400 KB)`);
+  for (const [lang, size] of Object.entries(catalogue)) {
+    console.log(`budget: a first visit in ${lang} also fetches its page.ftl, ${(size / 1024).toFixed(1)} KiB gzipped: ${((gz + size) / 1024).toFixed(1)} KiB in all (aim ≤ 400 KB)`);
+  }
   for (const [module, s] of sizes) {
     if (module !== 'page') console.log(`budget: the ${module} module, loaded when its tab is opened: ${(s.gz / 1024).toFixed(1)} KiB gzipped`);
   }

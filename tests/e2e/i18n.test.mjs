@@ -113,7 +113,7 @@ test('numbers are shown with the decimal comma in Slovenian and German; data-* s
   await context.close();
 });
 
-/** The catalogue files the page has fetched so far ("sl/plan.ftl"). */
+/** The catalogue files the page has fetched so far ("sl/page.ftl"). */
 function catalogueRequests(page) {
   const seen = [];
   page.on('request', (r) => {
@@ -122,7 +122,6 @@ function catalogueRequests(page) {
   });
   return seen;
 }
-const PAGE_FILES = ['app.ftl', 'errors.ftl', 'exercise.ftl', 'plan.ftl'];
 
 test('the page embeds English only: another language is fetched once, the first time it is chosen or asked for', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
@@ -131,11 +130,22 @@ test('the page embeds English only: another language is fetched once, the first 
   await page.getByRole('grid').waitFor();
   assert.deepEqual(seen, [], 'an English visit fetches no catalogue file');
   await pick(page, 'sl');
-  assert.deepEqual(seen.sort(), PAGE_FILES.map((f) => `sl/${f}`));
+  assert.deepEqual(seen, ['sl/page.ftl'], 'the page\'s four files in one');
   assert.match(await page.getByRole('tab', { selected: true }).innerText(), /koristnosti in strategije/);
   await pick(page, 'en');
   await pick(page, 'sl');
-  assert.equal(seen.length, 4, `fetched again: ${seen}`);
+  assert.equal(seen.length, 1, `fetched again: ${seen}`);
+  // A link with ;lang= pasted into the address bar: the page and the picker follow it.
+  await page.getByRole('button', { name: 'Kopiraj povezavo' }).click();
+  const link = await page.locator('#share-link').inputValue();
+  assert.match(link, /;lang=sl$/);
+  await pick(page, 'en');
+  // (Copying the link put it in the address bar: away and back, so that it changes.)
+  await page.evaluate(() => { window.location.hash = ''; });
+  await page.evaluate((hash) => { window.location.hash = hash; }, new URL(link).hash);
+  await page.waitForFunction(() => document.documentElement.lang === 'sl');
+  assert.equal(await page.locator('#language').inputValue(), 'sl');
+  assert.equal(seen.length, 1, `fetched again: ${seen}`);
   await context.close();
   // A visit in German (the browser's language) fetches German before the page is shown.
   const german = await openApp(env.browser, env.server.url, { locale: 'de-DE' });
@@ -143,7 +153,7 @@ test('the page embeds English only: another language is fetched once, the first 
   await german.page.reload();
   await german.page.getByRole('grid').waitFor();
   assert.equal(await german.page.evaluate(() => document.documentElement.lang), 'de');
-  assert.deepEqual(fetched.sort(), PAGE_FILES.map((f) => `de/${f}`));
+  assert.deepEqual(fetched, ['de/page.ftl']);
   await german.page.getByLabel('Algorithmus', { exact: true }).waitFor();
   assert.deepEqual([...errors, ...german.errors], []);
   await german.context.close();
@@ -152,7 +162,7 @@ test('the page embeds English only: another language is fetched once, the first 
 test('a language that cannot be loaded leaves the page as it was and says why; chosen again, it loads', async () => {
   const { context, page } = await openApp(env.browser, env.server.url, { locale: 'en-GB' });
   let serve = 'refuse';
-  await page.route(/i18n\/de\/plan\.ftl$/, (route) => {
+  await page.route(/i18n\/de\/page\.ftl$/, (route) => {
     if (serve === 'refuse') return route.abort('connectionrefused');
     if (serve === 'html') return route.fulfill({ status: 200, contentType: 'text/html', body: '<!DOCTYPE html>\n<p>Not here</p>\n' });
     return route.continue();
@@ -170,7 +180,7 @@ test('a language that cannot be loaded leaves the page as it was and says why; c
   // A server that answers with a page instead of the file.
   serve = 'html';
   await page.locator('#language').selectOption('de');
-  await page.getByRole('alert').filter({ hasText: 'i18n/de/plan.ftl is not a catalogue file (line 1)' }).waitFor();
+  await page.getByRole('alert').filter({ hasText: 'i18n/de/page.ftl is not a catalogue file (line 1)' }).waitFor();
   await stays();
   // Served: German.
   serve = 'file';
@@ -193,5 +203,29 @@ test('a first visit in a language that cannot be loaded opens in English and say
   assert.match(await page.getByRole('alert').filter({ hasText: 'could not be loaded' }).innerText(),
     /^Slovenščina could not be loaded: .+\. The page stays in English/);
   await page.getByLabel('Algorithm', { exact: true }).waitFor();
+  await context.close();
+});
+
+test('on a slow connection the page opens in English, says its language is on its way, and switches when it comes', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, locale: 'sl-SI' });
+  const seen = [];
+  await context.route(/i18n\/sl\//, async (route) => {
+    seen.push(route.request().url());
+    await new Promise((resolve) => setTimeout(resolve, 4000));
+    await route.continue();
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(env.server.url);
+  await page.getByRole('grid').waitFor();
+  assert.equal(await page.evaluate(() => document.documentElement.lang), 'en', 'opened before the files came');
+  assert.equal(await page.getByRole('status').filter({ hasText: 'Loading Slovenščina' }).count(), 1);
+  await page.waitForFunction(() => document.documentElement.lang === 'sl', null, { timeout: 15000 });
+  assert.equal(await page.locator('#language').inputValue(), 'sl');
+  assert.match(await page.getByRole('tab', { selected: true }).innerText(), /koristnosti in strategije/);
+  assert.equal(await page.getByRole('status').filter({ hasText: 'Slovenščina' }).count(), 0, 'the status line is empty again');
+  assert.equal(seen.length, 1, `fetched once: ${seen}`);
+  assert.deepEqual(errors, []);
   await context.close();
 });

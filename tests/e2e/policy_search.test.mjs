@@ -98,7 +98,7 @@ test('teach a swing by dragging the cup, Train, and PoWER and finite differences
   assert.equal(taught.start, 'taught');
   const tau = Number(taught.demoDuration);
   assert.ok(Math.abs(tau - 1.6) < 0.1, `demonstration of ${tau} s`);
-  assert.match(await page.getByRole('status').first().innerText(), /^Your demonstration \(1\.[5-7]\d s, \d+ samples\)/);
+  assert.match(await page.locator('main').getByRole('status').first().innerText(), /^Your demonstration \(1\.[5-7]\d s, \d+ samples\)/);
   const start = page.locator('.ps-start-line');
   assert.match(await start.innerText(), /your demonstration/);
   const j0 = Number((await start.innerText()).match(/J\(θ₀\) = (\d+\.\d+)/)[1]);
@@ -248,7 +248,7 @@ test('a refused setting, a click that teaches nothing, and the view in Slovenian
   // A click on the stage is not a demonstration: a hint, nothing changes.
   const box = await stage.boundingBox();
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-  assert.match(await page.getByRole('status').first().innerText(), /^To teach a swing, hold the mouse button/);
+  assert.match(await page.locator('main').getByRole('status').first().innerText(), /^To teach a swing, hold the mouse button/);
   assert.equal((await data(section(page))).start, 'builtin');
   // Slovenian, mid-training at a watchable pace.
   await page.getByLabel('Language').selectOption('sl');

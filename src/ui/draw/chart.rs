@@ -6,7 +6,7 @@
 
 use super::{prepare, DrawError, Labels, MIN_CHART_HEIGHT, MIN_CHART_WIDTH};
 use crate::axes::{Axis, Ticks};
-use crate::i18n::{fmt_num, with_minus, Lang};
+use crate::i18n::{fmt_num, fmt_short, with_minus, Lang};
 use crate::series::{fitted_font, integer_ticks, thinned, ticks_for_width};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -33,6 +33,8 @@ const LABEL_PX: f64 = 11.0;
 /// A plot: its rectangle on the canvas (CSS pixels) and its axes.
 struct Plot<'a> {
     ctx: &'a CanvasRenderingContext2d,
+    /// The canvas's width.
+    width: f64,
     left: f64,
     top: f64,
     right: f64,
@@ -50,14 +52,17 @@ impl Plot<'_> {
         self.bottom - self.y.fraction(y) * (self.bottom - self.top)
     }
 
-    /// The grid lines and labels at the ticks, the axis lines and the x axis's name.
-    fn axes(
-        &self,
-        x_ticks: &[usize],
-        y_ticks: &Ticks,
-        y_label: impl Fn(f64) -> String,
-        x_name: &str,
-    ) -> Result<(), DrawError> {
+    /// How many x ticks the plot has room for: one per 70 px (3 to 10),
+    /// fewer in a narrow plot (one per 40 px).
+    fn x_tick_count(&self) -> usize {
+        let w = self.right - self.left;
+        ticks_for_width(w).min((w / 40.0) as usize).max(1)
+    }
+
+    /// The grid lines and labels at the ticks, the axis lines and the x
+    /// axis's name. The y labels are written smaller when the widest does not
+    /// fit left of the plot (not below 7 px); each x label stays on the canvas.
+    fn axes(&self, x_ticks: &[usize], y_ticks: &Ticks, y_labels: &[String], x_name: &str) -> Result<(), DrawError> {
         let ctx = self.ctx;
         ctx.set_line_width(1.0);
         ctx.set_stroke_style_str(MESH);
@@ -80,16 +85,27 @@ impl Plot<'_> {
         ctx.line_to(self.right, self.bottom);
         ctx.stroke();
         ctx.set_fill_style_str(INK);
-        ctx.set_font(&font(LABEL_PX));
+        let room = self.left - 7.0;
+        let widest = widest(ctx, y_labels, LABEL_PX)?;
+        let px = if widest > room {
+            (LABEL_PX * room / widest).max(7.0)
+        } else {
+            LABEL_PX
+        };
+        ctx.set_font(&font(px));
         ctx.set_text_align("right");
         ctx.set_text_baseline("middle");
-        for &t in &y_ticks.values {
-            ctx.fill_text(&y_label(t), self.left - 6.0, self.py(t))?;
+        for (&t, label) in y_ticks.values.iter().zip(y_labels) {
+            ctx.fill_text(label, self.left - 6.0, self.py(t))?;
         }
+        ctx.set_font(&font(LABEL_PX));
         ctx.set_text_align("center");
         ctx.set_text_baseline("top");
         for &t in x_ticks {
-            ctx.fill_text(&t.to_string(), self.px(t as f64), self.bottom + 4.0)?;
+            let label = t.to_string();
+            let half = ctx.measure_text(&label)?.width() / 2.0;
+            let x = self.px(t as f64).min(self.width - 1.0 - half).max(half + 1.0);
+            ctx.fill_text(&label, x, self.bottom + 4.0)?;
         }
         ctx.set_text_baseline("bottom");
         ctx.fill_text(x_name, (self.left + self.right) / 2.0, self.bottom + X_LABELS)?;
@@ -130,6 +146,16 @@ impl Plot<'_> {
 
 fn font(px: f64) -> String {
     format!("{px}px sans-serif")
+}
+
+/// The width of the widest of `labels` at `px`.
+fn widest(ctx: &CanvasRenderingContext2d, labels: &[String], px: f64) -> Result<f64, DrawError> {
+    ctx.set_font(&font(px));
+    let mut w: f64 = 0.0;
+    for l in labels {
+        w = w.max(ctx.measure_text(l)?.width());
+    }
+    Ok(w)
 }
 
 /// The canvas sized and cleared, its caption written, and the plot's
@@ -217,6 +243,7 @@ pub fn draw_convergence(
     let n = residuals.len().max(2);
     let plot = Plot {
         ctx: &ctx,
+        width: w,
         left,
         top,
         right,
@@ -224,9 +251,10 @@ pub fn draw_convergence(
         x: Axis::linear(1.0, n as f64),
         y: Axis::log(lo / 2.0, hi * 2.0),
     };
-    let x_ticks = integer_ticks(1, n, ticks_for_width(right - left));
+    let x_ticks = integer_ticks(1, n, plot.x_tick_count());
     let y_ticks = plot.y.ticks(y_ticks_for_height(bottom - top));
-    plot.axes(&x_ticks, &y_ticks, |v| format!("{v:.0e}"), labels.x)?;
+    let y_labels: Vec<String> = y_ticks.values.iter().map(|v| format!("{v:.0e}")).collect();
+    plot.axes(&x_ticks, &y_ticks, &y_labels, labels.x)?;
     let drawn = thin(&points);
     plot.line(&drawn, BLUE, 2.0);
     plot.dots(&drawn, BLUE, 2.5)?;
@@ -278,25 +306,35 @@ pub fn draw_series(canvas: &HtmlCanvasElement, values: &[f64], labels: Labels, l
     let hi = finite.fold(f64::NEG_INFINITY, f64::max).max(0.0);
     // 0..0 is widened by Axis::linear; a real range padded by 8 %.
     let pad = (hi - lo) * 0.08;
-    let n = values.len().max(2);
+    // U_0 to the last sweep recorded.
+    let last = values.len().saturating_sub(1).max(1);
     let plot = Plot {
         ctx: &ctx,
+        width: w,
         left,
         top,
         right,
         bottom,
-        x: Axis::linear(0.0, n as f64),
+        x: Axis::linear(0.0, last as f64),
         y: Axis::linear(lo - pad, hi + pad),
     };
-    let x_ticks = integer_ticks(0, n, ticks_for_width(right - left));
+    let x_ticks = integer_ticks(0, last, plot.x_tick_count());
     let y_ticks = plot.y.ticks(y_ticks_for_height(bottom - top));
     let decimals = y_ticks.decimals;
-    plot.axes(
-        &x_ticks,
-        &y_ticks,
-        |v| with_minus(&fmt_num(lang, v, decimals)),
-        labels.x,
-    )?;
+    let mut y_labels: Vec<String> = y_ticks
+        .values
+        .iter()
+        .map(|&v| with_minus(&fmt_num(lang, v, decimals)))
+        .collect();
+    // Too wide left of the plot (utilities of 10⁹, steps of 10⁻⁹): the short form.
+    if widest(&ctx, &y_labels, LABEL_PX)? > left - 7.0 {
+        y_labels = y_ticks
+            .values
+            .iter()
+            .map(|&v| with_minus(&fmt_short(lang, v)))
+            .collect();
+    }
+    plot.axes(&x_ticks, &y_ticks, &y_labels, labels.x)?;
     let points: Vec<(f64, f64)> = values
         .iter()
         .enumerate()

@@ -21,6 +21,10 @@ view-load-retry = Erneut versuchen
 lang-loading = { $language } wird geladen …
 lang-load-failed = { $language } konnte nicht geladen werden: { $error }. Die Seite bleibt auf { $current }; prüfe die Verbindung zum Server der Seite und wähle die Sprache erneut.
 lang-file-invalid = { $file } ist keine Katalogdatei (Zeile { $line })
+lang-file-incomplete = In { $file } { $count ->
+        [one] fehlt { $count } Meldung
+       *[other] fehlen { $count } Meldungen
+    } (darunter { $first }): eine alte oder abgebrochene Kopie
 tab-demos = Demonstrationen
 tab-deep = Tiefes bestärkendes Lernen
 tab-policy-search = Strategiesuche

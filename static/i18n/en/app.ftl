@@ -21,6 +21,10 @@ view-load-retry = Try again
 lang-loading = Loading { $language }…
 lang-load-failed = { $language } could not be loaded: { $error }. The page stays in { $current }; check the connection to the page's server and choose the language again.
 lang-file-invalid = { $file } is not a catalogue file (line { $line })
+lang-file-incomplete = { $file } lacks { $count ->
+        [one] one of its messages
+       *[other] { $count } of its messages
+    } ({ $first } among them): an old or cut-off copy
 tab-demos = Demonstrations
 tab-deep = Deep RL
 tab-policy-search = Policy search

@@ -21,6 +21,12 @@ view-load-retry = Poskusi znova
 lang-loading = Nalagam jezik { $language } …
 lang-load-failed = Jezika { $language } ni bilo mogoče naložiti: { $error }. Stran ostaja v jeziku { $current }; preveri povezavo s strežnikom strani in jezik izberi znova.
 lang-file-invalid = { $file } ni datoteka kataloga (vrstica { $line })
+lang-file-incomplete = V { $file } { $count ->
+        [one] manjka { $count } sporočilo
+        [two] manjkata { $count } sporočili
+        [few] manjkajo { $count } sporočila
+       *[other] manjka { $count } sporočil
+    } (med njimi { $first }): stara ali prekinjena kopija
 tab-demos = Demonstracije
 tab-deep = Globoko spodbujevalno učenje
 tab-policy-search = Iskanje strategije
