@@ -73,7 +73,8 @@ impl Lang {
         }
     }
 
-    fn index(self) -> usize {
+    /// Its place in [`Lang::ALL`].
+    pub fn index(self) -> usize {
         match self {
             Lang::En => 0,
             Lang::Sl => 1,
@@ -417,19 +418,22 @@ pub fn add_files(lang: Lang, files: Vec<(&'static str, String, String)>) -> Resu
     }
     let mut has = Vec::new();
     for (_, from, text) in &files {
-        if let Err((_, errors)) = FluentResource::try_new(text.clone()) {
-            let at = errors.first().map_or(0, |e| e.pos.start);
-            let line = text.as_bytes()[..at.min(text.len())]
-                .iter()
-                .filter(|&&b| b == b'\n')
-                .count()
-                + 1;
-            return Err(CatalogueError::Syntax {
-                file: from.clone(),
-                line,
-            });
-        }
-        has.extend(ids_in(text));
+        let resource = match FluentResource::try_new(text.clone()) {
+            Ok(r) => r,
+            Err((_, errors)) => {
+                let at = errors.first().map_or(0, |e| e.pos.start);
+                let line = text.as_bytes()[..at.min(text.len())]
+                    .iter()
+                    .filter(|&&b| b == b'\n')
+                    .count()
+                    + 1;
+                return Err(CatalogueError::Syntax {
+                    file: from.clone(),
+                    line,
+                });
+            }
+        };
+        has.extend(ids_of_resource(&resource));
     }
     let english: Vec<String> = CATALOGUE.with(|c| {
         c.get()
@@ -558,9 +562,13 @@ pub fn ids_of(files: &[Resource], lang: Lang) -> Vec<String> {
 
 /// The message ids (and `id.attribute`s) of one file's text.
 fn ids_in(text: &str) -> Vec<String> {
-    let resource = match FluentResource::try_new(text.to_string()) {
-        Ok(r) | Err((r, _)) => r,
-    };
+    match FluentResource::try_new(text.to_string()) {
+        Ok(r) | Err((r, _)) => ids_of_resource(&r),
+    }
+}
+
+/// The message ids (and `id.attribute`s) of a parsed file.
+fn ids_of_resource(resource: &FluentResource) -> Vec<String> {
     let mut out = Vec::new();
     for entry in resource.entries() {
         if let fluent_syntax::ast::Entry::Message(m) = entry {

@@ -26,6 +26,16 @@ use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use yew::prelude::*;
 
+/// A JavaScript error (or thrown value) as a person reads it ("Failed to
+/// fetch").
+pub fn js_error_text(e: &wasm_bindgen::JsValue) -> String {
+    use wasm_bindgen::JsCast;
+    e.dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .or_else(|| e.as_string())
+        .unwrap_or_else(|| format!("{e:?}"))
+}
+
 /// A JavaScript function that calls `f` with its one argument as text; it
 /// lives as long as the page (made once, for a page-wide channel).
 pub fn js_function(f: impl Fn(String) + 'static) -> js_sys::Function {

@@ -17,6 +17,7 @@
 //!   the page says why ([`Failure`]); choosing the language again fetches
 //!   it again.
 
+use super::hooks::js_error_text;
 use crate::i18n::{self, Lang, Localize, Text};
 use std::cell::{Cell, RefCell};
 use wasm_bindgen::{JsCast, JsValue};
@@ -57,10 +58,6 @@ thread_local! {
     static AT_START: RefCell<Option<Failure>> = const { RefCell::new(None) };
 }
 
-fn slot(lang: Lang) -> usize {
-    Lang::ALL.iter().position(|&l| l == lang).unwrap_or(0)
-}
-
 /// Where `lang`'s page files are, relative to the page: the four in one
 /// (`scripts/page-catalogue.sh` writes it).
 fn path(lang: Lang) -> String {
@@ -79,7 +76,7 @@ pub fn load(lang: Lang, done: impl FnOnce(Result<(), Failure>) + 'static) {
     }
     let first = WAITING.with(|w| {
         let mut w = w.borrow_mut();
-        let waiting = &mut w[slot(lang)];
+        let waiting = &mut w[lang.index()];
         let first = waiting.is_none();
         waiting.get_or_insert_with(Vec::new).push(Box::new(done));
         first
@@ -87,7 +84,9 @@ pub fn load(lang: Lang, done: impl FnOnce(Result<(), Failure>) + 'static) {
     if first {
         wasm_bindgen_futures::spawn_local(async move {
             let loaded = fetch_and_add(lang).await;
-            let waiting = WAITING.with(|w| w.borrow_mut()[slot(lang)].take()).unwrap_or_default();
+            let waiting = WAITING
+                .with(|w| w.borrow_mut()[lang.index()].take())
+                .unwrap_or_default();
             for done in waiting {
                 done(loaded.clone());
             }
@@ -108,37 +107,22 @@ async fn fetch_and_add(lang: Lang) -> Result<(), Failure> {
 /// Fetches the file at `path` (relative to the page), revalidated with the
 /// server, or says why it could not.
 async fn fetch_text(path: &str) -> Result<String, String> {
+    let failed = |e: JsValue| format!("{path}: {}", js_error_text(&e));
     let window = web_sys::window().ok_or("no window")?;
     let init = web_sys::RequestInit::new();
     init.set_cache(web_sys::RequestCache::NoCache);
-    text_of(JsFuture::from(window.fetch_with_str_and_init(path, &init)), path).await
-}
-
-/// The text of a fetched file, or why there is none.
-async fn text_of(request: JsFuture, path: &str) -> Result<String, String> {
-    let response: web_sys::Response = request
+    let response: web_sys::Response = JsFuture::from(window.fetch_with_str_and_init(path, &init))
         .await
-        .map_err(|e| format!("{path}: {}", js_error(&e)))?
+        .map_err(failed)?
         .dyn_into()
-        .map_err(|_| format!("{path}: no response"))?;
+        .map_err(failed)?;
     if !response.ok() {
         return Err(format!("{path}: HTTP {} {}", response.status(), response.status_text())
             .trim_end()
             .to_string());
     }
-    let text = response.text().map_err(|e| format!("{path}: {}", js_error(&e)))?;
-    let text = JsFuture::from(text)
-        .await
-        .map_err(|e| format!("{path}: {}", js_error(&e)))?;
+    let text = JsFuture::from(response.text().map_err(failed)?).await.map_err(failed)?;
     Ok(text.as_string().unwrap_or_default())
-}
-
-/// A browser's error as a person reads it ("Failed to fetch").
-fn js_error(e: &JsValue) -> String {
-    e.dyn_ref::<js_sys::Error>()
-        .map(|e| String::from(e.message()))
-        .or_else(|| e.as_string())
-        .unwrap_or_else(|| format!("{e:?}"))
 }
 
 /// The page opens in `lang` ([`wanted_at_start`] from now on): its files

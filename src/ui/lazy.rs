@@ -198,9 +198,9 @@ fn load(tab: Tab, done: Callback<()>) -> bool {
         let status = match wasm_bindgen_futures::JsFuture::from(load_module(name)).await {
             Ok(module) => match mount(tab, &module) {
                 Ok(()) => Status::Ready,
-                Err(e) => Status::Failed(describe(&e)),
+                Err(e) => Status::Failed(super::hooks::js_error_text(&e)),
             },
-            Err(e) => Status::Failed(describe(&e)),
+            Err(e) => Status::Failed(super::hooks::js_error_text(&e)),
         };
         if let Status::Failed(why) = &status {
             web_sys::console::error_1(&format!("RL Lab: the {name} module: {why}").into());
@@ -265,13 +265,6 @@ impl From<MountError> for JsValue {
     fn from(e: MountError) -> JsValue {
         JsValue::from_str(&e.to_string())
     }
-}
-
-fn describe(e: &JsValue) -> String {
-    e.dyn_ref::<js_sys::Error>()
-        .map(|e| String::from(e.message()))
-        .or_else(|| e.as_string())
-        .unwrap_or_else(|| format!("{e:?}"))
 }
 
 /// The views that are not Plan, each in its module: fetched when first

@@ -128,7 +128,7 @@ where
     let presenter = use_state(|| false);
     // The language shown: the one the page was asked to open in, once it
     // speaks it (`start` waited a moment for its files), else English.
-    let wanted = language::wanted_at_start().unwrap_or_else(start_lang);
+    let wanted = *use_state(|| language::wanted_at_start().unwrap_or_else(start_lang));
     let lang = use_state(|| Some(wanted).filter(|&l| crate::i18n::speaks(l)).unwrap_or_default());
     // A language on its way, or one that could not be loaded: the start-up
     // language still on its way, or failed.

@@ -5,7 +5,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { openApp, OUT, useBrowser } from './lib.mjs';
+import { openApp, OUT, recordRequests, useBrowser } from './lib.mjs';
 
 const env = useBrowser();
 
@@ -115,12 +115,7 @@ test('numbers are shown with the decimal comma in Slovenian and German; data-* s
 
 /** The catalogue files the page has fetched so far ("sl/page.ftl"). */
 function catalogueRequests(page) {
-  const seen = [];
-  page.on('request', (r) => {
-    const m = r.url().match(/i18n\/([a-z]+\/[a-z_]+\.ftl)$/);
-    if (m) seen.push(m[1]);
-  });
-  return seen;
+  return recordRequests(page, (url) => url.match(/i18n\/([a-z]+\/[a-z_]+\.ftl)$/)?.[1]);
 }
 
 test('the page embeds English only: another language is fetched once, the first time it is chosen or asked for', async () => {

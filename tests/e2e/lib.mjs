@@ -232,3 +232,16 @@ export async function strokeAndTime(page, cells) {
 export async function settled(page) {
   await page.waitForFunction(() => !document.querySelector('p.status[data-refining="true"]'), null, { timeout: 60_000 });
 }
+
+/**
+ * The requests the page makes from now on that `name` names (it returns a
+ * name for a URL, or nothing for one to leave out), in order.
+ */
+export function recordRequests(page, name) {
+  const seen = [];
+  page.on('request', (r) => {
+    const n = name(r.url());
+    if (n) seen.push(n);
+  });
+  return seen;
+}

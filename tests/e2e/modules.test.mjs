@@ -6,19 +6,17 @@
 // and presenter mode.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { openApp, useBrowser, viewReady } from './lib.mjs';
+import { openApp, recordRequests, useBrowser, viewReady } from './lib.mjs';
 
 const env = useBrowser();
 const VIEWS = ['learn', 'cartpole', 'demos', 'deep', 'policy-search'];
 
-/** The view modules' files the page has asked for so far. */
+/** The view modules' files the page has asked for so far ("deep_bg.wasm"). */
 function moduleRequests(page) {
-  const seen = [];
-  page.on('request', (r) => {
-    const m = r.url().match(/rl-lab-([a-z-]+?)(_bg)?\.(js|wasm)$/);
-    if (m && VIEWS.includes(m[1])) seen.push(`${m[1]}${m[2] ?? ''}.${m[3]}`);
+  return recordRequests(page, (url) => {
+    const m = url.match(/rl-lab-([a-z-]+?)(_bg)?\.(js|wasm)$/);
+    return m && VIEWS.includes(m[1]) ? `${m[1]}${m[2] ?? ''}.${m[3]}` : null;
   });
-  return seen;
 }
 
 test('a first visit fetches no view module; each comes once, when its tab is first opened', async () => {
