@@ -1,15 +1,30 @@
 //! Share links: a layout (with its parameters) in the URL fragment.
 //!
-//! The fragment is `#v1:` followed by the layout's text format,
-//! percent-encoded (RFC 3986 unreserved characters stay as they are). It is
-//! versioned so later formats can be told apart, bounded in length, and
-//! decoding anything else is a typed error with a message, never a panic.
+//! The fragment is `#v2:` followed by the layout's text format,
+//! percent-encoded (RFC 3986 unreserved characters stay as they are), the
+//! view's `;key=value` settings, and last a check, `;check=LEN.CRC`: the
+//! length in bytes of everything before it (from `v2:` on) and its CRC-32
+//! (IEEE 802.3, as zlib computes it) in 8 hex digits. A link cut short, or
+//! changed in transit, fails the check and is refused with a message, so it
+//! never opens a different grid. Settings added by hand after the check
+//! (`;embed=grid`, `;lang=sl`) are read but not checked.
+//!
+//! Links of the first format, `#v1:` without a check, still open as they
+//! always did. Every fragment is bounded in length, and decoding anything
+//! else is a typed error with a message, never a panic.
+//!
+//! The CRC is the bitwise form written here (a dozen lines) rather than a
+//! crate: a link is at most a few kilobytes, where a table buys nothing.
 
 use crate::gridworld::{layout, Gridworld};
 use thiserror::Error;
 
 /// The prefix of the current fragment format.
-pub const PREFIX: &str = "v1:";
+pub const PREFIX: &str = "v2:";
+/// The prefix of the first format (no check), still read.
+pub const PREFIX_V1: &str = "v1:";
+/// The key of the check segment.
+const CHECK_KEY: &str = "check";
 /// Longest fragment accepted (characters after `#`).
 pub const MAX_FRAGMENT_LEN: usize = 200_000;
 
@@ -20,6 +35,14 @@ pub enum ShareError {
     BadEscape(usize),
     NotUtf8,
     Layout(#[from] layout::ParseError),
+    /// A `v2:` link without its check: cut short.
+    CutShort,
+    /// A `v2:` link whose check does not match: `length` bytes where the
+    /// link was made with `made`, or the same length with other bytes.
+    Damaged {
+        length: usize,
+        made: usize,
+    },
 }
 
 impl crate::i18n::Localize for ShareError {
@@ -33,11 +56,29 @@ impl crate::i18n::Localize for ShareError {
             ShareError::BadEscape(at) => Text::new("error-link-escape").arg("at", *at),
             ShareError::NotUtf8 => Text::new("error-link-utf8"),
             ShareError::Layout(e) => Text::new("error-link-layout").arg("error", e.text()),
+            ShareError::CutShort => Text::new("error-link-cut"),
+            ShareError::Damaged { length, made } if length < made => Text::new("error-link-shorter")
+                .arg("length", *length)
+                .arg("made", *made),
+            ShareError::Damaged { .. } => Text::new("error-link-changed"),
         }
     }
 }
 
 crate::english_display!(ShareError);
+
+/// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320): zlib's `crc32`.
+pub fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = !0u32;
+    for &b in bytes {
+        crc ^= u32::from(b);
+        for _ in 0..8 {
+            let mask = (crc & 1).wrapping_neg();
+            crc = (crc >> 1) ^ (0xEDB8_8320 & mask);
+        }
+    }
+    !crc
+}
 
 /// Percent-encodes everything but RFC 3986's unreserved characters.
 fn escape(text: &str, out: &mut String) {
@@ -68,7 +109,40 @@ pub fn encode_with(grid: &Gridworld, extras: &[(&str, String)]) -> String {
         out.push('=');
         escape(v, &mut out);
     }
+    let check = format!(";{CHECK_KEY}={}.{:08x}", out.len(), crc32(out.as_bytes()));
+    out.push_str(&check);
     out
+}
+
+/// The checked part of a `v2:` fragment (from `v2:` to before its check)
+/// and what follows the check (settings added by hand, with their `;`).
+fn verify(fragment: &str) -> Result<(&str, &str), ShareError> {
+    let marker = format!(";{CHECK_KEY}=");
+    let Some(at) = fragment.rfind(&marker) else {
+        return Err(ShareError::CutShort);
+    };
+    let checked = &fragment[..at];
+    let after = &fragment[at + marker.len()..];
+    let (check, rest) = match after.find(';') {
+        Some(i) => (&after[..i], &after[i..]),
+        None => (after, ""),
+    };
+    let damaged = ShareError::Damaged {
+        length: checked.len(),
+        made: check
+            .split_once('.')
+            .and_then(|(n, _)| n.parse().ok())
+            .unwrap_or(usize::MAX),
+    };
+    let (len, crc) = check.split_once('.').ok_or(damaged.clone())?;
+    let ok = len.parse::<usize>().ok() == Some(checked.len())
+        && crc.len() == 8
+        && u32::from_str_radix(crc, 16).ok() == Some(crc32(checked.as_bytes()));
+    if ok {
+        Ok((checked, rest))
+    } else {
+        Err(damaged)
+    }
 }
 
 /// Reads a fragment (with or without the leading `#`).
@@ -82,11 +156,16 @@ pub fn decode_with(fragment: &str) -> Result<(Gridworld, Vec<(String, String)>),
     if fragment.len() > MAX_FRAGMENT_LEN {
         return Err(ShareError::TooLong(fragment.len()));
     }
-    let body = fragment.strip_prefix(PREFIX).ok_or(ShareError::UnknownFormat)?;
+    let (body, unchecked) = if fragment.starts_with(PREFIX) {
+        let (checked, rest) = verify(fragment)?;
+        (&checked[PREFIX.len()..], rest)
+    } else {
+        (fragment.strip_prefix(PREFIX_V1).ok_or(ShareError::UnknownFormat)?, "")
+    };
     let mut parts = body.split(';');
     let grid = layout::parse(&unescape(parts.next().unwrap_or(""))?)?;
     let mut extras = Vec::new();
-    for part in parts {
+    for part in parts.chain(unchecked.split(';').skip(1)) {
         let (k, v) = part.split_once('=').unwrap_or((part, ""));
         extras.push((unescape(k)?, unescape(v)?));
     }
@@ -99,6 +178,9 @@ pub fn decode_with(fragment: &str) -> Result<(Gridworld, Vec<(String, String)>),
 pub fn extra(fragment: &str, key: &str) -> Option<String> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
     if fragment.len() > MAX_FRAGMENT_LEN {
+        return None;
+    }
+    if key == CHECK_KEY {
         return None;
     }
     fragment.split(';').skip(1).find_map(|part| {
@@ -148,7 +230,7 @@ mod tests {
         for p in PRESETS {
             let g = p.layout();
             let f = encode(&g);
-            assert!(f.starts_with("v1:"));
+            assert!(f.starts_with("v2:"));
             assert_eq!(decode(&f).unwrap(), g, "{}", p.id);
             assert_eq!(decode(&format!("#{f}")).unwrap(), g);
         }
@@ -170,6 +252,62 @@ mod tests {
                 ("odd key;=".to_string(), "a=b;c%".to_string())
             ]
         );
+    }
+
+    #[test]
+    fn crc32_is_zlibs() {
+        // zlib.crc32(b"123456789") and zlib.crc32(b"") (the CRC-32 check values).
+        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
+        assert_eq!(crc32(b""), 0);
+    }
+
+    #[test]
+    fn a_link_cut_at_any_length_is_refused_not_opened_as_another_grid() {
+        for p in PRESETS {
+            let g = p.layout();
+            let f = encode_with(&g, &[("mode", "value-iteration".into())]);
+            for cut in 0..f.len() {
+                let short = &f[..cut];
+                assert!(
+                    decode_with(short).is_err(),
+                    "{}: cut to {cut} of {} opened: {short}",
+                    p.id,
+                    f.len()
+                );
+            }
+            assert_eq!(decode(&f).unwrap(), g);
+        }
+    }
+
+    #[test]
+    fn a_changed_byte_anywhere_in_the_checked_part_is_refused() {
+        let g = PRESETS[0].layout();
+        let f = encode_with(&g, &[("decimals", "3".into())]);
+        let check = f.rfind(";check=").unwrap();
+        for i in PREFIX.len()..check {
+            let mut bytes = f.clone().into_bytes();
+            bytes[i] = if bytes[i] == b'A' { b'B' } else { b'A' };
+            let changed = String::from_utf8(bytes).unwrap();
+            assert!(decode_with(&changed).is_err(), "byte {i} changed and opened: {changed}");
+        }
+    }
+
+    #[test]
+    fn settings_added_by_hand_after_the_check_are_read_and_v1_links_still_open() {
+        let g = PRESETS[0].layout();
+        let f = format!("{};embed=grid;lang=sl", encode(&g));
+        let (back, extras) = decode_with(&f).unwrap();
+        assert_eq!(back, g);
+        assert!(extras.contains(&("embed".into(), "grid".into())) && extras.contains(&("lang".into(), "sl".into())));
+        assert_eq!(extra(&f, "embed").as_deref(), Some("grid"));
+        // The first format, as links made before the check carried it.
+        let text = layout::print(&g);
+        let mut v1 = String::from("v1:");
+        escape(&text, &mut v1);
+        v1.push_str(";mode=value-iteration");
+        let (old, extras) = decode_with(&v1).unwrap();
+        assert_eq!(old, g);
+        assert_eq!(extras, vec![("mode".to_string(), "value-iteration".to_string())]);
     }
 
     #[test]

@@ -837,7 +837,7 @@ fn exercises_travel_in_share_links() {
     for q in questions {
         let e = Exercise::new(g.clone(), q.clone()).unwrap();
         let fragment = e.to_fragment();
-        assert!(fragment.starts_with("v1:"));
+        assert!(fragment.starts_with("v2:"));
         // The question's code needs no escaping in a URL.
         let code = q.to_code();
         assert!(

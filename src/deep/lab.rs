@@ -855,7 +855,9 @@ impl DeepLab {
         let q = (0..grid.cells().len())
             .map(|s| env.is_open(s).then(|| model.q_all(s, &solution.utility)))
             .collect();
-        self.truth = Some(Rc::new(GridValues::of(&env, q)));
+        // Q* only where value iteration converged: the last sweep of a run
+        // that never ends (γ = 1 with a reward for staying) is no Q*.
+        self.truth = solution.converged().then(|| Rc::new(GridValues::of(&env, q)));
         self.pending = None;
         self.imported_q = None;
         if self.settings.task == TaskKind::Gridworld {

@@ -244,8 +244,12 @@ pub struct DemosLab {
     grid: Option<Rc<Gridworld>>,
     /// The Plan view's newer layout, when the demonstrations do not fit it.
     pending: Option<Rc<Gridworld>>,
-    /// U* of the layout.
+    /// U* of the layout (the last sweep's values when value iteration did
+    /// not converge: see `true_convergence`).
     true_utility: Rc<Vec<f64>>,
+    /// How value iteration on the true reward ended, and its sweeps: a U*
+    /// that did not converge is said to be none.
+    true_convergence: (solve::Convergence, usize),
     /// π*'s tied actions (for the true reward's board).
     optimal: Rc<Greedy>,
     /// The layout's own reward per cell.
@@ -299,6 +303,7 @@ impl DemosLab {
             grid: None,
             pending: None,
             true_utility: Rc::new(Vec::new()),
+            true_convergence: (solve::Convergence::Converged, 0),
             optimal: Rc::new(Greedy {
                 action: Vec::new(),
                 ties: Vec::new(),
@@ -563,6 +568,22 @@ impl DemosLab {
         let g = self.grid.as_ref()?;
         let start = cell_text(self.start);
         let optimal = self.true_utility.get(g.index(self.start.0, self.start.1)).copied()?;
+        let (convergence, sweeps) = self.true_convergence;
+        if convergence != solve::Convergence::Converged {
+            // No U* to compare with: value iteration stopped at its cap or
+            // the values grow without bound (γ = 1 with a reward that pays
+            // for never ending).
+            return Some(
+                Text::new(if convergence == solve::Convergence::Diverging {
+                    "demos-value-diverging"
+                } else {
+                    "demos-value-not-converged"
+                })
+                .arg("cell", start)
+                .arg("sweeps", sweeps)
+                .num("value", optimal, 3),
+            );
+        }
         Some(match &self.comparison {
             Some(Comparison { value: Some(v), .. }) => Text::new("demos-value-compare")
                 .arg("cell", start)
@@ -596,6 +617,7 @@ impl DemosLab {
             },
         );
         self.optimal = Rc::new(solve::greedy(&model, &solution.utility));
+        self.true_convergence = (solution.convergence, solution.sweeps);
         self.true_utility = Rc::new(solution.utility);
         self.true_reward = Rc::new(true_reward(&grid));
         let is_open = |(r, c): (usize, usize)| r < grid.rows() && c < grid.cols() && grid.cell(r, c).is_open();

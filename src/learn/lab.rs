@@ -12,7 +12,7 @@
 
 use super::explain::{truth, Truth};
 use super::q_table::{q_table_file_name, QTable};
-use super::session::Session;
+use super::session::{Reference, ReferenceKind, Session};
 use super::settings::{LearnerChoice, Settings, TraceChoice};
 use crate::gridworld::{Action, Gridworld};
 use crate::i18n::{fmt_num, tr, Lang, Localize, Text};
@@ -170,8 +170,12 @@ pub struct LearnLab {
     /// learners had progress: they go on as they were, and the new
     /// settings start with the next reset. One rule, said on the page.
     pub settings_pending: bool,
+    /// Value iteration's U* and greedy policy of the layout (its last
+    /// sweep's values where it did not converge: `true_converged`).
     true_utility: Rc<Vec<f64>>,
     true_policy: Rc<Greedy>,
+    /// Whether U* converged: a learner is measured against it only then.
+    true_converged: bool,
     pub settings: Settings,
     /// The learner of the side-by-side panel.
     pub second: Option<LearnerChoice>,
@@ -208,6 +212,7 @@ impl LearnLab {
             pending: None,
             settings_pending: false,
             true_utility: Rc::new(Vec::new()),
+            true_converged: false,
             true_policy: Rc::new(Greedy {
                 action: Vec::new(),
                 ties: Vec::new(),
@@ -268,6 +273,7 @@ impl LearnLab {
             },
         );
         self.true_policy = Rc::new(solve::greedy(&model, &solution.utility));
+        self.true_converged = solution.converged();
         self.true_utility = Rc::new(solution.utility);
         if self.grid.as_ref().is_some_and(|g| **g != *grid) {
             // A table of the old layout does not fit the new one.
@@ -290,9 +296,14 @@ impl LearnLab {
         if let Some(c) = self.second {
             all.push(self.settings.with_learner(c));
         }
+        let optimal = self.true_converged.then(|| Reference {
+            kind: ReferenceKind::Optimal,
+            utility: self.true_utility.clone(),
+            greedy: self.true_policy.clone(),
+        });
         let mut sessions = Vec::new();
         for s in all {
-            match Session::new(&grid, s, &self.true_utility, &self.true_policy) {
+            match Session::new(&grid, s, optimal.as_ref()) {
                 Ok(x) => sessions.push(x),
                 Err(e) => {
                     self.setup_error = Some(

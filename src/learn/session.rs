@@ -39,18 +39,13 @@ impl Reference {
     /// U* from the Plan view's value iteration, or U^π of the uniform random
     /// policy (policy evaluation) for learners that follow it. `None` when
     /// the random policy's values do not exist (γ = 1 and a trap).
-    pub fn for_learner(
-        choice: LearnerChoice,
-        grid: &Gridworld,
-        true_utility: &Rc<Vec<f64>>,
-        true_policy: &Rc<Greedy>,
-    ) -> Option<Reference> {
+    ///
+    /// `optimal` is U* and its greedy policy, `None` when value iteration
+    /// did not converge (γ = 1 with a reward for never ending): then there
+    /// is no U* to measure against, and none is claimed.
+    pub fn for_learner(choice: LearnerChoice, grid: &Gridworld, optimal: Option<&Reference>) -> Option<Reference> {
         if !choice.random_policy() {
-            return Some(Reference {
-                kind: ReferenceKind::Optimal,
-                utility: true_utility.clone(),
-                greedy: true_policy.clone(),
-            });
+            return optimal.cloned();
         }
         let model = grid.model();
         let solution = solve::evaluate_iterative(
@@ -88,14 +83,9 @@ pub struct Session {
 }
 
 impl Session {
-    pub fn new(
-        grid: &Gridworld,
-        settings: Settings,
-        true_utility: &Rc<Vec<f64>>,
-        true_policy: &Rc<Greedy>,
-    ) -> Result<Session, LearnError> {
+    pub fn new(grid: &Gridworld, settings: Settings, optimal: Option<&Reference>) -> Result<Session, LearnError> {
         let agent = Agent::new(grid, settings.config(grid))?;
-        let reference = Reference::for_learner(settings.learner, grid, true_utility, true_policy);
+        let reference = Reference::for_learner(settings.learner, grid, optimal);
         let open = agent.env().open_cells().to_vec();
         let position = if settings.random_start {
             None

@@ -56,6 +56,10 @@ pub enum CommandError {
     NotANumber { field: &'static str },
     #[error("`set` needs at least one of gamma, noise, livingReward")]
     NothingToSet,
+    /// A value the view's own field would refuse (γ = 1.5, noise −1): the
+    /// view's message, and nothing changed.
+    #[error("{0}; nothing was changed")]
+    OutOfRange(String),
     #[error("`select` needs row and col, whole numbers inside the grid")]
     BadCell,
 }
@@ -97,6 +101,20 @@ pub fn parse(data: &Value, lab: &PlanLab) -> Option<Result<Command, CommandError
                 }
                 if msgs.is_empty() {
                     return Err(CommandError::NothingToSet);
+                }
+                // All or nothing: the parameters as they would be, checked
+                // as the view's fields check them, before any is applied.
+                let mut p = *lab.grid().params();
+                for m in &msgs {
+                    match *m {
+                        PlanMsg::SetDiscount(g) => p.discount = g,
+                        PlanMsg::SetNoise(n) => p.noise = n,
+                        PlanMsg::SetLivingReward(r) => p.living_reward = r,
+                        _ => {}
+                    }
+                }
+                if let Err(e) = lab.grid().with_params(p) {
+                    return Err(CommandError::OutOfRange(e.to_string()));
                 }
                 msgs
             }
@@ -204,6 +222,26 @@ mod tests {
     fn bad_commands_are_refused_with_a_reason_and_change_nothing() {
         let mut lab = PlanLab::new();
         let before = *lab.grid().params();
+        // Out of range: refused with the field's reason, nothing changed.
+        for (field, value, reason) in [
+            ("gamma", 1.5, "discount"),
+            ("noise", -1.0, "noise"),
+            ("livingReward", 1e9, "living reward"),
+        ] {
+            let r = run(&mut lab, json!({"type": "set", field: value}));
+            assert_eq!(r["ok"], false, "{field} = {value}");
+            let error = r["error"].as_str().unwrap();
+            assert!(
+                error.contains(reason) && error.ends_with("nothing was changed"),
+                "{error}"
+            );
+            assert_eq!(r["gamma"], before.discount);
+        }
+        // One bad value of several: none is applied.
+        let r = run(&mut lab, json!({"type": "set", "noise": 0.1, "gamma": 2.0}));
+        assert_eq!(r["ok"], false);
+        assert_eq!(r["noise"], lab.grid().params().noise);
+        assert_ne!(r["noise"], 0.1);
         let r = run(&mut lab, json!({"type": "set", "gamma": "high"}));
         assert_eq!(r["ok"], false);
         assert!(r["error"].as_str().unwrap().contains("gamma"));

@@ -291,14 +291,19 @@ impl ExerciseMode {
             .map(|q| grid.index(q.row, q.col))
     }
 
-    /// What the grid shows: the values the asked update reads, NaN (not
-    /// shown) for the asked cell when its number is the answer, and every
-    /// non-terminal cell hidden before a cell is picked.
+    /// What the grid shows: every value the asked update reads, and only
+    /// the answer hidden. At sweep k the update of U_k(s) or Q_k(s, a) reads
+    /// U_{k−1}, the asked cell's own included (noise can leave the agent
+    /// where it is), and the answer is not among them: all are shown. At
+    /// the fixed point the values read are U* itself, so the asked cell's
+    /// U*(s) — the answer, or max_a Q*(s, a) — is NaN (not shown). Before a
+    /// cell is picked every non-terminal cell is hidden.
     pub fn shown_values(&self, grid: &Gridworld) -> Vec<f64> {
         match &self.exercise {
             Some(e) => {
                 let mut u = e.read_values().to_vec();
-                if e.question().ask != Ask::GreedyAction {
+                let q = e.question();
+                if q.stage == Stage::FixedPoint && q.ask != Ask::GreedyAction {
                     if let Some(v) = u.get_mut(e.state()) {
                         *v = f64::NAN;
                     }
@@ -546,9 +551,24 @@ mod tests {
         assert_eq!(before[g.index(0, 3)], 1.0);
         m.pick(&g, g.index(2, 0));
         let shown = m.shown_values(&g);
-        assert!(shown[g.index(2, 0)].is_nan());
+        // U₂(1,1) reads U₁ of its neighbours and of itself (the 0.1 of the
+        // noise that bumps into the wall): every one is shown.
+        let read = m.exercise.as_ref().unwrap().read_values().to_vec();
+        assert_eq!(m.exercise.as_ref().unwrap().question().stage, Stage::Sweep(2));
+        for (i, v) in shown.iter().enumerate() {
+            if !g.cells()[i].is_wall() {
+                assert_eq!(v.to_bits(), read[i].to_bits(), "cell {i} shows what the update reads");
+            }
+        }
+        assert!((shown[g.index(2, 0)] + 0.04).abs() < 1e-12, "the asked cell's own U₁");
         // U₁ = R(s) = −0.04 in the other open cells.
         assert!((shown[g.index(2, 1)] + 0.04).abs() < 1e-12);
+        // At the fixed point the asked cell's U* is the answer: hidden.
+        m.apply(ExerciseMsg::SetKind(QuestionKind::FixedPoint), &ctx, &label(&g));
+        let shown = m.shown_values(&g);
+        assert!(shown[g.index(2, 0)].is_nan());
+        assert!(shown[g.index(2, 1)].is_finite());
+        m.apply(ExerciseMsg::SetKind(QuestionKind::Utility), &ctx, &label(&g));
         // The arrow question shows every value it reads (U₂ itself).
         m.apply(ExerciseMsg::SetKind(QuestionKind::Arrow), &ctx, &label(&g));
         assert!(m

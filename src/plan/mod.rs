@@ -282,7 +282,9 @@ impl PlanLab {
                                 lab.exercise.ask(&grid, q);
                             }
                             Err(e) => {
-                                lab.notice = Some(Notice::error(Text::new("notice-bad-link").arg("error", e.text())))
+                                lab.notice = Some(Notice::error(
+                                    Text::new("notice-bad-exercise-link").arg("error", e.text()),
+                                ))
                             }
                         },
                         _ => {}
@@ -320,13 +322,21 @@ impl PlanLab {
                 (None, Some(text), backup)
             }
         };
-        if !hash.trim_start_matches('#').is_empty() {
-            let mut lab = Self::from_fragment(hash, clock);
-            if let Some(s) = saved {
-                lab.saved = s.layouts;
-            }
-            return (lab, backup);
-        }
+        // A damaged link opens nothing: the page comes back as the user left
+        // it (their own layout, not the default), with the link's error.
+        let link_error = match hash.trim_start_matches('#') {
+            "" => None,
+            fragment => match crate::share::decode_with(fragment) {
+                Ok(_) => {
+                    let mut lab = Self::from_fragment(hash, clock);
+                    if let Some(s) = saved {
+                        lab.saved = s.layouts;
+                    }
+                    return (lab, backup);
+                }
+                Err(e) => Some(e),
+            },
+        };
         let mut lab = Self::with_clock(clock);
         match saved {
             Some(s) => {
@@ -346,6 +356,14 @@ impl PlanLab {
                     lab.notice = Some(Notice::error(text));
                 }
             }
+        }
+        if let Some(e) = link_error {
+            let text = if stored.is_some() && lab.notice.is_none() {
+                "notice-bad-link-kept"
+            } else {
+                "notice-bad-link"
+            };
+            lab.notice = Some(Notice::error(Text::new(text).arg("error", e.text())));
         }
         (lab, backup)
     }
@@ -1115,8 +1133,8 @@ mod tests {
             &mut lab,
             [PlanMsg::Exercise(ExerciseMsg::Open), PlanMsg::ClickCell(start)],
         );
-        // The asked cell's number is hidden and no arrow is drawn.
-        assert!(lab.display.utility[start].is_nan());
+        // The grid shows U₁, the asked cell's own too (U₂ reads it), and no arrow.
+        assert!((lab.display.utility[start] + 0.04).abs() < 1e-12);
         assert!(lab.display.greedy.ties.iter().all(Vec::is_empty));
         // AIMA's grid: U₂ of the start is −0.04 + 1·(−0.04) = −0.08.
         apply(
@@ -1132,7 +1150,10 @@ mod tests {
         assert!(opened.exercise.open);
         assert_eq!(opened.exercise.question, lab.exercise.question);
         assert_eq!(opened.selected, Some(start));
-        assert!(opened.display.utility[start].is_nan());
+        assert_eq!(
+            opened.display.utility[start].to_bits(),
+            lab.display.utility[start].to_bits()
+        );
         // Closing shows the solved values again.
         apply(&mut lab, [PlanMsg::Exercise(ExerciseMsg::Close)]);
         assert!((lab.display.utility[start] - 0.7053).abs() < 1e-3);
@@ -1146,9 +1167,17 @@ mod tests {
             apply(&mut lab, [PlanMsg::Exercise(ExerciseMsg::Open), PlanMsg::ClickCell(8)]);
             lab.fragment()
         };
-        let damaged = good.replace("exercise=u~", "exercise=zz~");
+        assert!(good.contains("exercise=u~"));
+        // A damaged code added to a whole link (after its check, as a hand
+        // edit would be): the link's layout opens, without the exercise.
+        let damaged = format!("{};exercise=zz~2_1~vi~k2~d2", PlanLab::new().fragment());
         let lab = PlanLab::from_fragment(&damaged, no_clock);
         assert!(lab.notice.as_ref().is_some_and(Notice::is_error));
+        let notice = lab.notice.as_ref().unwrap().text.render(crate::i18n::Lang::En);
+        assert!(
+            notice.contains("exercise") && notice.contains("layout is shown without it"),
+            "{notice}"
+        );
         assert!(!lab.exercise.open);
         assert_eq!(lab.grid().name(), "AIMA 4x3");
     }
@@ -1301,6 +1330,72 @@ mod tests {
         // Back undoes the last improvement, and the counts with it.
         apply(&mut lab, [PlanMsg::Step(StepKind::Back)]);
         assert_eq!(lab.stepping.lecture.improvements(), i - 1);
+    }
+
+    #[test]
+    fn a_truncated_share_link_is_refused_and_the_users_own_layout_stays() {
+        use crate::i18n::Lang;
+        // The link: a 4 x 3 layout; the user's own saved state: γ = 0.5.
+        let link = PlanLab::new().fragment();
+        let mut own = PlanLab::new();
+        apply(
+            &mut own,
+            [PlanMsg::SetDiscount(0.5), PlanMsg::SaveLayout("mine".into())],
+        );
+        let stored = crate::saved::encode(&own.to_saved());
+        let half = &link[..link.len() / 2];
+        let (lab, backup) = PlanLab::start(&format!("#{half}"), Some(&stored), 0.0, no_clock);
+        assert!(backup.is_none());
+        assert_eq!(
+            lab.grid().params().discount,
+            0.5,
+            "the user's own layout, not the link's half"
+        );
+        assert_eq!(lab.saved.len(), 1);
+        let notice = lab
+            .notice
+            .as_ref()
+            .expect("the damage is reported")
+            .text
+            .render(Lang::En);
+        assert!(
+            notice.contains("damaged") && notice.contains("Your own layout"),
+            "{notice}"
+        );
+        // Without saved work the default layout opens, and says so.
+        let (lab, _) = PlanLab::start(&format!("#{half}"), None, 0.0, no_clock);
+        let notice = lab.notice.as_ref().unwrap().text.render(Lang::En);
+        assert!(notice.contains("default layout"), "{notice}");
+        // The whole link opens.
+        let (lab, _) = PlanLab::start(&format!("#{link}"), Some(&stored), 0.0, no_clock);
+        assert!(lab.notice.is_none());
+    }
+
+    #[test]
+    fn improve_before_any_evaluation_changes_nothing_and_claims_no_convergence() {
+        use crate::i18n::Lang;
+        let mut lab = PlanLab::new();
+        apply(&mut lab, [PlanMsg::SetMode(Mode::Step(StepChoice::PolicyIteration))]);
+        let policy = lab.stepping.lecture.policy().to_vec();
+        apply(&mut lab, [PlanMsg::Step(StepKind::Improve)]);
+        let lecture = &lab.stepping.lecture;
+        assert!(!lecture.is_converged(), "an improvement against U = 0 proves nothing");
+        assert_eq!(lecture.improvements(), 0);
+        assert_eq!(lecture.policy(), &policy[..], "the policy is unchanged");
+        let status = lab.stepping.status().render(Lang::En);
+        assert!(!status.contains("converged") && !status.contains("optimal"), "{status}");
+        assert!(status.ends_with("next: evaluate"), "{status}");
+        assert!(lab.stepping.last_event.render(Lang::En).starts_with("Evaluate first"));
+        // Evaluate twice in a row: the second changes nothing and says Improve is next.
+        apply(
+            &mut lab,
+            [PlanMsg::Step(StepKind::Evaluate), PlanMsg::Step(StepKind::Evaluate)],
+        );
+        assert_eq!(lab.stepping.lecture.evaluations(), 1);
+        assert!(lab.stepping.last_event.render(Lang::En).contains("improve it next"));
+        // Then Improve is an improvement.
+        apply(&mut lab, [PlanMsg::Step(StepKind::Improve)]);
+        assert_eq!(lab.stepping.lecture.improvements(), 1);
     }
 
     #[test]

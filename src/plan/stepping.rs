@@ -224,6 +224,8 @@ impl Stepping {
                 }
             }
             Ok(StepEvent::Converged) => Text::new("event-converged"),
+            Ok(StepEvent::OutOfTurn { next: Phase::Evaluate }) => Text::new("event-evaluate-first"),
+            Ok(StepEvent::OutOfTurn { next: Phase::Improve }) => Text::new("event-improve-next"),
         };
     }
 

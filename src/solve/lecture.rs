@@ -88,6 +88,10 @@ pub enum StepEvent {
     Improved { changed: Vec<usize> },
     /// Nothing left to do.
     Converged,
+    /// Policy iteration: the phase asked for is not the next one (Improve
+    /// before the policy has been evaluated, or Evaluate twice); nothing
+    /// changed.
+    OutOfTurn { next: Phase },
 }
 
 /// Everything that a step changes (the undo stack holds copies).
@@ -441,7 +445,12 @@ impl<P: Clone> Lecture<P> {
     }
 
     /// Policy iteration: U ← U^π (exact, or iterative when π never ends).
+    /// Out of turn (π already evaluated and not improved since) it changes
+    /// nothing and says which phase is next.
     pub fn evaluate(&mut self, model: &impl Model, params: &P) -> Result<StepEvent, SolveError> {
+        if self.frame.phase != Phase::Evaluate {
+            return Ok(StepEvent::OutOfTurn { next: self.frame.phase });
+        }
         let policy = Policy::Deterministic(self.frame.policy.clone());
         let utility = match evaluate_exact(model, &policy) {
             Ok(u) => u,
@@ -468,8 +477,15 @@ impl<P: Clone> Lecture<P> {
         Ok(StepEvent::Evaluated)
     }
 
-    /// Policy iteration: π ← greedy(U), keeping tied actions.
+    /// Policy iteration: π ← greedy(U^π), keeping tied actions. Only after
+    /// π has been evaluated: improving against any other U (U = 0 before the
+    /// first evaluation) is not policy iteration, and "no action changed"
+    /// would not mean the policy is optimal. Out of turn it changes nothing
+    /// and says that Evaluate is next.
     pub fn improve(&mut self, model: &impl Model, params: &P) -> StepEvent {
+        if self.frame.phase != Phase::Improve {
+            return StepEvent::OutOfTurn { next: self.frame.phase };
+        }
         self.push_undo();
         let u = self.utility().to_vec();
         let mut changed = Vec::new();

@@ -361,6 +361,23 @@ impl PolicyIteration {
     }
 }
 
+/// At most `k` rounds of policy iteration from [`toward_terminals`]: each
+/// round evaluates π_i exactly and improves it; the result is U^{π_k}, the
+/// evaluation of the last policy (converged if a round changed nothing).
+pub fn rounds(model: &impl Model, k: usize, stopping: &Stopping) -> Result<Solution, SolveError> {
+    let mut pi = PolicyIteration::new(model);
+    loop {
+        pi.evaluate(model, stopping)?;
+        if pi.is_stable() {
+            return Ok(pi.solution(Convergence::Converged));
+        }
+        if pi.rounds() >= k {
+            return Ok(pi.solution(Convergence::SweepCap { cap: k }));
+        }
+        pi.improve(model);
+    }
+}
+
 /// Policy iteration from [`toward_terminals`] to a stable policy.
 pub fn solve(model: &impl Model, stopping: &Stopping) -> Result<Solution, SolveError> {
     PolicyIteration::new(model).run(model, stopping)

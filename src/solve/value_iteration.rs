@@ -241,6 +241,12 @@ impl ValueIteration {
 
     /// Sweeps until the stopping rule holds or the cap is reached.
     pub fn run(&mut self, model: &impl Model, stopping: &Stopping) -> Convergence {
+        self.run_with(model, None, stopping)
+    }
+
+    /// Sweeps of optimal backups, or of `policy`'s evaluation backups, until
+    /// the stopping rule holds or the cap is reached.
+    pub fn run_with(&mut self, model: &impl Model, policy: Option<&Policy>, stopping: &Stopping) -> Convergence {
         let threshold = stopping.threshold(model.discount());
         let start = self.sweeps;
         loop {
@@ -249,7 +255,7 @@ impl ValueIteration {
                     cap: stopping.max_sweeps,
                 };
             }
-            let r = self.sweep(model);
+            let r = self.sweep_with(model, policy);
             if r < threshold {
                 return Convergence::Converged;
             }
@@ -281,8 +287,14 @@ fn next_backed_up(model: &impl Model, from: usize) -> Option<usize> {
 
 /// Value iteration from U_0 = 0 to convergence.
 pub fn solve(model: &impl Model, mode: SweepMode, stopping: &Stopping) -> Solution {
+    solve_with(model, mode, None, stopping)
+}
+
+/// Sweeps from U_0 = 0 in `mode` to convergence: value iteration, or the
+/// iterative evaluation of `policy`.
+pub fn solve_with(model: &impl Model, mode: SweepMode, policy: Option<&Policy>, stopping: &Stopping) -> Solution {
     let mut vi = ValueIteration::new(model.num_states(), mode);
-    let convergence = vi.run(model, stopping);
+    let convergence = vi.run_with(model, policy, stopping);
     Solution {
         sweeps: vi.sweeps(),
         residual: vi.residual(),
@@ -293,9 +305,15 @@ pub fn solve(model: &impl Model, mode: SweepMode, stopping: &Stopping) -> Soluti
 
 /// Exactly `k` synchronous sweeps from U_0 = 0.
 pub fn sweeps(model: &impl Model, k: usize) -> Solution {
-    let mut vi = ValueIteration::new(model.num_states(), SweepMode::Synchronous);
+    sweeps_with(model, SweepMode::Synchronous, None, k)
+}
+
+/// Exactly `k` sweeps from U_0 = 0 in `mode`: of optimal backups, or of
+/// `policy`'s evaluation backups.
+pub fn sweeps_with(model: &impl Model, mode: SweepMode, policy: Option<&Policy>, k: usize) -> Solution {
+    let mut vi = ValueIteration::new(model.num_states(), mode);
     for _ in 0..k {
-        vi.sweep(model);
+        vi.sweep_with(model, policy);
     }
     let threshold = super::Stopping::default().threshold(model.discount());
     Solution {

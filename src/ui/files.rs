@@ -48,8 +48,27 @@ pub fn storage_get(key: &str) -> Option<String> {
     storage().and_then(|s| s.get_item(key).ok().flatten())
 }
 
+/// Writes `key` unless the page is an embedded slide: `;embed=` in the
+/// address the page opened with (read once, before the link leaves the
+/// address bar) means the lecturer's session is not this page's to change —
+/// its layout, tab, score, colours and language included. Returns whether
+/// the value was written.
 pub fn storage_set(key: &str, value: &str) -> bool {
+    if embedded_at_start() {
+        return false;
+    }
     storage().is_some_and(|s| s.set_item(key, value).is_ok())
+}
+
+/// Whether the page was opened with `;embed=`: read from the address on the
+/// first call, and the same for the page's life.
+pub fn embedded_at_start() -> bool {
+    thread_local! {
+        static EMBEDDED: bool = web_sys::window()
+            .and_then(|w| w.location().hash().ok())
+            .is_some_and(|hash| crate::share::extra(&hash, "embed").is_some());
+    }
+    EMBEDDED.with(|e| *e)
 }
 
 /// Puts `text` on the clipboard with the asynchronous clipboard API and

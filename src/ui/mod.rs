@@ -519,6 +519,8 @@ fn start_tab() -> Tab {
 
 /// `;embed=grid|stepper` in the link the page was opened with.
 fn start_embed() -> Option<crate::plan::embed::Embed> {
+    // Fixes the no-writes rule of an embedded page before anything is written.
+    files::embedded_at_start();
     let hash = web_sys::window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
@@ -540,7 +542,8 @@ fn start_lang() -> Lang {
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();
     if let Some(l) = crate::share::extra(&hash, "lang").and_then(|v| Lang::parse(&v)) {
-        // Kept: the link leaves the address bar once applied.
+        // Kept: the link leaves the address bar once applied (not by an
+        // embedded slide, which writes nothing).
         files::storage_set(LANG_KEY, l.code());
         return l;
     }

@@ -65,7 +65,7 @@ test('Copy link opens the same state in a fresh browser context', async () => {
   await page.getByLabel('Algorithm').selectOption('live');
   await page.getByRole('button', { name: 'Copy link' }).click();
   const link = await page.getByLabel('Share link').inputValue();
-  assert.match(link, /#v1:/);
+  assert.match(link, /#v2:.*;check=\d+\.[0-9a-f]{8}$/);
   const want = await allUtilities(page);
   await context.close();
   const fresh = await env.browser.newContext();

@@ -81,14 +81,29 @@ test('a deck steps the embedded stepper with postMessage and hears where it is',
 });
 
 test(';embed=grid shows only the grid, and the embedded view saves nothing', async () => {
-  // The lecturer's own session first: a saved layout.
-  const { context: own, page } = await openApp(env.browser, env.server.url);
-  await page.getByLabel('Layout', { exact: true }).selectOption('cs188-bridge');
-  await page.waitForFunction(() => (localStorage.getItem('rl-lab.state') || '').includes('Bridge'));
-  await own.close();
   const { context, frame, errors } = await hostPage('embed=grid');
   assert.equal(await frame.getByRole('button').count(), 0, 'no buttons: only the grid');
   assert.equal(await frame.locator('[role=gridcell]').count(), 12);
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an embedded slide writes nothing of the lecturer\'s session, its language included', async () => {
+  // The lecturer's own session: a layout, in English, saved.
+  const { context, page } = await openApp(env.browser, env.server.url);
+  await page.getByLabel('Layout', { exact: true }).selectOption('cs188-bridge');
+  await page.waitForFunction(() => (localStorage.getItem('rl-lab.state') || '').includes('Bridge'));
+  await page.getByLabel('Language').selectOption('en');
+  await page.waitForFunction(() => localStorage.getItem('rl-lab.lang') === 'en');
+  const before = await page.evaluate(() => JSON.stringify(localStorage));
+  // The slide, opened in the same browser: another layout, in Slovenian.
+  const src = await linkWith('embed=grid;lang=sl');
+  const slide = await context.newPage();
+  await slide.goto(src);
+  await slide.locator('[role=grid]').waitFor();
+  await slide.waitForFunction(() => document.documentElement.lang === 'sl');
+  await slide.waitForTimeout(500);
+  const after = await slide.evaluate(() => JSON.stringify(localStorage));
+  assert.equal(after, before, 'localStorage is as the lecturer left it');
   await context.close();
 });

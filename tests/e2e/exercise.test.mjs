@@ -26,9 +26,11 @@ test('U₂ without γ is diagnosed as the discount left out; the worked update a
   const prompt = page.locator('#exercise-prompt');
   await prompt.filter({ hasText: 'What is U₂(3,3), the utility of (3,3) after sweep 2?' }).waitFor();
   assert.match(await prompt.textContent(), /The grid shows U₁/);
-  // The asked number is hidden from the grid and from its accessible name; no arrows.
-  assert.equal(await cell(page, 0, 2).getAttribute('data-utility'), '');
-  assert.match(await cell(page, 0, 2).getAttribute('aria-label'), /utility hidden/);
+  // The grid shows every U₁ the update reads — the asked cell's own U₁ too
+  // (the noise that bumps into the wall leaves the agent there) — and no
+  // arrows; the answer U₂ is nowhere on it.
+  assert.ok(Math.abs(Number(await cell(page, 0, 2).getAttribute('data-utility')) + 0.04) < 1e-12);
+  assert.doesNotMatch(await cell(page, 0, 2).getAttribute('aria-label'), /hidden/);
   assert.equal(await cell(page, 2, 0).getAttribute('data-policy'), '');
   assert.equal(await page.getByText('Click a cell to see its Bellman update').count(), 0, 'no explain panel');
   // By hand: −0.04 + 0.9·(0.8·1 + 0.1·(−0.04) + 0.1·(−0.04)) = 0.6728; without γ: 0.752.
@@ -95,7 +97,8 @@ test('an exercise link opens the same question, answer hidden, in a fresh browse
   other.on('pageerror', (e) => otherErrors.push(String(e)));
   await other.goto(link);
   await other.locator('#exercise-prompt').filter({ hasText: 'What is Q₂((2,1), right)' }).waitFor();
-  assert.equal(await cell(other, 2, 1).getAttribute('data-utility'), '');
+  // Q₂ reads U₁, the asked cell's own included: shown (U₁ = R = −0.04).
+  assert.ok(Math.abs(Number(await cell(other, 2, 1).getAttribute('data-utility')) + 0.04) < 1e-12);
   assert.equal(await other.getByLabel('Action a').inputValue(), 'right');
   assert.deepEqual(errors, []);
   assert.deepEqual(otherErrors, []);

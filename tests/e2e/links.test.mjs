@@ -15,7 +15,7 @@ test('Copy link puts the link on the clipboard, says so, and shows it in the add
   await page.getByRole('button', { name: 'Copy link' }).click();
   await page.getByRole('status').filter({ hasText: 'Copied to the clipboard' }).waitFor();
   const box = await page.getByLabel('Share link').inputValue();
-  assert.match(box, /#v1:.*;lang=en$/);
+  assert.match(box, /#v2:.*;check=\d+\.[0-9a-f]{8};lang=en$/);
   assert.equal(await page.evaluate(() => navigator.clipboard.readText()), box);
   assert.equal(page.url(), box, 'the address bar shows the link');
   // An edit moves the state on: the address bar drops the link again.

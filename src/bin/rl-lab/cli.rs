@@ -102,21 +102,24 @@ enum Format {
 struct SolveArgs {
     #[command(flatten)]
     layout: LayoutArgs,
-    #[arg(long, value_enum, default_value = "value-iteration")]
-    algorithm: Algorithm,
-    /// Run exactly K synchronous sweeps from U = 0 instead of to convergence.
-    #[arg(long)]
-    sweeps: Option<usize>,
-    /// ε of the stopping rule ‖U_{k+1} − U_k‖ < ε(1 − γ)/γ.
-    #[arg(long, default_value_t = solve::DEFAULT_TOLERANCE)]
-    tolerance: f64,
-    /// Sweep cap.
-    #[arg(long, default_value_t = solve::DEFAULT_MAX_SWEEPS)]
-    max_sweeps: usize,
+    /// value-iteration (the default) or policy-iteration; not with `--policy random`.
+    #[arg(long, value_enum)]
+    algorithm: Option<Algorithm>,
+    /// Stop after exactly K sweeps from U = 0 (value iteration, or the random
+    /// policy's evaluation), or after K rounds of policy iteration.
+    #[arg(long, allow_negative_numbers = true)]
+    sweeps: Option<i64>,
+    /// ε of the stopping rule ‖U_{k+1} − U_k‖ < ε(1 − γ)/γ [default: 1e-6].
+    #[arg(long, allow_negative_numbers = true)]
+    tolerance: Option<f64>,
+    /// The cap on sweeps (or rounds) when running to convergence [default: 100000].
+    #[arg(long, allow_negative_numbers = true)]
+    max_sweeps: Option<i64>,
     /// `random` evaluates the uniform random policy instead of optimising.
     #[arg(long, value_enum, default_value = "optimal")]
     policy: PolicyArg,
-    /// Use in-place (Gauss–Seidel) sweeps for value iteration.
+    /// In-place (Gauss–Seidel) sweeps: value iteration, or the random policy's
+    /// iterative evaluation (policy iteration evaluates exactly).
     #[arg(long)]
     in_place: bool,
     #[arg(long, value_enum, default_value = "table")]
@@ -124,6 +127,193 @@ struct SolveArgs {
     /// Decimal places in the table and LaTeX formats.
     #[arg(long, default_value_t = 3)]
     decimals: usize,
+}
+
+/// How long a solve runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Length {
+    /// Until the stopping rule holds (or the cap).
+    ToConvergence(Stopping),
+    /// Exactly this many sweeps (or rounds).
+    Exactly(usize),
+}
+
+/// What `rl-lab solve` computes, resolved from its flags: every combination
+/// of `--algorithm`, `--policy`, `--sweeps`, `--in-place`, `--tolerance` and
+/// `--max-sweeps` maps to one of these or is refused by [`SolveMethod::from_args`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SolveMethod {
+    /// Value iteration's sweeps in `mode`.
+    ValueIteration { mode: SweepMode, length: Length },
+    /// Policy iteration: exact evaluation, then improvement, in rounds.
+    PolicyIteration { length: Length },
+    /// The uniform random policy's evaluation: by one linear solve
+    /// (`sweeps: None`), or by sweeps in `mode`.
+    RandomPolicy { mode: SweepMode, length: Option<Length> },
+}
+
+impl SolveMethod {
+    fn from_args(args: &SolveArgs) -> Result<SolveMethod, Failure> {
+        let count = |flag: &str, v: i64| -> Result<usize, Failure> {
+            usize::try_from(v).map_err(|_| Failure(format!("{flag} must be a whole number ≥ 0, got {v}")))
+        };
+        let tolerance = args.tolerance.unwrap_or(solve::DEFAULT_TOLERANCE);
+        if !(tolerance > 0.0 && tolerance.is_finite()) {
+            return Err(Failure(format!(
+                "--tolerance must be a positive number, got {tolerance}"
+            )));
+        }
+        let max_sweeps = match args.max_sweeps {
+            Some(v) => {
+                let n = count("--max-sweeps", v)?;
+                if n == 0 {
+                    return Err(Failure("--max-sweeps must be at least 1".into()));
+                }
+                n
+            }
+            None => solve::DEFAULT_MAX_SWEEPS,
+        };
+        let length = match args.sweeps {
+            Some(k) => {
+                if args.tolerance.is_some() || args.max_sweeps.is_some() {
+                    return Err(Failure(
+                        "--sweeps K runs exactly K sweeps (or rounds): it takes no --tolerance or --max-sweeps".into(),
+                    ));
+                }
+                Length::Exactly(count("--sweeps", k)?)
+            }
+            None => Length::ToConvergence(Stopping { tolerance, max_sweeps }),
+        };
+        let mode = if args.in_place {
+            SweepMode::InPlace
+        } else {
+            SweepMode::Synchronous
+        };
+        match (args.policy, args.algorithm) {
+            (PolicyArg::Random, Some(a)) => Err(Failure(format!(
+                "--policy random evaluates a fixed policy; --algorithm {} optimises one: give one of them",
+                match a {
+                    Algorithm::ValueIteration => "value-iteration",
+                    Algorithm::PolicyIteration => "policy-iteration",
+                }
+            ))),
+            (PolicyArg::Random, None) => Ok(SolveMethod::RandomPolicy {
+                mode,
+                length: match length {
+                    // No flag about sweeps: the exact linear solve.
+                    Length::ToConvergence(_)
+                        if !args.in_place && args.tolerance.is_none() && args.max_sweeps.is_none() =>
+                    {
+                        None
+                    }
+                    other => Some(other),
+                },
+            }),
+            (PolicyArg::Optimal, Some(Algorithm::PolicyIteration)) => {
+                if args.in_place {
+                    return Err(Failure(
+                        "--in-place is for sweeps; policy iteration evaluates each policy exactly (use value iteration, or --policy random)".into(),
+                    ));
+                }
+                Ok(SolveMethod::PolicyIteration { length })
+            }
+            (PolicyArg::Optimal, _) => Ok(SolveMethod::ValueIteration { mode, length }),
+        }
+    }
+
+    /// The heading's name of what was computed.
+    fn describe(&self) -> String {
+        let mode_name = |m: SweepMode| match m {
+            SweepMode::Synchronous => "synchronous sweeps",
+            SweepMode::InPlace => "in-place sweeps",
+        };
+        match self {
+            SolveMethod::ValueIteration { mode, .. } => format!("value iteration ({})", mode_name(*mode)),
+            SolveMethod::PolicyIteration { .. } => "policy iteration (exact evaluation)".into(),
+            SolveMethod::RandomPolicy { length: None, .. } => {
+                "evaluation of the uniform random policy (linear solve)".into()
+            }
+            SolveMethod::RandomPolicy { mode, .. } => {
+                format!("evaluation of the uniform random policy ({})", mode_name(*mode))
+            }
+        }
+    }
+
+    /// The JSON's `algorithm` and `sweep_mode`.
+    fn json_names(&self) -> (&'static str, &'static str) {
+        let mode_name = |m: SweepMode| match m {
+            SweepMode::Synchronous => "synchronous",
+            SweepMode::InPlace => "in-place",
+        };
+        match self {
+            SolveMethod::ValueIteration { mode, .. } => ("value-iteration", mode_name(*mode)),
+            SolveMethod::PolicyIteration { .. } => ("policy-iteration", "exact"),
+            SolveMethod::RandomPolicy { length: None, .. } => ("random-policy-evaluation", "exact"),
+            SolveMethod::RandomPolicy { mode, .. } => ("random-policy-evaluation", mode_name(*mode)),
+        }
+    }
+
+    /// "sweep" or "round", for one of them.
+    fn unit(&self) -> &'static str {
+        match self {
+            SolveMethod::PolicyIteration { .. } => "round",
+            _ => "sweep",
+        }
+    }
+
+    /// Runs the method; returns its solution and the method that made it
+    /// (the random policy's linear solve falls back to sweeps where the
+    /// policy is improper).
+    fn run(&self, model: &rl_lab::gridworld::GridModel) -> Result<(Solution, SolveMethod), Failure> {
+        let random = Policy::UniformRandom;
+        let solution = match *self {
+            SolveMethod::ValueIteration { mode, length } => match length {
+                Length::Exactly(k) => value_iteration::sweeps_with(model, mode, None, k),
+                Length::ToConvergence(stopping) => value_iteration::solve(model, mode, &stopping),
+            },
+            SolveMethod::PolicyIteration { length } => match length {
+                Length::Exactly(k) => policy_iteration::rounds(model, k, &Stopping::default())?,
+                Length::ToConvergence(stopping) => policy_iteration::solve(model, &stopping)?,
+            },
+            SolveMethod::RandomPolicy { mode, length } => match length {
+                Some(Length::Exactly(k)) => value_iteration::sweeps_with(model, mode, Some(&random), k),
+                Some(Length::ToConvergence(stopping)) => {
+                    value_iteration::solve_with(model, mode, Some(&random), &stopping)
+                }
+                None => match solve::evaluate_exact(model, &random) {
+                    Ok(utility) => Solution {
+                        utility,
+                        sweeps: 0,
+                        residual: 0.0,
+                        convergence: solve::Convergence::Converged,
+                    },
+                    // An improper random policy (γ = 1 with a loop that never
+                    // ends) has no linear solve: sweep instead, and say so.
+                    Err(_) => {
+                        let stopping = Stopping::default();
+                        let used = SolveMethod::RandomPolicy {
+                            mode: SweepMode::Synchronous,
+                            length: Some(Length::ToConvergence(stopping)),
+                        };
+                        return Ok((
+                            value_iteration::solve_with(model, SweepMode::Synchronous, Some(&random), &stopping),
+                            used,
+                        ));
+                    }
+                },
+            },
+        };
+        Ok((solution, *self))
+    }
+}
+
+/// "1 sweep", "2 sweeps".
+fn count_of(n: usize, unit: &str) -> String {
+    if n == 1 {
+        format!("{n} {unit}")
+    } else {
+        format!("{n} {unit}s")
+    }
 }
 
 /// A failure to report: one line on stderr.
@@ -239,91 +429,74 @@ pub fn load_layout(args: &LayoutArgs) -> Result<Gridworld, Failure> {
 
 fn run_solve(args: SolveArgs) -> Result<(), Failure> {
     let grid = load_layout(&args.layout)?;
-    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return Err(Failure(format!(
-            "--tolerance must be a positive number, got {}",
-            args.tolerance
-        )));
-    }
     let model = grid.model();
-    let stopping = Stopping {
-        tolerance: args.tolerance,
-        max_sweeps: args.max_sweeps,
-    };
-    let mode = if args.in_place {
-        SweepMode::InPlace
-    } else {
-        SweepMode::Synchronous
-    };
-    let solution: Solution = match (args.policy, args.sweeps, args.algorithm) {
-        (PolicyArg::Random, Some(k), _) => solve::evaluate_iterative(
-            &model,
-            &Policy::UniformRandom,
-            vec![0.0; grid.cells().len()],
-            &Stopping {
-                tolerance: 0.0,
-                max_sweeps: k,
-            },
-        )?,
-        (PolicyArg::Random, None, _) => match solve::evaluate_exact(&model, &Policy::UniformRandom) {
-            Ok(utility) => Solution {
-                utility,
-                sweeps: 0,
-                residual: 0.0,
-                convergence: solve::Convergence::Converged,
-            },
-            Err(_) => {
-                solve::evaluate_iterative(&model, &Policy::UniformRandom, vec![0.0; grid.cells().len()], &stopping)?
-            }
-        },
-        (PolicyArg::Optimal, Some(k), _) => value_iteration::sweeps(&model, k),
-        (PolicyArg::Optimal, None, Algorithm::ValueIteration) => value_iteration::solve(&model, mode, &stopping),
-        (PolicyArg::Optimal, None, Algorithm::PolicyIteration) => policy_iteration::solve(&model, &stopping)?,
-    };
-    if args.sweeps.is_none() && !solution.converged() {
+    let (solution, method) = SolveMethod::from_args(&args)?.run(&model)?;
+    let exact = solution.sweeps == 0 && solution.converged() && method.json_names().1 == "exact";
+    let fixed_count = matches!(
+        method,
+        SolveMethod::ValueIteration {
+            length: Length::Exactly(_),
+            ..
+        } | SolveMethod::PolicyIteration {
+            length: Length::Exactly(_)
+        } | SolveMethod::RandomPolicy {
+            length: Some(Length::Exactly(_)),
+            ..
+        }
+    );
+    if !fixed_count && !solution.converged() {
         // Still print what we have, but say so on stderr.
         eprintln!("rl-lab: warning: {}", solution.clone().into_result().unwrap_err());
     }
     let report = GridReport::new(&grid, &model, &solution);
     match args.format {
-        Format::Json => println!("{}", report.to_json()),
+        Format::Json => {
+            let mut v = serde_json::to_value(&report).map_err(|e| Failure(e.to_string()))?;
+            let (algorithm, sweep_mode) = method.json_names();
+            v["algorithm"] = algorithm.into();
+            v["sweep_mode"] = sweep_mode.into();
+            v["unit"] = method.unit().into();
+            println!("{v}");
+        }
         Format::Csv => print!("{}", report.to_csv()),
         Format::Latex => print!("{}", report.to_latex(&grid, args.decimals)),
         Format::Table => {
             let p = grid.params();
-            let what = match (args.policy, args.algorithm) {
-                (PolicyArg::Random, _) => "evaluation of the uniform random policy",
-                (_, Algorithm::ValueIteration) => "value iteration",
-                (_, Algorithm::PolicyIteration) => "policy iteration",
+            let name = if grid.name().trim().is_empty() {
+                String::new()
+            } else {
+                format!("{} — ", grid.name())
             };
             println!(
-                "{} — {what}; γ = {}, noise {} ({}), living reward {}, {} convention",
-                grid.name(),
+                "{name}{}; γ = {}, noise {} ({}), living reward {}, {} convention",
+                method.describe(),
                 p.discount,
                 p.noise,
                 p.noise_model.name(),
                 p.living_reward,
                 p.convention.name()
             );
-            let unit = if args.algorithm == Algorithm::PolicyIteration && args.policy == PolicyArg::Optimal {
-                "rounds"
+            let done = count_of(solution.sweeps, method.unit());
+            let line = if exact {
+                "solved exactly by a linear solve".to_string()
+            } else if fixed_count && solution.converged() && method.unit() == "round" {
+                format!("stopped after {done}: the policy is stable")
             } else {
-                "sweeps"
+                let residual = if method.unit() == "sweep" {
+                    format!(" (max |ΔU| = {:.3e})", solution.residual)
+                } else {
+                    String::new()
+                };
+                let verb = if fixed_count {
+                    "stopped after"
+                } else if solution.converged() {
+                    "converged after"
+                } else {
+                    "did NOT converge in"
+                };
+                format!("{verb} {done}{residual}")
             };
-            let exact = solution.sweeps == 0 && solution.converged() && args.sweeps.is_none();
-            let status = if exact {
-                "solved exactly by a linear solve; after"
-            } else if args.sweeps.is_some() {
-                "stopped after"
-            } else if solution.converged() {
-                "converged after"
-            } else {
-                "did NOT converge in"
-            };
-            println!(
-                "{status} {} {unit} (max |ΔU| = {:.3e})\n",
-                solution.sweeps, solution.residual
-            );
+            println!("{line}\n");
             print!("{}", report.to_table(&grid, args.decimals));
         }
     }

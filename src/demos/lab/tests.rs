@@ -565,3 +565,27 @@ fn a_link_opened_in_the_running_page_brings_its_demonstrations_with_its_layout()
     assert_eq!(lab.demonstrations(), other.demonstrations());
     assert_eq!(lab.pending_layout(), Some(&aima));
 }
+
+#[test]
+fn a_u_star_that_did_not_converge_is_said_to_be_none() {
+    // AIMA 4 x 3 with γ = 1 and living reward +0.5: staying forever pays, so
+    // value iteration never converges (the sweep cap stops it at U ≈ 5·10⁴).
+    let base = presets::find("aima-4x3").unwrap().layout();
+    let params = crate::gridworld::Params {
+        discount: 1.0,
+        living_reward: 0.5,
+        ..*base.params()
+    };
+    let paying = Rc::new(base.with_params(params).unwrap());
+    let lab = lab_on(&paying);
+    let status = lab.value_status().unwrap().render(Lang::En);
+    assert!(!status.contains("U* ="), "no U* is claimed: {status}");
+    assert!(
+        status.contains("did not converge") || status.contains("without bound"),
+        "{status}"
+    );
+    // The layout's own parameters converge, and U* is given.
+    let lab = lab_on(&Rc::new(base));
+    let status = lab.value_status().unwrap().render(Lang::En);
+    assert!(status.contains("U* = "), "{status}");
+}

@@ -167,6 +167,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
     );
     let stepping = lab.step_choice().is_some();
     let pi_done = lab.step_choice() == Some(StepChoice::PolicyIteration) && lab.stepping.lecture.is_converged();
+    let pi_evaluated = lab.stepping.lecture.phase() == crate::solve::lecture::Phase::Improve;
     // After Resize (pressed below the grid) the grid comes back into view.
     let board = use_node_ref();
     {
@@ -280,7 +281,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                         <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
                             running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                             history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
-                            show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done}
+                            show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done} evaluated={pi_evaluated}
                             on_msg={dispatch.clone()} />
                     </aside>
                 }
@@ -340,7 +341,7 @@ pub fn PlanView(props: &PlanViewProps) -> Html {
                     <Stepper mode={lab.stepping.mode} status={status} last_event={lab.stepping.last_event.render(lang)}
                         running={lab.stepping.running} speed={lab.stepping.speed} history_len={lab.history_len()}
                         history_view={lab.stepping.history_view} show_q={lab.prefs.show_q}
-                        show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done}
+                        show_equation={lab.prefs.show_equation} coords={lab.prefs.coords} done={pi_done} evaluated={pi_evaluated}
                         on_msg={dispatch.clone()} />
                     <Editor editing={lab.editor.editing} tool={lab.editor.tool}
                         confirm_replace={lab.editor.confirm_replace.clone().map(AttrValue::from)}

@@ -25,6 +25,10 @@ pub struct StepperProps {
     /// Policy iteration has converged: no phase is left to step.
     #[prop_or_default]
     pub done: bool,
+    /// Policy iteration: the policy has been evaluated and not improved
+    /// since, so Improve is next (and Evaluate is not).
+    #[prop_or_default]
+    pub evaluated: bool,
     pub on_msg: Callback<PlanMsg>,
 }
 
@@ -106,8 +110,8 @@ pub fn Stepper(props: &StepperProps) -> Html {
                     {button(if props.running { "plan-pause" } else { "plan-run" }, "Enter", PlanMsg::ToggleRun, props.done)}
                     {button("plan-reset", "R", PlanMsg::Reset, false)}
                     if is_pi {
-                        {button("plan-evaluate", "V", PlanMsg::Step(StepKind::Evaluate), props.done)}
-                        {button("plan-improve", "I", PlanMsg::Step(StepKind::Improve), props.done)}
+                        {button("plan-evaluate", "V", PlanMsg::Step(StepKind::Evaluate), props.done || props.evaluated)}
+                        {button("plan-improve", "I", PlanMsg::Step(StepKind::Improve), props.done || !props.evaluated)}
                     }
                 </div>
                 <p class="last-event">{props.last_event.clone()}</p>

@@ -159,6 +159,8 @@ demos-irl-ran = { $n ->
 demos-value-compare = Ab dem Start { $cell }, unter der wahren Belohnung: U^π̂ = { $value }, U* = { $optimal } (π̂ verliert { $regret }).
 demos-value-undefined = Ab dem Start { $cell }: π̂ erreicht nie einen Endzustand, also ist U^π̂ nicht definiert; U* = { $optimal }.
 demos-value-optimal-only = Ab dem Start { $cell }: U* = { $optimal } unter der wahren Belohnung. Eine Belohnung erschließen, um π̂ damit zu vergleichen.
+demos-value-not-converged = Vom Start { $cell }: die Wertiteration mit der wahren Belohnung ist in { $sweeps } Durchläufen nicht konvergiert, also gibt es kein U* zum Vergleich (nach dem letzten Durchlauf U = { $value }, noch in Bewegung). Mit γ = 1 lässt eine Lebensbelohnung, die das Bleiben bezahlt, U unbeschränkt wachsen.
+demos-value-diverging = Vom Start { $cell }: mit der wahren Belohnung wachsen die Werte unbeschränkt (U = { $value } nach { $sweeps } Durchläufen), also gibt es kein U* zum Vergleich: mit γ = 1 ist eine Lebensbelohnung, die das Bleiben bezahlt, umso mehr wert, je länger der Agent nie endet.
 demos-inside-title = Im Inneren des inversen RL: welches Ziel verfolgt der Experte?
 demos-inside-empty = Inverses RL einen Schritt weit laufen lassen, um die Besuchshäufigkeiten des Experten und des Lernenden nebeneinander zu sehen.
 demos-irl-explain-maxent = Maximum-Entropy-IRL steigt die Log-Likelihood der Demonstrationen hinauf, θ ← θ + η ∇ℓ, mit ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: die diskontierten Besuchshäufigkeiten μ̃ des Experten minus die der weich-optimalen Strategie für R_θ = θ · φ. Wo die Differenz positiv ist, steigt die Belohnung.

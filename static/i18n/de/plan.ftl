@@ -87,6 +87,8 @@ event-improved = Verbessert: { $n ->
     }
 event-converged = Konvergiert: nichts mehr zu tun.
 event-pi-done = Die Strategieiteration ist fertig: die letzte Verbesserung hat keine Aktion geändert, die Strategie ist also optimal. Zurücksetzen beginnt von vorn.
+event-evaluate-first = Zuerst bewerten: die Verbesserung macht π gierig bezüglich U^π, und diese Strategie ist noch nicht bewertet.
+event-improve-next = Diese Strategie ist schon bewertet: als Nächstes verbessern.
 event-reset = Auf U = 0 zurückgesetzt.
 
 ## Woher die erklärten Zahlen stammen
@@ -100,6 +102,8 @@ notice-sweep-cap = Die Wertiteration ist in { $cap } Durchläufen nicht konvergi
 notice-sweep-cap-discounted = Die Wertiteration ist in { $cap } Durchläufen nicht konvergiert (max |ΔU| = { $residual } im letzten Durchlauf): Bei γ so nahe an 1 konvergiert sie langsam; γ etwas senken, um die Lösung zu sehen.
 notice-diverging = Die Nutzenwerte wachsen unbegrenzt: bei γ = 1 kann der Agent ewig positive Belohnung sammeln, ohne einen Endzustand zu erreichen. γ oder die Belohnung pro Schritt senken.
 notice-bad-link = Der Link ließ sich nicht öffnen: { $error }. Stattdessen wird das Standardgitter gezeigt.
+notice-bad-exercise-link = Die Übung im Link ließ sich nicht öffnen: { $error }. Das Gitter des Links wird ohne sie gezeigt.
+notice-bad-link-kept = Der Link ließ sich nicht öffnen: { $error }. Ihr eigenes Gitter wird gezeigt, wie Sie es verlassen haben.
 notice-restore-failed = Das gespeicherte Gitter ließ sich nicht wiederherstellen: { $error }. Gezeigt wird das Standardgitter. Es ist unter dem Schlüssel { $key } aufbewahrt.
 notice-restore-failed-lost = Das gespeicherte Gitter ließ sich nicht wiederherstellen: { $error }. Gezeigt wird das Standardgitter.
 notice-edit-refused = { $what }: { $error }. Das Gitter bleibt unverändert.

@@ -159,6 +159,8 @@ demos-irl-ran = { $n ->
 demos-value-compare = From the start { $cell }, under the true reward: U^π̂ = { $value }, U* = { $optimal } (π̂ loses { $regret }).
 demos-value-undefined = From the start { $cell }: π̂ never reaches a terminal, so U^π̂ is undefined; U* = { $optimal }.
 demos-value-optimal-only = From the start { $cell }: U* = { $optimal } under the true reward. Infer a reward to compare π̂ with it.
+demos-value-not-converged = From the start { $cell }: value iteration under the true reward did not converge in { $sweeps } sweeps, so there is no U* to compare with (after the last sweep U = { $value }, still changing). With γ = 1, a living reward that pays for staying makes U grow without bound.
+demos-value-diverging = From the start { $cell }: under the true reward the values grow without bound (U = { $value } after { $sweeps } sweeps), so there is no U* to compare with: with γ = 1, a living reward that pays for staying is worth more the longer the agent never ends.
 demos-inside-title = Inside inverse RL: what goal is the expert optimising?
 demos-inside-empty = Step inverse RL to see the expert's and the learner's state-visitation frequencies side by side.
 demos-irl-explain-maxent = Maximum-entropy IRL climbs the log-likelihood of the demonstrations, θ ← θ + η ∇ℓ, with ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: the expert's discounted state-visitation frequencies μ̃ minus those of the soft-optimal policy for R_θ = θ · φ. Where the difference is positive the reward rises.

@@ -81,6 +81,8 @@ event-improved = Improved: { $n ->
     }
 event-converged = Converged: nothing left to do.
 event-pi-done = Policy iteration is done: the last improvement changed no action, so the policy is optimal. Reset to start again.
+event-evaluate-first = Evaluate first: improvement makes π greedy with respect to U^π, and this policy has not been evaluated yet.
+event-improve-next = This policy is already evaluated: improve it next.
 event-reset = Reset to U = 0.
 
 ## Where the explained numbers come from
@@ -94,6 +96,8 @@ notice-sweep-cap = Value iteration did not converge within { $cap } sweeps (max 
 notice-sweep-cap-discounted = Value iteration did not converge within { $cap } sweeps (max |ΔU| = { $residual } at the last sweep): with γ this close to 1 it converges slowly; lower γ a little to see the answer.
 notice-diverging = The utilities grow without bound: with γ = 1 the agent can collect a positive reward forever without reaching a terminal. Lower γ or the living reward.
 notice-bad-link = Could not open the link: { $error }. Showing the default layout instead.
+notice-bad-exercise-link = Could not open the exercise in the link: { $error }. The link's layout is shown without it.
+notice-bad-link-kept = Could not open the link: { $error }. Your own layout is shown, as you left it.
 notice-restore-failed = Could not restore your saved layout: { $error }. Showing the default layout instead. It is kept under the key { $key }.
 notice-restore-failed-lost = Could not restore your saved layout: { $error }. Showing the default layout instead.
 notice-edit-refused = { $what }: { $error }. The layout is unchanged.

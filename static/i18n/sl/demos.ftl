@@ -180,6 +180,8 @@ demos-irl-ran = { $n ->
 demos-value-compare = Z začetne celice { $cell } pod pravo nagrado: U^π̂ = { $value }, U* = { $optimal } (π̂ izgubi { $regret }).
 demos-value-undefined = Z začetne celice { $cell }: π̂ nikoli ne doseže končnega stanja, zato U^π̂ ni definirana; U* = { $optimal }.
 demos-value-optimal-only = Z začetne celice { $cell }: U* = { $optimal } pod pravo nagrado. Izpeljite nagrado, da π̂ primerjate z njo.
+demos-value-not-converged = Od začetka { $cell }: iteracija vrednosti pri pravi nagradi v { $sweeps } prehodih ni konvergirala, zato ni U*, s katerim bi primerjali (po zadnjem prehodu U = { $value }, še se spreminja). Pri γ = 1 nagrada za bivanje, ki plačuje ostajanje, požene U čez vse meje.
+demos-value-diverging = Od začetka { $cell }: pri pravi nagradi vrednosti rastejo čez vse meje (U = { $value } po { $sweeps } prehodih), zato ni U*, s katerim bi primerjali: pri γ = 1 je nagrada za bivanje vredna toliko več, kolikor dlje agent ne konča.
 demos-inside-title = Znotraj inverznega učenja: kateri cilj zasleduje strokovnjak?
 demos-inside-empty = Naredite korak inverznega učenja, da vidite pogostosti obiskov stanj strokovnjaka in učenca drugo ob drugem.
 demos-irl-explain-maxent = IRL z največjo entropijo se vzpenja po logaritmu verjetja demonstracij, θ ← θ + η ∇ℓ, kjer je ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: znižane pogostosti obiskov stanj μ̃ strokovnjaka minus tiste mehko optimalne strategije za R_θ = θ · φ. Kjer je razlika pozitivna, nagrada naraste.

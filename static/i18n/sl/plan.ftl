@@ -86,6 +86,8 @@ event-improved = Izboljšano: { $n ->
     }
 event-converged = Konvergirano: ni več dela.
 event-pi-done = Iteracija strategije je končana: zadnja izboljšava ni spremenila nobene akcije, zato je strategija optimalna. Za nov začetek pritisnite Ponastavi.
+event-evaluate-first = Najprej ovrednotite: izboljšava naredi π požrešno glede na U^π, ta strategija pa še ni ovrednotena.
+event-improve-next = Ta strategija je že ovrednotena: naslednji korak je izboljšava.
 event-reset = Ponastavljeno na U = 0.
 
 ## Od kod so razložena števila
@@ -99,6 +101,8 @@ notice-sweep-cap = Iteracija koristnosti ni konvergirala v { $cap } prehodih (ma
 notice-sweep-cap-discounted = Iteracija koristnosti ni konvergirala v { $cap } prehodih (max |ΔU| = { $residual } v zadnjem prehodu): pri γ tako blizu 1 konvergira počasi; malo znižajte γ, da vidite rešitev.
 notice-diverging = Koristnosti rastejo brez meje: pri γ = 1 lahko agent večno zbira pozitivno nagrado, ne da bi dosegel končno stanje. Znižajte γ ali nagrado za korak.
 notice-bad-link = Povezave ni bilo mogoče odpreti: { $error }. Namesto nje je prikazana privzeta mreža.
+notice-bad-exercise-link = Vaje v povezavi ni bilo mogoče odpreti: { $error }. Prikazana je mreža iz povezave, brez vaje.
+notice-bad-link-kept = Povezave ni bilo mogoče odpreti: { $error }. Prikazana je vaša mreža, kot ste jo pustili.
 notice-restore-failed = Shranjene mreže ni bilo mogoče obnoviti: { $error }. Prikazana je privzeta mreža. Shranjena je pod ključem { $key }.
 notice-restore-failed-lost = Shranjene mreže ni bilo mogoče obnoviti: { $error }. Prikazana je privzeta mreža.
 notice-edit-refused = { $what }: { $error }. Mreža je ostala nespremenjena.

@@ -1,0 +1,224 @@
+//! `rl-lab solve` over the cross product of its mode flags: every
+//! combination of `--algorithm`, `--policy`, `--sweeps`, `--in-place`,
+//! `--tolerance` and `--max-sweeps` is either refused with a one-line
+//! message (exit 1 or 2) or prints JSON that names what it computed
+//! (`algorithm`, `sweep_mode`, `unit`), a table heading that names the same,
+//! and the utilities the core computes directly for that method.
+
+mod common;
+
+use common::rl_lab;
+use rl_lab::gridworld::presets;
+use rl_lab::mdp::Model;
+use rl_lab::solve::{self, policy_iteration::PolicyIteration, Policy, Stopping, SweepMode, ValueIteration};
+
+/// U after exactly `k` sweeps from 0, written out here with the state
+/// machine's own `sweep_with` (not the CLI's helper).
+fn sweeps_by_hand(model: &impl Model, mode: SweepMode, policy: Option<&Policy>, k: usize) -> Vec<f64> {
+    let mut vi = ValueIteration::new(model.num_states(), mode);
+    for _ in 0..k {
+        vi.sweep_with(model, policy);
+    }
+    vi.utility().to_vec()
+}
+
+/// U^{π_k}: the exact evaluation of the policy after `k` improvements (or
+/// of the stable one, if it is reached first).
+fn rounds_by_hand(model: &impl Model, k: usize) -> Vec<f64> {
+    let mut pi = PolicyIteration::new(model);
+    let stopping = Stopping::default();
+    for _ in 0..k {
+        pi.evaluate(model, &stopping).unwrap();
+        if pi.improve(model).is_empty() {
+            break;
+        }
+    }
+    pi.evaluate(model, &stopping).unwrap();
+    pi.utility().to_vec()
+}
+
+fn assert_close(got: &serde_json::Value, want: &[f64], grid: &rl_lab::gridworld::Gridworld, what: &str) {
+    for r in 0..grid.rows() {
+        for c in 0..grid.cols() {
+            let s = grid.index(r, c);
+            match got[r][c].as_f64() {
+                Some(u) => assert!((u - want[s]).abs() < 1e-9, "{what}: ({r},{c}) {u} != {}", want[s]),
+                None => assert!(grid.cell(r, c).is_wall(), "{what}: ({r},{c}) is null"),
+            }
+        }
+    }
+}
+
+#[test]
+fn every_mode_flag_combination_is_honoured_or_refused() {
+    let grid = presets::find("aima-4x3").unwrap().layout();
+    let model = grid.model();
+    let algorithms = [None, Some("value-iteration"), Some("policy-iteration")];
+    let policies = [None, Some("optimal"), Some("random")];
+    let sweeps = [None, Some(0), Some(1), Some(3)];
+    let tolerances = [None, Some("1e-8")];
+    let caps = [None, Some("40")];
+    let mut honoured = 0;
+    let mut refused = 0;
+    for algorithm in algorithms {
+        for policy in policies {
+            for k in sweeps {
+                for in_place in [false, true] {
+                    for tolerance in tolerances {
+                        for cap in caps {
+                            let mut args: Vec<String> = ["solve", "--preset", "aima-4x3", "--format", "json"]
+                                .iter()
+                                .map(|s| s.to_string())
+                                .collect();
+                            let mut push = |flag: &str, v: Option<String>| {
+                                if let Some(v) = v {
+                                    args.push(flag.into());
+                                    args.push(v);
+                                }
+                            };
+                            push("--algorithm", algorithm.map(String::from));
+                            push("--policy", policy.map(String::from));
+                            push("--sweeps", k.map(|k: usize| k.to_string()));
+                            push("--tolerance", tolerance.map(String::from));
+                            push("--max-sweeps", cap.map(String::from));
+                            if in_place {
+                                args.push("--in-place".into());
+                            }
+                            let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+                            let run = rl_lab(&argv);
+                            let random = policy == Some("random");
+                            let pi = algorithm == Some("policy-iteration");
+                            // What must be refused: a random policy with an
+                            // algorithm, in-place policy iteration, and a
+                            // fixed count with a stopping rule.
+                            let must_refuse = (random && algorithm.is_some())
+                                || (pi && in_place && !random)
+                                || (k.is_some() && (tolerance.is_some() || cap.is_some()));
+                            if must_refuse {
+                                assert_ne!(run.code, 0, "{argv:?} was not refused: {}", run.out);
+                                assert!(run.out.is_empty(), "{argv:?} printed a result");
+                                assert!(
+                                    run.err.starts_with("rl-lab: error: ") || run.err.starts_with("error: "),
+                                    "{argv:?}: {}",
+                                    run.err
+                                );
+                                refused += 1;
+                                continue;
+                            }
+                            assert_eq!(run.code, 0, "{argv:?}: {}", run.err);
+                            let v: serde_json::Value = serde_json::from_str(&run.out).unwrap();
+                            let mode = if in_place {
+                                SweepMode::InPlace
+                            } else {
+                                SweepMode::Synchronous
+                            };
+                            let mode_name = if in_place { "in-place" } else { "synchronous" };
+                            let stopping = Stopping {
+                                tolerance: tolerance.map_or(solve::DEFAULT_TOLERANCE, |t| t.parse().unwrap()),
+                                max_sweeps: cap.map_or(solve::DEFAULT_MAX_SWEEPS, |c| c.parse().unwrap()),
+                            };
+                            let (want_algorithm, want_mode, want) = if random {
+                                let random = Policy::UniformRandom;
+                                let (m, u) = match k {
+                                    Some(k) => (mode_name, sweeps_by_hand(&model, mode, Some(&random), k)),
+                                    None if in_place || tolerance.is_some() || cap.is_some() => {
+                                        let mut vi = ValueIteration::new(model.num_states(), mode);
+                                        vi.run_with(&model, Some(&random), &stopping);
+                                        (mode_name, vi.utility().to_vec())
+                                    }
+                                    None => ("exact", solve::evaluate_exact(&model, &random).unwrap()),
+                                };
+                                ("random-policy-evaluation", m, u)
+                            } else if pi {
+                                let u = match k {
+                                    Some(k) => rounds_by_hand(&model, k),
+                                    None => solve::policy_iteration::solve(&model, &stopping).unwrap().utility,
+                                };
+                                ("policy-iteration", "exact", u)
+                            } else {
+                                let u = match k {
+                                    Some(k) => sweeps_by_hand(&model, mode, None, k),
+                                    None => {
+                                        let mut vi = ValueIteration::new(model.num_states(), mode);
+                                        vi.run(&model, &stopping);
+                                        vi.utility().to_vec()
+                                    }
+                                };
+                                ("value-iteration", mode_name, u)
+                            };
+                            assert_eq!(v["algorithm"], want_algorithm, "{argv:?}");
+                            assert_eq!(v["sweep_mode"], want_mode, "{argv:?}");
+                            assert_eq!(v["unit"], if pi { "round" } else { "sweep" }, "{argv:?}");
+                            if let Some(k) = k {
+                                if !pi {
+                                    assert_eq!(v["sweeps"], k, "{argv:?}");
+                                }
+                            }
+                            assert_close(&v["utilities"], &want, &grid, &format!("{argv:?}"));
+                            // The table's heading names the same method.
+                            let table_argv: Vec<&str> =
+                                argv.iter().map(|a| if *a == "json" { "table" } else { a }).collect();
+                            let table = rl_lab(&table_argv);
+                            let heading = table.out.lines().next().unwrap_or_default();
+                            let named = match (want_algorithm, want_mode) {
+                                ("value-iteration", "in-place") => "value iteration (in-place sweeps)",
+                                ("value-iteration", _) => "value iteration (synchronous sweeps)",
+                                ("policy-iteration", _) => "policy iteration",
+                                (_, "exact") => "uniform random policy (linear solve)",
+                                (_, "in-place") => "uniform random policy (in-place sweeps)",
+                                _ => "uniform random policy (synchronous sweeps)",
+                            };
+                            assert!(heading.contains(named), "{table_argv:?}: {heading}");
+                            honoured += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(honoured > 40 && refused > 40, "{honoured} honoured, {refused} refused");
+}
+
+#[test]
+fn k_sweeps_in_place_differ_from_k_synchronous_ones_and_k_rounds_are_policy_iteration() {
+    // The bug this guards: `--in-place --sweeps K` ran synchronous sweeps and
+    // `--algorithm policy-iteration --sweeps K` ran value iteration.
+    let json = |args: &[&str]| common::rl_lab_json(args);
+    let sync = json(&["solve", "--preset", "aima-4x3", "--sweeps", "3", "--format", "json"]);
+    let in_place = json(&[
+        "solve",
+        "--preset",
+        "aima-4x3",
+        "--sweeps",
+        "3",
+        "--in-place",
+        "--format",
+        "json",
+    ]);
+    assert_ne!(sync["utilities"], in_place["utilities"]);
+    let pi = json(&[
+        "solve",
+        "--preset",
+        "aima-4x3",
+        "--algorithm",
+        "policy-iteration",
+        "--sweeps",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert_ne!(
+        pi["utilities"],
+        json(&["solve", "--preset", "aima-4x3", "--sweeps", "1", "--format", "json"])["utilities"]
+    );
+    // U^{π_1} is a policy's value: at the fixed point of its own evaluation.
+    let grid = presets::find("aima-4x3").unwrap().layout();
+    assert_close(&pi["utilities"], &rounds_by_hand(&grid.model(), 1), &grid, "1 round");
+    // Singular and plural in the table.
+    let one = rl_lab(&["solve", "--preset", "aima-4x3", "--sweeps", "1"]);
+    assert!(
+        one.out.lines().nth(1).unwrap().starts_with("stopped after 1 sweep "),
+        "{}",
+        one.out
+    );
+}
