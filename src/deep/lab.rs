@@ -52,17 +52,10 @@ use std::rc::Rc;
 
 /// Milliseconds of work per animation frame (training, checks, pictures).
 pub const TRAIN_BUDGET_MS: f64 = 12.0;
-/// Training episodes between checks of the greedy policy (the CLI's
-/// `--until-solved` chunk).
-pub const CHECK_EVERY: usize = 10;
-/// Evaluation episodes of a check, and the look at the first few.
-pub const EVAL_EPISODES: usize = 100;
-pub const QUICK_EVAL: usize = 10;
-/// Mean evaluation length at which the cart-pole counts as balanced
-/// (Gymnasium's CartPole-v1 threshold).
-pub const BALANCED_MEAN_LENGTH: f64 = 475.0;
-/// Catch rate at which Catch counts as solved (the goal).
-pub const CATCH_GOAL: f64 = 0.9;
+pub use super::training::{
+    Best, CheckResult, Returned, ReturnedNetwork, BALANCED_MEAN_LENGTH, CATCH_GOAL, CHECK_EVERY, EVAL_EPISODES,
+    QUICK_EVAL,
+};
 /// Steps after which a gridworld episode is cut off.
 pub const GRID_STEP_CAP: usize = 100;
 /// The pictures are recomputed at most this often while training (ms).
@@ -253,18 +246,6 @@ struct Check {
     scores: Vec<f64>,
 }
 
-/// What a check found.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CheckResult {
-    /// Training episodes when it ran.
-    pub episode: usize,
-    /// Evaluation episodes played (10 when the quick look fell short, else 100).
-    pub evaluated: usize,
-    /// Mean length (cart-pole) or catch rate (Catch).
-    pub score: f64,
-    pub passed: bool,
-}
-
 /// When and how fast the goal was reached.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Solved {
@@ -288,6 +269,12 @@ pub struct Run {
     pub status: RunStatus,
     check: Option<Check>,
     pub last_check: Option<CheckResult>,
+    /// The best check so far and its network ([`super::training`]): a run
+    /// that ends without meeting the goal hands it back.
+    pub best: Option<Best>,
+    /// The network in the agent when the run ended, if it is not the last
+    /// one trained: why, and from which episode.
+    pub returned: Option<ReturnedNetwork>,
     pub solved: Option<Solved>,
     /// Milliseconds of training and checking so far.
     pub compute_ms: f64,
@@ -308,6 +295,8 @@ impl Run {
             status: RunStatus::Training,
             check: None,
             last_check: None,
+            best: None,
+            returned: None,
             solved: None,
             compute_ms: 0.0,
             wall_ms: 0.0,
@@ -367,12 +356,14 @@ impl Run {
         }
         let passed = k >= EVAL_EPISODES && mean >= goal;
         self.check = None;
-        self.last_check = Some(CheckResult {
+        let result = CheckResult {
             episode: self.episodes(),
             evaluated: k,
             score: mean,
             passed,
-        });
+        };
+        self.last_check = Some(result);
+        Best::offer(&mut self.best, result, self.agent.network());
         if passed {
             self.status = RunStatus::Solved;
             self.solved = Some(Solved {
@@ -383,6 +374,25 @@ impl Run {
             });
         } else if self.episodes() >= self.settings.limit {
             self.status = RunStatus::OutOfEpisodes;
+            self.keep_best();
+        }
+    }
+
+    /// At the episode limit without meeting the goal: the network of the
+    /// best check goes back into the agent (the last one may have forgotten
+    /// what an earlier one knew), and the run says which episode it is from.
+    fn keep_best(&mut self) {
+        let Some(best) = self.best.as_ref() else { return };
+        if best.check.episode == self.episodes() {
+            return;
+        }
+        let (check, network) = (best.check, best.network.clone());
+        if self.agent.set_network(network).is_ok() {
+            self.returned = Some(ReturnedNetwork {
+                reason: Returned::BestCheck,
+                episode: check.episode,
+                check: Some(check),
+            });
         }
     }
 
@@ -760,11 +770,23 @@ impl DeepLab {
                     wall_ms: r.wall_ms,
                     compute_ms: r.compute_ms,
                 });
-                let id = match r.settings.task {
-                    TaskKind::CartPole => "deep-status-balanced",
-                    _ => "deep-status-solved",
+                // The measured result of the passing check, beside the goal.
+                let measured = r.last_check.filter(|c| c.passed);
+                let score = measured.map_or(r.goal(), |c| c.score);
+                let evaluated = measured.map_or(EVAL_EPISODES, |c| c.evaluated);
+                let text = match r.settings.task {
+                    TaskKind::CartPole => {
+                        Text::new("deep-status-balanced")
+                            .num("mean", score, 1)
+                            .num("goal", r.goal(), 0)
+                    }
+                    _ => {
+                        Text::new("deep-status-solved")
+                            .num("rate", score * 100.0, 0)
+                            .num("goal", CATCH_GOAL * 100.0, 0)
+                    }
                 };
-                Text::new(id)
+                text.arg("evaluated", evaluated)
                     .arg("episodes", s.episodes)
                     .arg("steps", s.steps)
                     .num("seconds", s.wall_ms / 1000.0, 1)
@@ -773,9 +795,38 @@ impl DeepLab {
                 TaskKind::Gridworld => Text::new("deep-status-done")
                     .arg("episodes", r.episodes())
                     .arg("steps", r.steps()),
-                _ => Text::new("deep-status-limit").arg("episodes", r.episodes()),
+                _ => match r.returned.and_then(|n| n.check) {
+                    // The network kept is an earlier one: say which.
+                    Some(c) => match r.settings.task {
+                        TaskKind::CartPole => Text::new("deep-status-limit-best-cartpole")
+                            .num("mean", c.score, 1)
+                            .num("goal", r.goal(), 0),
+                        _ => Text::new("deep-status-limit-best-catch")
+                            .num("rate", c.score * 100.0, 0)
+                            .num("goal", CATCH_GOAL * 100.0, 0),
+                    }
+                    .arg("episodes", r.episodes())
+                    .arg("episode", c.episode)
+                    .arg("evaluated", c.evaluated),
+                    None => Text::new("deep-status-limit").arg("episodes", r.episodes()),
+                },
             },
         }
+    }
+
+    /// The replay panel's note: the DQN target the run computes, y = r at
+    /// a terminal φ′ and otherwise r + γ max_a′ Q(φ′, a′; θ⁻), or with
+    /// Double DQN r + γ Q(φ′, argmax_a′ Q(φ′, a′; θ); θ⁻).
+    pub fn replay_note(&self) -> Text {
+        let double = self
+            .run
+            .as_ref()
+            .map_or(self.settings.dqn.double, |r| r.settings.dqn.double);
+        Text::new(if double {
+            "deep-replay-note-double"
+        } else {
+            "deep-replay-note"
+        })
     }
 
     /// The last check, in words.

@@ -33,6 +33,7 @@ pub mod reinforce_nn;
 pub mod replay;
 pub mod settings;
 pub mod tasks;
+pub mod training;
 
 pub use catch::Catch;
 pub use dqn::{Dqn, DqnConfig, EpsilonDecay, Minibatch, TargetSync};

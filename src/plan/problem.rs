@@ -221,9 +221,13 @@ impl Problem {
                         ..partial(&model, &done)
                     };
                     changed = true;
-                    // A converged warm answer is followed by the cold solve a
-                    // fresh load does; anything else is the answer.
-                    self.refine = (start == Start::Warm && convergence == Convergence::Converged).then(|| Refine {
+                    // A warm answer is followed by the cold solve a fresh
+                    // load (and the command line) does, whether it converged
+                    // or stopped at the cap: a capped warm answer depends on
+                    // the path the parameters took (γ = 1 with a positive
+                    // living reward grows by R a sweep from wherever it
+                    // started), the cold one does not.
+                    self.refine = (start == Start::Warm).then(|| Refine {
                         start: Start::Cold,
                         vi: ValueIteration::new(model.num_states(), SweepMode::Synchronous),
                         shown: false,
@@ -398,6 +402,33 @@ mod tests {
             q.advance(&ticking, FRAME_BUDGET_MS);
         }
         assert_eq!(bits(&q.solved.utility), bits(&fresh.solved.utility));
+    }
+
+    #[test]
+    fn values_at_the_sweep_cap_do_not_depend_on_the_path_the_living_reward_took() {
+        // γ = 1 and a living reward of +10: no fixed point, so every solve
+        // stops at the cap; the values shown are the cold solve's (what the
+        // command line prints), however the slider got to 10.
+        let aima = crate::gridworld::presets::find("aima-4x3").unwrap().layout();
+        let with = |r: f64| {
+            aima.with_params(Params {
+                discount: 1.0,
+                living_reward: r,
+                ..*aima.params()
+            })
+            .unwrap()
+        };
+        let cold = solve_live(&with(10.0).model());
+        assert_eq!(cold.convergence, Convergence::SweepCap { cap: MAX_SWEEPS });
+        for moves in [1usize, 5, 30] {
+            let mut p = Problem::new(String::new(), with(-0.04), &still);
+            for i in 1..=moves {
+                let r = -0.04 + (10.0 + 0.04) * i as f64 / moves as f64;
+                p = p.reparametrised(with(if i == moves { 10.0 } else { r }), &still);
+            }
+            assert_eq!(bits(&p.solved.utility), bits(&cold.utility), "{moves} moves");
+            assert_eq!(p.solved.convergence, cold.convergence);
+        }
     }
 
     #[test]

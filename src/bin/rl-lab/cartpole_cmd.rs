@@ -25,11 +25,18 @@
 //!   mean 430 after 10 000 episodes).
 //! - `train --learner dqn|reinforce-nn` trains the deep learners
 //!   ([`rl_lab::deep`]) with their cart-pole defaults and the seed in their
-//!   config, and prints the same fields; with `--until-solved` training
-//!   stops after the first chunk of 10 episodes whose greedy policy has a
-//!   mean length ≥ 475 on the evaluation episodes (the protocol of the
-//!   README's tables), and `--save-network FILE` writes the trained network
-//!   in the `rl-lab-network` JSON format.
+//!   config by the Deep RL view's protocol ([`rl_lab::deep::training`]):
+//!   the greedy policy is checked every 10 episodes, training stops at the
+//!   first check with a mean length ≥ 475, and a run that never gets there
+//!   hands back the network of its best check, not the last one (a DQN can
+//!   balance and then forget). `--keep-last` trains the whole budget without
+//!   checks and keeps the last network. The JSON says which network it is
+//!   (`"returned_network": {"reason": "solved" | "best_check" | "last",
+//!   "episode": …, "check": …}`) and the evaluation is that network's.
+//!   `--save-network FILE` writes it in the `rl-lab-network` JSON format.
+//! - Every training run shows its progress on stderr; Ctrl-C stops it at
+//!   the next chunk of episodes, prints what was learned so far with
+//!   `"interrupted": true`, and exits 130 ([`crate::progress`]).
 
 use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
@@ -37,15 +44,11 @@ use rl_lab::cartpole::training::TrainingRun;
 use rl_lab::cartpole::{
     physics, AnyLearner, Evaluation, Integrator, Learner, LearnerKind, Params, RewardMode, State, EVALUATION_SEED_SALT,
 };
+use rl_lab::deep::training::{self, Keep, ReturnedNetwork, Scoring, Trainee};
 use rl_lab::deep::{CartPoleTask, Dqn, DqnConfig, ReinforceNn, ReinforceNnConfig};
 use rl_lab::rng::LabRng;
 use serde::Serialize;
 use std::path::PathBuf;
-
-/// Mean evaluation length that counts as balanced (Gymnasium's CartPole-v1 threshold).
-const SOLVED_MEAN_LENGTH: f64 = 475.0;
-/// `--until-solved` checks the greedy policy after every this many episodes.
-const SOLVED_CHECK_EVERY: usize = 10;
 
 /// Most actions `simulate` takes, and most training episodes `train` runs.
 const MAX_ACTIONS: usize = physics::MAX_STEP_LIMIT;
@@ -120,9 +123,14 @@ struct TrainArgs {
     #[arg(long)]
     episodes: Option<usize>,
     /// Stop once the greedy policy's mean evaluation length reaches 475 (checked every 10
-    /// episodes; not for imitation); --episodes is then the budget.
+    /// episodes; not for imitation); --episodes is then the budget. The default for boxes,
+    /// dqn and reinforce-nn.
     #[arg(long)]
     until_solved: bool,
+    /// dqn, reinforce-nn: train the whole budget without checks and keep the last network
+    /// (by default training stops once balanced and otherwise keeps the best checked network).
+    #[arg(long, conflicts_with = "until_solved")]
+    keep_last: bool,
     /// dqn, reinforce-nn: write the trained network to FILE (JSON).
     #[arg(long)]
     save_network: Option<PathBuf>,
@@ -265,6 +273,11 @@ struct TrainReport<'a> {
     seed: u64,
     episodes: usize,
     episode_lengths: &'a [usize],
+    /// The deep learners: which network the evaluation is of.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    returned_network: Option<ReturnedNetwork>,
+    /// Stopped by Ctrl-C before its budget or goal.
+    interrupted: bool,
     evaluation: EvaluationReport,
 }
 
@@ -289,91 +302,68 @@ impl From<&Evaluation> for EvaluationReport {
     }
 }
 
-/// The deep learners behind one interface for the command.
-enum DeepLearner {
-    Dqn(Box<Dqn<CartPoleTask>>),
-    ReinforceNn(Box<ReinforceNn<CartPoleTask>>),
+/// What a training run of the command produced.
+struct Trained {
+    lengths: Vec<usize>,
+    evaluation: Evaluation,
+    returned_network: Option<ReturnedNetwork>,
 }
 
-impl DeepLearner {
-    fn train(&mut self, n: usize) -> Vec<usize> {
-        match self {
-            DeepLearner::Dqn(d) => d.train_episodes(n).iter().map(|e| e.length).collect(),
-            DeepLearner::ReinforceNn(r) => r.train_episodes(n).iter().map(|e| e.length).collect(),
-        }
-    }
-    fn evaluate(&self, episodes: usize, seed: u64, max_steps: usize) -> Evaluation {
-        let mut rng = LabRng::new(seed ^ EVALUATION_SEED_SALT);
-        let lengths = match self {
-            DeepLearner::Dqn(d) => d
-                .evaluate(episodes, &mut rng, max_steps)
-                .iter()
-                .map(|e| e.length)
-                .collect(),
-            DeepLearner::ReinforceNn(r) => (0..episodes)
-                .map(|_| r.greedy_rollout(&mut rng, max_steps).actions.len())
-                .collect(),
-        };
-        Evaluation::new(lengths, max_steps)
-    }
-    fn network_json(&self) -> String {
-        match self {
-            DeepLearner::Dqn(d) => d.network().to_json(),
-            DeepLearner::ReinforceNn(r) => r.network().to_json(),
-        }
-    }
-}
-
-/// Trains a deep learner: all `episodes`, or (`until_solved`) until the
-/// greedy policy balances; returns the lengths and the final evaluation.
-fn train_deep(
-    kind: LearnerArg,
-    params: Params,
-    args: &TrainArgs,
-    episodes: usize,
-) -> Result<(Vec<usize>, Evaluation), Failure> {
+/// Trains a deep learner by the view's protocol ([`training::train_checked`]),
+/// with progress on stderr and Ctrl-C stopping it; evaluates the network the
+/// protocol returns.
+fn train_deep(kind: LearnerArg, params: Params, args: &TrainArgs, episodes: usize) -> Result<Trained, Failure> {
     let task = CartPoleTask::new(params)?;
-    let mut learner = match kind {
-        LearnerArg::Dqn => DeepLearner::Dqn(Box::new(Dqn::new(
-            task,
-            DqnConfig {
-                seed: args.seed,
-                ..DqnConfig::cartpole()
-            },
-        )?)),
-        _ => DeepLearner::ReinforceNn(Box::new(ReinforceNn::new(
-            task,
-            ReinforceNnConfig {
-                seed: args.seed,
-                ..ReinforceNnConfig::cartpole()
-            },
-        )?)),
+    let scoring = Scoring::Length {
+        max_steps: params.max_steps,
     };
-    let mut lengths = Vec::with_capacity(episodes);
-    if args.until_solved {
-        while lengths.len() < episodes {
-            let chunk = SOLVED_CHECK_EVERY.min(episodes - lengths.len());
-            lengths.extend(learner.train(chunk));
-            // A quick look at 10 episodes first; the full evaluation decides.
-            let quick = learner.evaluate(args.eval_episodes.min(10), args.seed, params.max_steps);
-            if quick.mean_length >= SOLVED_MEAN_LENGTH.min(params.max_steps as f64)
-                && learner
-                    .evaluate(args.eval_episodes, args.seed, params.max_steps)
-                    .mean_length
-                    >= SOLVED_MEAN_LENGTH.min(params.max_steps as f64)
-            {
-                break;
-            }
-        }
-    } else {
-        lengths = learner.train(episodes);
-    }
+    let mut learner: Box<dyn Trainee> = match kind {
+        LearnerArg::Dqn => Box::new((
+            Dqn::new(
+                task,
+                DqnConfig {
+                    seed: args.seed,
+                    ..DqnConfig::cartpole()
+                },
+            )?,
+            scoring,
+        )),
+        _ => Box::new((
+            ReinforceNn::new(
+                task,
+                ReinforceNnConfig {
+                    seed: args.seed,
+                    ..ReinforceNnConfig::cartpole()
+                },
+            )?,
+            scoring,
+        )),
+    };
+    let keep = if args.keep_last { Keep::Last } else { Keep::Best };
+    let name = if kind == LearnerArg::Dqn { "dqn" } else { "reinforce-nn" };
+    let mut progress = crate::progress::Progress::new(&format!("cartpole {name}"), episodes);
+    let outcome = training::train_checked(&mut learner, episodes, args.seed, scoring, keep, |p| {
+        let note = p
+            .last_check
+            .map(|c| format!("last check: mean length {:.1}", c.score))
+            .unwrap_or_default();
+        progress.update(p.episodes, &note);
+        !crate::progress::interrupted()
+    })?;
+    progress.finish();
     if let Some(path) = &args.save_network {
-        std::fs::write(path, learner.network_json())
+        std::fs::write(path, learner.network().to_json())
             .map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?;
     }
-    let evaluation = learner.evaluate(args.eval_episodes, args.seed, params.max_steps);
-    Ok((lengths, evaluation))
+    let mut rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
+    let lengths = (0..args.eval_episodes)
+        .map(|_| learner.score_one(&mut rng) as usize)
+        .collect();
+    Ok(Trained {
+        lengths: outcome.lengths,
+        evaluation: Evaluation::new(lengths, params.max_steps),
+        returned_network: Some(outcome.returned),
+    })
 }
 
 fn train(args: TrainArgs) -> Result<(), Failure> {
@@ -428,7 +418,13 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         max_steps: args.max_steps,
         ..Params::default()
     };
-    let (lengths, evaluation) = match kind {
+    if args.keep_last && kind.is_some() {
+        return Err(Failure(format!(
+            "--keep-last is for --learner dqn or reinforce-nn (their checks keep the best network), not {name}"
+        )));
+    }
+    crate::progress::catch_interrupt();
+    let (lengths, evaluation, returned_network) = match kind {
         Some(kind) => {
             let mut learner = AnyLearner::new(kind, params)?;
             let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
@@ -437,15 +433,19 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
                 run.run_to_end();
                 let trained = run.learner().expect("a learner's run has its learner");
                 let evaluation = trained.evaluate(args.eval_episodes, &mut eval_rng);
-                (run.lengths, evaluation)
+                (run.lengths, evaluation, None)
             } else {
                 let mut rng = LabRng::new(args.seed);
                 let lengths = learner.train_episodes(episodes, &mut rng);
-                (lengths, learner.evaluate(args.eval_episodes, &mut eval_rng))
+                (lengths, learner.evaluate(args.eval_episodes, &mut eval_rng), None)
             }
         }
-        None => train_deep(args.learner, params, &args, episodes)?,
+        None => {
+            let t = train_deep(args.learner, params, &args, episodes)?;
+            (t.lengths, t.evaluation, t.returned_network)
+        }
     };
+    let interrupted = crate::progress::interrupted();
     let episodes = lengths.len();
     match args.format {
         Format::Json => {
@@ -454,6 +454,8 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
                 seed: args.seed,
                 episodes,
                 episode_lengths: &lengths,
+                returned_network,
+                interrupted,
                 evaluation: (&evaluation).into(),
             };
             println!("{}", serde_json::to_string(&report)?);
@@ -481,6 +483,23 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
                     chunk.iter().min().copied().unwrap_or(0),
                     chunk.iter().max().copied().unwrap_or(0)
                 );
+            }
+            if interrupted {
+                println!("\ninterrupted by Ctrl-C after {episodes} episodes");
+            }
+            if let Some(r) = returned_network {
+                let which = match (r.reason, r.check) {
+                    (training::Returned::Solved, Some(c)) => format!(
+                        "the network balanced at the check after episode {} (mean length {:.1} over {} episodes)",
+                        r.episode, c.score, c.evaluated
+                    ),
+                    (training::Returned::BestCheck, Some(c)) => format!(
+                        "not balanced; the network kept is the best checked one, from episode {} (mean length {:.1} over {} episodes)",
+                        r.episode, c.score, c.evaluated
+                    ),
+                    _ => format!("the network after the last episode, {}", r.episode),
+                };
+                println!("\n{which}");
             }
             println!(
                 "\ngreedy policy on {} evaluation episodes: mean length {:.1}, min {}, max {}, {} reached the limit of {}",

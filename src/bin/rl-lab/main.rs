@@ -20,12 +20,19 @@ mod irl_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod learn_cmd;
 #[cfg(not(target_arch = "wasm32"))]
+mod progress;
+#[cfg(not(target_arch = "wasm32"))]
 mod puzzle_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     restore_sigpipe();
-    std::process::exit(cli::main());
+    let code = cli::main();
+    // A run stopped by Ctrl-C printed what it had: it still says so.
+    if code == 0 && progress::interrupted() {
+        std::process::exit(progress::EXIT_INTERRUPTED);
+    }
+    std::process::exit(code);
 }
 
 /// A closed pipe (`rl-lab … | head`) ends the program quietly, as it ends

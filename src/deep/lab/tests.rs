@@ -77,13 +77,28 @@ fn training_in_frames_is_the_cores_run_of_the_same_seed() {
         ..DqnConfig::catch()
     };
     let mut dqn = Dqn::new(Task::Catch(Catch::new()), config).unwrap();
-    for _ in 0..4 {
+    // The network kept is the best check's (or the last one's): trained
+    // directly to that episode, the same weights.
+    let kept_at = run.returned.map_or(40, |r| r.episode);
+    let mut kept = None;
+    for chunk in 1..=4 {
         dqn.train_episodes(10);
+        if chunk * 10 == kept_at {
+            kept = Some(dqn.network().clone());
+        }
     }
     let mine = run.agent.dqn().unwrap();
     assert_eq!(mine.episodes(), dqn.episodes());
-    assert!(mine.network() == dqn.network(), "the same weights");
+    assert!(
+        Some(mine.network()) == kept.as_ref(),
+        "the same weights as the direct run at episode {kept_at}"
+    );
     assert!(mine.replay() == dqn.replay());
+    let status = lab.status().render(Lang::En);
+    match run.returned {
+        Some(r) => assert!(status.contains(&format!("from episode {}", r.episode)), "{status}"),
+        None => assert!(!status.contains("from episode"), "{status}"),
+    }
     // The last check is the protocol's, played on the evaluation starts.
     let catch_rate = |n: usize| -> Vec<f64> {
         let mut rng = LabRng::new(7 ^ EVALUATION_SEED_SALT);
@@ -458,7 +473,10 @@ fn reinforce_trains_whole_episodes_and_shows_its_policy() {
         ReinforceNnConfig::cartpole(),
     )
     .unwrap();
-    direct.train_episodes(12);
+    // The network kept: the best check's (at 10 or 12 episodes), trained
+    // directly to that episode.
+    let kept_at = run.returned.map_or(12, |r| r.episode);
+    direct.train_episodes(kept_at);
     assert!(run.agent.network() == direct.network());
     let shot = lab.snapshot();
     assert!(shot.scatter.is_none() && shot.td_errors.is_none(), "no replay memory");

@@ -941,7 +941,7 @@ fn replay(lab: &DeepLab, c: &Canvases, lang: Lang) -> Html {
                 <canvas ref={c.td.clone()} class="deep-td-canvas" role="img" aria-label={td_label}
                     data-drawn={shot.td_errors.is_some().to_string()}></canvas>
             </div>
-            <p class="hint">{tr(lang, "deep-replay-note")}</p>
+            <p class="hint">{lab.replay_note().render(lang)}</p>
         </section>
     }
 }

@@ -28,5 +28,5 @@ lang-file-incomplete = In { $file } { $count ->
 tab-demos = Demonstrationen
 tab-deep = Tiefes bestärkendes Lernen
 tab-policy-search = Strategiesuche
-app-subtitle-deep = Deep Q-Learning mit Erfahrungswiederholung (Mnih u. a. 2013, 2015)
+app-subtitle-deep = Deep RL: DQN mit Erfahrungswiederholung (Mnih u. a. 2015) und REINFORCE mit einem Netz (Williams 1992)
 app-subtitle-policy-search = Ball im Becher (Kober & Peters 2009)

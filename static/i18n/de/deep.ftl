@@ -67,10 +67,12 @@ deep-status-training = Training … { $episodes ->
 }, { $steps } Schritte, { $seconds } s
 deep-status-checking = Prüfe die gierige Strategie nach { $episodes } Episoden: { $done } von { $total } Bewertungsepisoden gespielt
 deep-status-stopped = Angehalten nach { $episodes } Episoden ({ $steps } Schritte): Trainieren setzt fort.
-deep-status-balanced = Balanciert: Die mittlere Länge der gierigen Strategie erreichte 475 nach { $episodes } Episoden ({ $steps } Schritte) in { $seconds } s.
-deep-status-solved = Gelöst: Die gierige Strategie fängt 90 % der Bälle nach { $episodes } Episoden ({ $steps } Schritte) in { $seconds } s.
+deep-status-balanced = Balanciert: Die mittlere Länge der gierigen Strategie über { $evaluated } Bewertungsepisoden ist { $mean } (Ziel { $goal }) nach { $episodes } Episoden ({ $steps } Schritte) in { $seconds } s.
+deep-status-solved = Gelöst: Die gierige Strategie fing { $rate } % von { $evaluated } Bällen (Ziel { $goal } %) nach { $episodes } Episoden ({ $steps } Schritte) in { $seconds } s.
 deep-status-done = Fertig: { $episodes } Episoden ({ $steps } Schritte).
 deep-status-limit = Nicht gelöst in { $episodes } Episoden.
+deep-status-limit-best-cartpole = In { $episodes } Episoden nicht balanciert. Behalten wird das beste geprüfte Netz, aus Episode { $episode }: mittlere Länge { $mean } über { $evaluated } Bewertungsepisoden (Ziel { $goal }); die späteren waren schlechter.
+deep-status-limit-best-catch = In { $episodes } Episoden nicht gelöst. Behalten wird das beste geprüfte Netz, aus Episode { $episode }: Fangquote { $rate } % über { $evaluated } Spiele (Ziel { $goal } %); die späteren waren schlechter.
 deep-check-cartpole = Letzte Prüfung nach { $episode } Episoden: mittlere Länge { $mean } in { $evaluated } Bewertungsepisoden (Ziel 475).
 deep-check-catch = Letzte Prüfung nach { $episode } Episoden: Fangquote { $rate } % in { $evaluated } Spielen (Ziel 90 %).
 deep-imported-network = Netz geladen aus { $file }.
@@ -165,7 +167,8 @@ deep-td-axis = δ
 deep-td-label = Histogramm der { $count } TD-Fehler δ = y − Q des letzten Minibatchs, von { $lo } bis { $hi }
 deep-td-empty = Noch kein Minibatch wiederholt.
 deep-replay-none = REINFORCE hat keinen Wiederholungsspeicher: Es lernt aus jeder ganzen Episode, die es gerade gespielt hat, und vergisst sie dann.
-deep-replay-note = Jeder Schritt wird in D gespeichert (ist er voll, wird der älteste überschrieben); jeder Gradientenschritt lernt aus einem zufälligen Minibatch davon, y = r + γ max Q(s′, a′; θ⁻), sodass aufeinanderfolgende, korrelierte Schritte nicht nacheinander gelernt werden.
+deep-replay-note = Jeder Schritt wird in D gespeichert (ist er voll, wird der älteste überschrieben); jeder Gradientenschritt lernt aus einem zufälligen Minibatch davon, mit dem Ziel y = r, wenn s′ terminal ist, sonst y = r + γ max Q(s′, a′; θ⁻), sodass aufeinanderfolgende, korrelierte Schritte nicht nacheinander gelernt werden.
+deep-replay-note-double = Jeder Schritt wird in D gespeichert (ist er voll, wird der älteste überschrieben); jeder Gradientenschritt lernt aus einem zufälligen Minibatch davon, mit dem Double-DQN-Ziel y = r, wenn s′ terminal ist, sonst y = r + γ Q(s′, argmax Q(s′, a′; θ); θ⁻) (das Online-Netz wählt a′, das Zielnetz bewertet es), sodass aufeinanderfolgende, korrelierte Schritte nicht nacheinander gelernt werden.
 
 ## Das Netz
 deep-network-heading = Das neuronale Netz

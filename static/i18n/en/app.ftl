@@ -28,5 +28,5 @@ lang-file-incomplete = { $file } lacks { $count ->
 tab-demos = Demonstrations
 tab-deep = Deep RL
 tab-policy-search = Policy search
-app-subtitle-deep = Deep Q-learning with experience replay (Mnih et al. 2013, 2015)
+app-subtitle-deep = Deep RL: DQN with experience replay (Mnih et al. 2015) and REINFORCE with a network (Williams 1992)
 app-subtitle-policy-search = Ball-in-a-cup (Kober & Peters 2009)

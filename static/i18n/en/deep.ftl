@@ -67,10 +67,12 @@ deep-status-training = Training… { $episodes ->
 }, { $steps } steps, { $seconds } s
 deep-status-checking = Checking the greedy policy after { $episodes } episodes: { $done } of { $total } evaluation episodes played
 deep-status-stopped = Stopped after { $episodes } episodes ({ $steps } steps): Train continues.
-deep-status-balanced = Balanced: the greedy policy's mean length reached 475 after { $episodes } episodes ({ $steps } steps) in { $seconds } s.
-deep-status-solved = Solved: the greedy policy catches 90 % of the balls after { $episodes } episodes ({ $steps } steps) in { $seconds } s.
+deep-status-balanced = Balanced: the greedy policy's mean length over { $evaluated } evaluation episodes is { $mean } (goal { $goal }) after { $episodes } episodes ({ $steps } steps) in { $seconds } s.
+deep-status-solved = Solved: the greedy policy caught { $rate } % of { $evaluated } balls (goal { $goal } %) after { $episodes } episodes ({ $steps } steps) in { $seconds } s.
 deep-status-done = Done: { $episodes } episodes ({ $steps } steps).
 deep-status-limit = Not solved within { $episodes } episodes.
+deep-status-limit-best-cartpole = Not balanced within { $episodes } episodes. The network kept is the best one checked, from episode { $episode }: mean length { $mean } over { $evaluated } evaluation episodes (goal { $goal }); the later ones did worse.
+deep-status-limit-best-catch = Not solved within { $episodes } episodes. The network kept is the best one checked, from episode { $episode }: catch rate { $rate } % over { $evaluated } games (goal { $goal } %); the later ones did worse.
 deep-check-cartpole = Last check, after { $episode } episodes: mean length { $mean } over { $evaluated } evaluation episodes (goal 475).
 deep-check-catch = Last check, after { $episode } episodes: catch rate { $rate } % over { $evaluated } games (goal 90 %).
 deep-imported-network = Network loaded from { $file }.
@@ -165,7 +167,8 @@ deep-td-axis = δ
 deep-td-label = Histogram of the last minibatch's { $count } TD errors δ = y − Q, from { $lo } to { $hi }
 deep-td-empty = No minibatch replayed yet.
 deep-replay-none = REINFORCE keeps no replay memory: it learns from each whole episode it has just played, then forgets it.
-deep-replay-note = Every step is stored in D (the oldest overwritten once it is full); each gradient step learns from a random minibatch of them, y = r + γ max Q(s′, a′; θ⁻), so consecutive, correlated steps are not learned one after the other.
+deep-replay-note = Every step is stored in D (the oldest overwritten once it is full); each gradient step learns from a random minibatch of them, with the target y = r when s′ is terminal and otherwise y = r + γ max Q(s′, a′; θ⁻), so consecutive, correlated steps are not learned one after the other.
+deep-replay-note-double = Every step is stored in D (the oldest overwritten once it is full); each gradient step learns from a random minibatch of them, with the Double DQN target y = r when s′ is terminal and otherwise y = r + γ Q(s′, argmax Q(s′, a′; θ); θ⁻) (the online network chooses a′, the target network values it), so consecutive, correlated steps are not learned one after the other.
 
 ## The network
 deep-network-heading = The network

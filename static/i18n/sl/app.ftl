@@ -30,5 +30,5 @@ lang-file-incomplete = V { $file } { $count ->
 tab-demos = Demonstracije
 tab-deep = Globoko spodbujevalno učenje
 tab-policy-search = Iskanje strategije
-app-subtitle-deep = Globoko Q-učenje s ponavljanjem izkušenj (Mnih in sod. 2013, 2015)
+app-subtitle-deep = Globoko spodbujevalno učenje: DQN s ponavljanjem izkušenj (Mnih in sod. 2015) in REINFORCE z mrežo (Williams 1992)
 app-subtitle-policy-search = Žogica v lonček (Kober in Peters 2009)

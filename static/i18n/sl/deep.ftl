@@ -71,10 +71,12 @@ deep-status-training = Učim … { $episodes ->
 }, { $steps } korakov, { $seconds } s
 deep-status-checking = Preverjam požrešno strategijo po { $episodes } epizodah: odigranih { $done } od { $total } ocenjevalnih epizod
 deep-status-stopped = Ustavljeno po { $episodes } epizodah ({ $steps } korakov): Uči nadaljuje.
-deep-status-balanced = Ravnotežje: povprečna dolžina požrešne strategije je dosegla 475 po { $episodes } epizodah ({ $steps } korakov) v { $seconds } s.
-deep-status-solved = Rešeno: požrešna strategija ujame 90 % žog po { $episodes } epizodah ({ $steps } korakov) v { $seconds } s.
+deep-status-balanced = Ravnotežje: povprečna dolžina požrešne strategije v { $evaluated } ovrednotenjskih epizodah je { $mean } (cilj { $goal }) po { $episodes } epizodah ({ $steps } korakov) v { $seconds } s.
+deep-status-solved = Rešeno: požrešna strategija je ujela { $rate } % od { $evaluated } žog (cilj { $goal } %) po { $episodes } epizodah ({ $steps } korakov) v { $seconds } s.
 deep-status-done = Končano: { $episodes } epizod ({ $steps } korakov).
 deep-status-limit = V { $episodes } epizodah ni rešeno.
+deep-status-limit-best-cartpole = V { $episodes } epizodah ni ravnotežja. Obdržana je najboljša preverjena mreža, iz epizode { $episode }: povprečna dolžina { $mean } v { $evaluated } ovrednotenjskih epizodah (cilj { $goal }); poznejše so bile slabše.
+deep-status-limit-best-catch = V { $episodes } epizodah ni rešeno. Obdržana je najboljša preverjena mreža, iz epizode { $episode }: ujetih { $rate } % v { $evaluated } igrah (cilj { $goal } %); poznejše so bile slabše.
 deep-check-cartpole = Zadnje preverjanje po { $episode } epizodah: povprečna dolžina { $mean } v { $evaluated } ocenjevalnih epizodah (cilj 475).
 deep-check-catch = Zadnje preverjanje po { $episode } epizodah: ujetih { $rate } % žog v { $evaluated } igrah (cilj 90 %).
 deep-imported-network = Mreža naložena iz { $file }.
@@ -171,7 +173,8 @@ deep-td-axis = δ
 deep-td-label = Histogram { $count } napak TD δ = y − Q zadnjega mini paketa, od { $lo } do { $hi }
 deep-td-empty = Noben mini paket še ni bil ponovljen.
 deep-replay-none = REINFORCE nima pomnilnika izkušenj: uči se iz vsake cele epizode, ki jo je pravkar odigral, nato jo pozabi.
-deep-replay-note = Vsak korak se shrani v D (ko je poln, se prepiše najstarejši); vsak gradientni korak se uči iz naključnega mini paketa, y = r + γ max Q(s′, a′; θ⁻), zato se zaporedni, povezani koraki ne učijo drug za drugim.
+deep-replay-note = Vsak korak se shrani v D (ko je poln, se prepiše najstarejši); vsak gradientni korak se uči iz naključnega mini paketa s ciljem y = r, ko je s′ končno stanje, sicer y = r + γ max Q(s′, a′; θ⁻), zato se zaporedni, povezani koraki ne učijo drug za drugim.
+deep-replay-note-double = Vsak korak se shrani v D (ko je poln, se prepiše najstarejši); vsak gradientni korak se uči iz naključnega mini paketa s ciljem dvojnega DQN: y = r, ko je s′ končno stanje, sicer y = r + γ Q(s′, argmax Q(s′, a′; θ); θ⁻) (sprotna mreža izbere a′, ciljna ga ovrednoti), zato se zaporedni, povezani koraki ne učijo drug za drugim.
 
 ## Mreža
 deep-network-heading = Nevronska mreža
