@@ -484,11 +484,13 @@ fn cli_cartpole_dqn_prints_the_fields_of_the_other_learners() {
         "dqn",
         "--episodes",
         "20",
+        "--keep-last",
         "--format",
         "json",
     ]);
     assert_eq!(v["learner"], "dqn");
     assert_eq!(v["episode_lengths"].as_array().unwrap().len(), 20);
+    assert_eq!(v["returned_network"]["reason"], "last");
     let e = &v["evaluation"];
     assert_eq!(e["episodes"], 100);
     assert!(e["mean_length"].as_f64().is_some() && e["min_length"].as_u64().is_some());
@@ -507,6 +509,38 @@ fn cli_cartpole_dqn_prints_the_fields_of_the_other_learners() {
     let n = v["episode_lengths"].as_array().unwrap().len();
     assert!(n < 500 && n.is_multiple_of(10), "{n}");
     assert!(v["evaluation"]["mean_length"].as_f64().unwrap() >= BALANCED);
+    assert_eq!(v["returned_network"]["reason"], "solved");
+    // Without a flag it is the same run: stopping once balanced is the default.
+    let default = json(&[
+        "cartpole",
+        "train",
+        "--learner",
+        "dqn",
+        "--seed",
+        "0",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(default, v);
+    // A budget too short to balance hands back its best checked network and says which.
+    let v = json(&[
+        "cartpole",
+        "train",
+        "--learner",
+        "dqn",
+        "--episodes",
+        "30",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["returned_network"]["reason"], "best_check");
+    let check = &v["returned_network"]["check"];
+    assert!(check["score"].as_f64().unwrap() < BALANCED);
+    assert!([10, 20, 30].contains(&v["returned_network"]["episode"].as_u64().unwrap()));
+    // Zero episodes are refused.
+    let run = common::rl_lab(&["cartpole", "train", "--learner", "dqn", "--episodes", "0"]);
+    assert_eq!(run.code, 1);
+    assert!(run.err.contains("at least 1"), "{}", run.err);
 }
 
 #[test]
@@ -527,10 +561,35 @@ fn cli_catch_prints_returns_and_the_catch_rate() {
         "json",
     ]);
     let returns = v["returns"].as_array().unwrap();
-    assert_eq!(returns.len(), 500);
+    // Training stops at the first check (every 10 games) that catches 90 %,
+    // and says so; the evaluation is of that network.
+    assert!(
+        returns.len() < 500 && returns.len().is_multiple_of(10),
+        "{}",
+        returns.len()
+    );
+    assert_eq!(v["returned_network"]["reason"], "solved");
+    assert_eq!(v["returned_network"]["episode"], returns.len());
+    assert_eq!(v["interrupted"], false);
     assert!(returns.iter().all(|r| r == 1.0 || r == -1.0));
     assert_eq!(v["evaluation"]["episodes"], 100);
     assert!(v["evaluation"]["catch_rate"].as_f64().unwrap() >= 0.9);
+    // --keep-last trains every game and keeps the last network.
+    let v = json(&[
+        "catch",
+        "train",
+        "--learner",
+        "dqn",
+        "--seed",
+        "1",
+        "--episodes",
+        "30",
+        "--keep-last",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["returns"].as_array().unwrap().len(), 30);
+    assert_eq!(v["returned_network"]["reason"], "last");
     // The saved network is a valid rl-lab-network for Catch's 50 pixels and 3 moves.
     let net = Network::from_json(&std::fs::read_to_string(&file).unwrap()).unwrap();
     assert_eq!((net.inputs(), net.outputs()), (50, 3));
@@ -681,4 +740,47 @@ fn cli_errors_are_one_line_and_exit_1() {
     }
     // A learner clap does not know is a usage error (exit 2).
     assert_eq!(rl_lab(&["catch", "train", "--learner", "boxes"]).code, 2);
+}
+
+#[test]
+fn a_long_training_run_shows_progress_and_ctrl_c_prints_what_was_learned_and_exits_130() {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rl-lab"))
+        .args([
+            "cartpole",
+            "train",
+            "--learner",
+            "dqn",
+            "--episodes",
+            "3000",
+            "--keep-last",
+            "--format",
+            "json",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait (bounded) for the first progress line on stderr, then press Ctrl-C.
+    let mut stderr = std::io::BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    std::io::BufRead::read_line(&mut stderr, &mut line).unwrap();
+    assert!(line.starts_with("rl-lab: cartpole dqn: "), "{line}");
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let mut rest = String::new();
+    stderr.read_to_string(&mut rest).unwrap();
+    assert_eq!(out.status.code(), Some(130), "{line}{rest}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["interrupted"], true);
+    let n = v["episode_lengths"].as_array().unwrap().len();
+    assert!(n > 0 && n < 3000, "{n}");
+    assert_eq!(v["evaluation"]["episodes"], 100);
+    assert!(rest.contains("interrupted"), "{rest}");
 }

@@ -103,10 +103,19 @@ pub struct ReturnedNetwork {
     pub check: Option<CheckResult>,
 }
 
+/// One training episode, as the protocol reports it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Played {
+    pub length: usize,
+    /// Σ_t r_t.
+    #[serde(rename = "return")]
+    pub return_: f64,
+}
+
 /// A learner the protocol can train and check.
 pub trait Trainee {
-    /// Trains `n` more episodes; returns each one's length.
-    fn train(&mut self, n: usize) -> Vec<usize>;
+    /// Trains `n` more episodes; returns each one's length and return.
+    fn train(&mut self, n: usize) -> Vec<Played>;
     /// Training episodes so far.
     fn episodes(&self) -> usize;
     /// The score of one greedy evaluation episode from a start drawn from
@@ -150,7 +159,7 @@ impl Scoring {
 }
 
 impl<T: Trainee + ?Sized> Trainee for Box<T> {
-    fn train(&mut self, n: usize) -> Vec<usize> {
+    fn train(&mut self, n: usize) -> Vec<Played> {
         (**self).train(n)
     }
     fn episodes(&self) -> usize {
@@ -168,8 +177,15 @@ impl<T: Trainee + ?Sized> Trainee for Box<T> {
 }
 
 impl<E: Environment + Clone> Trainee for (Dqn<E>, Scoring) {
-    fn train(&mut self, n: usize) -> Vec<usize> {
-        self.0.train_episodes(n).iter().map(|e| e.length).collect()
+    fn train(&mut self, n: usize) -> Vec<Played> {
+        self.0
+            .train_episodes(n)
+            .iter()
+            .map(|e| Played {
+                length: e.length,
+                return_: e.return_,
+            })
+            .collect()
     }
     fn episodes(&self) -> usize {
         self.0.episodes().len()
@@ -187,8 +203,15 @@ impl<E: Environment + Clone> Trainee for (Dqn<E>, Scoring) {
 }
 
 impl<E: Environment + Clone> Trainee for (ReinforceNn<E>, Scoring) {
-    fn train(&mut self, n: usize) -> Vec<usize> {
-        self.0.train_episodes(n).iter().map(|e| e.length).collect()
+    fn train(&mut self, n: usize) -> Vec<Played> {
+        self.0
+            .train_episodes(n)
+            .iter()
+            .map(|e| Played {
+                length: e.length,
+                return_: e.return_,
+            })
+            .collect()
     }
     fn episodes(&self) -> usize {
         self.0.episodes().len()
@@ -237,8 +260,8 @@ pub struct Progress {
 /// What a run of [`train_checked`] did.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
-    /// Every training episode's length.
-    pub lengths: Vec<usize>,
+    /// Every training episode.
+    pub played: Vec<Played>,
     /// Every check, in order.
     pub checks: Vec<CheckResult>,
     pub returned: ReturnedNetwork,
@@ -260,20 +283,20 @@ pub fn train_checked(
     mut go_on: impl FnMut(&Progress) -> bool,
 ) -> Result<Outcome, DeepError> {
     let goal = scoring.goal();
-    let mut lengths = Vec::with_capacity(budget.min(100_000));
+    let mut played = Vec::with_capacity(budget.min(100_000));
     let mut checks: Vec<CheckResult> = Vec::new();
     let mut best: Option<Best> = None;
     let mut interrupted = false;
-    while lengths.len() < budget {
-        let chunk = CHECK_EVERY.min(budget - lengths.len());
-        lengths.extend(trainee.train(chunk));
+    while played.len() < budget {
+        let chunk = CHECK_EVERY.min(budget - played.len());
+        played.extend(trainee.train(chunk));
         if keep == Keep::Best {
             let c = check(trainee, seed, goal);
             checks.push(c);
             Best::offer(&mut best, c, trainee.network());
             if c.passed {
                 return Ok(Outcome {
-                    lengths,
+                    played,
                     checks,
                     returned: ReturnedNetwork {
                         reason: Returned::Solved,
@@ -285,13 +308,13 @@ pub fn train_checked(
             }
         }
         let progress = Progress {
-            episodes: lengths.len(),
+            episodes: played.len(),
             budget,
             last_check: checks.last().copied(),
             best: best.as_ref().map(|b| b.check),
         };
         if !go_on(&progress) {
-            interrupted = lengths.len() < budget;
+            interrupted = played.len() < budget;
             break;
         }
     }
@@ -312,7 +335,7 @@ pub fn train_checked(
         },
     };
     Ok(Outcome {
-        lengths,
+        played,
         checks,
         returned,
         interrupted,
@@ -410,7 +433,7 @@ mod tests {
         .unwrap();
         assert_eq!(out.returned.reason, Returned::Solved);
         assert_eq!(out.returned.episode, 20);
-        assert_eq!(out.lengths.len(), 20);
+        assert_eq!(out.played.len(), 20);
         // A quick look that falls short plays 10 episodes; a pass plays 100.
         assert_eq!(out.checks[0].evaluated, QUICK_EVAL);
         assert_eq!(out.checks[1].evaluated, EVAL_EPISODES);
@@ -426,7 +449,7 @@ mod tests {
         })
         .unwrap();
         assert!(out.interrupted);
-        assert_eq!(out.lengths.len(), 30);
+        assert_eq!(out.played.len(), 30);
         assert_eq!(out.returned.episode, 20);
     }
 

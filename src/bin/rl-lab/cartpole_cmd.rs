@@ -360,7 +360,7 @@ fn train_deep(kind: LearnerArg, params: Params, args: &TrainArgs, episodes: usiz
         .map(|_| learner.score_one(&mut rng) as usize)
         .collect();
     Ok(Trained {
-        lengths: outcome.lengths,
+        lengths: outcome.played.iter().map(|p| p.length).collect(),
         evaluation: Evaluation::new(lengths, params.max_steps),
         returned_network: Some(outcome.returned),
     })
@@ -390,6 +390,11 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         LearnerArg::Dqn => 500,
         LearnerArg::ReinforceNn => 1000,
     });
+    if episodes == 0 {
+        return Err(Failure(
+            "--episodes must be at least 1: a run of 0 episodes learns nothing".into(),
+        ));
+    }
     if episodes > MAX_EPISODES {
         return Err(Failure(format!("--episodes: at most {MAX_EPISODES}, got {episodes}")));
     }

@@ -9,10 +9,19 @@
 //! `LabRng::new(seed ^ EVALUATION_SEED_SALT)`. The same seed prints the same
 //! output. `--save-network FILE` writes the trained network in the
 //! `rl-lab-network` JSON format.
+//!
+//! Training follows the Deep RL view's protocol ([`rl_lab::deep::training`]):
+//! the greedy policy is checked every 10 games, training stops at the first
+//! check with a catch rate ≥ 0.9, and a run that never gets there hands back
+//! the network of its best check (`"returned_network"` says which);
+//! `--keep-last` trains every game and keeps the last network. Progress goes
+//! to stderr; Ctrl-C stops at the next 10 games, prints what was learned with
+//! `"interrupted": true` and exits 130.
 
 use crate::cli::Failure;
 use clap::{Subcommand, ValueEnum};
 use rl_lab::cartpole::EVALUATION_SEED_SALT;
+use rl_lab::deep::training::{self, Keep, ReturnedNetwork, Scoring, Trainee};
 use rl_lab::deep::{catch, Catch, Dqn, DqnConfig, ReinforceNn, ReinforceNnConfig};
 use rl_lab::rng::LabRng;
 use serde::Serialize;
@@ -62,6 +71,10 @@ struct TrainArgs {
     /// Write the trained network to FILE (JSON).
     #[arg(long)]
     save_network: Option<PathBuf>,
+    /// Train every game without checks and keep the last network (by default training stops
+    /// at a catch rate of 0.9 and otherwise keeps the best checked network).
+    #[arg(long)]
+    keep_last: bool,
     #[arg(long, value_enum, default_value = "table")]
     format: Format,
 }
@@ -72,6 +85,10 @@ struct TrainReport<'a> {
     seed: u64,
     episodes: usize,
     returns: &'a [f64],
+    /// Which network the evaluation is of.
+    returned_network: ReturnedNetwork,
+    /// Stopped by Ctrl-C before its budget or goal.
+    interrupted: bool,
     evaluation: EvaluationReport,
 }
 
@@ -92,41 +109,64 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
         LearnerArg::Dqn => 500,
         LearnerArg::ReinforceNn => 2000,
     });
+    if episodes == 0 {
+        return Err(Failure(
+            "--episodes must be at least 1: a run of 0 episodes learns nothing".into(),
+        ));
+    }
     for (flag, n) in [("--episodes", episodes), ("--eval-episodes", args.eval_episodes)] {
         if n > MAX_EPISODES {
             return Err(Failure(format!("{flag}: at most {MAX_EPISODES}, got {n}")));
         }
     }
-    let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
-    let max_steps = catch::GAME_STEPS;
-    let (name, returns, eval_returns, network) = match args.learner {
-        LearnerArg::Dqn => {
-            let config = DqnConfig {
-                seed: args.seed,
-                ..DqnConfig::catch()
-            };
-            let mut dqn = Dqn::new(Catch::new(), config)?;
-            let returns: Vec<f64> = dqn.train_episodes(episodes).iter().map(|e| e.return_).collect();
-            let eval: Vec<f64> = dqn
-                .evaluate(args.eval_episodes, &mut eval_rng, max_steps)
-                .iter()
-                .map(|e| e.return_)
-                .collect();
-            ("dqn", returns, eval, dqn.network().to_json())
-        }
-        LearnerArg::ReinforceNn => {
-            let config = ReinforceNnConfig {
-                seed: args.seed,
-                ..ReinforceNnConfig::catch()
-            };
-            let mut agent = ReinforceNn::new(Catch::new(), config)?;
-            let returns: Vec<f64> = agent.train_episodes(episodes).iter().map(|e| e.return_).collect();
-            let eval: Vec<f64> = (0..args.eval_episodes)
-                .map(|_| agent.greedy_rollout(&mut eval_rng, max_steps).total_reward())
-                .collect();
-            ("reinforce-nn", returns, eval, agent.network().to_json())
-        }
+    let scoring = Scoring::Catches;
+    let (name, mut learner): (&str, Box<dyn Trainee>) = match args.learner {
+        LearnerArg::Dqn => (
+            "dqn",
+            Box::new((
+                Dqn::new(
+                    Catch::new(),
+                    DqnConfig {
+                        seed: args.seed,
+                        ..DqnConfig::catch()
+                    },
+                )?,
+                scoring,
+            )),
+        ),
+        LearnerArg::ReinforceNn => (
+            "reinforce-nn",
+            Box::new((
+                ReinforceNn::new(
+                    Catch::new(),
+                    ReinforceNnConfig {
+                        seed: args.seed,
+                        ..ReinforceNnConfig::catch()
+                    },
+                )?,
+                scoring,
+            )),
+        ),
     };
+    crate::progress::catch_interrupt();
+    let keep = if args.keep_last { Keep::Last } else { Keep::Best };
+    let mut progress = crate::progress::Progress::new(&format!("catch {name}"), episodes);
+    let outcome = training::train_checked(&mut learner, episodes, args.seed, scoring, keep, |p| {
+        let note = p
+            .last_check
+            .map(|c| format!("last check: catch rate {:.2}", c.score))
+            .unwrap_or_default();
+        progress.update(p.episodes, &note);
+        !crate::progress::interrupted()
+    })?;
+    progress.finish();
+    let returns: Vec<f64> = outcome.played.iter().map(|p| p.return_).collect();
+    let episodes = returns.len();
+    let mut eval_rng = LabRng::new(args.seed ^ EVALUATION_SEED_SALT);
+    let eval_returns: Vec<f64> = (0..args.eval_episodes)
+        .map(|_| learner.score_one(&mut eval_rng))
+        .collect();
+    let network = learner.network().to_json();
     if let Some(path) = &args.save_network {
         std::fs::write(path, network).map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?;
     }
@@ -143,6 +183,8 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
                 seed: args.seed,
                 episodes,
                 returns: &returns,
+                returned_network: outcome.returned,
+                interrupted: crate::progress::interrupted(),
                 evaluation: EvaluationReport {
                     episodes: eval_returns.len(),
                     catch_rate,
@@ -163,6 +205,18 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
                 let rate = chunk.iter().filter(|r| **r > 0.0).count() as f64 / chunk.len() as f64;
                 let first = i * block + 1;
                 println!("{:>17} {rate:>12.2}", format!("{first}–{}", first + chunk.len() - 1));
+            }
+            let r = outcome.returned;
+            match (r.reason, r.check) {
+                (training::Returned::Solved, Some(c)) => println!(
+                    "\nsolved at the check after game {} (catch rate {:.2} over {} games)",
+                    r.episode, c.score, c.evaluated
+                ),
+                (training::Returned::BestCheck, Some(c)) => println!(
+                    "\nnot solved; the network kept is the best checked one, from game {} (catch rate {:.2} over {} games)",
+                    r.episode, c.score, c.evaluated
+                ),
+                _ => println!("\nthe network after the last game, {}", r.episode),
             }
             println!(
                 "\ngreedy policy on {} evaluation games: caught {caught} (catch rate {catch_rate:.2})",

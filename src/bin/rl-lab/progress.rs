@@ -2,8 +2,9 @@
 //!
 //! - **Progress** goes to stderr, never stdout (which carries the result):
 //!   a bar (indicatif) when stderr is a terminal, otherwise one short line
-//!   every [`LINE_EVERY`] of wall time, so a log of a batch job shows the
-//!   run is alive without filling up.
+//!   after the first chunk of training and then every [`LINE_EVERY`] of
+//!   wall time, so a log of a batch job shows the run is alive without
+//!   filling up.
 //! - **Ctrl-C (SIGINT)** asks the running training to stop at its next
 //!   chunk of episodes; the command then prints what was learned so far in
 //!   the requested format, marked `"interrupted": true`, saves the network
@@ -47,7 +48,8 @@ pub struct Progress {
     what: String,
     total: u64,
     started: Instant,
-    last_line: Instant,
+    /// When the last line was written (`None`: none yet).
+    last_line: Option<Instant>,
 }
 
 impl Progress {
@@ -68,7 +70,7 @@ impl Progress {
             what: what.to_string(),
             total,
             started: Instant::now(),
-            last_line: Instant::now(),
+            last_line: None,
         }
     }
 
@@ -80,8 +82,8 @@ impl Progress {
                 bar.set_message(note.to_string());
             }
             None => {
-                if self.last_line.elapsed() >= LINE_EVERY {
-                    self.last_line = Instant::now();
+                if self.last_line.is_none_or(|t| t.elapsed() >= LINE_EVERY) {
+                    self.last_line = Some(Instant::now());
                     eprintln!(
                         "rl-lab: {}: {episodes}/{} episodes, {:.0} s{}{note}",
                         self.what,
