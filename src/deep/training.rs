@@ -358,13 +358,17 @@ mod tests {
     }
 
     impl Trainee for Scripted {
-        fn train(&mut self, n: usize) -> Vec<usize> {
+        fn train(&mut self, n: usize) -> Vec<Played> {
             self.episodes += n;
             let i = (self.episodes / CHECK_EVERY)
                 .saturating_sub(1)
                 .min(self.networks.len() - 1);
             self.current = self.networks[i].clone();
-            vec![1; n]
+            let one = Played {
+                length: 1,
+                return_: 1.0,
+            };
+            vec![one; n]
         }
         fn episodes(&self) -> usize {
             self.episodes

@@ -491,6 +491,9 @@ impl LearnLab {
                 tr(lang, reference.kind.name()),
                 fmt_num(lang, *r, 3)
             ));
+        } else if s.reference.is_none() && !s.settings.learner.random_policy() && !self.true_converged {
+            // No U* to measure against: say so rather than show nothing.
+            status.push_str(&Text::new("learn-status-no-optimum").render(lang));
         }
         status
     }
@@ -801,6 +804,28 @@ mod tests {
             t.set(t.get() + 1.0);
             t.get()
         }
+    }
+
+    #[test]
+    fn no_learner_is_measured_against_a_u_star_that_did_not_converge() {
+        // AIMA 4 x 3, γ = 1, living reward +0.5: value iteration never
+        // converges, so there is no U* and no RMS error against one.
+        let base = presets::find("aima-4x3").unwrap().layout();
+        let paying = base
+            .with_params(crate::gridworld::Params {
+                discount: 1.0,
+                living_reward: 0.5,
+                ..*base.params()
+            })
+            .unwrap();
+        let mut lab = LearnLab::new();
+        lab.apply(LearnMsg::Layout(Rc::new(paying)), 0.0);
+        assert!(lab.sessions[0].reference.is_none());
+        let status = lab.status(0, Lang::En);
+        assert!(!status.contains("RMS") && status.contains("no U*"), "{status}");
+        // The layout's own parameters: U* converges and is the reference.
+        let own = self::lab();
+        assert!(own.sessions[0].reference.is_some());
     }
 
     #[test]

@@ -207,3 +207,4 @@ error-learn-impossible = von Zeile { $row }, Spalte { $col } erreicht die Bewegu
 error-learn-reward = die Belohnung { $value } ist keine endliche Zahl
 error-learn-not-by-hand = { $learner } wählt seine nächste Aktion selbst; von Hand steuern lassen sich TD, ADP, Q-Lernen (ohne Traces) oder Dyna-Q
 error-learn-q-not-learned = { $learner } lernt kein Q (TD lernt U, ADP ein Modell); nur Q-Lernen, SARSA und Dyna-Q können von einer Q-Tabelle aus weiterlernen
+learn-status-no-optimum = ; kein U* zum Vergleich: die Wertiteration konvergiert auf diesem Gitter nicht (γ = 1 mit einer Belohnung fürs Nie-Enden?)

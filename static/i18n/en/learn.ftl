@@ -207,3 +207,4 @@ error-learn-impossible = from row { $row }, column { $col }, moving { $action } 
 error-learn-reward = reward { $value } is not a finite number
 error-learn-not-by-hand = { $learner } chooses its next action itself; drive TD, ADP, Q-learning (without traces) or Dyna-Q by hand instead
 error-learn-q-not-learned = { $learner } does not learn Q (TD learns U, ADP a model); only Q-learning, SARSA and Dyna-Q can continue from a Q table
+learn-status-no-optimum = ; no U* to compare with: value iteration does not converge on this layout (γ = 1 with a reward for never ending?)

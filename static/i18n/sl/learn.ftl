@@ -209,3 +209,4 @@ error-learn-impossible = iz vrstice { $row }, stolpca { $col } premik { $action 
 error-learn-reward = nagrada { $value } ni končno število
 error-learn-not-by-hand = { $learner } sam izbira naslednje dejanje; ročno lahko vodite TD, ADP, Q-učenje (brez sledi) ali Dyna-Q
 error-learn-q-not-learned = { $learner } se ne uči Q (TD se uči U, ADP model); iz tabele Q lahko nadaljujejo le Q-učenje, SARSA in Dyna-Q
+learn-status-no-optimum = ; ni U* za primerjavo: iteracija vrednosti na tej mreži ne konvergira (γ = 1 z nagrado za neskončno bivanje?)
