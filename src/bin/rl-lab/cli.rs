@@ -1,6 +1,7 @@
 //! Argument parsing and the subcommands.
 
 use clap::{Parser, Subcommand, ValueEnum};
+use rl_lab::gridworld::coords::CoordStyle;
 use rl_lab::gridworld::{layout, presets, GridError, Gridworld, NoiseModel, RewardConvention};
 use rl_lab::report::GridReport;
 use rl_lab::solve::{self, policy_iteration, value_iteration, Policy, Solution, Stopping, SweepMode};
@@ -15,6 +16,40 @@ use std::path::PathBuf;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// How cells are written in what is printed and read in --cell, --cells, --start,
+    /// --starts: notes = (column,row) from the bottom left, 1-based, as in the lecture notes
+    /// (U(1,1) is the bottom-left cell); zero = the same 0-based; rowcol = (row,column) from
+    /// the top left, 1-based. JSON always has 0-based "row"/"col" from the top as well.
+    #[arg(long, global = true, value_enum, default_value = "notes")]
+    coords: CoordsArg,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum CoordsArg {
+    Notes,
+    Zero,
+    Rowcol,
+}
+
+static COORDS: std::sync::OnceLock<CoordStyle> = std::sync::OnceLock::new();
+
+/// The cell notation of this run (`--coords`; the notes' by default).
+pub fn coords() -> CoordStyle {
+    COORDS.get().copied().unwrap_or(CoordStyle::AimaXy)
+}
+
+/// Reads a cell written in this run's notation (`--coords`), e.g. "(3,3)"
+/// or "3,3" in the notes' (column,row) from the bottom left; `flag` names
+/// the option in the message.
+pub fn parse_cell(grid: &Gridworld, flag: &str, text: &str) -> Result<(usize, usize), Failure> {
+    coords()
+        .parse_cell(grid, text)
+        .map_err(|e| Failure(format!("{flag}: {e}")))
+}
+
+/// A cell as this run writes it: "(3,3)".
+pub fn cell_label(grid: &Gridworld, row: usize, col: usize) -> String {
+    coords().format(grid, row, col)
 }
 
 #[derive(Subcommand)]
@@ -333,6 +368,11 @@ pub fn main() -> i32 {
             return if e.use_stderr() { 2 } else { 0 };
         }
     };
+    let _ = COORDS.set(match cli.coords {
+        CoordsArg::Notes => CoordStyle::AimaXy,
+        CoordsArg::Zero => CoordStyle::ZeroXy,
+        CoordsArg::Rowcol => CoordStyle::RowCol,
+    });
     let result = match cli.command {
         Command::Layouts => {
             list_layouts();
