@@ -3,7 +3,8 @@
 //! use the same functions, so a handout made from the page and one made
 //! from `rl-lab solve` agree.
 
-use crate::gridworld::{Action, Cell, GridModel, Gridworld};
+use crate::gridworld::coords::CoordStyle;
+use crate::gridworld::{Action, Cell, GridModel, Gridworld, RewardConvention};
 use crate::i18n::{localise_number, tr, Lang, Text};
 use crate::solve::{self, Solution};
 use serde::Serialize;
@@ -94,13 +95,22 @@ impl GridReport {
     }
 
     /// The grid as a person reads it: values with arrows, `#####` walls,
-    /// terminals in brackets, `S` after the start cell's value.
-    pub fn to_table(&self, grid: &Gridworld, decimals: usize) -> String {
+    /// terminals in brackets, `S` after the start cell's value. Columns and
+    /// rows are headed in `coords`' notation, so the cell under "x 3" in the
+    /// row "y 3" is (3,3) — the label a sheet prints, and `--cell` reads.
+    /// Under the transition convention a terminal's U is 0 and its reward
+    /// comes on entering: it shows that reward, `[r = −100.000]`, so a cliff
+    /// and a goal do not look alike.
+    pub fn to_table(&self, grid: &Gridworld, decimals: usize, coords: CoordStyle) -> String {
+        let transition = grid.params().convention == RewardConvention::Transition;
         let cells: Vec<Vec<String>> = (0..self.rows)
             .map(|r| {
                 (0..self.cols)
                     .map(|c| match grid.cell(r, c) {
                         Cell::Wall => "#####".to_string(),
+                        Cell::Terminal(_) if transition => {
+                            format!("[r = {}]", fmt_value(grid.cell_reward(r, c), decimals))
+                        }
                         Cell::Terminal(_) => format!("[{}]", fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)),
                         cell => {
                             let arrows: String = self.ties[r][c].iter().map(|a| a.arrow()).collect();
@@ -121,15 +131,17 @@ impl GridReport {
             .max()
             .unwrap_or(5)
             .max(6);
-        let label_width = format!("row {}", self.rows).len();
+        let (col_head, row_head) = headings(grid, coords);
+        let label_width = row_head.iter().map(|h| h.chars().count()).max().unwrap_or(0);
         let mut out = String::new();
         let _ = write!(out, "{:label_width$}", "");
-        for c in 0..self.cols {
-            let _ = write!(out, "  {:<width$}", format!("col {}", c + 1));
+        for head in &col_head {
+            let _ = write!(out, "  {head:<width$}");
         }
+        out.truncate(out.trim_end().len());
         out.push('\n');
-        for (r, row) in cells.iter().enumerate() {
-            let _ = write!(out, "{:<label_width$}", format!("row {}", r + 1));
+        for (row, head) in cells.iter().zip(&row_head) {
+            let _ = write!(out, "{head:<label_width$}");
             for cell in row {
                 let pad = width - cell.chars().count();
                 let _ = write!(out, "  {cell}{}", " ".repeat(pad));
@@ -137,19 +149,41 @@ impl GridReport {
             out.truncate(out.trim_end().len());
             out.push('\n');
         }
+        if transition && grid.cells().iter().any(|c| c.is_terminal()) {
+            out.push_str(
+                "\n[r = …]: a terminal's reward, paid on entering it (transition convention; its own U is 0)\n",
+            );
+        }
         out
     }
 
-    /// Utilities as CSV, one line per grid row, top first; walls empty.
-    pub fn to_csv(&self) -> String {
-        let mut out = String::new();
-        for row in &self.utilities {
-            let line: Vec<String> = row
-                .iter()
-                .map(|u| u.map(|v| format!("{v}")).unwrap_or_default())
-                .collect();
-            out.push_str(&line.join(","));
-            out.push('\n');
+    /// Every cell as CSV, one line each, top row first, with a header:
+    /// `cell` (its label in `coords`' notation), `row` and `col` (0-based
+    /// from the top), `type` (open, start, wall, terminal), `utility` (empty
+    /// for walls), `policy` (the greedy action; ties joined with `|`; empty
+    /// for walls and terminals) and the four Q values.
+    pub fn to_csv(&self, grid: &Gridworld, coords: CoordStyle) -> String {
+        let mut out = String::from("cell,row,col,type,utility,policy,q_up,q_right,q_down,q_left\n");
+        for r in 0..self.rows {
+            for c in 0..self.cols {
+                let kind = match grid.cell(r, c) {
+                    Cell::Wall => "wall",
+                    Cell::Start => "start",
+                    Cell::Terminal(_) => "terminal",
+                    _ => "open",
+                };
+                let utility = self.utilities[r][c].map(|v| format!("{v}")).unwrap_or_default();
+                let policy = self.ties[r][c].iter().map(|a| a.name()).collect::<Vec<_>>().join("|");
+                let q = match self.q_values[r][c] {
+                    Some(q) => format!("{},{},{},{}", q.up, q.right, q.down, q.left),
+                    None => ",,,".to_string(),
+                };
+                let _ = writeln!(
+                    out,
+                    "\"{}\",{r},{c},{kind},{utility},{policy},{q}",
+                    coords.format(grid, r, c)
+                );
+            }
         }
         out
     }
@@ -164,14 +198,15 @@ impl GridReport {
             let row: Vec<String> = (0..self.cols)
                 .map(|c| match grid.cell(r, c) {
                     Cell::Wall => "\\rule{2.5em}{1em}".to_string(),
+                    // Numbers in math mode: "$-0.04$" sets a minus sign, not a hyphen.
                     Cell::Terminal(_) => format!(
-                        "\\textbf{{{}}}",
+                        "$\\mathbf{{{}}}$",
                         fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals)
                     ),
                     _ => {
                         let arrows: Vec<&str> = self.ties[r][c].iter().map(|a| latex_arrow(*a)).collect();
                         format!(
-                            "{} ${}$",
+                            "${}$ ${}$",
                             fmt_value(self.utilities[r][c].unwrap_or(0.0), decimals),
                             arrows.join("")
                         )
@@ -294,6 +329,26 @@ fn latex_arrow(a: Action) -> &'static str {
         Action::Right => "\\rightarrow",
         Action::Down => "\\downarrow",
         Action::Left => "\\leftarrow",
+    }
+}
+
+/// Column and row headings of a table in `coords`' notation: "x 1" … and
+/// "y 3" … (the notes' (x,y) from the bottom left), or "col 1" and "row 1".
+fn headings(grid: &Gridworld, coords: CoordStyle) -> (Vec<String>, Vec<String>) {
+    let (rows, cols) = (grid.rows(), grid.cols());
+    match coords {
+        CoordStyle::AimaXy => (
+            (0..cols).map(|c| format!("x {}", c + 1)).collect(),
+            (0..rows).map(|r| format!("y {}", rows - r)).collect(),
+        ),
+        CoordStyle::ZeroXy => (
+            (0..cols).map(|c| format!("x {c}")).collect(),
+            (0..rows).map(|r| format!("y {}", rows - 1 - r)).collect(),
+        ),
+        CoordStyle::RowCol => (
+            (0..cols).map(|c| format!("col {}", c + 1)).collect(),
+            (0..rows).map(|r| format!("row {}", r + 1)).collect(),
+        ),
     }
 }
 
@@ -615,16 +670,49 @@ mod tests {
         let m = g.model();
         let s = value_iteration::solve(&m, SweepMode::Synchronous, &Stopping::default());
         let r = GridReport::new(&g, &m, &s);
-        let table = r.to_table(&g, 3);
+        let table = r.to_table(&g, 3, CoordStyle::RowCol);
         assert!(table.contains("0.705 ↑ S"), "{table}");
         assert!(table.contains("#####"), "{table}");
         assert!(table.contains("[1.000]") && table.contains("[-1.000]"), "{table}");
-        let csv = r.to_csv();
-        assert_eq!(csv.lines().count(), 3);
-        assert_eq!(csv.lines().nth(1).unwrap().split(',').nth(1), Some(""));
+        assert!(
+            table.starts_with("       col 1") && table.contains("\nrow 3  0.705"),
+            "{table}"
+        );
+        // The notes' notation: the start is (1,1), in column x 1 of row y 1.
+        let notes = r.to_table(&g, 3, CoordStyle::AimaXy);
+        assert!(
+            notes.starts_with("     x 1") && notes.contains("\ny 1  0.705 ↑ S"),
+            "{notes}"
+        );
+        assert!(notes.lines().nth(1).unwrap().starts_with("y 3"), "{notes}");
+        let csv = r.to_csv(&g, CoordStyle::AimaXy);
+        assert_eq!(csv.lines().count(), 1 + 12);
+        assert!(
+            csv.starts_with("cell,row,col,type,utility,policy,q_up,q_right,q_down,q_left\n"),
+            "{csv}"
+        );
+        let start = csv.lines().find(|l| l.starts_with("\"(1,1)\"")).unwrap();
+        assert!(
+            start.starts_with("\"(1,1)\",2,0,start,0.705") && start.contains(",up,"),
+            "{start}"
+        );
+        let wall = csv.lines().find(|l| l.contains(",wall,")).unwrap();
+        assert_eq!(wall, "\"(2,2)\",1,1,wall,,,,,,");
         let tex = r.to_latex(&g, 2);
         assert!(tex.contains("\\begin{tabular}{|c|c|c|c|}"), "{tex}");
-        assert!(tex.contains("0.71 $\\uparrow$"), "{tex}");
+        assert!(tex.contains("$0.71$ $\\uparrow$"), "{tex}");
+        assert!(tex.contains("$\\mathbf{-1.00}$"), "a minus sign, in math mode: {tex}");
+        // Under the transition convention terminals show their rewards.
+        let cliff = presets::find("cliff-walking").unwrap().layout();
+        assert_eq!(cliff.params().convention, RewardConvention::Transition);
+        let cm = cliff.model();
+        let cs = value_iteration::solve(&cm, SweepMode::Synchronous, &Stopping::default());
+        let ct = GridReport::new(&cliff, &cm, &cs).to_table(&cliff, 3, CoordStyle::AimaXy);
+        assert!(ct.contains("[r = -100.000]"), "{ct}");
+        assert!(
+            !ct.contains("[0.000]"),
+            "the cliff and the goal do not look alike: {ct}"
+        );
         assert_eq!(fmt_value(-0.0001, 2), "0.00");
         let svg = r.to_svg(&g, true, true, 2);
         assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""), "{svg}");

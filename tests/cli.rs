@@ -141,11 +141,33 @@ fn table_csv_and_latex() {
         "--tolerance",
         "1e-12",
     ]);
-    let rows: Vec<Vec<f64>> = csv
-        .lines()
-        .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap().round()).collect())
+    // A header, then a line per cell, top row first: its label in the
+    // notes' notation, row and col from the top, type, U and π.
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("cell,row,col,type,utility,policy,q_up,q_right,q_down,q_left")
+    );
+    let cells: Vec<(String, f64, String)> = lines
+        .map(|l| {
+            // The quoted label holds a comma: split after it.
+            let end = l[1..].find('"').unwrap() + 2;
+            let f: Vec<&str> = l[end + 1..].split(',').collect();
+            (
+                l[..end].to_string(),
+                f[3].parse::<f64>().unwrap().round(),
+                f[4].to_string(),
+            )
+        })
         .collect();
-    assert_eq!(rows, vec![vec![90.0, 100.0, 0.0], vec![81.0, 90.0, 100.0]]);
+    let utilities: Vec<f64> = cells.iter().map(|c| c.1).collect();
+    assert_eq!(utilities, vec![90.0, 100.0, 0.0, 81.0, 90.0, 100.0]);
+    assert_eq!(
+        cells[0].0, "\"(1,2)\"",
+        "the top-left cell of a 3 × 2 grid, in (column,row)"
+    );
+    assert_eq!(cells[3].0, "\"(1,1)\"");
+    assert_eq!(cells[0].2, "right");
     let CliRun {
         code: _,
         out: tex,
@@ -160,7 +182,7 @@ fn table_csv_and_latex() {
         "0",
     ]);
     assert!(
-        tex.contains("\\begin{tabular}{|c|c|c|}") && tex.contains("81 $\\uparrow\\rightarrow$"),
+        tex.contains("\\begin{tabular}{|c|c|c|}") && tex.contains("$81$ $\\uparrow\\rightarrow$"),
         "{tex}"
     );
 }
@@ -216,6 +238,24 @@ fn errors_are_one_clear_line_and_a_non_zero_exit() {
 }
 
 #[test]
+fn a_negative_count_is_a_range_error_and_a_negative_reward_a_value() {
+    for args in [
+        &["cartpole", "train", "--learner", "boxes", "--seed", "-1"][..],
+        &["learn", "--preset", "aima-4x3", "--learner", "td", "--episodes", "-3"][..],
+        &["solve", "--preset", "aima-4x3", "--sweeps", "-3"][..],
+    ] {
+        let run = rl_lab(args);
+        assert_ne!(run.code, 0, "{args:?}");
+        assert!(run.err.contains("≥ 0, got -"), "{args:?}: {}", run.err);
+        assert!(!run.err.contains("tip:"), "no advice to write `-- -1`: {}", run.err);
+    }
+    let run = rl_lab(&["solve", "--preset", "aima-4x3", "--tolerance", "-1"]);
+    assert!(run.err.contains("positive"), "{}", run.err);
+    let run = rl_lab(&["solve", "--preset", "aima-4x3", "--living-reward", "-0.1"]);
+    assert_eq!(run.code, 0, "{}", run.err);
+}
+
+#[test]
 fn gamma_one_trap_warns_and_reports_not_converged() {
     let dir = std::env::temp_dir().join(format!("rl-lab-trap-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -229,10 +269,22 @@ fn gamma_one_trap_warns_and_reports_not_converged() {
         "--max-sweeps",
         "500",
     ]);
-    assert_eq!(code, 0);
+    // Printed, said on stderr and in the JSON, and exit status 3 — the one
+    // rule for value and policy iteration alike.
+    assert_eq!(code, 3);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["converged"], false);
     assert!(err.contains("did not converge"), "{err}");
+    let pi = rl_lab(&[
+        "solve",
+        trap.to_str().unwrap(),
+        "--algorithm",
+        "policy-iteration",
+        "--max-sweeps",
+        "500",
+    ]);
+    assert_eq!(pi.code, 3, "{}", pi.err);
+    assert!(pi.err.contains("policy iteration"), "{}", pi.err);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -261,4 +313,49 @@ fn a_closed_pipe_ends_the_output_quietly() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
     assert_ne!(out.status.code(), Some(101), "a panic's exit status");
+}
+
+#[test]
+fn help_teaches_the_layout_format_conventions_cells_defaults_and_exit_statuses() {
+    let all = rl_lab(&["help"]);
+    assert_eq!(all.code, 0);
+    for topic in ["layout", "conventions", "coords", "defaults", "exit"] {
+        assert!(
+            all.out.contains(&format!("  {topic} ")),
+            "{topic} not listed:\n{}",
+            all.out
+        );
+        let t = rl_lab(&["help", topic]);
+        assert_eq!(t.code, 0, "{topic}");
+        assert!(t.out.len() > 200, "{topic}: {}", t.out);
+    }
+    assert!(rl_lab(&["help", "layout"]).out.contains("reward_convention"));
+    assert!(rl_lab(&["help", "conventions"]).out.contains("perpendicular"));
+    assert!(rl_lab(&["help", "coords"]).out.contains("bottom left"));
+    assert!(rl_lab(&["help", "exit"]).out.contains("130"));
+    // A subcommand's help, and its usage names --preset beside FILE.
+    let solve = rl_lab(&["help", "solve"]);
+    assert!(solve.out.contains("<FILE | --preset NAME>"), "{}", solve.out);
+    let unknown = rl_lab(&["help", "nope"]);
+    assert_eq!(unknown.code, 1);
+    assert!(unknown.err.contains("layout, conventions"), "{}", unknown.err);
+}
+
+#[test]
+fn tables_print_cells_in_the_notes_notation_unless_asked_otherwise() {
+    let notes = rl_lab(&["solve", "--preset", "aima-4x3"]);
+    let lines: Vec<&str> = notes.out.lines().collect();
+    let header = lines.iter().position(|l| l.trim_start().starts_with("x 1")).unwrap();
+    assert!(lines[header + 1].starts_with("y 3"), "{}", notes.out);
+    assert!(lines[header + 3].starts_with("y 1  0.705 ↑ S"), "{}", notes.out);
+    let rowcol = rl_lab(&["--coords", "rowcol", "solve", "--preset", "aima-4x3"]);
+    assert!(rowcol.out.contains("row 3  0.705 ↑ S"), "{}", rowcol.out);
+    // A nameless layout's heading starts with what was run, not " — ".
+    let dir = std::env::temp_dir().join(format!("rl-lab-nameless-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("nameless.txt");
+    std::fs::write(&file, ". +1\n").unwrap();
+    let run = rl_lab(&["solve", file.to_str().unwrap()]);
+    assert!(run.out.starts_with("value iteration"), "{}", run.out);
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -105,8 +105,11 @@ fn every_mode_flag_combination_is_honoured_or_refused() {
                                 refused += 1;
                                 continue;
                             }
-                            assert_eq!(run.code, 0, "{argv:?}: {}", run.err);
-                            let v: serde_json::Value = serde_json::from_str(&run.out).unwrap();
+                            let v: serde_json::Value =
+                                serde_json::from_str(&run.out).unwrap_or_else(|e| panic!("{argv:?}: {e}: {}", run.err));
+                            // Exit 0, or 3 when the values printed did not converge.
+                            let want_code = if v["converged"] == false && k.is_none() { 3 } else { 0 };
+                            assert_eq!(run.code, want_code, "{argv:?}: {}", run.err);
                             let mode = if in_place {
                                 SweepMode::InPlace
                             } else {

@@ -829,12 +829,14 @@ fn cli_learn_prints_the_solve_fields_and_returns() {
             "utilities",
             "policy",
             "q_values",
-            "sweeps",
-            "residual",
-            "converged",
+            "last_change",
             "returns",
         ] {
             assert!(v.get(field).is_some(), "{learner}: no `{field}` in {out}");
+        }
+        // A learner does not sweep or converge as a solver does.
+        for field in ["sweeps", "residual", "converged"] {
+            assert!(v.get(field).is_none(), "{learner}: a meaningless `{field}` in {out}");
         }
         assert_eq!(v["returns"].as_array().unwrap().len(), 40);
         assert_eq!(v["utilities"].as_array().unwrap().len(), 3);

@@ -11,7 +11,12 @@ use std::path::PathBuf;
 #[command(
     name = "rl-lab",
     version,
-    about = "RL Lab on the command line: solve gridworld MDPs, learn from experience, simulate the cart-pole"
+    about = "RL Lab on the command line: solve gridworld MDPs, learn from experience, simulate the cart-pole",
+    disable_help_subcommand = true,
+    after_help = "Help topics: rl-lab help layout | conventions | coords | defaults | exit.\n\nExit status: 0 done; 1 an error (one line on stderr, nothing printed); 2 a usage error; \
+3 printed, but a solve did not converge (stopped at its sweep cap or diverging: said on stderr, and \
+\"converged\": false in JSON); 130 a training run stopped by Ctrl-C (what it had learned is printed, \
+\"interrupted\": true)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -32,6 +37,15 @@ enum CoordsArg {
 }
 
 static COORDS: std::sync::OnceLock<CoordStyle> = std::sync::OnceLock::new();
+static NOT_CONVERGED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The exit status of a run that printed values which did not converge.
+pub const EXIT_NOT_CONVERGED: i32 = 3;
+
+/// Marks this run's result as not converged (the exit status becomes 3).
+pub fn mark_not_converged() {
+    NOT_CONVERGED.store(true, std::sync::atomic::Ordering::SeqCst);
+}
 
 /// The cell notation of this run (`--coords`; the notes' by default).
 pub fn coords() -> CoordStyle {
@@ -54,6 +68,11 @@ pub fn cell_label(grid: &Gridworld, row: usize, col: usize) -> String {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Explain a topic (layout, conventions, coords, defaults, exit) or a subcommand.
+    Help {
+        /// A topic or a subcommand; none lists both.
+        topic: Option<String>,
+    },
     /// List the preset layouts.
     Layouts,
     /// Solve a layout with value or policy iteration, or evaluate the random policy.
@@ -79,23 +98,26 @@ enum Command {
 /// Where the layout comes from and the parameters that override its header.
 #[derive(clap::Args, Debug, Clone)]
 pub struct LayoutArgs {
-    /// A layout file (text format, or JSON if it ends in .json).
-    #[arg(conflicts_with = "preset", required_unless_present = "preset")]
+    /// A layout file (text format, or JSON if it ends in .json): `rl-lab help layout`.
+    #[arg(conflicts_with = "preset", required_unless_present = "preset", value_name = "FILE")]
     pub file: Option<PathBuf>,
-    /// A preset layout by name (see `rl-lab layouts`).
-    #[arg(long)]
+    /// A preset layout by name instead of a FILE (`rl-lab layouts` lists them).
+    #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
-    /// Discount γ in [0, 1].
+    /// Discount γ in [0, 1] [default: the layout's; `rl-lab help defaults`].
     #[arg(long, allow_negative_numbers = true)]
     pub gamma: Option<f64>,
-    /// Noise n in [0, 1].
+    /// Noise n in [0, 1] [default: the layout's].
     #[arg(long, allow_negative_numbers = true)]
     pub noise: Option<f64>,
+    /// How the noise moves the agent (`rl-lab help conventions`) [default: the layout's].
     #[arg(long, value_enum)]
     pub noise_model: Option<NoiseArg>,
-    /// R(s) of open cells without their own reward.
+    /// R(s) of open cells without their own reward [default: the layout's].
     #[arg(long, allow_negative_numbers = true)]
     pub living_reward: Option<f64>,
+    /// Where rewards are paid: R(s) in the state, or r on entering s' (`rl-lab help conventions`)
+    /// [default: the layout's].
     #[arg(long, value_enum)]
     pub convention: Option<ConventionArg>,
 }
@@ -134,6 +156,7 @@ enum Format {
 }
 
 #[derive(clap::Args)]
+#[command(override_usage = "rl-lab solve [OPTIONS] <FILE | --preset NAME>")]
 struct SolveArgs {
     #[command(flatten)]
     layout: LayoutArgs,
@@ -306,10 +329,23 @@ impl SolveMethod {
                 Length::Exactly(k) => value_iteration::sweeps_with(model, mode, None, k),
                 Length::ToConvergence(stopping) => value_iteration::solve(model, mode, &stopping),
             },
-            SolveMethod::PolicyIteration { length } => match length {
-                Length::Exactly(k) => policy_iteration::rounds(model, k, &Stopping::default())?,
-                Length::ToConvergence(stopping) => policy_iteration::solve(model, &stopping)?,
-            },
+            SolveMethod::PolicyIteration { length } => {
+                let result = match length {
+                    Length::Exactly(k) => policy_iteration::rounds(model, k, &Stopping::default()),
+                    Length::ToConvergence(stopping) => policy_iteration::solve(model, &stopping),
+                };
+                match result {
+                    Ok(solution) => solution,
+                    // A policy whose evaluation does not converge (γ = 1 and
+                    // a loop that never ends): the same exit status as value
+                    // iteration's cap, with nothing to print.
+                    Err(e @ (solve::SolveError::NotConverged { .. } | solve::SolveError::Diverging { .. })) => {
+                        mark_not_converged();
+                        return Err(Failure(format!("policy iteration: {e}")));
+                    }
+                    Err(e) => return Err(e.into()),
+                }
+            }
             SolveMethod::RandomPolicy { mode, length } => match length {
                 Some(Length::Exactly(k)) => value_iteration::sweeps_with(model, mode, Some(&random), k),
                 Some(Length::ToConvergence(stopping)) => {
@@ -361,9 +397,21 @@ impl<E: std::fmt::Display> From<E> for Failure {
 }
 
 pub fn main() -> i32 {
-    let cli = match Cli::try_parse() {
+    // Negative numbers are values everywhere (`--living-reward -0.04`,
+    // `--seed -1` gets a range error), never taken for a flag.
+    fn negatives(cmd: clap::Command) -> clap::Command {
+        cmd.allow_negative_numbers(true).mut_subcommands(negatives)
+    }
+    let parsed = negatives(<Cli as clap::CommandFactory>::command())
+        .try_get_matches()
+        .and_then(|m| <Cli as clap::FromArgMatches>::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) => {
+            if let Some(message) = out_of_range(&e) {
+                eprintln!("rl-lab: error: {message}");
+                return 2;
+            }
             let _ = e.print();
             return if e.use_stderr() { 2 } else { 0 };
         }
@@ -374,6 +422,7 @@ pub fn main() -> i32 {
         CoordsArg::Rowcol => CoordStyle::RowCol,
     });
     let result = match cli.command {
+        Command::Help { topic } => help(topic.as_deref()),
         Command::Layouts => {
             list_layouts();
             Ok(())
@@ -388,11 +437,65 @@ pub fn main() -> i32 {
         Command::Exercise(args) => crate::exercise_cmd::run(args),
         Command::Puzzle(args) => crate::puzzle_cmd::run(args),
     };
+    let not_converged = NOT_CONVERGED.load(std::sync::atomic::Ordering::SeqCst);
     match result {
+        Err(Failure(message)) if not_converged => {
+            eprintln!("rl-lab: error: {message}");
+            EXIT_NOT_CONVERGED
+        }
+        Ok(()) if NOT_CONVERGED.load(std::sync::atomic::Ordering::SeqCst) => EXIT_NOT_CONVERGED,
         Ok(()) => 0,
         Err(Failure(message)) => {
             eprintln!("rl-lab: error: {message}");
             1
+        }
+    }
+}
+
+/// A negative number where only a whole number ≥ 0 makes sense (`--seed
+/// -1`, `--episodes -3`): said as a range error, not as clap's "invalid
+/// digit".
+fn out_of_range(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() != ErrorKind::ValueValidation {
+        return None;
+    }
+    let value = match e.get(ContextKind::InvalidValue)? {
+        ContextValue::String(v) => v.clone(),
+        _ => return None,
+    };
+    let arg = match e.get(ContextKind::InvalidArg)? {
+        ContextValue::String(a) => a.split_whitespace().next().unwrap_or(a).to_string(),
+        _ => return None,
+    };
+    let negative_whole = value.starts_with('-') && value[1..].chars().all(|c| c.is_ascii_digit()) && value.len() > 1;
+    negative_whole.then(|| format!("{arg} must be a whole number ≥ 0, got {value}"))
+}
+
+/// `rl-lab help [TOPIC|SUBCOMMAND]`.
+fn help(topic: Option<&str>) -> Result<(), Failure> {
+    let mut cmd = <Cli as clap::CommandFactory>::command();
+    match topic {
+        None => {
+            let _ = cmd.print_help();
+            println!("\n{}", crate::topics::list());
+            Ok(())
+        }
+        Some(name) => {
+            if let Some(t) = crate::topics::find(name) {
+                print!("{}", t.text);
+                return Ok(());
+            }
+            match cmd.find_subcommand_mut(name) {
+                Some(sub) => {
+                    let _ = sub.print_long_help();
+                    Ok(())
+                }
+                None => Err(Failure(format!(
+                    "no help topic or subcommand `{name}`: the topics are {}",
+                    crate::topics::TOPICS.map(|t| t.name).join(", ")
+                ))),
+            }
         }
     }
 }
@@ -485,8 +588,11 @@ fn run_solve(args: SolveArgs) -> Result<(), Failure> {
         }
     );
     if !fixed_count && !solution.converged() {
-        // Still print what we have, but say so on stderr.
-        eprintln!("rl-lab: warning: {}", solution.clone().into_result().unwrap_err());
+        // Still print what we have, but say so on stderr and in the exit status.
+        if let Err(e) = solution.clone().into_result() {
+            eprintln!("rl-lab: warning: {e}");
+        }
+        mark_not_converged();
     }
     let report = GridReport::new(&grid, &model, &solution);
     match args.format {
@@ -498,7 +604,7 @@ fn run_solve(args: SolveArgs) -> Result<(), Failure> {
             v["unit"] = method.unit().into();
             println!("{v}");
         }
-        Format::Csv => print!("{}", report.to_csv()),
+        Format::Csv => print!("{}", report.to_csv(&grid, coords())),
         Format::Latex => print!("{}", report.to_latex(&grid, args.decimals)),
         Format::Table => {
             let p = grid.params();
@@ -537,7 +643,7 @@ fn run_solve(args: SolveArgs) -> Result<(), Failure> {
                 format!("{verb} {done}{residual}")
             };
             println!("{line}\n");
-            print!("{}", report.to_table(&grid, args.decimals));
+            print!("{}", report.to_table(&grid, args.decimals, coords()));
         }
     }
     Ok(())

@@ -1,13 +1,13 @@
 //! `rl-lab learn`: run a learner headless on a gridworld and print what it
 //! learned.
 //!
-//! `--format json` prints the fields of `rl-lab solve --format json`
-//! (`rows, cols, utilities, policy, q_values, sweeps, residual, converged`)
-//! with the learned values, plus `returns` (one per episode, in order),
-//! `learner`, `episodes`, `steps` and `seed`. Here `sweeps` is the number of
-//! episodes, `residual` the largest change an update made in the last episode
-//! (ADP: the residual of its last value-iteration solve), and `converged`
-//! says that change was below 1e-6 (ADP: its last solve converged). TD
+//! `--format json` prints the grid fields of `rl-lab solve --format json`
+//! (`rows, cols, utilities, policy, q_values`) with the learned values, plus
+//! `returns` (one per episode, in order), `learner`, `episodes`, `steps`,
+//! `seed` and `last_change`: the largest change an update made in the last
+//! episode (ADP: the residual of its last value-iteration solve). A learner
+//! does not sweep or converge as a solver does, so `solve`'s `sweeps`,
+//! `residual` and `converged` are not printed. TD
 //! learns U only; its `q_values` and `policy` are the one-step look-ahead
 //! through the layout's true model. Every random draw comes from `--seed`:
 //! the same arguments print the same output.
@@ -81,6 +81,7 @@ enum LearnFormat {
 }
 
 #[derive(clap::Args)]
+#[command(override_usage = "rl-lab learn [OPTIONS] --learner LEARNER <FILE | --preset NAME>")]
 pub struct LearnArgs {
     #[command(flatten)]
     layout: LayoutArgs,
@@ -147,12 +148,35 @@ pub struct LearnArgs {
 #[derive(Serialize)]
 struct LearnJson<'a> {
     #[serde(flatten)]
-    report: &'a GridReport,
+    report: LearnedGrid<'a>,
+    last_change: f64,
     returns: &'a [f64],
     learner: &'static str,
     episodes: usize,
     steps: u64,
     seed: u64,
+}
+
+/// The grid fields of a report (not a solver's sweeps and convergence).
+#[derive(Serialize)]
+struct LearnedGrid<'a> {
+    rows: usize,
+    cols: usize,
+    utilities: &'a [Vec<Option<f64>>],
+    policy: &'a [Vec<Option<rl_lab::gridworld::Action>>],
+    q_values: &'a [Vec<Option<rl_lab::report::CellQ>>],
+}
+
+impl<'a> From<&'a GridReport> for LearnedGrid<'a> {
+    fn from(r: &'a GridReport) -> Self {
+        LearnedGrid {
+            rows: r.rows,
+            cols: r.cols,
+            utilities: &r.utilities,
+            policy: &r.policy,
+            q_values: &r.q_values,
+        }
+    }
 }
 
 pub fn run(args: LearnArgs) -> Result<(), Failure> {
@@ -253,7 +277,8 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
     match args.format {
         LearnFormat::Json => {
             let json = LearnJson {
-                report: &report,
+                report: (&report).into(),
+                last_change: report.residual,
                 returns: agent.returns(),
                 learner: name,
                 episodes: agent.episodes(),
@@ -289,7 +314,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
                 tail.len(),
                 mean
             );
-            print!("{}", report.to_table(&grid, args.decimals));
+            print!("{}", report.to_table(&grid, args.decimals, crate::cli::coords()));
         }
     }
     Ok(())
@@ -354,7 +379,8 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
     match args.format {
         LearnFormat::Json => {
             let json = LearnJson {
-                report: &report,
+                report: (&report).into(),
+                last_change: report.residual,
                 returns: dqn.discounted_returns(),
                 learner: "dqn",
                 episodes: dqn.episodes().len(),
@@ -396,7 +422,7 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
                 tail.len(),
                 mean
             );
-            print!("{}", report.to_table(grid, args.decimals));
+            print!("{}", report.to_table(grid, args.decimals, crate::cli::coords()));
         }
     }
     Ok(())

@@ -23,6 +23,8 @@ mod learn_cmd;
 mod progress;
 #[cfg(not(target_arch = "wasm32"))]
 mod puzzle_cmd;
+#[cfg(not(target_arch = "wasm32"))]
+mod topics;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

@@ -30,7 +30,11 @@ pub fn export(
     match what {
         Export::Text => files::download_text(&format!("{stem}.txt"), "text/plain", &layout::print(g)),
         Export::Json => files::download_text(&format!("{stem}.json"), "application/json", &layout::to_json(g)),
-        Export::Csv => files::download_text(&format!("{stem}-utilities.csv"), "text/csv", &report.to_csv()),
+        Export::Csv => files::download_text(
+            &format!("{stem}-utilities.csv"),
+            "text/csv",
+            &report.to_csv(g, lab.prefs.coords),
+        ),
         Export::Latex => files::download_text(
             &format!("{stem}-utilities.tex"),
             "text/x-tex",
