@@ -81,7 +81,7 @@ fn random_theta(k: usize, seed: u64) -> Vec<f64> {
 /// differences of ℓ, on a discounted noisy layout and on γ = 1 (AIMA 4 × 3,
 /// through the horizon), with one-hot and hand-made features, at a random θ.
 #[test]
-fn maxent_gradient_matches_finite_differences_of_its_log_likelihood() {
+fn maxent_gradient_matches_finite_differences_of_its_objective() {
     const H: f64 = 1e-5;
     for (id, features) in [
         ("irl-goal-pit", FeatureSet::OneHot),
@@ -122,11 +122,12 @@ fn maxent_gradient_matches_finite_differences_of_its_log_likelihood() {
     }
 }
 
-/// For γ = 1 and deterministic moves ℓ(θ) + (λ/2)‖θ‖² is exactly the mean
-/// log-probability of the demonstrated trajectories, (1/N) Σ_i Σ_k log π_k(a_k|s_k),
-/// at every iterate.
+/// For γ = 1, deterministic moves and demonstrations that end at a
+/// terminal, ℓ(θ) + (λ/2)‖θ‖² is exactly the mean log-likelihood of the
+/// demonstrated actions, (1/N) Σ_i Σ_k log π_k(a_k|s_k), at every iterate
+/// (elsewhere it is not: see the standard example below).
 #[test]
-fn the_objective_is_the_demonstrations_log_likelihood_for_deterministic_moves() {
+fn the_objective_is_the_demonstrations_log_likelihood_for_deterministic_moves_ending_at_a_terminal() {
     let g = preset("aima-4x3");
     let g = g
         .with_params(rl_lab::gridworld::Params {
@@ -161,6 +162,205 @@ fn the_objective_is_the_demonstrations_log_likelihood_for_deterministic_moves() 
         run.run(7);
     }
     assert!(run.history().len() >= 20);
+}
+
+/// (1/N) Σ_i Σ_t log π_t(a_t | s_t) of the demonstrations under the
+/// soft-optimal policy of `reward`, computed here from scratch with the
+/// generic model interface: on the layout with R as its rewards,
+/// V_H = 0 on open cells, V(t) = R(t) on terminals,
+/// Q_t(s, a) = R(s) + γ Σ_{s'} P(s'|s, a) V_{t+1}(s'), V_t = log Σ_a e^{Q_t},
+/// π_t = e^{Q_t − V_t}; step t of a demonstration reads π_t.
+fn soft_policy_log_likelihood(g: &Gridworld, demos: &Demonstrations, reward: &[f64], horizon: usize) -> f64 {
+    use rl_lab::mdp::Model;
+    let model = rl_lab::irl::reward_layout(g, reward).unwrap().model();
+    let n = model.num_states();
+    let mut v: Vec<f64> = (0..n)
+        .map(|s| if g.cells()[s].is_terminal() { reward[s] } else { 0.0 })
+        .collect();
+    let mut log_pi = vec![vec![[0.0; 4]; n]; horizon];
+    for t in (0..horizon).rev() {
+        let mut earlier = v.clone();
+        for s in (0..n).filter(|&s| g.cells()[s].is_open()) {
+            let q: [f64; 4] = std::array::from_fn(|a| model.q_value(s, a, &v));
+            let m = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let log_z = m + q.iter().map(|x| (x - m).exp()).sum::<f64>().ln();
+            log_pi[t][s] = q.map(|x| x - log_z);
+            earlier[s] = log_z;
+        }
+        v = earlier;
+    }
+    let total: f64 = demos
+        .trajectories
+        .iter()
+        .map(|d| {
+            d.steps
+                .iter()
+                .enumerate()
+                .map(|(t, step)| log_pi[t][g.index(step.row, step.col)][step.action.index()])
+                .sum::<f64>()
+        })
+        .sum();
+    total / demos.len() as f64
+}
+
+/// The demonstrations the Demonstrations view's Generate makes with its
+/// settings as the page opens (the optimal expert, ε = 0, 5 episodes from
+/// the start cell under the layout's noise, seed 0) on the layout of its
+/// "Open the inverse-RL layout" button: the standard example.
+fn standard_example() -> (Gridworld, Demonstrations) {
+    use rl_lab::demos::lab::{DemosLab, DemosMsg};
+    use rl_lab::lab::Lab;
+    let g = std::rc::Rc::new(preset("irl-goal-pit"));
+    let mut lab = DemosLab::new();
+    lab.apply(DemosMsg::Layout(g.clone()), 0.0);
+    lab.apply(DemosMsg::Generate, 0.0);
+    let demos = lab.demonstrations().clone();
+    assert_eq!(demos.len(), 5);
+    ((*g).clone(), demos)
+}
+
+/// On every preset, with demonstrations that reach a terminal and with ones
+/// that stop short (the random expert cut off after 3 steps), for both
+/// feature sets, at θ = 0 and along the ascent: the log-likelihood MaxEnt
+/// reports (the run's, each iteration record's, `IrlRun`'s and the
+/// summary's) is ≤ 0 and is the soft policy's log-probability of the
+/// demonstrated actions computed from scratch.
+#[test]
+fn maxent_reports_the_soft_policys_log_likelihood_of_the_demonstrated_actions_on_every_preset() {
+    let mut checked = 0;
+    for p in presets::PRESETS {
+        let g = p.layout();
+        let start = g
+            .start()
+            .unwrap_or_else(|| g.position(g.cells().iter().position(|c| c.is_open()).unwrap()));
+        let mut shown = Generation::optimal(vec![start]);
+        shown.episodes_per_start = 5;
+        let mut short = Generation::optimal(vec![start]);
+        short.expert = Expert::UniformRandom;
+        short.episodes_per_start = 5;
+        short.step_cap = 3;
+        short.seed = 1;
+        for generation in [shown, short] {
+            let demos = generate(&g, &generation).unwrap();
+            for features in FeatureSet::ALL {
+                let config = IrlConfig {
+                    features,
+                    ..IrlConfig::new(IrlMethod::MaxEnt)
+                };
+                let mut run = IrlRun::new(&g, &demos, &config).unwrap();
+                for iterations in [0, 1, 5, 20] {
+                    while run.iterations() < iterations && run.step().is_some() {}
+                    let IrlRun::MaxEnt(maxent) = &run else { unreachable!() };
+                    let reported = maxent.action_log_likelihood();
+                    let direct = soft_policy_log_likelihood(&g, &demos, &maxent.reward(), maxent.horizon());
+                    let at = format!("{} {features:?} {:?} after {iterations}", p.id, generation.expert);
+                    assert!(reported <= 0.0, "{at}: {reported}");
+                    assert!(
+                        (reported - direct).abs() <= 1e-9 * (1.0 + direct.abs()),
+                        "{at}: reported {reported}, from the soft policy {direct}"
+                    );
+                    assert_eq!(run.log_likelihood(), Some(reported), "{at}");
+                    if let Some(last) = run.history().last() {
+                        assert_eq!(last.log_likelihood, Some(reported), "{at}");
+                    }
+                    checked += 1;
+                }
+                let summary = IrlSummary::new(&g, &demos, &run, Some(start)).unwrap();
+                assert_eq!(summary.mean_action_log_likelihood, run.log_likelihood(), "{}", p.id);
+            }
+        }
+    }
+    assert_eq!(checked, presets::PRESETS.len() * 2 * 2 * 4);
+}
+
+/// The objective the ascent climbs, ℓ(θ) = θ · f̃ − log Z − (λ/2)‖θ‖², is the
+/// dual of maximum causal entropy, not a log-likelihood: on the standard
+/// example (noisy moves, γ = 0.9) it ends positive with both feature sets,
+/// while the log-likelihood of the demonstrated actions stays below 0.
+#[test]
+fn on_the_standard_example_the_maxent_objective_is_positive_but_the_log_likelihood_is_not() {
+    let (g, demos) = standard_example();
+    for features in FeatureSet::ALL {
+        let mut run = MaxEnt::new(
+            &g,
+            &demos,
+            &MaxEntConfig {
+                features,
+                ..MaxEntConfig::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(run.run_to_convergence(), Progress::Converged, "{features:?}");
+        assert!(run.objective() > 1.0, "{features:?}: ℓ = {}", run.objective());
+        assert!(run.action_log_likelihood() < 0.0, "{features:?}");
+    }
+}
+
+/// Over the iterations on the standard example the log-likelihood of the
+/// demonstrated actions rises from the θ = 0 policy's by more than 10 nats
+/// per demonstration, and ends within 1 nat of the best it reached on the
+/// way (the ascent climbs ℓ, not this log-likelihood, so it may give a
+/// little back).
+#[test]
+fn the_log_likelihood_of_the_demonstrated_actions_rises_over_maxent_iterations_on_the_standard_example() {
+    let (g, demos) = standard_example();
+    for features in FeatureSet::ALL {
+        let config = IrlConfig {
+            features,
+            ..IrlConfig::new(IrlMethod::MaxEnt)
+        };
+        let mut run = IrlRun::new(&g, &demos, &config).unwrap();
+        let first = run.log_likelihood().unwrap();
+        assert_eq!(run.run_to_convergence(), Progress::Converged, "{features:?}");
+        let curve: Vec<f64> = run.history().iter().map(|i| i.log_likelihood.unwrap()).collect();
+        let last = *curve.last().unwrap();
+        let best = curve.iter().copied().fold(first, f64::max);
+        assert!(last > first + 10.0, "{features:?}: {first} → {last}");
+        assert!(last >= best - 1.0, "{features:?}: best {best}, last {last}");
+        assert!(curve.iter().all(|&l| l > first), "{features:?}: {curve:?}");
+    }
+}
+
+/// The projection method's policy is a mixture of deterministic ones: it
+/// reports no log-likelihood.
+#[test]
+fn the_projection_method_reports_no_log_likelihood() {
+    let (g, demos) = standard_example();
+    let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(IrlMethod::Projection)).unwrap();
+    run.run(3);
+    assert!(run.iterations() >= 1);
+    assert_eq!(run.log_likelihood(), None);
+    assert!(run.history().iter().all(|i| i.log_likelihood.is_none()));
+}
+
+/// The Demonstrations view's status line shows the log-likelihood of the
+/// demonstrated actions under its name, and ℓ(θ) as the MaxEnt objective.
+#[test]
+fn the_demonstrations_view_names_the_log_likelihood_and_the_objective() {
+    use rl_lab::demos::lab::{DemosLab, DemosMsg};
+    use rl_lab::i18n::Lang;
+    use rl_lab::lab::Lab;
+    let g = std::rc::Rc::new(preset("irl-goal-pit"));
+    let mut lab = DemosLab::new();
+    lab.apply(DemosMsg::Layout(g.clone()), 0.0);
+    lab.apply(DemosMsg::Generate, 0.0);
+    lab.apply(DemosMsg::IrlStep, 0.0);
+    let mut t = 0.0;
+    while lab.busy() {
+        t += 16.0;
+        lab.frame(t, &|| 0.0);
+    }
+    let run = lab.irl().unwrap();
+    assert_eq!(run.iterations(), 1);
+    let status = lab.irl_status().render(Lang::En);
+    assert!(
+        status.contains("log-likelihood of the demonstrated actions"),
+        "{status}"
+    );
+    assert!(status.contains("objective ℓ(θ)"), "{status}");
+    let shown = rl_lab::i18n::fmt_short(Lang::En, run.log_likelihood().unwrap());
+    assert!(shown.starts_with('-') || shown.starts_with('−'), "{shown}");
+    assert!(status.contains(&shown), "{status} lacks {shown}");
 }
 
 /// Gradient ascent never lowers ℓ, and at convergence the soft-optimal
@@ -594,6 +794,54 @@ fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
         "json",
     ]);
     assert_eq!(code, 0, "{err}");
+}
+
+/// `rl-lab irl` on the standard example: the JSON's
+/// `mean_action_log_likelihood` is the run's log-likelihood of the
+/// demonstrated actions (≤ 0), `objective` stays the MaxEnt objective ℓ(θ)
+/// (positive here), and the table names both.
+#[test]
+fn cli_irl_reports_the_mean_log_likelihood_of_the_demonstrated_actions() {
+    let (g, demos) = standard_example();
+    let path = temp("standard-example.json");
+    std::fs::write(&path, file::to_json(&demos)).unwrap();
+    let path = path.to_str().unwrap();
+    let mut run = IrlRun::new(&g, &demos, &IrlConfig::new(IrlMethod::MaxEnt)).unwrap();
+    run.run_to_convergence();
+    let want = run.log_likelihood().unwrap();
+    let CliRun { code, out, err } = rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let got = v["mean_action_log_likelihood"].as_f64().unwrap();
+    assert!(got <= 0.0);
+    assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
+    assert!(v["objective"].as_f64().unwrap() > 0.0, "ℓ(θ) on the standard example");
+    let CliRun { code, out: table, err } = rl_lab(&["irl", "--preset", "irl-goal-pit", "--demos", path]);
+    assert_eq!(code, 0, "{err}");
+    let line = table.lines().nth(1).unwrap();
+    assert!(
+        line.contains(&format!(
+            "mean log-likelihood of the demonstrated actions (1/N) Σ_i Σ_t log π_θ(a_t | s_t) = {want:.6}"
+        )),
+        "{line}"
+    );
+    assert!(line.contains("MaxEnt objective ℓ(θ)"), "{line}");
+    assert!(!line.contains("log-likelihood per demonstration ℓ(θ)"), "{line}");
+    // The projection method has no log-likelihood to report.
+    let CliRun { code, out, err } = rl_lab(&[
+        "irl",
+        "--preset",
+        "irl-goal-pit",
+        "--demos",
+        path,
+        "--method",
+        "projection",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["mean_action_log_likelihood"].is_null());
 }
 
 /// Two demonstrations leave the start with different actions: behaviour

@@ -225,10 +225,13 @@ async fn generate_clone_and_one_irl_step_match_the_core() {
             assert_eq!(attr(cell, "data-reward"), reward[i].to_string(), "cell {i}");
         }
     }
-    assert!(find(&root, ".demos-irl-status")
-        .text_content()
-        .unwrap()
-        .starts_with("maximum-entropy IRL (Ziebart et al. 2008), iteration 1: ℓ(θ) = "));
+    let status = find(&root, ".demos-irl-status").text_content().unwrap();
+    assert!(
+        status.starts_with(
+            "maximum-entropy IRL (Ziebart et al. 2008), iteration 1: mean log-likelihood of the demonstrated actions "
+        ) && status.contains(", objective ℓ(θ) = "),
+        "{status}"
+    );
     root.remove();
 }
 

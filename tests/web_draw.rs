@@ -351,7 +351,7 @@ fn the_demonstration_drawings_draw_at_any_size() {
     for values in [&rising[..], &[][..], &[0.5][..], &[f64::NAN, f64::INFINITY, 1.0][..]] {
         let curve = demos::ObjectiveCurve {
             values,
-            title: "Log-likelihood per demonstration ℓ(θ)",
+            title: "Mean log-likelihood of the demonstrated actions (1/N) Σ log π_θ(a | s)",
             x_label: "iteration",
         };
         each("draw_objective", |c| demos::draw_objective(c, &curve));

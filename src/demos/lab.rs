@@ -524,6 +524,22 @@ impl DemosLab {
         })
     }
 
+    /// The learning curve "Inside inverse RL" draws, one value per
+    /// iteration: MaxEnt's mean log-likelihood of the demonstrated actions
+    /// (the fit to the demonstrations; its objective ℓ(θ) is not one), the
+    /// projection method's distance ‖f̃ − μ̄‖₂. Empty before inverse RL.
+    pub fn chart_values(&self) -> Vec<f64> {
+        self.irl.as_ref().map_or_else(Vec::new, |run| {
+            run.history()
+                .iter()
+                .map(|i| match run.method() {
+                    IrlMethod::MaxEnt => i.log_likelihood.unwrap_or(f64::NAN),
+                    IrlMethod::Projection => i.objective,
+                })
+                .collect()
+        })
+    }
+
     /// The inverse-RL status line.
     pub fn irl_status(&self) -> Text {
         let method = method_label(self.irl_config.method);
@@ -544,12 +560,19 @@ impl DemosLab {
             IrlMethod::MaxEnt => "demos-irl-status-maxent",
             IrlMethod::Projection => "demos-irl-status-projection",
         };
-        Text::new(line)
+        // MaxEnt's line leads with the log-likelihood of the demonstrated
+        // actions and names ℓ(θ) as the objective it climbs; the
+        // projection's has no log-likelihood (and its message no `loglik`).
+        let text = Text::new(line)
             .arg("method", Text::new(method))
             .arg("n", last.iteration)
             .short("objective", last.objective)
             .short("residual", last.residual)
-            .arg("progress", Text::new(progress))
+            .arg("progress", Text::new(progress));
+        match last.log_likelihood {
+            Some(l) => text.short("loglik", l),
+            None => text,
+        }
     }
 
     /// How the last Run went: "ran 84 iterations in 120 ms".

@@ -23,15 +23,39 @@
 //! ∇ℓ(θ) = f̃ − E_πθ[f] − λ θ = Σ_s (μ̃(s) − μ(s)) φ(s) − λ θ,
 //! ```
 //!
-//! μ(s) the forward pass's state-visitation frequencies under π_t. For
-//! γ = 1 and deterministic moves, θ · f̃ − Σ ρ V_0 is exactly the mean
-//! log-likelihood (1/N) Σ_i log P(ζ_i) = (1/N) Σ_i Σ_k log π_k(a_k|s_k) of
-//! the demonstrations (which end at a terminal or at H); in general it is
-//! the dual of the maximum-causal-entropy problem, whose maximiser matches
-//! the expert's feature expectations (up to λθ). ℓ is concave (V_0 is convex
-//! in θ), strictly with λ > 0, so gradient ascent finds its maximum.
+//! μ(s) the forward pass's state-visitation frequencies under π_t. Σ ρ V_0
+//! is log Z(θ), the log-partition function, so ℓ + (λ/2)‖θ‖² is the dual of
+//! the maximum-causal-entropy problem, whose maximiser matches the expert's
+//! feature expectations (up to λθ). ℓ is concave (V_0 is convex in θ),
+//! strictly with λ > 0, so gradient ascent finds its maximum.
 //!
-//! **Steps**: θ ← θ + η ∇ℓ from θ = 0 (the uniform random policy). Each step
+//! **ℓ is not the demonstrations' log-likelihood.** Writing log π_k(a|s) =
+//! Q_k(s, a) − V_k(s) out along a demonstration s_0, a_0, …, s_T and
+//! telescoping the V terms gives
+//!
+//! ```text
+//! θ · f(ζ) − V_0(s_0) = Σ_{k<T} γ^k log π_k(a_k|s_k)
+//!                     + Σ_{k<T} γ^{k+1} [V_{k+1}(s_{k+1}) − Σ_{s'} P(s'|s_k, a_k) V_{k+1}(s')]
+//!                     − [s_T open and T < H] γ^T V_T(s_T).
+//! ```
+//!
+//! The middle sum is how much better the demonstrated moves landed than
+//! P(·|s, a) expects, in V; the last term the soft value of the steps a
+//! demonstration stopped short of. Both vanish for deterministic moves and
+//! demonstrations that end at a terminal or at H; then ℓ + (λ/2)‖θ‖² is the
+//! mean discounted log-likelihood (1/N) Σ_i Σ_k γ^k log π_k(a_k|s_k) of the
+//! demonstrated actions, for γ = 1 the log-likelihood itself. Otherwise they
+//! can make ℓ positive, which a log-likelihood never is: on the five noisy
+//! demonstrations the Demonstrations view generates on `irl-goal-pit`, ℓ
+//! ends at +2.1 with one-hot and +66 with hand-made features, where the
+//! log-likelihood ends at −1.8 and −1.0. So a run reports the
+//! log-likelihood itself, [`MaxEnt::action_log_likelihood`], in every
+//! [`Iteration`], and ℓ is named the MaxEnt objective. The ascent raises the
+//! log-likelihood too, but not at every step.
+//!
+//! **Steps**: θ ← θ + η ∇ℓ from θ = 0 (R = 0: the soft policy weighs each
+//! move by the number of paths on from it within H, so it is uniform where
+//! every move has as many and shuns the terminals, where paths end). Each step
 //! first tries the Barzilai–Borwein step η = s·s / s·y (s the last change of
 //! θ, y the last decrease of ∇ℓ; η = 1 at the start) and backtracks from it
 //! (Armijo: accept when ℓ rises by at least c η ‖∇ℓ‖², else halve η), so ℓ
@@ -317,6 +341,7 @@ impl MaxEnt {
             objective: value,
             residual: self.gradient_norm(),
             step: eta,
+            log_likelihood: Some(self.action_log_likelihood()),
         };
         self.history.push(record);
         self.progress = if record.residual < self.config.tolerance {
@@ -365,7 +390,7 @@ impl MaxEnt {
     pub fn theta(&self) -> &[f64] {
         &self.theta
     }
-    /// ℓ(θ) at the current θ.
+    /// ℓ(θ) at the current θ: the MaxEnt objective, not a log-likelihood.
     pub fn objective(&self) -> f64 {
         self.objective
     }
@@ -416,8 +441,11 @@ impl MaxEnt {
             })
             .collect()
     }
-    /// (1/N) Σ_i Σ_k log π_k(a_k^i | s_k^i): the mean log-probability the
-    /// soft policy gives the demonstrated actions.
+    /// (1/N) Σ_i Σ_k log π_k(a_k^i | s_k^i): the mean log-likelihood of the
+    /// demonstrated actions under the current θ's soft-optimal policy, step k
+    /// of a demonstration read at time k (undiscounted; ≤ 0, as every
+    /// π_k(a|s) ≤ 1). What the views and the command line report as the
+    /// fit to the demonstrations, in place of ℓ (see the module docs).
     pub fn action_log_likelihood(&self) -> f64 {
         let open = self.problem.open.len();
         let n = self.problem.demonstrations.len() as f64;

@@ -10,9 +10,15 @@
 //!
 //! - [`maxent`]: maximum-entropy IRL (Ziebart et al. 2008, in its
 //!   maximum-causal-entropy form, Ziebart 2010): gradient ascent on the
-//!   log-likelihood, whose gradient is the expert's feature expectations
-//!   minus those of the soft-optimal policy, ∇ℓ = f̃ − E_πθ\[f\], computed by a
-//!   backward soft value iteration and a forward state-visitation pass.
+//!   dual objective ℓ(θ) = θ · f̃ − log Z(θ) (with an L2 penalty), whose
+//!   gradient is the expert's feature expectations minus those of the
+//!   soft-optimal policy, ∇ℓ = f̃ − E_πθ\[f\], computed by a backward soft
+//!   value iteration and a forward state-visitation pass. It reports, beside
+//!   ℓ, the mean log-likelihood of the demonstrated actions under the
+//!   soft-optimal policy, (1/N) Σ_i Σ_t log π_θ(a_t | s_t) ≤ 0: ℓ without
+//!   its penalty is that log-likelihood only for deterministic moves, γ = 1
+//!   and demonstrations that end at a terminal or at the horizon (see
+//!   [`maxent`]).
 //! - [`projection`]: the projection method of apprenticeship learning
 //!   (Abbeel & Ng 2004), the contrasting method. Chosen over the linear
 //!   programme of Ng & Russell (2000) because it works from the same
@@ -139,11 +145,15 @@ impl IrlMethod {
     /// What [`Iteration::objective`] is for this method.
     pub fn objective_name(self) -> &'static str {
         match self {
-            IrlMethod::MaxEnt => "log-likelihood per demonstration ℓ(θ) (higher is better)",
+            IrlMethod::MaxEnt => "MaxEnt objective ℓ(θ) = θ · f̃ − log Z(θ) − (λ/2)‖θ‖² (higher is better)",
             IrlMethod::Projection => "feature-expectation distance ‖f̃ − μ̄‖₂ (lower is better)",
         }
     }
 }
+
+/// What [`Iteration::log_likelihood`] is, as the command line names it.
+pub const LOG_LIKELIHOOD_NAME: &str =
+    "mean log-likelihood of the demonstrated actions (1/N) Σ_i Σ_t log π_θ(a_t | s_t)";
 
 /// Where a run stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -174,6 +184,12 @@ pub struct Iteration {
     pub residual: f64,
     /// MaxEnt: the step size η taken; projection: the projection's α.
     pub step: f64,
+    /// MaxEnt: the mean log-likelihood of the demonstrated actions under the
+    /// soft-optimal policy after the step, (1/N) Σ_i Σ_t log π_t(a_t | s_t)
+    /// (≤ 0; see [`MaxEnt::action_log_likelihood`]); projection: `None` (its
+    /// policy is a mixture of deterministic ones, which gives an action off
+    /// them probability 0).
+    pub log_likelihood: Option<f64>,
 }
 
 /// Everything that defines a run.
@@ -325,6 +341,15 @@ impl IrlRun {
             .zip(self.learner_visitation())
             .map(|(e, l)| e - l)
             .collect()
+    }
+    /// MaxEnt: the mean log-likelihood of the demonstrated actions under the
+    /// current θ's soft-optimal policy (θ = 0 before the first step); the
+    /// projection method: `None`.
+    pub fn log_likelihood(&self) -> Option<f64> {
+        match self {
+            IrlRun::MaxEnt(m) => Some(m.action_log_likelihood()),
+            IrlRun::Projection(_) => None,
+        }
     }
     pub fn horizon(&self) -> usize {
         match self {

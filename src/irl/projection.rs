@@ -185,6 +185,7 @@ impl Projection {
             objective: t,
             residual: own,
             step: alpha,
+            log_likelihood: None,
         };
         self.history.push(record);
         self.progress = if t < self.config.tolerance {

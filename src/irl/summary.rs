@@ -44,8 +44,15 @@ pub struct IrlSummary {
     /// How the run stands: converged, stalled or iteration_cap (running
     /// when it was stopped early).
     pub progress: Progress,
-    /// The last iteration's objective (see [`super::IrlMethod::objective_name`]).
+    /// The last iteration's objective (see [`super::IrlMethod::objective_name`]):
+    /// MaxEnt's ℓ(θ) = θ · f̃ − log Z(θ) − (λ/2)‖θ‖², which is not a
+    /// log-likelihood (it can be positive), or the projection's distance.
     pub objective: Option<f64>,
+    /// MaxEnt: the mean log-likelihood of the demonstrated actions under the
+    /// final θ's soft-optimal policy, (1/N) Σ_i Σ_t log π_θ(a_t | s_t) ≤ 0
+    /// (see [`super::MaxEnt::action_log_likelihood`]); `None` (JSON `null`)
+    /// for the projection method.
+    pub mean_action_log_likelihood: Option<f64>,
     pub demonstrations: usize,
     /// U^π̂(start) under the true reward beside U*(start).
     pub value_at_start: Comparison,
@@ -119,6 +126,7 @@ impl IrlSummary {
             converged: run.progress() == Progress::Converged,
             progress: run.progress(),
             objective: run.history().last().map(|i| i.objective),
+            mean_action_log_likelihood: run.log_likelihood(),
             demonstrations: demonstrations.len(),
             value_at_start,
             finite_horizon_plan: planned.finite_horizon,

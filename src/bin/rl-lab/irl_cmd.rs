@@ -10,15 +10,20 @@
 //! and noise, `policy` value iteration's greedy policy for it, `bc_ties`
 //! every action tied for behaviour cloning's most frequent one (`bc_policy`
 //! is the first of them; `[]` where it is `null`), `demonstrated_states` the
-//! number of demonstrated steps taken in each cell. The table lists the tied
-//! actions of both policies (`↑→`).
+//! number of demonstrated steps taken in each cell,
+//! `mean_action_log_likelihood` MaxEnt's mean log-likelihood of the
+//! demonstrated actions under the soft-optimal policy, (1/N) Σ_i Σ_t
+//! log π_θ(a_t | s_t) ≤ 0 (`null` for the projection method), and
+//! `objective` the objective the method climbs or descends (MaxEnt's
+//! ℓ(θ) = θ · f̃ − log Z − (λ/2)‖θ‖², not a log-likelihood; the projection's
+//! distance). The table lists the tied actions of both policies (`↑→`).
 //! The run is deterministic: the same files print the same output.
 
 use crate::cli::{load_layout, Failure, LayoutArgs};
 use crate::demos_cmd::parse_cell;
 use clap::ValueEnum;
 use rl_lab::demos::file;
-use rl_lab::irl::{FeatureSet, IrlConfig, IrlMethod, IrlRun, IrlSummary};
+use rl_lab::irl::{FeatureSet, IrlConfig, IrlMethod, IrlRun, IrlSummary, LOG_LIKELIHOOD_NAME};
 use std::path::PathBuf;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -133,8 +138,15 @@ pub fn run(args: IrlArgs) -> Result<(), Failure> {
                 rl_lab::irl::Progress::IterationCap => "stopped at the iteration cap",
                 rl_lab::irl::Progress::Running => "stopped",
             };
+            // MaxEnt leads with the fit to the demonstrations, the
+            // log-likelihood of their actions, and gives ℓ(θ) after it under
+            // its own name.
             let objective = summary.objective.map_or(String::from("no iteration"), |o| {
-                format!("{} = {o:.6}", method.objective_name())
+                let objective = format!("{} = {o:.6}", method.objective_name());
+                match summary.mean_action_log_likelihood {
+                    Some(l) => format!("{LOG_LIKELIHOOD_NAME} = {l:.6}; {objective}"),
+                    None => objective,
+                }
             });
             println!("{status} after {} iterations; {objective}", summary.iterations);
             let v = summary.value_at_start;

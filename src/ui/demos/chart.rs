@@ -1,4 +1,5 @@
-//! The learning curve of the inverse-RL objective, drawn at the next
+//! The learning curve of inverse RL (MaxEnt's log-likelihood of the
+//! demonstrated actions, the projection's distance), drawn at the next
 //! animation frame (so a run redraws it at most once a frame).
 
 use crate::ui::draw::demos::{draw_objective, ObjectiveCurve};
@@ -9,7 +10,7 @@ use yew::prelude::*;
 
 #[derive(Properties, PartialEq)]
 pub struct ObjectiveChartProps {
-    /// The objective after each iteration.
+    /// The value after each iteration ([`crate::demos::lab::DemosLab::chart_values`]).
     pub values: Rc<Vec<f64>>,
     pub title: AttrValue,
     pub x_label: AttrValue,

@@ -166,6 +166,11 @@ pub fn CompareSection(props: &CompareProps) -> Html {
         .and_then(|r| r.history().last())
         .map(|i| i.objective.to_string())
         .unwrap_or_default();
+    let log_likelihood = run
+        .and_then(|r| r.history().last())
+        .and_then(|i| i.log_likelihood)
+        .map(|l| l.to_string())
+        .unwrap_or_default();
     let ms = |v: Option<f64>| v.map(|v| format!("{v:.3}")).unwrap_or_default();
     let comparison = lab.comparison().copied();
     let name = Text::verbatim(g.name());
@@ -177,7 +182,7 @@ pub fn CompareSection(props: &CompareProps) -> Html {
             <div class="demos-toolbar">
                 <div class="demos-irl-controls" role="group" aria-label={tr(lang, "demos-irl-group")}
                     data-method={method.name()} data-features={lab.irl_config.features.name()}
-                    data-iterations={iterations.to_string()} data-progress={progress} data-objective={objective}
+                    data-iterations={iterations.to_string()} data-progress={progress} data-objective={objective} data-log-likelihood={log_likelihood}
                     data-running={running.to_string()} data-iteration-ms={ms(lab.iteration_ms)} data-plan-ms={ms(lab.plan_ms)}
                     data-run-ms={ms(lab.last_run.map(|r| r.ms))} data-run-work-ms={ms(lab.last_run.map(|r| r.work_ms))}
                     data-run-iterations={lab.last_run.map(|r| r.iterations.to_string()).unwrap_or_default()}

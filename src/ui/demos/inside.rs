@@ -1,8 +1,9 @@
 //! Inside inverse RL: the expert's state-visitation frequencies μ̃(s), the
 //! learner's μ(s) (MaxEnt's soft-optimal policy, or the projection
 //! method's mixture) and their difference — the gradient of MaxEnt's
-//! log-likelihood with one-hot features, ∇ℓ = μ̃ − μ − λθ — side by side,
-//! and the objective's learning curve.
+//! objective with one-hot features, ∇ℓ = μ̃ − μ − λθ — side by side, and
+//! the learning curve (MaxEnt's log-likelihood of the demonstrated actions,
+//! the projection's distance).
 
 use super::board::Board;
 use super::chart::ObjectiveChart;
@@ -75,9 +76,7 @@ pub fn InsideSection(props: &InsideProps) -> Html {
             })
             .collect::<Html>()
     });
-    let history: Vec<f64> = run
-        .map(|r| r.history().iter().map(|i| i.objective).collect())
-        .unwrap_or_default();
+    let history: Vec<f64> = lab.chart_values();
     let (title, x_label) = (
         tr(
             lang,

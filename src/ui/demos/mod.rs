@@ -11,8 +11,9 @@
 //!    reward, and the truth (π* on the layout's reward), with "run the clone
 //!    and π̂" animated from the start cell ([`compare`]);
 //! 3. inside inverse RL: the expert's and the learner's state-visitation
-//!    frequencies and their difference, and the objective's learning curve
-//!    ([`inside`]).
+//!    frequencies and their difference, and the learning curve (MaxEnt's
+//!    log-likelihood of the demonstrated actions, the projection's
+//!    distance) ([`inside`]).
 
 pub mod board;
 pub mod chart;

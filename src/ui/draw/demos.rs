@@ -2,7 +2,7 @@
 //! (crate::ui::widgets::GridView) — the demonstrated paths with their
 //! counts, the path being recorded, a walk of the clone or of π̂, the agent,
 //! the start cell and the cells no demonstration passed — and the learning
-//! curve of the inverse-RL objective (plotters).
+//! curve of inverse RL (plotters).
 
 use super::grid::cell_rect;
 use super::{fitted_caption, plot_area, plot_error, prepare, DrawError};
@@ -355,16 +355,17 @@ fn polyline(
     Ok(())
 }
 
-/// The learning curve of the inverse-RL objective.
+/// The learning curve of inverse RL.
 pub struct ObjectiveCurve<'a> {
-    /// The objective after each iteration.
+    /// The value after each iteration (MaxEnt's log-likelihood of the
+    /// demonstrated actions, the projection's distance).
     pub values: &'a [f64],
     pub title: &'a str,
     pub x_label: &'a str,
 }
 
-/// The objective per iteration (ℓ rising for MaxEnt, the distance falling
-/// for the projection method).
+/// The value per iteration (MaxEnt's log-likelihood of the demonstrated
+/// actions, which rises towards 0; the projection's distance, falling).
 pub fn draw_objective(canvas: &HtmlCanvasElement, curve: &ObjectiveCurve) -> Result<(), DrawError> {
     let Some((root, dpr)) = plot_area(canvas)? else {
         return Ok(());

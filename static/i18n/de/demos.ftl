@@ -145,7 +145,7 @@ demos-walk-no-demos = Zuerst Demonstrationen aufzeichnen oder erzeugen: der Klon
 
 ## Inverses RL
 demos-irl-idle = { $method }: „Schritt“ für eine Iteration, oder „Bis zur Konvergenz“.
-demos-irl-status-maxent = { $method }, Iteration { $n }: ℓ(θ) = { $objective }, ‖∇ℓ‖∞ = { $residual } — { $progress }
+demos-irl-status-maxent = { $method }, Iteration { $n }: mittlere Log-Likelihood der demonstrierten Aktionen { $loglik }, Zielfunktion ℓ(θ) = { $objective }, ‖∇ℓ‖∞ = { $residual } — { $progress }
 demos-irl-status-projection = { $method }, Iteration { $n }: ‖f̃ − μ̄‖₂ = { $objective }, die Strategie dieser Iteration allein { $residual } — { $progress }
 demos-irl-progress-running = läuft …
 demos-irl-progress-paused = noch nicht konvergiert
@@ -163,13 +163,13 @@ demos-value-not-converged = Vom Start { $cell }: die Wertiteration mit der wahre
 demos-value-diverging = Vom Start { $cell }: mit der wahren Belohnung wachsen die Werte unbeschränkt (U = { $value } nach { $sweeps } Durchläufen), also gibt es kein U* zum Vergleich: mit γ = 1 ist eine Lebensbelohnung, die das Bleiben bezahlt, umso mehr wert, je länger der Agent nie endet.
 demos-inside-title = Im Inneren des inversen RL: welches Ziel verfolgt der Experte?
 demos-inside-empty = Inverses RL einen Schritt weit laufen lassen, um die Besuchshäufigkeiten des Experten und des Lernenden nebeneinander zu sehen.
-demos-irl-explain-maxent = Maximum-Entropy-IRL steigt die Log-Likelihood der Demonstrationen hinauf, θ ← θ + η ∇ℓ, mit ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: die diskontierten Besuchshäufigkeiten μ̃ des Experten minus die der weich-optimalen Strategie für R_θ = θ · φ. Wo die Differenz positiv ist, steigt die Belohnung.
+demos-irl-explain-maxent = Maximum-Entropy-IRL steigt seine Zielfunktion ℓ(θ) = θ · f̃ − log Z(θ) − (λ/2)‖θ‖² hinauf, θ ← θ + η ∇ℓ, mit ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: die diskontierten Besuchshäufigkeiten μ̃ des Experten minus die der weich-optimalen Strategie für R_θ = θ · φ. Wo die Differenz positiv ist, steigt die Belohnung. ℓ ist keine Log-Likelihood (bei verrauschten Zügen kann es positiv sein); das Diagramm zeigt die mittlere Log-Likelihood der demonstrierten Aktionen unter der weich-optimalen Strategie, (1/N) Σ log π_θ(a | s), die nie über 0 liegt.
 demos-irl-explain-projection = Das Projektionsverfahren (Apprenticeship Learning) fügt in jeder Iteration die optimale Strategie für die Belohnung w · φ mit w = f̃ − μ̄ hinzu und bewegt die Merkmalserwartungen μ̄ der Mischung zu denen des Experten f̃; es hält an, wenn sie innerhalb der Toleranz liegen.
 demos-expert-visits = Experte μ̃(s)
 demos-learner-visits = Lernender μ(s)
 demos-visits-difference = Differenz μ̃(s) − μ(s)
 demos-visits-label = { $name }: { $what }
-demos-chart-title-maxent = Log-Likelihood je Demonstration ℓ(θ) (höher ist besser)
+demos-chart-title-maxent = Mittlere Log-Likelihood der demonstrierten Aktionen (1/N) Σ log π_θ(a | s) (höher ist besser)
 demos-chart-title-projection = Abstand ‖f̃ − μ̄‖₂ (kleiner ist besser)
 demos-chart-x = Iteration
 demos-chart-label = { $title }: { $n ->

@@ -145,7 +145,7 @@ demos-walk-no-demos = Record or generate demonstrations first: the clone has not
 
 ## Inverse RL
 demos-irl-idle = { $method }: press Step for one iteration, or Run to convergence.
-demos-irl-status-maxent = { $method }, iteration { $n }: ℓ(θ) = { $objective }, ‖∇ℓ‖∞ = { $residual } — { $progress }
+demos-irl-status-maxent = { $method }, iteration { $n }: mean log-likelihood of the demonstrated actions { $loglik }, objective ℓ(θ) = { $objective }, ‖∇ℓ‖∞ = { $residual } — { $progress }
 demos-irl-status-projection = { $method }, iteration { $n }: ‖f̃ − μ̄‖₂ = { $objective }, this iteration's policy alone { $residual } — { $progress }
 demos-irl-progress-running = running…
 demos-irl-progress-paused = not converged yet
@@ -163,13 +163,13 @@ demos-value-not-converged = From the start { $cell }: value iteration under the 
 demos-value-diverging = From the start { $cell }: under the true reward the values grow without bound (U = { $value } after { $sweeps } sweeps), so there is no U* to compare with: with γ = 1, a living reward that pays for staying is worth more the longer the agent never ends.
 demos-inside-title = Inside inverse RL: what goal is the expert optimising?
 demos-inside-empty = Step inverse RL to see the expert's and the learner's state-visitation frequencies side by side.
-demos-irl-explain-maxent = Maximum-entropy IRL climbs the log-likelihood of the demonstrations, θ ← θ + η ∇ℓ, with ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: the expert's discounted state-visitation frequencies μ̃ minus those of the soft-optimal policy for R_θ = θ · φ. Where the difference is positive the reward rises.
+demos-irl-explain-maxent = Maximum-entropy IRL climbs its objective ℓ(θ) = θ · f̃ − log Z(θ) − (λ/2)‖θ‖², θ ← θ + η ∇ℓ, with ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: the expert's discounted state-visitation frequencies μ̃ minus those of the soft-optimal policy for R_θ = θ · φ. Where the difference is positive the reward rises. ℓ is not a log-likelihood (with noisy moves it can be positive); the chart shows the mean log-likelihood of the demonstrated actions under the soft-optimal policy, (1/N) Σ log π_θ(a | s), which is never above 0.
 demos-irl-explain-projection = The projection method (apprenticeship learning) adds, each iteration, the optimal policy for the reward w · φ with w = f̃ − μ̄, and moves the mixture's feature expectations μ̄ towards the expert's f̃; it stops when they are within the tolerance.
 demos-expert-visits = Expert μ̃(s)
 demos-learner-visits = Learner μ(s)
 demos-visits-difference = Difference μ̃(s) − μ(s)
 demos-visits-label = { $name }: { $what }
-demos-chart-title-maxent = Log-likelihood per demonstration ℓ(θ) (higher is better)
+demos-chart-title-maxent = Mean log-likelihood of the demonstrated actions (1/N) Σ log π_θ(a | s) (higher is better)
 demos-chart-title-projection = Distance ‖f̃ − μ̄‖₂ (lower is better)
 demos-chart-x = iteration
 demos-chart-label = { $title }: { $n ->

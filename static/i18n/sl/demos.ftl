@@ -164,7 +164,7 @@ demos-walk-no-demos = Najprej posnemite ali ustvarite demonstracije: klon nima �
 
 ## Inverzno učenje
 demos-irl-idle = { $method }: Korak naredi eno iteracijo, Do konvergence teče do konca.
-demos-irl-status-maxent = { $method }, iteracija { $n }: ℓ(θ) = { $objective }, ‖∇ℓ‖∞ = { $residual } — { $progress }
+demos-irl-status-maxent = { $method }, iteracija { $n }: povprečni logaritem verjetja demonstriranih akcij { $loglik }, ciljna funkcija ℓ(θ) = { $objective }, ‖∇ℓ‖∞ = { $residual } — { $progress }
 demos-irl-status-projection = { $method }, iteracija { $n }: ‖f̃ − μ̄‖₂ = { $objective }, strategija te iteracije sama { $residual } — { $progress }
 demos-irl-progress-running = teče …
 demos-irl-progress-paused = še ni konvergiralo
@@ -184,13 +184,13 @@ demos-value-not-converged = Od začetka { $cell }: iteracija vrednosti pri pravi
 demos-value-diverging = Od začetka { $cell }: pri pravi nagradi vrednosti rastejo čez vse meje (U = { $value } po { $sweeps } prehodih), zato ni U*, s katerim bi primerjali: pri γ = 1 je nagrada za bivanje vredna toliko več, kolikor dlje agent ne konča.
 demos-inside-title = Znotraj inverznega učenja: kateri cilj zasleduje strokovnjak?
 demos-inside-empty = Naredite korak inverznega učenja, da vidite pogostosti obiskov stanj strokovnjaka in učenca drugo ob drugem.
-demos-irl-explain-maxent = IRL z največjo entropijo se vzpenja po logaritmu verjetja demonstracij, θ ← θ + η ∇ℓ, kjer je ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: znižane pogostosti obiskov stanj μ̃ strokovnjaka minus tiste mehko optimalne strategije za R_θ = θ · φ. Kjer je razlika pozitivna, nagrada naraste.
+demos-irl-explain-maxent = IRL z največjo entropijo se vzpenja po svoji ciljni funkciji ℓ(θ) = θ · f̃ − log Z(θ) − (λ/2)‖θ‖², θ ← θ + η ∇ℓ, kjer je ∇ℓ = f̃ − E_πθ[f] − λθ = Σ_s (μ̃(s) − μ(s)) φ(s) − λθ: znižane pogostosti obiskov stanj μ̃ strokovnjaka minus tiste mehko optimalne strategije za R_θ = θ · φ. Kjer je razlika pozitivna, nagrada naraste. ℓ ni logaritem verjetja (pri šumnih premikih je lahko pozitiven); graf kaže povprečni logaritem verjetja demonstriranih akcij pri mehko optimalni strategiji, (1/N) Σ log π_θ(a | s), ki nikoli ni nad 0.
 demos-irl-explain-projection = Projekcijska metoda (učenje vajenca) v vsaki iteraciji doda optimalno strategijo za nagrado w · φ z w = f̃ − μ̄ in premakne pričakovane značilke mešanice μ̄ proti strokovnjakovim f̃; ustavi se, ko so znotraj tolerance.
 demos-expert-visits = Strokovnjak μ̃(s)
 demos-learner-visits = Učenec μ(s)
 demos-visits-difference = Razlika μ̃(s) − μ(s)
 demos-visits-label = { $name }: { $what }
-demos-chart-title-maxent = Logaritem verjetja na demonstracijo ℓ(θ) (višje je bolje)
+demos-chart-title-maxent = Povprečni logaritem verjetja demonstriranih akcij (1/N) Σ log π_θ(a | s) (višje je bolje)
 demos-chart-title-projection = Razdalja ‖f̃ − μ̄‖₂ (nižje je bolje)
 demos-chart-x = iteracija
 demos-chart-label = { $title }: { $n ->
