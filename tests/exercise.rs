@@ -844,7 +844,8 @@ fn exercises_travel_in_share_links() {
             code.bytes().all(|b| b.is_ascii_alphanumeric() || b"-._~".contains(&b)),
             "{code}"
         );
-        assert!(fragment.ends_with(&format!(";exercise={code}")), "{fragment}");
+        // The question follows the layout, before the link's check.
+        assert!(fragment.contains(&format!(";exercise={code};check=")), "{fragment}");
         assert_eq!(Exercise::from_fragment(&format!("#{fragment}")).unwrap(), e);
         assert_eq!(Question::from_code(&code).unwrap(), q);
         // The JSON form round-trips too.
@@ -1191,6 +1192,7 @@ fn sheets_take_cells_and_sweeps() {
             sweeps: 1,
             cells: Some(vec![(2, 0), (0, 3)]),
             decimals: 3,
+            ..SheetOptions::default()
         },
     )
     .unwrap();
@@ -1240,7 +1242,7 @@ fn cli_exercise_check() {
         "--preset",
         "robot-world-stay",
         "--cell",
-        "1,2",
+        "(3,1)",
         "--sweep",
         "2",
         "--answer",
@@ -1255,7 +1257,19 @@ fn cli_exercise_check() {
         .as_str()
         .unwrap()
         .contains("you forgot the discount γ = 0.9"));
-    assert_eq!(v.as_object().unwrap().len(), 4);
+    // The question is echoed: the cell in the notes' notation and 0-based.
+    assert_eq!(v["question"], "U₂(3,1)");
+    assert_eq!(v["cell"], "(3,1)");
+    assert_eq!((v["row"].as_u64(), v["col"].as_u64()), (Some(1), Some(2)));
+    assert_eq!(
+        (v["sweep"].as_u64(), v["fixed_point"].as_bool()),
+        (Some(2), Some(false))
+    );
+    assert_eq!(v["answer"], 96.0);
+    assert!(v["action"].is_null());
+    assert_eq!(v["policy"], "optimal");
+    assert_eq!(v["findings"][0]["kind"], "no_discount");
+    assert!((v["findings"][0]["value"].as_f64().unwrap() - 96.0).abs() < 1e-9);
     // The notes' U31 = 97.56 at the fixed point.
     let v = json(&[
         "exercise",
@@ -1263,10 +1277,12 @@ fn cli_exercise_check() {
         "--preset",
         "robot-world-stay",
         "--cell",
-        "1,2",
+        "(3,1)",
         "--fixed-point",
         "--answer",
         "97.56",
+        "--decimals",
+        "2",
         "--format",
         "json",
     ]);
@@ -1304,7 +1320,7 @@ fn cli_exercise_check() {
         "--preset",
         "aima-4x3",
         "--cell",
-        "0,1",
+        "(2,3)",
         "--sweep",
         "3",
         "--action",
@@ -1325,7 +1341,7 @@ fn cli_exercise_check() {
         "--preset",
         "sutton-barto-4x4",
         "--cell",
-        "0,1",
+        "(2,4)",
         "--fixed-point",
         "--policy",
         "random",
@@ -1342,7 +1358,7 @@ fn cli_exercise_check() {
         "--preset",
         "aima-4x3",
         "--cell",
-        "2,0",
+        "(1,1)",
         "--fixed-point",
         "--answer",
         "up",
@@ -1358,7 +1374,7 @@ fn cli_exercise_check() {
         "--preset",
         "robot-world-stay",
         "--cell",
-        "1,2",
+        "(3,1)",
         "--sweep",
         "2",
         "--answer",
@@ -1378,7 +1394,7 @@ fn cli_exercise_check() {
         "--gamma",
         "1",
         "--cell",
-        "1,2",
+        "(3,1)",
         "--sweep",
         "2",
         "--answer",
@@ -1394,11 +1410,11 @@ fn cli_exercise_errors_are_one_line() {
     let base = ["exercise", "check", "--preset", "aima-4x3"];
     let with = |extra: &[&'static str]| -> Vec<&'static str> { base.iter().chain(extra).copied().collect() };
     fails_with(
-        &with(&["--cell", "1,1", "--sweep", "2", "--answer", "0.5"]),
-        "cell 1,1 is a wall",
+        &with(&["--cell", "(2,2)", "--sweep", "2", "--answer", "0.5"]),
+        "cell (2,2) is a wall",
     );
     fails_with(
-        &with(&["--cell", "2,0", "--sweep", "0", "--answer", "0.5"]),
+        &with(&["--cell", "(1,1)", "--sweep", "0", "--answer", "0.5"]),
         "sweep 0 is U₀ = 0",
     );
     fails_with(
@@ -1407,28 +1423,28 @@ fn cli_exercise_errors_are_one_line() {
     );
     fails_with(
         &with(&["--cell", "9,9", "--sweep", "2", "--answer", "0.5"]),
-        "outside the 3 × 4 grid",
+        "cell 9,9 is outside the 4 × 3 grid",
     );
     fails_with(
-        &with(&["--cell", "2,0", "--sweep", "2", "--answer", "lots"]),
+        &with(&["--cell", "(1,1)", "--sweep", "2", "--answer", "lots"]),
         "is not an answer",
     );
     fails_with(
-        &with(&["--cell", "0,3", "--sweep", "2", "--action", "up", "--answer", "1"]),
-        "is a terminal",
+        &with(&["--cell", "(4,3)", "--sweep", "2", "--action", "up", "--answer", "1"]),
+        "cell (4,3) is a terminal",
     );
     fails_with(
-        &with(&["--cell", "2,0", "--sweep", "2", "--action", "up", "--answer", "up"]),
-        "give --answer a number",
+        &with(&["--cell", "(1,1)", "--sweep", "2", "--action", "up", "--answer", "up"]),
+        "answer with a number",
     );
     fails_with(
         &[
-            "exercise", "check", "--preset", "nope", "--cell", "0,0", "--sweep", "1", "--answer", "1",
+            "exercise", "check", "--preset", "nope", "--cell", "(1,1)", "--sweep", "1", "--answer", "1",
         ],
         "no preset `nope`",
     );
     // Neither --sweep nor --fixed-point is a usage error (clap: exit 2).
-    let CliRun { code, out: _, err: _ } = rl_lab(&with(&["--cell", "2,0", "--answer", "0.5"]));
+    let CliRun { code, out: _, err: _ } = rl_lab(&with(&["--cell", "(1,1)", "--answer", "0.5"]));
     assert_eq!(code, 2);
 }
 
@@ -1446,7 +1462,16 @@ fn cli_exercise_sheet() {
     assert_eq!(code, 0, "{err}");
     assert!(md.contains("Answer: **U*(3,1) = 97.5610**"), "{md}");
     let CliRun { code, out: tex, err: _ } = rl_lab(&[
-        "exercise", "sheet", "--preset", "aima-4x3", "--sweeps", "1", "--cells", "2,0;0,2", "--format", "latex",
+        "exercise",
+        "sheet",
+        "--preset",
+        "aima-4x3",
+        "--sweeps",
+        "1",
+        "--cells",
+        "(1,1);(3,3)",
+        "--format",
+        "latex",
     ]);
     assert_eq!(code, 0);
     assert!(balanced_latex(&tex));
@@ -1457,9 +1482,9 @@ fn cli_exercise_sheet() {
     assert!(!tex.contains("0.705"));
     fails_with(
         &[
-            "exercise", "sheet", "--preset", "aima-4x3", "--cells", "1,1", "--format", "markdown",
+            "exercise", "sheet", "--preset", "aima-4x3", "--cells", "(2,2)", "--format", "markdown",
         ],
-        "cell 1,1 is a wall",
+        "cell (2,2) is a wall",
     );
     fails_with(
         &[

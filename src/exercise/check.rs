@@ -119,11 +119,26 @@ pub struct Verdict {
 struct Candidate {
     diagnosis: Diagnosis,
     value: Expected,
-    /// Where the mistake was made (" in this cell's equation") or what the
-    /// number is ("U₁(1,1)", "Q₂((1,1), right)").
-    note: String,
+    /// Where the mistake was made, or what the number is; written out with
+    /// the caller's cell labels by [`Exercise::note`].
+    note: Note,
     /// The sweep a `wrong_sweep` number belongs to.
     sweep: Option<usize>,
+}
+
+/// What a candidate's explanation says about its number.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Note {
+    /// Nothing more.
+    Nothing,
+    /// Where the mistake was made (", with the mistake in this cell's equation only").
+    Where(&'static str),
+    /// The cell's utility after another sweep: "U₁(1,1)", "U^π₁(1,1)".
+    Utility { sweep: usize },
+    /// Another Q: "Q₂((1,1), right)", "Q((1,1), right)" at the fixed point.
+    QValue { sweep: Option<usize>, action: Action },
+    /// The cell's arrow: "π(1,1)".
+    Arrow,
 }
 
 /// A layout and one question about it, with everything needed to check.
@@ -570,7 +585,11 @@ impl Exercise {
     /// answer by more than the tolerance (for a lecturer's view, or to see
     /// what a typical wrong answer looks like).
     pub fn mistakes(&self) -> Vec<Finding> {
-        let label = aima_label(&self.grid);
+        self.mistakes_with_labels(&aima_label(&self.grid))
+    }
+
+    /// [`Self::mistakes`], naming cells with `label`.
+    pub fn mistakes_with_labels(&self, label: &dyn Fn(usize) -> String) -> Vec<Finding> {
         let tol = self.question.tolerance();
         self.candidates
             .iter()
@@ -582,9 +601,26 @@ impl Exercise {
             .map(|c| Finding {
                 diagnosis: c.diagnosis,
                 value: c.value.clone(),
-                explanation: self.explain(c, &label),
+                explanation: self.explain(c, label),
             })
             .collect()
+    }
+
+    /// A candidate's note, with cells named by `label`.
+    fn note(&self, c: &Candidate, label: &dyn Fn(usize) -> String) -> String {
+        let here = label(self.state);
+        let evaluation = matches!(self.question.solver, Solver::Evaluation(_));
+        match c.note {
+            Note::Nothing => String::new(),
+            Note::Where(text) => text.to_string(),
+            Note::Utility { sweep } if evaluation => format!("U^π{}{here}", subscript(sweep)),
+            Note::Utility { sweep } => format!("U{}{here}", subscript(sweep)),
+            Note::QValue { sweep, action } => {
+                let q = sweep.map_or("Q".to_string(), |k| format!("Q{}", subscript(k)));
+                format!("{q}({here}, {})", action.name())
+            }
+            Note::Arrow => format!("π{here}"),
+        }
     }
 
     /// The sentence that explains one matched mistake.
@@ -594,7 +630,8 @@ impl Exercise {
         let value = c.value.show(d);
         let here = label(self.state);
         let fixed = self.question.stage == Stage::FixedPoint;
-        let where_ = if fixed { &c.note } else { "" };
+        let note = self.note(c, label);
+        let where_ = if fixed { note.as_str() } else { "" };
         match c.diagnosis {
             Diagnosis::NoDiscount => format!(
                 "Your number is what the update gives without the discount ({value}{where_}): you forgot the discount γ = {}; every γ·U(s') term must be multiplied by it.",
@@ -629,8 +666,7 @@ impl Exercise {
                         "Your arrow is the greedy action after sweep {other} ({value}): the question asks about the arrow after sweep {asked}."
                     ),
                     _ => format!(
-                        "Your number is {} = {value}, the value of sweep {other}: the question asks about sweep {asked}.",
-                        c.note
+                        "Your number is {note} = {value}, the value of sweep {other}: the question asks about sweep {asked}."
                     ),
                 }
             }
@@ -638,8 +674,7 @@ impl Exercise {
                 "Your number is what in-place updates give ({value}): each new value used at once, row by row from the top left. Synchronous value iteration computes every value of sweep k from the values of sweep k − 1 only."
             ),
             Diagnosis::WrongAction => format!(
-                "Your number is {} = {value}, the value of another action: the question asks about {}.",
-                c.note,
+                "Your number is {note} = {value}, the value of another action: the question asks about {}.",
                 match self.question.ask {
                     Ask::QValue(a) => a.name(),
                     _ => "another action",
@@ -731,19 +766,11 @@ fn resolve_policy(grid: &Gridworld, solver: &Solver) -> Result<Option<Policy>, E
 /// The numbers every applicable mistake gives.
 fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec<Candidate>, ExerciseError> {
     let grid = ctx.grid;
-    let label = aima_label(grid);
     let mut out = Vec::new();
     let ask = q.ask;
     let vi_utility = ask == Ask::Utility && ctx.policy.is_none();
     let terminal = ctx.model.is_terminal(s);
-    let evaluation = ctx.policy.is_some();
-    let u_name = |k: usize| {
-        if evaluation {
-            format!("U^π{}{}", subscript(k), label(s))
-        } else {
-            format!("U{}{}", subscript(k), label(s))
-        }
-    };
+    let this_cell = Note::Where(", with the mistake in this cell's equation only");
     if !terminal {
         for (alter, diagnosis) in [
             (Alter::NoDiscount, Diagnosis::NoDiscount),
@@ -753,7 +780,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
             out.push(Candidate {
                 diagnosis,
                 value: ctx.value(s, ask, read, alter, false),
-                note: ", with the mistake in this cell's equation only".to_string(),
+                note: this_cell,
                 sweep: None,
             });
         }
@@ -761,21 +788,21 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
             out.push(Candidate {
                 diagnosis: Diagnosis::MeanNotMax,
                 value: ctx.value(s, ask, read, Alter::Correct, true),
-                note: ", with the mistake in this cell's equation only".to_string(),
+                note: this_cell,
                 sweep: None,
             });
         }
         if let Ask::QValue(a) = ask {
             for b in Action::ALL {
                 if b != a {
-                    let stage = match q.stage {
-                        Stage::Sweep(k) => format!("Q{}", subscript(k)),
-                        Stage::FixedPoint => "Q".to_string(),
+                    let sweep = match q.stage {
+                        Stage::Sweep(k) => Some(k),
+                        Stage::FixedPoint => None,
                     };
                     out.push(Candidate {
                         diagnosis: Diagnosis::WrongAction,
                         value: ctx.value(s, Ask::QValue(b), read, Alter::Correct, false),
-                        note: format!("{stage}({}, {})", label(s), b.name()),
+                        note: Note::QValue { sweep, action: b },
                         sweep: None,
                     });
                 }
@@ -806,9 +833,12 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                 };
                 if let Some(value) = value {
                     let note = match ask {
-                        Ask::Utility => u_name(other),
-                        Ask::QValue(a) => format!("Q{}({}, {})", subscript(other), label(s), a.name()),
-                        Ask::GreedyAction => format!("π{}", label(s)),
+                        Ask::Utility => Note::Utility { sweep: other },
+                        Ask::QValue(a) => Note::QValue {
+                            sweep: Some(other),
+                            action: a,
+                        },
+                        Ask::GreedyAction => Note::Arrow,
                     };
                     out.push(Candidate {
                         diagnosis: Diagnosis::WrongSweep,
@@ -827,7 +857,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                 out.push(Candidate {
                     diagnosis: Diagnosis::InPlace,
                     value,
-                    note: String::new(),
+                    note: Note::Nothing,
                     sweep: None,
                 });
             }
@@ -850,7 +880,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                     out.push(Candidate {
                         diagnosis,
                         value: other.value(s, ask, &u, Alter::Correct, false),
-                        note: ", with the mistake made throughout: the fixed point of that model".to_string(),
+                        note: Note::Where(", with the mistake made throughout: the fixed point of that model"),
                         sweep: None,
                     });
                 }
@@ -861,7 +891,7 @@ fn candidates(ctx: &Context, q: &Question, s: usize, read: &[f64]) -> Result<Vec
                     out.push(Candidate {
                         diagnosis: Diagnosis::MeanNotMax,
                         value: Expected::Number(u[s]),
-                        note: ", averaging throughout: the utility of the uniform random policy".to_string(),
+                        note: Note::Where(", averaging throughout: the utility of the uniform random policy"),
                         sweep: None,
                     });
                 }

@@ -36,8 +36,19 @@
 //!
 //! **Sheets** ([`sheet`]): a layout's questions with their answers as
 //! Markdown or LaTeX, student version and solutions.
+//!
+//! **Grading** ([`grade`]): one answer or a class's worth, each read from
+//! the fields a person types (a cell as a sheet prints it, a sweep or the
+//! fixed point, an action, a policy, the number), graded by one
+//! [`grade::Grader`] and tallied per question.
+//!
+//! **Decimals.** Sheets print their answers to [`DEFAULT_DECIMALS`] decimals
+//! and the command line grades at the same number by default, so an answer
+//! copied from a sheet's solutions is right and one that differs in the
+//! last printed decimal is not.
 
 pub mod check;
+pub mod grade;
 pub mod puzzle;
 pub mod question;
 pub mod sheet;
@@ -51,6 +62,10 @@ use crate::share::ShareError;
 use crate::solve::SolveError;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
+
+/// Decimals a sheet prints its answers to and an answer is graded at by
+/// default (right within half a unit of the last one: ±0.00005).
+pub const DEFAULT_DECIMALS: u8 = 4;
 
 /// What the student's answer shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, PartialOrd, Ord)]
@@ -148,12 +163,41 @@ pub enum ExerciseError {
     SheetSweeps(usize),
     #[error("{0} cells is too many for one sheet (at most {max})", max = sheet::MAX_SHEET_CELLS)]
     SheetCells(usize),
+    #[error("cell {row},{col} is asked twice: name each cell once")]
+    SheetDuplicateCell { row: usize, col: usize },
+    #[error(
+        "Q(s, a) of an action is a number: answer with a number, or name no action to ask which way the arrow points"
+    )]
+    ActionAnswerToQ,
     #[error("the exercise code is damaged: {0}")]
     BadCode(String),
     #[error("the link carries no exercise (no `exercise=` part after the layout)")]
     NoExercise,
     #[error(transparent)]
     Share(#[from] ShareError),
+}
+
+impl ExerciseError {
+    /// The message with the cells it names written by `cell(row, col)`
+    /// (e.g. the command line's `--coords` notation) instead of 0-based
+    /// ROW,COL; a cell outside the grid keeps its ROW,COL, which no
+    /// notation of the grid can write.
+    pub fn message_with(&self, cell: &dyn Fn(usize, usize) -> String) -> String {
+        match self {
+            ExerciseError::Wall { row, col } => format!("cell {} is a wall: ask about an open cell", cell(*row, *col)),
+            ExerciseError::TerminalHasNoActions { row, col } => format!(
+                "cell {} is a terminal: it has no actions, so ask for its utility U instead",
+                cell(*row, *col)
+            ),
+            ExerciseError::PolicyMissing { row, col } => {
+                format!("the policy has no arrow at cell {}", cell(*row, *col))
+            }
+            ExerciseError::SheetDuplicateCell { row, col } => {
+                format!("cell {} is asked twice: name each cell once", cell(*row, *col))
+            }
+            other => other.to_string(),
+        }
+    }
 }
 
 impl crate::i18n::Localize for ExerciseError {

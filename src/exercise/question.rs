@@ -20,6 +20,7 @@
 
 use super::ExerciseError;
 use crate::gridworld::Action;
+use crate::number::{parse_number, NumberSpec};
 use serde::{Deserialize, Serialize};
 
 pub use super::worked::Stage;
@@ -275,15 +276,17 @@ pub enum Answer {
 }
 
 impl Answer {
-    /// "0.75", "-3", "up" (an action name answers the greedy-action question).
+    /// "0.75", "-3", "−3", "3,01" (a decimal comma, as German and Slovenian
+    /// write it: [`crate::number::parse_number`]'s rules), "up" (an action
+    /// name answers the greedy-action question).
     pub fn parse(text: &str) -> Result<Self, ExerciseError> {
         let t = text.trim();
         if let Some(a) = Action::parse(&t.to_ascii_lowercase()) {
             return Ok(Answer::Action(a));
         }
-        match t.replace('−', "-").parse::<f64>() {
-            Ok(x) if x.is_finite() => Ok(Answer::Number(x)),
-            _ => Err(ExerciseError::BadAnswer(text.chars().take(40).collect())),
+        match parse_number(t, &NumberSpec::range(f64::MIN, f64::MAX)) {
+            Ok(x) => Ok(Answer::Number(x)),
+            Err(_) => Err(ExerciseError::BadAnswer(text.chars().take(40).collect())),
         }
     }
 }

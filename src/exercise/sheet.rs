@@ -11,13 +11,19 @@
 //! 3. π*(s), the optimal action.
 //!
 //! Every answer is an [`Exercise`]'s expected value, so a sheet and the
-//! checker agree. Cells are written as AIMA and the robot-world notes do:
-//! (column, row), 1-based from the bottom left (the notes' s31 is (3,1)).
+//! checker agree. Cells are written in the sheet's [`CoordStyle`]; by
+//! default as AIMA and the robot-world notes do: (column, row), 1-based
+//! from the bottom left (the notes' s31 is (3,1)). The tables' row and
+//! column headings count the same way, and every label a sheet prints
+//! ("U₂(3,1)", "(3,1)") reads back to its cell with
+//! [`CoordStyle::parse_cell`]. Answers are printed to
+//! [`DEFAULT_DECIMALS`](super::DEFAULT_DECIMALS) decimals unless asked otherwise.
 
 use super::check::{Exercise, Expected};
 use super::question::{Ask, Question, Solver, Stage};
-use super::worked::{aima_label, short, Combine, WorkedUpdate};
-use super::ExerciseError;
+use super::worked::{short, style_label, Combine, WorkedUpdate};
+use super::{ExerciseError, DEFAULT_DECIMALS};
+use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::{Cell, Gridworld, NoiseModel, RewardConvention};
 use crate::report::fmt_value;
 use crate::solve;
@@ -36,10 +42,12 @@ pub const MAX_SHEET_SWEEPS: usize = 20;
 pub struct SheetOptions {
     /// U₁ … U_K are asked (0: no value-iteration questions).
     pub sweeps: usize,
-    /// (row, col), 0-based from the top; `None`: the default cells.
+    /// (row, col), 0-based from the top, each at most once; `None`: the default cells.
     pub cells: Option<Vec<(usize, usize)>>,
     /// Decimals of the answers.
     pub decimals: u8,
+    /// How the sheet writes cells.
+    pub coords: CoordStyle,
 }
 
 impl Default for SheetOptions {
@@ -47,7 +55,8 @@ impl Default for SheetOptions {
         SheetOptions {
             sweeps: 2,
             cells: None,
-            decimals: 4,
+            decimals: DEFAULT_DECIMALS,
+            coords: CoordStyle::AimaXy,
         }
     }
 }
@@ -90,6 +99,11 @@ impl Sheet {
         };
         if cells.len() > MAX_SHEET_CELLS {
             return Err(ExerciseError::SheetCells(cells.len()));
+        }
+        for (i, &(row, col)) in cells.iter().enumerate() {
+            if cells[..i].contains(&(row, col)) {
+                return Err(ExerciseError::SheetDuplicateCell { row, col });
+            }
         }
         let question = |row, col, ask, stage| Question {
             row,
@@ -152,7 +166,7 @@ impl Sheet {
 
     /// Every answer, in the order of the sheet.
     pub fn answers(&self) -> Vec<SheetAnswer> {
-        let label = aima_label(&self.grid);
+        let label = self.label();
         self.parts
             .iter()
             .flat_map(|p| p.exercises.iter())
@@ -169,17 +183,23 @@ impl Sheet {
         usize::from(self.options.decimals)
     }
 
+    /// Cells as the sheet writes them.
+    fn label(&self) -> impl Fn(usize) -> String + '_ {
+        style_label(&self.grid, self.options.coords)
+    }
+
     /// The sheet as Markdown.
     pub fn to_markdown(&self, solutions: bool) -> String {
         let g = &self.grid;
-        let label = aima_label(g);
+        let style = self.options.coords;
+        let label = self.label();
         let d = self.decimals();
         let mut out = String::new();
         let kind = if solutions { "solutions" } else { "exercises" };
         let _ = writeln!(out, "# {} — {kind}\n", g.name());
-        out.push_str(&setting_text(g, false));
+        out.push_str(&setting_text(g, style, false));
         out.push_str("\n\n");
-        out.push_str(&markdown_layout(g));
+        out.push_str(&markdown_layout(g, style));
         out.push('\n');
         let mut n = 0;
         for (i, part) in self.parts.iter().enumerate() {
@@ -205,7 +225,7 @@ impl Sheet {
             let _ = writeln!(out, "## Tables\n");
             for (title, utility) in self.tables(false) {
                 let _ = writeln!(out, "{title}:\n");
-                out.push_str(&markdown_values(g, &utility, d));
+                out.push_str(&markdown_values(g, style, &utility, d));
                 out.push('\n');
             }
         }
@@ -215,16 +235,17 @@ impl Sheet {
     /// The sheet as a LaTeX document (article class, amsmath).
     pub fn to_latex(&self, solutions: bool) -> String {
         let g = &self.grid;
-        let label = aima_label(g);
+        let style = self.options.coords;
+        let label = self.label();
         let d = self.decimals();
         let mut out = String::new();
         let kind = if solutions { "Solutions" } else { "Exercises" };
         out.push_str("\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n");
         let _ = writeln!(out, "\\title{{{} --- {kind}}}", latex_escape(g.name()));
         out.push_str("\\date{}\n\\begin{document}\n\\maketitle\n\n");
-        out.push_str(&setting_text(g, true));
+        out.push_str(&setting_text(g, style, true));
         out.push_str("\n\n");
-        out.push_str(&latex_layout(g));
+        out.push_str(&latex_layout(g, style));
         out.push('\n');
         for part in &self.parts {
             let _ = writeln!(out, "\\section{{{}}}", latex_escape(part.title));
@@ -252,7 +273,7 @@ impl Sheet {
             out.push_str("\\section{Tables}\n");
             for (title, utility) in self.tables(true) {
                 let _ = writeln!(out, "{title}:\n");
-                out.push_str(&latex_values(g, &utility, d));
+                out.push_str(&latex_values(g, style, &utility, d));
                 out.push('\n');
             }
         }
@@ -367,7 +388,7 @@ fn latex_quantity(e: &Exercise, label: &dyn Fn(usize) -> String) -> String {
 }
 
 /// The layout's parameters in words (LaTeX: with its math).
-fn setting_text(g: &Gridworld, latex: bool) -> String {
+fn setting_text(g: &Gridworld, style: CoordStyle, latex: bool) -> String {
     let p = g.params();
     let n = p.noise;
     let moves = if n == 0.0 {
@@ -390,7 +411,7 @@ fn setting_text(g: &Gridworld, latex: bool) -> String {
             ),
         }
     };
-    let label = aima_label(g);
+    let label = style_label(g, style);
     let terminals: Vec<String> = (0..g.cells().len())
         .filter_map(|i| match g.cells()[i] {
             Cell::Terminal(v) => Some(format!("{} at {}", short(v), label(i))),
@@ -452,7 +473,12 @@ fn setting_text(g: &Gridworld, latex: bool) -> String {
             capitalise(&moves)
         )),
         rewards,
-        esc("Cells are written (column, row), counted from 1 at the bottom left (the notes' s31 is (3,1)).")
+        esc(match style {
+            CoordStyle::AimaXy =>
+                "Cells are written (column, row), counted from 1 at the bottom left (the notes' s31 is (3,1)).",
+            CoordStyle::ZeroXy => "Cells are written (column, row), counted from 0 at the bottom left.",
+            CoordStyle::RowCol => "Cells are written (row, column), counted from 1 at the top left.",
+        })
     )
 }
 
@@ -481,28 +507,46 @@ fn cell_text(cell: Cell) -> String {
     }
 }
 
-fn markdown_layout(g: &Gridworld) -> String {
-    markdown_table(g, |r, c| cell_text(g.cell(r, c)))
+fn markdown_layout(g: &Gridworld, style: CoordStyle) -> String {
+    markdown_table(g, style, |r, c| cell_text(g.cell(r, c)))
 }
 
-fn markdown_values(g: &Gridworld, u: &[f64], d: usize) -> String {
-    markdown_table(g, |r, c| match g.cell(r, c) {
+fn markdown_values(g: &Gridworld, style: CoordStyle, u: &[f64], d: usize) -> String {
+    markdown_table(g, style, |r, c| match g.cell(r, c) {
         Cell::Wall => "#".into(),
         _ => fmt_value(u[g.index(r, c)], d),
     })
 }
 
-/// A table with AIMA's coordinates: columns 1.. from the left, rows from the bottom.
-fn markdown_table(g: &Gridworld, text: impl Fn(usize, usize) -> String) -> String {
+/// A column's heading in `style`: the number a cell label of that column has.
+fn column_heading(style: CoordStyle, c: usize) -> usize {
+    match style {
+        CoordStyle::AimaXy | CoordStyle::RowCol => c + 1,
+        CoordStyle::ZeroXy => c,
+    }
+}
+
+/// A row's heading in `style`: the number a cell label of that row has.
+fn row_heading(g: &Gridworld, style: CoordStyle, r: usize) -> usize {
+    match style {
+        CoordStyle::AimaXy => g.rows() - r,
+        CoordStyle::ZeroXy => g.rows() - 1 - r,
+        CoordStyle::RowCol => r + 1,
+    }
+}
+
+/// A table headed with the sheet's coordinates (the notes': columns 1.. from
+/// the left, rows 1.. from the bottom).
+fn markdown_table(g: &Gridworld, style: CoordStyle, text: impl Fn(usize, usize) -> String) -> String {
     let mut out = String::from("| |");
     for c in 0..g.cols() {
-        let _ = write!(out, " {} |", c + 1);
+        let _ = write!(out, " {} |", column_heading(style, c));
     }
     out.push_str("\n|---|");
     out.push_str(&"---|".repeat(g.cols()));
     out.push('\n');
     for r in 0..g.rows() {
-        let _ = write!(out, "| **{}** |", g.rows() - r);
+        let _ = write!(out, "| **{}** |", row_heading(g, style, r));
         for c in 0..g.cols() {
             let _ = write!(out, " {} |", text(r, c));
         }
@@ -511,29 +555,29 @@ fn markdown_table(g: &Gridworld, text: impl Fn(usize, usize) -> String) -> Strin
     out
 }
 
-fn latex_layout(g: &Gridworld) -> String {
-    latex_table(g, |r, c| latex_escape(&cell_text(g.cell(r, c))))
+fn latex_layout(g: &Gridworld, style: CoordStyle) -> String {
+    latex_table(g, style, |r, c| latex_escape(&cell_text(g.cell(r, c))))
 }
 
-fn latex_values(g: &Gridworld, u: &[f64], d: usize) -> String {
-    latex_table(g, |r, c| match g.cell(r, c) {
+fn latex_values(g: &Gridworld, style: CoordStyle, u: &[f64], d: usize) -> String {
+    latex_table(g, style, |r, c| match g.cell(r, c) {
         Cell::Wall => "\\#".into(),
         _ => fmt_value(u[g.index(r, c)], d),
     })
 }
 
-fn latex_table(g: &Gridworld, text: impl Fn(usize, usize) -> String) -> String {
+fn latex_table(g: &Gridworld, style: CoordStyle, text: impl Fn(usize, usize) -> String) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
         "\\begin{{center}}\n\\begin{{tabular}}{{r|{}}}",
         "c|".repeat(g.cols())
     );
-    let header: Vec<String> = (0..g.cols()).map(|c| (c + 1).to_string()).collect();
+    let header: Vec<String> = (0..g.cols()).map(|c| column_heading(style, c).to_string()).collect();
     let _ = writeln!(out, " & {} \\\\ \\hline", header.join(" & "));
     for r in 0..g.rows() {
         let row: Vec<String> = (0..g.cols()).map(|c| text(r, c)).collect();
-        let _ = writeln!(out, "{} & {} \\\\ \\hline", g.rows() - r, row.join(" & "));
+        let _ = writeln!(out, "{} & {} \\\\ \\hline", row_heading(g, style, r), row.join(" & "));
     }
     out.push_str("\\end{tabular}\n\\end{center}\n");
     out

@@ -22,8 +22,10 @@
 //!
 //! Cells are named by a label function, so the caller picks the coordinates;
 //! [`aima_label`] writes AIMA's (column, row), 1-based from the bottom left
-//! (the robot-world notes' s31 is (3,1)).
+//! (the robot-world notes' s31 is (3,1)), [`style_label`] any
+//! [`CoordStyle`].
 
+use crate::gridworld::coords::CoordStyle;
 use crate::gridworld::{Action, Gridworld, RewardConvention};
 use crate::report::fmt_value;
 use crate::solve::{ActionRecord, BackupRecord, OutcomeRecord};
@@ -370,9 +372,15 @@ impl WorkedUpdate {
 /// AIMA's coordinates: "(column,row)", 1-based from the bottom left (the
 /// robot-world notes' s31 is "(3,1)"; the app's default coordinate style).
 pub fn aima_label(grid: &Gridworld) -> impl Fn(usize) -> String + '_ {
+    style_label(grid, CoordStyle::AimaXy)
+}
+
+/// Cells as `style` writes them, "(3,3)": what [`CoordStyle::parse_cell`]
+/// reads back, so a label copied from a sheet or an explanation names its cell.
+pub fn style_label(grid: &Gridworld, style: CoordStyle) -> impl Fn(usize) -> String + '_ {
     move |s| {
         let (r, c) = grid.position(s);
-        format!("({},{})", c + 1, grid.rows() - r)
+        style.format(grid, r, c)
     }
 }
 
