@@ -108,3 +108,40 @@ pub fn show_address(url: &str) {
         let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(url));
     }
 }
+
+/// Registers the service worker `sw.js` beside the page (static/sw.js: it
+/// caches the whole build on the first visit, so the app opens and every
+/// tab works offline after one visit). Not in an embedded slide (which
+/// writes nothing of the browser's), nor where the browser has no service
+/// workers (the page then works online only). A failed registration is
+/// reported on the console as a warning, never as an error.
+pub fn register_service_worker() {
+    if embedded_at_start() {
+        return;
+    }
+    let Some(window) = web_sys::window() else { return };
+    let navigator = window.navigator();
+    let Ok(container) = js_sys::Reflect::get(&navigator, &JsValue::from_str("serviceWorker")) else {
+        return;
+    };
+    if container.is_undefined() || container.is_null() {
+        return;
+    }
+    let Ok(register) = js_sys::Reflect::get(&container, &JsValue::from_str("register")) else {
+        return;
+    };
+    let Ok(register) = register.dyn_into::<js_sys::Function>() else {
+        return;
+    };
+    let Ok(promise) = register.call1(&container, &JsValue::from_str("./sw.js")) else {
+        return;
+    };
+    let Ok(promise) = promise.dyn_into::<js_sys::Promise>() else {
+        return;
+    };
+    wasm_bindgen_futures::spawn_local(async move {
+        if let Err(e) = wasm_bindgen_futures::JsFuture::from(promise).await {
+            web_sys::console::warn_2(&"RL Lab: no offline copy:".into(), &e);
+        }
+    });
+}

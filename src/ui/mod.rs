@@ -603,6 +603,7 @@ pub fn start_module(catalogue: &'static [crate::i18n::Resource]) {
 /// switches when they come).
 pub fn start() {
     start_module(&crate::i18n::PAGE_ENGLISH);
+    files::register_service_worker();
     let mounted = Rc::new(std::cell::Cell::new(false));
     let open = move || {
         if !mounted.replace(true) {

@@ -65,7 +65,7 @@ test('Copy link opens the same state in a fresh browser context', async () => {
   await page.getByLabel('Algorithm').selectOption('live');
   await page.getByRole('button', { name: 'Copy link' }).click();
   const link = await page.getByLabel('Share link').inputValue();
-  assert.match(link, /#v2:.*;check=\d+\.[0-9a-f]{8}$/);
+  assert.match(link, /#v2:.*;check=\d+\.[0-9a-f]{8};lang=en$/);
   const want = await allUtilities(page);
   await context.close();
   const fresh = await env.browser.newContext();
@@ -157,7 +157,12 @@ test('exports: PNG, SVG, CSV and LaTeX download non-empty files; My layouts save
   const svg = await download('Export SVG');
   assert.match(await readFile(svg.path, 'utf8'), /^<svg xmlns/);
   const csv = await download('Export CSV');
-  assert.equal((await readFile(csv.path, 'utf8')).trim().split('\n').length, 3);
+  // A header and a line per cell of the 4 × 3 grid, each with its label in
+  // the page's notation, its U and its greedy action.
+  const lines = (await readFile(csv.path, 'utf8')).trim().split('\n');
+  assert.equal(lines.length, 1 + 12);
+  assert.equal(lines[0], 'cell,row,col,type,utility,policy,q_up,q_right,q_down,q_left');
+  assert.match(lines.find((l) => l.startsWith('"(1,1)"')), /^"\(1,1\)",2,0,start,0\.7\d*,up,/);
   const tex = await download('Export LaTeX');
   assert.match(await readFile(tex.path, 'utf8'), /\\begin\{tabular\}/);
   const txt = await download('Download .txt');

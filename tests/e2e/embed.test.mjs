@@ -69,6 +69,13 @@ test('a deck steps the embedded stepper with postMessage and hears where it is',
   assert.equal(r.ok, false);
   assert.match(r.error, /gamma/);
   assert.equal(r.gamma, 0.9);
+  // Out of range: refused with the field's reason, nothing changed.
+  for (const [field, value] of [['gamma', 1.5], ['noise', -1], ['livingReward', 1e9]]) {
+    r = await page.evaluate((cmd) => window.send(cmd), { type: 'set', [field]: value });
+    assert.equal(r.ok, false, `${field} = ${value}`);
+    assert.match(r.error, /out of range.*nothing was changed/);
+    assert.equal(r.gamma, 0.9);
+  }
   r = await page.evaluate(() => window.send({ type: 'teleport' }));
   assert.match(r.error, /unknown command/);
   // Clicked, the frame takes the keyboard shortcuts: Space steps.
@@ -97,7 +104,8 @@ test('an embedded slide writes nothing of the lecturer\'s session, its language 
   await page.waitForFunction(() => localStorage.getItem('rl-lab.lang') === 'en');
   const before = await page.evaluate(() => JSON.stringify(localStorage));
   // The slide, opened in the same browser: another layout, in Slovenian.
-  const src = await linkWith('embed=grid;lang=sl');
+  // (Copy link ends the link with the page's own `;lang=en`: the slide's is Slovenian.)
+  const src = (await linkWith('embed=grid;lang=sl')).replace(';lang=en;', ';');
   const slide = await context.newPage();
   await slide.goto(src);
   await slide.locator('[role=grid]').waitFor();

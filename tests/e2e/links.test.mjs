@@ -86,6 +86,26 @@ test('a damaged link says what is wrong once; a reload does not bring the error 
   await context.close();
 });
 
+test('a link cut in half is refused with a message and the reader\'s own layout stays', async () => {
+  // The reader's own work: the Bridge layout, saved in this browser.
+  const { context, page } = await openApp(env.browser, env.server.url,
+    { permissions: ['clipboard-read', 'clipboard-write'] });
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  const link = await page.getByLabel('Share link').inputValue();
+  await page.getByLabel('Layout', { exact: true }).selectOption('cs188-bridge');
+  await page.waitForFunction(() => (localStorage.getItem('rl-lab.state') || '').includes('Bridge'));
+  const half = link.slice(0, Math.floor(link.length / 2));
+  const other = await context.newPage();
+  await other.goto(half);
+  const alert = other.getByRole('alert').first();
+  await alert.waitFor();
+  assert.match(await alert.innerText(), /damaged/);
+  // Not a 1 × 4 strip with the link's name: the reader's own Bridge grid.
+  assert.equal(await other.getByLabel('Layout', { exact: true }).inputValue(), 'cs188-bridge');
+  assert.ok((await other.evaluate(() => localStorage.getItem('rl-lab.state'))).includes('Bridge'));
+  await context.close();
+});
+
 test('a 100 000-character damaged link is quoted short and the page keeps its width', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url,
     { hash: `#v1:${'q'.repeat(100000)}` });

@@ -10,8 +10,11 @@ const CLI = process.env.RL_LAB_CLI || join(ROOT, 'target', 'release', 'rl-lab');
 
 /** The core's answer, from the command line: k sweeps (or convergence) on a preset. */
 function coreUtilities(preset, sweeps) {
-  const args = ['solve', '--preset', preset, '--format', 'json', '--tolerance', '1e-12'];
+  // Exactly k sweeps, or to convergence with a tight tolerance (the two do
+  // not go together).
+  const args = ['solve', '--preset', preset, '--format', 'json'];
   if (sweeps !== undefined) args.push('--sweeps', String(sweeps));
+  else args.push('--tolerance', '1e-12');
   const out = JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
   const map = {};
   out.utilities.forEach((row, r) => row.forEach((u, c) => { if (u !== null) map[`${r},${c}`] = u; }));
@@ -130,6 +133,12 @@ test('keyboard shortcuts: Space, Shift+Space, Backspace, R, Q, F, ? and Escape',
 test('policy iteration: Evaluate and Improve, changed states highlighted, reaches the optimum', async () => {
   const { context, page, errors } = await openApp(env.browser, env.server.url);
   await stepMode(page, 'policy-iteration');
+  // Improve is not offered before the policy is evaluated, nor is I.
+  assert.equal(await page.getByRole('button', { name: 'Improve' }).isDisabled(), true);
+  await page.locator('body').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('i');
+  assert.match(await page.locator('.last-event').innerText(), /Evaluate first/);
+  assert.doesNotMatch(await page.locator('.step-status').innerText(), /converged|optimal/);
   for (let round = 0; round < 10; round++) {
     await page.getByRole('button', { name: 'Evaluate' }).click();
     await page.getByRole('button', { name: 'Improve' }).click();

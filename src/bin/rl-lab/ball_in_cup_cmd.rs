@@ -201,6 +201,8 @@ struct TrainReport<'a> {
     best_return: f64,
     params: &'a [f64],
     final_params: &'a [f64],
+    /// Stopped by Ctrl-C before all rollouts ran.
+    interrupted: bool,
 }
 
 fn train(args: TrainArgs) -> Result<(), Failure> {
@@ -220,7 +222,18 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
     };
     let (task, theta) = setup.build()?;
     let mut run = PolicySearch::from_theta(task, method, search.config, seed, theta)?;
-    run.train(rollouts);
+    crate::progress::catch_interrupt();
+    let mut progress =
+        crate::progress::Progress::counting(&format!("ball-in-cup {}", method.name()), rollouts, "rollouts");
+    let mut done = 0;
+    while done < rollouts && !crate::progress::interrupted() {
+        let chunk = 10.min(rollouts - done);
+        run.train(chunk);
+        done += chunk;
+        progress.update(done, "");
+    }
+    progress.finish();
+    let rollouts = done;
     let returns = run.returns();
     // At least one rollout ran.
     let best = run.best().expect("a rollout ran");
@@ -235,6 +248,7 @@ fn train(args: TrainArgs) -> Result<(), Failure> {
                 best_return: best.trial.reward,
                 params: &best.theta,
                 final_params: run.theta(),
+                interrupted: crate::progress::interrupted(),
             };
             println!("{}", serde_json::to_string(&report)?);
         }

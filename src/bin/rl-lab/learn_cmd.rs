@@ -150,12 +150,18 @@ struct LearnJson<'a> {
     #[serde(flatten)]
     report: LearnedGrid<'a>,
     last_change: f64,
+    /// Stopped by Ctrl-C before all episodes ran.
+    interrupted: bool,
     returns: &'a [f64],
     learner: &'static str,
     episodes: usize,
     steps: u64,
     seed: u64,
 }
+
+/// Episodes a tabular learner runs between progress updates (and checks
+/// for Ctrl-C): a few milliseconds on the presets.
+const PROGRESS_CHUNK: usize = 1000;
 
 /// The grid fields of a report (not a solver's sweeps and convergence).
 #[derive(Serialize)]
@@ -269,7 +275,13 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
     }
 
     let mut agent = Agent::new(&grid, config)?;
-    agent.run_episodes(args.episodes);
+    crate::progress::catch_interrupt();
+    let mut progress = crate::progress::Progress::new(&format!("learn {name}"), args.episodes);
+    while agent.episodes() < args.episodes && !crate::progress::interrupted() {
+        agent.run_episodes(PROGRESS_CHUNK.min(args.episodes - agent.episodes()));
+        progress.update(agent.episodes(), "");
+    }
+    progress.finish();
     if let Some(path) = &args.save_q {
         write_file(path, &QTable::from_agent(&agent).to_json())?;
     }
@@ -279,6 +291,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
             let json = LearnJson {
                 report: (&report).into(),
                 last_change: report.residual,
+                interrupted: crate::progress::interrupted(),
                 returns: agent.returns(),
                 learner: name,
                 episodes: agent.episodes(),
@@ -364,7 +377,13 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
         })?;
     }
     let mut dqn = Dqn::new(task, config)?;
-    dqn.train_episodes(args.episodes);
+    crate::progress::catch_interrupt();
+    let mut progress = crate::progress::Progress::new("learn dqn", args.episodes);
+    while dqn.episodes().len() < args.episodes && !crate::progress::interrupted() {
+        dqn.train_episodes(10.min(args.episodes - dqn.episodes().len()));
+        progress.update(dqn.episodes().len(), "");
+    }
+    progress.finish();
     let q = dqn.env().q_table(|obs| dqn.q_values(obs));
     let residual = dqn
         .last_batch()
@@ -381,6 +400,7 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
             let json = LearnJson {
                 report: (&report).into(),
                 last_change: report.residual,
+                interrupted: crate::progress::interrupted(),
                 returns: dqn.discounted_returns(),
                 learner: "dqn",
                 episodes: dqn.episodes().len(),

@@ -47,6 +47,8 @@ pub struct Progress {
     bar: Option<ProgressBar>,
     what: String,
     total: u64,
+    /// What is counted: "episodes", "rollouts".
+    unit: &'static str,
     started: Instant,
     /// When the last line was written (`None`: none yet).
     last_line: Option<Instant>,
@@ -54,13 +56,20 @@ pub struct Progress {
 
 impl Progress {
     pub fn new(what: &str, total: usize) -> Progress {
+        Self::counting(what, total, "episodes")
+    }
+
+    /// A progress display that counts `unit` ("rollouts").
+    pub fn counting(what: &str, total: usize, unit: &'static str) -> Progress {
         let total = total as u64;
         let bar = std::io::stderr().is_terminal().then(|| {
             let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
             bar.set_style(
-                ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} episodes, {elapsed} {msg}")
-                    .unwrap_or_else(|_| ProgressStyle::default_bar())
-                    .progress_chars("=> "),
+                ProgressStyle::with_template(&format!(
+                    "{{prefix}} [{{bar:30}}] {{pos}}/{{len}} {unit}, {{elapsed}} {{msg}}"
+                ))
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
             );
             bar.set_prefix(what.to_string());
             bar
@@ -69,6 +78,7 @@ impl Progress {
             bar,
             what: what.to_string(),
             total,
+            unit,
             started: Instant::now(),
             last_line: None,
         }
@@ -85,9 +95,10 @@ impl Progress {
                 if self.last_line.is_none_or(|t| t.elapsed() >= LINE_EVERY) {
                     self.last_line = Some(Instant::now());
                     eprintln!(
-                        "rl-lab: {}: {episodes}/{} episodes, {:.0} s{}{note}",
+                        "rl-lab: {}: {episodes}/{} {}, {:.0} s{}{note}",
                         self.what,
                         self.total,
+                        self.unit,
                         self.started.elapsed().as_secs_f64(),
                         if note.is_empty() { "" } else { ", " }
                     );

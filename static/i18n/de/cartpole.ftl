@@ -106,7 +106,7 @@ cp-integrator-euler = Euler (Gymnasium)
 cp-integrator-semi-implicit = semi-impliziter Euler
 cp-reward = Belohnung
 cp-reward-step = +1 pro Schritt (Gymnasium)
-cp-reward-failure = −1 beim Scheitern (BOXES)
+cp-reward-failure = −1 beim Scheitern (BOXES): eine verzögerte Belohnung, nichts, bis der Stab fällt
 cp-reset-defaults = Auf Standard zurücksetzen
 cp-rejected = { $label } = { $value } abgelehnt: { $error }. Der bisherige Wert { $kept } bleibt.
 cp-max-steps-page = { $label }: auf dieser Seite höchstens { $max } Schritte (längere Episoden würden sie einfrieren); { $kept } bleibt.

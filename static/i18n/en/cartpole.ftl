@@ -106,7 +106,7 @@ cp-integrator-euler = Euler (Gymnasium)
 cp-integrator-semi-implicit = semi-implicit Euler
 cp-reward = Reward
 cp-reward-step = +1 per step (Gymnasium)
-cp-reward-failure = −1 on failure (BOXES)
+cp-reward-failure = −1 on failure (BOXES): a delayed reward, nothing until the pole falls
 cp-reset-defaults = Reset to defaults
 cp-rejected = { $label } = { $value } rejected: { $error }. The previous value { $kept } is kept.
 cp-max-steps-page = { $label }: at most { $max } steps on this page (longer episodes would freeze it); { $kept } is kept.

@@ -27,8 +27,9 @@ lang-file-incomplete = V { $file } { $count ->
         [few] manjkajo { $count } sporočila
        *[other] manjka { $count } sporočil
     } (med njimi { $first }): stara ali prekinjena kopija
+lang-file-cut = { $file } se konča sredi vrstice: prenos je bil prekinjen
 tab-demos = Demonstracije
-tab-deep = Globoko spodbujevalno učenje
+tab-deep = Globoko spodbujevano učenje
 tab-policy-search = Iskanje strategije
-app-subtitle-deep = Globoko spodbujevalno učenje: DQN s ponavljanjem izkušenj (Mnih in sod. 2015) in REINFORCE z mrežo (Williams 1992)
+app-subtitle-deep = Globoko spodbujevano učenje: DQN s ponavljanjem izkušenj (Mnih in sod. 2015) in REINFORCE z mrežo (Williams 1992)
 app-subtitle-policy-search = Žogica v lonček (Kober in Peters 2009)

@@ -108,7 +108,7 @@ cp-integrator-euler = Euler (Gymnasium)
 cp-integrator-semi-implicit = polimplicitni Euler
 cp-reward = Nagrada
 cp-reward-step = +1 na korak (Gymnasium)
-cp-reward-failure = −1 ob neuspehu (BOXES)
+cp-reward-failure = −1 ob neuspehu (BOXES): zakasnjena nagrada, nič, dokler palica ne pade
 cp-reset-defaults = Ponastavi na privzeto
 cp-rejected = { $label } = { $value } zavrnjeno: { $error }. Ostane prejšnja vrednost { $kept }.
 cp-max-steps-page = { $label }: na tej strani največ { $max } korakov (daljše epizode bi jo zamrznile); ostane { $kept }.

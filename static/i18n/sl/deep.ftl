@@ -33,7 +33,7 @@ deep-architecture = { $layers ->
 deep-field-hidden-layers = Skriti sloji
 deep-field-hidden-units = Enot v skritem sloju
 deep-field-learning-rate = Stopnja učenja α (Adam)
-deep-field-discount = Faktor znižanja γ
+deep-field-discount = Faktor zniževanja γ
 deep-field-batch-size = Velikost mini paketa B
 deep-field-replay-capacity = Zmogljivost pomnilnika N
 deep-field-learning-starts = Učenje se začne pri |D| =
@@ -142,7 +142,7 @@ deep-catch-policy-note-pi = ← levo, • ostani, → desno: najverjetnejša pot
 ## Krivulje učenja
 deep-charts-heading = Krivulje učenja
 deep-chart-episode = epizoda
-deep-chart-return = Nagrada na epizodo (drseče povprečje { $window })
+deep-chart-return = Celotna nagrada na epizodo (drseče povprečje { $window })
 deep-chart-loss = Povprečna izguba na epizodo
 deep-chart-value = Povprečni max Q(s, a) na epizodo
 deep-chart-value-baseline = Povprečni V(s) osnovnice na epizodo

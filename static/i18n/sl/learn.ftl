@@ -46,7 +46,7 @@ learn-status-counts = { $episodes ->
        *[other] { $steps } korakov
     }
 learn-status-in-episode = {" "}(epizoda { $episode }: korak { $step })
-learn-status-mean-return = , povprečni izkupiček zadnjih { $n } epizod = { $mean }
+learn-status-mean-return = , povprečna znižana nagrada zadnjih { $n } epizod = { $mean }
 learn-running = Teče: epizoda { $done } od { $target }
 learn-animating = Animacija ene epizode …
 learn-ran = { $episodes } epizod v { $ms } ms
@@ -73,8 +73,8 @@ explain-target = cilj r + γ·{ $next } = { $target }; α = { $alpha } pri N = {
 explain-traces-rule = δ = r + γ·{ $next } − { $entry }; vsak vnos x se premakne za α·δ·e(x), e je sled upravičenosti
 explain-model-rule = N(s,a) in N(s,a,s′) štejeta prehod; P̂(s′|s,a) = N(s,a,s′)/N(s,a); U se izračuna iz P̂ in r̂ po vsaki epizodi
 explain-planning = nato { $n } posodobitev načrtovanja iz naučenega modela
-explain-end-terminal = epizoda { $episode } se je končala po { $steps } korakih (doseženo končno stanje), izkupiček G = { $return }
-explain-end-cap = epizoda { $episode } se je končala po { $steps } korakih (omejitev korakov), izkupiček G = { $return }
+explain-end-terminal = epizoda { $episode } se je končala po { $steps } korakih (doseženo končno stanje), znižana nagrada G = { $return }
+explain-end-cap = epizoda { $episode } se je končala po { $steps } korakih (omejitev korakov), znižana nagrada G = { $return }
 learn-model-label = Naučeni model
 learn-model-heading = Naučeni model P̂(s′ | { $cell }, a)
 learn-model-action = Dejanje a
@@ -134,8 +134,8 @@ learn-random-start = Naključen začetek (katera koli prosta celica)
 
 ## Grafi
 chart-learning-curves = Krivulje učenja
-chart-returns-title = Izkupiček na epizodo (drseče povprečje { $window })
-chart-returns-label = Izkupiček na epizodo v { $n } epizodah, z drsečim povprečjem
+chart-returns-title = Znižana nagrada na epizodo (drseče povprečje { $window })
+chart-returns-label = Znižana nagrada na epizodo v { $n } epizodah, z drsečim povprečjem
 chart-rms-title = RMS-napaka naučene U glede na { $reference }
 chart-rms-label = RMS-napaka naučenih vrednosti glede na { $reference } v { $n } epizodah
 chart-episode = epizoda
@@ -166,6 +166,8 @@ learn-clear-loaded = Skrij naloženo tabelo Q
 q-table-not-json = { $file } ni veljaven JSON: { $detail }
 q-table-not-q-table = { $file } ni tabela Q RL Laba (njena oblika je »{ $found }«, pričakovana »rl-lab-q-table«).
 q-table-version = { $file } je v različici oblike { $version }; ta RL Lab bere različico 1.
+q-table-no-version = { $file } nima različice oblike; tabela Q RL Laba ima "version": 1.
+q-table-bad-version = { $file } navaja različico oblike { $found }; tabela Q RL Laba ima "version": 1.
 q-table-actions = { $file }: akcije morajo biti naštete kot up, right, down, left (so { $found }).
 q-table-shape-rows = { $file } pravi { $rows } × { $cols }, njen q pa ima { $got } vrstic.
 q-table-shape-entries = { $file } pravi { $rows } × { $cols }, vrstica { $row } njenega q pa ima { $got } vnosov.

@@ -107,23 +107,23 @@ ps-run-no-catch = še brez ulova
 ps-run-line = { $n } od { $budget ->
         [one] { $budget } poskusa
        *[other] { $budget } poskusov
-    }, posodobitev: { $updates }; najboljši donos { $best }; { $catch }.
-ps-curves-empty = Donos na poskus: učenja še ni bilo.
-ps-curves = Donos na poskus, { $count ->
+    }, posodobitev: { $updates }; najboljša celotna nagrada { $best }; { $catch }.
+ps-curves-empty = Celotna nagrada na poskus: učenja še ni bilo.
+ps-curves = Celotna nagrada na poskus, { $count ->
         [one] en učenec
         [two] dva učenca
         [few] { $count } učenci
        *[other] { $count } učencev
     }: { $a } { $b } { $c }
 ps-update-none = { $method } še ni posodobil strategije.
-ps-update-power = Posodobitev { $update } učenca { $method } je utežila doslej najboljše poskuse (σ = { $count }); ujetih: { $caught }; donosi od { $lo } do { $hi }.
+ps-update-power = Posodobitev { $update } učenca { $method } je utežila doslej najboljše poskuse (σ = { $count }); ujetih: { $caught }; celotne nagrade od { $lo } do { $hi }.
 ps-update-fd = Posodobitev { $update } učenca { $method } je uporabila { $count ->
         [one] { $count } poskus
         [two] { $count } poskusa
         [few] { $count } poskuse
        *[other] { $count } poskusov
-    } (θᵢ in njegove motnje); ujetih: { $caught }; donosi od { $lo } do { $hi }.
-ps-update-reinforce = Posodobitev { $update } učenca { $method } je uporabila paket (število poskusov: { $count }); ujetih: { $caught }; donosi od { $lo } do { $hi }.
+    } (θᵢ in njegove motnje); ujetih: { $caught }; celotne nagrade od { $lo } do { $hi }.
+ps-update-reinforce = Posodobitev { $update } učenca { $method } je uporabila paket (število poskusov: { $count }); ujetih: { $caught }; celotne nagrade od { $lo } do { $hi }.
 
 ## The reward formula
 ps-formula = r(t_c = { $t } s) = exp(−{ $alpha }·({ $xc } − { $xb })² − { $alpha }·({ $yc } − { $yb })²) = { $r }
@@ -173,7 +173,7 @@ ps-default-settings = Privzete nastavitve
 ps-files = Učenje kot datoteka
 ps-download-run = Prenesi učenje (JSON)
 ps-load-run = Naloži učenje
-ps-files-hint = Datoteka vsebuje vse, kar določa učenje: nalogo s τ_s in T, prikaz (vaš ali vgrajeni), K, učence, njihove nastavitve in seme. rl-lab ball-in-cup train --learner power --params DATOTEKA --format json ponovi učenje PoWER in izpiše enake donose.
+ps-files-hint = Datoteka vsebuje vse, kar določa učenje: nalogo s τ_s in T, prikaz (vaš ali vgrajeni), K, učence, njihove nastavitve in seme. rl-lab ball-in-cup train --learner power --params DATOTEKA --format json ponovi učenje PoWER in izpiše enake celotne nagrade.
 ps-file-failed = { $name }: { $reason }
 ps-load-failed = Datoteka { $name } ni bila naložena: { $reason }. Pogled ostaja, kakršen je bil.
 ps-loaded-builtin = Naloženo učenje { $name }: vgrajeni prikaz, seme { $seed }, poskus traja { $duration } s. Pritisnite Uči, da ga ponovite.
@@ -193,12 +193,12 @@ ps-step-update = Ena posodobitev
 ps-reset = Ponastavi
 ps-stale = To učenje je potekalo z drugimi nastavitvami, drugo začetno strategijo ali drugimi učenci; Uči začne novo.
 ps-progress = Poskusi: { $method }
-ps-chart-title = Donos J na poskus
+ps-chart-title = Celotna nagrada J na poskus
 ps-chart-x = poskus
-ps-chart-y = donos J
+ps-chart-y = celotna nagrada J
 ps-chart-best = (najboljši doslej)
 ps-chart-catch = { $method }: prvi ulov, poskus { $k }
-ps-chart-hint = Vsaka oznaka je donos enega poskusa (PoWER ●, končne razlike ▲, REINFORCE ×); črta je doslej najboljši; navpična črtkana črta označi prvi ulov učenca. Končne razlike za vsak gradient porabijo 1 + p poskusov: θᵢ in njegovih p motenj; PoWER posodobi θ po vsakem poskusu iz σ doslej najboljših.
+ps-chart-hint = Vsaka oznaka je celotna nagrada enega poskusa (PoWER ●, končne razlike ▲, REINFORCE ×); črta je doslej najboljši; navpična črtkana črta označi prvi ulov učenca. Končne razlike za vsak gradient porabijo 1 + p poskusov: θᵢ in njegovih p motenj; PoWER posodobi θ po vsakem poskusu iz σ doslej najboljših.
 ps-update-heading = Poskusi ene posodobitve
 ps-update-learner = Učenec
 ps-update-empty = Posodobitve še ni: pritisnite Ena posodobitev ali Uči.
@@ -243,6 +243,7 @@ error-primitive-too-many = prikaz ima lahko največ { $max } vzorcev, dano je { 
 error-primitive-not-finite = vzorec prikaza { $index }: čas in obe koordinati morata biti končni
 error-primitive-times = vzorec prikaza { $index }: časi morajo naraščati (t = { $time } s po { $previous } s)
 error-primitive-demonstration-length = prikaz traja { $value } s; trajati mora med 0,1 in 10 s
+error-primitive-too-many-steps = prilagajanje prikaza dolžine { $duration } s s korakom { $step } s ima več kot { $max } korakov
 error-primitive-singular = prilagajanje prikaza po metodi najmanjših kvadratov je singularno
 error-search-config = nastavitev iskanja { $label } ({ $name }) = { $value } je zunaj obsega
 error-search-name-step-size = velikost koraka α
