@@ -720,6 +720,38 @@ fn grade_joins_a_cell_an_unquoted_comma_split_and_refuses_a_row_with_too_many_fi
 }
 
 #[test]
+fn grade_numbers_each_row_by_its_line_in_the_file_through_blank_lines_and_crlf_line_ends() {
+    let text = "student,cell,sweep,answer\r\n\r\nana,(3,3),2,0.7520\r\n\r\n\r\nbor,(9,9),2,1\r\n";
+    let path = temp_file("crlf.csv", text);
+    let v = rl_lab_json(&[
+        "exercise",
+        "grade",
+        "--preset",
+        "aima-4x3",
+        "--answers",
+        path.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2, "{v}");
+    assert_eq!(
+        (rows[0]["input_row"].as_u64(), rows[0]["correct"].as_bool()),
+        (Some(3), Some(true))
+    );
+    assert_eq!(rows[1]["input_row"].as_u64(), Some(6));
+    assert!(
+        rows[1]["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("row 6: cell (9,9) is outside"),
+        "{}",
+        rows[1]
+    );
+    let _ = std::fs::remove_file(path);
+}
+
+#[test]
 fn grade_refuses_a_header_without_the_columns_it_needs_and_names_them() {
     let path = temp_file("no-answer.csv", "student,cell,sweep\nana,(1,1),2\n");
     fails_with(

@@ -304,18 +304,29 @@ fn grade_rows(text: &str, shown: &str, grader: &mut Grader) -> Result<Vec<Row>, 
         )));
     }
     let columns = Columns::of(&header, shown)?;
+    // The line a record starts on, counted here: the reader's own count
+    // misses blank lines and `\r\n` line ends, and a record's position may
+    // be the line end before it.
+    let newlines: Vec<usize> = text.match_indices('\n').map(|(i, _)| i).collect();
+    let line_of = |byte: u64| {
+        let mut at = usize::try_from(byte).unwrap_or(text.len()).min(text.len());
+        while text.as_bytes().get(at).is_some_and(|b| matches!(b, b'\r' | b'\n')) {
+            at += 1;
+        }
+        newlines.partition_point(|&i| i < at) as u64 + 1
+    };
     let grid = grader.grid().clone();
     let style = coords();
     let mut rows = Vec::new();
     let mut record = csv::StringRecord::new();
     loop {
-        let number = reader.position().line();
+        let number = line_of(reader.position().byte());
         match reader.read_record(&mut record) {
             Ok(false) => break,
             Ok(true) => {}
             Err(e) => {
                 // A broken record (say, bad quoting) is that row's error.
-                let at = e.position().map_or(number, |p| p.line());
+                let at = e.position().map_or(number, |p| line_of(p.byte()));
                 rows.push(Row {
                     number: at,
                     input: Input::of(&columns, &csv::StringRecord::new()),
@@ -324,7 +335,7 @@ fn grade_rows(text: &str, shown: &str, grader: &mut Grader) -> Result<Vec<Row>, 
                 continue;
             }
         }
-        let number = record.position().map_or(number, |p| p.line());
+        let number = record.position().map_or(number, |p| line_of(p.byte()));
         let record = mend(&record, delimiter);
         let input = Input::of(&columns, &record);
         let extra = record.iter().skip(header.len()).any(|f| !f.is_empty());
