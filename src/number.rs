@@ -110,10 +110,7 @@ pub fn parse_number(text: &str, spec: &NumberSpec) -> Result<f64, NumberError> {
     if t.is_empty() {
         return Err(NumberError::Empty);
     }
-    let mut s = t.replace(['−', '–'], "-");
-    if !s.contains('.') && s.matches(',').count() == 1 {
-        s = s.replace(',', ".");
-    }
+    let s = normalise(t);
     // Rust's parser also takes "inf" and "NaN": a person typing them did not mean a value.
     let looks_numeric = s
         .chars()
@@ -134,6 +131,13 @@ pub fn parse_number(text: &str, spec: &NumberSpec) -> Result<f64, NumberError> {
     if spec.whole && v.fract() != 0.0 {
         return Err(NumberError::NotWhole { value: v });
     }
+    // A fraction f64 cannot hold (1.0000000000000001, 1e-400) is still a fraction.
+    if spec.whole && whole_value(&s) == Whole::Fraction {
+        return Err(NumberError::NotANumber {
+            text: excerpt(t, 24),
+            whole: true,
+        });
+    }
     if !spec.admits(v) {
         return Err(NumberError::OutOfRange { value: v, spec: *spec });
     }
@@ -147,22 +151,88 @@ pub fn parse_whole(text: &str, min: u64, max: u64) -> Result<u64, NumberError> {
     if t.is_empty() {
         return Err(NumberError::Empty);
     }
-    let digits = t.strip_prefix('+').unwrap_or(t);
-    match digits.parse::<u64>() {
+    let out_of_range = |value: f64| NumberError::OutOfRange {
+        value,
+        spec: NumberSpec::whole(min as f64, max as f64),
+    };
+    // (`u64`'s parser takes one leading `+` itself.)
+    match t.parse::<u64>() {
         Ok(v) if (min..=max).contains(&v) => Ok(v),
-        Ok(v) => Err(NumberError::OutOfRange {
-            value: v as f64,
-            spec: NumberSpec::whole(min as f64, max as f64),
-        }),
-        // A fraction or a negative number is a number, just not an allowed one.
+        Ok(v) => Err(out_of_range(v as f64)),
+        // Another spelling of a whole number (7.0, 1e3, −0) is that number,
+        // exactly; a negative or too large one is out of range.
         Err(_) => match parse_number(t, &NumberSpec::whole(f64::MIN, f64::MAX)) {
-            Ok(v) => Err(NumberError::OutOfRange {
-                value: v,
-                spec: NumberSpec::whole(min as f64, max as f64),
-            }),
+            Ok(v) => match whole_value(&normalise(t)) {
+                Whole::Exact(n) if (min..=max).contains(&n) => Ok(n),
+                _ => Err(out_of_range(v)),
+            },
             Err(NumberError::NotANumber { text, .. }) => Err(NumberError::NotANumber { text, whole: true }),
             Err(e) => Err(e),
         },
+    }
+}
+
+/// The typed text with the typographic minus and a lone decimal comma
+/// made Rust's `-` and `.`.
+fn normalise(t: &str) -> String {
+    let s = t.replace(['−', '–'], "-");
+    if !s.contains('.') && s.matches(',').count() == 1 {
+        s.replace(',', ".")
+    } else {
+        s
+    }
+}
+
+/// What whole number a decimal spelling is, digit for digit (f64 rounds
+/// 1.0000000000000001 to 1 and 1e-400 to 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Whole {
+    /// In 0..=u64::MAX.
+    Exact(u64),
+    /// A whole number below 0 or above u64::MAX.
+    Outside,
+    /// Not a whole number, or not a decimal spelling.
+    Fraction,
+}
+
+/// `s`: an optional sign, digits with at most one `.`, an optional exponent.
+fn whole_value(s: &str) -> Whole {
+    let (negative, unsigned) = match s.as_bytes().first() {
+        Some(b'-') => (true, &s[1..]),
+        Some(b'+') => (false, &s[1..]),
+        _ => (false, s),
+    };
+    let (mantissa, exponent) = match unsigned.split_once(['e', 'E']) {
+        Some((m, e)) => (m, e),
+        None => (unsigned, "0"),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = format!("{int}{frac}");
+    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return Whole::Fraction;
+    }
+    let significant = digits.trim_start_matches('0');
+    if significant.is_empty() {
+        return Whole::Exact(0);
+    }
+    let kept = significant.trim_end_matches('0');
+    let trailing_zeros = (significant.len() - kept.len()) as i64;
+    // value = kept × 10^shift.
+    let exponent = match exponent.parse::<i64>() {
+        Ok(e) => e.clamp(-1_000_000, 1_000_000),
+        Err(_) if exponent.starts_with('-') => -1_000_000,
+        Err(_) => 1_000_000,
+    };
+    let shift = exponent - frac.len() as i64 + trailing_zeros;
+    if shift < 0 {
+        return Whole::Fraction;
+    }
+    if negative || kept.len() as i64 + shift > 20 {
+        return Whole::Outside;
+    }
+    match format!("{kept}{}", "0".repeat(shift as usize)).parse::<u64>() {
+        Ok(n) => Whole::Exact(n),
+        Err(_) => Whole::Outside,
     }
 }
 
@@ -303,6 +373,55 @@ mod tests {
             "0 is out of range: it must lie in [1, 10]"
         );
         assert!(parse_whole("-3", 1, 10).is_err());
+    }
+
+    #[test]
+    fn a_whole_number_field_refuses_a_fraction_too_fine_or_too_small_for_f64() {
+        let steps = NumberSpec::whole(0.0, 100_000.0);
+        let tiny = format!("0.{}1", "0".repeat(400));
+        for text in ["1.0000000000000001", tiny.as_str(), "1e-400", "12345678901234567.5"] {
+            let e = parse_number(text, &steps).unwrap_err();
+            assert!(
+                matches!(e, NumberError::NotANumber { whole: true, .. }),
+                "{text}: {e:?}"
+            );
+            assert!(e.to_string().ends_with("is not a whole number"), "{e}");
+            assert!(parse_whole(text, 0, 100_000).is_err(), "{text}");
+        }
+        // Whole numbers however spelt.
+        for (text, n) in [
+            ("7.0", 7.0),
+            ("1e3", 1000.0),
+            ("100e-2", 1.0),
+            ("0.5e1", 5.0),
+            ("-0", 0.0),
+            ("0e-400", 0.0),
+        ] {
+            assert_eq!(parse_number(text, &steps), Ok(n), "{text}");
+        }
+    }
+
+    #[test]
+    fn parse_whole_reads_every_spelling_parse_number_reads_as_a_whole_number() {
+        assert_eq!(parse_whole("7.0", 0, 10), Ok(7));
+        assert_eq!(parse_whole("1e3", 0, 10_000), Ok(1000));
+        assert_eq!(parse_whole("-0", 0, 10), Ok(0));
+        assert_eq!(parse_whole("1.8446744073709551615e19", 0, u64::MAX), Ok(u64::MAX));
+        assert_eq!(
+            parse_whole("1e3", 0, 10).unwrap_err().to_string(),
+            "1000 is out of range: it must lie in [0, 10]"
+        );
+        assert!(parse_whole("1e20", 0, u64::MAX).is_err());
+        assert!(parse_whole("-1e0", 0, 10).is_err());
+    }
+
+    #[test]
+    fn parse_whole_refuses_a_doubled_sign() {
+        assert!(matches!(
+            parse_whole("++5", 0, 10),
+            Err(NumberError::NotANumber { whole: true, .. })
+        ));
+        assert_eq!(parse_whole("+5", 0, 10), Ok(5));
     }
 
     #[test]

@@ -150,31 +150,59 @@ pub fn decode(fragment: &str) -> Result<Gridworld, ShareError> {
     decode_with(fragment).map(|(g, _)| g)
 }
 
-/// Reads a fragment and its extra settings.
-pub fn decode_with(fragment: &str) -> Result<(Gridworld, Vec<(String, String)>), ShareError> {
-    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+/// The body of a fragment (the layout and the settings made with it, after
+/// the prefix) and the settings added after its check, once the fragment
+/// is known to be whole: a `v2:` link that passes its check, or a `v1:`
+/// link. A `v1:` link that carries a check is a `v2:` link whose `2` was
+/// changed, and is refused like any other changed byte.
+fn body_of(fragment: &str) -> Result<(&str, &str), ShareError> {
     if fragment.len() > MAX_FRAGMENT_LEN {
         return Err(ShareError::TooLong(fragment.len()));
     }
-    let (body, unchecked) = if fragment.starts_with(PREFIX) {
+    if fragment.starts_with(PREFIX) {
         let (checked, rest) = verify(fragment)?;
-        (&checked[PREFIX.len()..], rest)
-    } else {
-        (fragment.strip_prefix(PREFIX_V1).ok_or(ShareError::UnknownFormat)?, "")
-    };
+        return Ok((&checked[PREFIX.len()..], rest));
+    }
+    let body = fragment.strip_prefix(PREFIX_V1).ok_or(ShareError::UnknownFormat)?;
+    let carries_check = body
+        .split(';')
+        .skip(1)
+        .any(|part| part.split_once('=').map_or(part, |(k, _)| k) == CHECK_KEY);
+    if carries_check {
+        return Err(ShareError::Damaged {
+            length: fragment.len(),
+            made: fragment.len(),
+        });
+    }
+    Ok((body, ""))
+}
+
+/// Reads a fragment and its extra settings.
+pub fn decode_with(fragment: &str) -> Result<(Gridworld, Vec<(String, String)>), ShareError> {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    let (body, unchecked) = body_of(fragment)?;
+    // Where a part (a slice of the fragment) starts in it, for a located error.
+    let start_of = |part: &str| (part.as_ptr() as usize).wrapping_sub(fragment.as_ptr() as usize);
+    let unescape_part = |part: &str| unescape(part).map_err(|e| e.located(fragment, start_of(part)));
     let mut parts = body.split(';');
-    let grid = layout::parse(&unescape(parts.next().unwrap_or(""))?)?;
+    let grid = layout::parse(&unescape_part(parts.next().unwrap_or(""))?)?;
     let mut extras = Vec::new();
     for part in parts.chain(unchecked.split(';').skip(1)) {
         let (k, v) = part.split_once('=').unwrap_or((part, ""));
-        extras.push((unescape(k)?, unescape(v)?));
+        extras.push((unescape_part(k)?, unescape_part(v)?));
     }
     Ok((grid, extras))
 }
 
 /// The value of one `;key=value` setting of a fragment, read without
 /// parsing the layout (the language or the embed mode is wanted before the
-/// layout is); `None` when absent or damaged.
+/// layout is); `None` when absent or when its escapes are damaged.
+///
+/// It is read from a link that fails its check too: the language, the view
+/// and the embed mode say how the page shows the link's error (an embedded
+/// slide writes nothing even when its link is damaged). What a link
+/// *carries* — demonstrations, an exercise — is read with
+/// [`checked_extra`], never from a damaged link.
 pub fn extra(fragment: &str, key: &str) -> Option<String> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
     if fragment.len() > MAX_FRAGMENT_LEN {
@@ -183,23 +211,61 @@ pub fn extra(fragment: &str, key: &str) -> Option<String> {
     if key == CHECK_KEY {
         return None;
     }
-    fragment.split(';').skip(1).find_map(|part| {
+    find_setting(fragment.split(';').skip(1), key)
+}
+
+/// The value of one `;key=value` setting of a whole link: of a `v2:` link
+/// that passes its check (its checked settings, then those added after the
+/// check) or of a `v1:` link; `None` when absent, or when the link is cut
+/// short or changed (a part of it is never taken for the whole).
+pub fn checked_extra(fragment: &str, key: &str) -> Option<String> {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    if key == CHECK_KEY {
+        return None;
+    }
+    let (body, unchecked) = body_of(fragment).ok()?;
+    find_setting(body.split(';').skip(1).chain(unchecked.split(';').skip(1)), key)
+}
+
+fn find_setting<'a>(mut parts: impl Iterator<Item = &'a str>, key: &str) -> Option<String> {
+    parts.find_map(|part| {
         let (k, v) = part.split_once('=').unwrap_or((part, ""));
         (unescape(k).ok()? == key).then(|| unescape(v).ok()).flatten()
     })
 }
 
+impl ShareError {
+    /// A [`ShareError::BadEscape`] at byte `at` of a part that starts at
+    /// byte `start` of `fragment`, as the character of the fragment it is
+    /// (counted from 1, as a person counts them in the link).
+    fn located(self, fragment: &str, start: usize) -> ShareError {
+        match self {
+            ShareError::BadEscape(at) => ShareError::BadEscape(
+                fragment
+                    .get(..start.wrapping_add(at))
+                    .map_or(at, |before| before.chars().count())
+                    + 1,
+            ),
+            other => other,
+        }
+    }
+}
+
+/// Undoes [`escape`]; a bad escape is [`ShareError::BadEscape`] at the
+/// byte offset of its `%` in `body` (see [`ShareError::located`]).
 fn unescape(body: &str) -> Result<String, ShareError> {
     let bytes = body.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = bytes
-                .get(i + 1..i + 3)
-                .ok_or(ShareError::BadEscape(PREFIX.len() + i + 1))?;
-            let text = std::str::from_utf8(hex).map_err(|_| ShareError::BadEscape(PREFIX.len() + i + 1))?;
-            let value = u8::from_str_radix(text, 16).map_err(|_| ShareError::BadEscape(PREFIX.len() + i + 1))?;
+            let hex = bytes.get(i + 1..i + 3).ok_or(ShareError::BadEscape(i))?;
+            let text = std::str::from_utf8(hex).map_err(|_| ShareError::BadEscape(i))?;
+            // (`from_str_radix` would take a sign: `%+1`.)
+            if !text.bytes().all(|b| b.is_ascii_hexdigit()) {
+                return Err(ShareError::BadEscape(i));
+            }
+            let value = u8::from_str_radix(text, 16).map_err(|_| ShareError::BadEscape(i))?;
             out.push(value);
             i += 3;
         } else {
@@ -308,6 +374,50 @@ mod tests {
         let (old, extras) = decode_with(&v1).unwrap();
         assert_eq!(old, g);
         assert_eq!(extras, vec![("mode".to_string(), "value-iteration".to_string())]);
+    }
+
+    #[test]
+    fn a_v2_link_whose_2_is_changed_to_1_is_refused() {
+        let g = PRESETS[0].layout();
+        let f = encode_with(&g, &[("mode", "value-iteration".into())]);
+        let changed = f.replacen("v2:", "v1:", 1);
+        let e = decode_with(&changed).unwrap_err();
+        assert!(matches!(e, ShareError::Damaged { .. }), "{e:?}");
+        assert_eq!(
+            e.to_string(),
+            crate::i18n::tr(crate::i18n::Lang::En, "error-link-changed")
+        );
+        assert_eq!(checked_extra(&changed, "mode"), None);
+    }
+
+    #[test]
+    fn a_setting_a_link_carries_is_read_only_from_a_whole_link() {
+        let g = PRESETS[0].layout();
+        let f = encode_with(&g, &[("demos", "2.0-UURR".into())]);
+        assert_eq!(checked_extra(&f, "demos").as_deref(), Some("2.0-UURR"));
+        assert_eq!(checked_extra(&format!("#{f}"), "demos").as_deref(), Some("2.0-UURR"));
+        // Cut inside the demonstrations, or with one of them changed.
+        let cut = &f[..f.find("UURR").unwrap() + 2];
+        assert_eq!(checked_extra(cut, "demos"), None);
+        assert_eq!(checked_extra(&f.replacen("UURR", "UURD", 1), "demos"), None);
+        // Settings added by hand after the check, and v1 links, as before.
+        let added = format!("{f};lang=sl");
+        assert_eq!(checked_extra(&added, "lang").as_deref(), Some("sl"));
+        assert_eq!(checked_extra(&added, "demos").as_deref(), Some("2.0-UURR"));
+        assert_eq!(checked_extra("v1:.;demos=2.0-U", "demos").as_deref(), Some("2.0-U"));
+        assert_eq!(checked_extra(&f, "check"), None);
+        // `extra` still reads how to show a damaged link.
+        assert_eq!(extra(&format!("{cut};lang=sl"), "lang").as_deref(), Some("sl"));
+    }
+
+    #[test]
+    fn a_bad_escape_is_located_at_its_percent_sign_in_the_link() {
+        // Counted in characters, in the settings too.
+        assert_eq!(decode("v1:é%"), Err(ShareError::BadEscape(5)));
+        assert_eq!(decode("#v1:.;mode=%zz"), Err(ShareError::BadEscape(11)));
+        assert_eq!(decode("v1:.;k%4=v"), Err(ShareError::BadEscape(7)));
+        // A sign is not a hex digit.
+        assert_eq!(decode("v1:%+2"), Err(ShareError::BadEscape(4)));
     }
 
     #[test]

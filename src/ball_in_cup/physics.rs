@@ -290,10 +290,13 @@ impl CupParams {
         Ok(())
     }
 
-    /// The steps of a rollout, round(T / τ_s) (at least 1).
+    /// The steps of a rollout, round(T / τ_s) (at least 1; more than
+    /// [`MAX_ROLLOUT_STEPS`] are counted as one more, and so are infinitely
+    /// many: a τ_s of 5e-324 makes T / τ_s overflow).
     pub fn steps(&self) -> usize {
         let n = (self.duration / self.time_step).round();
-        if n.is_finite() && n >= 1.0 {
+        if n >= 1.0 {
+            // `as` saturates: ∞ becomes usize::MAX.
             (n as usize).min(MAX_ROLLOUT_STEPS + 1)
         } else {
             1
@@ -524,6 +527,20 @@ fn resolve_contacts(p: &CupParams, s: &mut CupState) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_time_step_so_small_that_t_over_it_overflows_is_too_many_steps() {
+        let p = CupParams {
+            time_step: 5e-324,
+            ..CupParams::default()
+        };
+        assert_eq!(p.steps(), MAX_ROLLOUT_STEPS + 1);
+        assert!(
+            matches!(p.validate(), Err(CupParamsError::TooManySteps { .. })),
+            "{:?}",
+            p.validate()
+        );
+    }
 
     #[test]
     fn defaults_validate_and_hang_clear_of_the_cup() {

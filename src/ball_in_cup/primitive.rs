@@ -58,7 +58,7 @@
 //! differentiated accelerations, is what keeps a jittery mouse trace usable.
 
 use super::maths::{exp, least_squares, Vec2};
-use super::physics::CupParams;
+use super::physics::{CupParams, MAX_ROLLOUT_STEPS};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -142,6 +142,13 @@ pub enum PrimitiveError {
     },
     /// The demonstration's length τ (s) outside [0.1, 10].
     DemonstrationLength(f64),
+    /// The teach-in of a demonstration of τ = `duration` s at a time step
+    /// of `time_step` s would take more than `max` steps.
+    TooManySteps {
+        duration: f64,
+        time_step: f64,
+        max: usize,
+    },
     Singular,
 }
 
@@ -187,6 +194,14 @@ impl crate::i18n::Localize for PrimitiveError {
             PrimitiveError::DemonstrationLength(v) => {
                 Text::new("error-primitive-demonstration-length").num("value", *v, 2)
             }
+            PrimitiveError::TooManySteps {
+                duration,
+                time_step,
+                max,
+            } => Text::new("error-primitive-too-many-steps")
+                .val("duration", *duration)
+                .val("step", *time_step)
+                .arg("max", *max),
             PrimitiveError::Singular => Text::new("error-primitive-singular"),
         }
     }
@@ -578,7 +593,17 @@ pub fn teach_in(
     if !(time_step.is_finite() && time_step > 0.0 && time_step <= shape.duration / 10.0) {
         return Err(PrimitiveError::Duration(shape.duration));
     }
-    let steps = (shape.duration / time_step).round() as usize;
+    // The rollout's own bound: a tiny τ_s (valid for a short T) would make
+    // the basis over τ billions of steps long.
+    let steps = (shape.duration / time_step).round();
+    if steps > MAX_ROLLOUT_STEPS as f64 {
+        return Err(PrimitiveError::TooManySteps {
+            duration: shape.duration,
+            time_step,
+            max: MAX_ROLLOUT_STEPS,
+        });
+    }
+    let steps = steps as usize;
     let basis = PrimitiveBasis::new(shape, time_step, steps)?;
     let goal = demo.positions[demo.positions.len() - 1];
     let k = basis_count;
@@ -627,6 +652,26 @@ mod tests {
             start: Vec2::new(0.1, -0.2),
             learn_goal: true,
         }
+    }
+
+    #[test]
+    fn a_teach_in_at_a_time_step_too_small_for_the_demonstration_is_refused_not_attempted() {
+        let demo = crate::ball_in_cup::fields::built_in_demonstration();
+        for time_step in [5e-324, 1e-9] {
+            let e = teach_in(&demo, BASIS_COUNT, false, time_step).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    PrimitiveError::TooManySteps {
+                        max: MAX_ROLLOUT_STEPS,
+                        ..
+                    }
+                ),
+                "{e:?}"
+            );
+            assert!(e.to_string().contains("more than 200000 steps"), "{e}");
+        }
+        assert!(teach_in(&demo, BASIS_COUNT, false, 1e-4).is_ok());
     }
 
     #[test]

@@ -202,7 +202,14 @@ fn parse_step(v: &Value) -> Result<((usize, usize), Option<Action>), StepProblem
     }
     let index = |field: &'static str| -> Result<usize, StepProblem> {
         let v = map.get(field).ok_or(StepProblem::Missing(field))?;
+        // A whole number written with a point (`2.0`, as some writers do) is that number.
+        let whole_float = || {
+            v.as_f64()
+                .filter(|x| x.fract() == 0.0 && (0.0..9_007_199_254_740_992.0).contains(x))
+                .map(|x| x as u64)
+        };
         v.as_u64()
+            .or_else(whole_float)
             .and_then(|x| usize::try_from(x).ok())
             .ok_or_else(|| StepProblem::BadIndex {
                 field,
@@ -293,6 +300,28 @@ mod tests {
             parse(&to_json(&Demonstrations::default())).unwrap(),
             Demonstrations::default()
         );
+    }
+
+    #[test]
+    fn a_whole_number_written_with_a_point_is_that_cell_and_a_fraction_is_refused() {
+        let d = parse(r#"{"demonstrations": [[{"row": 2.0, "col": 0e0, "action": "up"}, {"row": 1, "col": -0.0}]]}"#)
+            .unwrap();
+        assert_eq!(d.trajectories[0].steps[0].cell(), (2, 0));
+        assert_eq!(d.trajectories[0].end, Some((1, 0)));
+        for bad in ["1.5", "-1", "1e300", "\"2\""] {
+            let text = format!(r#"{{"demonstrations": [[{{"row": {bad}, "col": 0, "action": "up"}}]]}}"#);
+            let e = parse(&text).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    DemoError::Step {
+                        problem: StepProblem::BadIndex { field: "row", .. },
+                        ..
+                    }
+                ),
+                "{bad}: {e:?}"
+            );
+        }
     }
 
     #[test]

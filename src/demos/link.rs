@@ -214,6 +214,11 @@ pub fn decode(text: &str) -> Result<Demonstrations, LinkError> {
                 Some('s') => ((0, 0), 2),
                 _ => (action.delta(), 1),
             };
+            if open_end && i + width >= body.len() {
+                // The last step of a trajectory whose end is unknown: no next cell
+                // (`0.0-U.` went up from the top row, to wherever it went).
+                break;
+            }
             let row = at.0 as isize + delta.0;
             let col = at.1 as isize + delta.1;
             if row < 0 || col < 0 {
@@ -299,6 +304,26 @@ mod tests {
         config.execution = Execution::NoiseFree;
         let d = generate(&g, &config).unwrap();
         assert_eq!(decode(&encode(&d).unwrap()).unwrap(), d);
+    }
+
+    #[test]
+    fn a_trajectory_cut_off_after_a_step_towards_the_edge_round_trips() {
+        for (row, col, action) in [(0, 0, Action::Up), (3, 0, Action::Left)] {
+            let d = Demonstrations::new(vec![Trajectory {
+                steps: vec![
+                    Step {
+                        row: row + 1,
+                        col,
+                        action: Action::Up,
+                    },
+                    Step { row, col, action },
+                ],
+                end: None,
+            }]);
+            let text = encode(&d).unwrap();
+            assert!(text.ends_with('.'), "{text}");
+            assert_eq!(decode(&text), Ok(d), "{text}");
+        }
     }
 
     #[test]

@@ -386,6 +386,10 @@ pub enum CatalogueError {
     /// empty answer, a download cut off between two messages, an old copy).
     #[error("{file} lacks {count} of its messages ({first} among them)")]
     Incomplete { file: String, count: usize, first: String },
+    /// Every message there, but the text stops inside its last line (a
+    /// download cut off in the last message, which would show it cut).
+    #[error("{file} ends in the middle of a line")]
+    CutShort { file: String },
 }
 
 impl Localize for CatalogueError {
@@ -398,6 +402,7 @@ impl Localize for CatalogueError {
                 .arg("file", file.as_str())
                 .arg("count", *count)
                 .arg("first", first.as_str()),
+            CatalogueError::CutShort { file } => Text::new("lang-file-cut").arg("file", file.as_str()),
         }
     }
 }
@@ -406,8 +411,9 @@ impl Localize for CatalogueError {
 /// from, and its text), fetched at run time: the page's files in the
 /// reader's language (one file, `page.ftl`, made of [`PAGE_FILES`]). Every
 /// file is read first; if one is not a catalogue file, or together they
-/// lack a message the module speaks in English ([`CatalogueError`]),
-/// nothing is added. A language this module speaks already is left as it is.
+/// lack a message the module speaks in English, or one stops inside a line
+/// (every catalogue file ends with a line break, so a download cut inside
+/// the last message is caught too) ([`CatalogueError`]), nothing is added. A language this module speaks already is left as it is.
 ///
 /// The texts stay for the page's life (a [`Resource`] borrows its text for
 /// `'static`, as the embedded ones do): each language is added at most
@@ -450,6 +456,9 @@ pub fn add_files(lang: Lang, files: Vec<(&'static str, String, String)>) -> Resu
             count: lacking.len(),
             first: first.clone(),
         });
+    }
+    if let Some((_, from, _)) = files.iter().find(|(_, _, text)| !text.ends_with('\n')) {
+        return Err(CatalogueError::CutShort { file: from.clone() });
     }
     CATALOGUE.with(|c| {
         let mut all = c.get().to_vec();

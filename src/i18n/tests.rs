@@ -215,3 +215,36 @@ fn a_language_fetched_later_is_spoken_from_then_on_and_a_bad_file_adds_nothing()
     assert!(!speaks(Lang::De));
     assert_eq!(tr(Lang::De, "view-load-retry"), "Try again");
 }
+
+/// A download cut inside the last message has every id: the cut is caught
+/// by the line it stops in.
+#[test]
+fn a_catalogue_file_cut_inside_its_last_message_is_refused() {
+    use_catalogue(&PAGE_ENGLISH);
+    let whole: String = PAGE_RESOURCES
+        .iter()
+        .filter(|r| r.0 == Lang::Sl)
+        .map(|r| format!("{}\n", r.2))
+        .collect();
+    let last_line = whole.trim_end().rsplit('\n').next().unwrap();
+    let (id, value) = last_line.split_once(" = ").unwrap();
+    let cut = &whole[..whole.trim_end().len() - value.len() / 2];
+    let err = add_files(
+        Lang::Sl,
+        vec![("page.ftl", "i18n/sl/page.ftl".to_string(), cut.to_string())],
+    )
+    .unwrap_err();
+    assert_eq!(
+        err,
+        CatalogueError::CutShort {
+            file: "i18n/sl/page.ftl".into()
+        },
+        "`{id}` cut"
+    );
+    assert_eq!(
+        err.text().render(Lang::En),
+        "i18n/sl/page.ftl ends in the middle of a line: the download was cut short"
+    );
+    assert!(!speaks(Lang::Sl));
+    assert_eq!(tr(Lang::Sl, id), tr(Lang::En, id));
+}

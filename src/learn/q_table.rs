@@ -37,6 +37,9 @@ pub enum QTableError {
     Format(String),
     #[error("Q table version {0} is not supported (this RL Lab reads version {Q_TABLE_VERSION})")]
     Version(u64),
+    /// No `version` (`None`), or one that is not a whole number ≥ 0 (its JSON text).
+    #[error("the Q table's version is {}: an RL Lab Q table has \"version\": {Q_TABLE_VERSION}", .0.as_deref().unwrap_or("missing"))]
+    BadVersion(Option<String>),
     #[error("the actions must be listed as up, right, down, left; got {0:?}")]
     Actions(Vec<String>),
     #[error("the table says {rows} × {cols} but {problem}")]
@@ -98,6 +101,10 @@ impl QTableError {
                 .arg("file", f())
                 .arg("found", Text::verbatim(found.clone())),
             QTableError::Version(v) => Text::new("q-table-version").arg("file", f()).arg("version", *v),
+            QTableError::BadVersion(None) => Text::new("q-table-no-version").arg("file", f()),
+            QTableError::BadVersion(Some(found)) => Text::new("q-table-bad-version")
+                .arg("file", f())
+                .arg("found", Text::verbatim(crate::number::excerpt(found, 24))),
             QTableError::Actions(found) => Text::new("q-table-actions")
                 .arg("file", f())
                 .arg("found", Text::verbatim(found.join(", "))),
@@ -192,7 +199,10 @@ impl QTable {
         if format != Q_TABLE_FORMAT {
             return Err(QTableError::Format(format.into()));
         }
-        let version = value.get("version").and_then(|v| v.as_u64()).unwrap_or(0);
+        let version = match value.get("version") {
+            None => return Err(QTableError::BadVersion(None)),
+            Some(v) => v.as_u64().ok_or_else(|| QTableError::BadVersion(Some(v.to_string())))?,
+        };
         if version != Q_TABLE_VERSION as u64 {
             return Err(QTableError::Version(version));
         }
@@ -280,6 +290,27 @@ mod tests {
     use super::*;
     use crate::gridworld::presets;
     use crate::learn::{Config, Method};
+
+    #[test]
+    fn a_version_that_is_missing_or_not_a_whole_number_is_named_as_the_file_gives_it() {
+        let head = r#"{"format":"rl-lab-q-table""#;
+        assert_eq!(
+            QTable::from_json(&format!("{head}}}")),
+            Err(QTableError::BadVersion(None))
+        );
+        for (given, shown) in [("1.5", "1.5"), ("\"1\"", "\"1\""), ("-1", "-1"), ("null", "null")] {
+            let e = QTable::from_json(&format!("{head},\"version\":{given}}}")).unwrap_err();
+            assert_eq!(e, QTableError::BadVersion(Some(shown.to_string())));
+            for lang in crate::i18n::Lang::ALL {
+                let text = e.text("q.json").render(lang);
+                assert!(text.starts_with("q.json") && text.contains(shown), "{lang:?}: {text}");
+            }
+        }
+        assert_eq!(
+            QTable::from_json(&format!("{head},\"version\":2}}")),
+            Err(QTableError::Version(2))
+        );
+    }
 
     #[test]
     fn round_trip_of_a_learned_table_and_bad_files() {

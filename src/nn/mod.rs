@@ -106,6 +106,10 @@ pub enum NnError {
     Format(String),
     #[error("network file version {0} is not supported (this RL Lab reads version {NETWORK_FORMAT_VERSION})")]
     Version(u32),
+    /// No `version` (`None`), or one that is not a whole number in u32's
+    /// range (its JSON text).
+    #[error("the network file's version is {}: an RL Lab network file has \"version\": {NETWORK_FORMAT_VERSION}", .0.as_deref().unwrap_or("missing"))]
+    BadVersion(Option<String>),
     #[error("layer {layer}: {what}")]
     Layer { layer: usize, what: String },
 }
@@ -493,9 +497,15 @@ impl Network {
         if format != NETWORK_FORMAT {
             return Err(NnError::Format(format.into()));
         }
-        let version = value.get("version").and_then(|v| v.as_u64()).unwrap_or(0);
-        if version != NETWORK_FORMAT_VERSION as u64 {
-            return Err(NnError::Version(version.min(u32::MAX as u64) as u32));
+        let version = match value.get("version") {
+            None => return Err(NnError::BadVersion(None)),
+            Some(v) => v
+                .as_u64()
+                .and_then(|n| u32::try_from(n).ok())
+                .ok_or_else(|| NnError::BadVersion(Some(crate::number::excerpt(&v.to_string(), 24))))?,
+        };
+        if version != NETWORK_FORMAT_VERSION {
+            return Err(NnError::Version(version));
         }
         let saved: SavedNetwork = serde_json::from_value(value).map_err(|e| NnError::Json(e.to_string()))?;
         let network = Network { layers: saved.layers };

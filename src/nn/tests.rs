@@ -349,6 +349,21 @@ fn json_round_trip_and_malformed_files() {
 }
 
 #[test]
+fn a_network_file_s_version_is_named_as_the_file_gives_it() {
+    let head = "{\"format\":\"rl-lab-network\"";
+    assert_eq!(Network::from_json(&format!("{head}}}")), Err(NnError::BadVersion(None)));
+    for given in ["1.5", "\"1\"", "-1", "null", "4294967297"] {
+        let e = Network::from_json(&format!("{head},\"version\":{given},\"layers\":[]}}")).unwrap_err();
+        assert_eq!(e, NnError::BadVersion(Some(given.to_string())), "{given}");
+        assert!(e.to_string().contains(given), "{e}");
+    }
+    assert_eq!(
+        Network::from_json(&format!("{head},\"version\":4294967295,\"layers\":[]}}")),
+        Err(NnError::Version(u32::MAX))
+    );
+}
+
+#[test]
 fn magnitudes_are_the_absolute_weights_per_unit() {
     let net = Network::new(&[3, 2], Activation::Tanh, Activation::Identity, &mut LabRng::new(4)).unwrap();
     let m = &net.magnitudes()[0];

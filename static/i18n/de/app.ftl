@@ -25,6 +25,7 @@ lang-file-incomplete = In { $file } { $count ->
         [one] fehlt { $count } Meldung
        *[other] fehlen { $count } Meldungen
     } (darunter { $first }): eine alte oder abgebrochene Kopie
+lang-file-cut = { $file } endet mitten in einer Zeile: der Download wurde abgebrochen
 tab-demos = Demonstrationen
 tab-deep = Tiefes bestärkendes Lernen
 tab-policy-search = Strategiesuche

@@ -216,6 +216,7 @@ error-primitive-too-many = eine Vorführung hat höchstens { $max } Abtastwerte,
 error-primitive-not-finite = Abtastwert { $index } der Vorführung: die Zeit und beide Koordinaten müssen endlich sein
 error-primitive-times = Abtastwert { $index } der Vorführung: die Zeiten müssen zunehmen (t = { $time } s nach { $previous } s)
 error-primitive-demonstration-length = die Vorführung dauert { $value } s; sie muss zwischen 0,1 und 10 s dauern
+error-primitive-too-many-steps = die Anpassung einer Vorführung von { $duration } s mit einem Schritt von { $step } s hat mehr als { $max } Schritte
 error-primitive-singular = die Anpassung der Vorführung nach kleinsten Quadraten ist singulär
 error-search-config = die Sucheinstellung { $label } ({ $name }) = { $value } liegt außerhalb des Bereichs
 error-search-name-step-size = die Schrittweite α

@@ -25,6 +25,7 @@ lang-file-incomplete = { $file } lacks { $count ->
         [one] one of its messages
        *[other] { $count } of its messages
     } ({ $first } among them): an old or cut-off copy
+lang-file-cut = { $file } ends in the middle of a line: the download was cut short
 tab-demos = Demonstrations
 tab-deep = Deep RL
 tab-policy-search = Policy search

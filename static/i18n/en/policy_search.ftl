@@ -207,6 +207,7 @@ error-primitive-too-many = a demonstration has at most { $max } samples, got { $
 error-primitive-not-finite = demonstration sample { $index }: the time and both coordinates must be finite
 error-primitive-times = demonstration sample { $index }: times must increase (t = { $time } s after { $previous } s)
 error-primitive-demonstration-length = the demonstration is { $value } s long; it must last between 0.1 and 10 s
+error-primitive-too-many-steps = the teach-in of a demonstration of { $duration } s at a step of { $step } s has more than { $max } steps
 error-primitive-singular = the least-squares fit of the demonstration is singular
 error-search-config = search setting { $label } ({ $name }) = { $value } is out of range
 error-search-name-step-size = the step size α
