@@ -782,6 +782,9 @@ fn bad_questions_are_errors_with_messages() {
 fn answers_parse() {
     assert_eq!(Answer::parse(" 0.75 ").unwrap(), Answer::Number(0.75));
     assert_eq!(Answer::parse("−3").unwrap(), Answer::Number(-3.0));
+    // A decimal comma, as German and Slovenian students write it.
+    assert_eq!(Answer::parse("3,0120").unwrap(), Answer::Number(3.012));
+    assert_eq!(Answer::parse("−0,08").unwrap(), Answer::Number(-0.08));
     assert_eq!(Answer::parse("Up").unwrap(), Answer::Action(Action::Up));
     assert!(Answer::parse("inf").is_err());
     assert!(Answer::parse("seven").is_err());
