@@ -691,7 +691,11 @@ fn temp(name: &str) -> std::path::PathBuf {
 #[test]
 fn cli_demos_then_irl_reproduce_the_goal_and_pit_result() {
     let g = preset("irl-goal-pit");
-    let starts: Vec<String> = left_half(&g).iter().map(|(r, c)| format!("{r},{c}")).collect();
+    // In the notes' (column,row) from the bottom left, as --starts reads them.
+    let starts: Vec<String> = left_half(&g)
+        .iter()
+        .map(|&(r, c)| rl_lab::gridworld::coords::CoordStyle::AimaXy.format(&g, r, c))
+        .collect();
     let starts = starts.join(";");
     let args = [
         "demos",
@@ -913,7 +917,8 @@ fn cli_errors_are_one_line() {
     assert!(err.contains("trajectory 2, step 1: row 1, col 2 is a wall"), "{err}");
     let cases: [&[&str]; 6] = [
         &["irl", "--preset", "irl-goal-pit", "--demos", "/nonexistent/demos.json"],
-        &["demos", "--preset", "irl-goal-pit", "--starts", "1,2"],
+        // (3,4): the wall in the second row from the top, third column.
+        &["demos", "--preset", "irl-goal-pit", "--starts", "3,4"],
         &["demos", "--preset", "irl-goal-pit", "--starts", "4;0"],
         &["demos", "--preset", "irl-goal-pit", "--epsilon", "1.5"],
         &["demos", "--preset", "irl-goal-pit", "--starts", "9,9"],

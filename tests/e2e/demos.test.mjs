@@ -313,7 +313,7 @@ test('the demonstrations file downloads, matches the command line, uploads back;
   assert.deepEqual(parsed.demonstrations[0][0], { row: 4, col: 0, action: parsed.demonstrations[0][0].action });
   // The command line makes the same file from the same settings.
   if (existsSync(CLI)) {
-    const cli = execFileSync(CLI, ['demos', '--preset', 'irl-goal-pit', '--starts', '4,0', '--episodes', '5', '--seed', '0'], { encoding: 'utf8' });
+    const cli = execFileSync(CLI, ['demos', '--preset', 'irl-goal-pit', '--starts', '(1,1)', '--episodes', '5', '--seed', '0'], { encoding: 'utf8' });
     assert.equal(text, cli, 'the browser and `rl-lab demos` agree');
   } else {
     console.log(`# skipped the CLI comparison: no ${CLI}`);

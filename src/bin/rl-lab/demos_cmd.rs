@@ -3,7 +3,8 @@
 //! `rl_lab::demos::file`): `{"demonstrations": [[{"row", "col", "action"}, …,
 //! {"row", "col"}], …]}`, rows top first, 0-based.
 //!
-//! `--starts ROW,COL;ROW,COL…` (0-based, row 0 at the top) names the start
+//! `--starts CELL;CELL…` (in the run's notation, `rl-lab help coords`: the
+//! notes' (column,row) from the bottom left by default) names the start
 //! cells, each getting `--episodes` trajectories (default: the layout's
 //! start cell, or every open cell when it has none). `--policy optimal` is
 //! value iteration's greedy policy, `--epsilon` makes it a noisy expert that
@@ -32,7 +33,8 @@ pub struct DemosArgs {
     /// Probability ε of a uniformly random action instead of the policy's.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     epsilon: f64,
-    /// Start cells as ROW,COL;ROW,COL… (0-based, row 0 at the top).
+    /// Start cells as CELL;CELL…, e.g. (1,1);(2,1) in the notes' (column,row) from the bottom left
+    /// (`rl-lab help coords`).
     #[arg(long)]
     starts: Option<String>,
     /// Trajectories from each start cell.
@@ -48,24 +50,21 @@ pub struct DemosArgs {
     seed: u64,
 }
 
-/// Reads `ROW,COL` (0-based).
-pub fn parse_cell(text: &str) -> Option<(usize, usize)> {
-    let (r, c) = text.trim().split_once(',')?;
-    Some((r.trim().parse().ok()?, c.trim().parse().ok()?))
-}
-
-fn parse_starts(text: &str) -> Result<Vec<(usize, usize)>, Failure> {
-    text.split(';')
-        .filter(|p| !p.trim().is_empty())
-        .map(|p| {
-            parse_cell(p).ok_or_else(|| {
-                Failure(format!(
-                    "--starts: cannot read `{}`: expected ROW,COL;ROW,COL… such as 4,0;2,1 (0-based, row 0 at the top)",
-                    p.trim()
-                ))
-            })
-        })
-        .collect()
+/// Reads `--starts`: cells in the run's notation (`rl-lab help coords`),
+/// separated by `;`, e.g. "(1,1);(2,3)" or "1,1;2,3" in the notes' (column,row).
+fn parse_starts(grid: &Gridworld, text: &str) -> Result<Vec<(usize, usize)>, Failure> {
+    let mut starts: Vec<(usize, usize)> = Vec::new();
+    for part in text.split(';').filter(|p| !p.trim().is_empty()) {
+        let cell = crate::cli::parse_cell(grid, "--starts", part)?;
+        if starts.contains(&cell) {
+            return Err(Failure(format!(
+                "--starts names {} twice",
+                crate::cli::cell_label(grid, cell.0, cell.1)
+            )));
+        }
+        starts.push(cell);
+    }
+    Ok(starts)
 }
 
 fn default_starts(grid: &Gridworld) -> Vec<(usize, usize)> {
@@ -82,9 +81,13 @@ pub fn run(args: DemosArgs) -> Result<(), Failure> {
     let grid = load_layout(&args.layout)?;
     let starts = match &args.starts {
         Some(text) => {
-            let starts = parse_starts(text)?;
+            let starts = parse_starts(&grid, text)?;
             if starts.is_empty() {
-                return Err(Failure("--starts names no cell: give ROW,COL;ROW,COL…".into()));
+                return Err(Failure(format!(
+                    "--starts names no cell: give cells such as {};{} (`rl-lab help coords`)",
+                    crate::cli::cell_label(&grid, grid.rows() - 1, 0),
+                    crate::cli::cell_label(&grid, grid.rows() - 1, 1.min(grid.cols() - 1))
+                )));
             }
             starts
         }

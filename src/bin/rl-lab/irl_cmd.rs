@@ -20,7 +20,6 @@
 //! The run is deterministic: the same files print the same output.
 
 use crate::cli::{load_layout, Failure, LayoutArgs};
-use crate::demos_cmd::parse_cell;
 use clap::ValueEnum;
 use rl_lab::demos::file;
 use rl_lab::irl::{FeatureSet, IrlConfig, IrlMethod, IrlRun, IrlSummary, LOG_LIKELIHOOD_NAME};
@@ -71,8 +70,9 @@ pub struct IrlArgs {
     /// Stopping threshold: maxent ‖∇ℓ‖∞, projection ‖f̃ − μ̄‖₂.
     #[arg(long, allow_negative_numbers = true)]
     tolerance: Option<f64>,
-    /// The cell where the policies' values are compared, ROW,COL (0-based;
-    /// default: the layout's start, else the most common demonstration start).
+    /// The cell where the policies' values are compared, in the run's notation such as
+    /// (1,1) (`rl-lab help coords`; default: the layout's start, else the most common
+    /// demonstration start).
     #[arg(long)]
     start: Option<String>,
     #[arg(long, value_enum, default_value = "table")]
@@ -107,11 +107,7 @@ pub fn run(args: IrlArgs) -> Result<(), Failure> {
         config.tolerance = t;
     }
     let start = match &args.start {
-        Some(text) => Some(parse_cell(text).ok_or_else(|| {
-            Failure(format!(
-                "--start: cannot read `{text}`: expected ROW,COL such as 4,0 (0-based, row 0 at the top)"
-            ))
-        })?),
+        Some(text) => Some(crate::cli::parse_cell(&grid, "--start", text)?),
         None => None,
     };
     let mut run = IrlRun::new(&grid, &demos, &config)?;
@@ -156,9 +152,8 @@ pub fn run(args: IrlArgs) -> Result<(), Failure> {
                     format!("{u:.4}")
                 });
             println!(
-                "under the true reward, from row {}, col {}: U^π̂ = {value}, U* = {:.4}{}\n",
-                v.start.0,
-                v.start.1,
+                "under the true reward, from {}: U^π̂ = {value}, U* = {:.4}{}\n",
+                crate::cli::cell_label(&grid, v.start.0, v.start.1),
                 v.optimal,
                 summary.finite_horizon_plan.map_or(String::new(), |h| format!(
                     " (value iteration on R̂ did not converge: π̂ is the {h}-step policy)"

@@ -103,8 +103,13 @@ fn run_check(args: CheckArgs) -> Result<(), Failure> {
             println!("{}", puzzle.title);
             println!("achieved: {}", if outcome.achieved { "yes" } else { "no" });
             if !outcome.path.is_empty() {
-                let cells: Vec<String> = outcome.path.iter().map(|c| format!("{},{}", c[0], c[1])).collect();
-                println!("path (ROW,COL from the top): {}", cells.join(" → "));
+                let grid = puzzle.layout();
+                let cells: Vec<String> = outcome
+                    .path
+                    .iter()
+                    .map(|c| crate::cli::cell_label(&grid, c[0], c[1]))
+                    .collect();
+                println!("path: {}", cells.join(" → "));
             }
             println!("{}", outcome.explanation);
         }
