@@ -779,7 +779,15 @@ impl DemosLab {
     /// A link opened in the running page (its fragment): its `;demos=` is
     /// read now and applied with its layout (the next [`DemosMsg::Layout`]).
     fn open_link(&mut self, fragment: &str) {
-        let Some(text) = crate::share::extra(fragment, link::KEY) else {
+        // Demonstrations come only from a whole link: a link cut short or
+        // changed says so (the Plan view keeps the reader's own layout) and
+        // opens none, never a part of them.
+        let Some(text) = crate::share::checked_extra(fragment, link::KEY) else {
+            if crate::share::extra(fragment, link::KEY).is_some() {
+                if let Err(e) = crate::share::decode_with(fragment) {
+                    self.notice_error(Text::new("demos-link-bad").arg("error", crate::i18n::Localize::text(&e)));
+                }
+            }
             return;
         };
         match link::decode(&text) {

@@ -363,11 +363,11 @@ test('the share link carries the demonstrations into a fresh browser', async () 
   assert.equal(await p2.getByRole('tab', { name: 'Demonstrations' }).getAttribute('aria-selected'), 'true');
   assert.deepEqual(await boardCells(p2, '.demos-paths'), want);
   await p2.getByRole('status').filter({ hasText: 'Opened 16 demonstrations from the link.' }).waitFor();
-  // A damaged link: a message, the layout, no demonstrations.
+  // A changed link fails its check: a message, no demonstrations.
   const p3 = await fresh.newPage();
   p3.on('console', (m) => { if (m.type() === 'error') errs2.push(m.text()); });
   await p3.goto(link.replace(/;demos=4\.0-/, ';demos=4.0-X'));
-  await p3.getByRole('alert').filter({ hasText: /Could not read the link's demonstrations: trajectory 1, character 5/ }).waitFor();
+  await p3.getByRole('alert').filter({ hasText: /Could not read the link's demonstrations: the link is damaged/ }).waitFor();
   assert.equal(await p3.locator('section.demos').getAttribute('data-demonstrations'), '0');
   assert.deepEqual(errors.concat(errs2), []);
   await fresh.close();

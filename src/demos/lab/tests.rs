@@ -338,6 +338,13 @@ fn the_share_extra_round_trips() {
     // And the Plan view opens the same link on its layout.
     let plan = crate::plan::PlanLab::from_fragment(&fragment, || 0.0);
     assert_eq!(**plan.grid(), *g);
+    // A link cut inside its demonstrations opens none of them, and says so.
+    let at = fragment.find(";demos=").unwrap() + 12;
+    let mut cut = DemosLab::from_fragment(&format!("#{}", &fragment[..at]));
+    cut.apply(DemosMsg::Layout(g.clone()), 0.0);
+    assert!(cut.demonstrations().is_empty());
+    let notice = cut.notice.as_ref().expect("the damage is said").text.render(Lang::En);
+    assert!(notice.contains("damaged"), "{notice}");
 }
 
 #[test]
