@@ -4,11 +4,12 @@
 //   module, the stylesheet, the layouts and the catalogue files): the list
 //   and the version are written into this file after each build by
 //   scripts/offline.sh, so a hall with bad Wi-Fi needs only one earlier visit.
-// - The page itself (a navigation) comes from the network when there is one,
-//   so a new deployment is seen at once, and from the cache when there is
-//   none. Every other file is named by its content hash (trunk's file names),
-//   so the cache never hands an old module to a new page: a new page names
-//   new files, which the new version's install has cached.
+// - Files whose names carry their content hash (trunk's `name-<hash>.js`,
+//   `.wasm`, `.css`) never change: they come from the cache. Every other
+//   file — the page, the views' modules (their names are fixed), the
+//   catalogue files, the layouts — comes from the network when there is one
+//   and from the cache when there is none, so the cache never hands an old
+//   module to a new page, and a new deployment is seen at once.
 // - A new version's install replaces the old cache when it activates.
 // - Every URL is relative to this file: the app works from any sub-folder.
 const VERSION = 'rl-lab-dev';
@@ -30,27 +31,28 @@ self.addEventListener('activate', (event) => {
   );
 });
 
+/** A file named by its content hash (it never changes). */
+const HASHED = /-[0-9a-f]{16}(_bg)?\.[a-z]+$/;
+
 self.addEventListener('fetch', (event) => {
   const request = event.request;
-  if (request.method !== 'GET' || new URL(request.url).origin !== self.location.origin) return;
-  if (request.mode === 'navigate') {
-    // The page: the network's when it answers, else the cached one.
-    event.respondWith(
-      fetch(request)
-        .then((response) => {
-          if (response.ok) {
-            const copy = response.clone();
-            caches.open(VERSION).then((cache) => cache.put(new URL('./', self.location).href, copy));
-          }
-          return response;
-        })
-        .catch(() => caches.match(new URL('./', self.location).href, { ignoreSearch: true })
-          .then((cached) => cached || caches.match(new URL('index.html', self.location).href))),
-    );
+  const url = new URL(request.url);
+  if (request.method !== 'GET' || url.origin !== self.location.origin) return;
+  if (HASHED.test(url.pathname)) {
+    event.respondWith(caches.match(request).then((cached) => cached || fetch(request)));
     return;
   }
-  // Everything else: the cache's copy (content-hashed names), else the network.
+  // The page is cached under its folder's URL ("./"), whatever the query.
+  const key = request.mode === 'navigate' ? new URL('./', self.location).href : request;
   event.respondWith(
-    caches.match(request, { ignoreSearch: false }).then((cached) => cached || fetch(request)),
+    fetch(request)
+      .then((response) => {
+        if (response.ok) {
+          const copy = response.clone();
+          caches.open(VERSION).then((cache) => cache.put(key, copy));
+        }
+        return response;
+      })
+      .catch(() => caches.match(key).then((cached) => cached || Response.error())),
   );
 });

@@ -17,7 +17,7 @@ test('after one visit an offline reload shows the grid and opens every tab', asy
     const keys = (await caches.keys()).filter((k) => k.startsWith('rl-lab-'));
     return keys.length === 1 ? (await (await caches.open(keys[0])).keys()).map((r) => r.url) : [];
   });
-  assert.ok(cached.some((u) => /rl-lab-deep-[0-9a-f]+_bg\.wasm$/.test(u)), 'the Deep RL module is cached');
+  assert.ok(cached.some((u) => /rl-lab-deep(-[0-9a-f]+)?_bg\.wasm$/.test(u)), 'the Deep RL module is cached');
   assert.ok(cached.some((u) => /i18n\/sl\/page\.ftl$/.test(u)), 'the Slovenian catalogue is cached');
   await context.setOffline(true);
   await page.reload();
