@@ -724,6 +724,12 @@ impl PolicySearchLab {
         self.notice = None;
         let fresh = self.runs.is_empty() || self.runs_stale();
         self.ensure_runs();
+        if fresh && self.animation.shown.shown != Shown::Start {
+            // The rollout shown was one of the runs just replaced: the same
+            // kind of rollout of the new runs (θ_0 until they have one).
+            let (shown, playing) = (self.animation.shown.shown, self.animation.playing);
+            self.show(shown, playing);
+        }
         if self.runs.is_empty() {
             return;
         }

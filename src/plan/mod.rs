@@ -530,6 +530,9 @@ impl PlanLab {
                     self.editor.text_box = TextBox::of(&self.problem.grid);
                 }
                 self.stepping.lecture.unconverge();
+                // What the last step said ("converged", "the policy is
+                // optimal") was of the model before the change.
+                self.stepping.last_event = Text::empty();
                 if self.exercise.open {
                     self.exercise.rebuild(&self.problem.grid);
                 }
@@ -564,6 +567,8 @@ impl PlanLab {
         }
         self.stepping.running = false;
         self.stepping.history_view = None;
+        // The last step was of another lecture.
+        self.stepping.last_event = Text::empty();
         if self.exercise.open {
             self.exercise.rebuild(&self.problem.grid);
         }
@@ -1396,6 +1401,92 @@ mod tests {
         // Then Improve is an improvement.
         apply(&mut lab, [PlanMsg::Step(StepKind::Improve)]);
         assert_eq!(lab.stepping.lecture.improvements(), 1);
+    }
+
+    #[test]
+    fn evaluate_and_improve_outside_policy_iteration_change_nothing() {
+        let mut lab = PlanLab::new();
+        apply(
+            &mut lab,
+            [
+                PlanMsg::SetMode(Mode::Step(StepChoice::PrioritizedSweeping)),
+                PlanMsg::Step(StepKind::Sweep),
+            ],
+        );
+        let before = lab.stepping.lecture.clone();
+        // An exact evaluation of "no policy" (action 0 everywhere) used to
+        // replace prioritized sweeping's values.
+        apply(
+            &mut lab,
+            [PlanMsg::Step(StepKind::Evaluate), PlanMsg::Step(StepKind::Improve)],
+        );
+        assert_eq!(lab.stepping.lecture, before);
+        assert_eq!(lab.stepping.lecture.evaluations(), 0);
+    }
+
+    #[test]
+    fn back_after_a_parameter_change_claims_no_convergence_under_the_new_model() {
+        let mut lab = PlanLab::new();
+        apply(&mut lab, [PlanMsg::SetMode(Mode::Step(StepChoice::ValueIteration))]);
+        let mut sweeps = 0;
+        while !lab.stepping.lecture.is_converged() {
+            apply(&mut lab, [PlanMsg::Step(StepKind::Sweep)]);
+            sweeps += 1;
+            assert!(sweeps < 1000);
+        }
+        // One more sweep: Back returns to a converged state of γ = 1 ...
+        apply(&mut lab, [PlanMsg::Step(StepKind::Sweep), PlanMsg::SetDiscount(0.5)]);
+        assert!(!lab.stepping.lecture.is_converged());
+        apply(&mut lab, [PlanMsg::Step(StepKind::Back)]);
+        // ... which is not converged under γ = 0.5.
+        assert!(!lab.stepping.lecture.is_converged());
+        assert!(!lab.stepping.status().to_string().contains("converged"));
+    }
+
+    #[test]
+    fn improve_after_a_parameter_change_waits_for_a_new_evaluation() {
+        use crate::i18n::Lang;
+        let mut lab = PlanLab::new();
+        apply(
+            &mut lab,
+            [
+                PlanMsg::SetMode(Mode::Step(StepChoice::PolicyIteration)),
+                PlanMsg::Step(StepKind::Evaluate),
+                PlanMsg::SetDiscount(0.5),
+                PlanMsg::Step(StepKind::Improve),
+            ],
+        );
+        // U is U^π of γ = 1: improving against it under γ = 0.5 is no step
+        // of policy iteration (and "no action changed" would prove nothing).
+        assert_eq!(lab.stepping.lecture.improvements(), 0);
+        assert!(lab.stepping.last_event.render(Lang::En).starts_with("Evaluate first"));
+        apply(&mut lab, [PlanMsg::Step(StepKind::Evaluate)]);
+        assert_eq!(lab.stepping.lecture.evaluations(), 2);
+    }
+
+    #[test]
+    fn a_parameter_change_or_an_edit_clears_what_the_last_step_said() {
+        let mut lab = PlanLab::new();
+        apply(
+            &mut lab,
+            [PlanMsg::SetMode(Mode::Step(StepChoice::PrioritizedSweeping))],
+        );
+        let mut steps = 0;
+        while lab.stepping.last_event.id != "event-converged" {
+            apply(&mut lab, [PlanMsg::Step(StepKind::Sweep)]);
+            steps += 1;
+            assert!(steps < 1000);
+        }
+        // "Converged: nothing left to do." is not said of γ = 0.5 ...
+        apply(&mut lab, [PlanMsg::SetDiscount(0.5)]);
+        assert_eq!(lab.stepping.last_event, Text::empty());
+        while lab.stepping.last_event.id != "event-converged" {
+            apply(&mut lab, [PlanMsg::Step(StepKind::Sweep)]);
+        }
+        // ... nor of the new lecture an edit starts (from U = 0).
+        apply(&mut lab, [PlanMsg::ApplyText]);
+        assert_eq!(lab.stepping.lecture.sweeps(), 0);
+        assert_eq!(lab.stepping.last_event, Text::empty());
     }
 
     #[test]

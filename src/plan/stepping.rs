@@ -180,6 +180,12 @@ impl Stepping {
         // Policy iteration ends when an improvement changes no action: the
         // policy is optimal, and another phase would only repeat it.
         let policy_iteration = self.mode == Mode::Step(StepChoice::PolicyIteration);
+        // Evaluate and Improve are policy iteration's phases: another
+        // algorithm has none (an exact evaluation of no policy would replace
+        // its values, under a status that may say "converged").
+        if !policy_iteration && matches!(kind, StepKind::Evaluate | StepKind::Improve) {
+            return;
+        }
         if policy_iteration && self.lecture.is_converged() && kind != StepKind::State {
             self.running = false;
             self.last_event = Text::new("event-pi-done");

@@ -210,9 +210,19 @@ impl<P: Clone> Lecture<P> {
     pub fn can_undo(&self) -> bool {
         !self.undo.is_empty()
     }
-    /// Marks the run as not converged (the model changed under it).
+    /// Marks the run as not converged (the model changed under it): neither
+    /// the current state nor any state Back returns to was found converged
+    /// under the new model, and policy iteration's last evaluation was of
+    /// the old one, so Evaluate comes next (an improvement against the old
+    /// U^π that changed no action would prove nothing).
     pub fn unconverge(&mut self) {
-        self.frame.converged = false;
+        let policy_iteration = self.algorithm == Algorithm::PolicyIteration;
+        for frame in std::iter::once(&mut self.frame).chain(self.undo.iter_mut().map(|(f, _)| f)) {
+            frame.converged = false;
+            if policy_iteration {
+                frame.phase = Phase::Evaluate;
+            }
+        }
     }
     pub fn set_stopping(&mut self, stopping: Stopping) {
         self.stopping = stopping;

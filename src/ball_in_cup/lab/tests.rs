@@ -1008,3 +1008,21 @@ fn a_bad_run_file_is_refused_with_the_reason_and_the_view_is_kept() {
     assert_eq!(en(&lab.notice.clone().unwrap().text), "x.json: NotReadableError");
     assert_eq!(snapshot(&lab), before);
 }
+
+#[test]
+fn fresh_runs_do_not_keep_showing_a_rollout_of_the_runs_they_replace() {
+    let mut lab = PolicySearchLab::new();
+    lab.apply(PolicySearchMsg::StepRollout, 0.0);
+    lab.apply(PolicySearchMsg::StepRollout, 0.0);
+    assert_eq!(lab.animation.shown.rollout, Some(1), "the latest of two rollouts");
+    // Another seed: Train starts fresh runs, with no rollouts yet.
+    lab.apply(PolicySearchMsg::SetSeed(1), 0.0);
+    lab.apply(PolicySearchMsg::Train, 0.0);
+    let m = lab.animation.shown.shown.method().unwrap();
+    assert_eq!(lab.run(m).unwrap().rollouts(), 0);
+    assert_eq!(
+        lab.animation.shown.rollout, None,
+        "no rollout 1 of the new runs to name"
+    );
+    assert_eq!(lab.animation.shown.theta, lab.task.initial_theta());
+}
