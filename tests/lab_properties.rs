@@ -12,8 +12,7 @@
 //! shrinks it to a minimal message sequence, printed with the failure.
 //! `LAB_CASES=1000 cargo test --test lab_properties` searches further (the
 //! same seed, more cases per lab). Two paths the random runs reach seldom
-//! are spelled out as tests of their own; the ones of known bugs in files
-//! this test does not own are ignored, with the reason.
+//! are spelled out as tests of their own.
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
@@ -1197,9 +1196,7 @@ mod demos {
 
     #[test]
     fn demonstrations_name_u_star_only_where_value_iteration_converged() {
-        // Layouts where the intended move is possible (noise below 1): see
-        // the test below for noise 1.
-        let grid = small_grid().prop_filter("noise below 1", |g| g.params().noise < 1.0);
+        let grid = small_grid();
         super::check(
             64,
             (grid, ops(msg(), action().prop_map(DemosMsg::Key), 40, 20, 20)),
@@ -1209,8 +1206,6 @@ mod demos {
 
     /// The minimal case the property found on layouts of noise 1.
     #[test]
-    #[ignore = "known bug in src/demos (not ours to edit): with noise 1 the noise-free recorder stores \
-                a move the layout's model gives probability 0, which the lab's own check refuses"]
     fn a_noise_free_recording_fits_a_layout_of_noise_one() {
         let grid = rl_lab::gridworld::layout::parse("gamma: 0.9\nnoise: 1\n+1 +1\nS +1\n").unwrap();
         let ops = vec![
@@ -1436,8 +1431,6 @@ mod deep {
     /// The path the random runs seldom take: a run solved with one network,
     /// then another network loaded into it.
     #[test]
-    #[ignore = "known bug in src/deep/lab.rs (not ours to edit): a network loaded into a solved run \
-                keeps its \"solved\" status and its passing check, made with the old network"]
     fn deep_rl_forgets_a_solve_when_another_network_is_loaded() {
         let aima = rl_lab::gridworld::presets::find("aima-4x3").unwrap().layout();
         let import = |text: String| {

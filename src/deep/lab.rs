@@ -1041,10 +1041,15 @@ impl DeepLab {
             .join(" → ");
         match run.agent.set_network(network) {
             Ok(()) => {
-                if run.status == RunStatus::Training {
+                // Another network: what the checks found was of the old one.
+                if matches!(run.status, RunStatus::Training | RunStatus::Solved) {
                     run.status = RunStatus::Stopped;
                 }
                 run.check = None;
+                run.last_check = None;
+                run.solved = None;
+                run.best = None;
+                run.returned = None;
                 run.imported = Some(name.clone());
                 self.set_notice(Notice::info(
                     Text::new("deep-import-network-done")

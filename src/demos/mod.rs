@@ -17,7 +17,8 @@
 //! Coordinates are `(row, col)`, row 0 at the top, as everywhere in the
 //! crate. A step is valid on a layout when its cell is an open cell (not a
 //! wall, not a terminal, inside the grid) and each next cell is one the
-//! layout's move can reach, P(s_{k+1} | s_k, a_k) > 0; the end cell may be a
+//! layout's move can reach, P(s_{k+1} | s_k, a_k) > 0, or the cell the action
+//! itself leads to (a noise-free recording); the end cell may be a
 //! terminal. A trajectory without an end cell is taken as cut off after its
 //! last step, its outcome unknown.
 
@@ -175,7 +176,10 @@ impl Demonstrations {
             for (k, (step, next)) in trajectory.steps.iter().zip(nexts).enumerate() {
                 let s = grid.index(step.row, step.col);
                 let target = grid.index(next.0, next.1);
-                let mut possible = false;
+                // A move the layout's noise can make, or the move the action
+                // itself makes (a noise-free recording, which with noise 1
+                // the layout's model never makes).
+                let mut possible = grid.destination(step.row, step.col, step.action) == next;
                 model.for_each_outcome(s, step.action.index(), &mut |o| possible |= o.next == target);
                 if !possible {
                     return Err(at(

@@ -327,6 +327,17 @@ pub fn push_num(out: &mut String, lang: Lang, value: f64, decimals: usize) {
     crate::decimal::push_fixed(out, value, decimals, lang.decimal_separator());
 }
 
+/// Appends [`fmt_num`]'s text with a typographic minus sign (U+2212) for a
+/// negative number, as a number is set on the grid and in charts ("−0.04",
+/// not "-0.04"); machine-readable attributes keep [`push_num`]'s.
+pub fn push_num_set(out: &mut String, lang: Lang, value: f64, decimals: usize) {
+    let start = out.len();
+    push_num(out, lang, value, decimals);
+    if out[start..].starts_with('-') {
+        out.replace_range(start..start + 1, "−");
+    }
+}
+
 /// A number in the short form of messages, in `lang`'s notation.
 pub fn fmt_short(lang: Lang, value: f64) -> String {
     localise_number(lang, &crate::number::short(value))

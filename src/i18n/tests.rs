@@ -248,3 +248,20 @@ fn a_catalogue_file_cut_inside_its_last_message_is_refused() {
     assert!(!speaks(Lang::Sl));
     assert_eq!(tr(Lang::Sl, id), tr(Lang::En, id));
 }
+
+#[test]
+fn numbers_set_on_the_grid_carry_a_minus_sign_not_a_hyphen() {
+    let mut s = String::new();
+    super::push_num_set(&mut s, Lang::En, -10.8249, 2);
+    assert_eq!(s, "−10.82");
+    s.clear();
+    super::push_num_set(&mut s, Lang::Sl, -0.04, 3);
+    assert_eq!(s, "−0,040");
+    s.clear();
+    super::push_num_set(&mut s, Lang::En, 0.5, 1);
+    assert_eq!(s, "0.5");
+    // A number that rounds to zero has no sign at all.
+    s.clear();
+    super::push_num_set(&mut s, Lang::En, -0.0001, 2);
+    assert_eq!(s, "0.00");
+}

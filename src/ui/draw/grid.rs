@@ -5,7 +5,7 @@
 
 use super::{prepare, DrawError};
 use crate::gridworld::{Action, Cell, Gridworld};
-use crate::i18n::{fmt_num, localise_number, push_num, Lang};
+use crate::i18n::{fmt_num, localise_number, push_num_set, with_minus, Lang};
 use crate::ui::{batch, palette};
 use std::cell::RefCell;
 use wasm_bindgen::JsValue;
@@ -267,7 +267,7 @@ fn render(ctx: &CanvasRenderingContext2d, w: f64, h: f64, pic: &GridPicture) -> 
                 if light[i] == want_light {
                     let (x, y) = place(i);
                     texts.push(x + s0 / 2.0, y + s0 / 2.0, |out| {
-                        push_num(out, pic.lang, pic.utility[i], pic.decimals)
+                        push_num_set(out, pic.lang, pic.utility[i], pic.decimals)
                     });
                 }
             }
@@ -387,7 +387,11 @@ fn draw_q_triangles(
                 } else {
                     "#1d1d1f"
                 });
-                ctx.fill_text(&fmt_num(pic.lang, v, pic.decimals), x + s / 2.0, y + s / 2.0)?;
+                ctx.fill_text(
+                    &with_minus(&fmt_num(pic.lang, v, pic.decimals)),
+                    x + s / 2.0,
+                    y + s / 2.0,
+                )?;
             }
             continue;
         };
@@ -436,7 +440,7 @@ fn draw_q_triangles(
                 } else {
                     "#1d1d1f"
                 });
-                ctx.fill_text(&fmt_num(pic.lang, qa, pic.decimals), tx, ty)?;
+                ctx.fill_text(&with_minus(&fmt_num(pic.lang, qa, pic.decimals)), tx, ty)?;
             }
         }
     }
