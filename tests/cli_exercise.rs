@@ -2,6 +2,8 @@
 //! `sheet` read a cell exactly as a sheet prints it (in every `--coords`
 //! notation), grade at the decimals the sheet prints, read decimal commas,
 //! and `grade` marks a class's CSV row by row as `check` and the core do.
+// Native only: it runs the command line and uses native-only dev-dependencies.
+#![cfg(not(target_arch = "wasm32"))]
 
 mod common;
 

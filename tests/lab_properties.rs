@@ -13,6 +13,8 @@
 //! `LAB_CASES=1000 cargo test --test lab_properties` searches further (the
 //! same seed, more cases per lab). Two paths the random runs reach seldom
 //! are spelled out as tests of their own.
+// Native only: proptest is a native-only dev-dependency.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};

@@ -13,6 +13,8 @@
 //!   refused with a message, or (formats without an integrity check) read as
 //!   something that itself round-trips; a `v2:` share link is refused on
 //!   every cut and every changed byte of its checked part.
+// Native only: proptest is a native-only dev-dependency.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::collection::vec;
 use proptest::prelude::*;
