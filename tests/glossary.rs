@@ -153,3 +153,19 @@ fn german_uses_one_term_per_concept() {
 fn english_uses_one_term_per_concept() {
     check("en", ENGLISH);
 }
+
+#[test]
+fn the_deep_rl_subtitle_names_both_of_its_learners_in_every_language() {
+    // The page's header is the same whichever learner the view has chosen.
+    for lang in ["en", "sl", "de"] {
+        let subtitle = lines(lang)
+            .into_iter()
+            .find(|(file, _, v)| file == "app.ftl" && v.contains("mnih"))
+            .map(|(_, _, v)| v)
+            .unwrap_or_default();
+        assert!(
+            subtitle.contains("dqn") && subtitle.contains("reinforce"),
+            "{lang}: {subtitle}"
+        );
+    }
+}

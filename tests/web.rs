@@ -275,11 +275,12 @@ fn the_wasm_sweep_agrees_with_the_per_state_backup() {
     assert_eq!(rl_lab::workloads::sweep_self_check(), 0);
 }
 
-/// The exercise mode in the page: the asked number leaves the grid, and a
-/// number that leaves out γ is diagnosed as such (γ = 0.9 on AIMA's grid:
+/// The exercise mode in the page: the grid shows the values the update
+/// reads, the answer is not among them, and a number that leaves out γ is
+/// diagnosed as such (γ = 0.9 on AIMA's grid:
 /// U₂(3,3) = −0.04 + 0.9·0.792 = 0.6728; without γ, 0.752).
 #[wasm_bindgen_test]
-async fn an_exercise_hides_the_asked_number_and_diagnoses_the_missing_discount() {
+async fn an_exercise_shows_the_values_its_update_reads_and_diagnoses_the_missing_discount() {
     let root = mount().await;
     let exact: HtmlInputElement = root
         .query_selector("#discount-exact")
@@ -294,7 +295,12 @@ async fn an_exercise_hides_the_asked_number_and_diagnoses_the_missing_discount()
     yew::scheduler::flush().await;
     click(&cell(&root, 0, 2));
     yew::scheduler::flush().await;
-    assert_eq!(cell(&root, 0, 2).get_attribute("data-utility").as_deref(), Some(""));
+    // The grid shows U₁, the asked cell's own too (its update reads it); the
+    // answer, U₂, is not on the grid.
+    assert_eq!(
+        cell(&root, 0, 2).get_attribute("data-utility").as_deref(),
+        Some("-0.04")
+    );
     let answer: HtmlInputElement = root
         .query_selector("#exercise-answer")
         .unwrap()

@@ -220,8 +220,13 @@ async fn a_short_cartpole_run_completes_and_draws_its_charts_and_replay_memory()
     assert_eq!(data(&section, "episodes"), "20");
     let steps: usize = data(&section, "steps").parse().unwrap();
     assert_eq!(data(&section, "replay"), steps.to_string(), "every step is stored");
+    // Not balanced: the network kept is the one of its best check, and the
+    // status says which episode it is from.
     let text = find(&root, "output.run-status").text_content().unwrap();
-    assert_eq!(text, "Not solved within 20 episodes.");
+    assert!(
+        text.starts_with("Not balanced within 20 episodes. The network kept is the best one checked, from episode "),
+        "{text}"
+    );
     // The replay memory's count and capacity.
     let count = find(&root, ".deep-replay-count");
     assert_eq!(data(&count, "len"), steps.to_string());

@@ -515,3 +515,62 @@ fn pictures_are_retaken_while_training_at_most_every_period() {
     let frame = lab.catch_frame().unwrap();
     assert_eq!(frame.outputs.as_ref().map(Vec::len), Some(3));
 }
+
+#[test]
+fn the_replay_note_shows_the_target_the_run_computes() {
+    let mut lab = DeepLab::new();
+    // The default: Double DQN, with the terminal case y = r.
+    assert!(lab.settings.dqn.double);
+    let note = lab.replay_note().render(Lang::En);
+    assert!(
+        note.contains("argmax Q(s′, a′; θ); θ⁻") && note.contains("y = r when s′ is terminal"),
+        "{note}"
+    );
+    // Vanilla DQN: the max over the target network.
+    lab.apply(DeepMsg::Toggle(DeepToggle::Double, false), 0.0);
+    assert!(!lab.settings.dqn.double);
+    let note = lab.replay_note().render(Lang::En);
+    assert!(
+        note.contains("γ max Q(s′, a′; θ⁻)") && note.contains("y = r when s′ is terminal"),
+        "{note}"
+    );
+    assert!(!note.contains("argmax"), "{note}");
+}
+
+#[test]
+fn a_solved_status_gives_the_measured_score_beside_the_goal() {
+    // A one-layer Catch network that catches every ball (Q(left) = paddle −
+    // ball − ½, Q(stay) = 0, Q(right) = ball − paddle − ½, by columns):
+    // solved at the first check with a catch rate of 100 %, and the status
+    // says 100 %, beside the goal of 90 %.
+    let (rows, cols) = (catch::ROWS, catch::COLUMNS);
+    let mut w = vec![0.0; 3 * rows * cols];
+    for r in 0..rows {
+        for c in 0..cols {
+            let sign = if r + 1 == rows { 1.0 } else { -1.0 };
+            w[r * cols + c] = sign * c as f64;
+            w[2 * rows * cols + r * cols + c] = -sign * c as f64;
+        }
+    }
+    let list = |v: &[f64]| v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",");
+    let text = format!(
+        r#"{{"format":"rl-lab-network","version":1,"layers":[{{"inputs":{},"outputs":3,"activation":"identity","weights":[{}],"biases":[-0.5,0.0,-0.5]}}]}}"#,
+        rows * cols,
+        list(&w)
+    );
+    let mut lab = DeepLab::new();
+    lab.apply(DeepMsg::SetTask(TaskKind::Catch), 0.0);
+    lab.apply(
+        DeepMsg::ImportNetwork {
+            name: "perfect.json".into(),
+            text,
+        },
+        0.0,
+    );
+    lab.apply(DeepMsg::Train, 0.0);
+    train_to_end(&mut lab, &ticking(1.0));
+    let run = lab.run.as_ref().unwrap();
+    assert_eq!(run.status, RunStatus::Solved, "{:?}", run.last_check);
+    let status = lab.status().render(Lang::En);
+    assert!(status.contains("caught 100 % of 100 balls (goal 90 %)"), "{status}");
+}
