@@ -176,57 +176,39 @@ impl<T: Trainee + ?Sized> Trainee for Box<T> {
     }
 }
 
-impl<E: Environment + Clone> Trainee for (Dqn<E>, Scoring) {
-    fn train(&mut self, n: usize) -> Vec<Played> {
-        self.0
-            .train_episodes(n)
-            .iter()
-            .map(|e| Played {
-                length: e.length,
-                return_: e.return_,
-            })
-            .collect()
-    }
-    fn episodes(&self) -> usize {
-        self.0.episodes().len()
-    }
-    fn score_one(&self, rng: &mut LabRng) -> f64 {
-        let r = self.0.greedy_rollout(rng, self.1.max_steps());
-        self.1.score(r.actions.len(), r.total_reward())
-    }
-    fn network(&self) -> &Network {
-        self.0.network()
-    }
-    fn set_network(&mut self, network: Network) -> Result<(), DeepError> {
-        self.0.set_network(network)
-    }
+/// A deep learner with its scoring is a [`Trainee`]: DQN and REINFORCE
+/// with a network have the same training, rollout and network calls.
+macro_rules! trainee_for {
+    ($($learner:ident),*) => {$(
+        impl<E: Environment + Clone> Trainee for ($learner<E>, Scoring) {
+            fn train(&mut self, n: usize) -> Vec<Played> {
+                self.0
+                    .train_episodes(n)
+                    .iter()
+                    .map(|e| Played {
+                        length: e.length,
+                        return_: e.return_,
+                    })
+                    .collect()
+            }
+            fn episodes(&self) -> usize {
+                self.0.episodes().len()
+            }
+            fn score_one(&self, rng: &mut LabRng) -> f64 {
+                let r = self.0.greedy_rollout(rng, self.1.max_steps());
+                self.1.score(r.actions.len(), r.total_reward())
+            }
+            fn network(&self) -> &Network {
+                self.0.network()
+            }
+            fn set_network(&mut self, network: Network) -> Result<(), DeepError> {
+                self.0.set_network(network)
+            }
+        }
+    )*};
 }
 
-impl<E: Environment + Clone> Trainee for (ReinforceNn<E>, Scoring) {
-    fn train(&mut self, n: usize) -> Vec<Played> {
-        self.0
-            .train_episodes(n)
-            .iter()
-            .map(|e| Played {
-                length: e.length,
-                return_: e.return_,
-            })
-            .collect()
-    }
-    fn episodes(&self) -> usize {
-        self.0.episodes().len()
-    }
-    fn score_one(&self, rng: &mut LabRng) -> f64 {
-        let r = self.0.greedy_rollout(rng, self.1.max_steps());
-        self.1.score(r.actions.len(), r.total_reward())
-    }
-    fn network(&self) -> &Network {
-        self.0.network()
-    }
-    fn set_network(&mut self, network: Network) -> Result<(), DeepError> {
-        self.0.set_network(network)
-    }
-}
+trainee_for!(Dqn, ReinforceNn);
 
 /// One check of the greedy policy after `episode` training episodes: the
 /// quick look, then (if it reaches `goal`) all [`EVAL_EPISODES`].

@@ -111,10 +111,25 @@ pub fn run(args: IrlArgs) -> Result<(), Failure> {
         None => None,
     };
     let mut run = IrlRun::new(&grid, &demos, &config)?;
-    run.run_to_convergence();
+    // In chunks of iterations, with progress on stderr and Ctrl-C stopping
+    // at the next chunk (what was inferred so far is printed).
+    crate::progress::catch_interrupt();
+    let mut progress =
+        crate::progress::Progress::counting(&format!("irl {}", method.name()), config.max_iterations, "iterations");
+    while !crate::progress::interrupted() && run.run(10) > 0 {
+        progress.update(run.iterations(), "");
+    }
+    progress.finish();
+    if !crate::progress::interrupted() {
+        run.run_to_convergence();
+    }
     let summary = IrlSummary::new(&grid, &demos, &run, start)?;
     match args.format {
-        IrlFormat::Json => println!("{}", summary.to_json()),
+        IrlFormat::Json => {
+            let mut v: serde_json::Value = serde_json::from_str(&summary.to_json())?;
+            v["interrupted"] = crate::progress::interrupted().into();
+            println!("{v}");
+        }
         IrlFormat::Table => {
             let p = grid.params();
             println!(
