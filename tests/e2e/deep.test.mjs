@@ -95,7 +95,8 @@ test('budget: the cart-pole DQN balances in the browser; the same run as the CLI
     console.log(`budget: seconds of in-browser DQN training to balance the cart-pole, seed ${seed}: `
       + `${r.seconds.toFixed(1)} s (${r.episodes} episodes, ${r.steps} environment steps, `
       + `${r.computeS.toFixed(1)} s of compute; want ≤ 30 s)`);
-    assert.match(await page.locator('output.run-status').innerText(), /^Balanced: the greedy policy's mean length reached 475/);
+    assert.match(await page.locator('output.run-status').innerText(),
+      /^Balanced: the greedy policy's mean length over 100 evaluation episodes is (47[5-9]|4[89]\d|500)(\.\d)? \(goal 475\)/);
     // One seed is one run, in the browser and on the command line.
     const cli = cliEpisodes(seed);
     if (cli) {

@@ -350,7 +350,7 @@ test('the share link carries the demonstrations into a fresh browser', async () 
   const want = await boardCells(page, '.demos-paths');
   await page.getByRole('button', { name: 'Copy link' }).click();
   const link = await page.getByLabel('Share link').inputValue();
-  assert.match(link, /#v2:.*;tab=demos;demos=4\.0-.*;check=\d+\.[0-9a-f]{8}$/);
+  assert.match(link, /#v2:.*;tab=demos;demos=4\.0-.*;check=\d+\.[0-9a-f]{8};lang=en$/);
   await context.close();
   const fresh = await env.browser.newContext({ viewport: { width: 1280, height: 800 } });
   const p2 = await fresh.newPage();

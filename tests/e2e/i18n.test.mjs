@@ -202,7 +202,10 @@ test('a first visit in a language that cannot be loaded opens in English and say
 });
 
 test('on a slow connection the page opens in English, says its language is on its way, and switches when it comes', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, locale: 'sl-SI' });
+  // No service worker: its install would fetch every catalogue file for
+  // offline use, and this counts the page's own fetches.
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, locale: 'sl-SI',
+    serviceWorkers: 'block' });
   const seen = [];
   await context.route(/i18n\/sl\//, async (route) => {
     seen.push(route.request().url());

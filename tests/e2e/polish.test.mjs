@@ -117,7 +117,11 @@ test('policy iteration: the overlay lists V and I, and V and I evaluate and impr
   assert.equal(await page.locator('.mode-line', { hasText: 'Editing' }).count(), 0, 'E is not what V does');
   // Phases are counted as phases, and once optimal none is offered (#17 item 16).
   assert.match(await page.locator('.step-status').innerText(), /— 1 evaluation, 1 improvement/);
-  for (let k = 0; k < 20 && await page.getByRole('button', { name: 'Evaluate' }).isEnabled(); k++) {
+  // Space takes the next phase; Evaluate and Improve are offered in turn.
+  for (let k = 0; k < 40 && !/converged/.test(await page.locator('.step-status').innerText()); k++) {
+    const evaluated = /next: improve/.test(await page.locator('.step-status').innerText());
+    assert.equal(await page.getByRole('button', { name: 'Evaluate' }).isDisabled(), evaluated);
+    assert.equal(await page.getByRole('button', { name: 'Improve' }).isDisabled(), !evaluated);
     await page.keyboard.press('Space');
   }
   const status = await page.locator('.step-status').innerText();
