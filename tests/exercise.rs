@@ -1518,6 +1518,28 @@ fn cli_puzzles() {
     assert_eq!(v["achieved"], true);
     assert_eq!(v["path"], serde_json::json!([[3, 0], [3, 1], [3, 2], [2, 2]]));
     assert_eq!(v["ends_at"], serde_json::json!([2, 2]));
+    // JSON keeps 0-based rows and columns; the words name cells as the
+    // sheets and tables do, in the notes' (column,row) from the bottom left.
+    let words = v["explanation"].as_str().unwrap();
+    assert!(
+        words.contains("from (1,2) the path") && words.contains("exit at (3,3)"),
+        "{words}"
+    );
+    let text = rl_lab(&[
+        "puzzle",
+        "check",
+        "--preset",
+        "cs188-discount",
+        "--goal",
+        "close-risky",
+        "--gamma",
+        "0.3",
+        "--noise",
+        "0",
+        "--living-reward",
+        "0",
+    ]);
+    assert!(text.out.contains("path: (1,2) → (2,2) → (3,2) → (3,3)"), "{}", text.out);
     let v = json(&[
         "puzzle",
         "check",

@@ -600,7 +600,9 @@ impl Puzzle {
         }
     }
 
-    /// "the greedy path from 3,0 goes right, right, up and ends in the +1 exit at 2,2, next to the cliff".
+    /// "the greedy path from (1,2) goes right, right, up and ends in the +1
+    /// exit at (3,3), next to the cliff": cells in the notes' (column,row)
+    /// from the bottom left, as the sheets and tables write them.
     fn describe(&self, grid: &Gridworld, played: &Played) -> String {
         let path = &played.path;
         let moves: Vec<&str> = path
@@ -616,6 +618,7 @@ impl Puzzle {
             })
             .collect();
         let start = path.cells[0];
+        let label = |r: usize, c: usize| crate::gridworld::coords::CoordStyle::AimaXy.format(grid, r, c);
         let near = path.cells[1..]
             .iter()
             .filter(|c| !grid.cell(c[0], c[1]).is_terminal())
@@ -629,9 +632,9 @@ impl Puzzle {
             Some([r, c]) => {
                 let v = grid.cell_reward(r, c);
                 if v > 0.0 {
-                    format!("ends in the +{} exit at {r},{c}", short(v))
+                    format!("ends in the +{} exit at {}", short(v), label(r, c))
                 } else {
-                    format!("ends in a {} cell (the cliff) at {r},{c}", short(v))
+                    format!("ends in a {} cell (the cliff) at {}", short(v), label(r, c))
                 }
             }
             None => "then comes back to a cell it visited: it never reaches an exit".to_string(),
@@ -644,7 +647,7 @@ impl Puzzle {
         let ties = if played.tied_at.is_empty() {
             String::new()
         } else {
-            let cells: Vec<String> = played.tied_at.iter().map(|c| format!("{},{}", c[0], c[1])).collect();
+            let cells: Vec<String> = played.tied_at.iter().map(|c| label(c[0], c[1])).collect();
             let outcomes = self.tie_outcomes(grid, played);
             let matters = if outcomes.depends_on_ties() {
                 " and another choice among them would change the verdict"
@@ -657,8 +660,8 @@ impl Puzzle {
             )
         };
         format!(
-            "following the greedy policy without noise from {},{} the path {route} and {end}{risk}.{ties}",
-            start[0], start[1]
+            "following the greedy policy without noise from {} the path {route} and {end}{risk}.{ties}",
+            label(start[0], start[1])
         )
     }
 
