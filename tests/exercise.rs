@@ -1632,3 +1632,60 @@ fn cli_puzzles() {
         );
     }
 }
+
+/// A LaTeX sheet sets every negative number with a minus sign (in math
+/// mode, never a hyphen in text) and breaks each action's line of a worked
+/// update before its numbers, so no line of an `align*` runs far past a
+/// page's margin. (No TeX engine is installed here: the source's structure
+/// is checked.)
+#[test]
+fn latex_sheets_set_minus_signs_and_break_long_update_lines() {
+    for preset in ["aima-4x3", "cs188-bridge", "robot-world-stay", "cliff-walking"] {
+        let run = rl_lab(&[
+            "exercise",
+            "sheet",
+            "--preset",
+            preset,
+            "--sweeps",
+            "2",
+            "--solutions",
+            "--format",
+            "latex",
+        ]);
+        assert_eq!(run.code, 0, "{preset}: {}", run.err);
+        let mut in_align = false;
+        for line in run.out.lines() {
+            if line.starts_with("\\begin{align*}") {
+                in_align = true;
+            } else if line.starts_with("\\end{align*}") {
+                in_align = false;
+            } else if in_align {
+                // What is set: a command (\cdot, \gamma) is one symbol, braces and & none.
+                let mut shown = 0;
+                let mut chars = line.chars().peekable();
+                while let Some(ch) = chars.next() {
+                    match ch {
+                        '\\' => {
+                            while chars.peek().is_some_and(|c| c.is_ascii_alphabetic()) {
+                                chars.next();
+                            }
+                            shown += 1;
+                        }
+                        '{' | '}' | '&' => {}
+                        _ => shown += 1,
+                    }
+                }
+                assert!(shown <= 90, "{preset}: a line of {shown} symbols: {line}");
+            } else {
+                // Text: a hyphen before a digit only inside $…$.
+                for (i, _) in line
+                    .match_indices('-')
+                    .filter(|(i, _)| line[i + 1..].chars().next().is_some_and(|c| c.is_ascii_digit()))
+                {
+                    let dollars = line[..i].matches('$').count() - line[..i].matches("\\$").count();
+                    assert!(dollars % 2 == 1, "{preset}: a hyphen for a minus in text: {line}");
+                }
+            }
+        }
+    }
+}

@@ -412,9 +412,14 @@ fn setting_text(g: &Gridworld, style: CoordStyle, latex: bool) -> String {
         }
     };
     let label = style_label(g, style);
+    let m = |text: &str, tex: &str| if latex { format!("${tex}$") } else { text.to_string() };
+    let esc = |t: &str| if latex { latex_escape(t) } else { t.to_string() };
+    // A number in the text: in LaTeX in math mode, so that −0.04 is set with
+    // a minus sign, not a hyphen.
+    let num = |v: f64| m(&short(v), &short(v));
     let terminals: Vec<String> = (0..g.cells().len())
         .filter_map(|i| match g.cells()[i] {
-            Cell::Terminal(v) => Some(format!("{} at {}", short(v), label(i))),
+            Cell::Terminal(v) => Some(format!("{} at {}", num(v), esc(&label(i)))),
             _ => None,
         })
         .collect();
@@ -424,19 +429,22 @@ fn setting_text(g: &Gridworld, style: CoordStyle, latex: bool) -> String {
         terminals.join(", ")
     };
     let own = g.cells().iter().any(|c| matches!(c, Cell::Reward(_)));
-    let m = |text: &str, tex: &str| if latex { format!("${tex}$") } else { text.to_string() };
-    let esc = |t: &str| if latex { latex_escape(t) } else { t.to_string() };
     let rewards = match p.convention {
         RewardConvention::State => format!(
-            "{} {} a terminal t ends the episode with {} (terminals: {}). The Bellman equation: {}.",
-            esc(&format!(
-                "Every non-terminal cell s has the reward R(s) = {}{}, collected when the agent is in it;",
-                short(p.living_reward),
-                if own { " (the cells marked r… have their own)" } else { "" }
-            )),
-            "",
+            "{} {}{}{} a terminal t ends the episode with {} (terminals: {}). The Bellman equation: {}.",
+            esc("Every non-terminal cell s has the reward"),
+            m(
+                &format!("R(s) = {}", short(p.living_reward)),
+                &format!("R(s) = {}", short(p.living_reward))
+            ),
+            esc(if own {
+                " (the cells marked r… have their own)"
+            } else {
+                ""
+            }),
+            esc(", collected when the agent is in it;"),
             m("U(t) = R(t)", "U(t) = R(t)"),
-            esc(&terminals),
+            terminals,
             m(
                 "U(s) = R(s) + γ max_a Σ_s' P(s'|s,a) U(s')",
                 "U(s) = R(s) + \\gamma \\max_a \\sum_{s'} P(s' \\mid s,a)\\, U(s')"
@@ -444,16 +452,23 @@ fn setting_text(g: &Gridworld, style: CoordStyle, latex: bool) -> String {
         ),
         RewardConvention::Transition => format!(
             "{} {} {}. The Bellman equation: {}.",
-            esc(&format!(
-                "A move into a cell s' pays its reward r(s'): a terminal's reward ends the episode (terminals: {}), and",
-                terminals
-            )),
+            format!(
+                "{}{}{}",
+                esc("A move into a cell s' pays its reward r(s'): a terminal's reward ends the episode (terminals: "),
+                terminals,
+                esc("), and")
+            ),
             m("U(t) = 0", "U(t) = 0"),
-            esc(&format!(
-                "; a move into any other cell pays the living reward {}{}",
-                short(p.living_reward),
-                if own { " (the cells marked r… pay their own)" } else { "" }
-            )),
+            format!(
+                "{}{}{}",
+                esc("; a move into any other cell pays the living reward "),
+                num(p.living_reward),
+                esc(if own {
+                    " (the cells marked r… pay their own)"
+                } else {
+                    ""
+                })
+            ),
             m(
                 "U(s) = max_a Σ_s' P(s'|s,a) [r(s') + γ U(s')]",
                 "U(s) = \\max_a \\sum_{s'} P(s' \\mid s,a)\\,[r(s') + \\gamma U(s')]"
@@ -555,14 +570,25 @@ fn markdown_table(g: &Gridworld, style: CoordStyle, text: impl Fn(usize, usize) 
     out
 }
 
+/// The layout's picture; numbers in math mode ("$-1$": a minus sign).
 fn latex_layout(g: &Gridworld, style: CoordStyle) -> String {
-    latex_table(g, style, |r, c| latex_escape(&cell_text(g.cell(r, c))))
+    latex_table(g, style, |r, c| match g.cell(r, c) {
+        Cell::Terminal(_) | Cell::Reward(_) => {
+            let t = cell_text(g.cell(r, c));
+            match t.strip_prefix('r') {
+                Some(v) => format!("r${v}$"),
+                None => format!("${t}$"),
+            }
+        }
+        cell => latex_escape(&cell_text(cell)),
+    })
 }
 
+/// The values; numbers in math mode ("$-0.0400$": a minus sign).
 fn latex_values(g: &Gridworld, style: CoordStyle, u: &[f64], d: usize) -> String {
     latex_table(g, style, |r, c| match g.cell(r, c) {
         Cell::Wall => "\\#".into(),
-        _ => fmt_value(u[g.index(r, c)], d),
+        _ => format!("${}$", fmt_value(u[g.index(r, c)], d)),
     })
 }
 

@@ -331,9 +331,10 @@ impl WorkedUpdate {
                     rows.push((
                         Row::Action,
                         format!(
-                            "{}{} = {} = {}{mark}",
+                            "{}{}{}= {} = {}{mark}",
                             style.action_label(line.action.name()),
                             symbolic(line),
+                            style.action_break(),
                             numeric(line),
                             fmt_value(line.total, d)
                         ),
@@ -439,6 +440,11 @@ trait Style {
     fn average(&self) -> String;
     fn mark(&self, what: &str) -> String;
     fn action_label(&self, name: &str) -> String;
+    /// Between an action's terms and their numbers: a space in text, a new
+    /// aligned line in LaTeX (one line of both runs past a page's margin).
+    fn action_break(&self) -> &'static str {
+        " "
+    }
     fn words(&self, w: &str) -> String;
     /// U_k, U^π_k, U* or U^π; `read` names the values read (sweep k − 1).
     fn utility(&self, evaluation: bool, stage: Stage, read: bool) -> String;
@@ -557,6 +563,9 @@ impl Style for LatexStyle {
     }
     fn action_label(&self, name: &str) -> String {
         format!("&\\quad\\text{{{name}: }} ")
+    }
+    fn action_break(&self) -> &'static str {
+        " \\\\\n&\\qquad "
     }
     fn words(&self, w: &str) -> String {
         format!("\\text{{{}}}", super::sheet::latex_escape(w))
