@@ -429,54 +429,47 @@ fn setting_text(g: &Gridworld, style: CoordStyle, latex: bool) -> String {
         terminals.join(", ")
     };
     let own = g.cells().iter().any(|c| matches!(c, Cell::Reward(_)));
-    let rewards = match p.convention {
-        RewardConvention::State => format!(
-            "{} {}{}{} a terminal t ends the episode with {} (terminals: {}). The Bellman equation: {}.",
-            esc("Every non-terminal cell s has the reward"),
-            m(
-                &format!("R(s) = {}", short(p.living_reward)),
-                &format!("R(s) = {}", short(p.living_reward))
-            ),
-            esc(if own {
-                " (the cells marked r… have their own)"
-            } else {
-                ""
-            }),
-            esc(", collected when the agent is in it;"),
-            m("U(t) = R(t)", "U(t) = R(t)"),
-            terminals,
-            m(
-                "U(s) = R(s) + γ max_a Σ_s' P(s'|s,a) U(s')",
-                "U(s) = R(s) + \\gamma \\max_a \\sum_{s'} P(s' \\mid s,a)\\, U(s')"
-            )
-        ),
-        RewardConvention::Transition => format!(
-            "{} {} {}. The Bellman equation: {}.",
-            format!(
-                "{}{}{}",
-                esc("A move into a cell s' pays its reward r(s'): a terminal's reward ends the episode (terminals: "),
-                terminals,
-                esc("), and")
-            ),
-            m("U(t) = 0", "U(t) = 0"),
-            format!(
-                "{}{}{}",
-                esc("; a move into any other cell pays the living reward "),
-                num(p.living_reward),
+    let rewards =
+        match p.convention {
+            RewardConvention::State => format!(
+                "{} {}{}{} a terminal t ends the episode with {} (terminals: {}). The Bellman equation: {}.",
+                esc("Every non-terminal cell s has the reward"),
+                m(
+                    &format!("R(s) = {}", short(p.living_reward)),
+                    &format!("R(s) = {}", short(p.living_reward))
+                ),
                 esc(if own {
-                    " (the cells marked r… pay their own)"
+                    " (the cells marked r… have their own)"
                 } else {
                     ""
-                })
+                }),
+                esc(", collected when the agent is in it;"),
+                m("U(t) = R(t)", "U(t) = R(t)"),
+                terminals,
+                m(
+                    "U(s) = R(s) + γ max_a Σ_s' P(s'|s,a) U(s')",
+                    "U(s) = R(s) + \\gamma \\max_a \\sum_{s'} P(s' \\mid s,a)\\, U(s')"
+                )
             ),
+            RewardConvention::Transition => {
+                format!(
+            "{}{}{} {} {}{}{}. The Bellman equation: {}.",
+            esc("A move into a cell s' pays its reward r(s'): a terminal's reward ends the episode (terminals: "),
+            terminals,
+            esc("), and"),
+            m("U(t) = 0", "U(t) = 0"),
+            esc("; a move into any other cell pays the living reward "),
+            num(p.living_reward),
+            esc(if own { " (the cells marked r… pay their own)" } else { "" }),
             m(
                 "U(s) = max_a Σ_s' P(s'|s,a) [r(s') + γ U(s')]",
                 "U(s) = \\max_a \\sum_{s'} P(s' \\mid s,a)\\,[r(s') + \\gamma U(s')]"
             )
-        ),
-    }
-    .replace("  ", " ")
-    .replace(" ;", ";");
+        )
+            }
+        }
+        .replace("  ", " ")
+        .replace(" ;", ";");
     let discount = m(
         &format!("γ = {}", short(p.discount)),
         &format!("\\gamma = {}", short(p.discount)),
