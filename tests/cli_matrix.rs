@@ -225,3 +225,66 @@ fn k_sweeps_in_place_differ_from_k_synchronous_ones_and_k_rounds_are_policy_iter
         one.out
     );
 }
+
+#[test]
+fn every_learn_flag_is_used_by_the_learner_or_refused() {
+    // Each learner with each flag that only some learners use: run as asked
+    // (exit 0, the learner named in the JSON) or refused with a reason.
+    let learners = ["td", "q-learning", "sarsa", "adp", "dyna-q", "dqn"];
+    let flags: [(&str, &[&str]); 8] = [
+        ("policy", &["--policy", "random"]),
+        ("planning", &["--planning", "3"]),
+        ("lambda", &["--lambda", "0.5"]),
+        ("traces", &["--lambda", "0.5", "--traces", "replacing"]),
+        ("bare traces", &["--traces", "replacing"]),
+        ("epsilon", &["--epsilon", "0.2"]),
+        ("exploration function", &["--r-plus", "2", "--n-e", "3"]),
+        ("two exploration rules", &["--epsilon", "0.2", "--r-plus", "2"]),
+    ];
+    for learner in learners {
+        for (what, extra) in flags {
+            let mut args = vec![
+                "learn",
+                "--preset",
+                "aima-4x3",
+                "--learner",
+                learner,
+                "--episodes",
+                "3",
+                "--format",
+                "json",
+            ];
+            args.extend_from_slice(extra);
+            let run = common::rl_lab(&args);
+            let uses = match what {
+                "policy" => matches!(learner, "td" | "adp"),
+                "planning" => learner == "dyna-q",
+                "lambda" | "traces" => matches!(learner, "td" | "q-learning" | "sarsa"),
+                "bare traces" | "two exploration rules" => false,
+                _ => matches!(learner, "q-learning" | "sarsa" | "adp" | "dyna-q"),
+            };
+            if uses {
+                assert_eq!(run.code, 0, "{args:?}: {}", run.err);
+                let v: serde_json::Value = serde_json::from_str(&run.out).unwrap();
+                assert_eq!(v["episodes"], 3, "{args:?}");
+            } else {
+                assert_ne!(run.code, 0, "{args:?} ran, ignoring a flag: {}", run.out);
+                assert!(
+                    run.out.is_empty() && run.err.starts_with("rl-lab: error: "),
+                    "{args:?}: {}",
+                    run.err
+                );
+            }
+        }
+    }
+    let zero = common::rl_lab(&[
+        "learn",
+        "--preset",
+        "aima-4x3",
+        "--learner",
+        "q-learning",
+        "--episodes",
+        "0",
+    ]);
+    assert!(zero.err.contains("at least 1"), "{}", zero.err);
+}

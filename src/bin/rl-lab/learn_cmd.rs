@@ -121,11 +121,12 @@ pub struct LearnArgs {
     /// Eligibility traces with this λ (td, q-learning, sarsa).
     #[arg(long, allow_negative_numbers = true)]
     lambda: Option<f64>,
-    #[arg(long, value_enum, default_value = "accumulating")]
-    traces: TraceArg,
-    /// Dyna-Q planning updates per real step.
-    #[arg(long, default_value_t = DEFAULT_PLANNING)]
-    planning: usize,
+    /// The kind of eligibility traces with --lambda [default: accumulating].
+    #[arg(long, value_enum)]
+    traces: Option<TraceArg>,
+    /// dyna-q: planning updates per real step [default: 5].
+    #[arg(long)]
+    planning: Option<usize>,
     /// The fixed policy of td (default optimal), or of a passive adp.
     #[arg(long, value_enum)]
     policy: Option<PolicyArg>,
@@ -185,6 +186,63 @@ impl<'a> From<&'a GridReport> for LearnedGrid<'a> {
     }
 }
 
+/// Refuses a flag the chosen learner would ignore, so that every
+/// combination is either run as asked or refused with a reason.
+fn refuse_ignored_flags(args: &LearnArgs) -> Result<(), Failure> {
+    let learner = args
+        .learner
+        .to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default();
+    let passive = args.learner == LearnerArg::Td || (args.learner == LearnerArg::Adp && args.policy.is_some());
+    let exploring = [
+        ("--epsilon", args.epsilon.is_some()),
+        ("--decay-episodes", args.decay_episodes.is_some()),
+        ("--r-plus", args.r_plus.is_some()),
+        ("--n-e", args.n_e.is_some()),
+    ];
+    let refusals = [
+        (
+            "--policy",
+            args.policy.is_some() && !matches!(args.learner, LearnerArg::Td | LearnerArg::Adp),
+            "is the fixed policy of td and of a passive adp",
+        ),
+        (
+            "--planning",
+            args.planning.is_some() && args.learner != LearnerArg::DynaQ,
+            "is for --learner dyna-q",
+        ),
+        (
+            "--traces",
+            args.traces.is_some() && args.lambda.is_none(),
+            "goes with --lambda",
+        ),
+    ];
+    for (flag, refused, why) in refusals {
+        if refused {
+            return Err(Failure(format!("{flag} {why}, not for --learner {learner}")));
+        }
+    }
+    if passive {
+        if let Some((flag, _)) = exploring.iter().find(|(_, given)| *given) {
+            return Err(Failure(format!(
+                "{flag}: --learner {learner} follows its fixed policy and does not explore"
+            )));
+        }
+    }
+    if args.epsilon.is_some() && (args.r_plus.is_some() || args.n_e.is_some()) {
+        return Err(Failure(
+            "--epsilon and --r-plus/--n-e are two exploration rules: give one of them".into(),
+        ));
+    }
+    if args.episodes == 0 {
+        return Err(Failure(
+            "--episodes must be at least 1: a run of 0 episodes learns nothing".into(),
+        ));
+    }
+    Ok(())
+}
+
 pub fn run(args: LearnArgs) -> Result<(), Failure> {
     let grid = load_layout(&args.layout)?;
     if args.episodes > MAX_EPISODES {
@@ -199,6 +257,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
     if args.features.is_some() || args.save_network.is_some() {
         return Err(Failure("--features and --save-network are for --learner dqn".into()));
     }
+    refuse_ignored_flags(&args)?;
     let fixed = |p: PolicyArg| match p {
         PolicyArg::Optimal => optimal_policy(&grid),
         PolicyArg::Random => FixedPolicy::UniformRandom,
@@ -210,7 +269,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
         LearnerArg::QLearning => Method::QLearning,
         LearnerArg::Sarsa => Method::Sarsa,
         LearnerArg::DynaQ => Method::DynaQ {
-            planning_steps: args.planning,
+            planning_steps: args.planning.unwrap_or(DEFAULT_PLANNING),
         },
         LearnerArg::Adp => Method::Adp {
             policy: args.policy.map(fixed),
@@ -235,7 +294,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
     };
     config.traces = args.lambda.map(|lambda| Traces {
         lambda,
-        kind: match args.traces {
+        kind: match args.traces.unwrap_or(TraceArg::Accumulating) {
             TraceArg::Accumulating => TraceKind::Accumulating,
             TraceArg::Replacing => TraceKind::Replacing,
         },
@@ -265,7 +324,7 @@ pub fn run(args: LearnArgs) -> Result<(), Failure> {
         LearnerArg::Adp => describe_exploration,
         LearnerArg::DynaQ => format!(
             "{describe_rate}, {describe_exploration}, {} planning updates per step",
-            args.planning
+            args.planning.unwrap_or(DEFAULT_PLANNING)
         ),
         LearnerArg::QLearning | LearnerArg::Sarsa => format!("{describe_rate}, {describe_exploration}"),
         LearnerArg::Dqn => String::new(),
@@ -345,6 +404,8 @@ fn run_dqn(grid: &rl_lab::gridworld::Gridworld, args: &LearnArgs) -> Result<(), 
         ("--r-plus", args.r_plus.is_some()),
         ("--n-e", args.n_e.is_some()),
         ("--lambda", args.lambda.is_some()),
+        ("--traces", args.traces.is_some()),
+        ("--planning", args.planning.is_some()),
         ("--policy", args.policy.is_some()),
     ];
     if let Some((flag, _)) = unused.iter().find(|(_, given)| *given) {
