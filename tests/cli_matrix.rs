@@ -288,3 +288,81 @@ fn every_learn_flag_is_used_by_the_learner_or_refused() {
     ]);
     assert!(zero.err.contains("at least 1"), "{}", zero.err);
 }
+
+#[test]
+fn every_cartpole_and_catch_train_mode_combination_is_honoured_or_refused() {
+    let dir = std::env::temp_dir().join(format!("rl-lab-matrix-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let net = dir.join("net.json");
+    let net = net.to_str().unwrap();
+    let cartpole = [
+        "boxes",
+        "reinforce",
+        "finite-difference",
+        "imitation",
+        "dqn",
+        "reinforce-nn",
+    ];
+    let catch = ["dqn", "reinforce-nn"];
+    for (command, learners) in [("cartpole", &cartpole[..]), ("catch", &catch[..])] {
+        for learner in learners {
+            for until_solved in [false, true] {
+                for keep_last in [false, true] {
+                    for save in [false, true] {
+                        let mut args = vec![command, "train", "--learner", learner, "--episodes", "10"];
+                        args.extend(["--eval-episodes", "2", "--format", "json"]);
+                        if command == "cartpole" {
+                            args.extend(["--max-steps", "50"]);
+                        }
+                        if until_solved {
+                            args.push("--until-solved");
+                        }
+                        if keep_last {
+                            args.push("--keep-last");
+                        }
+                        if save {
+                            args.extend(["--save-network", net]);
+                        }
+                        let _ = std::fs::remove_file(net);
+                        let run = common::rl_lab(&args);
+                        let deep = matches!(*learner, "dqn" | "reinforce-nn");
+                        let refused = (until_solved && command == "catch")
+                            || (until_solved && keep_last)
+                            || (keep_last && !deep)
+                            || (save && !deep)
+                            || (until_solved && *learner == "imitation");
+                        if refused {
+                            assert_ne!(run.code, 0, "{args:?} ran: {}", run.out);
+                            assert!(run.out.is_empty(), "{args:?}");
+                            continue;
+                        }
+                        assert_eq!(run.code, 0, "{args:?}: {}", run.err);
+                        let v: serde_json::Value = serde_json::from_str(&run.out).unwrap();
+                        let played = v["episode_lengths"]
+                            .as_array()
+                            .or(v["returns"].as_array())
+                            .unwrap()
+                            .len();
+                        assert!(played >= 1 && played <= 10, "{args:?}: {played} episodes");
+                        if deep {
+                            let reason = v["returned_network"]["reason"].as_str().unwrap();
+                            if keep_last {
+                                assert_eq!(reason, "last", "{args:?}");
+                                assert_eq!(played, 10, "{args:?}: --keep-last trains the whole budget");
+                            } else {
+                                assert!(["solved", "best_check"].contains(&reason), "{args:?}: {reason}");
+                            }
+                        }
+                        // --save-network writes the network the evaluation is of.
+                        assert_eq!(std::path::Path::new(net).exists(), save, "{args:?}");
+                        if save {
+                            let text = std::fs::read_to_string(net).unwrap();
+                            assert!(rl_lab::nn::Network::from_json(&text).is_ok(), "{args:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
