@@ -326,11 +326,8 @@ fn every_cartpole_and_catch_train_mode_combination_is_honoured_or_refused() {
                         let _ = std::fs::remove_file(net);
                         let run = common::rl_lab(&args);
                         let deep = matches!(*learner, "dqn" | "reinforce-nn");
-                        let refused = (until_solved && command == "catch")
-                            || (until_solved && keep_last)
-                            || (keep_last && !deep)
-                            || (save && !deep)
-                            || (until_solved && *learner == "imitation");
+                        let refused = (until_solved && (command == "catch" || keep_last || *learner == "imitation"))
+                            || (!deep && (keep_last || save));
                         if refused {
                             assert_ne!(run.code, 0, "{args:?} ran: {}", run.out);
                             assert!(run.out.is_empty(), "{args:?}");
@@ -343,7 +340,7 @@ fn every_cartpole_and_catch_train_mode_combination_is_honoured_or_refused() {
                             .or(v["returns"].as_array())
                             .unwrap()
                             .len();
-                        assert!(played >= 1 && played <= 10, "{args:?}: {played} episodes");
+                        assert!((1..=10).contains(&played), "{args:?}: {played} episodes");
                         if deep {
                             let reason = v["returned_network"]["reason"].as_str().unwrap();
                             if keep_last {
