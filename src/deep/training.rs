@@ -241,7 +241,7 @@ pub struct Progress {
 
 /// What a run of [`train_checked`] did.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Outcome {
+pub struct TrainedRun {
     /// Every training episode.
     pub played: Vec<Played>,
     /// Every check, in order.
@@ -263,7 +263,7 @@ pub fn train_checked(
     scoring: Scoring,
     keep: Keep,
     mut go_on: impl FnMut(&Progress) -> bool,
-) -> Result<Outcome, DeepError> {
+) -> Result<TrainedRun, DeepError> {
     let goal = scoring.goal();
     let mut played = Vec::with_capacity(budget.min(100_000));
     let mut checks: Vec<CheckResult> = Vec::new();
@@ -277,7 +277,7 @@ pub fn train_checked(
             checks.push(c);
             Best::offer(&mut best, c, trainee.network());
             if c.passed {
-                return Ok(Outcome {
+                return Ok(TrainedRun {
                     played,
                     checks,
                     returned: ReturnedNetwork {
@@ -316,7 +316,7 @@ pub fn train_checked(
             check: None,
         },
     };
-    Ok(Outcome {
+    Ok(TrainedRun {
         played,
         checks,
         returned,

@@ -378,8 +378,8 @@ impl SolveMethod {
     }
 }
 
-/// "1 sweep", "2 sweeps".
-fn count_of(n: usize, unit: &str) -> String {
+/// "1 sweep", "2 sweeps": a count and its unit, singular or plural.
+pub fn count_of(n: usize, unit: &str) -> String {
     if n == 1 {
         format!("{n} {unit}")
     } else {

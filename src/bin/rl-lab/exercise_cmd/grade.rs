@@ -488,11 +488,10 @@ pub fn run(args: GradeArgs) -> Result<(), Failure> {
         .map(|r| r.number.to_string())
         .collect();
     let graded = rows.len() - failed.len();
-    let plural = |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
     eprintln!(
         "graded {graded} of {} ({}) in {:.2} s",
-        plural(rows.len(), "answer", "answers"),
-        plural(tally.questions().len(), "question", "questions"),
+        crate::cli::count_of(rows.len(), "answer"),
+        crate::cli::count_of(tally.questions().len(), "question"),
         started.elapsed().as_secs_f64()
     );
     for q in tally.questions() {
